@@ -1,0 +1,3 @@
+add_executable(armtune-cli cli_main.cpp cli.cpp cli.h)
+target_link_libraries(armtune-cli PRIVATE armtune_core)
+set_target_properties(armtune-cli PROPERTIES AUTOMOC OFF)

@@ -1,0 +1,403 @@
+#include "cli.h"
+
+#include "atomic_file.h"
+#include "design.h"
+#include "design_file.h"
+#include "number_format.h"
+#include "report.h"
+#include "simulation.h"
+#include "validation.h"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+
+namespace armtune::cli {
+
+namespace {
+
+/// Bad command-line input: the message is printed as one line, exit 2.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+constexpr const char* kHelp = R"(armtune-cli - optimal position control of a one-link robot arm
+
+Usage:
+  armtune-cli design   [design options] [--format markdown|json|csv|latex] [--output FILE]
+  armtune-cli simulate [design options] [--plant linear|nonlinear]
+                       [--controller none|deadbeat|lqr|lqr-finite]
+                       [--format csv|json|markdown|latex] [--output FILE]
+  armtune-cli --help | --version
+
+design prints the linear and sampled models, the deadbeat and LQR designs with their
+diagnostics, the metrics of every response and, for the paper's example, the printed numbers
+beside the computed ones. simulate prints the time series t, theta, omega, u at the samples.
+
+Design options (applied in this order: preset or file, then each flag; SI units, angles in rad):
+  --preset paper|paper-theta0-zero   start from a preset (default: paper)
+  --design FILE                      start from a design file (JSON, see README)
+  --mass KG  --length M  --gravity M/S^2  --damping NMS/RAD
+  --theta0 RAD|setpoint              linearize at RAD, or at the setpoint (default)
+  --period S  --setpoint RAD  --q1 X  --q2 X  --r X  --horizon N
+  --duration S  --substeps N  --umax NM|off
+  --initial-angle RAD  --initial-velocity RAD/S
+  --holding linear-model|real-arm    feed-forward torque (default linear-model)
+  --disturbance TIME:SIZE            add an output jump; SIZE as 10% (of the setpoint) or
+                                     0.05rad; repeatable; the first one replaces the defaults
+  --no-disturbances                  remove all disturbances
+
+Exit status: 0 success, 2 bad input (the message names the flag), 1 internal failure.
+)";
+
+/// Parses a finite double; rejects empty strings, trailing characters, hex, nan, inf, overflow.
+double parseNumber(const std::string& flag, const std::string& text) {
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    if (begin != end && *begin == '+' && end - begin > 1 && *(begin + 1) != '-' &&
+        *(begin + 1) != '+') {
+        ++begin;
+    }
+    double value = 0.0;
+    const auto res = std::from_chars(begin, end, value, std::chars_format::general);
+    if (text.empty() || res.ec == std::errc::invalid_argument || res.ptr != end) {
+        throw UsageError(flag + ": '" + text + "' is not a number");
+    }
+    if (res.ec == std::errc::result_out_of_range || !std::isfinite(value)) {
+        throw UsageError(flag + ": '" + text + "' is out of the range of finite numbers");
+    }
+    return value;
+}
+
+int parseInteger(const std::string& flag, const std::string& text) {
+    int value = 0;
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    const auto res = std::from_chars(begin, end, value);
+    if (text.empty() || res.ec == std::errc::invalid_argument || res.ptr != end) {
+        throw UsageError(flag + ": '" + text + "' is not a whole number");
+    }
+    if (res.ec == std::errc::result_out_of_range) {
+        throw UsageError(flag + ": '" + text + "' is out of range");
+    }
+    return value;
+}
+
+Disturbance parseDisturbance(const std::string& flag, const std::string& text) {
+    const auto colon = text.find(':');
+    if (colon == std::string::npos) {
+        throw UsageError(flag + ": '" + text + "' must be TIME:SIZE, e.g. 2:10% or 2:0.05rad");
+    }
+    Disturbance d;
+    d.time = parseNumber(flag + " time", text.substr(0, colon));
+    std::string size = text.substr(colon + 1);
+    if (size.size() > 1 && size.back() == '%') {
+        d.unit = DisturbanceUnit::FractionOfSetpoint;
+        d.size = parseNumber(flag + " size", size.substr(0, size.size() - 1)) / 100.0;
+    } else if (size.size() > 3 && size.compare(size.size() - 3, 3, "rad") == 0) {
+        d.unit = DisturbanceUnit::Radians;
+        d.size = parseNumber(flag + " size", size.substr(0, size.size() - 3));
+    } else {
+        throw UsageError(flag + ": size '" + size + "' needs a unit: % (of the setpoint) or rad");
+    }
+    return d;
+}
+
+/// The flag that sets each validated field, for messages.
+std::string flagForField(const std::string& field) {
+    static const std::map<std::string, std::string> flags = {
+        {"arm.mass", "--mass"},
+        {"arm.length", "--length"},
+        {"arm.gravity", "--gravity"},
+        {"arm.damping", "--damping"},
+        {"theta0", "--theta0"},
+        {"period", "--period"},
+        {"setpoint", "--setpoint"},
+        {"q1", "--q1"},
+        {"q2", "--q2"},
+        {"r", "--r"},
+        {"horizon", "--horizon"},
+        {"simulation.duration", "--duration"},
+        {"simulation.substeps", "--substeps"},
+        {"simulation.maxTorque", "--umax"},
+        {"simulation.initialAngle", "--initial-angle"},
+        {"simulation.initialVelocity", "--initial-velocity"},
+    };
+    const auto it = flags.find(field);
+    if (it != flags.end()) {
+        return it->second;
+    }
+    if (field.rfind("disturbances", 0) == 0) {
+        return "--disturbance (" + field + ")";
+    }
+    return field;
+}
+
+struct Options {
+    std::string command;
+    DesignInput input;
+    ReportFormat format = ReportFormat::Markdown;
+    bool formatGiven = false;
+    Plant plant = Plant::Linear;
+    Controller controller = Controller::Lqr;
+    std::optional<std::string> output;
+};
+
+Options parse(const std::vector<std::string>& args) {
+    Options o;
+    if (args.empty()) {
+        throw UsageError("missing command: design or simulate (see --help)");
+    }
+    o.command = args[0];
+    if (o.command != "design" && o.command != "simulate") {
+        throw UsageError("unknown command '" + o.command + "' (valid: design, simulate)");
+    }
+    const bool simulate = o.command == "simulate";
+
+    // Split into (flag, value) pairs; --flag=value and --flag value are both accepted.
+    std::vector<std::pair<std::string, std::string>> flags;
+    static const std::vector<std::string> noValue = {"--no-disturbances"};
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        std::string flag = args[i];
+        if (flag.rfind("--", 0) != 0) {
+            throw UsageError("unexpected argument '" + flag + "' (flags start with --)");
+        }
+        std::string value;
+        const auto eq = flag.find('=');
+        if (eq != std::string::npos) {
+            value = flag.substr(eq + 1);
+            flag = flag.substr(0, eq);
+        } else if (std::find(noValue.begin(), noValue.end(), flag) == noValue.end()) {
+            if (i + 1 >= args.size()) {
+                throw UsageError(flag + ": missing value");
+            }
+            value = args[++i];
+        }
+        flags.emplace_back(flag, value);
+    }
+
+    // The starting point first.
+    std::optional<std::string> preset, designFile;
+    for (const auto& [flag, value] : flags) {
+        if (flag == "--preset") {
+            preset = value;
+        } else if (flag == "--design") {
+            designFile = value;
+        }
+    }
+    if (preset && designFile) {
+        throw UsageError("--preset and --design exclude each other");
+    }
+    if (preset) {
+        try {
+            o.input = presetInput(parsePreset(*preset));
+        } catch (const std::invalid_argument&) {
+            throw UsageError("--preset: unknown preset '" + *preset +
+                             "' (valid: paper, paper-theta0-zero)");
+        }
+    } else if (designFile) {
+        try {
+            o.input = readDesignFile(*designFile);
+        } catch (const DesignFileError& e) {
+            throw UsageError(std::string("--design: ") + e.what());
+        }
+    }
+
+    DesignInput& in = o.input;
+    bool disturbancesReplaced = false;
+    using Setter = std::function<void(const std::string&, const std::string&)>;
+    auto number = [](double& target) {
+        return Setter([&target](const std::string& f, const std::string& v) {
+            target = parseNumber(f, v);
+        });
+    };
+    auto integer = [](int& target) {
+        return Setter([&target](const std::string& f, const std::string& v) {
+            target = parseInteger(f, v);
+        });
+    };
+    const std::map<std::string, Setter> setters = {
+        {"--mass", number(in.arm.mass)},
+        {"--length", number(in.arm.length)},
+        {"--gravity", number(in.arm.gravity)},
+        {"--damping", number(in.arm.damping)},
+        {"--theta0",
+         [&in](const std::string& f, const std::string& v) {
+             if (v == "setpoint") {
+                 in.linearization = Linearization::AtSetpoint;
+             } else {
+                 in.linearization = Linearization::AtTheta0;
+                 in.theta0 = parseNumber(f, v);
+             }
+         }},
+        {"--period", number(in.period)},
+        {"--setpoint", number(in.setpoint)},
+        {"--q1", number(in.q1)},
+        {"--q2", number(in.q2)},
+        {"--r", number(in.r)},
+        {"--horizon", integer(in.horizon)},
+        {"--duration", number(in.simulation.duration)},
+        {"--substeps", integer(in.simulation.substeps)},
+        {"--umax",
+         [&in](const std::string& f, const std::string& v) {
+             if (v == "off") {
+                 in.simulation.limitTorque = false;
+             } else {
+                 in.simulation.limitTorque = true;
+                 in.simulation.maxTorque = parseNumber(f, v);
+             }
+         }},
+        {"--initial-angle", number(in.simulation.initialAngle)},
+        {"--initial-velocity", number(in.simulation.initialVelocity)},
+        {"--holding",
+         [&in](const std::string& f, const std::string& v) {
+             if (v == "linear-model") {
+                 in.holdingTorque = HoldingTorque::LinearModel;
+             } else if (v == "real-arm") {
+                 in.holdingTorque = HoldingTorque::RealArm;
+             } else {
+                 throw UsageError(f + ": unknown value '" + v +
+                                  "' (valid: linear-model, real-arm)");
+             }
+         }},
+        {"--disturbance",
+         [&](const std::string& f, const std::string& v) {
+             if (!disturbancesReplaced) {
+                 in.disturbances.clear();
+                 disturbancesReplaced = true;
+             }
+             in.disturbances.push_back(parseDisturbance(f, v));
+         }},
+        {"--no-disturbances",
+         [&](const std::string&, const std::string&) {
+             in.disturbances.clear();
+             disturbancesReplaced = true;
+         }},
+        {"--format",
+         [&o](const std::string& f, const std::string& v) {
+             try {
+                 o.format = parseReportFormat(v);
+                 o.formatGiven = true;
+             } catch (const std::invalid_argument&) {
+                 throw UsageError(f + ": unknown format '" + v +
+                                  "' (valid: json, csv, markdown, latex)");
+             }
+         }},
+        {"--output", [&o](const std::string&, const std::string& v) { o.output = v; }},
+    };
+    for (const auto& [flag, value] : flags) {
+        if (flag == "--preset" || flag == "--design") {
+            continue;
+        }
+        if (simulate && flag == "--plant") {
+            try {
+                o.plant = parsePlant(value);
+            } catch (const std::invalid_argument&) {
+                throw UsageError("--plant: unknown plant '" + value +
+                                 "' (valid: linear, nonlinear)");
+            }
+            continue;
+        }
+        if (simulate && flag == "--controller") {
+            try {
+                o.controller = parseController(value);
+            } catch (const std::invalid_argument&) {
+                throw UsageError("--controller: unknown controller '" + value +
+                                 "' (valid: none, deadbeat, lqr, lqr-finite)");
+            }
+            continue;
+        }
+        const auto it = setters.find(flag);
+        if (it == setters.end()) {
+            throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
+        }
+        it->second(flag, value);
+    }
+    if (simulate && !o.formatGiven) {
+        o.format = ReportFormat::Csv;
+    }
+    const std::vector<ValidationIssue> issues = validate(in);
+    if (!issues.empty()) {
+        const ValidationIssue& first = issues.front();
+        std::string msg = flagForField(first.field) + ": " + first.message;
+        if (issues.size() > 1) {
+            msg += " (and " + std::to_string(issues.size() - 1) + " more: ";
+            for (std::size_t i = 1; i < issues.size(); ++i) {
+                msg += (i > 1 ? ", " : "") + flagForField(issues[i].field);
+            }
+            msg += ")";
+        }
+        throw UsageError(msg);
+    }
+    return o;
+}
+
+void emit(const Options& o, const std::string& text, std::ostream& out) {
+    if (o.output) {
+        try {
+            writeFileAtomically(*o.output, text);
+        } catch (const std::runtime_error& e) {
+            throw UsageError(std::string("--output: ") + e.what());
+        }
+    } else {
+        out << text;
+        out.flush();
+        if (!out) {
+            throw UsageError("cannot write to standard output");
+        }
+    }
+}
+
+} // namespace
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    try {
+        if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
+            out << kHelp;
+            return kExitOk;
+        }
+        if (!args.empty() && args[0] == "--version") {
+            out << "armtune-cli " << ARMTUNE_VERSION << "\n";
+            return kExitOk;
+        }
+        for (const std::string& a : args) {
+            if (a == "--help" || a == "-h") {
+                out << kHelp;
+                return kExitOk;
+            }
+        }
+        const Options o = parse(args);
+        const Design design = computeDesign(o.input);
+        if (o.command == "design") {
+            emit(o, designReport(o.input, design, o.format), out);
+            return kExitOk;
+        }
+        SimulationResult result;
+        try {
+            result = simulate(o.input, design, o.plant, o.controller);
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--controller: ") + e.what());
+        }
+        emit(o, simulationReport(result, o.format), out);
+        if (result.status != SimulationStatus::Completed) {
+            err << "armtune-cli: " << result.message << "\n";
+        }
+        return kExitOk;
+    } catch (const UsageError& e) {
+        err << "armtune-cli: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::invalid_argument& e) {
+        err << "armtune-cli: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        err << "armtune-cli: internal error: " << e.what() << "\n";
+        return kExitFailure;
+    }
+}
+
+} // namespace armtune::cli

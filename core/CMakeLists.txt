@@ -1,0 +1,22 @@
+# Pure C++17 + Eigen (+ nlohmann_json for file formats). No Qt: this target links none, so a
+# Qt include here fails to compile.
+add_library(armtune_core STATIC
+    arm_model.cpp arm_model.h
+    atomic_file.cpp atomic_file.h
+    deadbeat.cpp deadbeat.h
+    design.cpp design.h
+    design_file.cpp design_file.h
+    design_input.cpp design_input.h
+    discretization.cpp discretization.h
+    lqr.cpp lqr.h
+    metrics.cpp metrics.h
+    number_format.cpp number_format.h
+    paper_reference.cpp paper_reference.h
+    report.cpp report.h
+    simulation.cpp simulation.h
+    validation.cpp validation.h
+)
+target_include_directories(armtune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(armtune_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(armtune_core PUBLIC ARMTUNE_VERSION="${PROJECT_VERSION}")
+set_target_properties(armtune_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)

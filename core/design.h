@@ -1,0 +1,41 @@
+#pragma once
+
+#include "arm_model.h"
+#include "deadbeat.h"
+#include "design_input.h"
+#include "discretization.h"
+#include "lqr.h"
+
+#include <optional>
+#include <string>
+
+/// @file
+/// Everything designed from one DesignInput: the linear and sampled models and the three
+/// controllers. A controller that cannot be designed (singular sampling, no stabilizing
+/// solution) carries its error message instead, and the others are still there.
+
+namespace armtune {
+
+/// A value or the message of the exception that prevented it.
+template <class T> struct Outcome {
+    std::optional<T> value;
+    std::string error; ///< empty when value is set
+    bool ok() const { return value.has_value(); }
+};
+
+struct Design {
+    double operatingPoint = 0.0; ///< theta_0 in rad
+    LinearModel model;
+    DiscreteModel discrete;
+    double holdingTorque = 0.0; ///< u_ss fed forward by every law, N m (DesignInput::holdingTorque)
+    Outcome<DeadbeatDesign> deadbeat;
+    Outcome<LqrDesign> lqr;
+    Outcome<FiniteHorizonLqr> finiteLqr;
+};
+
+/// Designs everything for `input`. Throws std::invalid_argument listing every validation
+/// issue when validate(input) is not empty, and std::runtime_error when the model itself
+/// cannot be sampled; controller failures are reported in the Outcomes.
+Design computeDesign(const DesignInput& input);
+
+} // namespace armtune

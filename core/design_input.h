@@ -1,0 +1,125 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+/// @file
+/// The one value that describes a design: arm, operating point, sampling, weights, setpoint,
+/// simulation options and disturbances. Undo, settings, design files and tests all handle this
+/// struct. SI units throughout (kg, m, s, rad, N m); degrees appear only in user-facing labels.
+
+namespace armtune {
+
+/// Physical data of the one-link arm of eq. (1):
+///   u = (1/3) m l^2 theta'' + (1/2) m g l sin(theta) + b theta'.
+/// The damping b is an extension of the paper (which has b = 0).
+struct ArmParameters {
+    double mass = 1.0 / 9.81; ///< m in kg, (0, inf); the paper uses m = 1/g so that m g = 1 N.
+    double length = 0.3;      ///< l in m, (0, inf).
+    double gravity = 9.81;    ///< g in m/s^2, [0, inf).
+    double damping = 0.0;     ///< b in N m s/rad, [0, inf); a viscous joint torque b theta'.
+
+    bool operator==(const ArmParameters& o) const {
+        return mass == o.mass && length == o.length && gravity == o.gravity &&
+               damping == o.damping;
+    }
+    bool operator!=(const ArmParameters& o) const { return !(*this == o); }
+};
+
+/// Where the model is linearized.
+enum class Linearization {
+    AtSetpoint, ///< theta_0 = theta_r, as in the paper's example (the default).
+    AtTheta0,   ///< theta_0 = DesignInput::theta0, a fixed operating point.
+};
+
+/// Which steady-state torque the tracking laws feed forward (REFERENCE.md section 3).
+enum class HoldingTorque {
+    LinearModel, ///< u_ss = u_0 + (C1/C2)(theta_r - theta_0): holds theta_r on the linear model.
+    RealArm,     ///< u_ss = (1/2) m g l sin(theta_r): holds theta_r on the nonlinear arm.
+};
+
+/// How the size of an output disturbance is given.
+enum class DisturbanceUnit {
+    FractionOfSetpoint, ///< the jump is size * theta_r (0.1 = "+10 %", as in the paper).
+    Radians,            ///< the jump is size rad.
+};
+
+/// A sudden change of the output (the arm angle) at a given time, as in the paper's Fig. 4.
+/// It is applied at the first sampling instant t_k >= time, before the controller measures.
+struct Disturbance {
+    double time = 0.0; ///< s, >= 0; an event after the simulated duration is not reached.
+    double size = 0.1; ///< fraction of the setpoint or rad, see unit.
+    DisturbanceUnit unit = DisturbanceUnit::FractionOfSetpoint;
+
+    bool operator==(const Disturbance& o) const {
+        return time == o.time && size == o.size && unit == o.unit;
+    }
+    bool operator!=(const Disturbance& o) const { return !(*this == o); }
+};
+
+/// Simulation options.
+struct SimulationOptions {
+    double duration = 9.0;       ///< s, simulated time; the number of samples is round(duration/T).
+    int substeps = 10;           ///< RK4 steps per sampling period for the nonlinear arm, >= 1.
+    bool limitTorque = false;    ///< when true, every applied torque is clipped to |u| <= maxTorque.
+    double maxTorque = 1.0;      ///< u_max in N m, (0, inf); used only when limitTorque is set.
+    double initialAngle = 0.0;   ///< theta(0) in rad; the paper starts at rest at 0.
+    double initialVelocity = 0.0; ///< theta'(0) in rad/s.
+
+    bool operator==(const SimulationOptions& o) const {
+        return duration == o.duration && substeps == o.substeps && limitTorque == o.limitTorque &&
+               maxTorque == o.maxTorque && initialAngle == o.initialAngle &&
+               initialVelocity == o.initialVelocity;
+    }
+    bool operator!=(const SimulationOptions& o) const { return !(*this == o); }
+};
+
+/// Everything a design is computed from. The defaults are the paper's worked example.
+struct DesignInput {
+    ArmParameters arm;
+    Linearization linearization = Linearization::AtSetpoint;
+    double theta0 = 0.0;   ///< operating point in rad, used when linearization == AtTheta0.
+    double period = 0.1;   ///< sampling period T in s.
+    double setpoint = 0.5; ///< theta_r in rad.
+    double q1 = 4.0;       ///< Q = diag(q1, q2), weights on the angle and velocity errors, >= 0.
+    double q2 = 1.0;
+    double r = 1.0;        ///< R, the torque weight, > 0.
+    int horizon = 100;     ///< N of the finite-horizon LQR (eq. 26 with F(N) = 0), >= 1.
+    HoldingTorque holdingTorque = HoldingTorque::LinearModel;
+    SimulationOptions simulation;
+    /// The paper's Fig. 4: +10 % and +20 % of the setpoint, at 3 s and 6 s.
+    std::vector<Disturbance> disturbances{{3.0, 0.1, DisturbanceUnit::FractionOfSetpoint},
+                                          {6.0, 0.2, DisturbanceUnit::FractionOfSetpoint}};
+
+    /// The operating point the model is linearized about.
+    double operatingPoint() const {
+        return linearization == Linearization::AtSetpoint ? setpoint : theta0;
+    }
+
+    bool operator==(const DesignInput& o) const {
+        return arm == o.arm && linearization == o.linearization && theta0 == o.theta0 &&
+               period == o.period && setpoint == o.setpoint && q1 == o.q1 && q2 == o.q2 &&
+               r == o.r && horizon == o.horizon && holdingTorque == o.holdingTorque &&
+               simulation == o.simulation && disturbances == o.disturbances;
+    }
+    bool operator!=(const DesignInput& o) const { return !(*this == o); }
+};
+
+/// Named starting points.
+enum class Preset {
+    Paper,          ///< the paper's example, linearized at the setpoint (REFERENCE.md section 1).
+    PaperTheta0Zero ///< the same data linearized at theta_0 = 0 (REFERENCE.md section 4, case 2).
+};
+
+/// The design input of a preset.
+DesignInput presetInput(Preset preset);
+
+/// Parses "paper" or "paper-theta0-zero"; throws std::invalid_argument naming the value.
+Preset parsePreset(const std::string& name);
+
+/// The disturbance jump in rad for a given setpoint.
+inline double disturbanceRadians(const Disturbance& d, double setpoint) {
+    return d.unit == DisturbanceUnit::FractionOfSetpoint ? d.size * setpoint : d.size;
+}
+
+} // namespace armtune

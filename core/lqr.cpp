@@ -1,0 +1,232 @@
+#include "lqr.h"
+
+#include "number_format.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace armtune {
+
+namespace {
+
+void requireWeights(const char* function, const Eigen::Matrix2d& Q, double R) {
+    if (!Q.allFinite() || (Q - Q.transpose()).norm() > 1e-14 * Q.norm()) {
+        throw std::invalid_argument(std::string(function) + ": Q must be finite and symmetric");
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Q, Eigen::EigenvaluesOnly);
+    if (eig.eigenvalues()(0) < -1e-14 * std::max(1.0, Q.norm())) {
+        throw std::invalid_argument(std::string(function) +
+                                    ": Q must be positive semi-definite (smallest eigenvalue " +
+                                    formatNumber(eig.eigenvalues()(0)) + ")");
+    }
+    if (!(std::isfinite(R) && R > 0.0)) {
+        throw std::invalid_argument(std::string(function) + ": R must be positive (got " +
+                                    formatNumber(R) + ")");
+    }
+}
+
+Eigen::Matrix2d diagonalQ(const char* function, double q1, double q2) {
+    if (!(std::isfinite(q1) && q1 >= 0.0) || !(std::isfinite(q2) && q2 >= 0.0)) {
+        throw std::invalid_argument(std::string(function) + ": q1 and q2 must be >= 0 (got " +
+                                    formatNumber(q1) + ", " + formatNumber(q2) + ")");
+    }
+    return Eigen::Vector2d(q1, q2).asDiagonal();
+}
+
+Eigen::RowVector2d gainOf(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, double R,
+                          const Eigen::Matrix2d& P) {
+    const double s = R + B.dot(P * B);
+    return (B.transpose() * P * A) / s;
+}
+
+double spectralRadius(const Eigen::Matrix2d& M) {
+    const Eigen::EigenSolver<Eigen::Matrix2d> eig(M, false);
+    return eig.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+Eigen::Matrix2d symmetrize(const Eigen::Matrix2d& M) { return 0.5 * (M + M.transpose()); }
+
+/// Solves the Stein (discrete Lyapunov) equation P = Ac' P Ac + W for symmetric W.
+Eigen::Matrix2d solveStein(const Eigen::Matrix2d& Ac, const Eigen::Matrix2d& W) {
+    // vec(P) - kron(Ac', Ac') vec(P) = vec(W), column-major vec.
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+            M.block<2, 2>(2 * j, 2 * i) -= Ac(i, j) * Ac.transpose();
+        }
+    }
+    const Eigen::Vector4d v(W(0, 0), W(1, 0), W(0, 1), W(1, 1));
+    const Eigen::Vector4d x = M.fullPivLu().solve(v);
+    Eigen::Matrix2d P;
+    P << x(0), x(2), x(1), x(3);
+    return symmetrize(P);
+}
+
+/// One Newton (Hewer) step: the cost P of the gain K belonging to P0.
+Eigen::Matrix2d newtonStep(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
+                           const Eigen::Matrix2d& Q, double R, const Eigen::Matrix2d& P0) {
+    const Eigen::RowVector2d K = gainOf(A, B, R, P0);
+    return solveStein(A - B * K, Q + R * K.transpose() * K);
+}
+
+} // namespace
+
+double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
+                    double R, const Eigen::Matrix2d& P) {
+    const Eigen::Matrix2d apa = A.transpose() * P * A;
+    const Eigen::Vector2d apb = A.transpose() * P * B;
+    const Eigen::Matrix2d corr = apb * apb.transpose() / (R + B.dot(P * B));
+    const Eigen::Matrix2d res = Q + apa - corr - P;
+    const double scale = Q.norm() + apa.norm() + corr.norm() + P.norm();
+    return scale > 0.0 ? res.norm() / scale : res.norm();
+}
+
+namespace {
+
+/// Structured doubling: A_{k+1} = A_k W^-1 A_k, G_{k+1} = G_k + A_k W^-1 G_k A_k',
+/// H_{k+1} = H_k + A_k' H_k W^-1 A_k with W = I + G_k H_k; H_k -> P. Returns false when it
+/// does not converge to finite values.
+bool doubling(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
+              double R, Eigen::Matrix2d& P, int& iterations) {
+    Eigen::Matrix2d Ak = A;
+    Eigen::Matrix2d Gk = B * B.transpose() / R;
+    Eigen::Matrix2d Hk = Q;
+    constexpr int kMaxIterations = 100;
+    for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
+        const Eigen::Matrix2d W = Eigen::Matrix2d::Identity() + Gk * Hk;
+        const Eigen::PartialPivLU<Eigen::Matrix2d> lu(W);
+        const Eigen::Matrix2d WiA = lu.solve(Ak);
+        const Eigen::Matrix2d WiG = lu.solve(Gk);
+        const Eigen::Matrix2d Hn = symmetrize(Hk + Ak.transpose() * Hk * WiA);
+        Gk = symmetrize(Gk + Ak * WiG * Ak.transpose());
+        Ak = Ak * WiA;
+        const double change = (Hn - Hk).norm();
+        Hk = Hn;
+        if (!Hk.allFinite() || !Gk.allFinite() || !Ak.allFinite()) {
+            return false;
+        }
+        if (change <= 1e-15 * Hk.norm() || Ak.norm() == 0.0) {
+            P = Hk;
+            return true;
+        }
+    }
+    return false;
+}
+
+/// Newton (Hewer) iteration from the deadbeat gain, which is stabilizing whenever (A, B) is
+/// controllable. It converges to the maximal solution, the stabilizing one where it exists,
+/// also when (A, Q) is not detectable and the doubling above stops at another solution.
+bool newtonFromDeadbeat(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
+                        const Eigen::Matrix2d& Q, double R, Eigen::Matrix2d& P,
+                        int& iterations) {
+    Eigen::Matrix2d ctrb;
+    ctrb << B, A * B;
+    const Eigen::FullPivLU<Eigen::Matrix2d> lu(ctrb);
+    if (!lu.isInvertible()) {
+        return false;
+    }
+    Eigen::RowVector2d K = Eigen::RowVector2d(0.0, 1.0) * lu.inverse() * A * A;
+    Eigen::Matrix2d prev = Eigen::Matrix2d::Constant(INFINITY);
+    constexpr int kMaxIterations = 200;
+    for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
+        P = solveStein(A - B * K, Q + R * K.transpose() * K);
+        if (!P.allFinite()) {
+            return false;
+        }
+        K = gainOf(A, B, R, P);
+        if ((P - prev).norm() <= 1e-15 * P.norm()) {
+            return true;
+        }
+        prev = P;
+    }
+    return true; // linear convergence near the boundary; the stability check decides
+}
+
+} // namespace
+
+DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
+                       const Eigen::Matrix2d& Q, double R) {
+    requireWeights("solveDare", Q, R);
+    if (!A.allFinite() || !B.allFinite()) {
+        throw std::invalid_argument("solveDare: A and B must be finite");
+    }
+    DareSolution sol;
+    bool found = doubling(A, B, Q, R, sol.P, sol.iterations) &&
+                 spectralRadius(A - B * gainOf(A, B, R, sol.P)) < 1.0;
+    if (!found) {
+        found = newtonFromDeadbeat(A, B, Q, R, sol.P, sol.iterations);
+    }
+    if (!found) {
+        throw std::runtime_error(
+            "solveDare: no stabilizing solution: (G, H) is not stabilizable (the sampled arm "
+            "cannot be steered)");
+    }
+    sol.residual = dareResidual(A, B, Q, R, sol.P);
+    const Eigen::Matrix2d refined = newtonStep(A, B, Q, R, sol.P);
+    if (refined.allFinite()) {
+        const double r2 = dareResidual(A, B, Q, R, refined);
+        if (r2 < sol.residual) {
+            sol.P = refined;
+            sol.residual = r2;
+        }
+    }
+    const double rho = spectralRadius(A - B * gainOf(A, B, R, sol.P));
+    if (!(rho < 1.0 - 1e-12)) {
+        throw std::runtime_error(
+            "solveDare: no stabilizing solution (closed-loop spectral radius " +
+            formatNumber(rho) + " >= 1): (G, H) is not stabilizable or (G, Q) has "
+            "unobservable modes on the unit circle (e.g. q1 = 0 with an undamped arm)");
+    }
+    return sol;
+}
+
+LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double r,
+                    double setpoint, double uss) {
+    const Eigen::Matrix2d Q = diagonalQ("designLqr", q1, q2);
+    const DareSolution sol = solveDare(discrete.G, discrete.H, Q, r);
+    LqrDesign d;
+    d.P = sol.P;
+    d.residual = sol.residual;
+    d.iterations = sol.iterations;
+    d.K = gainOf(discrete.G, discrete.H, r, sol.P);
+    d.holdingTorque = uss;
+    d.feedForward = uss + d.K(0) * setpoint;
+    const Eigen::EigenSolver<Eigen::Matrix2d> eig(discrete.G - discrete.H * d.K, false);
+    d.poles = {eig.eigenvalues()(0), eig.eigenvalues()(1)};
+    return d;
+}
+
+FiniteHorizonLqr designFiniteHorizonLqr(const DiscreteModel& discrete, double q1, double q2,
+                                        double r, int horizon, double setpoint, double uss) {
+    const Eigen::Matrix2d Q = diagonalQ("designFiniteHorizonLqr", q1, q2);
+    requireWeights("designFiniteHorizonLqr", Q, r);
+    if (horizon < 1) {
+        throw std::invalid_argument("designFiniteHorizonLqr: horizon N must be >= 1 (got " +
+                                    std::to_string(horizon) + ")");
+    }
+    const Eigen::Matrix2d& G = discrete.G;
+    const Eigen::Vector2d& H = discrete.H;
+    FiniteHorizonLqr d;
+    d.holdingTorque = uss;
+    d.gains.resize(static_cast<std::size_t>(horizon));
+    d.feedForward.resize(static_cast<std::size_t>(horizon));
+    Eigen::Matrix2d F = Eigen::Matrix2d::Zero(); // F(N)
+    for (int k = horizon - 1; k >= 0; --k) {
+        const Eigen::RowVector2d K = gainOf(G, H, r, F);
+        const Eigen::Matrix2d Ac = G - H * K;
+        F = symmetrize(Q + r * K.transpose() * K + Ac.transpose() * F * Ac);
+        d.gains[static_cast<std::size_t>(k)] = K;
+        d.feedForward[static_cast<std::size_t>(k)] = uss + K(0) * setpoint;
+    }
+    if (!F.allFinite()) {
+        throw std::runtime_error("designFiniteHorizonLqr: the Riccati recursion overflowed");
+    }
+    d.F0 = F;
+    return d;
+}
+
+} // namespace armtune

@@ -1,0 +1,67 @@
+#pragma once
+
+#include "design.h"
+#include "design_input.h"
+
+#include <string>
+#include <vector>
+
+/// @file
+/// Closed-loop (and open-loop) responses under zero-order hold: the controller measures
+/// X(k) = (theta, omega) at t_k = k T and holds u(k) until t_{k+1}.
+
+namespace armtune {
+
+/// What the controller acts on.
+enum class Plant {
+    Linear,    ///< the sampled linear model X(k+1) = G X(k) + H v(k) (exact at the samples).
+    Nonlinear, ///< eq. (1) integrated by RK4 with SimulationOptions::substeps steps a sample.
+};
+
+/// Which law computes u(k).
+enum class Controller {
+    None,      ///< a step torque u = u_ss: the paper's "uncontrolled" arm (Fig. 3-a, 4-a).
+    Deadbeat,  ///< u = R - K X (eq. 14), Fig. 3-b, 4-b.
+    Lqr,       ///< steady-state LQR u = u_ff - K X, Fig. 3-c, 4-c.
+    LqrFinite, ///< finite-horizon LQR u = u_ff(k) - K(k) X for k < N, u = u_ss after.
+};
+
+enum class SimulationStatus {
+    Completed,
+    Diverged, ///< the state left |theta| <= kDivergedAngle or |omega| <= kDivergedVelocity.
+};
+
+inline constexpr double kDivergedAngle = 1e4;    ///< rad
+inline constexpr double kDivergedVelocity = 1e6; ///< rad/s
+
+/// One response. Arrays at the samples hold k = 0 ... n (n = round(duration / T)); torque(k) is
+/// the (possibly clipped) torque held over [t_k, t_{k+1}); the last one is what the law would
+/// apply next. angle(k) is measured after any disturbance applied at t_k.
+struct SimulationResult {
+    Plant plant = Plant::Linear;
+    Controller controller = Controller::None;
+    std::vector<double> time;     ///< t_k in s
+    std::vector<double> angle;    ///< theta(t_k) in rad
+    std::vector<double> velocity; ///< omega(t_k) in rad/s
+    std::vector<double> torque;   ///< u(k) in N m
+    /// Nonlinear plant only: every RK4 step, with a repeated time where a disturbance jumps.
+    std::vector<double> fineTime, fineAngle, fineVelocity;
+    /// Sample index at which each DesignInput::disturbances entry was applied (same order).
+    std::vector<std::size_t> disturbanceSamples;
+    SimulationStatus status = SimulationStatus::Completed;
+    std::string message; ///< why it stopped, when status != Completed
+};
+
+/// Simulates `controller` on `plant` for `input` with the controllers of `design`
+/// (computeDesign(input)). Throws std::invalid_argument when the chosen controller could not be
+/// designed (its message is included). A diverging response stops early with status Diverged.
+SimulationResult simulate(const DesignInput& input, const Design& design, Plant plant,
+                          Controller controller);
+
+const char* toString(Plant plant);           ///< "linear", "nonlinear"
+const char* toString(Controller controller); ///< "none", "deadbeat", "lqr", "lqr-finite"
+/// Parse the names above; throw std::invalid_argument naming the value and the valid names.
+Plant parsePlant(const std::string& name);
+Controller parseController(const std::string& name);
+
+} // namespace armtune

@@ -1,0 +1,20 @@
+# One Qt Test executable per unit. Core tests are QTEST_APPLESS_MAIN; every test runs with
+# QT_QPA_PLATFORM=offscreen so none needs a display.
+function(armtune_add_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE Qt6::Test ${ARG_LIBS})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endfunction()
+
+foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file
+             report)
+    armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
+endforeach()
+
+armtune_add_test(test_cli SOURCES cli/test_cli.cpp LIBS armtune_core)
+target_compile_definitions(test_cli PRIVATE
+    ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
+add_dependencies(test_cli armtune-cli)

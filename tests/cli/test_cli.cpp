@@ -1,0 +1,252 @@
+// armtune-cli as a process: outputs, formats, exit codes and the one-line errors.
+
+#include "compare.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+struct Run {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+Run runCli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(ARMTUNE_CLI_PATH), args);
+    Run r;
+    if (!p.waitForFinished(60000)) {
+        p.kill();
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QJsonObject json(const QByteArray& text) { return QJsonDocument::fromJson(text).object(); }
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void designJsonPaper();
+    void designJsonTheta0Zero();
+    void designFlagsOverridePreset();
+    void designFormats();
+    void designFromFile();
+    void singularPeriodKeepsLqr();
+    void simulateCsv();
+    void simulateNonlinearFine();
+    void helpAndVersion();
+    void badInput_data();
+    void badInput();
+    void outputFailures();
+    void outputFile();
+};
+
+void TestCli::designJsonPaper() {
+    const Run r = runCli({"design", "--format", "json"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.err.isEmpty());
+    const QJsonObject j = json(r.out);
+    // REFERENCE.md section 4, paper's example.
+    ARMTUNE_COMPARE_REL(j["model"].toObject()["C1"].toDouble(), 43.04542466, 1e-9);
+    ARMTUNE_COMPARE_REL(j["model"].toObject()["G"].toArray()[0].toArray()[1].toDouble(), 0.09297859850, 1e-9);
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[1].toDouble(), 0.04250701642, 1e-9);
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["R"].toDouble(), 0.1646053254, 1e-9);
+    ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[0].toDouble(), -0.07196384809, 1e-9);
+    ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[1].toDouble(), 0.02912818067, 1e-9);
+    QVERIFY(j["lqr"].toObject()["residual"].toDouble() < 1e-12);
+    QCOMPARE(j["lqr"].toObject()["P"].toArray().size(), 2);
+    QCOMPARE(j["deadbeat"].toObject()["poles"].toArray().size(), 2);
+}
+
+void TestCli::designJsonTheta0Zero() {
+    const Run r = runCli({"design", "--preset", "paper-theta0-zero", "--format", "json"});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject j = json(r.out);
+    // REFERENCE.md section 4, second regression case.
+    ARMTUNE_COMPARE_REL(j["model"].toObject()["C1"].toDouble(), 49.05, 1e-9);
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["R"].toDouble(), 0.1593115156, 1e-9);
+    ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[0].toDouble(), -0.08969977534, 1e-9);
+    QVERIFY(!j.contains("paper")); // the printed numbers are for the other reading
+}
+
+void TestCli::designFlagsOverridePreset() {
+    // --theta0 0 on the paper preset is the theta0 = 0 case; --gravity 0 makes C1 = 0.
+    const Run a = runCli({"design", "--theta0=0", "--format", "json"});
+    ARMTUNE_COMPARE_REL(json(a.out)["deadbeat"].toObject()["K"].toArray()[0].toDouble(), 0.1686230312, 1e-9);
+    const Run b = runCli({"design", "--gravity", "0", "--format", "json"});
+    QCOMPARE(b.exitCode, 0);
+    const QJsonObject j = json(b.out);
+    ARMTUNE_COMPARE_ABS(j["model"].toObject()["C1"].toDouble(), 0.0, 0.0);
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[0].toDouble(), 1.0 / (327 * 0.01), 1e-12);
+    const Run c = runCli({"design", "--mass", "0.2", "--length", "0.5", "--period", "0.05",
+                          "--q1", "10", "--q2", "0.5", "--r", "2", "--setpoint", "1",
+                          "--damping", "0.01", "--horizon", "30", "--duration", "4",
+                          "--umax", "2", "--format", "json"});
+    QCOMPARE(c.exitCode, 0);
+    const QJsonObject in = json(c.out)["input"].toObject();
+    ARMTUNE_COMPARE_ABS(in["arm"].toObject()["mass"].toDouble(), 0.2, 0.0);
+    ARMTUNE_COMPARE_ABS(in["arm"].toObject()["damping"].toDouble(), 0.01, 0.0);
+    ARMTUNE_COMPARE_ABS(in["simulation"].toObject()["maxTorque"].toDouble(), 2.0, 0.0);
+    QCOMPARE(in["simulation"].toObject()["limitTorque"].toBool(), true);
+    QCOMPARE(in["horizon"].toInt(), 30);
+    ARMTUNE_COMPARE_REL(json(c.out)["model"].toObject()["C2"].toDouble(), 3.0 / (0.2 * 0.25), 1e-15);
+}
+
+void TestCli::designFormats() {
+    const Run md = runCli({"design"});
+    QCOMPARE(md.exitCode, 0);
+    QVERIFY(md.out.startsWith("# ArmTune design"));
+    QVERIFY(md.out.contains("| K1 | -0.07196384809 | N m/rad |"));
+    const Run csv = runCli({"design", "--format", "csv"});
+    QVERIFY(csv.out.startsWith("section,quantity,value,unit\n"));
+    const Run tex = runCli({"design", "--format", "latex"});
+    QVERIFY(tex.out.contains("\\toprule"));
+}
+
+void TestCli::designFromFile() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("d.json");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "armtune-design", "version": 1, "linearization": "theta0", "theta0": 0})");
+    f.close();
+    const Run r = runCli({"design", "--design", path, "--format", "json"});
+    QCOMPARE(r.exitCode, 0);
+    ARMTUNE_COMPARE_REL(json(r.out)["model"].toObject()["C1"].toDouble(), 49.05, 1e-9);
+}
+
+void TestCli::singularPeriodKeepsLqr() {
+    const Run r = runCli({"design", "--period", "0.4788355371", "--format", "json"});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject j = json(r.out);
+    QVERIFY(j["deadbeat"].toObject()["error"].toString().contains("nearest singular periods"));
+    QCOMPARE(j["lqr"].toObject()["K"].toArray().size(), 2);
+    const Run s = runCli({"simulate", "--period", "0.4788355371", "--controller", "deadbeat"});
+    QCOMPARE(s.exitCode, 2);
+    QVERIFY(s.err.contains("singular"));
+    QCOMPARE(s.err.count('\n'), 1);
+}
+
+void TestCli::simulateCsv() {
+    const Run r = runCli({"simulate", "--controller", "deadbeat", "--plant", "linear"});
+    QCOMPARE(r.exitCode, 0);
+    const QList<QByteArray> lines = r.out.trimmed().split('\n');
+    QCOMPARE(lines[0], QByteArray("t,theta,omega,u"));
+    QCOMPARE(lines.size(), 92);
+    const QList<QByteArray> at2T = lines[3].split(',');
+    ARMTUNE_COMPARE_ABS(at2T[0].toDouble(), 0.2, 1e-15);
+    ARMTUNE_COMPARE_ABS(at2T[1].toDouble(), 0.5, 1e-12);
+    ARMTUNE_COMPARE_ABS(at2T[2].toDouble(), 0.0, 1e-11);
+}
+
+void TestCli::simulateNonlinearFine() {
+    const Run r = runCli({"simulate", "--plant", "nonlinear", "--controller", "none",
+                          "--format", "json", "--no-disturbances", "--duration", "1"});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject j = json(r.out);
+    QCOMPARE(j["controller"].toString(), QStringLiteral("none"));
+    QCOMPARE(j["theta"].toArray().size(), 11);
+    const Run d = runCli({"simulate", "--disturbance", "0.5:10%", "--disturbance", "0.8:0.01rad",
+                          "--duration", "1"});
+    QCOMPARE(d.exitCode, 0);
+}
+
+void TestCli::helpAndVersion() {
+    const Run h = runCli({"--help"});
+    QCOMPARE(h.exitCode, 0);
+    QVERIFY(h.out.contains("Usage:"));
+    QVERIFY(h.out.contains("--controller none|deadbeat|lqr|lqr-finite"));
+    const Run h2 = runCli({"design", "--help"});
+    QCOMPARE(h2.exitCode, 0);
+    const Run v = runCli({"--version"});
+    QCOMPARE(v.exitCode, 0);
+    QVERIFY(v.out.startsWith("armtune-cli 0."));
+}
+
+void TestCli::badInput_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    auto row = [](const char* name, const QStringList& args, const char* msg) {
+        QTest::newRow(name) << args << QString::fromLatin1(msg);
+    };
+    row("no command", {}, "missing command");
+    row("unknown command", {"fly"}, "unknown command 'fly'");
+    row("unknown flag", {"design", "--masss", "1"}, "unknown flag '--masss'");
+    row("missing value", {"design", "--mass"}, "--mass: missing value");
+    row("not a number", {"design", "--mass", "abc"}, "--mass: 'abc' is not a number");
+    row("empty", {"design", "--mass", ""}, "--mass: '' is not a number");
+    row("nan", {"design", "--period", "nan"}, "--period: 'nan' is out of the range");
+    row("inf", {"design", "--r", "inf"}, "--r: 'inf' is out of the range");
+    row("overflow", {"design", "--q1", "1e999"}, "--q1: '1e999' is out of the range");
+    row("hex", {"design", "--mass", "0x10"}, "--mass: '0x10' is not a number");
+    row("trailing garbage", {"design", "--length", "0.3m"}, "--length: '0.3m' is not a number");
+    row("negative mass", {"design", "--mass", "-1"}, "--mass: must be in [0.001, 1000] kg");
+    row("zero period", {"design", "--period", "0"}, "--period: must be in [0.0001, 2] s");
+    row("horizon not integer", {"design", "--horizon", "1.5"}, "--horizon: '1.5' is not a whole number");
+    row("bad preset", {"design", "--preset", "book"}, "--preset: unknown preset 'book'");
+    row("bad format", {"design", "--format", "xml"}, "--format: unknown format 'xml'");
+    row("bad plant", {"simulate", "--plant", "rigid"}, "--plant: unknown plant 'rigid'");
+    row("bad controller", {"simulate", "--controller", "pid"}, "--controller: unknown controller 'pid'");
+    row("plant on design", {"design", "--plant", "linear"}, "unknown flag '--plant' for design");
+    row("missing file", {"design", "--design", "/nonexistent.json"}, "--design: cannot open '/nonexistent.json'");
+    row("preset and design", {"design", "--preset", "paper", "--design", "x"}, "exclude each other");
+    row("bad disturbance", {"design", "--disturbance", "3"}, "--disturbance: '3' must be TIME:SIZE");
+    row("disturbance without unit", {"design", "--disturbance", "3:0.1"}, "needs a unit");
+    row("disturbance time huge", {"design", "--disturbance", "2e4:10%"}, "--disturbance (disturbances[0].time)");
+    row("positional", {"design", "paper"}, "unexpected argument 'paper'");
+    row("bad holding", {"design", "--holding", "magic"}, "--holding: unknown value 'magic'");
+}
+
+void TestCli::badInput() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const Run r = runCli(args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(r.err.count('\n'), 1); // one line
+    QVERIFY2(r.err.startsWith("armtune-cli: "), r.err.constData());
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+}
+
+void TestCli::outputFailures() {
+    const Run full = runCli({"design", "--output", "/dev/full"});
+    QCOMPARE(full.exitCode, 2);
+    QVERIFY2(full.err.contains("No space left on device"), full.err.constData());
+    const Run missing = runCli({"design", "--output", "/nonexistent-folder/x.md"});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY2(missing.err.contains("--output"), missing.err.constData());
+    // A bad design file leaves the output untouched.
+    QTemporaryDir dir;
+    const QString out = dir.filePath("keep.md");
+    QFile f(out);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("old");
+    f.close();
+    const Run bad = runCli({"design", "--mass", "-1", "--output", out});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), QByteArray("old"));
+}
+
+void TestCli::outputFile() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("series.csv");
+    const Run r = runCli({"simulate", "--output", out});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.isEmpty());
+    QFile f(out);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readAll().startsWith("t,theta,omega,u\n"));
+}
+
+QTEST_APPLESS_MAIN(TestCli)
+#include "test_cli.moc"

@@ -1,0 +1,242 @@
+// LQR: the DARE solution's residual, symmetry, definiteness and stability over the property
+// grid; the finite-horizon recursion (eq. 26) converging to it; the paper's form of eq. (26)
+// and of the gain against the forms used; and every documented throw.
+
+#include "compare.h"
+#include "design_grid.h"
+
+#include "design.h"
+#include "lqr.h"
+
+#include <QTest>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <cmath>
+
+using namespace armtune;
+using armtune::test::designGrid;
+
+namespace {
+double spectralRadius(const Eigen::Matrix2d& M) {
+    return Eigen::EigenSolver<Eigen::Matrix2d>(M, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+} // namespace
+
+class TestLqr : public QObject {
+    Q_OBJECT
+private slots:
+    void dareProperties_data();
+    void dareProperties();
+    void finiteHorizonConverges_data() { armtune::test::addGridRows(); }
+    void finiteHorizonConverges();
+    void paperRecursionForm();
+    void finiteHorizonLastGainIsZero();
+    void paperConvergenceFigures();
+    void throwsOnBadWeights();
+    void throwsWhenNotStabilizable();
+    void throwsWithoutStabilizingSolution();
+};
+
+void TestLqr::dareProperties_data() {
+    QTest::addColumn<int>("index");
+    QTest::addColumn<double>("q1");
+    QTest::addColumn<double>("q2");
+    QTest::addColumn<double>("r");
+    const std::vector<armtune::test::GridPoint> grid = designGrid();
+    const struct {
+        const char* name;
+        double q1, q2, r;
+    } weights[] = {{"Q=diag(4,1) R=1", 4, 1, 1}, {"Q=diag(1e3,0) R=1e-2", 1e3, 0, 1e-2}};
+    for (const auto& w : weights) {
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+            QTest::newRow(qPrintable(grid[i].name + " " + w.name))
+                << static_cast<int>(i) << w.q1 << w.q2 << w.r;
+        }
+    }
+}
+
+void TestLqr::dareProperties() {
+    QFETCH(int, index);
+    QFETCH(double, q1);
+    QFETCH(double, q2);
+    QFETCH(double, r);
+    DesignInput in = designGrid()[static_cast<std::size_t>(index)].input;
+    in.q1 = q1;
+    in.q2 = q2;
+    in.r = r;
+    const Design d = computeDesign(in);
+    QVERIFY2(d.lqr.ok(), d.lqr.error.c_str());
+    const LqrDesign& l = *d.lqr.value;
+    const Eigen::Matrix2d Q = Eigen::Vector2d(q1, q2).asDiagonal();
+    // The reported residual is the real one, and below 1e-12 relative.
+    ARMTUNE_COMPARE_REL(l.residual, dareResidual(d.discrete.G, d.discrete.H, Q, r, l.P), 0.0);
+    ARMTUNE_VERIFY_BELOW(l.residual, 1e-12);
+    // P symmetric positive semi-definite.
+    ARMTUNE_COMPARE_ABS(l.P(0, 1), l.P(1, 0), 0.0);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(l.P, Eigen::EigenvaluesOnly);
+    QVERIFY2(eig.eigenvalues()(0) >= -1e-12 * eig.eigenvalues()(1),
+             qPrintable(QString::number(eig.eigenvalues()(0))));
+    // Closed loop stable, and the reported poles are its eigenvalues.
+    const Eigen::Matrix2d closed = d.discrete.G - d.discrete.H * l.K;
+    ARMTUNE_VERIFY_BELOW(spectralRadius(closed), 1.0 - 1e-15);
+    ARMTUNE_COMPARE_REL(std::max(std::abs(l.poles[0]), std::abs(l.poles[1])),
+                        spectralRadius(closed), 1e-12);
+    // K equals the paper's R^-1 H' G^-T (F - Q) at the fixed point (REFERENCE.md section 3).
+    // That form inverts G and subtracts Q from P, so it loses digits where Q dominates P
+    // (Q = diag(1e3, 0), R = 1e-2 here loses up to 7); ArmTune uses (R + H'PH)^-1 H'PG, and
+    // the two are compared on the paper's weights only.
+    if (q1 != 4.0) {
+        return;
+    }
+    const Eigen::Matrix2d GinvT = d.discrete.G.transpose().inverse();
+    const Eigen::RowVector2d paperK = (d.discrete.H.transpose() * GinvT * (l.P - Q)) / r;
+    const double T = in.period;
+    const double scale = std::abs(l.K(0)) + std::abs(l.K(1) / T);
+    const double condG = d.discrete.G.norm() * d.discrete.G.inverse().norm();
+    ARMTUNE_COMPARE_ABS(paperK(0), l.K(0), 1e-10 * condG * scale);
+    ARMTUNE_COMPARE_ABS(paperK(1) / T, l.K(1) / T, 1e-10 * condG * scale);
+}
+
+void TestLqr::finiteHorizonConverges() {
+    QFETCH(int, index);
+    DesignInput in = designGrid()[static_cast<std::size_t>(index)].input;
+    const Design steady = computeDesign(in);
+    QVERIFY2(steady.lqr.ok(), steady.lqr.error.c_str());
+    // F(k) approaches P like rho^(2(N-k)), rho the closed-loop spectral radius: choose N so that
+    // rho^(2N) < 1e-14.
+    const double rho = std::max(std::abs(steady.lqr.value->poles[0]),
+                                std::abs(steady.lqr.value->poles[1]));
+    in.horizon = static_cast<int>(std::min(1e5, std::ceil(std::log(1e-14) / (2 * std::log(rho))) + 5));
+    const Design d = computeDesign(in);
+    QVERIFY2(d.finiteLqr.ok(), d.finiteLqr.error.c_str());
+    const FiniteHorizonLqr& f = *d.finiteLqr.value;
+    const LqrDesign& l = *steady.lqr.value;
+    ARMTUNE_VERIFY_BELOW((f.F0 - l.P).norm() / l.P.norm(), 1e-9);
+    const double T = in.period;
+    const double scale = std::abs(l.K(0)) + std::abs(l.K(1) / T);
+    ARMTUNE_COMPARE_ABS(f.gains.front()(0), l.K(0), 1e-9 * scale);
+    ARMTUNE_COMPARE_ABS(f.gains.front()(1) / T, l.K(1) / T, 1e-9 * scale);
+}
+
+void TestLqr::paperRecursionForm() {
+    // Eq. (26) as printed, F(k) = Q + G' F(k+1) [I + H R^-1 H' F(k+1)]^-1 G, gives the same
+    // F(0) as the Joseph form used.
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    const Eigen::Matrix2d& G = d.discrete.G;
+    const Eigen::Vector2d& H = d.discrete.H;
+    const Eigen::Matrix2d Q = Eigen::Vector2d(in.q1, in.q2).asDiagonal();
+    Eigen::Matrix2d F = Eigen::Matrix2d::Zero();
+    for (int k = in.horizon - 1; k >= 0; --k) {
+        F = Q + G.transpose() * F *
+                    (Eigen::Matrix2d::Identity() + H * H.transpose() * F / in.r).inverse() * G;
+    }
+    const Eigen::Matrix2d& F0 = d.finiteLqr.value->F0;
+    for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+            ARMTUNE_COMPARE_REL(F0(i, j), F(i, j), 1e-12);
+        }
+    }
+}
+
+void TestLqr::finiteHorizonLastGainIsZero() {
+    DesignInput in = presetInput(Preset::Paper);
+    in.horizon = 5;
+    const Design d = computeDesign(in);
+    const FiniteHorizonLqr& f = *d.finiteLqr.value;
+    QCOMPARE(f.horizon(), 5);
+    QVERIFY(f.gains.back().isZero(0.0)); // F(N) = 0
+    ARMTUNE_COMPARE_ABS(f.feedForward.back(), d.holdingTorque, 0.0);
+    // F(N-1) = Q, so K(N-2) = (R + H'QH)^-1 H'QG.
+    const Eigen::Matrix2d Q = Eigen::Vector2d(4.0, 1.0).asDiagonal();
+    const Eigen::RowVector2d k =
+        d.discrete.H.transpose() * Q * d.discrete.G / (1.0 + d.discrete.H.dot(Q * d.discrete.H));
+    ARMTUNE_COMPARE_REL(f.gains[3](0), k(0), 1e-14);
+    ARMTUNE_COMPARE_REL(f.gains[3](1), k(1), 1e-14);
+}
+
+void TestLqr::paperConvergenceFigures() {
+    // REFERENCE.md section 3: the recursion is within 5e-5 of the DARE gains at N = 20. Its
+    // "1e-9 at N of about 40" is loose: the gain error shrinks by lambda_1^2 per step
+    // (lambda_1 = 0.8116, the slow closed-loop pole), 1.1e-8 at N = 40, and is below 1e-9 from
+    // N = 47 on. Check the figures and the rate.
+    DesignInput in = presetInput(Preset::Paper);
+    const Design steady = computeDesign(in);
+    const Eigen::RowVector2d K = steady.lqr.value->K;
+    auto gainError = [&](int N) {
+        in.horizon = N;
+        return (computeDesign(in).finiteLqr.value->gains.front() - K).cwiseAbs().maxCoeff();
+    };
+    ARMTUNE_VERIFY_BELOW(gainError(20), 5e-5);
+    ARMTUNE_VERIFY_BELOW(gainError(47), 1e-9);
+    const double lambda1 = 0.8115616905; // REFERENCE.md section 4
+    ARMTUNE_COMPARE_REL(gainError(40) / gainError(30), std::pow(lambda1, 20), 1e-2);
+}
+
+void TestLqr::throwsOnBadWeights() {
+    const Design d = computeDesign(presetInput(Preset::Paper));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, designLqr(d.discrete, 4, 1, 0.0, 0.5, 0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, designLqr(d.discrete, 4, 1, -1.0, 0.5, 0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, designLqr(d.discrete, -1, 1, 1.0, 0.5, 0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             designLqr(d.discrete, 4, std::nan(""), 1.0, 0.5, 0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             designFiniteHorizonLqr(d.discrete, 4, 1, 1.0, 0, 0.5, 0));
+    Eigen::Matrix2d indefinite;
+    indefinite << 1, 2, 2, 1; // eigenvalues 3 and -1
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             solveDare(d.discrete.G, d.discrete.H, indefinite, 1.0));
+    Eigen::Matrix2d asymmetric;
+    asymmetric << 1, 0.5, 0, 1;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             solveDare(d.discrete.G, d.discrete.H, asymmetric, 1.0));
+}
+
+void TestLqr::throwsWhenNotStabilizable() {
+    // An unstable mode that the input cannot reach: A = diag(2, 0.5), B = [0; 1].
+    const Eigen::Matrix2d A = Eigen::Vector2d(2.0, 0.5).asDiagonal();
+    const Eigen::Vector2d B(0.0, 1.0);
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error,
+                             solveDare(A, B, Eigen::Matrix2d::Identity(), 1.0));
+    // The arm sampled exactly at T = 2 pi / w (REFERENCE.md: k even, H = 0, G = I): its modes
+    // are on the unit circle and unreachable. (A T typed to ten digits is only nearly
+    // singular: there the LQR exists, with large gains.)
+    DiscreteModel d;
+    d.G = Eigen::Matrix2d::Identity();
+    d.H = Eigen::Vector2d::Zero();
+    d.period = 2 * 0.4788355371;
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, designLqr(d, 4, 1, 1, 0.5, 0));
+    // k odd: S = 0, G = -I, H = C2 [2/C1; 0]: the velocity direction is unreachable.
+    d.G = -Eigen::Matrix2d::Identity();
+    d.H = Eigen::Vector2d(327 * 2 / 43.04542466, 0.0);
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, designLqr(d, 4, 1, 1, 0.5, 0));
+}
+
+void TestLqr::throwsWithoutStabilizingSolution() {
+    // Q = 0 on the undamped arm (modes on the unit circle, unobservable): P = 0 solves the DARE
+    // but does not stabilize.
+    const Design d = computeDesign(presetInput(Preset::Paper));
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, designLqr(d.discrete, 0, 0, 1, 0.5, 0));
+    try {
+        designLqr(d.discrete, 0, 0, 1, 0.5, 0);
+    } catch (const std::runtime_error& e) {
+        QVERIFY2(QString::fromLatin1(e.what()).contains("no stabilizing solution"), e.what());
+    }
+    // With Q = 0 an unstable arm (above horizontal) still has a stabilizing solution: the
+    // minimum-energy one, which mirrors the unstable pole.
+    DesignInput up = presetInput(Preset::Paper);
+    up.setpoint = 2.5;
+    const Design du = computeDesign(up);
+    const LqrDesign l = designLqr(du.discrete, 0, 0, 1, 2.5, 0);
+    // Both poles at e^{-sT}: a double eigenvalue is only accurate to sqrt(eps), so check the
+    // characteristic polynomial z^2 - 2 e^{-sT} z + e^{-2sT} instead.
+    const double mirrored = std::exp(-std::sqrt(-du.model.C1) * up.period);
+    const Eigen::Matrix2d closed = du.discrete.G - du.discrete.H * l.K;
+    ARMTUNE_COMPARE_REL(closed.trace(), 2.0 * mirrored, 1e-12);
+    ARMTUNE_COMPARE_REL(closed.determinant(), mirrored * mirrored, 1e-11);
+}
+
+QTEST_APPLESS_MAIN(TestLqr)
+#include "test_lqr.moc"

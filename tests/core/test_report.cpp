@@ -1,0 +1,125 @@
+// Reports: the JSON keys the command line documents, the CSV time series, and that a failed
+// controller carries its error while the other still appears.
+
+#include "compare.h"
+
+#include "report.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+using namespace armtune;
+
+namespace {
+QJsonObject parseJson(const std::string& text) {
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &err);
+    if (err.error != QJsonParseError::NoError) {
+        qFatal("invalid JSON: %s", qPrintable(err.errorString()));
+    }
+    return doc.object();
+}
+} // namespace
+
+class TestReport : public QObject {
+    Q_OBJECT
+private slots:
+    void designJsonKeys();
+    void designJsonWithSingularDeadbeat();
+    void designTextFormats();
+    void simulationCsv();
+    void simulationJsonAndTables();
+    void parsesFormat();
+};
+
+void TestReport::designJsonKeys() {
+    const DesignInput in = presetInput(Preset::Paper);
+    const QJsonObject j = parseJson(designReport(in, computeDesign(in), ReportFormat::Json));
+    const QJsonObject model = j["model"].toObject();
+    ARMTUNE_COMPARE_REL(model["C1"].toDouble(), 43.04542466, 1e-9);
+    ARMTUNE_COMPARE_REL(model["C2"].toDouble(), 327, 1e-12);
+    ARMTUNE_COMPARE_REL(model["G"].toArray()[1].toArray()[0].toDouble(), -4.002303257, 1e-9);
+    ARMTUNE_COMPARE_REL(model["H"].toArray()[1].toDouble(), 30.40400171, 1e-9);
+    const QJsonObject db = j["deadbeat"].toObject();
+    ARMTUNE_COMPARE_REL(db["K"].toArray()[0].toDouble(), 0.1853829893, 1e-9);
+    ARMTUNE_COMPARE_REL(db["R"].toDouble(), 0.1646053254, 1e-9);
+    QCOMPARE(db["poles"].toArray().size(), 2);
+    const QJsonObject lqr = j["lqr"].toObject();
+    ARMTUNE_COMPARE_REL(lqr["K"].toArray()[0].toDouble(), -0.07196384809, 1e-9);
+    QCOMPARE(lqr["P"].toArray().size(), 2);
+    QVERIFY(lqr["residual"].toDouble() < 1e-12);
+    ARMTUNE_COMPARE_REL(lqr["poles"].toArray()[0].toArray()[0].toDouble(), 0.8115616905, 1e-9);
+    QCOMPARE(j["responses"].toArray().size(), 8);
+    QCOMPARE(j["paper"].toArray().size(), 7);
+    QCOMPARE(j["input"].toObject()["format"].toString(), QStringLiteral("armtune-design"));
+}
+
+void TestReport::designJsonWithSingularDeadbeat() {
+    DesignInput in = presetInput(Preset::Paper);
+    in.period = 0.4788355371;
+    const QJsonObject j = parseJson(designReport(in, computeDesign(in), ReportFormat::Json));
+    QVERIFY(j["deadbeat"].toObject()["error"].toString().contains("singular"));
+    QVERIFY(!j["deadbeat"].toObject().contains("K"));
+    QCOMPARE(j["lqr"].toObject()["K"].toArray().size(), 2);
+    // The deadbeat responses say why they are missing; the others have metrics.
+    int missing = 0;
+    for (const QJsonValue& v : j["responses"].toArray()) {
+        missing += v.toObject().contains("error") ? 1 : 0;
+    }
+    QCOMPARE(missing, 2);
+}
+
+void TestReport::designTextFormats() {
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    const std::string md = designReport(in, d, ReportFormat::Markdown);
+    QVERIFY(md.find("| K1 | 0.1853829893 | N m/rad |") != std::string::npos);
+    QVERIFY(md.find("erratum: decimal point slipped") != std::string::npos);
+    const std::string csv = designReport(in, d, ReportFormat::Csv);
+    QVERIFY(csv.rfind("section,quantity,value,unit\n", 0) == 0);
+    QVERIFY(csv.find("lqr,K1,-0.07196384809,N m/rad\n") != std::string::npos);
+    const std::string tex = designReport(in, d, ReportFormat::Latex);
+    QVERIFY(tex.find("\\toprule") != std::string::npos);
+    QVERIFY(tex.find("\\bottomrule") != std::string::npos);
+    QVERIFY(tex.find("theta\\_0") != std::string::npos); // escaped
+    QVERIFY(md.find("nan") == std::string::npos && csv.find("nan") == std::string::npos);
+}
+
+void TestReport::simulationCsv() {
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Linear, Controller::Deadbeat);
+    const QString csv = QString::fromStdString(simulationReport(r, ReportFormat::Csv));
+    const QStringList lines = csv.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 92); // header + 91 samples
+    QCOMPARE(lines[0], QStringLiteral("t,theta,omega,u"));
+    const QStringList second = lines[2].split(',');
+    ARMTUNE_COMPARE_ABS(second[0].toDouble(), 0.1, 0.0);
+    ARMTUNE_COMPARE_REL(second[1].toDouble(), 0.25, 1e-9);
+    ARMTUNE_COMPARE_REL(second[2].toDouble(), 4.819343991, 1e-9);
+    // Shortest round-trip: the CSV value is the double.
+    QCOMPARE(lines[2].split(',')[3].toDouble(), r.torque[1]);
+}
+
+void TestReport::simulationJsonAndTables() {
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Nonlinear, Controller::Lqr);
+    const QJsonObject j = parseJson(simulationReport(r, ReportFormat::Json));
+    QCOMPARE(j["t"].toArray().size(), 91);
+    QCOMPARE(j["plant"].toString(), QStringLiteral("nonlinear"));
+    const std::string md = simulationReport(r, ReportFormat::Markdown);
+    QVERIFY(md.rfind("| t (s) | theta (rad) |", 0) == 0);
+    const std::string tex = simulationReport(r, ReportFormat::Latex);
+    QVERIFY(tex.find("\\end{tabular}") != std::string::npos);
+}
+
+void TestReport::parsesFormat() {
+    QCOMPARE(parseReportFormat("latex"), ReportFormat::Latex);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parseReportFormat("xml"));
+}
+
+QTEST_APPLESS_MAIN(TestReport)
+#include "test_report.moc"

@@ -1,0 +1,202 @@
+// Responses: exactness of the linear plant, the uncontrolled arm oscillating without decay,
+// disturbances at the configured instants, RK4 against the linear model for small motions,
+// torque limit, finite horizon ending, and divergence stopping cleanly.
+
+#include "compare.h"
+
+#include "design.h"
+#include "simulation.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace armtune;
+
+class TestSimulation : public QObject {
+    Q_OBJECT
+private slots:
+    void sampleGridAndSizes();
+    void uncontrolledOscillatesWithoutDecay();
+    void disturbancesAtConfiguredInstants();
+    void nonlinearMatchesLinearForSmallMotion();
+    void nonlinearRk4Converges();
+    void realArmHoldingTorqueSettlesOnTarget();
+    void torqueLimitClips();
+    void finiteHorizonEnds();
+    void divergenceStopsCleanly();
+    void parsesNames();
+};
+
+void TestSimulation::sampleGridAndSizes() {
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Nonlinear, Controller::Lqr);
+    const std::size_t n = 90; // 9 s at T = 0.1 s
+    QCOMPARE(r.time.size(), n + 1);
+    QCOMPARE(r.angle.size(), n + 1);
+    QCOMPARE(r.torque.size(), n + 1);
+    ARMTUNE_COMPARE_ABS(r.time.back(), 9.0, 1e-12);
+    // Every RK4 step, plus one repeated time per disturbance.
+    QCOMPARE(r.fineTime.size(), n * 10 + 1 + in.disturbances.size());
+    QVERIFY(std::is_sorted(r.fineTime.begin(), r.fineTime.end()));
+    // The fine trace passes through the samples.
+    for (std::size_t k = 0; k <= n; k += 7) {
+        const auto it = std::find(r.fineTime.begin(), r.fineTime.end(), r.time[k]);
+        QVERIFY(it != r.fineTime.end());
+    }
+    QCOMPARE(r.status, SimulationStatus::Completed);
+    QVERIFY(r.message.empty());
+}
+
+void TestSimulation::uncontrolledOscillatesWithoutDecay() {
+    // A step torque u = u_ss on the linear model linearized at the setpoint: from rest at 0,
+    // theta(t) = theta_r (1 - cos(w t)) between 0 and 2 theta_r, forever (REFERENCE.md s. 5).
+    DesignInput in = presetInput(Preset::Paper);
+    in.disturbances.clear();
+    in.simulation.duration = 20.0;
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Linear, Controller::None);
+    const double w = std::sqrt(d.model.C1);
+    for (std::size_t k = 0; k < r.time.size(); ++k) {
+        ARMTUNE_COMPARE_ABS(r.angle[k], 0.5 * (1.0 - std::cos(w * r.time[k])), 1e-12);
+        ARMTUNE_COMPARE_ABS(r.velocity[k], 0.5 * w * std::sin(w * r.time[k]), 1e-11);
+        ARMTUNE_COMPARE_ABS(r.torque[k], d.holdingTorque, 0.0);
+    }
+}
+
+void TestSimulation::disturbancesAtConfiguredInstants() {
+    DesignInput in = presetInput(Preset::Paper);
+    in.disturbances = {{3.0, 0.1, DisturbanceUnit::FractionOfSetpoint},
+                       {6.04, 0.02, DisturbanceUnit::Radians}};
+    const Design d = computeDesign(in);
+    for (Plant plant : {Plant::Linear, Plant::Nonlinear}) {
+        const SimulationResult r = simulate(in, d, plant, Controller::Deadbeat);
+        QCOMPARE(r.disturbanceSamples, (std::vector<std::size_t>{30, 61}));
+        // The deadbeat has settled at 0.5 before each jump; the jump is seen at the sample.
+        ARMTUNE_COMPARE_ABS(r.angle[29], 0.5, plant == Plant::Linear ? 1e-12 : 1e-9);
+        ARMTUNE_COMPARE_ABS(r.angle[30] - r.angle[29], 0.05, plant == Plant::Linear ? 1e-12 : 1e-9);
+        ARMTUNE_COMPARE_ABS(r.angle[61] - r.angle[60], 0.02, plant == Plant::Linear ? 1e-12 : 1e-9);
+        // And removed again two samples later on the linear model.
+        if (plant == Plant::Linear) {
+            ARMTUNE_COMPARE_ABS(r.angle[32], 0.5, 1e-12);
+            ARMTUNE_COMPARE_ABS(r.angle[63], 0.5, 1e-12);
+        }
+    }
+}
+
+void TestSimulation::nonlinearMatchesLinearForSmallMotion() {
+    // Starting 1 mrad from the setpoint the arm stays in the linear range: the two plants agree
+    // to second order in the deviation (about 1e-6 rad here).
+    DesignInput in = presetInput(Preset::Paper);
+    in.disturbances.clear();
+    in.simulation.initialAngle = 0.499;
+    in.simulation.duration = 3.0;
+    const Design d = computeDesign(in);
+    const SimulationResult lin = simulate(in, d, Plant::Linear, Controller::Lqr);
+    const SimulationResult non = simulate(in, d, Plant::Nonlinear, Controller::Lqr);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < lin.angle.size(); ++k) {
+        worst = std::max(worst, std::abs(lin.angle[k] - non.angle[k]));
+    }
+    ARMTUNE_VERIFY_BELOW(worst, 1e-6);
+    QVERIFY(worst > 0.0); // they are different plants
+}
+
+void TestSimulation::nonlinearRk4Converges() {
+    // Halving the RK4 step shrinks the error ~16x (fourth order): compare 5, 10, 20 substeps.
+    DesignInput in = presetInput(Preset::Paper);
+    in.disturbances.clear();
+    in.simulation.duration = 2.0;
+    const Design d = computeDesign(in);
+    auto endAngle = [&](int substeps) {
+        DesignInput x = in;
+        x.simulation.substeps = substeps;
+        return simulate(x, d, Plant::Nonlinear, Controller::None).angle.back();
+    };
+    const double a5 = endAngle(5), a10 = endAngle(10), a20 = endAngle(20), a80 = endAngle(80);
+    const double e10 = std::abs(a10 - a80), e20 = std::abs(a20 - a80), e5 = std::abs(a5 - a80);
+    QVERIFY2(e5 / e10 > 10.0 && e10 / e20 > 10.0,
+             qPrintable(QStringLiteral("%1 %2 %3").arg(e5).arg(e10).arg(e20)));
+}
+
+void TestSimulation::realArmHoldingTorqueSettlesOnTarget() {
+    // Linearized at 0 but tracking 0.5 rad: with the linear model's holding torque the real arm
+    // settles off target, with the real arm's it settles on it (REFERENCE.md section 3).
+    DesignInput in = presetInput(Preset::PaperTheta0Zero);
+    in.disturbances.clear();
+    in.simulation.duration = 20.0;
+    Design d = computeDesign(in);
+    const double offLinear = simulate(in, d, Plant::Nonlinear, Controller::Lqr).angle.back() - 0.5;
+    in.holdingTorque = HoldingTorque::RealArm;
+    d = computeDesign(in);
+    ARMTUNE_COMPARE_ABS(d.holdingTorque, 0.5 * std::sin(0.5) * 0.3, 1e-15);
+    const double offReal = simulate(in, d, Plant::Nonlinear, Controller::Lqr).angle.back() - 0.5;
+    QVERIFY2(std::abs(offLinear) > 1e-3, qPrintable(QString::number(offLinear)));
+    ARMTUNE_VERIFY_BELOW(std::abs(offReal), 1e-9);
+}
+
+void TestSimulation::torqueLimitClips() {
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.limitTorque = true;
+    in.simulation.maxTorque = 0.1; // the deadbeat wants 0.1646 N m at t = 0
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Linear, Controller::Deadbeat);
+    double peak = 0.0;
+    for (double u : r.torque) {
+        peak = std::max(peak, std::abs(u));
+    }
+    ARMTUNE_COMPARE_ABS(peak, 0.1, 0.0);
+    ARMTUNE_COMPARE_ABS(r.torque[0], 0.1, 0.0);
+    QVERIFY(std::abs(r.angle[2] - 0.5) > 1e-3); // no longer deadbeat
+}
+
+void TestSimulation::finiteHorizonEnds() {
+    DesignInput in = presetInput(Preset::Paper);
+    in.horizon = 10;
+    in.disturbances.clear();
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Linear, Controller::LqrFinite);
+    const FiniteHorizonLqr& f = *d.finiteLqr.value;
+    for (std::size_t k = 0; k < 10; ++k) {
+        const double expected = f.feedForward[k] - f.gains[k].dot(Eigen::Vector2d(r.angle[k], r.velocity[k]));
+        ARMTUNE_COMPARE_ABS(r.torque[k], expected, 1e-15);
+    }
+    for (std::size_t k = 10; k < r.torque.size(); ++k) {
+        ARMTUNE_COMPARE_ABS(r.torque[k], d.holdingTorque, 0.0);
+    }
+}
+
+void TestSimulation::divergenceStopsCleanly() {
+    // Above horizontal with no control the linear model grows like e^{s t}: it is stopped when
+    // it leaves the envelope, with a message, and every stored value is finite.
+    DesignInput in = presetInput(Preset::Paper);
+    in.setpoint = 3.0;
+    in.simulation.duration = 100.0;
+    in.disturbances.clear();
+    in.simulation.initialAngle = 2.9;
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Linear, Controller::None);
+    QCOMPARE(r.status, SimulationStatus::Diverged);
+    QVERIFY(r.time.size() < 1001);
+    QVERIFY(QString::fromStdString(r.message).contains("diverged at t = "));
+    for (std::size_t k = 0; k < r.angle.size(); ++k) {
+        QVERIFY(std::isfinite(r.angle[k]) && std::isfinite(r.velocity[k]) &&
+                std::isfinite(r.torque[k]));
+    }
+    // The nonlinear arm just swings (a pendulum): bounded, completed.
+    const SimulationResult swing = simulate(in, d, Plant::Nonlinear, Controller::None);
+    QCOMPARE(swing.status, SimulationStatus::Completed);
+}
+
+void TestSimulation::parsesNames() {
+    QCOMPARE(parsePlant("nonlinear"), Plant::Nonlinear);
+    QCOMPARE(parseController("lqr-finite"), Controller::LqrFinite);
+    QCOMPARE(std::string(toString(Controller::Deadbeat)), std::string("deadbeat"));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parsePlant("linearish"));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parseController("pid"));
+}
+
+QTEST_APPLESS_MAIN(TestSimulation)
+#include "test_simulation.moc"
