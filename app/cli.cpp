@@ -30,6 +30,7 @@ constexpr const char* kHelp = R"(armtune-cli - optimal position control of a one
 
 Usage:
   armtune-cli design   [design options] [--format markdown|json|csv|latex] [--output FILE]
+                       [--save DESIGN.json]
   armtune-cli simulate [design options] [--plant linear|nonlinear]
                        [--controller none|deadbeat|lqr|lqr-finite]
                        [--format csv|json|markdown|latex] [--output FILE]
@@ -51,6 +52,10 @@ Design options (applied in this order: preset or file, then each flag; SI units,
   --disturbance TIME:SIZE            add an output jump; SIZE as 10% (of the setpoint) or
                                      0.05rad; repeatable; the first one replaces the defaults
   --no-disturbances                  remove all disturbances
+
+Output options:
+  --output FILE                      write the result to FILE (atomically) instead of stdout
+  --save FILE                        also write the effective design as a design file
 
 Exit status: 0 success, 2 bad input (the message names the flag), 1 internal failure.
 )";
@@ -146,6 +151,7 @@ struct Options {
     Plant plant = Plant::Linear;
     Controller controller = Controller::Lqr;
     std::optional<std::string> output;
+    std::optional<std::string> save; ///< write the effective design input here
 };
 
 Options parse(const std::vector<std::string>& args) {
@@ -289,6 +295,7 @@ Options parse(const std::vector<std::string>& args) {
              }
          }},
         {"--output", [&o](const std::string&, const std::string& v) { o.output = v; }},
+        {"--save", [&o](const std::string&, const std::string& v) { o.save = v; }},
     };
     for (const auto& [flag, value] : flags) {
         if (flag == "--preset" || flag == "--design") {
@@ -373,6 +380,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         const Options o = parse(args);
         const Design design = computeDesign(o.input);
+        if (o.save) {
+            try {
+                writeDesignFile(*o.save, o.input);
+            } catch (const std::runtime_error& e) {
+                throw UsageError(std::string("--save: ") + e.what());
+            }
+        }
         if (o.command == "design") {
             emit(o, designReport(o.input, design, o.format), out);
             return kExitOk;

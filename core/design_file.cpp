@@ -231,7 +231,7 @@ json parseStrict(const std::string& text) {
 } // namespace
 
 std::string designToJson(const DesignInput& in) {
-    json j;
+    nlohmann::ordered_json j; // keys in this order, "format" and "version" first
     j["format"] = kDesignFormatName;
     j["version"] = kDesignFormatVersion;
     j["arm"] = {{"mass", in.arm.mass},
@@ -254,7 +254,7 @@ std::string designToJson(const DesignInput& in) {
                        {"maxTorque", s.maxTorque},
                        {"initialAngle", s.initialAngle},
                        {"initialVelocity", s.initialVelocity}};
-    j["disturbances"] = json::array();
+    j["disturbances"] = nlohmann::ordered_json::array();
     for (const Disturbance& d : in.disturbances) {
         j["disturbances"].push_back(
             {{"time", d.time}, {"size", d.size}, {"unit", unitName(d.unit)}});

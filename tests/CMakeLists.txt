@@ -18,3 +18,5 @@ armtune_add_test(test_cli SOURCES cli/test_cli.cpp LIBS armtune_core)
 target_compile_definitions(test_cli PRIVATE
     ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
 add_dependencies(test_cli armtune-cli)
+target_compile_definitions(test_design_file PRIVATE
+    ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")

@@ -48,6 +48,7 @@ private slots:
     void badInput();
     void outputFailures();
     void outputFile();
+    void saveDesignRoundTrip();
 };
 
 void TestCli::designJsonPaper() {
@@ -246,6 +247,22 @@ void TestCli::outputFile() {
     QFile f(out);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QVERIFY(f.readAll().startsWith("t,theta,omega,u\n"));
+}
+
+void TestCli::saveDesignRoundTrip() {
+    // Flags -> design file -> the same design again.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("saved.json");
+    const Run a = runCli({"design", "--theta0", "0.2", "--period", "0.05", "--damping", "0.01",
+                          "--disturbance", "1:5%", "--save", path, "--format", "json"});
+    QCOMPARE(a.exitCode, 0);
+    const Run b = runCli({"design", "--design", path, "--format", "json"});
+    QCOMPARE(b.exitCode, 0);
+    QCOMPARE(json(b.out)["input"], json(a.out)["input"]);
+    QCOMPARE(json(b.out)["lqr"], json(a.out)["lqr"]);
+    const Run c = runCli({"design", "--save", "/nonexistent-folder/x.json"});
+    QCOMPARE(c.exitCode, 2);
+    QVERIFY(c.err.startsWith("armtune-cli: --save: cannot create"));
 }
 
 QTEST_APPLESS_MAIN(TestCli)

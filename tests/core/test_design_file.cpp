@@ -5,6 +5,7 @@
 
 #include "atomic_file.h"
 #include "design_file.h"
+#include "validation.h"
 
 #include <QDir>
 #include <QFile>
@@ -48,6 +49,7 @@ private slots:
     void atomicWriteKeepsOldFileOnFailure();
     void atomicWriteToFullDevice();
     void atomicWritePreservesMode();
+    void examplesLoad();
 };
 
 void TestDesignFile::roundTrip() {
@@ -230,6 +232,23 @@ void TestDesignFile::atomicWritePreservesMode() {
     QCOMPARE(::stat(path.toLocal8Bit().constData(), &st), 0);
     QCOMPARE(st.st_mode & 0777, 0600u);
     QCOMPARE(readAll(path), std::string("b"));
+}
+
+void TestDesignFile::examplesLoad() {
+    // The example designs shipped in resources/examples are valid, and the two presets are
+    // exactly the presets.
+    const QDir dir(QStringLiteral(ARMTUNE_EXAMPLES_DIR));
+    const QStringList files = dir.entryList({"*.json"}, QDir::Files);
+    QVERIFY(files.size() >= 4);
+    for (const QString& f : files) {
+        const DesignInput in = readDesignFile(dir.filePath(f).toStdString());
+        QVERIFY2(validate(in).empty(), qPrintable(f));
+    }
+    QVERIFY(readDesignFile(dir.filePath("paper.json").toStdString()) == presetInput(Preset::Paper));
+    QVERIFY(readDesignFile(dir.filePath("paper-theta0-zero.json").toStdString()) ==
+            presetInput(Preset::PaperTheta0Zero));
+    // A file written now is byte-identical to the shipped one (the format is stable).
+    QCOMPARE(designToJson(presetInput(Preset::Paper)), readAll(dir.filePath("paper.json")));
 }
 
 QTEST_APPLESS_MAIN(TestDesignFile)
