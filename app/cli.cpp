@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 #include "design.h"
 #include "design_file.h"
+#include "evaluation.h"
 #include "number_format.h"
 #include "report.h"
 #include "simulation.h"
@@ -388,7 +389,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             }
         }
         if (o.command == "design") {
-            emit(o, designReport(o.input, design, o.format), out);
+            emit(o, designReport(evaluate(o.input), o.format), out);
             return kExitOk;
         }
         SimulationResult result;

@@ -17,10 +17,6 @@ using nlohmann::ordered_json;
 
 namespace {
 
-const Controller kControllers[] = {Controller::None, Controller::Deadbeat, Controller::Lqr,
-                                   Controller::LqrFinite};
-const Plant kPlants[] = {Plant::Linear, Plant::Nonlinear};
-
 std::string num(double x) { return formatNumber(x, 10); }
 std::string opt(const std::optional<double>& x) { return x ? num(*x) : "-"; }
 ordered_json optJson(const std::optional<double>& x) {
@@ -171,8 +167,8 @@ std::vector<std::string> metricsHeader() {
             "steady-state error (rad)", "peak |u| (N m)", "cost J", "recovery (s)"};
 }
 
-std::vector<std::string> metricsCells(const ResponseSummary& s) {
-    if (!s.available) {
+std::vector<std::string> metricsCells(const Response& s) {
+    if (!s.result.ok()) {
         return {toString(s.controller), toString(s.plant), "-", "-", "-", "-", "-", "-", "-"};
     }
     const ResponseMetrics& m = s.metrics;
@@ -201,18 +197,19 @@ std::string markdownRule(std::size_t columns) {
     return line + "\n";
 }
 
-ordered_json metricsJson(const ResponseSummary& s) {
+ordered_json metricsJson(const Response& s) {
     ordered_json j;
     j["controller"] = toString(s.controller);
     j["plant"] = toString(s.plant);
-    if (!s.available) {
-        j["error"] = s.message;
+    if (!s.result.ok()) {
+        j["error"] = s.result.error;
         return j;
     }
     const ResponseMetrics& m = s.metrics;
-    j["status"] = s.status == SimulationStatus::Completed ? "completed" : "diverged";
-    if (!s.message.empty()) {
-        j["message"] = s.message;
+    const SimulationResult& r = *s.result.value;
+    j["status"] = r.status == SimulationStatus::Completed ? "completed" : "diverged";
+    if (!r.message.empty()) {
+        j["message"] = r.message;
     }
     j["riseTime"] = optJson(m.riseTime);
     j["settlingTime"] = optJson(m.settlingTime);
@@ -228,7 +225,7 @@ ordered_json metricsJson(const ResponseSummary& s) {
 }
 
 std::string designJson(const DesignInput& in, const Design& d,
-                       const std::vector<ResponseSummary>& responses,
+                       const std::array<Response, 8>& responses,
                        const std::vector<PaperComparison>& paper) {
     ordered_json j;
     j["armtune"] = ARMTUNE_VERSION;
@@ -281,7 +278,7 @@ std::string designJson(const DesignInput& in, const Design& d,
     }
     j["lqrFinite"] = fin;
     j["responses"] = ordered_json::array();
-    for (const ResponseSummary& s : responses) {
+    for (const Response& s : responses) {
         j["responses"].push_back(metricsJson(s));
     }
     if (!paper.empty()) {
@@ -317,30 +314,10 @@ ReportFormat parseReportFormat(const std::string& name) {
                                 "' (valid: json, csv, markdown, latex)");
 }
 
-std::vector<ResponseSummary> summarizeResponses(const DesignInput& in, const Design& d) {
-    std::vector<ResponseSummary> out;
-    for (Controller c : kControllers) {
-        for (Plant p : kPlants) {
-            ResponseSummary s;
-            s.controller = c;
-            s.plant = p;
-            try {
-                const SimulationResult r = simulate(in, d, p, c);
-                s.status = r.status;
-                s.message = r.message;
-                s.metrics = computeMetrics(r, in, d.holdingTorque);
-            } catch (const std::invalid_argument& e) {
-                s.available = false;
-                s.message = e.what();
-            }
-            out.push_back(std::move(s));
-        }
-    }
-    return out;
-}
-
-std::string designReport(const DesignInput& in, const Design& d, ReportFormat format) {
-    const std::vector<ResponseSummary> responses = summarizeResponses(in, d);
+std::string designReport(const Evaluation& e, ReportFormat format) {
+    const DesignInput& in = e.input;
+    const Design& d = e.design;
+    const auto& responses = e.responses;
     const std::vector<PaperComparison> paper = comparePaper(in, d);
     if (format == ReportFormat::Json) {
         return designJson(in, d, responses, paper);
@@ -354,7 +331,7 @@ std::string designReport(const DesignInput& in, const Design& d, ReportFormat fo
                 << csvField(r.value) << ',' << csvField(r.unit) << '\n';
         }
         const std::vector<std::string> header = metricsHeader();
-        for (const ResponseSummary& s : responses) {
+        for (const Response& s : responses) {
             const std::vector<std::string> cells = metricsCells(s);
             const std::string section = std::string("response ") + toString(s.controller) + " " +
                                         toString(s.plant);
@@ -381,12 +358,12 @@ std::string designReport(const DesignInput& in, const Design& d, ReportFormat fo
         }
         out << "\n## responses\n\n" << markdownRow(metricsHeader())
             << markdownRule(metricsHeader().size());
-        for (const ResponseSummary& s : responses) {
+        for (const Response& s : responses) {
             out << markdownRow(metricsCells(s));
         }
-        for (const ResponseSummary& s : responses) {
-            if (!s.message.empty() && s.available) {
-                out << "\n" << s.message << "\n";
+        for (const Response& s : responses) {
+            if (s.result.ok() && !s.result.value->message.empty()) {
+                out << "\n" << s.result.value->message << "\n";
             }
         }
         if (!paper.empty()) {
@@ -418,7 +395,7 @@ std::string designReport(const DesignInput& in, const Design& d, ReportFormat fo
         out << (i ? " & " : "") << latexEscape(header[i]);
     }
     out << " \\\\\n\\midrule\n";
-    for (const ResponseSummary& s : responses) {
+    for (const Response& s : responses) {
         const std::vector<std::string> cells = metricsCells(s);
         for (std::size_t i = 0; i < cells.size(); ++i) {
             out << (i ? " & " : "") << latexEscape(cells[i]);

@@ -36,7 +36,7 @@ private slots:
 
 void TestReport::designJsonKeys() {
     const DesignInput in = presetInput(Preset::Paper);
-    const QJsonObject j = parseJson(designReport(in, computeDesign(in), ReportFormat::Json));
+    const QJsonObject j = parseJson(designReport(evaluate(in), ReportFormat::Json));
     const QJsonObject model = j["model"].toObject();
     ARMTUNE_COMPARE_REL(model["C1"].toDouble(), 43.04542466, 1e-9);
     ARMTUNE_COMPARE_REL(model["C2"].toDouble(), 327, 1e-12);
@@ -59,7 +59,7 @@ void TestReport::designJsonKeys() {
 void TestReport::designJsonWithSingularDeadbeat() {
     DesignInput in = presetInput(Preset::Paper);
     in.period = 0.4788355371;
-    const QJsonObject j = parseJson(designReport(in, computeDesign(in), ReportFormat::Json));
+    const QJsonObject j = parseJson(designReport(evaluate(in), ReportFormat::Json));
     QVERIFY(j["deadbeat"].toObject()["error"].toString().contains("singular"));
     QVERIFY(!j["deadbeat"].toObject().contains("K"));
     QCOMPARE(j["lqr"].toObject()["K"].toArray().size(), 2);
@@ -73,14 +73,14 @@ void TestReport::designJsonWithSingularDeadbeat() {
 
 void TestReport::designTextFormats() {
     const DesignInput in = presetInput(Preset::Paper);
-    const Design d = computeDesign(in);
-    const std::string md = designReport(in, d, ReportFormat::Markdown);
+    const Evaluation d = evaluate(in);
+    const std::string md = designReport(d, ReportFormat::Markdown);
     QVERIFY(md.find("| K1 | 0.1853829893 | N m/rad |") != std::string::npos);
     QVERIFY(md.find("erratum: decimal point slipped") != std::string::npos);
-    const std::string csv = designReport(in, d, ReportFormat::Csv);
+    const std::string csv = designReport(d, ReportFormat::Csv);
     QVERIFY(csv.rfind("section,quantity,value,unit\n", 0) == 0);
     QVERIFY(csv.find("lqr,K1,-0.07196384809,N m/rad\n") != std::string::npos);
-    const std::string tex = designReport(in, d, ReportFormat::Latex);
+    const std::string tex = designReport(d, ReportFormat::Latex);
     QVERIFY(tex.find("\\toprule") != std::string::npos);
     QVERIFY(tex.find("\\bottomrule") != std::string::npos);
     QVERIFY(tex.find("theta\\_0") != std::string::npos); // escaped

@@ -1,0 +1,43 @@
+#pragma once
+
+#include "design.h"
+#include "design_input.h"
+#include "metrics.h"
+#include "simulation.h"
+
+#include <array>
+
+/// @file
+/// One DesignInput fully evaluated: the design and every response (four controllers on two
+/// plants) with its metrics. What the GUI shows and the design report prints.
+
+namespace armtune {
+
+inline constexpr std::array<Controller, 4> kControllers = {
+    Controller::None, Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite};
+inline constexpr std::array<Plant, 2> kPlants = {Plant::Linear, Plant::Nonlinear};
+
+/// One response: the simulation, or why there is none (its controller could not be designed).
+struct Response {
+    Controller controller = Controller::None;
+    Plant plant = Plant::Linear;
+    Outcome<SimulationResult> result;
+    ResponseMetrics metrics; ///< of result, when there is one
+};
+
+struct Evaluation {
+    DesignInput input;
+    Design design;
+    std::array<Response, kControllers.size() * kPlants.size()> responses; ///< see index()
+
+    static constexpr std::size_t index(Controller c, Plant p) {
+        return static_cast<std::size_t>(c) * kPlants.size() + static_cast<std::size_t>(p);
+    }
+    const Response& response(Controller c, Plant p) const { return responses[index(c, p)]; }
+};
+
+/// Designs and simulates everything for `input`. Throws std::invalid_argument when the input
+/// is invalid (see computeDesign); controller failures are carried in the Outcomes.
+Evaluation evaluate(const DesignInput& input);
+
+} // namespace armtune
