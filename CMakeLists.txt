@@ -30,6 +30,7 @@ qt_standard_project_setup()
 include(CTest)
 
 add_subdirectory(core)
+add_subdirectory(ui)
 add_subdirectory(app)
 if(BUILD_TESTING)
     add_subdirectory(tests)

@@ -20,3 +20,16 @@ target_compile_definitions(test_cli PRIVATE
 add_dependencies(test_cli armtune-cli)
 target_compile_definitions(test_design_file PRIVATE
     ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
+
+armtune_add_test(test_main_window SOURCES ui/test_main_window.cpp LIBS armtune_ui)
+
+# A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
+# check that it is not blank.
+add_test(NAME smoke_xvfb
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/smoke_xvfb.sh $<TARGET_FILE:armtune>
+                 ${CMAKE_CURRENT_BINARY_DIR}/main-window.png)
+set_tests_properties(smoke_xvfb PROPERTIES TIMEOUT 120)
+
+# Benchmarks: built with the tests, run by scripts/bench, never by ctest.
+add_executable(bench_recompute bench/bench_recompute.cpp)
+target_link_libraries(bench_recompute PRIVATE armtune_ui)

@@ -1,0 +1,68 @@
+// Benchmarks (reported, never asserted): a full recompute of the paper's example in core, and
+// a slider change to a finished replot in the design window (offscreen). Prints one line per
+// figure, "name: median unit".
+
+#include "evaluation.h"
+#include "main_window.h"
+#include "parameter_panel.h"
+#include "response_plots.h"
+
+#include <qcustomplot.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+using namespace armtune;
+
+namespace {
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+template <class F> double medianMicroseconds(int runs, F&& f) {
+    std::vector<double> times;
+    QElapsedTimer t;
+    for (int i = 0; i < runs; ++i) {
+        t.start();
+        f(i);
+        times.push_back(t.nsecsElapsed() / 1e3);
+    }
+    return median(times);
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    for (int n : {100, 1000, 10000}) {
+        DesignInput in = presetInput(Preset::Paper);
+        in.simulation.duration = n * in.period;
+        const int runs = n >= 10000 ? 21 : 101;
+        volatile double sink = 0;
+        const double us = medianMicroseconds(runs, [&](int i) {
+            in.q1 = 4.0 + 1e-3 * (i % 2); // a real change every run
+            sink = sink + evaluate(in).responses[5].metrics.cost;
+        });
+        std::printf("full recompute N=%d: %.1f us\n", n, us);
+    }
+    for (int n : {1000, 10000}) {
+        ui::MainWindow w;
+        w.resize(1500, 950);
+        w.show();
+        DesignInput in = presetInput(Preset::Paper);
+        in.simulation.duration = n * in.period;
+        w.setDesign(in);
+        ui::ParameterControl* q1 = w.parameters()->control("q1");
+        const double us = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
+            q1->setValue(i % 2 ? 4.0 : 4.5);
+            w.plots()->plot()->replot(QCustomPlot::rpImmediateRefresh);
+        });
+        std::printf("slider change to replot N=%d: %.2f ms\n", n, us / 1e3);
+    }
+    return 0;
+}

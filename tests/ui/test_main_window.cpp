@@ -1,0 +1,293 @@
+// The design window under the offscreen platform: controls recompute everything, the gains
+// panel shows REFERENCE.md's values, the plant switch and toggles change the curves, a
+// singular period is reported on the deadbeat while the LQR keeps working, disturbance markers
+// sit at the configured instants, and no NaN reaches a plot.
+
+#include "compare.h"
+
+#include "arm_view.h"
+#include "gains_panel.h"
+#include "main_window.h"
+#include "paper_panel.h"
+#include "parameter_panel.h"
+#include "pole_plot.h"
+#include "presenter.h"
+#include "response_plots.h"
+
+#include <qcustomplot.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTableWidget>
+#include <QTest>
+
+using namespace armtune;
+using namespace armtune::ui;
+
+namespace {
+bool allFinite(const QCPGraph* g) {
+    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
+        if (!std::isfinite(it->key) || !std::isfinite(it->value)) {
+            return false;
+        }
+    }
+    return true;
+}
+double valueAt(const QCPGraph* g, double key) {
+    const auto it = g->data()->findBegin(key, false);
+    return it == g->data()->constEnd() ? NAN : it->value;
+}
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void opensOnPaperExample();
+    void periodSliderRecomputes();
+    void plantSwitchChangesCurves();
+    void togglesHideResponses();
+    void singularPeriodKeepsLqr();
+    void disturbanceMarkers();
+    void invalidInputKeepsLastGood();
+    void hoverShowsValues();
+    void armScrubberMovesCursor();
+    void polesAndPaperPanel();
+    void divergenceNeverPlotsNan();
+    void controlsHoldExactValuesAndTooltips();
+};
+
+void TestMainWindow::opensOnPaperExample() {
+    MainWindow w;
+    QVERIFY(w.presenter()->input() == presetInput(Preset::Paper));
+    // REFERENCE.md section 4, paper's example.
+    QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
+    QCOMPARE(w.gains()->cell("K2", Controller::Deadbeat), QStringLiteral("0.04250701642"));
+    QCOMPARE(w.gains()->cell("feed-forward", Controller::Deadbeat), QStringLiteral("0.1646053254"));
+    QCOMPARE(w.gains()->cell("K1", Controller::Lqr), QStringLiteral("-0.07196384809"));
+    QCOMPARE(w.gains()->cell("K2", Controller::Lqr), QStringLiteral("0.02912818067"));
+    QCOMPARE(w.gains()->cell("feed-forward", Controller::Lqr), QStringLiteral("0.03593190675"));
+    QCOMPARE(w.gains()->cell("pole 1", Controller::Lqr), QStringLiteral("0.8115616905"));
+    QCOMPARE(w.gains()->cell("pole 2", Controller::Lqr), QStringLiteral("0.001092206296"));
+}
+
+void TestMainWindow::periodSliderRecomputes() {
+    MainWindow w;
+    QSignalSpy spy(w.presenter(), &Presenter::evaluated);
+    ParameterControl* period = w.parameters()->control("period");
+    QVERIFY(period);
+    // Dragging the slider: every position recomputes at once, with the slider's value.
+    QSlider* slider = period->slider();
+    const int start = slider->value();
+    slider->setValue(start + 100);
+    QCOMPARE(spy.count(), 1);
+    const double dragged = w.presenter()->input().period;
+    QVERIFY(dragged > 0.1);
+    ARMTUNE_COMPARE_ABS(w.presenter()->evaluation().input.period, dragged, 0.0);
+    QVERIFY(w.gains()->cell("K1", Controller::Deadbeat) != QStringLiteral("0.1853829893"));
+    slider->setValue(start + 50);
+    QCOMPARE(spy.count(), 2);
+    // Typing the paper's period back gives REFERENCE.md's values.
+    period->spinBox()->setValue(0.1);
+    QCOMPARE(spy.count(), 3);
+    ARMTUNE_COMPARE_ABS(w.presenter()->input().period, 0.1, 0.0);
+    QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
+    QCOMPARE(w.gains()->cell("K1", Controller::Lqr), QStringLiteral("-0.07196384809"));
+    // The last value is what is shown.
+    QCOMPARE(w.presenter()->evaluation().input, w.presenter()->input());
+}
+
+void TestMainWindow::plantSwitchChangesCurves() {
+    MainWindow w;
+    ResponsePlots* plots = w.plots();
+    QCPGraph* lin = plots->graph(Quantity::Angle, Controller::Deadbeat, Plant::Linear);
+    QCPGraph* non = plots->graph(Quantity::Angle, Controller::Deadbeat, Plant::Nonlinear);
+    QVERIFY(non->visible() && !lin->visible()); // opens on the nonlinear arm
+    w.plantChoice()->setCurrentIndex(0);
+    QCOMPARE(plots->plantMode(), PlantMode::Linear);
+    QVERIFY(lin->visible() && !non->visible());
+    QVERIFY(w.gains()->table()->parentWidget()->findChild<QLabel*>() != nullptr);
+    // The linear model reaches the setpoint exactly at 2T, the nonlinear arm does not.
+    ARMTUNE_COMPARE_ABS(valueAt(lin, 0.2), 0.5, 1e-12);
+    QVERIFY(std::abs(valueAt(non, 0.2) - 0.5) > 1e-4);
+    // The metrics follow the plant: overshoot 0 on the linear model, 1.72 % on the arm.
+    QCOMPARE(w.gains()->cell("overshoot", Controller::Deadbeat).left(5), QStringLiteral("2.22e"));
+    w.plantChoice()->setCurrentIndex(1);
+    QCOMPARE(w.gains()->cell("overshoot", Controller::Deadbeat), QStringLiteral("1.72"));
+    w.plantChoice()->setCurrentIndex(2);
+    QVERIFY(lin->visible() && non->visible());
+    QCOMPARE(lin->pen().style(), Qt::DashLine);
+    QCOMPARE(non->pen().style(), Qt::SolidLine);
+}
+
+void TestMainWindow::togglesHideResponses() {
+    MainWindow w;
+    ResponsePlots* plots = w.plots();
+    QCPGraph* g = plots->graph(Quantity::Torque, Controller::Deadbeat, Plant::Nonlinear);
+    QVERIFY(g->visible());
+    w.controllerToggle(Controller::Deadbeat)->setChecked(false);
+    QVERIFY(!g->visible());
+    QVERIFY(!plots->graph(Quantity::Angle, Controller::Deadbeat, Plant::Nonlinear)->visible());
+    w.controllerToggle(Controller::LqrFinite)->setChecked(true);
+    QVERIFY(plots->graph(Quantity::Angle, Controller::LqrFinite, Plant::Nonlinear)->visible());
+    // Torque is drawn as zero-order-hold steps.
+    QCOMPARE(g->lineStyle(), QCPGraph::lsStepLeft);
+}
+
+void TestMainWindow::singularPeriodKeepsLqr() {
+    MainWindow w;
+    w.parameters()->control("period")->setValue(0.4788355371); // REFERENCE.md: first singular T
+    const QString err = w.gains()->error(Controller::Deadbeat);
+    QVERIFY2(err.contains("singular"), qPrintable(err));
+    QVERIFY2(err.contains("0.4788355371 s"), qPrintable(err));
+    QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("–"));
+    auto* errors = w.gains()->findChild<QLabel*>("controllerErrors");
+    QVERIFY(errors && !errors->isHidden());
+    // The LQR keeps working.
+    QVERIFY(w.gains()->error(Controller::Lqr).isEmpty());
+    bool ok = false;
+    w.gains()->cell("K1", Controller::Lqr).toDouble(&ok);
+    QVERIFY(ok);
+    QVERIFY(w.plots()->graph(Quantity::Angle, Controller::Lqr, Plant::Nonlinear)->visible());
+    QVERIFY(!w.plots()->graph(Quantity::Angle, Controller::Deadbeat, Plant::Nonlinear)->visible());
+    QVERIFY(w.poles()->poles(Controller::Deadbeat).isEmpty());
+    QCOMPARE(w.poles()->poles(Controller::Lqr).size(), 2);
+    // Back to a regular period: the deadbeat returns.
+    w.parameters()->control("period")->setValue(0.1);
+    QVERIFY(w.gains()->error(Controller::Deadbeat).isEmpty());
+    QVERIFY(errors->isHidden());
+}
+
+void TestMainWindow::disturbanceMarkers() {
+    MainWindow w;
+    QCOMPARE(w.plots()->markerTimes(), (QVector<double>{3.0, 6.0}));
+    QCOMPARE(w.plots()->markerLabels(), (QStringList{"+10 %", "+20 %"}));
+    DesignInput in = presetInput(Preset::Paper);
+    in.disturbances = {{1.5, -0.05, DisturbanceUnit::Radians}};
+    w.setDesign(in);
+    QCOMPARE(w.plots()->markerTimes(), (QVector<double>{1.5}));
+    QCOMPARE(w.plots()->markerLabels(), (QStringList{"−0.05 rad"}));
+    // One past the end of the run is not drawn.
+    in.disturbances.push_back({20.0, 0.1, DisturbanceUnit::FractionOfSetpoint});
+    w.setDesign(in);
+    QCOMPARE(w.plots()->markerTimes(), (QVector<double>{1.5}));
+}
+
+void TestMainWindow::invalidInputKeepsLastGood() {
+    MainWindow w;
+    QSignalSpy rejected(w.presenter(), &Presenter::rejected);
+    // A duration shorter than half a period gives no sample: core refuses it.
+    w.parameters()->control("simulation.duration")->setValue(0.01);
+    QCOMPARE(rejected.count(), 1);
+    QVERIFY(w.statusText().contains("simulation.duration"));
+    QVERIFY(w.statusText().contains("Showing the last valid design"));
+    QCOMPARE(w.presenter()->evaluation().input, presetInput(Preset::Paper));
+    QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
+    w.parameters()->control("simulation.duration")->setValue(5.0);
+    QVERIFY(!w.statusText().contains("Not applied"));
+}
+
+void TestMainWindow::hoverShowsValues() {
+    MainWindow w;
+    w.plantChoice()->setCurrentIndex(0);
+    w.plots()->hoverAt(Quantity::Angle, 0.2);
+    const QString text = w.plots()->hoverText();
+    QVERIFY2(text.contains("t = 0.2 s"), qPrintable(text));
+    QVERIFY2(text.contains("Time-optimal (deadbeat): θ = 0.5"), qPrintable(text));
+    w.plots()->hoverAt(Quantity::Torque, 0.05);
+    QVERIFY2(w.plots()->hoverText().contains("u = 0.16461"), qPrintable(w.plots()->hoverText()));
+}
+
+void TestMainWindow::armScrubberMovesCursor() {
+    MainWindow w;
+    QSignalSpy spy(w.arm(), &ArmPanel::timeChanged);
+    w.arm()->scrubber()->setValue(500); // half of the 9 s run
+    QCOMPARE(spy.count(), 1);
+    ARMTUNE_COMPARE_ABS(w.arm()->time(), 4.5, 1e-12);
+    // The drawing shows the selected response (LQR on the nonlinear arm) at that time.
+    const SimulationResult& r =
+        *w.presenter()->evaluation().response(Controller::Lqr, Plant::Nonlinear).result.value;
+    ARMTUNE_COMPARE_ABS(w.arm()->drawing()->theta(), r.angle[45], 1e-12);
+    w.arm()->setPlaying(true);
+    QVERIFY(w.arm()->isPlaying());
+    w.arm()->setPlaying(false);
+    QVERIFY(!w.arm()->isPlaying());
+}
+
+void TestMainWindow::polesAndPaperPanel() {
+    MainWindow w;
+    const QVector<QPointF> lqr = w.poles()->poles(Controller::Lqr);
+    QCOMPARE(lqr.size(), 2);
+    // REFERENCE.md section 4: LQR closed-loop eigenvalues.
+    ARMTUNE_COMPARE_REL(std::max(lqr[0].x(), lqr[1].x()), 0.8115616905, 1e-9);
+    ARMTUNE_COMPARE_REL(std::min(lqr[0].x(), lqr[1].x()), 0.001092206296, 1e-9);
+    QTableWidget* t = w.paper()->table();
+    QCOMPARE(t->rowCount(), 7);
+    bool foundErratum = false;
+    for (int r = 0; r < t->rowCount(); ++r) {
+        if (t->item(r, 0)->text() == "LQR K1") {
+            foundErratum = t->item(r, 3)->text().startsWith("Erratum: decimal point slipped");
+            QCOMPARE(t->item(r, 1)->text(), QStringLiteral("-0.71963"));
+            QCOMPARE(t->item(r, 2)->text(), QStringLiteral("-0.07196384809"));
+        }
+    }
+    QVERIFY(foundErratum);
+    w.parameters()->control("period")->setValue(0.05);
+    QCOMPARE(t->rowCount(), 0);
+}
+
+void TestMainWindow::divergenceNeverPlotsNan() {
+    MainWindow w;
+    w.plantChoice()->setCurrentIndex(0); // metrics of the linear model
+    w.parameters()->control("setpoint")->setValue(2.2); // above horizontal: the open loop runs away
+    const Response& r = w.presenter()->evaluation().response(Controller::None, Plant::Linear);
+    QCOMPARE(r.result.value->status, SimulationStatus::Diverged);
+    QCOMPARE(w.gains()->cell("diagnostic", Controller::None), QStringLiteral("diverged"));
+    for (Quantity q : {Quantity::Angle, Quantity::Velocity, Quantity::Torque}) {
+        for (Controller c : kControllers) {
+            for (Plant p : kPlants) {
+                QVERIFY(allFinite(w.plots()->graph(q, c, p)));
+            }
+        }
+    }
+    for (int row = 0; row < w.gains()->table()->rowCount(); ++row) {
+        for (int col = 0; col < w.gains()->table()->columnCount(); ++col) {
+            const QTableWidgetItem* item = w.gains()->table()->item(row, col);
+            QVERIFY(item);
+            QVERIFY2(!item->text().contains("nan") && !item->text().contains("inf"),
+                     qPrintable(item->text()));
+        }
+    }
+}
+
+void TestMainWindow::controlsHoldExactValuesAndTooltips() {
+    ParameterPanel panel;
+    for (const ParameterSpec& s : parameterSpecs()) {
+        ParameterControl* c = panel.control(s.name);
+        QVERIFY2(c, qPrintable(s.name));
+        // Tooltips say what it is, its unit and its range.
+        QVERIFY2(c->slider()->toolTip().contains("Valid range"), qPrintable(s.name));
+        // The control cannot produce a value outside the valid range.
+        c->setValue(s.max * 10 + 10);
+        QVERIFY(c->value() <= s.max);
+        c->setValue(s.min - 10);
+        QVERIFY(c->value() >= s.min);
+    }
+    // Degrees on screen, rad inside, exactly.
+    ParameterControl* sp = panel.control("setpoint");
+    sp->setValue(0.5);
+    ARMTUNE_COMPARE_ABS(sp->value(), 0.5, 0.0);
+    ARMTUNE_COMPARE_REL(sp->spinBox()->value(), 0.5 * 180 / M_PI, 1e-15);
+    sp->spinBox()->setValue(90.0);
+    ARMTUNE_COMPARE_REL(sp->value(), M_PI / 2, 1e-15);
+    // The log slider spans decades.
+    ParameterControl* r = panel.control("r");
+    r->slider()->setValue(0);
+    ARMTUNE_COMPARE_REL(r->value(), 1e-6, 1e-12);
+    r->slider()->setValue(r->slider()->maximum());
+    ARMTUNE_COMPARE_REL(r->value(), 1e6, 1e-12);
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "test_main_window.moc"

@@ -1,0 +1,33 @@
+#include "format.h"
+
+#include <QLocale>
+
+#include <cmath>
+
+namespace armtune::ui {
+
+QString formatValue(double x, int digits) {
+    if (!std::isfinite(x)) {
+        return QStringLiteral("–");
+    }
+    return QLocale::c().toString(x, 'g', digits);
+}
+
+QString formatOptional(const std::optional<double>& x, int digits) {
+    return x ? formatValue(*x, digits) : QStringLiteral("–");
+}
+
+QString formatComplex(const std::complex<double>& z, int digits) {
+    if (z.imag() == 0.0) {
+        return formatValue(z.real(), digits);
+    }
+    return QStringLiteral("%1 %2 %3i")
+        .arg(formatValue(z.real(), digits), z.imag() < 0 ? QStringLiteral("−") : QStringLiteral("+"),
+             formatValue(std::abs(z.imag()), digits));
+}
+
+QString formatAngle(double rad) {
+    return QStringLiteral("%1 rad (%2°)").arg(formatValue(rad, 6), formatValue(rad * 180.0 / M_PI, 5));
+}
+
+} // namespace armtune::ui

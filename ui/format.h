@@ -1,0 +1,23 @@
+#pragma once
+
+#include <QString>
+
+#include <complex>
+#include <optional>
+
+namespace armtune::ui {
+
+/// x with `digits` significant digits; "–" for a non-finite value, so no NaN or infinity
+/// ever reaches a label.
+QString formatValue(double x, int digits = 10);
+
+/// "–" for an empty optional (not reached).
+QString formatOptional(const std::optional<double>& x, int digits = 6);
+
+/// "a ± bi".
+QString formatComplex(const std::complex<double>& z, int digits = 10);
+
+/// An angle in rad as "0.5 rad (28.65°)".
+QString formatAngle(double rad);
+
+} // namespace armtune::ui

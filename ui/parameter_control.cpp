@@ -1,0 +1,187 @@
+#include "parameter_control.h"
+
+#include "format.h"
+
+#include <QGridLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QSignalBlocker>
+#include <QSlider>
+
+#include <algorithm>
+#include <cmath>
+
+namespace armtune::ui {
+
+namespace {
+constexpr int kSliderSteps = 1000;
+
+/// Rounds to 4 significant digits, so that a slider produces readable values.
+double roundSignificant(double x) {
+    if (x == 0.0 || !std::isfinite(x)) {
+        return x;
+    }
+    const double p = std::pow(10.0, 3 - std::floor(std::log10(std::abs(x))));
+    return std::round(x * p) / p;
+}
+} // namespace
+
+NumberSpinBox::NumberSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
+    setDecimals(17); // hold the value unrounded; textFromValue decides what is shown
+    setKeyboardTracking(false);
+    setAccelerated(true);
+}
+
+QString NumberSpinBox::textFromValue(double value) const {
+    return QLocale::c().toString(value, 'g', 10);
+}
+
+double NumberSpinBox::valueFromText(const QString& text) const {
+    bool ok = false;
+    const double v = QLocale::c().toDouble(text.trimmed(), &ok);
+    return ok ? v : value();
+}
+
+QValidator::State NumberSpinBox::validate(QString& text, int&) const {
+    const QString t = text.trimmed();
+    if (t.isEmpty() || t == "-" || t == "+" || t.endsWith('e') || t.endsWith('E') ||
+        t.endsWith("e-") || t.endsWith("e+") || t == ".") {
+        return QValidator::Intermediate;
+    }
+    bool ok = false;
+    const double v = QLocale::c().toDouble(t, &ok);
+    if (!ok || !std::isfinite(v)) {
+        return QValidator::Invalid;
+    }
+    return v >= minimum() && v <= maximum() ? QValidator::Acceptable : QValidator::Intermediate;
+}
+
+void NumberSpinBox::fixup(QString& text) const { text = textFromValue(value()); }
+
+ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
+    : QWidget(parent), m_spec(spec) {
+    setObjectName(spec.name);
+    m_label = new QLabel(spec.label, this);
+    m_slider = new QSlider(Qt::Horizontal, this);
+    m_slider->setRange(0, spec.integer && spec.scale == SliderScale::Linear
+                              ? static_cast<int>(spec.sliderMax - spec.sliderMin)
+                              : kSliderSteps);
+    m_spin = new NumberSpinBox(this);
+    m_spin->setRange(toDisplay(spec.min), toDisplay(spec.max));
+    if (spec.display == DisplayUnit::Degrees) {
+        m_spin->setRange(std::min(toDisplay(spec.min), toDisplay(spec.max)),
+                         std::max(toDisplay(spec.min), toDisplay(spec.max)));
+    }
+    m_spin->setMinimumWidth(95);
+    m_unit = new QLabel(spec.display == DisplayUnit::Degrees ? QStringLiteral("°") : spec.unit, this);
+    m_unit->setMinimumWidth(28);
+
+    const QString range = QStringLiteral("%1 … %2 %3")
+                              .arg(formatValue(spec.min, 6), formatValue(spec.max, 6), spec.unit);
+    const QString tip = QStringLiteral("<b>%1</b><br>%2<br>Unit: %3. Valid range: %4%5")
+                            .arg(spec.label, spec.help, spec.unit.isEmpty() ? "none" : spec.unit,
+                                 range,
+                                 spec.scale == SliderScale::Logarithmic
+                                     ? QStringLiteral(" (logarithmic slider)")
+                                     : QString());
+    for (QWidget* w : {static_cast<QWidget*>(m_label), static_cast<QWidget*>(m_slider),
+                       static_cast<QWidget*>(m_spin), static_cast<QWidget*>(m_unit)}) {
+        w->setToolTip(tip);
+    }
+
+    auto* grid = new QGridLayout(this);
+    grid->setContentsMargins(0, 2, 0, 2);
+    grid->setHorizontalSpacing(6);
+    grid->setVerticalSpacing(0);
+    grid->addWidget(m_label, 0, 0, 1, 3);
+    grid->addWidget(m_slider, 1, 0);
+    grid->addWidget(m_spin, 1, 1);
+    grid->addWidget(m_unit, 1, 2);
+    if (spec.display == DisplayUnit::Degrees) {
+        m_secondary = new QLabel(this);
+        m_secondary->setToolTip(tip);
+        m_secondary->setStyleSheet(QStringLiteral("color: palette(mid);"));
+        grid->addWidget(m_secondary, 0, 1, 1, 2, Qt::AlignRight);
+    }
+    grid->setColumnStretch(0, 1);
+
+    connect(m_slider, &QSlider::valueChanged, this, [this](int pos) {
+        double v = fromSlider(pos);
+        v = m_spec.integer ? std::round(v) : roundSignificant(v);
+        setValue(v);
+    });
+    connect(m_slider, &QSlider::sliderReleased, this, &ParameterControl::editFinished);
+    connect(m_spin, &QDoubleSpinBox::valueChanged, this, [this](double shown) {
+        setValue(fromDisplay(shown));
+        emit editFinished();
+    });
+    setValueSilently(spec.min);
+}
+
+bool ParameterControl::isSliderDown() const { return m_slider->isSliderDown(); }
+
+void ParameterControl::setValue(double value) {
+    const double old = m_value;
+    setValueSilently(value);
+    if (m_value != old) {
+        emit valueChanged(m_value);
+    }
+}
+
+void ParameterControl::setValueSilently(double value) {
+    if (!std::isfinite(value)) {
+        return;
+    }
+    m_value = std::clamp(value, m_spec.min, m_spec.max);
+    if (m_spec.integer) {
+        m_value = std::round(m_value);
+    }
+    show();
+}
+
+void ParameterControl::show() {
+    const QSignalBlocker b1(m_slider);
+    const QSignalBlocker b2(m_spin);
+    m_slider->setValue(toSlider(m_value));
+    m_spin->setValue(toDisplay(m_value));
+    updateSecondary();
+}
+
+void ParameterControl::updateSecondary() {
+    if (m_secondary) {
+        m_secondary->setText(formatValue(m_value, 6) + QStringLiteral(" rad"));
+    }
+}
+
+int ParameterControl::toSlider(double value) const {
+    const double lo = m_spec.sliderMin, hi = m_spec.sliderMax;
+    double f = 0.0;
+    if (m_spec.scale == SliderScale::Logarithmic) {
+        const double v = std::max(value, lo);
+        f = (std::log(v) - std::log(lo)) / (std::log(hi) - std::log(lo));
+    } else {
+        f = (value - lo) / (hi - lo);
+    }
+    f = std::clamp(f, 0.0, 1.0);
+    return static_cast<int>(std::lround(f * m_slider->maximum()));
+}
+
+double ParameterControl::fromSlider(int position) const {
+    const double f = static_cast<double>(position) / m_slider->maximum();
+    const double lo = m_spec.sliderMin, hi = m_spec.sliderMax;
+    if (m_spec.scale == SliderScale::Logarithmic) {
+        return std::exp(std::log(lo) + f * (std::log(hi) - std::log(lo)));
+    }
+    return lo + f * (hi - lo);
+}
+
+double ParameterControl::toDisplay(double value) const {
+    return m_spec.display == DisplayUnit::Degrees ? value * 180.0 / M_PI : value;
+}
+
+double ParameterControl::fromDisplay(double shown) const {
+    return m_spec.display == DisplayUnit::Degrees ? shown * M_PI / 180.0 : shown;
+}
+
+} // namespace armtune::ui

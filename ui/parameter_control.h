@@ -1,0 +1,84 @@
+#pragma once
+
+#include <QDoubleSpinBox>
+#include <QWidget>
+
+class QLabel;
+class QSlider;
+
+namespace armtune::ui {
+
+/// How a control maps its value: linear or logarithmic slider, SI value shown as is or in
+/// degrees.
+enum class SliderScale { Linear, Logarithmic };
+enum class DisplayUnit { Native, Degrees };
+
+/// What one ParameterControl edits. The slider covers the sensible span; the spin box accepts
+/// the whole valid range (the core's hard limits), so typed values beyond the slider pin it.
+struct ParameterSpec {
+    QString name;    ///< objectName, the DesignInput field it edits ("period")
+    QString label;   ///< "Sampling period T"
+    QString unit;    ///< "s"
+    double sliderMin = 0.0, sliderMax = 1.0;
+    double min = 0.0, max = 1.0; ///< valid range of the value (SI)
+    SliderScale scale = SliderScale::Linear;
+    DisplayUnit display = DisplayUnit::Native;
+    bool integer = false;
+    QString help; ///< what it is; the tooltip adds the unit and the range
+};
+
+/// A spin box that shows up to `significant` digits in the shortest form ("0.1", "1e-06") and
+/// accepts scientific notation. It never rounds the value it holds.
+class NumberSpinBox : public QDoubleSpinBox {
+    Q_OBJECT
+public:
+    explicit NumberSpinBox(QWidget* parent = nullptr);
+    QString textFromValue(double value) const override;
+    double valueFromText(const QString& text) const override;
+    QValidator::State validate(QString& text, int& pos) const override;
+    void fixup(QString& text) const override;
+};
+
+/// A slider paired with a spin box and a unit label. The value is held exactly (in SI units):
+/// setValue(0.1) keeps 0.1, and the slider and spin box only show it.
+class ParameterControl : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParameterControl(const ParameterSpec& spec, QWidget* parent = nullptr);
+
+    double value() const { return m_value; }
+    const ParameterSpec& spec() const { return m_spec; }
+    QSlider* slider() const { return m_slider; }
+    NumberSpinBox* spinBox() const { return m_spin; }
+    QLabel* label() const { return m_label; }
+
+    /// Sets the value (clamped to the valid range) and emits valueChanged when it changed.
+    void setValue(double value);
+    /// Sets the value without emitting (used when the whole input is replaced).
+    void setValueSilently(double value);
+
+    /// True while the user holds the slider: a whole drag is one edit (for undo).
+    bool isSliderDown() const;
+
+signals:
+    void valueChanged(double value);
+    void editFinished(); ///< slider released or spin box edited
+
+private:
+    int toSlider(double value) const;
+    double fromSlider(int position) const;
+    double toDisplay(double value) const;
+    double fromDisplay(double shown) const;
+    void show();
+    void updateSecondary();
+
+    ParameterSpec m_spec;
+    double m_value = 0.0;
+    QLabel* m_label = nullptr;
+    QSlider* m_slider = nullptr;
+    NumberSpinBox* m_spin = nullptr;
+    QLabel* m_unit = nullptr;
+    QLabel* m_secondary = nullptr; ///< rad beside degrees
+};
+
+} // namespace armtune::ui

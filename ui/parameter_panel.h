@@ -1,0 +1,48 @@
+#pragma once
+
+#include "design_input.h"
+#include "parameter_control.h"
+
+#include <QMap>
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+
+namespace armtune::ui {
+
+/// The table of slider spans (here, in ui) within the hard limits of core's validation.
+std::vector<ParameterSpec> parameterSpecs();
+
+/// Every DesignInput parameter as a control. Edits are reported as a whole new input.
+class ParameterPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParameterPanel(QWidget* parent = nullptr);
+
+    /// Shows `input` without emitting edited().
+    void setInput(const DesignInput& input);
+    const DesignInput& input() const { return m_input; }
+
+    /// The control of a field ("period", "arm.mass", ...); nullptr if there is none.
+    ParameterControl* control(const QString& name) const { return m_controls.value(name); }
+    QCheckBox* linearizeAtSetpoint() const { return m_atSetpoint; }
+    QCheckBox* limitTorque() const { return m_limitTorque; }
+    QComboBox* holdingTorque() const { return m_holding; }
+
+signals:
+    /// The user changed something; `dragging` is true while a slider is held.
+    void edited(const DesignInput& input, bool dragging);
+
+private:
+    void apply(const QString& field, double value);
+    void refreshEnabled();
+
+    DesignInput m_input;
+    QMap<QString, ParameterControl*> m_controls;
+    QCheckBox* m_atSetpoint = nullptr;
+    QCheckBox* m_limitTorque = nullptr;
+    QComboBox* m_holding = nullptr;
+};
+
+} // namespace armtune::ui

@@ -1,0 +1,95 @@
+#include "pole_plot.h"
+
+#include "colors.h"
+
+#include <qcustomplot.h>
+
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace armtune::ui {
+
+PolePlot::PolePlot(QWidget* parent) : QWidget(parent) {
+    m_plot = new QCustomPlot(this);
+    m_plot->setObjectName("polePlot");
+    m_plot->setMinimumSize(220, 220);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+
+    auto* circle = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+    QVector<QCPCurveData> pts;
+    for (int i = 0; i <= 360; ++i) {
+        const double a = i * M_PI / 180.0;
+        pts.append(QCPCurveData(i, std::cos(a), std::sin(a)));
+    }
+    circle->data()->set(pts, true);
+    circle->setPen(QPen(Qt::gray, 1.0));
+    circle->setName(tr("unit circle"));
+    circle->removeFromLegend();
+
+    auto poles = [this](Controller c, QCPScatterStyle::ScatterShape shape) {
+        QCPGraph* g = m_plot->addGraph();
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setScatterStyle(QCPScatterStyle(shape, controllerColor(c), 11));
+        g->setPen(QPen(controllerColor(c), 2.0));
+        g->setName(controllerName(c));
+        return g;
+    };
+    m_deadbeat = poles(Controller::Deadbeat, QCPScatterStyle::ssCross);
+    m_lqr = poles(Controller::Lqr, QCPScatterStyle::ssCircle);
+    m_plot->xAxis->setLabel(tr("Re z"));
+    m_plot->yAxis->setLabel(tr("Im z"));
+    m_plot->xAxis->setRange(-1.3, 1.3);
+    m_plot->yAxis->setRange(-1.3, 1.3);
+    m_plot->legend->setVisible(true);
+    m_plot->legend->setFont(QFont(font().family(), 8));
+    m_plot->legend->setBrush(QColor(255, 255, 255, 220));
+    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignLeft | Qt::AlignTop);
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    // Equal scales need the final axis-rect size, known only once the layout is done.
+    connect(m_plot, &QCustomPlot::afterLayout, this, &PolePlot::keepAspect);
+    connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
+        m_plot->xAxis->setRange(-1.3, 1.3);
+        keepAspect();
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+    });
+}
+
+void PolePlot::setEvaluation(const Evaluation& e) {
+    auto fill = [](QCPGraph* g, const std::array<std::complex<double>, 2>* poles) {
+        QVector<double> x, y;
+        if (poles) {
+            for (const auto& z : *poles) {
+                x << z.real();
+                y << z.imag();
+            }
+        }
+        g->setData(x, y);
+    };
+    fill(m_deadbeat, e.design.deadbeat.ok() ? &e.design.deadbeat.value->poles : nullptr);
+    fill(m_lqr, e.design.lqr.ok() ? &e.design.lqr.value->poles : nullptr);
+    keepAspect();
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+QVector<QPointF> PolePlot::poles(Controller c) const {
+    const QCPGraph* g = c == Controller::Deadbeat ? m_deadbeat : m_lqr;
+    QVector<QPointF> out;
+    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
+        out << QPointF(it->key, it->value);
+    }
+    return out;
+}
+
+void PolePlot::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    keepAspect();
+}
+
+void PolePlot::keepAspect() {
+    m_plot->yAxis->setScaleRatio(m_plot->xAxis, 1.0);
+}
+
+} // namespace armtune::ui

@@ -1,0 +1,33 @@
+#include "presenter.h"
+
+#include "validation.h"
+
+#include <exception>
+
+namespace armtune::ui {
+
+Presenter::Presenter(QObject* parent) : QObject(parent) {
+    m_evaluation = std::make_shared<const Evaluation>(evaluate(m_input));
+}
+
+void Presenter::setInput(const DesignInput& input) {
+    m_input = input;
+    emit inputChanged(m_input);
+    const std::vector<ValidationIssue> issues = validate(input);
+    if (!issues.empty()) {
+        m_problem = QString::fromStdString(describe(issues));
+        emit rejected(QString::fromStdString(issues.front().field), m_problem);
+        return;
+    }
+    try {
+        m_evaluation = std::make_shared<const Evaluation>(evaluate(input));
+        m_problem.clear();
+    } catch (const std::exception& e) {
+        m_problem = QString::fromUtf8(e.what());
+        emit rejected(QString(), m_problem);
+        return;
+    }
+    emit evaluated(*m_evaluation);
+}
+
+} // namespace armtune::ui

@@ -1,0 +1,74 @@
+#pragma once
+
+#include "evaluation.h"
+
+#include <QWidget>
+
+#include <array>
+#include <optional>
+
+class QCustomPlot;
+class QCPAxisRect;
+class QCPGraph;
+class QCPItemStraightLine;
+class QCPItemText;
+class QCPLegend;
+class QLabel;
+
+namespace armtune::ui {
+
+enum class PlantMode { Linear, Nonlinear, Both };
+enum class Quantity { Angle, Velocity, Torque };
+
+/// Three stacked plots with a shared time axis: theta(t) with the setpoint, omega(t), and u(t)
+/// drawn as zero-order-hold steps, for every response; disturbance markers on each; zoom and
+/// pan with the mouse (double-click resets); hovering shows the values at that time.
+class ResponsePlots : public QWidget {
+    Q_OBJECT
+public:
+    explicit ResponsePlots(QWidget* parent = nullptr);
+
+    void setEvaluation(const Evaluation& evaluation);
+    void setPlantMode(PlantMode mode);
+    PlantMode plantMode() const { return m_mode; }
+    void setControllerVisible(Controller c, bool visible);
+    bool isControllerVisible(Controller c) const { return m_visible[static_cast<int>(c)]; }
+    /// A cursor line at t on every plot (the animation's time); nullopt hides it.
+    void setCursorTime(std::optional<double> t);
+    /// Fits every axis to the visible data (what a double-click does).
+    void resetView();
+
+    QCustomPlot* plot() const { return m_plot; }
+    QCPGraph* graph(Quantity q, Controller c, Plant p) const;
+    QCPAxisRect* axisRect(Quantity q) const { return m_rects[static_cast<int>(q)]; }
+    /// The times of the disturbance markers, in order, and their labels.
+    QVector<double> markerTimes() const;
+    QStringList markerLabels() const;
+    /// The hover read-out (also shown under the plots).
+    QString hoverText() const;
+    /// Shows the read-out for time t on quantity q, as hovering there does.
+    void hoverAt(Quantity q, double t);
+
+private:
+    void buildPlots();
+    void updateVisibility();
+    void updateMarkers();
+    void replot();
+
+    QCustomPlot* m_plot = nullptr;
+    QLabel* m_readout = nullptr;
+    std::array<QCPAxisRect*, 3> m_rects{};
+    QCPLegend* m_legend = nullptr;
+    /// [quantity][controller][plant]
+    std::array<std::array<std::array<QCPGraph*, 2>, 4>, 3> m_graphs{};
+    QCPItemStraightLine* m_setpoint = nullptr;
+    std::array<QCPItemStraightLine*, 3> m_cursor{};
+    std::vector<std::array<QCPItemStraightLine*, 3>> m_markers;
+    std::vector<QCPItemText*> m_markerText;
+    std::optional<Evaluation> m_evaluation;
+    PlantMode m_mode = PlantMode::Nonlinear;
+    std::array<bool, 4> m_visible{true, true, true, false};
+    bool m_userZoomed = false;
+};
+
+} // namespace armtune::ui
