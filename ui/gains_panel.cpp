@@ -59,6 +59,7 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     // Sized once per evaluation (ResizeToContents would re-measure on every cell change).
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_table->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
     m_table->setWordWrap(false);
     m_table->setToolTip(tr("Gains of u = u_ff − K1 θ − K2 ω and the metrics of each response"));
 

@@ -60,7 +60,7 @@ QValidator::State NumberSpinBox::validate(QString& text, int&) const {
 void NumberSpinBox::fixup(QString& text) const { text = textFromValue(value()); }
 
 ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
-    : QWidget(parent), m_spec(spec) {
+    : QWidget(parent), m_spec(spec), m_min(spec.min), m_max(spec.max) {
     setObjectName(spec.name);
     m_label = new QLabel(spec.label, this);
     m_slider = new QSlider(Qt::Horizontal, this);
@@ -119,6 +119,15 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
     setValueSilently(spec.min);
 }
 
+bool ParameterControl::setRange(double min, double max) {
+    m_min = std::max(min, m_spec.min);
+    m_max = std::min(max, m_spec.max);
+    m_spin->setRange(toDisplay(m_min), toDisplay(m_max));
+    const double old = m_value;
+    setValueSilently(m_value);
+    return m_value != old;
+}
+
 bool ParameterControl::isSliderDown() const { return m_slider->isSliderDown(); }
 
 void ParameterControl::setValue(double value) {
@@ -133,7 +142,7 @@ void ParameterControl::setValueSilently(double value) {
     if (!std::isfinite(value)) {
         return;
     }
-    m_value = std::clamp(value, m_spec.min, m_spec.max);
+    m_value = std::clamp(value, m_min, m_max);
     if (m_spec.integer) {
         m_value = std::round(m_value);
     }

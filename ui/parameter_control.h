@@ -57,6 +57,10 @@ public:
     /// Sets the value without emitting (used when the whole input is replaced).
     void setValueSilently(double value);
 
+    /// Narrows (or restores) the valid range, within the spec's; the value is clamped
+    /// silently. Returns true when the value changed.
+    bool setRange(double min, double max);
+
     /// True while the user holds the slider: a whole drag is one edit (for undo).
     bool isSliderDown() const;
 
@@ -73,6 +77,7 @@ private:
     void updateSecondary();
 
     ParameterSpec m_spec;
+    double m_min = 0.0, m_max = 0.0; ///< the current valid range (may be narrower than the spec's)
     double m_value = 0.0;
     QLabel* m_label = nullptr;
     QSlider* m_slider = nullptr;

@@ -9,6 +9,8 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace armtune::ui {
 
 namespace {
@@ -167,6 +169,9 @@ void ParameterPanel::apply(const QString& field, double v) {
     else if (field == "simulation.substeps") in.simulation.substeps = static_cast<int>(v);
     else if (field == "simulation.maxTorque") in.simulation.maxTorque = v;
     else if (field == "simulation.initialAngle") in.simulation.initialAngle = v;
+    if (field == "period" || field == "simulation.duration") {
+        refreshLimits();
+    }
     const ParameterControl* c = m_controls.value(field);
     emit edited(m_input, c && c->isSliderDown());
 }
@@ -196,6 +201,21 @@ void ParameterPanel::setInput(const DesignInput& in) {
         m_holding->setCurrentIndex(in.holdingTorque == HoldingTorque::LinearModel ? 0 : 1);
     }
     refreshEnabled();
+    refreshLimits();
+}
+
+void ParameterPanel::refreshLimits() {
+    ParameterControl* duration = m_controls.value("simulation.duration");
+    ParameterControl* substeps = m_controls.value("simulation.substeps");
+    const double T = m_input.period;
+    // At least one sample, at most kMaxSamples.
+    if (duration->setRange(T, limits::kMaxSamples * T)) {
+        m_input.simulation.duration = duration->value();
+    }
+    const double samples = std::max(1.0, std::round(m_input.simulation.duration / T));
+    if (substeps->setRange(1.0, std::max(1.0, std::floor(limits::kMaxIntegrationSteps / samples)))) {
+        m_input.simulation.substeps = static_cast<int>(substeps->value());
+    }
 }
 
 void ParameterPanel::refreshEnabled() {

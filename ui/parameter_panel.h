@@ -37,6 +37,9 @@ signals:
 private:
     void apply(const QString& field, double value);
     void refreshEnabled();
+    /// Narrows the duration and substep ranges so that samples and integration steps stay
+    /// within core's limits for the current period; clamps values that fall outside.
+    void refreshLimits();
 
     DesignInput m_input;
     QMap<QString, ParameterControl*> m_controls;

@@ -169,8 +169,10 @@ void ResponsePlots::updateMarkers() {
                 m_plot->removeItem(l);
             }
         }
-        for (QCPItemText* t : m_markerText) {
-            m_plot->removeItem(t);
+        for (const auto& texts : m_markerText) {
+            for (QCPItemText* t : texts) {
+                m_plot->removeItem(t);
+            }
         }
         m_markers.clear();
         m_markerText.clear();
@@ -186,16 +188,21 @@ void ResponsePlots::updateMarkers() {
                 lines[static_cast<std::size_t>(q)] = l;
             }
             m_markers.push_back(lines);
-            auto* text = new QCPItemText(m_plot);
-            text->setClipAxisRect(m_rects[0]);
-            text->position->setAxisRect(m_rects[0]);
-            text->position->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
-            text->position->setTypeX(QCPItemPosition::ptPlotCoords);
-            text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-            text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-            text->setColor(QColor(150, 0, 150));
-            text->setPadding(QMargins(3, 1, 3, 1));
-            m_markerText.push_back(text);
+            std::array<QCPItemText*, 3> texts{};
+            for (int q = 0; q < 3; ++q) {
+                QCPAxisRect* rect = m_rects[q];
+                auto* text = new QCPItemText(m_plot);
+                text->setClipAxisRect(rect);
+                text->position->setAxisRect(rect);
+                text->position->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                text->position->setTypeX(QCPItemPosition::ptPlotCoords);
+                text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+                text->setColor(QColor(150, 0, 150));
+                text->setPadding(QMargins(3, 1, 3, 1));
+                texts[static_cast<std::size_t>(q)] = text;
+            }
+            m_markerText.push_back(texts);
         }
     }
     if (!m_evaluation) {
@@ -217,9 +224,11 @@ void ResponsePlots::updateMarkers() {
         const QString size = d.unit == DisturbanceUnit::FractionOfSetpoint
                                  ? QStringLiteral("%1%2 %").arg(d.size >= 0 ? "+" : "−").arg(formatValue(std::abs(d.size) * 100, 4))
                                  : QStringLiteral("%1%2 rad").arg(d.size >= 0 ? "+" : "−").arg(formatValue(std::abs(d.size), 4));
-        m_markerText[i]->setText(size);
-        m_markerText[i]->position->setCoords(t, 0.02);
-        m_markerText[i]->setVisible(reached);
+        for (QCPItemText* text : m_markerText[i]) {
+            text->setText(size);
+            text->position->setCoords(t, 0.02);
+            text->setVisible(reached);
+        }
     }
 }
 
@@ -235,9 +244,9 @@ QVector<double> ResponsePlots::markerTimes() const {
 
 QStringList ResponsePlots::markerLabels() const {
     QStringList labels;
-    for (QCPItemText* t : m_markerText) {
-        if (t->visible()) {
-            labels.push_back(t->text());
+    for (const auto& texts : m_markerText) {
+        if (texts[0]->visible()) {
+            labels.push_back(texts[0]->text());
         }
     }
     return labels;

@@ -64,7 +64,7 @@ private:
     QCPItemStraightLine* m_setpoint = nullptr;
     std::array<QCPItemStraightLine*, 3> m_cursor{};
     std::vector<std::array<QCPItemStraightLine*, 3>> m_markers;
-    std::vector<QCPItemText*> m_markerText;
+    std::vector<std::array<QCPItemText*, 3>> m_markerText; ///< a label on every plot
     std::optional<Evaluation> m_evaluation;
     PlantMode m_mode = PlantMode::Nonlinear;
     std::array<bool, 4> m_visible{true, true, true, false};

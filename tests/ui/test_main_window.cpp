@@ -13,6 +13,7 @@
 #include "pole_plot.h"
 #include "presenter.h"
 #include "response_plots.h"
+#include "validation.h"
 
 #include <qcustomplot.h>
 
@@ -175,16 +176,33 @@ void TestMainWindow::disturbanceMarkers() {
 }
 
 void TestMainWindow::invalidInputKeepsLastGood() {
+    {
+        // The controls keep cross-field limits too: the duration cannot go below one period,
+        // shortening the period caps the duration at 1e6 samples, and the substeps at 2e7
+        // integration steps (the panel alone: nothing is simulated).
+        ParameterPanel panel;
+        ParameterControl* duration = panel.control("simulation.duration");
+        duration->setValue(0.01);
+        ARMTUNE_COMPARE_ABS(panel.input().simulation.duration, 0.1, 0.0);
+        duration->setValue(1e4);
+        panel.control("period")->setValue(1e-4);
+        ARMTUNE_COMPARE_REL(panel.input().simulation.duration, 100.0, 1e-12);
+        panel.control("simulation.substeps")->setValue(1000);
+        QCOMPARE(panel.input().simulation.substeps, 20);
+        QVERIFY(validate(panel.input()).empty());
+    }
     MainWindow w;
+    // What core still rejects is a message, and the last good evaluation stays.
     QSignalSpy rejected(w.presenter(), &Presenter::rejected);
-    // A duration shorter than half a period gives no sample: core refuses it.
-    w.parameters()->control("simulation.duration")->setValue(0.01);
+    DesignInput bad = presetInput(Preset::Paper);
+    bad.simulation.duration = 0.01;
+    w.presenter()->setInput(bad);
     QCOMPARE(rejected.count(), 1);
     QVERIFY(w.statusText().contains("simulation.duration"));
     QVERIFY(w.statusText().contains("Showing the last valid design"));
     QCOMPARE(w.presenter()->evaluation().input, presetInput(Preset::Paper));
     QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
-    w.parameters()->control("simulation.duration")->setValue(5.0);
+    w.presenter()->setInput(presetInput(Preset::Paper));
     QVERIFY(!w.statusText().contains("Not applied"));
 }
 
