@@ -7,6 +7,7 @@
 #include "number_format.h"
 #include "report.h"
 #include "simulation.h"
+#include "sweep.h"
 #include "validation.h"
 
 #include <charconv>
@@ -35,11 +36,19 @@ Usage:
   armtune-cli simulate [design options] [--plant linear|nonlinear]
                        [--controller none|deadbeat|lqr|lqr-finite]
                        [--format csv|json|markdown|latex] [--output FILE]
+  armtune-cli sweep    [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
+                       [--threads N] [--format csv|json] [--output FILE]
+  armtune-cli plot     [design options] --output FILE.png|FILE.pdf|FILE.svg
+                       [--figure responses|paper] [--plant linear|nonlinear|both]
+                       [--width PX] [--height PX] [--scale S]
   armtune-cli --help | --version
 
 design prints the linear and sampled models, the deadbeat and LQR designs with their
 diagnostics, the metrics of every response and, for the paper's example, the printed numbers
-beside the computed ones. simulate prints the time series t, theta, omega, u at the samples.
+beside the computed ones (--format header: a C/C++ header with the gains as constants).
+simulate prints the time series t, theta, omega, u at the samples. sweep prints both
+controllers' gains over a grid of operating points (and periods), on all cores. plot draws
+the responses, or the paper's Fig. 3/4 layout, headless (no display needed).
 
 Design options (applied in this order: preset or file, then each flag; SI units, angles in rad):
   --preset paper|paper-theta0-zero   start from a preset (default: paper)
@@ -50,8 +59,10 @@ Design options (applied in this order: preset or file, then each flag; SI units,
   --duration S  --substeps N  --umax NM|off
   --initial-angle RAD  --initial-velocity RAD/S
   --holding linear-model|real-arm    feed-forward torque (default linear-model)
-  --disturbance TIME:SIZE            add an output jump; SIZE as 10% (of the setpoint) or
-                                     0.05rad; repeatable; the first one replaces the defaults
+  --disturbance TIME:SIZE            add an event; SIZE as 10% (of the setpoint) or 0.05rad for
+                                     an output jump, 0.05Nm for a torque step, 0.05Nm/0.3 for
+                                     a 0.3 s torque pulse; repeatable; the first one replaces
+                                     the defaults
   --no-disturbances                  remove all disturbances
 
 Output options:
@@ -108,8 +119,22 @@ Disturbance parseDisturbance(const std::string& flag, const std::string& text) {
     } else if (size.size() > 3 && size.compare(size.size() - 3, 3, "rad") == 0) {
         d.unit = DisturbanceUnit::Radians;
         d.size = parseNumber(flag + " size", size.substr(0, size.size() - 3));
+    } else if (const auto nm = size.find("Nm"); nm != std::string::npos && nm > 0) {
+        // 0.05Nm: a torque step; 0.05Nm/0.3: a torque pulse of 0.3 s.
+        d.unit = DisturbanceUnit::NewtonMetres;
+        d.size = parseNumber(flag + " size", size.substr(0, nm));
+        const std::string rest = size.substr(nm + 2);
+        if (rest.empty()) {
+            d.kind = DisturbanceKind::TorqueStep;
+        } else if (rest[0] == '/') {
+            d.kind = DisturbanceKind::TorquePulse;
+            d.width = parseNumber(flag + " width", rest.substr(1));
+        } else {
+            throw UsageError(flag + ": '" + text + "' must be TIME:SIZENm or TIME:SIZENm/WIDTH");
+        }
     } else {
-        throw UsageError(flag + ": size '" + size + "' needs a unit: % (of the setpoint) or rad");
+        throw UsageError(flag + ": size '" + size +
+                         "' needs a unit: % (of the setpoint), rad, or Nm for a torque");
     }
     return d;
 }
@@ -147,6 +172,11 @@ std::string flagForField(const std::string& field) {
 struct Options {
     std::string command;
     DesignInput input;
+    // sweep
+    std::optional<GridSpec> theta0Grid, periodGrid;
+    unsigned threads = 0;
+    // plot
+    PlotOptions plot;
     ReportFormat format = ReportFormat::Markdown;
     bool formatGiven = false;
     Plant plant = Plant::Linear;
@@ -161,10 +191,14 @@ Options parse(const std::vector<std::string>& args) {
         throw UsageError("missing command: design or simulate (see --help)");
     }
     o.command = args[0];
-    if (o.command != "design" && o.command != "simulate") {
-        throw UsageError("unknown command '" + o.command + "' (valid: design, simulate)");
+    if (o.command != "design" && o.command != "simulate" && o.command != "sweep" &&
+        o.command != "plot") {
+        throw UsageError("unknown command '" + o.command +
+                         "' (valid: design, simulate, sweep, plot)");
     }
     const bool simulate = o.command == "simulate";
+    const bool sweep = o.command == "sweep";
+    const bool plot = o.command == "plot";
 
     // Split into (flag, value) pairs; --flag=value and --flag value are both accepted.
     std::vector<std::pair<std::string, std::string>> flags;
@@ -292,7 +326,7 @@ Options parse(const std::vector<std::string>& args) {
                  o.formatGiven = true;
              } catch (const std::invalid_argument&) {
                  throw UsageError(f + ": unknown format '" + v +
-                                  "' (valid: json, csv, markdown, latex)");
+                                  "' (valid: json, csv, markdown, latex, header)");
              }
          }},
         {"--output", [&o](const std::string&, const std::string& v) { o.output = v; }},
@@ -300,6 +334,53 @@ Options parse(const std::vector<std::string>& args) {
     };
     for (const auto& [flag, value] : flags) {
         if (flag == "--preset" || flag == "--design") {
+            continue;
+        }
+        if (sweep && (flag == "--theta0" || flag == "--period")) {
+            try {
+                (flag == "--theta0" ? o.theta0Grid : o.periodGrid) = parseGrid(value);
+            } catch (const std::invalid_argument&) {
+                throw UsageError(flag + ": '" + value + "' must be FROM:TO:COUNT (COUNT >= 1)");
+            }
+            continue;
+        }
+        if (sweep && flag == "--threads") {
+            const int t = parseInteger(flag, value);
+            if (t < 0 || t > 1024) {
+                throw UsageError(flag + ": must be in [0, 1024] (0: all cores)");
+            }
+            o.threads = static_cast<unsigned>(t);
+            continue;
+        }
+        if (plot && flag == "--figure") {
+            if (value != "responses" && value != "paper") {
+                throw UsageError(flag + ": unknown figure '" + value + "' (valid: responses, paper)");
+            }
+            o.plot.paper = value == "paper";
+            continue;
+        }
+        if (plot && flag == "--plant") {
+            if (value != "linear" && value != "nonlinear" && value != "both") {
+                throw UsageError(flag + ": unknown plant '" + value +
+                                 "' (valid: linear, nonlinear, both)");
+            }
+            o.plot.plant = value;
+            continue;
+        }
+        if (plot && (flag == "--width" || flag == "--height")) {
+            const int px = parseInteger(flag, value);
+            if (px < 100 || px > 10000) {
+                throw UsageError(flag + ": must be in [100, 10000] pixels (got " + value + ")");
+            }
+            (flag == "--width" ? o.plot.width : o.plot.height) = px;
+            continue;
+        }
+        if (plot && flag == "--scale") {
+            const double sc = parseNumber(flag, value);
+            if (!(sc >= 0.25 && sc <= 8)) {
+                throw UsageError(flag + ": must be in [0.25, 8] (got " + value + ")");
+            }
+            o.plot.scale = sc;
             continue;
         }
         if (simulate && flag == "--plant") {
@@ -326,8 +407,20 @@ Options parse(const std::vector<std::string>& args) {
         }
         it->second(flag, value);
     }
-    if (simulate && !o.formatGiven) {
+    if ((simulate || sweep) && !o.formatGiven) {
         o.format = ReportFormat::Csv;
+    }
+    if (o.format == ReportFormat::Header && o.command != "design") {
+        throw UsageError("--format: header is a format of design only");
+    }
+    if (sweep && o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
+        throw UsageError("--format: a sweep is written as csv or json");
+    }
+    if (sweep && !o.theta0Grid) {
+        throw UsageError("--theta0: sweep needs --theta0 FROM:TO:COUNT");
+    }
+    if (plot && !o.output) {
+        throw UsageError("--output: plot needs --output FILE.png, FILE.pdf or FILE.svg");
     }
     const std::vector<ValidationIssue> issues = validate(in);
     if (!issues.empty()) {
@@ -390,6 +483,27 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         if (o.command == "design") {
             emit(o, designReport(evaluate(o.input), o.format), out);
+            return kExitOk;
+        }
+        if (o.command == "sweep") {
+            const GridSpec period = o.periodGrid.value_or(GridSpec{o.input.period, o.input.period, 1});
+            std::vector<GainRow> rows;
+            try {
+                rows = sweepGains(o.input, *o.theta0Grid, period, o.threads);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("sweep: ") + e.what());
+            }
+            emit(o, sweepReport(rows, o.format), out);
+            return kExitOk;
+        }
+        if (o.command == "plot") {
+            std::string bytes;
+            try {
+                bytes = renderFigureForCli(o.input, o.plot, *o.output);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("--output: ") + e.what());
+            }
+            emit(o, bytes, out);
             return kExitOk;
         }
         SimulationResult result;

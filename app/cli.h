@@ -1,5 +1,7 @@
 #pragma once
 
+#include "design_input.h"
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -10,6 +12,19 @@ namespace armtune::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1; ///< an unexpected internal failure
 inline constexpr int kExitBadInput = 2; ///< bad flags, values, files, or a failed write
+
+/// What `plot` draws.
+struct PlotOptions {
+    bool paper = false;  ///< the paper's Fig. 3/4 layout instead of the stacked responses
+    std::string plant;   ///< "linear", "nonlinear", "both"; empty: the figure's default
+    int width = 1200, height = 900;
+    double scale = 1.0;
+};
+
+/// Renders the figure for `output`'s extension (cli_plot.cpp). Needs a QApplication, which
+/// main() creates for `plot` only. Throws std::invalid_argument for a bad extension.
+std::string renderFigureForCli(const DesignInput& input, const PlotOptions& options,
+                               const std::string& output);
 
 /// Runs armtune-cli with `args` (without the program name), writing results to `out` and
 /// messages to `err`. Never throws.

@@ -15,9 +15,12 @@ add_library(armtune_core STATIC
     paper_reference.cpp paper_reference.h
     report.cpp report.h
     simulation.cpp simulation.h
+    sweep.cpp sweep.h
     validation.cpp validation.h
 )
 target_include_directories(armtune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(armtune_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(armtune_core PUBLIC Eigen3::Eigen Threads::Threads
+                                   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(armtune_core PUBLIC ARMTUNE_VERSION="${PROJECT_VERSION}")
 set_target_properties(armtune_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)

@@ -22,7 +22,26 @@ const char* holdingName(HoldingTorque h) {
     return h == HoldingTorque::LinearModel ? "linear-model" : "real-arm";
 }
 const char* unitName(DisturbanceUnit u) {
-    return u == DisturbanceUnit::FractionOfSetpoint ? "fraction" : "rad";
+    switch (u) {
+    case DisturbanceUnit::FractionOfSetpoint:
+        return "fraction";
+    case DisturbanceUnit::Radians:
+        return "rad";
+    case DisturbanceUnit::NewtonMetres:
+        return "N m";
+    }
+    return "fraction";
+}
+const char* kindName(DisturbanceKind k) {
+    switch (k) {
+    case DisturbanceKind::OutputJump:
+        return "output";
+    case DisturbanceKind::TorqueStep:
+        return "torque-step";
+    case DisturbanceKind::TorquePulse:
+        return "torque-pulse";
+    }
+    return "output";
 }
 
 [[noreturn]] void bad(const std::string& field, const std::string& what) {
@@ -256,8 +275,14 @@ std::string designToJson(const DesignInput& in) {
                        {"initialVelocity", s.initialVelocity}};
     j["disturbances"] = nlohmann::ordered_json::array();
     for (const Disturbance& d : in.disturbances) {
-        j["disturbances"].push_back(
-            {{"time", d.time}, {"size", d.size}, {"unit", unitName(d.unit)}});
+        nlohmann::ordered_json e = {{"kind", kindName(d.kind)},
+                                    {"time", d.time},
+                                    {"size", d.size},
+                                    {"unit", unitName(d.unit)}};
+        if (d.kind == DisturbanceKind::TorquePulse) {
+            e["width"] = d.width;
+        }
+        j["disturbances"].push_back(e);
     }
     return j.dump(2) + "\n";
 }
@@ -338,11 +363,20 @@ DesignInput designFromJson(const std::string& text) {
         for (std::size_t i = 0; i < list->size(); ++i) {
             ObjectReader r((*list)[i], "disturbances[" + std::to_string(i) + "]");
             Disturbance d;
+            r.choice("kind", d.kind,
+                     {{"output", DisturbanceKind::OutputJump},
+                      {"torque-step", DisturbanceKind::TorqueStep},
+                      {"torque-pulse", DisturbanceKind::TorquePulse}});
+            if (d.isTorque()) {
+                d.unit = DisturbanceUnit::NewtonMetres; // the default for a torque
+            }
             r.number("time", d.time);
             r.number("size", d.size);
             r.choice("unit", d.unit,
                      {{"fraction", DisturbanceUnit::FractionOfSetpoint},
-                      {"rad", DisturbanceUnit::Radians}});
+                      {"rad", DisturbanceUnit::Radians},
+                      {"N m", DisturbanceUnit::NewtonMetres}});
+            r.number("width", d.width);
             r.refuseUnknown();
             in.disturbances.push_back(d);
         }

@@ -38,21 +38,35 @@ enum class HoldingTorque {
     RealArm,     ///< u_ss = (1/2) m g l sin(theta_r): holds theta_r on the nonlinear arm.
 };
 
-/// How the size of an output disturbance is given.
+/// How the size of a disturbance is given.
 enum class DisturbanceUnit {
-    FractionOfSetpoint, ///< the jump is size * theta_r (0.1 = "+10 %", as in the paper).
-    Radians,            ///< the jump is size rad.
+    FractionOfSetpoint, ///< output jumps: size * theta_r (0.1 = "+10 %", as in the paper).
+    Radians,            ///< output jumps: size rad.
+    NewtonMetres,       ///< torque disturbances: size N m.
 };
 
-/// A sudden change of the output (the arm angle) at a given time, as in the paper's Fig. 4.
-/// It is applied at the first sampling instant t_k >= time, before the controller measures.
+/// What a disturbance does.
+enum class DisturbanceKind {
+    OutputJump,  ///< a sudden change of the angle, as in the paper's Fig. 4.
+    TorqueStep,  ///< a torque added at the joint from `time` on (beyond the paper).
+    TorquePulse, ///< a torque added for `width` seconds from `time` (beyond the paper).
+};
+
+/// An event during the simulation. Events act on the sampling grid: an output jump at the
+/// first sampling instant t_k >= time, before the controller measures; a torque over every
+/// sampling interval [t_k, t_k+1) with time <= t_k (< time + width for a pulse). The torque
+/// adds to the controller's at the plant; the controller does not know it.
 struct Disturbance {
     double time = 0.0; ///< s, >= 0; an event after the simulated duration is not reached.
-    double size = 0.1; ///< fraction of the setpoint or rad, see unit.
+    double size = 0.1; ///< in `unit`.
     DisturbanceUnit unit = DisturbanceUnit::FractionOfSetpoint;
+    DisturbanceKind kind = DisturbanceKind::OutputJump;
+    double width = 0.5; ///< s, the length of a torque pulse (> 0); unused otherwise.
 
+    bool isTorque() const { return kind != DisturbanceKind::OutputJump; }
     bool operator==(const Disturbance& o) const {
-        return time == o.time && size == o.size && unit == o.unit;
+        return time == o.time && size == o.size && unit == o.unit && kind == o.kind &&
+               width == o.width;
     }
     bool operator!=(const Disturbance& o) const { return !(*this == o); }
 };
@@ -117,7 +131,7 @@ DesignInput presetInput(Preset preset);
 /// Parses "paper" or "paper-theta0-zero"; throws std::invalid_argument naming the value.
 Preset parsePreset(const std::string& name);
 
-/// The disturbance jump in rad for a given setpoint.
+/// The output jump in rad for a given setpoint (OutputJump events).
 inline double disturbanceRadians(const Disturbance& d, double setpoint) {
     return d.unit == DisturbanceUnit::FractionOfSetpoint ? d.size * setpoint : d.size;
 }

@@ -82,17 +82,34 @@ SimulationResult simulate(const DesignInput& in, const Design& design, Plant pla
     const int substeps = in.simulation.substeps;
     const double h = T / substeps;
 
-    // Disturbance jumps by sample index.
+    // Output jumps and disturbance torques by sample index (the sampling grid, see
+    // Disturbance).
     std::vector<double> jump(n + 1, 0.0);
+    std::vector<double> torque;
     SimulationResult res;
     res.plant = plant;
     res.controller = controller;
+    auto firstSampleAtOrAfter = [T](double t) {
+        return static_cast<std::size_t>(std::max(0.0, std::ceil(t / T - 1e-9)));
+    };
     for (const Disturbance& d : in.disturbances) {
-        const auto k = static_cast<std::size_t>(
-            std::max(0.0, std::ceil(d.time / T - 1e-9)));
+        const std::size_t k = firstSampleAtOrAfter(d.time);
         res.disturbanceSamples.push_back(k);
-        if (k <= n) {
+        if (k > n) {
+            continue;
+        }
+        if (!d.isTorque()) {
             jump[k] += disturbanceRadians(d, in.setpoint);
+            continue;
+        }
+        if (torque.empty()) {
+            torque.assign(n + 1, 0.0);
+        }
+        const std::size_t end = d.kind == DisturbanceKind::TorqueStep
+                                    ? n + 1
+                                    : std::min(n + 1, firstSampleAtOrAfter(d.time + d.width));
+        for (std::size_t j = k; j < std::max(end, k + 1); ++j) {
+            torque[j] += d.size;
         }
     }
 
@@ -100,7 +117,7 @@ SimulationResult simulate(const DesignInput& in, const Design& design, Plant pla
     res.angle.reserve(n + 1);
     res.velocity.reserve(n + 1);
     res.torque.reserve(n + 1);
-    if (plant == Plant::Nonlinear) {
+    {
         const std::size_t fine = n * static_cast<std::size_t>(substeps) + 1 + in.disturbances.size();
         res.fineTime.reserve(fine);
         res.fineAngle.reserve(fine);
@@ -110,6 +127,9 @@ SimulationResult simulate(const DesignInput& in, const Design& design, Plant pla
     const LinearModel& lm = design.model;
     const Eigen::Matrix2d& G = design.discrete.G;
     const Eigen::Vector2d& H = design.discrete.H;
+    // The linear model between samples: exact ZOH over one substep.
+    const DiscreteModel sub = plant == Plant::Linear && substeps > 1 ? discretize(lm, h)
+                                                                      : DiscreteModel{};
     const bool clip = in.simulation.limitTorque;
     const double umax = in.simulation.maxTorque;
 
@@ -126,9 +146,9 @@ SimulationResult simulate(const DesignInput& in, const Design& design, Plant pla
         res.angle.push_back(theta);
         res.velocity.push_back(omega);
         res.torque.push_back(u);
-        // The fine trace has the pre-jump state from the last RK4 step; a repeated time
-        // shows a disturbance as a vertical jump.
-        if (plant == Plant::Nonlinear && (k == 0 || jump[k] != 0.0)) {
+        // The fine trace has the pre-jump state from the last substep; a repeated time shows
+        // a disturbance as a vertical jump.
+        if (k == 0 || jump[k] != 0.0) {
             res.fineTime.push_back(t);
             res.fineAngle.push_back(theta);
             res.fineVelocity.push_back(omega);
@@ -144,14 +164,27 @@ SimulationResult simulate(const DesignInput& in, const Design& design, Plant pla
         if (k == n) {
             break;
         }
+        const double applied = torque.empty() ? u : u + torque[k]; // what the joint feels
         if (plant == Plant::Linear) {
             const Eigen::Vector2d x(theta - lm.theta0, omega);
-            const Eigen::Vector2d next = G * x + H * (u - lm.u0);
+            const double v = applied - lm.u0;
+            Eigen::Vector2d between = x;
+            for (int s = 1; s < substeps; ++s) {
+                between = sub.G * between + sub.H * v;
+                res.fineTime.push_back(t + s * h);
+                res.fineAngle.push_back(between(0) + lm.theta0);
+                res.fineVelocity.push_back(between(1));
+            }
+            // The samples themselves come from the full-period model, exactly.
+            const Eigen::Vector2d next = G * x + H * v;
             theta = next(0) + lm.theta0;
             omega = next(1);
+            res.fineTime.push_back(static_cast<double>(k + 1) * T);
+            res.fineAngle.push_back(theta);
+            res.fineVelocity.push_back(omega);
         } else {
             auto accel = [&](double th, double om) {
-                return armAcceleration(in.arm, th, om, u);
+                return armAcceleration(in.arm, th, om, applied);
             };
             for (int s = 0; s < substeps; ++s) {
                 const double k1t = omega, k1w = accel(theta, omega);

@@ -44,7 +44,9 @@ struct SimulationResult {
     std::vector<double> angle;    ///< theta(t_k) in rad
     std::vector<double> velocity; ///< omega(t_k) in rad/s
     std::vector<double> torque;   ///< u(k) in N m
-    /// Nonlinear plant only: every RK4 step, with a repeated time where a disturbance jumps.
+    /// The motion between samples, at every substep (SimulationOptions::substeps a sample):
+    /// the RK4 steps of the nonlinear arm, the exact ZOH solution of the linear model. A time
+    /// repeats where an output jump happens (before and after).
     std::vector<double> fineTime, fineAngle, fineVelocity;
     /// Sample index at which each DesignInput::disturbances entry was applied (same order).
     std::vector<std::size_t> disturbanceSamples;

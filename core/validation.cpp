@@ -76,10 +76,21 @@ std::vector<ValidationIssue> validate(const DesignInput& in) {
             const Disturbance& d = in.disturbances[i];
             const std::string prefix = "disturbances[" + std::to_string(i) + "].";
             check(prefix + "time", limits::kDisturbanceTime, d.time);
+            if (d.isTorque() != (d.unit == DisturbanceUnit::NewtonMetres)) {
+                issues.push_back({prefix + "unit", d.isTorque()
+                                                       ? "a torque disturbance is given in N m"
+                                                       : "an output jump is given as a fraction "
+                                                         "of the setpoint or in rad"});
+                continue;
+            }
             check(prefix + "size",
                   d.unit == DisturbanceUnit::FractionOfSetpoint ? limits::kDisturbanceFraction
-                                                                : limits::kDisturbanceRadians,
+                  : d.unit == DisturbanceUnit::Radians          ? limits::kDisturbanceRadians
+                                                                : limits::kDisturbanceTorque,
                   d.size);
+            if (d.kind == DisturbanceKind::TorquePulse) {
+                check(prefix + "width", limits::kPulseWidth, d.width);
+            }
         }
     }
     return issues;

@@ -39,6 +39,8 @@ inline constexpr FieldRange kDisturbanceTime{0.0, 1e4, "s"};
 inline constexpr FieldRange kInitialVelocity{-1e3, 1e3, "rad/s"};
 inline constexpr FieldRange kDisturbanceFraction{-10.0, 10.0, "(fraction of the setpoint)"};
 inline constexpr FieldRange kDisturbanceRadians{-6.283185307179586, 6.283185307179586, "rad"};
+inline constexpr FieldRange kDisturbanceTorque{-1e6, 1e6, "N m"};
+inline constexpr FieldRange kPulseWidth{1e-6, 1e4, "s"};
 inline constexpr double kMaxSamples = 1e6;            ///< duration / period
 inline constexpr double kMaxIntegrationSteps = 2e7;   ///< samples * substeps
 inline constexpr std::size_t kMaxDisturbances = 1000;

@@ -2,6 +2,7 @@
 add_library(armtune_ui STATIC
     arm_view.cpp arm_view.h
     colors.h
+    figure_export.cpp figure_export.h
     format.cpp format.h
     gains_panel.cpp gains_panel.h
     main_window.cpp main_window.h
@@ -13,5 +14,5 @@ add_library(armtune_ui STATIC
     response_plots.cpp response_plots.h
 )
 target_include_directories(armtune_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(armtune_ui PUBLIC armtune_core Qt6::Widgets Qt6::PrintSupport
+target_link_libraries(armtune_ui PUBLIC armtune_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                         QCustomPlotQt6::QCustomPlotQt6)

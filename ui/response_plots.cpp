@@ -137,7 +137,7 @@ void ResponsePlots::setEvaluation(const Evaluation& e) {
                 continue;
             }
             const SimulationResult& s = *r.result.value;
-            if (p == Plant::Nonlinear && !s.fineTime.empty()) {
+            if (!s.fineTime.empty()) {
                 const QVector<double> t = toVector(s.fineTime);
                 gs[0]->setData(t, toVector(s.fineAngle), true);
                 gs[1]->setData(t, toVector(s.fineVelocity), true);

@@ -19,6 +19,7 @@ class TestSimulation : public QObject {
 private slots:
     void sampleGridAndSizes();
     void uncontrolledOscillatesWithoutDecay();
+    void linearFineTraceIsExact();
     void disturbancesAtConfiguredInstants();
     void nonlinearMatchesLinearForSmallMotion();
     void nonlinearRk4Converges();
@@ -63,6 +64,25 @@ void TestSimulation::uncontrolledOscillatesWithoutDecay() {
         ARMTUNE_COMPARE_ABS(r.angle[k], 0.5 * (1.0 - std::cos(w * r.time[k])), 1e-12);
         ARMTUNE_COMPARE_ABS(r.velocity[k], 0.5 * w * std::sin(w * r.time[k]), 1e-11);
         ARMTUNE_COMPARE_ABS(r.torque[k], d.holdingTorque, 0.0);
+    }
+}
+
+void TestSimulation::linearFineTraceIsExact() {
+    // Between samples the linear model's trace is the exact ZOH solution: for the uncontrolled
+    // arm from rest, theta(t) = theta_r (1 - cos(w t)) at every substep too.
+    DesignInput in = presetInput(Preset::Paper);
+    in.disturbances.clear();
+    in.simulation.duration = 3.0;
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Linear, Controller::None);
+    QCOMPARE(r.fineTime.size(), std::size_t(30 * 10 + 1));
+    const double w = std::sqrt(d.model.C1);
+    for (std::size_t i = 0; i < r.fineTime.size(); ++i) {
+        ARMTUNE_COMPARE_ABS(r.fineAngle[i], 0.5 * (1.0 - std::cos(w * r.fineTime[i])), 1e-12);
+    }
+    // The samples in the fine trace are the samples.
+    for (std::size_t k = 0; k < r.time.size(); ++k) {
+        ARMTUNE_COMPARE_ABS(r.fineAngle[k * 10], r.angle[k], 0.0);
     }
 }
 

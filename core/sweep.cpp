@@ -1,0 +1,191 @@
+#include "sweep.h"
+
+#include "deadbeat.h"
+#include "lqr.h"
+#include "number_format.h"
+#include "validation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace armtune {
+
+GridSpec parseGrid(const std::string& text) {
+    auto bad = [&text]() {
+        return std::invalid_argument("parseGrid: '" + text +
+                                     "' must be FROM:TO:COUNT with numbers and COUNT >= 1");
+    };
+    const auto a = text.find(':');
+    const auto b = a == std::string::npos ? a : text.find(':', a + 1);
+    if (b == std::string::npos) {
+        throw bad();
+    }
+    auto number = [&](const std::string& part, double& out) {
+        const char* begin = part.data();
+        const char* end = begin + part.size();
+        const auto r = std::from_chars(begin, end, out);
+        if (part.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(out)) {
+            throw bad();
+        }
+    };
+    GridSpec g;
+    number(text.substr(0, a), g.from);
+    number(text.substr(a + 1, b - a - 1), g.to);
+    double count = 0;
+    number(text.substr(b + 1), count);
+    if (count < 1 || count != std::floor(count) || count > kMaxSweepPoints) {
+        throw bad();
+    }
+    g.count = static_cast<int>(count);
+    return g;
+}
+
+GainRow designGains(const DesignInput& in) {
+    GainRow row;
+    row.theta0 = in.operatingPoint();
+    row.period = in.period;
+    const LinearModel model = linearize(in.arm, row.theta0);
+    const DiscreteModel d = discretize(model, in.period);
+    row.C1 = model.C1;
+    row.holdingTorque = holdingTorque(in.arm, model, in.setpoint, in.holdingTorque);
+    try {
+        const DeadbeatDesign db = designDeadbeat(model, d, in.setpoint, row.holdingTorque);
+        row.deadbeatOk = true;
+        row.deadbeatK = db.K;
+        row.deadbeatFeedForward = db.feedForward;
+    } catch (const std::exception& e) {
+        row.deadbeatError = e.what();
+    }
+    try {
+        const LqrDesign l = designLqr(d, in.q1, in.q2, in.r, in.setpoint, row.holdingTorque);
+        row.lqrOk = true;
+        row.lqrK = l.K;
+        row.lqrFeedForward = l.feedForward;
+        row.lqrResidual = l.residual;
+    } catch (const std::exception& e) {
+        row.lqrError = e.what();
+    }
+    return row;
+}
+
+std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
+                                const GridSpec& period, unsigned threads) {
+    if (theta0.count < 1 || period.count < 1) {
+        throw std::invalid_argument("sweepGains: every grid needs at least one point");
+    }
+    const double points = static_cast<double>(theta0.count) * period.count;
+    if (points > kMaxSweepPoints) {
+        throw std::invalid_argument("sweepGains: " + formatNumber(points) +
+                                    " grid points; at most " + formatNumber(kMaxSweepPoints));
+    }
+    for (double x : {theta0.from, theta0.to}) {
+        if (!limits::kAngle.contains(x)) {
+            throw std::invalid_argument("sweepGains: theta0 " + rangeMessage(limits::kAngle, x));
+        }
+    }
+    for (double x : {period.from, period.to}) {
+        if (!limits::kPeriod.contains(x)) {
+            throw std::invalid_argument("sweepGains: period " + rangeMessage(limits::kPeriod, x));
+        }
+    }
+    DesignInput probe = base;
+    probe.linearization = Linearization::AtTheta0;
+    const std::vector<ValidationIssue> issues = validate(probe);
+    if (!issues.empty()) {
+        throw std::invalid_argument("sweepGains: " + describe(issues));
+    }
+
+    const auto total = static_cast<std::size_t>(points);
+    std::vector<GainRow> rows(total);
+    if (threads == 0) {
+        threads = std::max(1u, std::thread::hardware_concurrency());
+    }
+    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, total / 64)));
+    auto work = [&](std::size_t begin, std::size_t end) {
+        DesignInput in = probe;
+        for (std::size_t i = begin; i < end; ++i) {
+            in.theta0 = theta0.at(static_cast<int>(i % static_cast<std::size_t>(theta0.count)));
+            in.period = period.at(static_cast<int>(i / static_cast<std::size_t>(theta0.count)));
+            rows[i] = designGains(in);
+        }
+    };
+    std::vector<std::thread> pool;
+    const std::size_t chunk = (total + threads - 1) / threads;
+    for (unsigned t = 1; t < threads; ++t) {
+        const std::size_t begin = std::min(total, t * chunk);
+        pool.emplace_back(work, begin, std::min(total, begin + chunk));
+    }
+    work(0, std::min(total, chunk));
+    for (std::thread& t : pool) {
+        t.join();
+    }
+    return rows;
+}
+
+std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format) {
+    if (format == ReportFormat::Json) {
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (const GainRow& r : rows) {
+            nlohmann::ordered_json j;
+            j["theta0"] = r.theta0;
+            j["T"] = r.period;
+            j["C1"] = r.C1;
+            j["holdingTorque"] = r.holdingTorque;
+            if (r.deadbeatOk) {
+                j["deadbeat"] = {{"K", {r.deadbeatK(0), r.deadbeatK(1)}},
+                                 {"R", r.deadbeatFeedForward}};
+            } else {
+                j["deadbeat"] = {{"error", r.deadbeatError}};
+            }
+            if (r.lqrOk) {
+                j["lqr"] = {{"K", {r.lqrK(0), r.lqrK(1)}},
+                            {"feedForward", r.lqrFeedForward},
+                            {"residual", r.lqrResidual}};
+            } else {
+                j["lqr"] = {{"error", r.lqrError}};
+            }
+            list.push_back(j);
+        }
+        return list.dump(2) + "\n";
+    }
+    if (format != ReportFormat::Csv) {
+        throw std::invalid_argument("sweepReport: the sweep is written as csv or json");
+    }
+    std::string out = "theta0,T,C1,u_ss,deadbeat_K1,deadbeat_K2,deadbeat_R,lqr_K1,lqr_K2,lqr_uff,"
+                      "error\n";
+    out.reserve(rows.size() * 200);
+    for (const GainRow& r : rows) {
+        out += formatExact(r.theta0) + ',' + formatExact(r.period) + ',' + formatExact(r.C1) +
+               ',' + formatExact(r.holdingTorque) + ',';
+        if (r.deadbeatOk) {
+            out += formatExact(r.deadbeatK(0)) + ',' + formatExact(r.deadbeatK(1)) + ',' +
+                   formatExact(r.deadbeatFeedForward) + ',';
+        } else {
+            out += ",,,";
+        }
+        if (r.lqrOk) {
+            out += formatExact(r.lqrK(0)) + ',' + formatExact(r.lqrK(1)) + ',' +
+                   formatExact(r.lqrFeedForward) + ',';
+        } else {
+            out += ",,,";
+        }
+        std::string err = r.deadbeatOk ? std::string() : "deadbeat: " + r.deadbeatError;
+        if (!r.lqrOk) {
+            err += (err.empty() ? "" : "; ") + std::string("lqr: ") + r.lqrError;
+        }
+        if (!err.empty()) {
+            std::replace(err.begin(), err.end(), '"', '\'');
+            out += '"' + err + '"';
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+} // namespace armtune

@@ -1,0 +1,203 @@
+#include "figure_export.h"
+
+#include "atomic_file.h"
+#include "colors.h"
+
+#include <qcustomplot.h>
+
+#include <QBuffer>
+#include <QFileInfo>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QSvgGenerator>
+
+#include <stdexcept>
+
+namespace armtune::ui {
+
+ImageFormat imageFormatFor(const QString& path) {
+    const QString ext = QFileInfo(path).suffix().toLower();
+    if (ext == "png") {
+        return ImageFormat::Png;
+    }
+    if (ext == "pdf") {
+        return ImageFormat::Pdf;
+    }
+    if (ext == "svg") {
+        return ImageFormat::Svg;
+    }
+    throw std::invalid_argument("the file '" + path.toStdString() +
+                                "' must end in .png, .pdf or .svg");
+}
+
+QByteArray renderPlot(QCustomPlot* plot, const QString& caption, ImageFormat format,
+                      const ImageSize& size) {
+    QCPTextElement* captionElement = nullptr;
+    if (!caption.isEmpty()) {
+        const int row = plot->plotLayout()->rowCount();
+        plot->plotLayout()->insertRow(row);
+        captionElement = new QCPTextElement(plot, caption, QFont(plot->font().family(), 8));
+        captionElement->setTextFlags(Qt::TextWordWrap | Qt::AlignLeft);
+        plot->plotLayout()->addElement(row, 0, captionElement);
+    }
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    bool ok = true;
+    switch (format) {
+    case ImageFormat::Png: {
+        const QPixmap pixmap = plot->toPixmap(size.width, size.height, size.scale);
+        ok = !pixmap.isNull() && pixmap.toImage().save(&buffer, "PNG");
+        break;
+    }
+    case ImageFormat::Svg: {
+        QSvgGenerator svg;
+        svg.setOutputDevice(&buffer);
+        svg.setSize(QSize(size.width, size.height));
+        svg.setViewBox(QRect(0, 0, size.width, size.height));
+        svg.setTitle(QStringLiteral("ArmTune"));
+        svg.setDescription(caption);
+        QCPPainter painter;
+        ok = painter.begin(&svg);
+        if (ok) {
+            plot->toPainter(&painter, size.width, size.height);
+            painter.end();
+        }
+        break;
+    }
+    case ImageFormat::Pdf: {
+        QPdfWriter pdf(&buffer);
+        pdf.setResolution(72); // one pixel of the layout is one point
+        pdf.setPageSize(QPageSize(QSizeF(size.width, size.height), QPageSize::Point));
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+        pdf.setCreator(QStringLiteral("ArmTune"));
+        pdf.setTitle(caption);
+        QCPPainter painter;
+        ok = painter.begin(&pdf);
+        if (ok) {
+            painter.setMode(QCPPainter::pmVectorized);
+            painter.setMode(QCPPainter::pmNoCaching);
+            plot->toPainter(&painter, size.width, size.height);
+            painter.end();
+        }
+        break;
+    }
+    }
+    if (captionElement) {
+        plot->plotLayout()->remove(captionElement);
+        plot->plotLayout()->simplify();
+    }
+    if (!ok || bytes.isEmpty()) {
+        throw std::runtime_error("renderPlot: the figure could not be drawn");
+    }
+    return bytes;
+}
+
+DesignInput withoutDisturbances(const DesignInput& input) {
+    DesignInput in = input;
+    in.disturbances.clear();
+    return in;
+}
+
+DesignInput withPaperDisturbancesIfNone(const DesignInput& input) {
+    DesignInput in = input;
+    if (in.disturbances.empty()) {
+        in.disturbances = DesignInput{}.disturbances;
+    }
+    return in;
+}
+
+std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
+                                              const Evaluation& undisturbed, PlantMode plant) {
+    auto plot = std::make_unique<QCustomPlot>();
+    plot->plotLayout()->clear();
+    // One column at the top level, so that a caption row spans the whole figure.
+    auto* grid = new QCPLayoutGrid;
+    plot->plotLayout()->addElement(0, 0, grid);
+    const struct {
+        Controller controller;
+        const char* title;
+    } rows[] = {{Controller::None, "a- Uncontrolled system"},
+                {Controller::Deadbeat, "b- Time-Optimal Control"},
+                {Controller::Lqr, "c- Pontryagin's Minimum Principle (LQR)"}};
+    const Evaluation* columns[2] = {&undisturbed, &disturbed};
+    const char* columnTitles[2] = {"Fig. 3: undisturbed system response",
+                                   "Fig. 4: disturbed system response"};
+    QFont titleFont(plot->font().family(), 10, QFont::Bold);
+    for (int c = 0; c < 2; ++c) {
+        grid->addElement(0, c, new QCPTextElement(plot.get(), columnTitles[c], titleFont));
+    }
+    auto* group = new QCPMarginGroup(plot.get());
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 2; ++c) {
+            const Evaluation& e = *columns[c];
+            auto* rect = new QCPAxisRect(plot.get());
+            grid->addElement(1 + r, c, rect);
+            rect->setMarginGroup(QCP::msLeft, group);
+            QCPAxis* x = rect->axis(QCPAxis::atBottom);
+            QCPAxis* y = rect->axis(QCPAxis::atLeft);
+            x->setLabel(QStringLiteral("t (s)"));
+            y->setLabel(QStringLiteral("θ (rad)"));
+            double lo = e.input.setpoint, hi = e.input.setpoint;
+            for (Plant p : kPlants) {
+                const bool shown = plant == PlantMode::Both ||
+                                   (plant == PlantMode::Linear) == (p == Plant::Linear);
+                const Response& resp = e.response(rows[r].controller, p);
+                if (!shown || !resp.result.ok()) {
+                    continue;
+                }
+                const SimulationResult& s = *resp.result.value;
+                const bool fine = !s.fineTime.empty();
+                const std::vector<double>& t = fine ? s.fineTime : s.time;
+                const std::vector<double>& a = fine ? s.fineAngle : s.angle;
+                QCPGraph* g = plot->addGraph(x, y);
+                g->setData(QVector<double>(t.begin(), t.end()), QVector<double>(a.begin(), a.end()), true);
+                QPen pen(controllerColor(rows[r].controller), 1.5);
+                if (plant == PlantMode::Both && p == Plant::Linear) {
+                    pen.setStyle(Qt::DashLine);
+                }
+                g->setPen(pen);
+                bool found = false;
+                const QCPRange range = g->getValueRange(found);
+                if (found) {
+                    lo = std::min(lo, range.lower);
+                    hi = std::max(hi, range.upper);
+                }
+                x->setRange(0.0, t.back());
+            }
+            if (!e.response(rows[r].controller, Plant::Linear).result.ok()) {
+                auto* note = new QCPItemText(plot.get());
+                note->setClipAxisRect(rect);
+                note->position->setAxisRect(rect);
+                note->position->setType(QCPItemPosition::ptAxisRectRatio);
+                note->position->setCoords(0.5, 0.5);
+                note->setText(QStringLiteral("not available: see the design report"));
+            }
+            auto* sp = new QCPItemStraightLine(plot.get());
+            sp->setClipAxisRect(rect);
+            sp->point1->setAxes(x, y);
+            sp->point2->setAxes(x, y);
+            sp->point1->setCoords(0, e.input.setpoint);
+            sp->point2->setCoords(1, e.input.setpoint);
+            sp->setPen(QPen(Qt::black, 1.0, Qt::DashDotLine));
+            const double pad = std::max(0.06 * (hi - lo), 1e-6);
+            y->setRange(lo - pad, hi + pad);
+            auto* label = new QCPItemText(plot.get());
+            label->setClipAxisRect(rect);
+            label->position->setAxisRect(rect);
+            label->position->setType(QCPItemPosition::ptAxisRectRatio);
+            label->position->setCoords(0.98, 0.96);
+            label->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
+            label->setText(QString::fromUtf8(rows[r].title));
+            label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
+            label->setBrush(QColor(255, 255, 255, 200));
+        }
+    }
+    return plot;
+}
+
+void writeBytes(const QString& path, const QByteArray& bytes) {
+    writeFileAtomically(path.toStdString(), bytes.toStdString());
+}
+
+} // namespace armtune::ui
