@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(ArmTune VERSION 0.1.0 LANGUAGES CXX
+project(ArmTune VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Optimal position control of a one-link robot arm")
 
 set(CMAKE_CXX_STANDARD 17)

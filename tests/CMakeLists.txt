@@ -10,18 +10,33 @@ function(armtune_add_test name)
 endfunction()
 
 foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file
-             report)
+             report sweep)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
-armtune_add_test(test_cli SOURCES cli/test_cli.cpp LIBS armtune_core)
+armtune_add_test(test_cli SOURCES cli/test_cli.cpp LIBS armtune_core Qt6::Gui)
 target_compile_definitions(test_cli PRIVATE
     ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
 add_dependencies(test_cli armtune-cli)
+
+# The C header of `design --format header`, generated at build time and compiled as C.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h
+                   COMMAND armtune-cli design --preset paper --format header
+                           --output ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h
+                   DEPENDS armtune-cli
+                   COMMENT "armtune-cli design --format header")
+add_executable(test_header_c cli/header_check.c ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h)
+target_include_directories(test_header_c PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(test_header_c PRIVATE m)
+set_target_properties(test_header_c PROPERTIES C_STANDARD 99 AUTOMOC OFF)
+target_compile_options(test_header_c PRIVATE -Werror)
+add_test(NAME test_header_c COMMAND test_header_c)
 target_compile_definitions(test_design_file PRIVATE
     ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 
 armtune_add_test(test_main_window SOURCES ui/test_main_window.cpp LIBS armtune_ui)
+find_package(Qt6 REQUIRED COMPONENTS Xml)
+armtune_add_test(test_workflow SOURCES ui/test_workflow.cpp LIBS armtune_ui Qt6::Xml)
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
 # check that it is not blank.

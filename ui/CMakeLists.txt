@@ -2,8 +2,12 @@
 add_library(armtune_ui STATIC
     arm_view.cpp arm_view.h
     colors.h
+    disturbance_editor.cpp disturbance_editor.h
+    document.cpp document.h
+    exporter.cpp exporter.h
     figure_export.cpp figure_export.h
     format.cpp format.h
+    gain_schedule.cpp gain_schedule.h
     gains_panel.cpp gains_panel.h
     main_window.cpp main_window.h
     paper_panel.cpp paper_panel.h
@@ -16,3 +20,13 @@ add_library(armtune_ui STATIC
 target_include_directories(armtune_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(armtune_ui PUBLIC armtune_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                         QCustomPlotQt6::QCustomPlotQt6)
+
+# The example designs, under File > Examples.
+qt_add_resources(armtune_ui examples
+    PREFIX "/examples"
+    BASE "${PROJECT_SOURCE_DIR}/resources/examples"
+    FILES
+        "${PROJECT_SOURCE_DIR}/resources/examples/paper.json"
+        "${PROJECT_SOURCE_DIR}/resources/examples/paper-theta0-zero.json"
+        "${PROJECT_SOURCE_DIR}/resources/examples/above-horizontal.json"
+        "${PROJECT_SOURCE_DIR}/resources/examples/near-singular-sampling.json")

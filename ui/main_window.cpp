@@ -2,6 +2,11 @@
 
 #include "arm_view.h"
 #include "colors.h"
+#include "design_file.h"
+#include "disturbance_editor.h"
+#include "document.h"
+#include "exporter.h"
+#include "gain_schedule.h"
 #include "gains_panel.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
@@ -12,26 +17,95 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QCloseEvent>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
 #include <QLabel>
 #include <QMenuBar>
+#include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 
 namespace armtune::ui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+namespace {
+constexpr int kMaxRecent = 8;
+
+/// Asks for the size of an exported picture; false when cancelled.
+bool askImageSize(QWidget* parent, ImageSize& size) {
+    QDialog dialog(parent);
+    dialog.setWindowTitle(QObject::tr("Picture size"));
+    auto* width = new QSpinBox;
+    width->setRange(100, 10000);
+    width->setValue(size.width);
+    auto* height = new QSpinBox;
+    height->setRange(100, 10000);
+    height->setValue(size.height);
+    auto* scale = new QDoubleSpinBox;
+    scale->setRange(0.25, 8.0);
+    scale->setValue(size.scale);
+    scale->setToolTip(QObject::tr("PNG only: 2 gives twice the pixels at the same layout"));
+    auto* form = new QFormLayout(&dialog);
+    form->addRow(QObject::tr("Width (px, pt for PDF/SVG)"), width);
+    form->addRow(QObject::tr("Height"), height);
+    form->addRow(QObject::tr("Scale (PNG)"), scale);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() != QDialog::Accepted) {
+        return false;
+    }
+    size = {width->value(), height->value(), scale->value()};
+    return true;
+}
+
+const struct {
+    const char* file;
+    const char* title;
+} kExamples[] = {{"paper.json", "The paper's example (θ0 = θr = 0.5 rad)"},
+                 {"paper-theta0-zero.json", "The paper's data linearized at θ0 = 0"},
+                 {"above-horizontal.json", "An arm above horizontal (θr = 2.2 rad)"},
+                 {"near-singular-sampling.json", "Near singular sampling (T = 0.47 s)"}};
+} // namespace
+
+MainWindow::MainWindow(QSettings* settings, QWidget* parent)
+    : QMainWindow(parent), m_settings(settings) {
     setObjectName("mainWindow");
-    setWindowTitle(tr("ArmTune — optimal position control of a one-link arm"));
     m_presenter = new Presenter(this);
+    m_document = new Document(m_presenter, this);
     m_parameters = new ParameterPanel;
     m_plots = new ResponsePlots;
     m_gains = new GainsPanel;
     m_poles = new PolePlot;
     m_arm = new ArmPanel;
     m_paper = new PaperPanel;
+    m_disturbances = new DisturbanceEditor;
+    m_schedule = new GainSchedulePanel([this] { return m_presenter->gainSchedule(); });
     setCentralWidget(m_plots);
+
+    m_ask = [this] {
+        return QMessageBox::warning(this, tr("Unsaved changes"),
+                                    tr("“%1” has unsaved changes. Save them?")
+                                        .arg(m_document->displayName()),
+                                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                    QMessageBox::Save);
+    };
+    m_choose = [this](const QString& caption, const QString& filter, bool save) {
+        return save ? QFileDialog::getSaveFileName(this, caption, QString(), filter)
+                    : QFileDialog::getOpenFileName(this, caption, QString(), filter);
+    };
+    m_showError = [this](const QString& message) {
+        QMessageBox::warning(this, tr("ArmTune"), message);
+    };
 
     auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
@@ -40,18 +114,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         addDockWidget(area, d);
         return d;
     };
-    dock(tr("Parameters"), "parametersDock", m_parameters, Qt::LeftDockWidgetArea);
+    QDockWidget* params = dock(tr("Parameters"), "parametersDock", m_parameters, Qt::LeftDockWidgetArea);
+    QDockWidget* events = dock(tr("Disturbances"), "disturbancesDock", m_disturbances, Qt::LeftDockWidgetArea);
     QDockWidget* gains = dock(tr("Gains and metrics"), "gainsDock", m_gains, Qt::RightDockWidgetArea);
     QDockWidget* poles = dock(tr("Closed-loop poles (z-plane)"), "polesDock", m_poles, Qt::RightDockWidgetArea);
     QDockWidget* arm = dock(tr("Arm"), "armDock", m_arm, Qt::RightDockWidgetArea);
     QDockWidget* paper = dock(tr("The paper's values"), "paperDock", m_paper, Qt::RightDockWidgetArea);
+    QDockWidget* schedule = dock(tr("Gain schedule"), "scheduleDock", m_schedule, Qt::RightDockWidgetArea);
+    tabifyDockWidget(params, events);
+    params->raise();
     splitDockWidget(gains, poles, Qt::Vertical);
     splitDockWidget(poles, arm, Qt::Horizontal);
     tabifyDockWidget(gains, paper);
+    tabifyDockWidget(paper, schedule);
     gains->raise();
     resizeDocks({gains}, {600}, Qt::Horizontal);
 
-    // Toolbar: plant, which responses, preset.
     QToolBar* bar = addToolBar(tr("View"));
     bar->setObjectName("viewToolBar");
     bar->addWidget(new QLabel(tr(" Plant: ")));
@@ -73,31 +151,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         m_toggles[static_cast<int>(c)] = box;
         connect(box, &QCheckBox::toggled, this, [this, c](bool on) { m_plots->setControllerVisible(c, on); });
     }
-    auto* paperAction = new QAction(tr("Paper example"), this);
-    paperAction->setObjectName("paperExampleAction");
-    paperAction->setToolTip(tr("Load the paper's worked example"));
-    connect(paperAction, &QAction::triggered, this, [this] { setDesign(presetInput(Preset::Paper)); });
-    auto* zeroAction = new QAction(tr("θ0 = 0 reading"), this);
-    zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));
-    connect(zeroAction, &QAction::triggered, this,
-            [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
-    bar->addSeparator();
-    bar->addAction(paperAction);
-    bar->addAction(zeroAction);
-
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::closeAllWindows);
-    QMenu* design = menuBar()->addMenu(tr("&Design"));
-    design->addAction(paperAction);
-    design->addAction(zeroAction);
 
     m_status = new QLabel;
     m_status->setObjectName("statusMessage");
     m_status->setWordWrap(true);
     statusBar()->addWidget(m_status, 1);
 
-    connect(m_parameters, &ParameterPanel::edited, this,
-            [this](const DesignInput& in, bool) { m_presenter->setInput(in); });
+    buildMenus();
+
+    connect(m_parameters, &ParameterPanel::edited, m_document, &Document::edit);
+    connect(m_parameters, &ParameterPanel::editFinished, m_document, &Document::endDrag);
+    connect(m_disturbances, &DisturbanceEditor::edited, this, [this](const std::vector<Disturbance>& d) {
+        DesignInput in = m_presenter->input();
+        in.disturbances = d;
+        m_document->replace(in, tr("disturbances"));
+    });
+    connect(m_document, &Document::inputReplaced, this, [this](const DesignInput& in) {
+        m_parameters->setInput(in);
+        m_disturbances->setDisturbances(in.disturbances);
+    });
+    connect(m_document, &Document::titleChanged, this, &MainWindow::updateTitle);
     connect(m_presenter, &Presenter::evaluated, this, &MainWindow::showEvaluation);
     connect(m_presenter, &Presenter::rejected, this, [this](const QString&, const QString& message) {
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
@@ -108,17 +181,267 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         m_gains->setEvaluation(m_presenter->evaluation(), metricsPlant());
     });
     connect(m_arm, &ArmPanel::timeChanged, this, [this](double t) { m_plots->setCursorTime(t); });
-    connect(m_paper, &PaperPanel::loadPaperExample, this,
-            [this] { setDesign(presetInput(Preset::Paper)); });
+    connect(m_paper, &PaperPanel::loadPaperExample, this, [this] { setDesign(presetInput(Preset::Paper)); });
+    connect(m_schedule, &GainSchedulePanel::exportRequested, this, [this] {
+        exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
+                   [this](const QString& path) { return exportGainSchedule(m_schedule->rows(), path); });
+    });
 
     m_plots->setPlantMode(PlantMode::Nonlinear);
-    setDesign(m_presenter->input());
     resize(1560, 960);
+    restoreSession();
+    updateTitle();
 }
 
-void MainWindow::setDesign(const DesignInput& input) {
-    m_parameters->setInput(input);
-    m_presenter->setInput(input);
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newAction = file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+        if (maybeSave()) {
+            m_document->newDesign();
+        }
+    });
+    newAction->setToolTip(tr("A new design: the paper's example, untitled"));
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+        if (!maybeSave()) {
+            return;
+        }
+        const QString path = m_choose(tr("Open a design"), tr("ArmTune designs (*.json)"), false);
+        if (!path.isEmpty()) {
+            openFile(path);
+        }
+    });
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    QMenu* examples = file->addMenu(tr("E&xamples"));
+    for (const auto& ex : kExamples) {
+        const QString resource = QStringLiteral(":/examples/") + QString::fromLatin1(ex.file);
+        const QString title = QString::fromUtf8(ex.title);
+        examples->addAction(title, this, [this, resource, title] {
+            if (!maybeSave()) {
+                return;
+            }
+            QFile f(resource);
+            const QString error = f.open(QIODevice::ReadOnly)
+                                      ? m_document->openText(f.readAll(), title)
+                                      : tr("cannot read the example %1").arg(resource);
+            if (!error.isEmpty()) {
+                m_showError(error);
+            }
+        });
+    }
+    file->addSeparator();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveFile(); });
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
+        const QString path = m_choose(tr("Save the design"), tr("ArmTune designs (*.json)"), true);
+        if (!path.isEmpty()) {
+            saveFileAs(path);
+        }
+    });
+    file->addSeparator();
+    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    exportMenu->addAction(tr("&Gain table…"), QKeySequence(tr("Ctrl+E")), this, [this] {
+        exportWith(tr("Export the gain table"), gainTableFilter(),
+                   [this](const QString& p) { return exportGainTable(m_presenter->evaluation(), p); });
+    });
+    exportMenu->addAction(tr("&Plot…"), QKeySequence(tr("Ctrl+Shift+E")), this, [this] {
+        ImageSize size;
+        if (!askImageSize(this, size)) {
+            return;
+        }
+        exportWith(tr("Export the plot"), imageFilter(), [this, size](const QString& p) {
+            return exportImage(m_plots->plot(), m_presenter->evaluation().input, p, size);
+        });
+    });
+    exportMenu->addAction(tr("The paper's &figure (Fig. 3/4)…"), this, [this] {
+        ImageSize size;
+        if (!askImageSize(this, size)) {
+            return;
+        }
+        exportWith(tr("Export the paper's figure"), imageFilter(), [this, size](const QString& p) {
+            return exportPaperFigure(m_presenter->disturbed(), m_presenter->undisturbed(),
+                                     m_plots->plantMode(), p, size);
+        });
+    });
+    exportMenu->addAction(tr("&Time series (CSV)…"), this, [this] {
+        exportWith(tr("Export the time series"), tr("CSV (*.csv)"),
+                   [this](const QString& p) { return exportTimeSeries(m_presenter->evaluation(), p); });
+    });
+    exportMenu->addAction(tr("Gain &schedule…"), this, [this] {
+        exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
+                   [this](const QString& p) { return exportGainSchedule(m_presenter->gainSchedule(), p); });
+    });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    QAction* reset = edit->addAction(tr("Reset to the &paper example"), this,
+                                     [this] { setDesign(presetInput(Preset::Paper)); });
+    reset->setObjectName("resetToPaper");
+
+    QMenu* design = menuBar()->addMenu(tr("&Design"));
+    QAction* paperAction = design->addAction(tr("Paper example"), this,
+                                             [this] { setDesign(presetInput(Preset::Paper)); });
+    paperAction->setToolTip(tr("Load the paper's worked example"));
+    QAction* zeroAction = design->addAction(tr("θ0 = 0 reading"), this,
+                                            [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
+    zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));
+    QToolBar* bar = findChild<QToolBar*>("viewToolBar");
+    bar->addSeparator();
+    bar->addAction(paperAction);
+    bar->addAction(zeroAction);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+        view->addAction(d->toggleViewAction());
+    }
+    rebuildRecentMenu();
+}
+
+void MainWindow::setDesign(const DesignInput& input) { m_document->replace(input, tr("design")); }
+
+bool MainWindow::openFile(const QString& path) {
+    const QString error = m_document->open(path);
+    if (!error.isEmpty()) {
+        m_showError(tr("The design was not opened; the current one is unchanged.\n\n%1").arg(error));
+        return false;
+    }
+    addRecent(path);
+    return true;
+}
+
+bool MainWindow::saveFile() {
+    if (m_document->filePath().isEmpty()) {
+        const QString path = m_choose(tr("Save the design"), tr("ArmTune designs (*.json)"), true);
+        return !path.isEmpty() && saveFileAs(path);
+    }
+    return saveFileAs(m_document->filePath());
+}
+
+bool MainWindow::saveFileAs(const QString& path) {
+    const QString error = m_document->saveAs(path);
+    if (!error.isEmpty()) {
+        m_showError(tr("The design was not saved.\n\n%1").arg(error));
+        return false;
+    }
+    addRecent(path);
+    return true;
+}
+
+bool MainWindow::maybeSave() {
+    if (!m_document->isModified()) {
+        return true;
+    }
+    switch (m_ask()) {
+    case QMessageBox::Save:
+        return saveFile();
+    case QMessageBox::Discard:
+        return true;
+    default:
+        return false;
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveSession();
+    event->accept();
+}
+
+void MainWindow::exportWith(const QString& caption, const QString& filter,
+                            const std::function<QString(const QString&)>& write) {
+    const QString path = m_choose(caption, filter, true);
+    if (path.isEmpty()) {
+        return;
+    }
+    const QString error = write(path);
+    if (!error.isEmpty()) {
+        m_showError(tr("Nothing was exported.\n\n%1").arg(error));
+    } else {
+        m_status->setStyleSheet(QString());
+        m_status->setText(tr("Exported %1.").arg(QDir::toNativeSeparators(path)));
+    }
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(tr("%1[*] — ArmTune").arg(m_document->displayName()));
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::addRecent(const QString& path) {
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    m_recent.removeAll(abs);
+    m_recent.prepend(abs);
+    while (m_recent.size() > kMaxRecent) {
+        m_recent.removeLast();
+    }
+    rebuildRecentMenu();
+    if (m_settings) {
+        m_settings->setValue("files/recent", m_recent);
+    }
+}
+
+void MainWindow::rebuildRecentMenu() {
+    m_recentMenu->clear();
+    for (const QString& path : m_recent) {
+        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave()) {
+                openFile(path);
+            }
+        })->setToolTip(path);
+    }
+    m_recentMenu->setEnabled(!m_recent.isEmpty());
+}
+
+void MainWindow::restoreSession() {
+    DesignInput start = presetInput(Preset::Paper);
+    QString path, problem;
+    if (m_settings) {
+        m_recent = m_settings->value("files/recent").toStringList();
+        rebuildRecentMenu();
+        restoreGeometry(m_settings->value("window/geometry").toByteArray());
+        restoreState(m_settings->value("window/state").toByteArray());
+        const QString last = m_settings->value("design/last").toString();
+        if (!last.isEmpty()) {
+            try {
+                start = designFromJson(last.toStdString());
+                path = m_settings->value("design/path").toString();
+            } catch (const std::exception& e) {
+                problem = tr("The last design in the settings could not be read (%1); starting "
+                             "from the paper's example.")
+                              .arg(QString::fromUtf8(e.what()));
+            }
+        }
+    }
+    m_document->newDesign(); // an empty history, untitled
+    if (start != presetInput(Preset::Paper) || !path.isEmpty()) {
+        m_document->openText(QByteArray::fromStdString(designToJson(start)),
+                             path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName());
+    }
+    if (!problem.isEmpty()) {
+        m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
+        m_status->setText(problem);
+    }
+}
+
+void MainWindow::saveSession() {
+    if (!m_settings) {
+        return;
+    }
+    m_settings->setValue("window/geometry", saveGeometry());
+    m_settings->setValue("window/state", saveState());
+    m_settings->setValue("design/last", QString::fromStdString(designToJson(m_presenter->input())));
+    m_settings->setValue("design/path", m_document->filePath());
+    m_settings->setValue("files/recent", m_recent);
+    m_settings->sync();
 }
 
 Plant MainWindow::metricsPlant() const {
@@ -137,6 +460,7 @@ void MainWindow::showEvaluation(const Evaluation& e) {
     m_poles->setEvaluation(e);
     m_arm->setEvaluation(e);
     m_paper->setEvaluation(e);
+    m_schedule->invalidate(e.design.operatingPoint);
 }
 
 QString MainWindow::statusText() const { return m_status->text(); }

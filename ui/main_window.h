@@ -3,14 +3,22 @@
 #include "evaluation.h"
 
 #include <QMainWindow>
+#include <QMessageBox>
+
+#include <functional>
 
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QMenu;
+class QSettings;
 
 namespace armtune::ui {
 
 class ArmPanel;
+class DisturbanceEditor;
+class Document;
+class GainSchedulePanel;
 class GainsPanel;
 class PaperPanel;
 class ParameterPanel;
@@ -18,41 +26,81 @@ class PolePlot;
 class Presenter;
 class ResponsePlots;
 
-/// The design window. It only assembles the panels and wires them to the presenter.
+/// The design window. It assembles the panels, the menus and the document, and wires them to
+/// the presenter. With a QSettings it restores the layout, the last design and the recent
+/// files on start and saves them on close (tests pass a temporary file; without settings
+/// nothing persists).
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    explicit MainWindow(QSettings* settings = nullptr, QWidget* parent = nullptr);
 
     Presenter* presenter() const { return m_presenter; }
+    Document* document() const { return m_document; }
     ParameterPanel* parameters() const { return m_parameters; }
     ResponsePlots* plots() const { return m_plots; }
     GainsPanel* gains() const { return m_gains; }
     PolePlot* poles() const { return m_poles; }
     ArmPanel* arm() const { return m_arm; }
     PaperPanel* paper() const { return m_paper; }
+    DisturbanceEditor* disturbances() const { return m_disturbances; }
+    GainSchedulePanel* schedule() const { return m_schedule; }
     QComboBox* plantChoice() const { return m_plantChoice; }
     QCheckBox* controllerToggle(Controller c) const { return m_toggles[static_cast<int>(c)]; }
-    /// The message line under the window (rejected input).
     QString statusText() const;
+    QStringList recentFiles() const { return m_recent; }
 
-    /// Replaces the whole design (presets, later files).
+    /// Replaces the whole design as one undoable step (presets, examples).
     void setDesign(const DesignInput& input);
 
+    /// File operations; on failure the error is shown and false returned.
+    bool openFile(const QString& path);
+    bool saveFile();
+    bool saveFileAs(const QString& path);
+    /// Asks whether to save unsaved changes; false when the user cancels.
+    bool maybeSave();
+
+    /// Test hooks for the dialogs: the unsaved-changes question, file choice, error display.
+    void setSaveQuestion(std::function<QMessageBox::StandardButton()> ask) { m_ask = std::move(ask); }
+    void setFileChooser(std::function<QString(const QString& caption, const QString& filter, bool save)> choose) {
+        m_choose = std::move(choose);
+    }
+    void setErrorSink(std::function<void(const QString&)> show) { m_showError = std::move(show); }
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
 private:
+    void buildMenus();
     void showEvaluation(const Evaluation& e);
+    void updateTitle();
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    void restoreSession();
+    void saveSession();
+    void exportWith(const QString& caption, const QString& filter,
+                    const std::function<QString(const QString&)>& write);
     Plant metricsPlant() const;
 
+    QSettings* m_settings;
     Presenter* m_presenter = nullptr;
+    Document* m_document = nullptr;
     ParameterPanel* m_parameters = nullptr;
     ResponsePlots* m_plots = nullptr;
     GainsPanel* m_gains = nullptr;
     PolePlot* m_poles = nullptr;
     ArmPanel* m_arm = nullptr;
     PaperPanel* m_paper = nullptr;
+    DisturbanceEditor* m_disturbances = nullptr;
+    GainSchedulePanel* m_schedule = nullptr;
     QComboBox* m_plantChoice = nullptr;
     std::array<QCheckBox*, 4> m_toggles{};
     QLabel* m_status = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QStringList m_recent;
+    std::function<QMessageBox::StandardButton()> m_ask;
+    std::function<QString(const QString&, const QString&, bool)> m_choose;
+    std::function<void(const QString&)> m_showError;
 };
 
 } // namespace armtune::ui

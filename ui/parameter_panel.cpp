@@ -117,6 +117,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
         target->addWidget(c);
         connect(c, &ParameterControl::valueChanged, this,
                 [this, name = s.name](double v) { apply(name, v); });
+        connect(c, &ParameterControl::editFinished, this, &ParameterPanel::editFinished);
     }
     m_holding = new QComboBox;
     m_holding->setObjectName("holdingTorque");
@@ -130,16 +131,16 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     connect(m_atSetpoint, &QCheckBox::toggled, this, [this](bool on) {
         m_input.linearization = on ? Linearization::AtSetpoint : Linearization::AtTheta0;
         refreshEnabled();
-        emit edited(m_input, false);
+        emit edited(m_input, QStringLiteral("linearization"), false);
     });
     connect(m_limitTorque, &QCheckBox::toggled, this, [this](bool on) {
         m_input.simulation.limitTorque = on;
         refreshEnabled();
-        emit edited(m_input, false);
+        emit edited(m_input, QStringLiteral("simulation.limitTorque"), false);
     });
     connect(m_holding, &QComboBox::currentIndexChanged, this, [this](int i) {
         m_input.holdingTorque = i == 0 ? HoldingTorque::LinearModel : HoldingTorque::RealArm;
-        emit edited(m_input, false);
+        emit edited(m_input, QStringLiteral("holdingTorque"), false);
     });
 
     auto* scroll = new QScrollArea;
@@ -173,7 +174,7 @@ void ParameterPanel::apply(const QString& field, double v) {
         refreshLimits();
     }
     const ParameterControl* c = m_controls.value(field);
-    emit edited(m_input, c && c->isSliderDown());
+    emit edited(m_input, field, c && c->isSliderDown());
 }
 
 void ParameterPanel::setInput(const DesignInput& in) {

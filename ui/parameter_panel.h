@@ -31,8 +31,10 @@ public:
     QComboBox* holdingTorque() const { return m_holding; }
 
 signals:
-    /// The user changed something; `dragging` is true while a slider is held.
-    void edited(const DesignInput& input, bool dragging);
+    /// The user changed `field`; `dragging` is true while its slider is held.
+    void edited(const armtune::DesignInput& input, const QString& field, bool dragging);
+    /// A slider was released or a value typed: the edit is complete.
+    void editFinished();
 
 private:
     void apply(const QString& field, double value);

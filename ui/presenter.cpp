@@ -30,4 +30,28 @@ void Presenter::setInput(const DesignInput& input) {
     emit evaluated(*m_evaluation);
 }
 
+std::vector<GainRow> Presenter::gainSchedule(int count) const {
+    const double pi = 3.141592653589793;
+    try {
+        return sweepGains(m_evaluation->input, GridSpec{-pi, pi, count},
+                          GridSpec{m_evaluation->input.period, m_evaluation->input.period, 1}, 1);
+    } catch (const std::exception&) {
+        return {}; // the last good input is valid, so this does not happen
+    }
+}
+
+Evaluation Presenter::undisturbed() const {
+    DesignInput in = m_evaluation->input;
+    in.disturbances.clear();
+    return evaluate(in);
+}
+
+Evaluation Presenter::disturbed() const {
+    DesignInput in = m_evaluation->input;
+    if (in.disturbances.empty()) {
+        in.disturbances = DesignInput{}.disturbances;
+    }
+    return evaluate(in);
+}
+
 } // namespace armtune::ui

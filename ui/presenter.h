@@ -2,6 +2,7 @@
 
 #include "design_input.h"
 #include "evaluation.h"
+#include "sweep.h"
 
 #include <QObject>
 #include <QString>
@@ -23,6 +24,14 @@ public:
     const Evaluation& evaluation() const { return *m_evaluation; }
     /// Why the current input was not evaluated; empty when it was.
     const QString& problem() const { return m_problem; }
+
+    /// Both controllers' gains over theta_0 in [-pi, pi] (`count` points) for the last good
+    /// input, linearized at each theta_0.
+    std::vector<GainRow> gainSchedule(int count = 181) const;
+    /// The last good input evaluated without its disturbances (the paper's Fig. 3), and with
+    /// the paper's when it has none (Fig. 4).
+    Evaluation undisturbed() const;
+    Evaluation disturbed() const;
 
 public slots:
     /// Sets the input and recomputes everything at once (synchronously, so what is shown is

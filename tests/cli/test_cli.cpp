@@ -2,6 +2,8 @@
 
 #include "compare.h"
 
+#include <QDir>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -49,6 +51,12 @@ private slots:
     void outputFailures();
     void outputFile();
     void saveDesignRoundTrip();
+    void sweepMatchesDesign();
+    void sweepRefusesBadGrids();
+    void plotFormats();
+    void plotFailures();
+    void headerFormat();
+    void torqueDisturbanceFlags();
 };
 
 void TestCli::designJsonPaper() {
@@ -263,6 +271,98 @@ void TestCli::saveDesignRoundTrip() {
     const Run c = runCli({"design", "--save", "/nonexistent-folder/x.json"});
     QCOMPARE(c.exitCode, 2);
     QVERIFY(c.err.startsWith("armtune-cli: --save: cannot create"));
+}
+
+void TestCli::sweepMatchesDesign() {
+    const Run r = runCli({"sweep", "--theta0", "-1:1:5", "--period", "0.05:0.1:2", "--format", "csv"});
+    QCOMPARE(r.exitCode, 0);
+    const QList<QByteArray> lines = r.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 1 + 10);
+    // Each row equals a single design at that point: theta0 = 0, T = 0.1 is the 8th row.
+    const QList<QByteArray> row = lines[8].split(',');
+    ARMTUNE_COMPARE_ABS(row[0].toDouble(), 0.0, 0.0);
+    ARMTUNE_COMPARE_ABS(row[1].toDouble(), 0.1, 0.0);
+    const Run single = runCli({"design", "--theta0", "0", "--format", "json"});
+    const QJsonObject j = json(single.out);
+    QCOMPARE(row[4].toDouble(), j["deadbeat"].toObject()["K"].toArray()[0].toDouble());
+    QCOMPARE(row[7].toDouble(), j["lqr"].toObject()["K"].toArray()[0].toDouble());
+    ARMTUNE_COMPARE_REL(row[7].toDouble(), -0.08969977534, 1e-9); // REFERENCE.md section 4
+    const Run js = runCli({"sweep", "--theta0", "0:0:1", "--format", "json", "--threads", "1"});
+    QCOMPARE(js.exitCode, 0);
+    QVERIFY(QJsonDocument::fromJson(js.out).isArray());
+}
+
+void TestCli::sweepRefusesBadGrids() {
+    for (const QStringList& args : {QStringList{"sweep"}, QStringList{"sweep", "--theta0", "0:1"},
+                                    QStringList{"sweep", "--theta0", "-5:5:3"},
+                                    QStringList{"sweep", "--theta0", "0:1:3", "--format", "latex"},
+                                    QStringList{"sweep", "--theta0", "0:1:3", "--threads", "-1"}}) {
+        const Run r = runCli(args);
+        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(r.err.count('\n'), 1);
+    }
+}
+
+void TestCli::plotFormats() {
+    QTemporaryDir dir;
+    const Run png = runCli({"plot", "--output", dir.filePath("r.png"), "--width", "640",
+                            "--height", "480", "--scale", "2"});
+    QCOMPARE(png.exitCode, 0);
+    QCOMPARE(QImage(dir.filePath("r.png")).size(), QSize(1280, 960));
+    const Run svg = runCli({"plot", "--figure", "paper", "--output", dir.filePath("f.svg")});
+    QCOMPARE(svg.exitCode, 0);
+    QFile f(dir.filePath("f.svg"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    QVERIFY(text.contains("<svg") && text.contains("<polyline"));
+    QVERIFY(text.contains("Pontryagin"));
+    const Run pdf = runCli({"plot", "--plant", "both", "--output", dir.filePath("r.pdf")});
+    QCOMPARE(pdf.exitCode, 0);
+    QFile p(dir.filePath("r.pdf"));
+    QVERIFY(p.open(QIODevice::ReadOnly));
+    QVERIFY(p.readAll().startsWith("%PDF-"));
+}
+
+void TestCli::plotFailures() {
+    QTemporaryDir dir;
+    const Run noOut = runCli({"plot"});
+    QCOMPARE(noOut.exitCode, 2);
+    QVERIFY(noOut.err.contains("--output"));
+    const Run ext = runCli({"plot", "--output", dir.filePath("r.gif")});
+    QCOMPARE(ext.exitCode, 2);
+    QVERIFY(ext.err.contains(".png, .pdf or .svg"));
+    const Run missing = runCli({"plot", "--output", dir.filePath("no/r.png")});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY(missing.err.contains("cannot create"));
+    QVERIFY(QDir(dir.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).isEmpty());
+    const Run badFigure = runCli({"plot", "--figure", "fig5", "--output", dir.filePath("r.png")});
+    QCOMPARE(badFigure.exitCode, 2);
+}
+
+void TestCli::headerFormat() {
+    const Run h = runCli({"design", "--format", "header"});
+    QCOMPARE(h.exitCode, 0);
+    QVERIFY(h.out.contains("#ifndef ARMTUNE_GAINS_H"));
+    QVERIFY(h.out.contains("#define ARMTUNE_DEADBEAT_K1 0.1853829893"));
+    const Run s = runCli({"simulate", "--format", "header"});
+    QCOMPARE(s.exitCode, 2);
+    QVERIFY(s.err.contains("header is a format of design only"));
+}
+
+void TestCli::torqueDisturbanceFlags() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.json");
+    const Run r = runCli({"design", "--disturbance", "1:0.02Nm/0.3", "--disturbance", "2:-0.01Nm",
+                          "--save", path, "--format", "json"});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonArray events = json(r.out)["input"].toObject()["disturbances"].toArray();
+    QCOMPARE(events.size(), 2);
+    QCOMPARE(events[0].toObject()["kind"].toString(), QStringLiteral("torque-pulse"));
+    QCOMPARE(events[0].toObject()["width"].toDouble(), 0.3);
+    QCOMPARE(events[1].toObject()["kind"].toString(), QStringLiteral("torque-step"));
+    QCOMPARE(events[1].toObject()["unit"].toString(), QStringLiteral("N m"));
+    const Run bad = runCli({"design", "--disturbance", "1:0.02Nm/x"});
+    QCOMPARE(bad.exitCode, 2);
 }
 
 QTEST_APPLESS_MAIN(TestCli)

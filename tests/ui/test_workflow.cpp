@@ -1,0 +1,378 @@
+// The design workflow: files (round trip, bad files, title and modified mark, unsaved
+// changes), undo with one step per slider drag, settings in a temporary file (and corrupt
+// settings), the disturbance editor, the gain schedule, and every export with its failure
+// paths.
+
+#include "compare.h"
+
+#include "design_file.h"
+#include "disturbance_editor.h"
+#include "document.h"
+#include "exporter.h"
+#include "gain_schedule.h"
+#include "main_window.h"
+#include "parameter_panel.h"
+#include "presenter.h"
+#include "response_plots.h"
+
+#include <qcustomplot.h>
+
+#include <QDomDocument>
+#include <QFile>
+#include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSettings>
+#include <QSlider>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace armtune;
+using namespace armtune::ui;
+
+namespace {
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+void writeText(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text);
+}
+/// A window whose dialogs are answered by the test.
+struct Harness {
+    explicit Harness(QSettings* settings = nullptr) : window(settings) {
+        window.setErrorSink([this](const QString& m) { errors << m; });
+        window.setSaveQuestion([this] { ++questions; return answer; });
+        window.setFileChooser([this](const QString&, const QString&, bool) { return nextPath; });
+    }
+    MainWindow window;
+    QStringList errors;
+    int questions = 0;
+    QMessageBox::StandardButton answer = QMessageBox::Cancel;
+    QString nextPath;
+};
+} // namespace
+
+class TestWorkflow : public QObject {
+    Q_OBJECT
+private slots:
+    void saveOpenRoundTrip();
+    void badFileKeepsDesign();
+    void unsavedChangesAsk();
+    void sliderDragIsOneUndoStep();
+    void noStepWithoutChange();
+    void presetsAreUndoable();
+    void settingsRestoreLayoutAndDesign();
+    void corruptSettingsFallBack();
+    void disturbanceEditor();
+    void gainSchedule();
+    void exportGainTables();
+    void exportImages();
+    void exportPaperFigureAndSeries();
+    void exportFailuresLeaveFilesIntact();
+    void examplesLoad();
+};
+
+void TestWorkflow::saveOpenRoundTrip() {
+    QTemporaryDir dir;
+    Harness h;
+    MainWindow& w = h.window;
+    QVERIFY(w.windowTitle().startsWith("Untitled"));
+    QVERIFY(!w.isWindowModified());
+    w.parameters()->control("period")->setValue(0.05);
+    w.parameters()->control("arm.damping")->setValue(0.01);
+    QVERIFY(w.isWindowModified());
+    const QString path = dir.filePath("arm.json");
+    QVERIFY(w.saveFileAs(path));
+    QVERIFY(!w.isWindowModified());
+    QVERIFY(w.windowTitle().startsWith("arm.json"));
+    const DesignInput saved = w.presenter()->input();
+    QCOMPARE(readDesignFile(path.toStdString()), saved);
+    // Open it in a fresh window: the same input, the same results.
+    Harness other;
+    QVERIFY(other.window.openFile(path));
+    QCOMPARE(other.window.presenter()->input(), saved);
+    QCOMPARE(other.window.recentFiles().value(0), QFileInfo(path).absoluteFilePath());
+    QVERIFY(other.window.windowTitle().startsWith("arm.json"));
+    QCOMPARE(other.window.document()->undoStack()->count(), 0);
+}
+
+void TestWorkflow::badFileKeepsDesign() {
+    QTemporaryDir dir;
+    Harness h;
+    h.window.parameters()->control("period")->setValue(0.07);
+    const DesignInput before = h.window.presenter()->input();
+    const QString path = dir.filePath("bad.json");
+    writeText(path, R"({"format": "armtune-design", "version": 1, "arm": {"mass": -2}})");
+    QVERIFY(!h.window.openFile(path));
+    QCOMPARE(h.errors.size(), 1);
+    QVERIFY2(h.errors[0].contains("arm.mass: must be in [0.001, 1000] kg"), qPrintable(h.errors[0]));
+    QCOMPARE(h.window.presenter()->input(), before);
+    QVERIFY(h.window.isWindowModified());
+    writeText(path, "{\n\"format\": \"armtune-design\",\n\"version\": 1,,\n}");
+    QVERIFY(!h.window.openFile(path));
+    QVERIFY2(h.errors[1].contains("bad.json:3:"), qPrintable(h.errors[1]));
+    QCOMPARE(h.window.presenter()->input(), before);
+}
+
+void TestWorkflow::unsavedChangesAsk() {
+    QTemporaryDir dir;
+    Harness h;
+    h.window.show();
+    QVERIFY(h.window.close()); // nothing to save: no question
+    QCOMPARE(h.questions, 0);
+    h.window.show();
+    h.window.parameters()->control("q1")->setValue(10.0);
+    h.answer = QMessageBox::Cancel;
+    QVERIFY(!h.window.close());
+    QCOMPARE(h.questions, 1);
+    h.answer = QMessageBox::Save;
+    h.nextPath = dir.filePath("saved.json");
+    QVERIFY(h.window.close());
+    ARMTUNE_COMPARE_ABS(readDesignFile(h.nextPath.toStdString()).q1, 10.0, 0.0);
+}
+
+void TestWorkflow::sliderDragIsOneUndoStep() {
+    Harness h;
+    QUndoStack* undo = h.window.document()->undoStack();
+    QSlider* slider = h.window.parameters()->control("period")->slider();
+    slider->setSliderDown(true); // a drag: many positions, one step
+    for (int step = 1; step <= 20; ++step) {
+        slider->setValue(slider->value() + 5);
+    }
+    slider->setSliderDown(false); // release
+    QCOMPARE(undo->count(), 1);
+    QVERIFY(h.window.presenter()->input().period > 0.1);
+    // A second drag is a second step.
+    slider->setSliderDown(true);
+    slider->setValue(slider->value() - 30);
+    slider->setValue(slider->value() - 30);
+    slider->setSliderDown(false);
+    QCOMPARE(undo->count(), 2);
+    undo->undo();
+    undo->undo();
+    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().period, 0.1, 0.0);
+    ARMTUNE_COMPARE_ABS(h.window.parameters()->control("period")->value(), 0.1, 0.0);
+    QVERIFY(!h.window.isWindowModified());
+    undo->redo();
+    QVERIFY(h.window.presenter()->input().period > 0.1);
+    // Typed values are separate steps, as are different fields.
+    h.window.parameters()->control("q1")->setValue(5);
+    h.window.parameters()->control("q1")->setValue(6);
+    h.window.parameters()->control("q2")->setValue(2);
+    QCOMPARE(undo->count(), 4);
+}
+
+void TestWorkflow::noStepWithoutChange() {
+    Harness h;
+    h.window.parameters()->control("period")->setValue(0.1); // already 0.1
+    h.window.setDesign(presetInput(Preset::Paper));          // already the paper's
+    QCOMPARE(h.window.document()->undoStack()->count(), 0);
+}
+
+void TestWorkflow::presetsAreUndoable() {
+    Harness h;
+    h.window.setDesign(presetInput(Preset::PaperTheta0Zero));
+    ARMTUNE_COMPARE_REL(h.window.presenter()->evaluation().design.model.C1, 49.05, 1e-12);
+    h.window.document()->undoStack()->undo();
+    ARMTUNE_COMPARE_REL(h.window.presenter()->evaluation().design.model.C1, 43.04542466, 1e-9);
+    QVERIFY(h.window.parameters()->linearizeAtSetpoint()->isChecked());
+}
+
+void TestWorkflow::settingsRestoreLayoutAndDesign() {
+    QTemporaryDir dir;
+    const QString ini = dir.filePath("armtune.ini");
+    const QString file = dir.filePath("kept.json");
+    {
+        QSettings settings(ini, QSettings::IniFormat);
+        Harness h(&settings);
+        h.window.show();
+        h.window.parameters()->control("setpoint")->setValue(1.0);
+        QVERIFY(h.window.saveFileAs(file));
+        h.window.parameters()->control("r")->setValue(3.0); // unsaved, but the session keeps it
+        h.answer = QMessageBox::Discard;
+        h.window.findChild<QDockWidget*>("polesDock")->hide();
+        QVERIFY(h.window.close());
+    }
+    QSettings settings(ini, QSettings::IniFormat);
+    Harness h(&settings);
+    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().setpoint, 1.0, 0.0);
+    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().r, 3.0, 0.0);
+    QCOMPARE(h.window.recentFiles(), QStringList{QFileInfo(file).absoluteFilePath()});
+    QVERIFY(h.window.findChild<QDockWidget*>("polesDock")->isHidden());
+    QVERIFY(h.window.statusText().indexOf("could not be read") < 0);
+    // Reset to the paper example is one action (and undoable).
+    h.window.findChild<QAction*>("resetToPaper")->trigger();
+    QCOMPARE(h.window.presenter()->input(), presetInput(Preset::Paper));
+}
+
+void TestWorkflow::corruptSettingsFallBack() {
+    QTemporaryDir dir;
+    const QString ini = dir.filePath("armtune.ini");
+    {
+        QSettings settings(ini, QSettings::IniFormat);
+        settings.setValue("design/last", "{not json");
+        settings.setValue("window/state", QByteArray("garbage"));
+        settings.sync();
+    }
+    QSettings settings(ini, QSettings::IniFormat);
+    Harness h(&settings);
+    QCOMPARE(h.window.presenter()->input(), presetInput(Preset::Paper));
+    QVERIFY2(h.window.statusText().contains("could not be read"), qPrintable(h.window.statusText()));
+}
+
+void TestWorkflow::disturbanceEditor() {
+    Harness h;
+    DisturbanceEditor* editor = h.window.disturbances();
+    QCOMPARE(editor->table()->rowCount(), 2); // the paper's two events
+    editor->addEvent();
+    QCOMPARE(h.window.presenter()->input().disturbances.size(), std::size_t(3));
+    Disturbance pulse;
+    pulse.time = 1.0;
+    pulse.kind = DisturbanceKind::TorquePulse;
+    pulse.size = 0.02;
+    pulse.width = 0.3;
+    editor->setEvent(2, pulse);
+    const Disturbance& stored = h.window.presenter()->input().disturbances[2];
+    QCOMPARE(stored.kind, DisturbanceKind::TorquePulse);
+    QCOMPARE(stored.unit, DisturbanceUnit::NewtonMetres); // kept consistent with the kind
+    // The pulse moves the deadbeat off the setpoint after 1 s on the linear model.
+    const SimulationResult& r =
+        *h.window.presenter()->evaluation().response(Controller::Deadbeat, Plant::Linear).result.value;
+    ARMTUNE_COMPARE_ABS(r.angle[10], 0.5, 1e-12);
+    QVERIFY(std::abs(r.angle[11] - 0.5) > 1e-3);
+    QCOMPARE(h.window.plots()->markerTimes().size(), 3);
+    editor->table()->selectRow(0);
+    editor->removeSelected();
+    QCOMPARE(h.window.presenter()->input().disturbances.size(), std::size_t(2));
+    QCOMPARE(editor->table()->rowCount(), 2);
+    // Every edit is an undo step; undo brings the rows back.
+    h.window.document()->undoStack()->undo();
+    QCOMPARE(editor->table()->rowCount(), 3);
+    editor->restorePaperEvents();
+    QCOMPARE(h.window.presenter()->input().disturbances, presetInput(Preset::Paper).disturbances);
+}
+
+void TestWorkflow::gainSchedule() {
+    Harness h;
+    const std::vector<GainRow> rows = h.window.presenter()->gainSchedule(181);
+    QCOMPARE(rows.size(), std::size_t(181));
+    // theta0 = 0 is row 90: REFERENCE.md section 4, second case (setpoint 0.5, T = 0.1).
+    ARMTUNE_COMPARE_ABS(rows[90].theta0, 0.0, 1e-15);
+    ARMTUNE_COMPARE_REL(rows[90].deadbeatK(0), 0.1686230312, 1e-9);
+    ARMTUNE_COMPARE_REL(rows[90].lqrK(0), -0.08969977534, 1e-9);
+    h.window.show();
+    h.window.findChild<QDockWidget*>("scheduleDock")->raise();
+    QApplication::processEvents();
+    QVERIFY(h.window.schedule()->isVisible());
+    QCOMPARE(h.window.schedule()->rows().size(), std::size_t(181));
+    QCOMPARE(h.window.schedule()->plot()->graph(0)->dataCount(), 181);
+}
+
+void TestWorkflow::exportGainTables() {
+    QTemporaryDir dir;
+    Harness h;
+    const Evaluation& e = h.window.presenter()->evaluation();
+    // JSON parses back with the gains and the design parameters.
+    QVERIFY(exportGainTable(e, dir.filePath("g.json")).isEmpty());
+    const QJsonObject j = QJsonDocument::fromJson(readAll(dir.filePath("g.json"))).object();
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[0].toDouble(), 0.1853829893, 1e-9);
+    QCOMPARE(j["input"].toObject()["period"].toDouble(), 0.1);
+    // CSV, Markdown, LaTeX, header: structure and the parameters they came from.
+    QVERIFY(exportGainTable(e, dir.filePath("g.csv")).isEmpty());
+    QVERIFY(readAll(dir.filePath("g.csv")).startsWith("section,quantity,value,unit\ninput,mass m,"));
+    QVERIFY(exportGainTable(e, dir.filePath("g.md")).isEmpty());
+    QVERIFY(readAll(dir.filePath("g.md")).contains("| period T | 0.1 | s |"));
+    QVERIFY(exportGainTable(e, dir.filePath("g.tex")).isEmpty());
+    const QByteArray tex = readAll(dir.filePath("g.tex"));
+    QVERIFY(tex.contains("\\toprule") && tex.contains("\\midrule") && tex.contains("\\bottomrule"));
+    QVERIFY(exportGainTable(e, dir.filePath("gains.h")).isEmpty());
+    const QByteArray header = readAll(dir.filePath("gains.h"));
+    QVERIFY(header.contains("#define ARMTUNE_DEADBEAT_K1 0.18538298931"));
+    QVERIFY(header.contains("#define ARMTUNE_LQR_K1 (-0.0719638480"));
+    QVERIFY(header.contains("T = 0.1 s"));
+    QVERIFY(!exportGainTable(e, dir.filePath("g.txt")).isEmpty()); // unknown extension
+    QVERIFY(!QFile::exists(dir.filePath("g.txt")));
+}
+
+void TestWorkflow::exportImages() {
+    QTemporaryDir dir;
+    Harness h;
+    h.window.resize(1400, 900);
+    QCustomPlot* plot = h.window.plots()->plot();
+    const DesignInput& in = h.window.presenter()->input();
+    QVERIFY(exportImage(plot, in, dir.filePath("p.png"), {800, 600, 2.0}).isEmpty());
+    const QImage png(dir.filePath("p.png"));
+    QCOMPARE(png.size(), QSize(1600, 1200)); // 800 x 600 at scale 2
+    QVERIFY(exportImage(plot, in, dir.filePath("p.svg"), {800, 600, 1.0}).isEmpty());
+    QDomDocument svg;
+    QVERIFY(svg.setContent(readAll(dir.filePath("p.svg"))));
+    QCOMPARE(svg.documentElement().tagName(), QStringLiteral("svg"));
+    // Vector drawing: the curves are polylines, the labels text.
+    QVERIFY(svg.elementsByTagName("polyline").size() + svg.elementsByTagName("path").size() > 10);
+    QVERIFY(svg.elementsByTagName("text").size() > 10);
+    QVERIFY(readAll(dir.filePath("p.svg")).contains("theta_r = 0.5 rad")); // the caption
+    QVERIFY(exportImage(plot, in, dir.filePath("p.pdf"), {800, 600, 1.0}).isEmpty());
+    const QByteArray pdf = readAll(dir.filePath("p.pdf"));
+    QVERIFY(pdf.startsWith("%PDF-"));
+    QCOMPARE(pdf.count("/Type /Page\n") + pdf.count("/Type /Page\r") + pdf.count("/Type /Page "), 1);
+    QVERIFY(pdf.contains("/MediaBox [0 0 800.000000 600.000000]")); // points: the layout size
+    // The live plot's layout is as before (the caption row is removed again).
+    QCOMPARE(plot->plotLayout()->rowCount(), 3);
+}
+
+void TestWorkflow::exportPaperFigureAndSeries() {
+    QTemporaryDir dir;
+    Harness h;
+    QVERIFY(exportPaperFigure(h.window.presenter()->disturbed(), h.window.presenter()->undisturbed(),
+                              PlantMode::Linear, dir.filePath("fig.png"), {1200, 900, 1.0})
+                .isEmpty());
+    QCOMPARE(QImage(dir.filePath("fig.png")).size(), QSize(1200, 900));
+    QVERIFY(exportTimeSeries(h.window.presenter()->evaluation(), dir.filePath("ts.csv")).isEmpty());
+    const QList<QByteArray> lines = readAll(dir.filePath("ts.csv")).trimmed().split('\n');
+    QCOMPARE(lines.size(), 92);
+    QVERIFY(lines[0].startsWith("t,none.linear.theta,none.linear.omega,none.linear.u,"));
+    QCOMPARE(lines[0].count(','), 8 * 3);
+    QVERIFY(exportGainSchedule(h.window.presenter()->gainSchedule(11), dir.filePath("s.csv")).isEmpty());
+    QCOMPARE(readAll(dir.filePath("s.csv")).count('\n'), 12);
+}
+
+void TestWorkflow::exportFailuresLeaveFilesIntact() {
+    QTemporaryDir dir;
+    Harness h;
+    const Evaluation& e = h.window.presenter()->evaluation();
+    const QString kept = dir.filePath("kept.csv");
+    writeText(kept, "old contents");
+    // A folder that does not exist, a "folder" that is a file, and a full disk.
+    QVERIFY(exportGainTable(e, dir.filePath("missing/g.csv")).contains("cannot create"));
+    QVERIFY(exportGainTable(e, kept + "/g.csv").contains("cannot create"));
+    const QString full = dir.filePath("full.csv");
+    QVERIFY(QFile::link("/dev/full", full)); // a CSV name on a full disk
+    QVERIFY(exportTimeSeries(e, full).contains("No space left on device"));
+    QFile::remove(full);
+    QVERIFY(exportImage(h.window.plots()->plot(), e.input, dir.filePath("missing/p.png"), {})
+                .contains("cannot create"));
+    QCOMPARE(readAll(kept), QByteArray("old contents"));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"kept.csv"});
+    // Through the window, the user is told and nothing changes.
+    h.nextPath = "/dev/full";
+    QVERIFY(!h.window.saveFileAs("/dev/full"));
+    QVERIFY(h.errors.last().contains("No space left on device"));
+}
+
+void TestWorkflow::examplesLoad() {
+    Harness h;
+    QFile f(":/examples/above-horizontal.json");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(h.window.document()->openText(f.readAll(), "above").isEmpty());
+    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().setpoint, 2.2, 0.0);
+    QVERIFY(h.window.presenter()->evaluation().design.model.C1 < 0);
+    QVERIFY(h.window.windowTitle().startsWith("above"));
+}
+
+QTEST_MAIN(TestWorkflow)
+#include "test_workflow.moc"

@@ -1,0 +1,197 @@
+#include "disturbance_editor.h"
+
+#include "parameter_control.h"
+#include "validation.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace armtune::ui {
+
+namespace {
+enum Column { kTime, kKind, kSize, kUnit, kWidth, kColumns };
+
+/// The size as shown: percent for a fraction of the setpoint.
+double shownSize(const Disturbance& d) {
+    return d.unit == DisturbanceUnit::FractionOfSetpoint ? d.size * 100.0 : d.size;
+}
+} // namespace
+
+DisturbanceEditor::DisturbanceEditor(QWidget* parent) : QWidget(parent) {
+    m_table = new QTableWidget(0, kColumns, this);
+    m_table->setObjectName("disturbanceTable");
+    m_table->setHorizontalHeaderLabels({tr("Time (s)"), tr("Kind"), tr("Size"), tr("Unit"),
+                                        tr("Pulse width (s)")});
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_table->verticalHeader()->hide();
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setToolTip(tr("Events during the simulation. Output jumps move the angle at the "
+                           "first sample at or after their time; torques add to the "
+                           "controller's torque at the joint over whole sampling intervals."));
+    auto* add = new QPushButton(tr("Add"), this);
+    add->setObjectName("addDisturbance");
+    add->setToolTip(tr("Add an event (an output jump of +10 % one second after the last)"));
+    auto* remove = new QPushButton(tr("Remove"), this);
+    remove->setObjectName("removeDisturbance");
+    remove->setToolTip(tr("Remove the selected events"));
+    auto* paper = new QPushButton(tr("The paper's events"), this);
+    paper->setToolTip(tr("+10 % at 3 s and +20 % at 6 s, as in the paper's Fig. 4"));
+    connect(add, &QPushButton::clicked, this, &DisturbanceEditor::addEvent);
+    connect(remove, &QPushButton::clicked, this, &DisturbanceEditor::removeSelected);
+    connect(paper, &QPushButton::clicked, this, &DisturbanceEditor::restorePaperEvents);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(add);
+    buttons->addWidget(remove);
+    buttons->addStretch(1);
+    buttons->addWidget(paper);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(m_table, 1);
+    layout->addLayout(buttons);
+}
+
+void DisturbanceEditor::setDisturbances(const std::vector<Disturbance>& events) {
+    if (events == m_events && m_table->rowCount() == static_cast<int>(events.size())) {
+        return;
+    }
+    m_events = events;
+    rebuild();
+}
+
+void DisturbanceEditor::addEvent() {
+    Disturbance d;
+    d.time = m_events.empty() ? 1.0 : m_events.back().time + 1.0;
+    m_events.push_back(d);
+    rebuild();
+    emit edited(m_events);
+}
+
+void DisturbanceEditor::removeSelected() {
+    std::vector<int> rows;
+    for (const QModelIndex& i : m_table->selectionModel()->selectedRows()) {
+        rows.push_back(i.row());
+    }
+    if (rows.empty() && m_table->currentRow() >= 0) {
+        rows.push_back(m_table->currentRow());
+    }
+    std::sort(rows.rbegin(), rows.rend());
+    for (int r : rows) {
+        if (r >= 0 && r < static_cast<int>(m_events.size())) {
+            m_events.erase(m_events.begin() + r);
+        }
+    }
+    rebuild();
+    emit edited(m_events);
+}
+
+void DisturbanceEditor::restorePaperEvents() {
+    m_events = DesignInput{}.disturbances;
+    rebuild();
+    emit edited(m_events);
+}
+
+void DisturbanceEditor::setEvent(int row, const Disturbance& event) {
+    if (row < 0 || row >= static_cast<int>(m_events.size())) {
+        return;
+    }
+    Disturbance d = event;
+    // Keep the unit consistent with the kind.
+    if (d.isTorque()) {
+        d.unit = DisturbanceUnit::NewtonMetres;
+    } else if (d.unit == DisturbanceUnit::NewtonMetres) {
+        d.unit = DisturbanceUnit::FractionOfSetpoint;
+    }
+    const FieldRange range = d.unit == DisturbanceUnit::FractionOfSetpoint ? limits::kDisturbanceFraction
+                             : d.unit == DisturbanceUnit::Radians          ? limits::kDisturbanceRadians
+                                                                           : limits::kDisturbanceTorque;
+    d.size = std::clamp(d.size, range.min, range.max);
+    d.time = std::clamp(d.time, limits::kDisturbanceTime.min, limits::kDisturbanceTime.max);
+    d.width = std::clamp(d.width, limits::kPulseWidth.min, limits::kPulseWidth.max);
+    if (d == m_events[static_cast<std::size_t>(row)]) {
+        return;
+    }
+    m_events[static_cast<std::size_t>(row)] = d;
+    rebuild();
+    emit edited(m_events);
+}
+
+void DisturbanceEditor::rebuild() {
+    const QSignalBlocker block(m_table);
+    m_table->setRowCount(static_cast<int>(m_events.size()));
+    for (int r = 0; r < static_cast<int>(m_events.size()); ++r) {
+        const Disturbance& d = m_events[static_cast<std::size_t>(r)];
+        auto* time = new NumberSpinBox;
+        time->setRange(limits::kDisturbanceTime.min, limits::kDisturbanceTime.max);
+        time->setValue(d.time);
+        time->setToolTip(tr("When the event happens, s (0 … 10000)"));
+        auto* kind = new QComboBox;
+        kind->addItems({tr("Output jump"), tr("Torque step"), tr("Torque pulse")});
+        kind->setCurrentIndex(static_cast<int>(d.kind));
+        kind->setToolTip(tr("Output jump: the angle changes suddenly (the paper's). Torque step "
+                            "or pulse: a torque at the joint that the controller does not know."));
+        auto* size = new NumberSpinBox;
+        const bool fraction = d.unit == DisturbanceUnit::FractionOfSetpoint;
+        size->setRange(fraction ? -1000.0 : -1e6, fraction ? 1000.0 : 1e6);
+        size->setValue(shownSize(d));
+        size->setToolTip(fraction ? tr("Percent of the setpoint (−1000 … 1000)")
+                                  : d.unit == DisturbanceUnit::Radians ? tr("rad (−2π … 2π)")
+                                                                       : tr("N m"));
+        auto* unit = new QComboBox;
+        if (d.isTorque()) {
+            unit->addItem(tr("N m"));
+        } else {
+            unit->addItems({tr("% of θr"), tr("rad")});
+            unit->setCurrentIndex(d.unit == DisturbanceUnit::Radians ? 1 : 0);
+        }
+        auto* width = new NumberSpinBox;
+        width->setRange(limits::kPulseWidth.min, limits::kPulseWidth.max);
+        width->setValue(d.width);
+        width->setEnabled(d.kind == DisturbanceKind::TorquePulse);
+        width->setToolTip(tr("Length of a torque pulse, s"));
+        m_table->setCellWidget(r, kTime, time);
+        m_table->setCellWidget(r, kKind, kind);
+        m_table->setCellWidget(r, kSize, size);
+        m_table->setCellWidget(r, kUnit, unit);
+        m_table->setCellWidget(r, kWidth, width);
+
+        auto current = [this, r] { return m_events[static_cast<std::size_t>(r)]; };
+        connect(time, &QDoubleSpinBox::valueChanged, this, [this, r, current](double v) {
+            Disturbance e = current();
+            e.time = v;
+            setEvent(r, e);
+        });
+        connect(kind, &QComboBox::currentIndexChanged, this, [this, r, current](int i) {
+            Disturbance e = current();
+            e.kind = static_cast<DisturbanceKind>(i);
+            if (e.isTorque() && e.unit != DisturbanceUnit::NewtonMetres) {
+                e.size = 0.01; // a sensible torque, N m
+            }
+            setEvent(r, e);
+        });
+        connect(size, &QDoubleSpinBox::valueChanged, this, [this, r, current](double v) {
+            Disturbance e = current();
+            e.size = e.unit == DisturbanceUnit::FractionOfSetpoint ? v / 100.0 : v;
+            setEvent(r, e);
+        });
+        connect(unit, &QComboBox::currentIndexChanged, this, [this, r, current](int i) {
+            Disturbance e = current();
+            if (!e.isTorque()) {
+                e.unit = i == 1 ? DisturbanceUnit::Radians : DisturbanceUnit::FractionOfSetpoint;
+                e.size = i == 1 ? 0.05 : 0.1;
+            }
+            setEvent(r, e);
+        });
+        connect(width, &QDoubleSpinBox::valueChanged, this, [this, r, current](double v) {
+            Disturbance e = current();
+            e.width = v;
+            setEvent(r, e);
+        });
+    }
+}
+
+} // namespace armtune::ui

@@ -1,0 +1,142 @@
+#include "document.h"
+
+#include "design_file.h"
+#include "presenter.h"
+
+#include <QFileInfo>
+#include <QUndoCommand>
+#include <QUndoStack>
+
+namespace armtune::ui {
+
+/// One change of the design: the inputs before and after.
+class DesignCommand : public QUndoCommand {
+public:
+    DesignCommand(Document* doc, DesignInput before, DesignInput after, QString field,
+                  int generation, bool mergeable)
+        : QUndoCommand(QObject::tr("Change %1").arg(field)), m_doc(doc),
+          m_before(std::move(before)), m_after(std::move(after)), m_field(std::move(field)),
+          m_generation(generation), m_mergeable(mergeable) {}
+
+    void undo() override { m_doc->apply(m_before); }
+    void redo() override { m_doc->apply(m_after); }
+    int id() const override { return m_mergeable ? 1 : -1; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* o = static_cast<const DesignCommand*>(other);
+        if (o->m_field != m_field || o->m_generation != m_generation) {
+            return false;
+        }
+        m_after = o->m_after;
+        setObsolete(m_after == m_before); // dragged back to where it started
+        return true;
+    }
+
+private:
+    Document* m_doc;
+    DesignInput m_before, m_after;
+    QString m_field;
+    int m_generation;
+    bool m_mergeable;
+};
+
+Document::Document(Presenter* presenter, QObject* parent)
+    : QObject(parent), m_presenter(presenter), m_undo(new QUndoStack(this)) {
+    connect(m_undo, &QUndoStack::cleanChanged, this, &Document::titleChanged);
+}
+
+QString Document::displayName() const {
+    if (!m_path.isEmpty()) {
+        return QFileInfo(m_path).fileName();
+    }
+    return m_untitledName.isEmpty() ? tr("Untitled") : m_untitledName;
+}
+
+bool Document::isModified() const { return !m_undo->isClean(); }
+
+void Document::apply(const DesignInput& input) {
+    m_presenter->setInput(input);
+    emit inputReplaced(input);
+}
+
+void Document::edit(const DesignInput& after, const QString& field, bool dragging) {
+    if (after == m_presenter->input()) {
+        return; // nothing changed: no step
+    }
+    if (!dragging || !m_dragOpen || field != m_dragField) {
+        ++m_dragGeneration;
+    }
+    m_dragOpen = dragging;
+    m_dragField = field;
+    m_undo->push(new DesignCommand(this, m_presenter->input(), after, field, m_dragGeneration,
+                                   dragging));
+}
+
+void Document::endDrag() {
+    m_dragOpen = false;
+    ++m_dragGeneration;
+}
+
+void Document::replace(const DesignInput& after, const QString& what) {
+    if (after == m_presenter->input()) {
+        return;
+    }
+    endDrag();
+    m_undo->push(new DesignCommand(this, m_presenter->input(), after, what, m_dragGeneration, false));
+}
+
+void Document::load(const DesignInput& input, const QString& path) {
+    m_undo->clear();
+    m_path = path;
+    apply(input);
+    m_undo->setClean();
+    emit titleChanged();
+}
+
+void Document::newDesign() {
+    m_untitledName.clear();
+    load(presetInput(Preset::Paper), QString());
+}
+
+QString Document::open(const QString& path) {
+    try {
+        const DesignInput in = readDesignFile(path.toStdString());
+        m_untitledName.clear();
+        load(in, path);
+        return {};
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+}
+
+QString Document::openText(const QByteArray& json, const QString& name) {
+    try {
+        const DesignInput in = designFromJson(json.toStdString());
+        m_untitledName = name;
+        load(in, QString());
+        return {};
+    } catch (const std::exception& e) {
+        return name + QStringLiteral(": ") + QString::fromUtf8(e.what());
+    }
+}
+
+QString Document::save() {
+    if (m_path.isEmpty()) {
+        return tr("The design has no file yet: use Save As.");
+    }
+    return saveAs(m_path);
+}
+
+QString Document::saveAs(const QString& path) {
+    try {
+        writeDesignFile(path.toStdString(), m_presenter->input());
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+    m_path = path;
+    m_untitledName.clear();
+    m_undo->setClean();
+    emit titleChanged();
+    return {};
+}
+
+} // namespace armtune::ui

@@ -1,0 +1,94 @@
+#include "exporter.h"
+
+#include "atomic_file.h"
+#include "report.h"
+
+#include <qcustomplot.h>
+
+#include <QFileInfo>
+
+#include <stdexcept>
+
+namespace armtune::ui {
+
+namespace {
+QString write(const QString& path, const std::string& bytes) {
+    try {
+        writeFileAtomically(path.toStdString(), bytes);
+        return {};
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+}
+
+QString extension(const QString& path) { return QFileInfo(path).suffix().toLower(); }
+
+QString wrongExtension(const QString& path, const char* valid) {
+    return QStringLiteral("cannot export '%1': the file name must end in %2")
+        .arg(path, QString::fromLatin1(valid));
+}
+} // namespace
+
+QString exportGainTable(const Evaluation& e, const QString& path) {
+    const QString ext = extension(path);
+    ReportFormat format;
+    if (ext == "csv") format = ReportFormat::Csv;
+    else if (ext == "json") format = ReportFormat::Json;
+    else if (ext == "md") format = ReportFormat::Markdown;
+    else if (ext == "tex") format = ReportFormat::Latex;
+    else if (ext == "h" || ext == "hpp") format = ReportFormat::Header;
+    else return wrongExtension(path, ".csv, .json, .md, .tex or .h");
+    return write(path, designReport(e, format));
+}
+
+QString exportTimeSeries(const Evaluation& e, const QString& path) {
+    if (extension(path) != "csv") {
+        return wrongExtension(path, ".csv");
+    }
+    return write(path, responsesCsv(e));
+}
+
+QString exportImage(QCustomPlot* plot, const DesignInput& input, const QString& path,
+                    const ImageSize& size) {
+    try {
+        const ImageFormat format = imageFormatFor(path);
+        const QByteArray bytes = renderPlot(
+            plot, QString::fromStdString("ArmTune: " + designCaption(input)), format, size);
+        return write(path, bytes.toStdString());
+    } catch (const std::exception& ex) {
+        return QString::fromUtf8(ex.what());
+    }
+}
+
+QString exportPaperFigure(const Evaluation& disturbed, const Evaluation& undisturbed,
+                          PlantMode plant, const QString& path, const ImageSize& size) {
+    try {
+        const ImageFormat format = imageFormatFor(path);
+        auto figure = buildPaperFigure(disturbed, undisturbed, plant);
+        const QByteArray bytes = renderPlot(
+            figure.get(), QString::fromStdString("ArmTune: " + designCaption(disturbed.input)),
+            format, size);
+        return write(path, bytes.toStdString());
+    } catch (const std::exception& ex) {
+        return QString::fromUtf8(ex.what());
+    }
+}
+
+QString exportGainSchedule(const std::vector<GainRow>& rows, const QString& path) {
+    const QString ext = extension(path);
+    if (ext != "csv" && ext != "json") {
+        return wrongExtension(path, ".csv or .json");
+    }
+    return write(path, sweepReport(rows, ext == "csv" ? ReportFormat::Csv : ReportFormat::Json));
+}
+
+QString gainTableFilter() {
+    return QObject::tr("CSV (*.csv);;JSON (*.json);;Markdown (*.md);;LaTeX, booktabs (*.tex);;"
+                       "C/C++ header (*.h)");
+}
+
+QString imageFilter() {
+    return QObject::tr("PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)");
+}
+
+} // namespace armtune::ui

@@ -1,0 +1,34 @@
+#pragma once
+
+#include "evaluation.h"
+#include "figure_export.h"
+#include "sweep.h"
+
+#include <QString>
+
+class QCustomPlot;
+
+namespace armtune::ui {
+
+/// Each export writes its file atomically and returns the error message (naming the file and
+/// the reason), or an empty string. A failed export leaves any existing file as it was.
+
+/// The gain table in the format of the extension: .csv, .json, .md, .tex (booktabs) or .h
+/// (a C/C++ header with the gains as constants); each carries the design parameters.
+QString exportGainTable(const Evaluation& evaluation, const QString& path);
+/// Every response at the samples, as CSV.
+QString exportTimeSeries(const Evaluation& evaluation, const QString& path);
+/// A plot as PNG, PDF or SVG (by extension), with the design parameters in a caption line.
+QString exportImage(QCustomPlot* plot, const DesignInput& input, const QString& path,
+                    const ImageSize& size);
+/// The paper's Fig. 3/4 layout.
+QString exportPaperFigure(const Evaluation& disturbed, const Evaluation& undisturbed,
+                          PlantMode plant, const QString& path, const ImageSize& size);
+/// A gain schedule as .csv or .json.
+QString exportGainSchedule(const std::vector<GainRow>& rows, const QString& path);
+
+/// The file-dialog filters of the exports above.
+QString gainTableFilter();
+QString imageFilter();
+
+} // namespace armtune::ui

@@ -1,0 +1,109 @@
+#include "gain_schedule.h"
+
+#include "colors.h"
+
+#include <qcustomplot.h>
+
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace armtune::ui {
+
+GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
+    : QWidget(parent), m_source(std::move(source)) {
+    m_plot = new QCustomPlot(this);
+    m_plot->setObjectName("gainSchedulePlot");
+    m_plot->setMinimumSize(300, 260);
+    m_plot->plotLayout()->clear();
+    const char* labels[2] = {"K1 (N m/rad)", "K2 (N m s/rad)"};
+    auto* group = new QCPMarginGroup(m_plot);
+    for (int g = 0; g < 2; ++g) {
+        auto* rect = new QCPAxisRect(m_plot);
+        m_plot->plotLayout()->addElement(g, 0, rect);
+        rect->setMarginGroup(QCP::msLeft, group);
+        rect->axis(QCPAxis::atLeft)->setLabel(QString::fromUtf8(labels[g]));
+        rect->axis(QCPAxis::atBottom)->setLabel(g == 1 ? tr("operating point θ0 (rad)") : QString());
+        for (int c = 0; c < 2; ++c) {
+            const Controller ctrl = c == 0 ? Controller::Deadbeat : Controller::Lqr;
+            QCPGraph* graph = m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            graph->setPen(QPen(controllerColor(ctrl), 1.6));
+            graph->setName(controllerName(ctrl));
+            m_graphs[g][c] = graph;
+        }
+        auto* line = new QCPItemStraightLine(m_plot);
+        line->setClipAxisRect(rect);
+        line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        line->setPen(QPen(Qt::black, 1.0, Qt::DashLine));
+        m_current[g] = line;
+    }
+    auto* legend = new QCPLegend;
+    m_plot->axisRect(0)->insetLayout()->addElement(legend, Qt::AlignLeft | Qt::AlignTop);
+    legend->setLayer("legend");
+    legend->setFont(QFont(font().family(), 8));
+    for (int c = 0; c < 2; ++c) {
+        m_graphs[0][c]->addToLegend(legend);
+    }
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->setPlottingHint(QCP::phFastPolylines, true);
+    auto* exportButton = new QPushButton(tr("Export the table…"), this);
+    exportButton->setToolTip(tr("Both controllers' gains over θ0 as CSV or JSON"));
+    connect(exportButton, &QPushButton::clicked, this, &GainSchedulePanel::exportRequested);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(m_plot, 1);
+    layout->addWidget(exportButton, 0, Qt::AlignLeft);
+}
+
+void GainSchedulePanel::invalidate(double currentTheta0) {
+    m_theta0 = currentTheta0;
+    m_dirty = true;
+    if (isVisible()) {
+        refresh();
+    }
+}
+
+void GainSchedulePanel::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (m_dirty) {
+        refresh();
+    }
+}
+
+void GainSchedulePanel::refresh() {
+    m_dirty = false;
+    m_rows = m_source();
+    for (int g = 0; g < 2; ++g) {
+        for (int c = 0; c < 2; ++c) {
+            QVector<double> x, y;
+            for (const GainRow& r : m_rows) {
+                const bool ok = c == 0 ? r.deadbeatOk : r.lqrOk;
+                if (ok) {
+                    x << r.theta0;
+                    y << (c == 0 ? r.deadbeatK(g) : r.lqrK(g));
+                }
+            }
+            m_graphs[g][c]->setData(x, y, true);
+        }
+        m_current[g]->point1->setCoords(m_theta0, 0);
+        m_current[g]->point2->setCoords(m_theta0, 1);
+        m_plot->axisRect(g)->axis(QCPAxis::atBottom)->setRange(-3.2, 3.2);
+        bool found = false;
+        QCPRange all;
+        for (int c = 0; c < 2; ++c) {
+            bool f = false;
+            const QCPRange r = m_graphs[g][c]->getValueRange(f);
+            if (f) {
+                all = found ? QCPRange(std::min(all.lower, r.lower), std::max(all.upper, r.upper)) : r;
+                found = true;
+            }
+        }
+        if (found) {
+            const double pad = std::max(0.06 * all.size(), 1e-9);
+            m_plot->axisRect(g)->axis(QCPAxis::atLeft)->setRange(all.lower - pad, all.upper + pad);
+        }
+    }
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+} // namespace armtune::ui

@@ -1,0 +1,45 @@
+#pragma once
+
+#include "sweep.h"
+
+#include <QWidget>
+
+#include <functional>
+
+class QCustomPlot;
+class QCPGraph;
+class QCPItemStraightLine;
+
+namespace armtune::ui {
+
+/// K1 and K2 of both controllers against the operating point theta_0, at the current design's
+/// other parameters, with a line at the current theta_0. Computed only while visible.
+class GainSchedulePanel : public QWidget {
+    Q_OBJECT
+public:
+    using Source = std::function<std::vector<GainRow>()>;
+    explicit GainSchedulePanel(Source source, QWidget* parent = nullptr);
+
+    /// The design changed: recompute now if shown, else when shown.
+    void invalidate(double currentTheta0);
+    const std::vector<GainRow>& rows() const { return m_rows; }
+    QCustomPlot* plot() const { return m_plot; }
+
+signals:
+    void exportRequested();
+
+protected:
+    void showEvent(QShowEvent* event) override;
+
+private:
+    void refresh();
+    Source m_source;
+    std::vector<GainRow> m_rows;
+    bool m_dirty = true;
+    double m_theta0 = 0.0;
+    QCustomPlot* m_plot = nullptr;
+    QCPGraph* m_graphs[2][2] = {}; ///< [gain][controller: deadbeat, lqr]
+    QCPItemStraightLine* m_current[2] = {};
+};
+
+} // namespace armtune::ui
