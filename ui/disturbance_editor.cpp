@@ -25,9 +25,11 @@ double shownSize(const Disturbance& d) {
 DisturbanceEditor::DisturbanceEditor(QWidget* parent) : QWidget(parent) {
     m_table = new QTableWidget(0, kColumns, this);
     m_table->setObjectName("disturbanceTable");
-    m_table->setHorizontalHeaderLabels({tr("Time (s)"), tr("Kind"), tr("Size"), tr("Unit"),
-                                        tr("Pulse width (s)")});
+    m_table->setHorizontalHeaderLabels({tr("t (s)"), tr("Kind"), tr("Size"), tr("Unit"),
+                                        tr("Width (s)")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_table->horizontalHeader()->setMinimumSectionSize(40);
+    m_table->horizontalHeaderItem(kWidth)->setToolTip(tr("Length of a torque pulse, s"));
     m_table->verticalHeader()->hide();
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setToolTip(tr("Events during the simulation. Output jumps move the angle at the "
@@ -130,10 +132,11 @@ void DisturbanceEditor::rebuild() {
         time->setValue(d.time);
         time->setToolTip(tr("When the event happens, s (0 … 10000)"));
         auto* kind = new QComboBox;
-        kind->addItems({tr("Output jump"), tr("Torque step"), tr("Torque pulse")});
+        kind->addItems({tr("Jump"), tr("Step"), tr("Pulse")});
         kind->setCurrentIndex(static_cast<int>(d.kind));
-        kind->setToolTip(tr("Output jump: the angle changes suddenly (the paper's). Torque step "
-                            "or pulse: a torque at the joint that the controller does not know."));
+        kind->setToolTip(tr("Jump: the angle changes suddenly (the paper's output disturbance). "
+                            "Step or pulse: a torque at the joint that the controller does not "
+                            "know, from the time on or for the width."));
         auto* size = new NumberSpinBox;
         const bool fraction = d.unit == DisturbanceUnit::FractionOfSetpoint;
         size->setRange(fraction ? -1000.0 : -1e6, fraction ? 1000.0 : 1e6);
@@ -145,7 +148,8 @@ void DisturbanceEditor::rebuild() {
         if (d.isTorque()) {
             unit->addItem(tr("N m"));
         } else {
-            unit->addItems({tr("% of θr"), tr("rad")});
+            unit->addItems({tr("%"), tr("rad")});
+            unit->setToolTip(tr("% of the setpoint θr, or rad"));
             unit->setCurrentIndex(d.unit == DisturbanceUnit::Radians ? 1 : 0);
         }
         auto* width = new NumberSpinBox;

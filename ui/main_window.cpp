@@ -128,7 +128,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     tabifyDockWidget(gains, paper);
     tabifyDockWidget(paper, schedule);
     gains->raise();
-    resizeDocks({gains}, {600}, Qt::Horizontal);
+    resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
 
     QToolBar* bar = addToolBar(tr("View"));
     bar->setObjectName("viewToolBar");

@@ -221,9 +221,25 @@ void ResponsePlots::updateMarkers() {
             l->point2->setCoords(t, 1.0);
             l->setVisible(reached);
         }
-        const QString size = d.unit == DisturbanceUnit::FractionOfSetpoint
-                                 ? QStringLiteral("%1%2 %").arg(d.size >= 0 ? "+" : "−").arg(formatValue(std::abs(d.size) * 100, 4))
-                                 : QStringLiteral("%1%2 rad").arg(d.size >= 0 ? "+" : "−").arg(formatValue(std::abs(d.size), 4));
+        const QString sign = d.size >= 0 ? QStringLiteral("+") : QStringLiteral("−");
+        const QString magnitude = formatValue(std::abs(d.unit == DisturbanceUnit::FractionOfSetpoint
+                                                           ? d.size * 100
+                                                           : d.size),
+                                              4);
+        QString size;
+        switch (d.kind) {
+        case DisturbanceKind::OutputJump:
+            size = sign + magnitude +
+                   (d.unit == DisturbanceUnit::FractionOfSetpoint ? QStringLiteral(" %")
+                                                                  : QStringLiteral(" rad"));
+            break;
+        case DisturbanceKind::TorqueStep:
+            size = sign + magnitude + QStringLiteral(" N m step");
+            break;
+        case DisturbanceKind::TorquePulse:
+            size = sign + magnitude + QStringLiteral(" N m, %1 s").arg(formatValue(d.width, 3));
+            break;
+        }
         for (QCPItemText* text : m_markerText[i]) {
             text->setText(size);
             text->position->setCoords(t, 0.02);
