@@ -29,6 +29,8 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <unistd.h>
+
 using namespace armtune;
 using namespace armtune::ui;
 
@@ -356,6 +358,17 @@ void TestWorkflow::exportFailuresLeaveFilesIntact() {
     QFile::remove(full);
     QVERIFY(exportImage(h.window.plots()->plot(), e.input, dir.filePath("missing/p.png"), {})
                 .contains("cannot create"));
+    // A read-only folder: a chmod binds where the tests do not run as root; as root, /sys is
+    // a folder where even root may not create files.
+    QString readOnly = QStringLiteral("/sys");
+    QTemporaryDir locked;
+    if (geteuid() != 0) {
+        readOnly = locked.path();
+        QVERIFY(QFile::setPermissions(readOnly, QFileDevice::ReadOwner | QFileDevice::ExeOwner));
+    }
+    const QString refused = exportGainTable(e, readOnly + "/g.csv");
+    QVERIFY2(refused.contains("cannot create") && refused.contains("Permission denied"),
+             qPrintable(refused));
     QCOMPARE(readAll(kept), QByteArray("old contents"));
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"kept.csv"});
     // Through the window, the user is told and nothing changes.
