@@ -176,6 +176,14 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
         m_status->setText(tr("Not applied: %1. Showing the last valid design.").arg(message));
     });
+    connect(m_presenter, &Presenter::busyChanged, this, [this](bool busy) {
+        if (busy) {
+            m_status->setStyleSheet(QString());
+            m_status->setText(tr("Computing %1 samples per response in the background…")
+                                  .arg(std::llround(m_presenter->input().simulation.duration /
+                                                    m_presenter->input().period)));
+        }
+    });
     connect(m_plantChoice, &QComboBox::currentIndexChanged, this, [this](int i) {
         m_plots->setPlantMode(static_cast<PlantMode>(i));
         m_gains->setEvaluation(m_presenter->evaluation(), metricsPlant());

@@ -2,31 +2,97 @@
 
 #include "validation.h"
 
+#include <cmath>
 #include <exception>
 
 namespace armtune::ui {
 
+namespace {
+double integrationSteps(const DesignInput& in) {
+    return std::round(in.simulation.duration / in.period) * std::max(1, in.simulation.substeps);
+}
+} // namespace
+
 Presenter::Presenter(QObject* parent) : QObject(parent) {
+    m_pool.setMaxThreadCount(1);
     m_evaluation = std::make_shared<const Evaluation>(evaluate(m_input));
 }
 
+Presenter::~Presenter() { m_pool.waitForDone(); }
+
 void Presenter::setInput(const DesignInput& input) {
     m_input = input;
+    ++m_generation;
     emit inputChanged(m_input);
     const std::vector<ValidationIssue> issues = validate(input);
     if (!issues.empty()) {
         m_problem = QString::fromStdString(describe(issues));
+        m_hasPending = false; // nothing valid to compute
         emit rejected(QString::fromStdString(issues.front().field), m_problem);
         return;
     }
+    if (integrationSteps(input) > kSyncIntegrationSteps) {
+        if (m_running) {
+            m_pending = input; // replaces any older waiting input: stale work is dropped
+            m_hasPending = true;
+        } else {
+            startBackground(input);
+        }
+        return;
+    }
+    m_hasPending = false;
     try {
-        m_evaluation = std::make_shared<const Evaluation>(evaluate(input));
-        m_problem.clear();
+        ++m_evaluations;
+        accept(std::make_shared<const Evaluation>(evaluate(input)));
     } catch (const std::exception& e) {
         m_problem = QString::fromUtf8(e.what());
         emit rejected(QString(), m_problem);
+    }
+}
+
+void Presenter::startBackground(const DesignInput& input) {
+    m_running = true;
+    emit busyChanged(true);
+    const quint64 generation = m_generation;
+    ++m_evaluations;
+    m_pool.start([this, input, generation] {
+        std::shared_ptr<const Evaluation> result;
+        QString error;
+        try {
+            result = std::make_shared<const Evaluation>(evaluate(input));
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(
+            this, [this, result, error, generation] { finished(result, error, generation); },
+            Qt::QueuedConnection);
+    });
+}
+
+void Presenter::finished(std::shared_ptr<const Evaluation> result, QString error,
+                         quint64 generation) {
+    m_running = false;
+    if (m_hasPending) {
+        // A newer input arrived meanwhile: this result is stale unless nothing changed.
+        m_hasPending = false;
+        startBackground(m_pending);
         return;
     }
+    emit busyChanged(false);
+    if (generation != m_generation) {
+        return; // superseded by a synchronous evaluation or a rejected input
+    }
+    if (!result) {
+        m_problem = error;
+        emit rejected(QString(), m_problem);
+        return;
+    }
+    accept(std::move(result));
+}
+
+void Presenter::accept(std::shared_ptr<const Evaluation> result) {
+    m_evaluation = std::move(result);
+    m_problem.clear();
     emit evaluated(*m_evaluation);
 }
 

@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 
 #include <memory>
 
@@ -14,16 +15,29 @@ namespace armtune::ui {
 /// Owns the current DesignInput and its Evaluation. The only place in ui that calls core's
 /// numerics and the only place that turns a core exception into a message. An input that core
 /// rejects never replaces the last good evaluation.
+///
+/// Small designs are evaluated at once, on the GUI thread, so a slider drag shows every
+/// position. A design too large to fit a frame (more than kSyncIntegrationSteps RK4 steps
+/// per response) is evaluated on a worker thread; while it runs, newer inputs replace the one
+/// waiting, so stale work is dropped and the last input is always the one shown in the end.
 class Presenter : public QObject {
     Q_OBJECT
 public:
+    /// samples x substeps below which an evaluation runs synchronously.
+    static constexpr double kSyncIntegrationSteps = 3e4;
+
     explicit Presenter(QObject* parent = nullptr);
+    ~Presenter() override;
 
     const DesignInput& input() const { return m_input; }
     /// The last good evaluation (never null after construction).
     const Evaluation& evaluation() const { return *m_evaluation; }
     /// Why the current input was not evaluated; empty when it was.
     const QString& problem() const { return m_problem; }
+    /// True while a background evaluation runs or waits.
+    bool isBusy() const { return m_running; }
+    /// How many evaluations actually ran (for the drag-storm test and the benchmark).
+    int evaluationCount() const { return m_evaluations; }
 
     /// Both controllers' gains over theta_0 in [-pi, pi] (`count` points) for the last good
     /// input, linearized at each theta_0.
@@ -34,8 +48,7 @@ public:
     Evaluation disturbed() const;
 
 public slots:
-    /// Sets the input and recomputes everything at once (synchronously, so what is shown is
-    /// always the latest input).
+    /// Sets the input and recomputes everything (see the class comment).
     void setInput(const armtune::DesignInput& input);
 
 signals:
@@ -44,11 +57,23 @@ signals:
     /// The input was rejected; the previous evaluation stays. `field` may be empty.
     void rejected(const QString& field, const QString& message);
     void inputChanged(const armtune::DesignInput& input);
+    /// A background evaluation started (true) or the last one finished (false).
+    void busyChanged(bool busy);
 
 private:
+    void startBackground(const DesignInput& input);
+    void finished(std::shared_ptr<const Evaluation> result, QString error, quint64 generation);
+    void accept(std::shared_ptr<const Evaluation> result);
+
     DesignInput m_input;
     std::shared_ptr<const Evaluation> m_evaluation;
     QString m_problem;
+    QThreadPool m_pool;
+    quint64 m_generation = 0; ///< of the latest input
+    bool m_running = false;
+    bool m_hasPending = false;
+    DesignInput m_pending;
+    int m_evaluations = 0;
 };
 
 } // namespace armtune::ui

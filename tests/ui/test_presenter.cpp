@@ -1,0 +1,75 @@
+// The presenter: small designs are evaluated at once; large ones in the background, where a
+// storm of changes never builds a backlog and the last input is what is shown in the end.
+
+#include "compare.h"
+
+#include "presenter.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+using namespace armtune;
+using namespace armtune::ui;
+
+class TestPresenter : public QObject {
+    Q_OBJECT
+private slots:
+    void smallDesignsAreImmediate();
+    void dragStormHasNoBacklog();
+    void rejectedInputDropsPendingWork();
+};
+
+void TestPresenter::smallDesignsAreImmediate() {
+    Presenter p;
+    QSignalSpy spy(&p, &Presenter::evaluated);
+    DesignInput in = presetInput(Preset::Paper);
+    in.q1 = 5.0;
+    p.setInput(in);
+    QCOMPARE(spy.count(), 1); // synchronous
+    QVERIFY(!p.isBusy());
+    QCOMPARE(p.evaluation().input, in);
+}
+
+void TestPresenter::dragStormHasNoBacklog() {
+    Presenter p;
+    QSignalSpy spy(&p, &Presenter::evaluated);
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 2000.0; // 20000 samples x 10 substeps: in the background
+    const int before = p.evaluationCount();
+    for (int i = 0; i < 1000; ++i) {
+        in.q1 = 1.0 + 0.01 * i;
+        p.setInput(in);
+    }
+    QVERIFY(p.isBusy());
+    QCOMPARE(p.input(), in);
+    while (p.isBusy()) {
+        QVERIFY(spy.wait(120000)); // waits for the signal, not for a time
+    }
+    // The first change and the last one ran; the 998 between were dropped.
+    QCOMPARE(p.evaluationCount() - before, 2);
+    QCOMPARE(p.evaluation().input, in);
+    QCOMPARE(spy.count(), 1); // the stale first result was never shown
+    ARMTUNE_COMPARE_ABS(p.evaluation().input.q1, 1.0 + 0.01 * 999, 0.0);
+}
+
+void TestPresenter::rejectedInputDropsPendingWork() {
+    Presenter p;
+    DesignInput big = presetInput(Preset::Paper);
+    big.simulation.duration = 2000.0;
+    p.setInput(big);
+    QVERIFY(p.isBusy());
+    DesignInput bad = big;
+    bad.r = -1.0;
+    QSignalSpy rejected(&p, &Presenter::rejected);
+    QSignalSpy busy(&p, &Presenter::busyChanged);
+    p.setInput(bad);
+    QCOMPARE(rejected.count(), 1);
+    while (p.isBusy()) {
+        QVERIFY(busy.wait(120000));
+    }
+    // The background result belonged to an input that is no longer current: not shown.
+    QCOMPARE(p.evaluation().input, presetInput(Preset::Paper));
+}
+
+QTEST_MAIN(TestPresenter)
+#include "test_presenter.moc"
