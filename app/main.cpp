@@ -4,6 +4,8 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QSettings>
 #include <QTimer>
 #include <QWindow>
 
@@ -34,6 +36,20 @@ private:
 };
 } // namespace
 
+/// VmRSS of this process, from /proc/self/status (0 where unavailable).
+static double residentMegabytes() {
+    QFile status(QStringLiteral("/proc/self/status"));
+    if (!status.open(QIODevice::ReadOnly)) {
+        return 0.0;
+    }
+    for (const QByteArray& line : status.readAll().split('\n')) {
+        if (line.startsWith("VmRSS:")) {
+            return line.mid(6).trimmed().split(' ').value(0).toDouble() / 1024.0;
+        }
+    }
+    return 0.0;
+}
+
 int main(int argc, char** argv) {
     QElapsedTimer clock;
     clock.start();
@@ -42,14 +58,31 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName(QStringLiteral("ArmTune"));
     QApplication::setApplicationVersion(QStringLiteral(ARMTUNE_VERSION));
 
-    // --first-frame: print the time from start to the first painted frame (for the smoke test
-    // and the start-up benchmark); --quit-after-first-frame also exits then.
+    // armtune [FILE] [--first-frame] [--quit-after-first-frame]
+    // FILE: a design to open. --first-frame: print the time from start to the first painted
+    // frame and the resident memory then (for the smoke test and the start-up benchmark);
+    // --quit-after-first-frame also exits then.
     bool reportFirstFrame = false, quitAfter = false;
+    QString file;
     for (int i = 1; i < argc; ++i) {
-        reportFirstFrame |= std::strcmp(argv[i], "--first-frame") == 0;
-        quitAfter |= std::strcmp(argv[i], "--quit-after-first-frame") == 0;
+        if (std::strcmp(argv[i], "--first-frame") == 0) {
+            reportFirstFrame = true;
+        } else if (std::strcmp(argv[i], "--quit-after-first-frame") == 0) {
+            quitAfter = true;
+        } else if (argv[i][0] != '-') {
+            file = QString::fromLocal8Bit(argv[i]);
+        } else {
+            std::fprintf(stderr, "armtune: unknown option '%s' (armtune [FILE] [--first-frame] "
+                                 "[--quit-after-first-frame])\n",
+                         argv[i]);
+            return 2;
+        }
     }
-    armtune::ui::MainWindow window;
+    QSettings settings; // the layout, the last design and the recent files
+    armtune::ui::MainWindow window(&settings);
+    if (!file.isEmpty()) {
+        window.openFile(file);
+    }
     window.show();
     if (reportFirstFrame || quitAfter) {
         // The first frame is on screen once the window is exposed and painted, and the window
@@ -57,9 +90,11 @@ int main(int argc, char** argv) {
         auto* filter = new FirstFrameFilter([&] {
             window.repaint();
             QApplication::sync();
-            std::printf("first frame after %.1f ms\n", clock.nsecsElapsed() / 1e6);
+            std::printf("first frame after %.1f ms, resident %.1f MB\n",
+                        clock.nsecsElapsed() / 1e6, residentMegabytes());
             std::fflush(stdout);
             if (quitAfter) {
+                window.close();
                 QApplication::quit();
             }
         });

@@ -1,11 +1,29 @@
 #include "evaluation.h"
 
+#include "validation.h"
+
+#include <stdexcept>
+
 namespace armtune {
 
-Evaluation evaluate(const DesignInput& input) {
+bool sameDesign(const DesignInput& a, const DesignInput& b) {
+    return a.arm == b.arm && a.operatingPoint() == b.operatingPoint() && a.period == b.period &&
+           a.setpoint == b.setpoint && a.q1 == b.q1 && a.q2 == b.q2 && a.r == b.r &&
+           a.horizon == b.horizon && a.holdingTorque == b.holdingTorque;
+}
+
+Evaluation evaluate(const DesignInput& input, const Evaluation* previous) {
     Evaluation e;
     e.input = input;
-    e.design = computeDesign(input);
+    if (previous && sameDesign(previous->input, input)) {
+        const std::vector<ValidationIssue> issues = validate(input);
+        if (!issues.empty()) {
+            throw std::invalid_argument("evaluate: " + describe(issues));
+        }
+        e.design = previous->design;
+    } else {
+        e.design = computeDesign(input);
+    }
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
             Response& r = e.responses[Evaluation::index(c, p)];

@@ -36,8 +36,14 @@ struct Evaluation {
     const Response& response(Controller c, Plant p) const { return responses[index(c, p)]; }
 };
 
+/// True when a and b give the same Design (they differ at most in the simulation options and
+/// the disturbances).
+bool sameDesign(const DesignInput& a, const DesignInput& b);
+
 /// Designs and simulates everything for `input`. Throws std::invalid_argument when the input
-/// is invalid (see computeDesign); controller failures are carried in the Outcomes.
-Evaluation evaluate(const DesignInput& input);
+/// is invalid (see computeDesign); controller failures are carried in the Outcomes. With a
+/// `previous` evaluation whose design inputs are the same, its Design is reused (a change of
+/// the duration or of a disturbance needs no new design).
+Evaluation evaluate(const DesignInput& input, const Evaluation* previous = nullptr);
 
 } // namespace armtune

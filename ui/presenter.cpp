@@ -43,7 +43,7 @@ void Presenter::setInput(const DesignInput& input) {
     m_hasPending = false;
     try {
         ++m_evaluations;
-        accept(std::make_shared<const Evaluation>(evaluate(input)));
+        accept(std::make_shared<const Evaluation>(evaluate(input, m_evaluation.get())));
     } catch (const std::exception& e) {
         m_problem = QString::fromUtf8(e.what());
         emit rejected(QString(), m_problem);
@@ -55,11 +55,11 @@ void Presenter::startBackground(const DesignInput& input) {
     emit busyChanged(true);
     const quint64 generation = m_generation;
     ++m_evaluations;
-    m_pool.start([this, input, generation] {
+    m_pool.start([this, input, generation, previous = m_evaluation] {
         std::shared_ptr<const Evaluation> result;
         QString error;
         try {
-            result = std::make_shared<const Evaluation>(evaluate(input));
+            result = std::make_shared<const Evaluation>(evaluate(input, previous.get()));
         } catch (const std::exception& e) {
             error = QString::fromUtf8(e.what());
         }

@@ -3,6 +3,7 @@
 // figure, "name: median unit".
 
 #include "evaluation.h"
+#include "sweep.h"
 #include "main_window.h"
 #include "parameter_panel.h"
 #include "response_plots.h"
@@ -11,8 +12,11 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFile>
+#include "presenter.h"
 
 #include <algorithm>
+#include <thread>
 #include <cstdio>
 #include <vector>
 
@@ -34,6 +38,18 @@ template <class F> double medianMicroseconds(int runs, F&& f) {
     }
     return median(times);
 }
+double residentMegabytes() {
+    QFile status(QStringLiteral("/proc/self/status"));
+    if (!status.open(QIODevice::ReadOnly)) {
+        return 0.0;
+    }
+    for (const QByteArray& line : status.readAll().split('\n')) {
+        if (line.startsWith("VmRSS:")) {
+            return line.mid(6).trimmed().split(' ').value(0).toDouble() / 1024.0;
+        }
+    }
+    return 0.0;
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -50,19 +66,46 @@ int main(int argc, char** argv) {
         });
         std::printf("full recompute N=%d: %.1f us\n", n, us);
     }
+    {
+        // A gain sweep of 10^6 designs (both controllers' gains) on all cores.
+        const DesignInput base = presetInput(Preset::Paper);
+        std::vector<double> times;
+        for (int run = 0; run < 3; ++run) {
+            QElapsedTimer t;
+            t.start();
+            const std::vector<GainRow> rows =
+                sweepGains(base, GridSpec{-3.0, 3.0, 1000}, GridSpec{0.01, 0.3, 1000}, 0);
+            times.push_back(t.nsecsElapsed() / 1e6);
+            if (rows.size() != 1000000u) {
+                return 1;
+            }
+        }
+        std::printf("sweep of 10^6 designs on %u threads: %.0f ms\n",
+                    std::max(1u, std::thread::hardware_concurrency()), median(times));
+    }
     for (int n : {1000, 10000}) {
         ui::MainWindow w;
         w.resize(1500, 950);
         w.show();
         DesignInput in = presetInput(Preset::Paper);
         in.simulation.duration = n * in.period;
+        auto settle = [&w] { // large designs are evaluated in the background
+            while (w.presenter()->isBusy()) {
+                QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+            }
+        };
         w.setDesign(in);
+        settle();
         ui::ParameterControl* q1 = w.parameters()->control("q1");
         const double us = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
             q1->setValue(i % 2 ? 4.0 : 4.5);
+            settle();
             w.plots()->plot()->replot(QCustomPlot::rpImmediateRefresh);
         });
         std::printf("slider change to replot N=%d: %.2f ms\n", n, us / 1e3);
+        if (n == 10000) {
+            std::printf("resident memory with the window at N=10000: %.0f MB\n", residentMegabytes());
+        }
     }
     return 0;
 }

@@ -32,6 +32,7 @@ private slots:
     void simulationCsv();
     void simulationJsonAndTables();
     void parsesFormat();
+    void evaluateReusesDesign();
 };
 
 void TestReport::designJsonKeys() {
@@ -119,6 +120,30 @@ void TestReport::simulationJsonAndTables() {
 void TestReport::parsesFormat() {
     QCOMPARE(parseReportFormat("latex"), ReportFormat::Latex);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parseReportFormat("xml"));
+}
+
+void TestReport::evaluateReusesDesign() {
+    // A change of the duration or of a disturbance reuses the design; the result equals a
+    // fresh evaluation. A change of a design input does not reuse it.
+    const Evaluation first = evaluate(presetInput(Preset::Paper));
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 4.0;
+    in.disturbances[0].time = 1.0;
+    QVERIFY(sameDesign(first.input, in));
+    const Evaluation reused = evaluate(in, &first);
+    const Evaluation fresh = evaluate(in);
+    QCOMPARE(reused.design.deadbeat.value->K, fresh.design.deadbeat.value->K);
+    QCOMPARE(reused.design.lqr.value->P, fresh.design.lqr.value->P);
+    QCOMPARE(reused.responses[3].result.value->angle, fresh.responses[3].result.value->angle);
+    QCOMPARE(reused.responses[3].metrics.cost, fresh.responses[3].metrics.cost);
+    in.q1 = 5.0;
+    QVERIFY(!sameDesign(first.input, in));
+    const Evaluation changed = evaluate(in, &first);
+    QVERIFY(changed.design.lqr.value->K != first.design.lqr.value->K);
+    // An invalid input is refused even when the design could be reused.
+    DesignInput bad = presetInput(Preset::Paper);
+    bad.simulation.duration = -1.0;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, evaluate(bad, &first));
 }
 
 QTEST_APPLESS_MAIN(TestReport)

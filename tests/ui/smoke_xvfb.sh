@@ -9,6 +9,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export app out work
 unset QT_QPA_PLATFORM # a real window, not offscreen
+export XDG_CONFIG_HOME="$work/config" # leave the user's settings alone
 xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
     mkfifo "$work/ready"
     "$app" --first-frame >"$work/ready" 2>"$work/stderr" &
