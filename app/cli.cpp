@@ -456,7 +456,8 @@ void emit(const Options& o, const std::string& text, std::ostream& out) {
 
 } // namespace
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+        FigureRenderer renderer) {
     try {
         if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
             out << kHelp;
@@ -499,7 +500,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         if (o.command == "plot") {
             std::string bytes;
             try {
-                bytes = renderFigureForCli(o.input, o.plot, *o.output);
+                if (!renderer) {
+                    throw std::runtime_error("plot: this build has no figure renderer");
+                }
+                bytes = renderer(o.input, o.plot, *o.output);
             } catch (const std::invalid_argument& e) {
                 throw UsageError(std::string("--output: ") + e.what());
             }

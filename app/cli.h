@@ -21,13 +21,17 @@ struct PlotOptions {
     double scale = 1.0;
 };
 
-/// Renders the figure for `output`'s extension (cli_plot.cpp). Needs a QApplication, which
-/// main() creates for `plot` only. Throws std::invalid_argument for a bad extension.
+/// Renders the figure for `output`'s extension (cli_plot.cpp, in armtune-plot, which links
+/// Qt; armtune-cli itself does not, so that its other commands start fast). Needs a
+/// QApplication. Throws std::invalid_argument for a bad extension.
 std::string renderFigureForCli(const DesignInput& input, const PlotOptions& options,
                                const std::string& output);
+using FigureRenderer = std::string (*)(const DesignInput&, const PlotOptions&, const std::string&);
 
 /// Runs armtune-cli with `args` (without the program name), writing results to `out` and
 /// messages to `err`. Never throws.
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `plot` needs a renderer (armtune-plot passes renderFigureForCli); without one it fails.
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+        FigureRenderer renderer = nullptr);
 
 } // namespace armtune::cli

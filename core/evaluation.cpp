@@ -14,7 +14,11 @@ bool sameDesign(const DesignInput& a, const DesignInput& b) {
 
 Evaluation evaluate(const DesignInput& input, const Evaluation* previous) {
     Evaluation e;
-    e.input = input;
+    evaluate(input, previous, e);
+    return e;
+}
+
+void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& e) {
     if (previous && sameDesign(previous->input, input)) {
         const std::vector<ValidationIssue> issues = validate(input);
         if (!issues.empty()) {
@@ -24,20 +28,26 @@ Evaluation evaluate(const DesignInput& input, const Evaluation* previous) {
     } else {
         e.design = computeDesign(input);
     }
+    e.input = input;
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
             Response& r = e.responses[Evaluation::index(c, p)];
             r.controller = c;
             r.plant = p;
+            r.result.error.clear();
+            if (!r.result.value) {
+                r.result.value.emplace();
+            }
             try {
-                r.result.value = simulate(input, e.design, p, c);
+                simulate(input, e.design, p, c, *r.result.value);
                 r.metrics = computeMetrics(*r.result.value, input, e.design.holdingTorque);
             } catch (const std::invalid_argument& ex) {
+                r.result.value.reset();
                 r.result.error = ex.what();
+                r.metrics = ResponseMetrics{};
             }
         }
     }
-    return e;
 }
 
 } // namespace armtune

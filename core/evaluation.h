@@ -46,4 +46,7 @@ bool sameDesign(const DesignInput& a, const DesignInput& b);
 /// the duration or of a disturbance needs no new design).
 Evaluation evaluate(const DesignInput& input, const Evaluation* previous = nullptr);
 
+/// The same, into `out`, reusing its arrays (see simulate()); `previous` must not be `out`.
+void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& out);
+
 } // namespace armtune

@@ -76,6 +76,13 @@ bool diverged(double theta, double omega) {
 
 SimulationResult simulate(const DesignInput& in, const Design& design, Plant plant,
                           Controller controller) {
+    SimulationResult res;
+    simulate(in, design, plant, controller, res);
+    return res;
+}
+
+void simulate(const DesignInput& in, const Design& design, Plant plant, Controller controller,
+              SimulationResult& res) {
     const ControlLaw law = lawFor(design, controller);
     const double T = in.period;
     const auto n = static_cast<std::size_t>(std::llround(in.simulation.duration / T));
@@ -86,9 +93,15 @@ SimulationResult simulate(const DesignInput& in, const Design& design, Plant pla
     // Disturbance).
     std::vector<double> jump(n + 1, 0.0);
     std::vector<double> torque;
-    SimulationResult res;
     res.plant = plant;
     res.controller = controller;
+    res.status = SimulationStatus::Completed;
+    res.message.clear();
+    res.disturbanceSamples.clear();
+    for (std::vector<double>* v : {&res.time, &res.angle, &res.velocity, &res.torque,
+                                   &res.fineTime, &res.fineAngle, &res.fineVelocity}) {
+        v->clear(); // keeps the capacity
+    }
     auto firstSampleAtOrAfter = [T](double t) {
         return static_cast<std::size_t>(std::max(0.0, std::ceil(t / T - 1e-9)));
     };
@@ -203,7 +216,6 @@ SimulationResult simulate(const DesignInput& in, const Design& design, Plant pla
             }
         }
     }
-    return res;
 }
 
 const char* toString(Plant plant) { return plant == Plant::Linear ? "linear" : "nonlinear"; }

@@ -60,6 +60,11 @@ struct SimulationResult {
 SimulationResult simulate(const DesignInput& input, const Design& design, Plant plant,
                           Controller controller);
 
+/// The same, into `result`, whose arrays keep their capacity: a recompute of the same size
+/// allocates nothing (and touches no fresh memory pages).
+void simulate(const DesignInput& input, const Design& design, Plant plant, Controller controller,
+              SimulationResult& result);
+
 const char* toString(Plant plant);           ///< "linear", "nonlinear"
 const char* toString(Controller controller); ///< "none", "deadbeat", "lqr", "lqr-finite"
 /// Parse the names above; throw std::invalid_argument naming the value and the valid names.

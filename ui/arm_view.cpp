@@ -112,8 +112,8 @@ double ArmPanel::duration() const {
     return r.ok() && !r.value->time.empty() ? r.value->time.back() : 0.0;
 }
 
-void ArmPanel::setEvaluation(const Evaluation& e) {
-    m_evaluation = e;
+void ArmPanel::setEvaluation(std::shared_ptr<const Evaluation> e) {
+    m_evaluation = std::move(e);
     m_time = std::min(m_time, duration());
     show();
 }

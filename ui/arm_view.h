@@ -4,6 +4,7 @@
 
 #include <QWidget>
 
+#include <memory>
 #include <optional>
 
 class QComboBox;
@@ -39,7 +40,7 @@ class ArmPanel : public QWidget {
     Q_OBJECT
 public:
     explicit ArmPanel(QWidget* parent = nullptr);
-    void setEvaluation(const Evaluation& evaluation);
+    void setEvaluation(std::shared_ptr<const Evaluation> evaluation);
     /// Shows the selected response at time t (s), clamped to the run.
     void setTime(double t);
     double time() const { return m_time; }
@@ -63,7 +64,7 @@ private:
     QSlider* m_scrubber = nullptr;
     QLabel* m_timeLabel = nullptr;
     QTimer* m_timer = nullptr;
-    std::optional<Evaluation> m_evaluation;
+    std::shared_ptr<const Evaluation> m_evaluation;
     double m_time = 0.0;
     qint64 m_lastTick = 0;
 };

@@ -463,10 +463,10 @@ void MainWindow::showEvaluation(const Evaluation& e) {
                                QLocale::c().toString(e.design.model.C1, 'g', 6),
                                QLocale::c().toString(e.input.period, 'g', 6))
                           .arg(e.response(Controller::None, Plant::Linear).result.value->time.size()));
-    m_plots->setEvaluation(e);
+    m_plots->setEvaluation(m_presenter->sharedEvaluation());
     m_gains->setEvaluation(e, metricsPlant());
     m_poles->setEvaluation(e);
-    m_arm->setEvaluation(e);
+    m_arm->setEvaluation(m_presenter->sharedEvaluation());
     m_paper->setEvaluation(e);
     m_schedule->invalidate(e.design.operatingPoint);
 }

@@ -15,7 +15,7 @@ double integrationSteps(const DesignInput& in) {
 
 Presenter::Presenter(QObject* parent) : QObject(parent) {
     m_pool.setMaxThreadCount(1);
-    m_evaluation = std::make_shared<const Evaluation>(evaluate(m_input));
+    m_evaluation = std::make_shared<const Evaluation>(evaluate(m_input, nullptr));
 }
 
 Presenter::~Presenter() { m_pool.waitForDone(); }
@@ -43,7 +43,9 @@ void Presenter::setInput(const DesignInput& input) {
     m_hasPending = false;
     try {
         ++m_evaluations;
-        accept(std::make_shared<const Evaluation>(evaluate(input, m_evaluation.get())));
+        std::shared_ptr<Evaluation> next = takeSpare();
+        evaluate(input, m_evaluation.get(), *next);
+        accept(std::move(next));
     } catch (const std::exception& e) {
         m_problem = QString::fromUtf8(e.what());
         emit rejected(QString(), m_problem);
@@ -55,23 +57,27 @@ void Presenter::startBackground(const DesignInput& input) {
     emit busyChanged(true);
     const quint64 generation = m_generation;
     ++m_evaluations;
-    m_pool.start([this, input, generation, previous = m_evaluation] {
-        std::shared_ptr<const Evaluation> result;
+    m_pool.start([this, input, generation, previous = m_evaluation, result = takeSpare()]() mutable {
         QString error;
         try {
-            result = std::make_shared<const Evaluation>(evaluate(input, previous.get()));
+            evaluate(input, previous.get(), *result);
         } catch (const std::exception& e) {
             error = QString::fromUtf8(e.what());
+            result.reset();
         }
+        previous.reset();
         QMetaObject::invokeMethod(
             this, [this, result, error, generation] { finished(result, error, generation); },
             Qt::QueuedConnection);
     });
 }
 
-void Presenter::finished(std::shared_ptr<const Evaluation> result, QString error,
+void Presenter::finished(std::shared_ptr<Evaluation> result, QString error,
                          quint64 generation) {
     m_running = false;
+    if (result && !m_spare) {
+        m_spare = result; // not shown: its arrays serve the next evaluation
+    }
     if (m_hasPending) {
         // A newer input arrived meanwhile: this result is stale unless nothing changed.
         m_hasPending = false;
@@ -87,13 +93,30 @@ void Presenter::finished(std::shared_ptr<const Evaluation> result, QString error
         emit rejected(QString(), m_problem);
         return;
     }
+    if (m_spare == result) {
+        m_spare.reset();
+    }
     accept(std::move(result));
 }
 
-void Presenter::accept(std::shared_ptr<const Evaluation> result) {
+std::shared_ptr<Evaluation> Presenter::takeSpare() {
+    std::shared_ptr<Evaluation> spare = std::move(m_spare);
+    m_spare.reset();
+    if (!spare || spare.use_count() > 1) {
+        spare = std::make_shared<Evaluation>();
+    }
+    return spare;
+}
+
+void Presenter::accept(std::shared_ptr<Evaluation> result) {
+    std::shared_ptr<const Evaluation> old = std::move(m_evaluation);
     m_evaluation = std::move(result);
     m_problem.clear();
     emit evaluated(*m_evaluation);
+    // The panels now hold the new one; the old one is free to be computed into next time.
+    if (old && old.use_count() == 1) {
+        m_spare = std::const_pointer_cast<Evaluation>(old);
+    }
 }
 
 std::vector<GainRow> Presenter::gainSchedule(int count) const {

@@ -32,6 +32,8 @@ public:
     const DesignInput& input() const { return m_input; }
     /// The last good evaluation (never null after construction).
     const Evaluation& evaluation() const { return *m_evaluation; }
+    /// The same, shared: panels keep it instead of a copy of every array.
+    std::shared_ptr<const Evaluation> sharedEvaluation() const { return m_evaluation; }
     /// Why the current input was not evaluated; empty when it was.
     const QString& problem() const { return m_problem; }
     /// True while a background evaluation runs or waits.
@@ -62,11 +64,15 @@ signals:
 
 private:
     void startBackground(const DesignInput& input);
-    void finished(std::shared_ptr<const Evaluation> result, QString error, quint64 generation);
-    void accept(std::shared_ptr<const Evaluation> result);
+    void finished(std::shared_ptr<Evaluation> result, QString error, quint64 generation);
+    void accept(std::shared_ptr<Evaluation> result);
+    /// An Evaluation to compute into: the one shown before last, once nobody else holds it,
+    /// so that its arrays are reused (no allocation, no fresh pages on a slider move).
+    std::shared_ptr<Evaluation> takeSpare();
 
     DesignInput m_input;
     std::shared_ptr<const Evaluation> m_evaluation;
+    std::shared_ptr<Evaluation> m_spare;
     QString m_problem;
     QThreadPool m_pool;
     quint64 m_generation = 0; ///< of the latest input

@@ -122,8 +122,9 @@ QCPGraph* ResponsePlots::graph(Quantity q, Controller c, Plant p) const {
     return m_graphs[static_cast<int>(q)][static_cast<int>(c)][static_cast<int>(p)];
 }
 
-void ResponsePlots::setEvaluation(const Evaluation& e) {
-    m_evaluation = e;
+void ResponsePlots::setEvaluation(std::shared_ptr<const Evaluation> shared) {
+    m_evaluation = std::move(shared);
+    const Evaluation& e = *m_evaluation;
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
             const Response& r = e.response(c, p);

@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include <array>
+#include <memory>
 #include <optional>
 
 class QCustomPlot;
@@ -28,7 +29,7 @@ class ResponsePlots : public QWidget {
 public:
     explicit ResponsePlots(QWidget* parent = nullptr);
 
-    void setEvaluation(const Evaluation& evaluation);
+    void setEvaluation(std::shared_ptr<const Evaluation> evaluation);
     void setPlantMode(PlantMode mode);
     PlantMode plantMode() const { return m_mode; }
     void setControllerVisible(Controller c, bool visible);
@@ -65,7 +66,7 @@ private:
     std::array<QCPItemStraightLine*, 3> m_cursor{};
     std::vector<std::array<QCPItemStraightLine*, 3>> m_markers;
     std::vector<std::array<QCPItemText*, 3>> m_markerText; ///< a label on every plot
-    std::optional<Evaluation> m_evaluation;
+    std::shared_ptr<const Evaluation> m_evaluation;
     PlantMode m_mode = PlantMode::Nonlinear;
     std::array<bool, 4> m_visible{true, true, true, false};
     bool m_userZoomed = false;

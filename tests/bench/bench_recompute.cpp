@@ -59,10 +59,14 @@ int main(int argc, char** argv) {
         DesignInput in = presetInput(Preset::Paper);
         in.simulation.duration = n * in.period;
         const int runs = n >= 10000 ? 21 : 101;
+        // As the window does: into the arrays of an earlier evaluation, the design recomputed.
+        Evaluation e;
+        evaluate(in, nullptr, e);
         volatile double sink = 0;
         const double us = medianMicroseconds(runs, [&](int i) {
             in.q1 = 4.0 + 1e-3 * (i % 2); // a real change every run
-            sink = sink + evaluate(in).responses[5].metrics.cost;
+            evaluate(in, nullptr, e);
+            sink = sink + e.responses[5].metrics.cost;
         });
         std::printf("full recompute N=%d: %.1f us\n", n, us);
     }

@@ -28,6 +28,7 @@ private slots:
     void finiteHorizonEnds();
     void divergenceStopsCleanly();
     void parsesNames();
+    void reusesBuffers();
 };
 
 void TestSimulation::sampleGridAndSizes() {
@@ -216,6 +217,25 @@ void TestSimulation::parsesNames() {
     QCOMPARE(std::string(toString(Controller::Deadbeat)), std::string("deadbeat"));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parsePlant("linearish"));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parseController("pid"));
+}
+
+void TestSimulation::reusesBuffers() {
+    // Simulating into a used result keeps its arrays: no allocation on a recompute of the
+    // same size, and the same values as a fresh simulation.
+    DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    SimulationResult r;
+    simulate(in, d, Plant::Nonlinear, Controller::Lqr, r);
+    const double* fine = r.fineAngle.data();
+    const double* samples = r.angle.data();
+    in.simulation.initialAngle = 0.1;
+    simulate(in, d, Plant::Nonlinear, Controller::Lqr, r);
+    QCOMPARE(r.fineAngle.data(), fine);
+    QCOMPARE(r.angle.data(), samples);
+    const SimulationResult fresh = simulate(in, d, Plant::Nonlinear, Controller::Lqr);
+    QCOMPARE(r.angle, fresh.angle);
+    QCOMPARE(r.fineTime, fresh.fineTime);
+    QCOMPARE(r.disturbanceSamples, fresh.disturbanceSamples);
 }
 
 QTEST_APPLESS_MAIN(TestSimulation)

@@ -16,6 +16,7 @@ class TestPresenter : public QObject {
 private slots:
     void smallDesignsAreImmediate();
     void dragStormHasNoBacklog();
+    void evaluationsReuseTheirArrays();
     void rejectedInputDropsPendingWork();
 };
 
@@ -28,6 +29,25 @@ void TestPresenter::smallDesignsAreImmediate() {
     QCOMPARE(spy.count(), 1); // synchronous
     QVERIFY(!p.isBusy());
     QCOMPARE(p.evaluation().input, in);
+}
+
+void TestPresenter::evaluationsReuseTheirArrays() {
+    // Two evaluations alternate: the third is computed into the first one's arrays.
+    Presenter p;
+    DesignInput in = presetInput(Preset::Paper);
+    in.q1 = 5.0;
+    p.setInput(in);
+    const double* first = p.evaluation().responses[3].result.value->fineAngle.data();
+    in.q1 = 6.0;
+    p.setInput(in);
+    in.q1 = 7.0;
+    p.setInput(in);
+    QCOMPARE(p.evaluation().responses[3].result.value->fineAngle.data(), first);
+    // And the values are those of a fresh evaluation.
+    const Evaluation fresh = evaluate(in);
+    QCOMPARE(p.evaluation().responses[3].result.value->fineAngle,
+             fresh.responses[3].result.value->fineAngle);
+    QCOMPARE(p.evaluation().design.lqr.value->K, fresh.design.lqr.value->K);
 }
 
 void TestPresenter::dragStormHasNoBacklog() {
