@@ -130,7 +130,8 @@ void DisturbanceEditor::rebuild() {
         auto* time = new NumberSpinBox;
         time->setRange(limits::kDisturbanceTime.min, limits::kDisturbanceTime.max);
         time->setValue(d.time);
-        time->setToolTip(tr("When the event happens, s (0 … 10000)"));
+        time->setToolTip(tr("When the event happens, s (0 … 10⁴); one after the end of the run "
+                            "is not reached"));
         auto* kind = new QComboBox;
         kind->addItems({tr("Jump"), tr("Step"), tr("Pulse")});
         kind->setCurrentIndex(static_cast<int>(d.kind));
@@ -141,22 +142,24 @@ void DisturbanceEditor::rebuild() {
         const bool fraction = d.unit == DisturbanceUnit::FractionOfSetpoint;
         size->setRange(fraction ? -1000.0 : -1e6, fraction ? 1000.0 : 1e6);
         size->setValue(shownSize(d));
-        size->setToolTip(fraction ? tr("Percent of the setpoint (−1000 … 1000)")
-                                  : d.unit == DisturbanceUnit::Radians ? tr("rad (−2π … 2π)")
-                                                                       : tr("N m"));
+        size->setToolTip(fraction ? tr("Size of the jump in percent of the setpoint (−1000 … 1000)")
+                         : d.unit == DisturbanceUnit::Radians
+                             ? tr("Size of the jump, rad (−2π … 2π)")
+                             : tr("Torque added at the joint, N m (−10⁶ … 10⁶)"));
         auto* unit = new QComboBox;
         if (d.isTorque()) {
             unit->addItem(tr("N m"));
+            unit->setToolTip(tr("A torque is given in N m"));
         } else {
             unit->addItems({tr("%"), tr("rad")});
-            unit->setToolTip(tr("% of the setpoint θr, or rad"));
+            unit->setToolTip(tr("The unit of an output jump: % of the setpoint θr, or rad"));
             unit->setCurrentIndex(d.unit == DisturbanceUnit::Radians ? 1 : 0);
         }
         auto* width = new NumberSpinBox;
         width->setRange(limits::kPulseWidth.min, limits::kPulseWidth.max);
         width->setValue(d.width);
         width->setEnabled(d.kind == DisturbanceKind::TorquePulse);
-        width->setToolTip(tr("Length of a torque pulse, s"));
+        width->setToolTip(tr("Length of a torque pulse, s (10⁻⁶ … 10⁴); pulses only"));
         m_table->setCellWidget(r, kTime, time);
         m_table->setCellWidget(r, kKind, kind);
         m_table->setCellWidget(r, kSize, size);

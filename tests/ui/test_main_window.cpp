@@ -17,7 +17,11 @@
 
 #include <qcustomplot.h>
 
+#include <QAbstractButton>
+#include <QAbstractSpinBox>
 #include <QCheckBox>
+#include <QScrollBar>
+#include <QTabBar>
 #include <QComboBox>
 #include <QSignalSpy>
 #include <QSlider>
@@ -57,6 +61,7 @@ private slots:
     void polesAndPaperPanel();
     void divergenceNeverPlotsNan();
     void controlsHoldExactValuesAndTooltips();
+    void everyControlHasATooltip();
 };
 
 void TestMainWindow::opensOnPaperExample() {
@@ -305,6 +310,28 @@ void TestMainWindow::controlsHoldExactValuesAndTooltips() {
     ARMTUNE_COMPARE_REL(r->value(), 1e-6, 1e-12);
     r->slider()->setValue(r->slider()->maximum());
     ARMTUNE_COMPARE_REL(r->value(), 1e6, 1e-12);
+}
+
+void TestMainWindow::everyControlHasATooltip() {
+    MainWindow w;
+    w.show();
+    QStringList missing;
+    const QList<QWidget*> widgets = w.findChildren<QWidget*>();
+    for (QWidget* widget : widgets) {
+        const bool control = qobject_cast<QAbstractSpinBox*>(widget) ||
+                             (qobject_cast<QAbstractSlider*>(widget) && !qobject_cast<QScrollBar*>(widget)) ||
+                             qobject_cast<QComboBox*>(widget) || qobject_cast<QAbstractButton*>(widget);
+        // Qt's own: dock title buttons, the toolbar extension, a table's corner, tab scrolling.
+        if (!control || widget->objectName().startsWith("qt_") ||
+            qobject_cast<QTabBar*>(widget->parentWidget()) ||
+            QByteArray(widget->metaObject()->className()) == "QTableCornerButton") {
+            continue;
+        }
+        if (widget->toolTip().isEmpty()) {
+            missing << QStringLiteral("%1 '%2'").arg(widget->metaObject()->className(), widget->objectName());
+        }
+    }
+    QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
 }
 
 QTEST_MAIN(TestMainWindow)
