@@ -33,7 +33,7 @@ std::string renderFigureForCli(const DesignInput& input, const PlotOptions& opti
     QByteArray bytes;
     if (options.paper) {
         const Evaluation disturbed = evaluate(ui::withPaperDisturbancesIfNone(input));
-        const Evaluation undisturbed = evaluate(ui::withoutDisturbances(input));
+        const Evaluation undisturbed = evaluate(ui::withoutDisturbances(input), &disturbed);
         auto plot = ui::buildPaperFigure(disturbed, undisturbed, plantMode(ui::PlantMode::Linear));
         bytes = ui::renderPlot(plot.get(), caption, format, size);
     } else {

@@ -1,5 +1,6 @@
 #include "presenter.h"
 
+#include "figure_export.h"
 #include "validation.h"
 
 #include <cmath>
@@ -130,17 +131,11 @@ std::vector<GainRow> Presenter::gainSchedule(int count) const {
 }
 
 Evaluation Presenter::undisturbed() const {
-    DesignInput in = m_evaluation->input;
-    in.disturbances.clear();
-    return evaluate(in);
+    return evaluate(withoutDisturbances(m_evaluation->input), m_evaluation.get());
 }
 
 Evaluation Presenter::disturbed() const {
-    DesignInput in = m_evaluation->input;
-    if (in.disturbances.empty()) {
-        in.disturbances = DesignInput{}.disturbances;
-    }
-    return evaluate(in);
+    return evaluate(withPaperDisturbancesIfNone(m_evaluation->input), m_evaluation.get());
 }
 
 } // namespace armtune::ui
