@@ -4,6 +4,8 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include "resident_memory.h"
+
 #include <QFile>
 #include <QSettings>
 #include <QTimer>
@@ -35,20 +37,6 @@ private:
     bool m_fired = false;
 };
 } // namespace
-
-/// VmRSS of this process, from /proc/self/status (0 where unavailable).
-static double residentMegabytes() {
-    QFile status(QStringLiteral("/proc/self/status"));
-    if (!status.open(QIODevice::ReadOnly)) {
-        return 0.0;
-    }
-    for (const QByteArray& line : status.readAll().split('\n')) {
-        if (line.startsWith("VmRSS:")) {
-            return line.mid(6).trimmed().split(' ').value(0).toDouble() / 1024.0;
-        }
-    }
-    return 0.0;
-}
 
 int main(int argc, char** argv) {
     QElapsedTimer clock;
@@ -91,7 +79,7 @@ int main(int argc, char** argv) {
             window.repaint();
             QApplication::sync();
             std::printf("first frame after %.1f ms, resident %.1f MB\n",
-                        clock.nsecsElapsed() / 1e6, residentMegabytes());
+                        clock.nsecsElapsed() / 1e6, armtune::ui::residentMegabytes());
             std::fflush(stdout);
             if (quitAfter) {
                 window.close();

@@ -15,6 +15,7 @@ add_library(armtune_ui STATIC
     parameter_panel.cpp parameter_panel.h
     pole_plot.cpp pole_plot.h
     presenter.cpp presenter.h
+    resident_memory.cpp resident_memory.h
     response_plots.cpp response_plots.h
 )
 target_include_directories(armtune_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,8 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include "resident_memory.h"
+
 #include <QFile>
 #include "presenter.h"
 
@@ -37,18 +39,6 @@ template <class F> double medianMicroseconds(int runs, F&& f) {
         times.push_back(t.nsecsElapsed() / 1e3);
     }
     return median(times);
-}
-double residentMegabytes() {
-    QFile status(QStringLiteral("/proc/self/status"));
-    if (!status.open(QIODevice::ReadOnly)) {
-        return 0.0;
-    }
-    for (const QByteArray& line : status.readAll().split('\n')) {
-        if (line.startsWith("VmRSS:")) {
-            return line.mid(6).trimmed().split(' ').value(0).toDouble() / 1024.0;
-        }
-    }
-    return 0.0;
 }
 } // namespace
 
@@ -108,7 +98,7 @@ int main(int argc, char** argv) {
         });
         std::printf("slider change to replot N=%d: %.2f ms\n", n, us / 1e3);
         if (n == 10000) {
-            std::printf("resident memory with the window at N=10000: %.0f MB\n", residentMegabytes());
+            std::printf("resident memory with the window at N=10000: %.0f MB\n", armtune::ui::residentMegabytes());
         }
     }
     return 0;
