@@ -160,7 +160,10 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     buildMenus();
 
     connect(m_parameters, &ParameterPanel::edited, m_document, &Document::edit);
+    connect(m_parameters, &ParameterPanel::edited, this,
+            [this](const DesignInput&, const QString&, bool dragging) { m_plots->setFastDrawing(dragging); });
     connect(m_parameters, &ParameterPanel::editFinished, m_document, &Document::endDrag);
+    connect(m_parameters, &ParameterPanel::editFinished, this, [this] { m_plots->setFastDrawing(false); });
     connect(m_disturbances, &DisturbanceEditor::edited, this, [this](const std::vector<Disturbance>& d) {
         DesignInput in = m_presenter->input();
         in.disturbances = d;

@@ -104,6 +104,7 @@ void ResponsePlots::buildPlots() {
     // Wide antialiased pens go through Qt's stroker, which is slow for long polylines; the fast
     // polyline path keeps a replot within a frame.
     m_plot->setPlottingHint(QCP::phFastPolylines, true);
+    m_plot->setNoAntialiasingOnDrag(true); // panning too
     connect(m_plot, &QCustomPlot::mousePress, this, [this](QMouseEvent*) { m_userZoomed = true; });
     connect(m_plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { m_userZoomed = true; });
     connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
@@ -343,6 +344,17 @@ void ResponsePlots::resetView() {
         m_rects[q]->axis(QCPAxis::atLeft)->setRange(lo - pad, hi + pad);
     }
     replot();
+}
+
+void ResponsePlots::setFastDrawing(bool fast) {
+    if (fast == m_fast) {
+        return;
+    }
+    m_fast = fast;
+    m_plot->setNotAntialiasedElements(fast ? QCP::aePlottables : QCP::aeNone);
+    if (!fast) {
+        replot(); // smooth again
+    }
 }
 
 void ResponsePlots::setCursorTime(std::optional<double> t) {

@@ -38,6 +38,10 @@ public:
     void setCursorTime(std::optional<double> t);
     /// Fits every axis to the visible data (what a double-click does).
     void resetView();
+    /// While a slider is dragged the curves are drawn without antialiasing, which halves a
+    /// replot of dense curves; the release redraws them smooth.
+    void setFastDrawing(bool fast);
+    bool isFastDrawing() const { return m_fast; }
 
     QCustomPlot* plot() const { return m_plot; }
     QCPGraph* graph(Quantity q, Controller c, Plant p) const;
@@ -70,6 +74,7 @@ private:
     PlantMode m_mode = PlantMode::Nonlinear;
     std::array<bool, 4> m_visible{true, true, true, false};
     bool m_userZoomed = false;
+    bool m_fast = false;
 };
 
 } // namespace armtune::ui

@@ -15,6 +15,7 @@
 #include "resident_memory.h"
 
 #include <QFile>
+#include <QSlider>
 #include "presenter.h"
 
 #include <algorithm>
@@ -97,6 +98,17 @@ int main(int argc, char** argv) {
             w.plots()->plot()->replot(QCustomPlot::rpImmediateRefresh);
         });
         std::printf("slider change to replot N=%d: %.2f ms\n", n, us / 1e3);
+        // The same while the slider is held (a drag draws without antialiasing).
+        QSlider* slider = q1->slider();
+        slider->setSliderDown(true);
+        const int start = slider->value();
+        const double drag = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
+            slider->setValue(start + (i % 2 ? 7 : -7));
+            settle();
+            w.plots()->plot()->replot(QCustomPlot::rpImmediateRefresh);
+        });
+        slider->setSliderDown(false);
+        std::printf("slider drag step to replot N=%d: %.2f ms\n", n, drag / 1e3);
         if (n == 10000) {
             std::printf("resident memory with the window at N=10000: %.0f MB\n", armtune::ui::residentMegabytes());
         }

@@ -146,7 +146,10 @@ void TestWorkflow::sliderDragIsOneUndoStep() {
     for (int step = 1; step <= 20; ++step) {
         slider->setValue(slider->value() + 5);
     }
+    QVERIFY(h.window.plots()->isFastDrawing()); // no antialiasing while dragging
     slider->setSliderDown(false); // release
+    QVERIFY(!h.window.plots()->isFastDrawing());
+    QCOMPARE(h.window.plots()->plot()->notAntialiasedElements(), QCP::aeNone);
     QCOMPARE(undo->count(), 1);
     QVERIFY(h.window.presenter()->input().period > 0.1);
     // A second drag is a second step.
