@@ -119,13 +119,6 @@ QString Document::openText(const QByteArray& json, const QString& name) {
     }
 }
 
-QString Document::save() {
-    if (m_path.isEmpty()) {
-        return tr("The design has no file yet: use Save As.");
-    }
-    return saveAs(m_path);
-}
-
 QString Document::saveAs(const QString& path) {
     try {
         writeDesignFile(path.toStdString(), m_presenter->input());

@@ -41,9 +41,8 @@ public:
     QString open(const QString& path);
     /// Loads a design from JSON text as an untitled, unmodified document (the examples).
     QString openText(const QByteArray& json, const QString& name);
-    /// Saves to filePath() (which must be set), or to `path`, atomically. Returns the error
-    /// message, or an empty string; a failed save keeps the old file and the modified state.
-    QString save();
+    /// Saves to `path` atomically. Returns the error message, or an empty string; a failed
+    /// save keeps the old file and the modified state.
     QString saveAs(const QString& path);
 
 signals:

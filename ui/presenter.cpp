@@ -24,12 +24,11 @@ Presenter::~Presenter() { m_pool.waitForDone(); }
 void Presenter::setInput(const DesignInput& input) {
     m_input = input;
     ++m_generation;
-    emit inputChanged(m_input);
     const std::vector<ValidationIssue> issues = validate(input);
     if (!issues.empty()) {
-        m_problem = QString::fromStdString(describe(issues));
         m_hasPending = false; // nothing valid to compute
-        emit rejected(QString::fromStdString(issues.front().field), m_problem);
+        emit rejected(QString::fromStdString(issues.front().field),
+                      QString::fromStdString(describe(issues)));
         return;
     }
     if (integrationSteps(input) > kSyncIntegrationSteps) {
@@ -48,8 +47,7 @@ void Presenter::setInput(const DesignInput& input) {
         evaluate(input, m_evaluation.get(), *next);
         accept(std::move(next));
     } catch (const std::exception& e) {
-        m_problem = QString::fromUtf8(e.what());
-        emit rejected(QString(), m_problem);
+        emit rejected(QString(), QString::fromUtf8(e.what()));
     }
 }
 
@@ -90,8 +88,7 @@ void Presenter::finished(std::shared_ptr<Evaluation> result, QString error,
         return; // superseded by a synchronous evaluation or a rejected input
     }
     if (!result) {
-        m_problem = error;
-        emit rejected(QString(), m_problem);
+        emit rejected(QString(), error);
         return;
     }
     if (m_spare == result) {
@@ -112,7 +109,6 @@ std::shared_ptr<Evaluation> Presenter::takeSpare() {
 void Presenter::accept(std::shared_ptr<Evaluation> result) {
     std::shared_ptr<const Evaluation> old = std::move(m_evaluation);
     m_evaluation = std::move(result);
-    m_problem.clear();
     emit evaluated(*m_evaluation);
     // The panels now hold the new one; the old one is free to be computed into next time.
     if (old && old.use_count() == 1) {

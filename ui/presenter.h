@@ -34,8 +34,6 @@ public:
     const Evaluation& evaluation() const { return *m_evaluation; }
     /// The same, shared: panels keep it instead of a copy of every array.
     std::shared_ptr<const Evaluation> sharedEvaluation() const { return m_evaluation; }
-    /// Why the current input was not evaluated; empty when it was.
-    const QString& problem() const { return m_problem; }
     /// True while a background evaluation runs or waits.
     bool isBusy() const { return m_running; }
     /// How many evaluations actually ran (for the drag-storm test and the benchmark).
@@ -58,7 +56,6 @@ signals:
     void evaluated(const armtune::Evaluation& evaluation);
     /// The input was rejected; the previous evaluation stays. `field` may be empty.
     void rejected(const QString& field, const QString& message);
-    void inputChanged(const armtune::DesignInput& input);
     /// A background evaluation started (true) or the last one finished (false).
     void busyChanged(bool busy);
 
@@ -73,7 +70,6 @@ private:
     DesignInput m_input;
     std::shared_ptr<const Evaluation> m_evaluation;
     std::shared_ptr<Evaluation> m_spare;
-    QString m_problem;
     QThreadPool m_pool;
     quint64 m_generation = 0; ///< of the latest input
     bool m_running = false;
