@@ -17,6 +17,10 @@ if(ARMTUNE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                         -fno-sanitize-recover=all)
     add_link_options(-fsanitize=address,undefined)
+    if(ARMTUNE_FUZZ)
+        # Every library gets libFuzzer's coverage instrumentation.
+        add_compile_options(-fsanitize=fuzzer-no-link)
+    endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -34,4 +38,9 @@ add_subdirectory(ui)
 add_subdirectory(app)
 if(BUILD_TESTING)
     add_subdirectory(tests)
+endif()
+
+option(ARMTUNE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz)" OFF)
+if(ARMTUNE_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()

@@ -456,6 +456,17 @@ void emit(const Options& o, const std::string& text, std::ostream& out) {
 
 } // namespace
 
+std::string checkArguments(const std::vector<std::string>& args) {
+    try {
+        parse(args);
+        return {};
+    } catch (const UsageError& e) {
+        return e.what();
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+}
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
         FigureRenderer renderer) {
     try {
