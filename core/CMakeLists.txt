@@ -17,10 +17,18 @@ add_library(armtune_core STATIC
     simulation.cpp simulation.h
     sweep.cpp sweep.h
     validation.cpp validation.h
+    lane_integrator.cpp lane_integrator.h
 )
 target_include_directories(armtune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(armtune_core PUBLIC Eigen3::Eigen Threads::Threads
                                    PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(armtune_core PUBLIC ARMTUNE_VERSION="${PROJECT_VERSION}")
+# glibc's vector math library (libc6-dev) for integrateLanes(); without it, std::sin.
+find_library(ARMTUNE_LIBMVEC mvec)
+if(ARMTUNE_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_link_libraries(armtune_core PUBLIC ${ARMTUNE_LIBMVEC} m)
+else()
+    target_compile_definitions(armtune_core PRIVATE ARMTUNE_NO_LIBMVEC)
+endif()
 set_target_properties(armtune_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)

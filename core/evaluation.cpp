@@ -29,22 +29,35 @@ void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& 
         e.design = computeDesign(input);
     }
     e.input = input;
-    for (Controller c : kControllers) {
-        for (Plant p : kPlants) {
+    // Each plant's available controllers are integrated together (simulateTogether).
+    for (Plant p : kPlants) {
+        Controller together[kControllers.size()];
+        SimulationResult* results[kControllers.size()];
+        std::size_t count = 0;
+        for (Controller c : kControllers) {
             Response& r = e.responses[Evaluation::index(c, p)];
             r.controller = c;
             r.plant = p;
-            r.result.error.clear();
+            r.result.error = controllerUnavailable(e.design, c);
+            r.metrics = ResponseMetrics{};
+            if (!r.result.error.empty()) {
+                r.result.error = std::string("simulate: controller '") + toString(c) +
+                                 "' is not available: " + r.result.error;
+                r.result.value.reset();
+                continue;
+            }
             if (!r.result.value) {
                 r.result.value.emplace();
             }
-            try {
-                simulate(input, e.design, p, c, *r.result.value);
+            together[count] = c;
+            results[count] = &*r.result.value;
+            ++count;
+        }
+        simulateTogether(input, e.design, p, together, results, count);
+        for (Controller c : kControllers) {
+            Response& r = e.responses[Evaluation::index(c, p)];
+            if (r.result.value) {
                 r.metrics = computeMetrics(*r.result.value, input, e.design.holdingTorque);
-            } catch (const std::invalid_argument& ex) {
-                r.result.value.reset();
-                r.result.error = ex.what();
-                r.metrics = ResponseMetrics{};
             }
         }
     }

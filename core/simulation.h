@@ -28,7 +28,8 @@ enum class Controller {
 
 enum class SimulationStatus {
     Completed,
-    Diverged, ///< the state left |theta| <= kDivergedAngle or |omega| <= kDivergedVelocity.
+    Diverged, ///< the state left |theta| <= kDivergedAngle or |omega| <= kDivergedVelocity
+              ///< (checked at every substep), or the torque was not finite.
 };
 
 inline constexpr double kDivergedAngle = 1e4;    ///< rad
@@ -64,6 +65,20 @@ SimulationResult simulate(const DesignInput& input, const Design& design, Plant 
 /// allocates nothing (and touches no fresh memory pages).
 void simulate(const DesignInput& input, const Design& design, Plant plant, Controller controller,
               SimulationResult& result);
+
+/// How many responses simulateTogether() integrates at once.
+inline constexpr std::size_t kSimulationLanes = 4;
+
+/// Up to kSimulationLanes controllers on one plant, integrated together (the nonlinear arm's
+/// sines are taken for all of them at once, see sin8): results[i] receives controllers[i],
+/// equal bit for bit to simulate() of that controller alone. Throws like simulate() (before
+/// writing anything) when a controller is not available.
+void simulateTogether(const DesignInput& input, const Design& design, Plant plant,
+                      const Controller* controllers, SimulationResult* const* results,
+                      std::size_t count);
+
+/// Why `controller` cannot be simulated with `design` (its design's error), or "" when it can.
+std::string controllerUnavailable(const Design& design, Controller controller);
 
 const char* toString(Plant plant);           ///< "linear", "nonlinear"
 const char* toString(Controller controller); ///< "none", "deadbeat", "lqr", "lqr-finite"

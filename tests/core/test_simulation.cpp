@@ -1,10 +1,12 @@
 // Responses: exactness of the linear plant, the uncontrolled arm oscillating without decay,
 // disturbances at the configured instants, RK4 against the linear model for small motions,
-// torque limit, finite horizon ending, and divergence stopping cleanly.
+// torque limit, finite horizon ending, divergence stopping cleanly (also between samples), and
+// the lanes: responses integrated together equal each alone, and the lane kernel is RK4.
 
 #include "compare.h"
 
 #include "design.h"
+#include "lane_integrator.h"
 #include "simulation.h"
 
 #include <QTest>
@@ -29,6 +31,12 @@ private slots:
     void divergenceStopsCleanly();
     void parsesNames();
     void reusesBuffers();
+    void togetherEqualsAlone_data();
+    void togetherEqualsAlone();
+    void laneKernelIsClassicalRk4_data();
+    void laneKernelIsClassicalRk4();
+    void cleanup() { useLaneKernel(laneKernels().front()); }
+    void divergenceBetweenSamplesStops();
 };
 
 void TestSimulation::sampleGridAndSizes() {
@@ -236,6 +244,124 @@ void TestSimulation::reusesBuffers() {
     QCOMPARE(r.angle, fresh.angle);
     QCOMPARE(r.fineTime, fresh.fineTime);
     QCOMPARE(r.disturbanceSamples, fresh.disturbanceSamples);
+}
+
+// Every kernel this CPU has (AVX2, SSE4, scalar) is checked, not just the fastest.
+static void kernelRows() {
+    QTest::addColumn<QString>("kernel");
+    for (const std::string& k : laneKernels()) {
+        QTest::newRow(k.c_str()) << QString::fromStdString(k);
+    }
+}
+
+void TestSimulation::togetherEqualsAlone_data() { kernelRows(); }
+
+void TestSimulation::laneKernelIsClassicalRk4_data() { kernelRows(); }
+
+void TestSimulation::togetherEqualsAlone() {
+    QFETCH(QString, kernel);
+    QVERIFY(useLaneKernel(kernel.toStdString()));
+    // The four controllers integrated together in lanes give, bit for bit, what each gives
+    // alone, also when one lane stops early: above horizontal the uncontrolled linear model
+    // diverges while the controllers hold.
+    for (bool above : {false, true}) {
+        DesignInput in = presetInput(Preset::Paper);
+        if (above) {
+            in.setpoint = 3.0;
+            in.simulation.initialAngle = 2.9;
+            in.simulation.duration = 40.0;
+        }
+        const Design d = computeDesign(in);
+        const Controller cs[] = {Controller::None, Controller::Deadbeat, Controller::Lqr,
+                                 Controller::LqrFinite};
+        for (Plant p : {Plant::Linear, Plant::Nonlinear}) {
+            SimulationResult r[4];
+            SimulationResult* out[] = {&r[0], &r[1], &r[2], &r[3]};
+            simulateTogether(in, d, p, cs, out, 4);
+            for (int i = 0; i < 4; ++i) {
+                const SimulationResult alone = simulate(in, d, p, cs[i]);
+                QCOMPARE(r[i].angle, alone.angle);
+                QCOMPARE(r[i].fineAngle, alone.fineAngle);
+                QCOMPARE(r[i].fineVelocity, alone.fineVelocity);
+                QCOMPARE(r[i].fineTime, alone.fineTime);
+                QCOMPARE(r[i].torque, alone.torque);
+                QCOMPARE(r[i].status, alone.status);
+                QCOMPARE(r[i].message, alone.message);
+            }
+            if (above && p == Plant::Linear) {
+                QCOMPARE(r[0].status, SimulationStatus::Diverged);
+                QCOMPARE(r[2].status, SimulationStatus::Completed);
+            }
+        }
+    }
+}
+
+void TestSimulation::laneKernelIsClassicalRk4() {
+    // The lane kernel rearranges RK4 (see integrateLanes); it must be the textbook method:
+    // here against k1 ... k4 written out with std::sin, over 3 s of the uncontrolled arm
+    // (900 steps of a lightly damped swing) and of the LQR.
+    QFETCH(QString, kernel);
+    QVERIFY(useLaneKernel(kernel.toStdString()));
+    QCOMPARE(QString(laneKernel()), kernel);
+    DesignInput in = presetInput(Preset::Paper);
+    in.arm.damping = 0.01;
+    in.simulation.duration = 3.0;
+    in.disturbances.clear();
+    const Design d = computeDesign(in);
+    for (Controller c : {Controller::None, Controller::Lqr}) {
+        const SimulationResult r = simulate(in, d, Plant::Nonlinear, c);
+        const int substeps = in.simulation.substeps;
+        const double h = in.period / substeps;
+        double theta = in.simulation.initialAngle, omega = in.simulation.initialVelocity;
+        double worst = 0.0;
+        for (std::size_t k = 0; k + 1 < r.time.size(); ++k) {
+            const double u = r.torque[k]; // the law itself is checked elsewhere
+            auto f = [&](double th, double om) { return armAcceleration(in.arm, th, om, u); };
+            for (int s = 0; s < substeps; ++s) {
+                const double k1t = omega, k1w = f(theta, omega);
+                const double k2t = omega + h / 2 * k1w, k2w = f(theta + h / 2 * k1t, k2t);
+                const double k3t = omega + h / 2 * k2w, k3w = f(theta + h / 2 * k2t, k3t);
+                const double k4t = omega + h * k3w, k4w = f(theta + h * k3t, k4t);
+                theta += h / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
+                omega += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
+            }
+            worst = std::max({worst, std::abs(theta - r.angle[k + 1]),
+                              std::abs(omega - r.velocity[k + 1]) * in.period});
+            theta = r.angle[k + 1]; // restart from the kernel's sample, as the law does
+            omega = r.velocity[k + 1];
+        }
+        ARMTUNE_VERIFY_BELOW(worst, 1e-14);
+    }
+}
+
+void TestSimulation::divergenceBetweenSamplesStops() {
+    // A short arm (a = 3 g / 2 l = 1471 1/s^2) sampled at 2 s with one RK4 step a sample: the
+    // step is far outside RK4's stability region and the state overflows within a sample. The
+    // response stops at the first state out of bounds, and nothing out of bounds or infinite
+    // is stored.
+    DesignInput in = presetInput(Preset::Paper);
+    in.arm.length = 0.01;
+    in.period = 2.0;
+    in.simulation.substeps = 1;
+    in.simulation.duration = 200.0;
+    in.disturbances.clear();
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Nonlinear, Controller::None);
+    QCOMPARE(r.status, SimulationStatus::Diverged);
+    QVERIFY(QString::fromStdString(r.message).contains("stopped there"));
+    QVERIFY(r.time.size() < 101);
+    for (const std::vector<double>* v : {&r.angle, &r.fineAngle}) {
+        for (double x : *v) {
+            QVERIFY(std::abs(x) <= kDivergedAngle);
+        }
+    }
+    for (const std::vector<double>* v : {&r.velocity, &r.fineVelocity, &r.torque}) {
+        for (double x : *v) {
+            QVERIFY(std::isfinite(x));
+        }
+    }
+    QCOMPARE(r.fineTime.size(), r.fineAngle.size());
+    QCOMPARE(r.fineTime.size(), r.fineVelocity.size());
 }
 
 QTEST_APPLESS_MAIN(TestSimulation)

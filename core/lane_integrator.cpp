@@ -1,0 +1,229 @@
+#include "lane_integrator.h"
+
+#include <cmath>
+
+#if defined(__x86_64__) && defined(__GLIBC__) && !defined(ARMTUNE_NO_LIBMVEC)
+#define ARMTUNE_LIBMVEC 1
+#include <immintrin.h>
+// glibc's libmvec under the x86_64 vector function ABI names: b = SSE4, d = AVX2; N<lanes>v =
+// one vector argument.
+extern "C" __m128d _ZGVbN2v_sin(__m128d);
+extern "C" __m256d _ZGVdN4v_sin(__m256d);
+#endif
+
+namespace armtune {
+
+namespace {
+
+using Kernel = unsigned (*)(double*, double*, const double*, const ArmCoefficients&, double, int,
+                            const LaneTrace*);
+
+bool inBounds(double theta, double omega) {
+    return std::abs(theta) <= kLaneAngleBound && std::abs(omega) <= kLaneVelocityBound;
+}
+
+/// sin of 2 kLanes arguments, lane by lane.
+template <class Sin>
+unsigned integrateGeneric(double* theta, double* omega, const double* applied,
+                          const ArmCoefficients& c, double h, int substeps, const LaneTrace* out,
+                          Sin sin8) {
+    constexpr std::size_t L = kLanes;
+    bool ok[L] = {true, true, true, true};
+    auto accel = [&c](double u, double om, double sine) { return c.c2 * (u - c.b * om) - c.a * sine; };
+    for (int s = 0; s < substeps; ++s) {
+        // The sines of a step in two rounds: sin(theta) and sin(theta + h/2 k1t) need only the
+        // state; the arguments of stages 3 and 4 need only k1w and k2w.
+        double arg[2 * L], sine[2 * L], k1w[L], k2t[L], k2w[L], k3t[L];
+        for (std::size_t l = 0; l < L; ++l) {
+            arg[l] = theta[l];
+            arg[L + l] = theta[l] + 0.5 * h * omega[l]; // k1t = omega
+        }
+        sin8(arg, sine);
+        for (std::size_t l = 0; l < L; ++l) {
+            k1w[l] = accel(applied[l], omega[l], sine[l]);
+            k2t[l] = omega[l] + 0.5 * h * k1w[l];
+            k2w[l] = accel(applied[l], omega[l] + 0.5 * h * k1w[l], sine[L + l]);
+            k3t[l] = omega[l] + 0.5 * h * k2w[l];
+            arg[l] = theta[l] + 0.5 * h * k2t[l];
+            arg[L + l] = theta[l] + h * k3t[l];
+        }
+        sin8(arg, sine);
+        for (std::size_t l = 0; l < L; ++l) {
+            const double k3w = accel(applied[l], omega[l] + 0.5 * h * k2w[l], sine[l]);
+            const double k4t = omega[l] + h * k3w;
+            const double k4w = accel(applied[l], omega[l] + h * k3w, sine[L + l]);
+            theta[l] += h / 6.0 * (omega[l] + 2.0 * k2t[l] + 2.0 * k3t[l] + k4t);
+            omega[l] += h / 6.0 * (k1w[l] + 2.0 * k2w[l] + 2.0 * k3w + k4w);
+            out[l].angle[s] = theta[l];
+            out[l].velocity[s] = omega[l];
+            ok[l] = ok[l] && inBounds(theta[l], omega[l]);
+        }
+    }
+    unsigned mask = 0;
+    for (std::size_t l = 0; l < L; ++l) {
+        mask |= ok[l] ? 1u << l : 0u;
+    }
+    return mask;
+}
+
+unsigned integrateScalar(double* theta, double* omega, const double* applied,
+                         const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
+    return integrateGeneric(theta, omega, applied, c, h, substeps, out,
+                     [](const double* in, double* out) {
+                         for (std::size_t i = 0; i < 2 * kLanes; ++i) {
+                             out[i] = std::sin(in[i]);
+                         }
+                     });
+}
+
+#ifdef ARMTUNE_LIBMVEC
+__attribute__((target("sse4.1"))) void sin8Sse4(const double* in, double* out) {
+    for (std::size_t i = 0; i < 2 * kLanes; i += 2) {
+        _mm_storeu_pd(out + i, _ZGVbN2v_sin(_mm_loadu_pd(in + i)));
+    }
+}
+
+unsigned integrateSse4(double* theta, double* omega, const double* applied,
+                       const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
+    return integrateGeneric(theta, omega, applied, c, h, substeps, out, sin8Sse4);
+}
+
+/// The four lanes in one AVX register, with the same RK4 rearranged so that each sine's
+/// argument is at most two fused multiply-adds from the sines before it (sin() is a long
+/// latency, and the four sines of a step are a chain). With P = c2 u - c2 b omega,
+/// beta = c2 b, s0 ... s3 the sines of the stage angles:
+///   k1w = P - a s0,  k2w = P - beta h/2 k1w - a s1,  E = P - beta h/2 k2w,
+///   k3w = E - a s2,  k4w = P - beta h k3w - a s3,
+///   stage angles theta, theta + h/2 omega, theta + h/2 omega + h^2/4 k1w,
+///   theta + h omega + h^2/2 k2w,
+///   theta' = theta + h omega + h^2/6 (k1w + k2w + k3w),
+///   omega' = omega + h/6 (k1w + 2 k2w + 2 k3w + k4w),
+/// which is classical RK4 with k1t ... k4t = omega, omega + h/2 k1w, omega + h/2 k2w,
+/// omega + h k3w substituted; each line is then expanded in the sines it waits for.
+__attribute__((target("avx2,fma"))) unsigned integrateAvx2(double* theta, double* omega,
+                                                           const double* applied,
+                                                           const ArmCoefficients& c, double h,
+                                                           int substeps, const LaneTrace* out) {
+    const double hh = 0.5 * h, beta = c.c2 * c.b, bh = beta * hh, a = c.a;
+    const double h26 = h * h / 6.0, h6 = h / 6.0;
+    const __m256d vHh = _mm256_set1_pd(hh), vH = _mm256_set1_pd(h), vBeta = _mm256_set1_pd(beta), vBh = _mm256_set1_pd(bh);
+    const __m256d vA = _mm256_set1_pd(a), vOneMinusBh = _mm256_set1_pd(1.0 - bh), vTwo = _mm256_set1_pd(2.0);
+    const __m256d vHh2 = _mm256_set1_pd(hh * hh), vHh2A = _mm256_set1_pd(hh * hh * a);            // arg3
+    const __m256d vHhh = _mm256_set1_pd(h * hh), vHhhA = _mm256_set1_pd(h * hh * a);              // arg4
+    const __m256d vHhhBhA = _mm256_set1_pd(h * hh * bh * a), vBhA = _mm256_set1_pd(bh * a);       // arg4, k2w
+    const __m256d vH26 = _mm256_set1_pd(h26), vH26A = _mm256_set1_pd(h26 * a);                    // theta'
+    const __m256d vH6 = _mm256_set1_pd(h6), vH6A = _mm256_set1_pd(h6 * a);                        // omega'
+    const __m256d vTwoMinusBfull = _mm256_set1_pd(2.0 - beta * h);
+    const __m256d vS2Omega = _mm256_set1_pd(h6 * a * (beta * h - 2.0));                // omega' in s2
+    const __m256d vS2Arg = _mm256_set1_pd(hh * h6 * a * (beta * h - 2.0) - h26 * a);   // next arg2 in s2
+    const __m256d vS3Arg = _mm256_set1_pd(hh * h6 * a);                                // next arg2 in s3
+    const __m256d u = _mm256_mul_pd(_mm256_set1_pd(c.c2), _mm256_loadu_pd(applied));
+    __m256d th = _mm256_loadu_pd(theta), om = _mm256_loadu_pd(omega);
+    __m256d arg2 = _mm256_fmadd_pd(vHh, om, th);
+    const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+    const __m256d angleBound = _mm256_set1_pd(kLaneAngleBound);
+    const __m256d velocityBound = _mm256_set1_pd(kLaneVelocityBound);
+    __m256d ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    for (int s = 0; s < substeps; ++s) {
+        const __m256d s0 = _ZGVdN4v_sin(th);
+        const __m256d s1 = _ZGVdN4v_sin(arg2);
+        const __m256d p = _mm256_fnmadd_pd(vBeta, om, u);
+        const __m256d thw = _mm256_fmadd_pd(vH, om, th);
+        const __m256d k1w = _mm256_fnmadd_pd(vA, s0, p);
+        const __m256d k2wPart = _mm256_fmadd_pd(vBhA, s0, _mm256_mul_pd(vOneMinusBh, p));
+        const __m256d k2w = _mm256_fnmadd_pd(vA, s1, k2wPart);
+        const __m256d arg3 = _mm256_fnmadd_pd(vHh2A, s0, _mm256_fmadd_pd(vHh2, p, arg2));
+        const __m256d arg4 = _mm256_fnmadd_pd(
+            vHhhA, s1,
+            _mm256_fmadd_pd(vHhhBhA, s0,
+                            _mm256_fmadd_pd(vHhh, _mm256_mul_pd(vOneMinusBh, p), thw)));
+        const __m256d s2 = _ZGVdN4v_sin(arg3);
+        const __m256d s3 = _ZGVdN4v_sin(arg4);
+        const __m256d e = _mm256_fnmadd_pd(vBh, k2w, p);
+        // theta' = thw + h^2/6 (k1w + k2w + E) - h^2/6 a s2
+        const __m256d thRest = _mm256_fmadd_pd(vH26, _mm256_add_pd(_mm256_add_pd(k1w, k2w), e), thw);
+        // omega' = omega + h/6 (k1w + 2 k2w + (2 - beta h) E + P) + h/6 a (beta h - 2) s2
+        //          - h/6 a s3
+        const __m256d omSum = _mm256_add_pd(
+            _mm256_fmadd_pd(vTwo, k2w, k1w), _mm256_fmadd_pd(vTwoMinusBfull, e, p));
+        const __m256d omRest = _mm256_fmadd_pd(vH6, omSum, om);
+        th = _mm256_fnmadd_pd(vH26A, s2, thRest);
+        om = _mm256_fnmadd_pd(vH6A, s3, _mm256_fmadd_pd(vS2Omega, s2, omRest));
+        // The next step's theta + h/2 omega, expanded in s2 and s3 likewise.
+        arg2 = _mm256_fnmadd_pd(vS3Arg, s3,
+                                _mm256_fmadd_pd(vS2Arg, s2, _mm256_fmadd_pd(vHh, omRest, thRest)));
+        // Written while the next sines are computed; NaN compares false (ordered).
+        alignas(32) double angles[kLanes], velocities[kLanes];
+        _mm256_store_pd(angles, th);
+        _mm256_store_pd(velocities, om);
+        for (std::size_t l = 0; l < kLanes; ++l) {
+            out[l].angle[s] = angles[l];
+            out[l].velocity[s] = velocities[l];
+        }
+        ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_and_pd(th, magnitude), angleBound, _CMP_LE_OQ));
+        ok = _mm256_and_pd(ok,
+                           _mm256_cmp_pd(_mm256_and_pd(om, magnitude), velocityBound, _CMP_LE_OQ));
+    }
+    _mm256_storeu_pd(theta, th);
+    _mm256_storeu_pd(omega, om);
+    return static_cast<unsigned>(_mm256_movemask_pd(ok));
+}
+#endif
+
+struct Choice {
+    Kernel fn;
+    const char* name;
+};
+
+/// The kernels the CPU can run, fastest first.
+std::vector<Choice> available() {
+    std::vector<Choice> kernels;
+#ifdef ARMTUNE_LIBMVEC
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+        kernels.push_back({integrateAvx2, "avx2+fma (libmvec)"});
+    }
+    if (__builtin_cpu_supports("sse4.1")) {
+        kernels.push_back({integrateSse4, "sse4 (libmvec)"});
+    }
+#endif
+    kernels.push_back({integrateScalar, "scalar (libm)"});
+    return kernels;
+}
+
+Choice& chosen() {
+    static Choice c = available().front();
+    return c;
+}
+
+} // namespace
+
+std::vector<std::string> laneKernels() {
+    std::vector<std::string> names;
+    for (const Choice& c : available()) {
+        names.emplace_back(c.name);
+    }
+    return names;
+}
+
+bool useLaneKernel(const std::string& prefix) {
+    for (const Choice& c : available()) {
+        if (std::string(c.name).compare(0, prefix.size(), prefix) == 0) {
+            chosen() = c;
+            return true;
+        }
+    }
+    return false;
+}
+
+namespace {
+} // namespace
+
+unsigned integrateLanes(double* theta, double* omega, const double* applied,
+                        const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
+    return chosen().fn(theta, omega, applied, c, h, substeps, out);
+}
+
+const char* laneKernel() { return chosen().name; }
+
+} // namespace armtune
