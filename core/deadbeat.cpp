@@ -1,5 +1,7 @@
 #include "deadbeat.h"
 
+#include "matrix2.h"
+
 #include "number_format.h"
 
 #include <Eigen/Eigenvalues>
@@ -57,8 +59,7 @@ DeadbeatDesign designDeadbeat(const LinearModel& model, const DiscreteModel& dis
         }
         throw std::runtime_error(msg);
     }
-    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(ctrb);
-    d.conditionNumber = svd.singularValues()(0) / svd.singularValues()(1);
+    d.conditionNumber = conditionNumber2(ctrb);
 
     if (model.D == 0.0) {
         const ZohFunctions f = zohFunctions(model.C1, T);
@@ -74,8 +75,7 @@ DeadbeatDesign designDeadbeat(const LinearModel& model, const DiscreteModel& dis
     d.holdingTorque = uss;
     d.feedForward = uss + d.K(0) * setpoint;
     const Eigen::Matrix2d closed = G - H * d.K;
-    const Eigen::EigenSolver<Eigen::Matrix2d> eig(closed, false);
-    d.poles = {eig.eigenvalues()(0), eig.eigenvalues()(1)};
+    d.poles = eigenvalues2(closed);
     return d;
 }
 

@@ -1,5 +1,6 @@
 #include "lqr.h"
 
+#include "matrix2.h"
 #include "number_format.h"
 
 #include <Eigen/Eigenvalues>
@@ -17,11 +18,11 @@ void requireWeights(const char* function, const Eigen::Matrix2d& Q, double R) {
     if (!Q.allFinite() || (Q - Q.transpose()).norm() > 1e-14 * Q.norm()) {
         throw std::invalid_argument(std::string(function) + ": Q must be finite and symmetric");
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Q, Eigen::EigenvaluesOnly);
-    if (eig.eigenvalues()(0) < -1e-14 * std::max(1.0, Q.norm())) {
+    const double smallest = smallestSymmetricEigenvalue2(Q);
+    if (smallest < -1e-14 * std::max(1.0, Q.norm())) {
         throw std::invalid_argument(std::string(function) +
                                     ": Q must be positive semi-definite (smallest eigenvalue " +
-                                    formatNumber(eig.eigenvalues()(0)) + ")");
+                                    formatNumber(smallest) + ")");
     }
     if (!(std::isfinite(R) && R > 0.0)) {
         throw std::invalid_argument(std::string(function) + ": R must be positive (got " +
@@ -43,10 +44,7 @@ Eigen::RowVector2d gainOf(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, do
     return (B.transpose() * P * A) / s;
 }
 
-double spectralRadius(const Eigen::Matrix2d& M) {
-    const Eigen::EigenSolver<Eigen::Matrix2d> eig(M, false);
-    return eig.eigenvalues().cwiseAbs().maxCoeff();
-}
+double spectralRadius(const Eigen::Matrix2d& M) { return spectralRadius2(M); }
 
 Eigen::Matrix2d symmetrize(const Eigen::Matrix2d& M) { return 0.5 * (M + M.transpose()); }
 
@@ -98,9 +96,9 @@ bool doubling(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::M
     constexpr int kMaxIterations = 100;
     for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
         const Eigen::Matrix2d W = Eigen::Matrix2d::Identity() + Gk * Hk;
-        const Eigen::PartialPivLU<Eigen::Matrix2d> lu(W);
-        const Eigen::Matrix2d WiA = lu.solve(Ak);
-        const Eigen::Matrix2d WiG = lu.solve(Gk);
+        const Eigen::Matrix2d Wi = W.inverse(); // 2 x 2: the closed form, with its determinant
+        const Eigen::Matrix2d WiA = Wi * Ak;
+        const Eigen::Matrix2d WiG = Wi * Gk;
         const Eigen::Matrix2d Hn = symmetrize(Hk + Ak.transpose() * Hk * WiA);
         Gk = symmetrize(Gk + Ak * WiG * Ak.transpose());
         Ak = Ak * WiA;
@@ -195,8 +193,7 @@ LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double 
     d.K = gainOf(discrete.G, discrete.H, r, sol.P);
     d.holdingTorque = uss;
     d.feedForward = uss + d.K(0) * setpoint;
-    const Eigen::EigenSolver<Eigen::Matrix2d> eig(discrete.G - discrete.H * d.K, false);
-    d.poles = {eig.eigenvalues()(0), eig.eigenvalues()(1)};
+    d.poles = eigenvalues2(discrete.G - discrete.H * d.K);
     return d;
 }
 

@@ -1,5 +1,9 @@
 #include "sweep.h"
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "deadbeat.h"
 #include "lqr.h"
 #include "number_format.h"
@@ -12,6 +16,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <cstdint>
 #include <thread>
 
 namespace armtune {
@@ -45,6 +50,27 @@ GridSpec parseGrid(const std::string& text) {
     g.count = static_cast<int>(count);
     return g;
 }
+
+namespace {
+
+/// Asks Linux for transparent huge pages on a large result before it is first written: 10^6
+/// rows are 176 MB, and faulting them in 4 KiB at a time cost a fifth of a sweep on this VM.
+/// Only advice; elsewhere (or when refused) nothing changes.
+void adviseHugePages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t huge = 2u << 20;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+    if (end > begin) {
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    }
+#else
+    (void)data;
+    (void)bytes;
+#endif
+}
+
+} // namespace
 
 GainRow designGains(const DesignInput& in) {
     GainRow row;
@@ -102,7 +128,10 @@ std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
     }
 
     const auto total = static_cast<std::size_t>(points);
-    std::vector<GainRow> rows(total);
+    std::vector<GainRow> rows;
+    rows.reserve(total);
+    adviseHugePages(rows.data(), total * sizeof(GainRow));
+    rows.resize(total);
     if (threads == 0) {
         threads = std::max(1u, std::thread::hardware_concurrency());
     }

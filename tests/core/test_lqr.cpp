@@ -81,8 +81,16 @@ void TestLqr::dareProperties() {
     // Closed loop stable, and the reported poles are its eigenvalues.
     const Eigen::Matrix2d closed = d.discrete.G - d.discrete.H * l.K;
     ARMTUNE_VERIFY_BELOW(spectralRadius(closed), 1.0 - 1e-15);
-    ARMTUNE_COMPARE_REL(std::max(std::abs(l.poles[0]), std::abs(l.poles[1])),
-                        spectralRadius(closed), 1e-12);
+    // Against Eigen's general solver, within that solver's accuracy: its eigenvalues are off
+    // by up to about eps ||M||^2 / rho when they are small next to the matrix (T = 1 s puts
+    // both near 1e-3 here). And the poles' product against det(G - HK) in quadruple precision
+    // (double products are exact in its 113-bit mantissa).
+    const double rho = std::max(std::abs(l.poles[0]), std::abs(l.poles[1]));
+    ARMTUNE_COMPARE_ABS(rho, spectralRadius(closed),
+                        std::max(1e-12 * rho, 4e-16 * closed.squaredNorm() / rho));
+    const __float128 det = static_cast<__float128>(closed(0, 0)) * closed(1, 1) -
+                           static_cast<__float128>(closed(0, 1)) * closed(1, 0);
+    ARMTUNE_COMPARE_REL(std::abs(l.poles[0] * l.poles[1]), std::abs(static_cast<double>(det)), 1e-13);
     // K equals the paper's R^-1 H' G^-T (F - Q) at the fixed point (REFERENCE.md section 3).
     // That form inverts G and subtracts Q from P, so it loses digits where Q dominates P
     // (Q = diag(1e3, 0), R = 1e-2 here loses up to 7); ArmTune uses (R + H'PH)^-1 H'PG, and
