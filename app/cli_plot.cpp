@@ -40,6 +40,7 @@ std::string renderFigureForCli(const DesignInput& input, const PlotOptions& opti
         ui::ResponsePlots plots;
         plots.resize(size.width, size.height);
         plots.setPlantMode(plantMode(ui::PlantMode::Nonlinear));
+        plots.resample(size.columns());
         plots.setEvaluation(std::make_shared<const Evaluation>(evaluate(input)));
         bytes = ui::renderPlot(plots.plot(), caption, format, size);
     }

@@ -4,12 +4,14 @@ add_library(armtune_core STATIC
     arm_model.cpp arm_model.h
     atomic_file.cpp atomic_file.h
     deadbeat.cpp deadbeat.h
+    decimation.cpp decimation.h
     design.cpp design.h
     design_file.cpp design_file.h
     design_input.cpp design_input.h
     discretization.cpp discretization.h
     evaluation.cpp evaluation.h
     lqr.cpp lqr.h
+    matrix2.h
     metrics.cpp metrics.h
     number_format.cpp number_format.h
     paper_reference.cpp paper_reference.h

@@ -24,6 +24,10 @@ struct ImageSize {
     int width = 1200;
     int height = 900;
     double scale = 1.0;
+
+    /// Pixel columns to resample curves for (ResponsePlots::resample): the PNG's pixels, and
+    /// at least two per point so a PDF or SVG zoomed in a viewer keeps the detail.
+    int columns() const { return static_cast<int>(width * (scale > 2.0 ? scale : 2.0)); }
 };
 
 /// Renders `plot` with a caption line under it (removed again afterwards) to PNG, PDF or SVG

@@ -259,7 +259,10 @@ void MainWindow::buildMenus() {
             return;
         }
         exportWith(tr("Export the plot"), imageFilter(), [this, size](const QString& p) {
-            return exportImage(m_plots->plot(), m_presenter->evaluation().input, p, size);
+            m_plots->resample(size.columns());
+            const auto result = exportImage(m_plots->plot(), m_presenter->evaluation().input, p, size);
+            m_plots->resample(0);
+            return result;
         });
     });
     exportMenu->addAction(tr("The paper's &figure (Fig. 3/4)…"), this, [this] {

@@ -3,6 +3,8 @@
 #include "colors.h"
 #include "format.h"
 
+#include "decimation.h"
+
 #include <qcustomplot.h>
 
 #include <QLabel>
@@ -17,7 +19,22 @@ namespace {
 const char* kAxisLabels[3] = {"θ (rad)", "ω (rad/s)", "u (N m)"};
 const char* kQuantityNames[3] = {"θ", "ω", "u"};
 
-QVector<double> toVector(const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); }
+/// The trace a graph draws: the fine (substep) trace of angle and velocity when there is one,
+/// the torque as held over each sample.
+std::pair<const std::vector<double>&, const std::vector<double>&> curve(Quantity q,
+                                                                       const SimulationResult& s) {
+    const bool fine = !s.fineTime.empty();
+    switch (q) {
+    case Quantity::Angle:
+        return {fine ? s.fineTime : s.time, fine ? s.fineAngle : s.angle};
+    case Quantity::Velocity:
+        return {fine ? s.fineTime : s.time, fine ? s.fineVelocity : s.velocity};
+    case Quantity::Torque:
+        break;
+    }
+    return {s.time, s.torque};
+}
+
 } // namespace
 
 ResponsePlots::ResponsePlots(QWidget* parent) : QWidget(parent) {
@@ -76,9 +93,9 @@ void ResponsePlots::buildPlots() {
             for (Plant p : kPlants) {
                 QCPGraph* g = m_plot->addGraph(rect->axis(QCPAxis::atBottom),
                                                rect->axis(QCPAxis::atLeft));
-                QPen pen(controllerColor(c), 1.6);
+                QPen pen(controllerColor(c), 1.0);
                 g->setPen(pen);
-                g->setAdaptiveSampling(true);
+                g->setAdaptiveSampling(false); // the data are decimated already (refreshData)
                 if (q == static_cast<int>(Quantity::Torque)) {
                     g->setLineStyle(QCPGraph::lsStepLeft);
                 }
@@ -100,6 +117,13 @@ void ResponsePlots::buildPlots() {
     m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
     m_setpoint->setPen(QPen(Qt::black, 1.0, Qt::DashDotLine));
 
+    // A pan or zoom resamples the visible range (the axes above follow this one), and so does
+    // a vertical zoom (the half-pixel resolution changes).
+    for (QCPAxis* axis : {m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft),
+                          m_rects[1]->axis(QCPAxis::atLeft), m_rects[2]->axis(QCPAxis::atLeft)}) {
+        connect(axis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+                [this](const QCPRange&) { refreshData(); });
+    }
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     // Wide antialiased pens go through Qt's stroker, which is slow for long polylines; the fast
     // polyline path keeps a replot within a frame.
@@ -126,39 +150,75 @@ QCPGraph* ResponsePlots::graph(Quantity q, Controller c, Plant p) const {
 void ResponsePlots::setEvaluation(std::shared_ptr<const Evaluation> shared) {
     m_evaluation = std::move(shared);
     const Evaluation& e = *m_evaluation;
+    m_setpoint->point1->setCoords(0.0, e.input.setpoint);
+    m_setpoint->point2->setCoords(1.0, e.input.setpoint);
+    updateMarkers();
+    updateVisibility();
+    if (!m_userZoomed) {
+        fitView();
+    }
+    refreshData();
+    // Drawn now rather than queued: the window's next flush then shows the new curves with
+    // everything else that changed, instead of painting once before the plot and once after.
+    m_plot->replot(QCustomPlot::rpRefreshHint);
+}
+
+int ResponsePlots::columns() const {
+    if (m_resampleColumns > 0) {
+        return m_resampleColumns;
+    }
+    // Before the first layout the rect has no size yet: assume a wide window.
+    const int width = m_rects[0]->width();
+    return width > 0 ? width : 1600;
+}
+
+void ResponsePlots::resample(int columns) {
+    m_resampleColumns = columns;
+    refreshData();
+}
+
+void ResponsePlots::refreshData() {
+    // Only what is shown, and no more points than pixel columns (min/max per column over the
+    // visible time range): a drag replots a few thousand points, not every RK4 step.
+    if (!m_evaluation) {
+        return;
+    }
+    const QCPRange range = m_rects[0]->axis(QCPAxis::atBottom)->range();
+    const auto cols = static_cast<std::size_t>(columns());
+    auto fill = [&](QCPGraph* g, Quantity q, const SimulationResult& s) {
+        const auto [t, y] = curve(q, s);
+        // Half a pixel of the value axis: a column whose values stay within it is one point.
+        const QCPAxisRect* rect = m_rects[static_cast<std::size_t>(q)];
+        const double resolution =
+            0.5 * rect->axis(QCPAxis::atLeft)->range().size() / std::max(rect->height(), 100);
+        minMaxIndices(t.data(), y.data(), std::min(t.size(), y.size()), range.lower, range.upper,
+                      cols, m_indices, resolution);
+        if (q == Quantity::Torque) {
+            thinSteps(y.data(), m_indices, resolution); // drawn as held steps
+        }
+        QVector<QCPGraphData> points(static_cast<int>(m_indices.size()));
+        for (std::size_t i = 0; i < m_indices.size(); ++i) {
+            points[static_cast<int>(i)] = QCPGraphData(t[m_indices[i]], y[m_indices[i]]);
+        }
+        g->data()->set(points, true);
+    };
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
-            const Response& r = e.response(c, p);
+            const Response& r = m_evaluation->response(c, p);
             std::array<QCPGraph*, 3> gs{graph(Quantity::Angle, c, p),
                                         graph(Quantity::Velocity, c, p),
                                         graph(Quantity::Torque, c, p)};
-            if (!r.result.ok()) {
+            if (!r.result.ok() || !gs[0]->visible()) {
                 for (QCPGraph* g : gs) {
                     g->data()->clear();
                 }
                 continue;
             }
             const SimulationResult& s = *r.result.value;
-            if (!s.fineTime.empty()) {
-                const QVector<double> t = toVector(s.fineTime);
-                gs[0]->setData(t, toVector(s.fineAngle), true);
-                gs[1]->setData(t, toVector(s.fineVelocity), true);
-            } else {
-                const QVector<double> t = toVector(s.time);
-                gs[0]->setData(t, toVector(s.angle), true);
-                gs[1]->setData(t, toVector(s.velocity), true);
-            }
-            gs[2]->setData(toVector(s.time), toVector(s.torque), true);
+            fill(gs[0], Quantity::Angle, s);
+            fill(gs[1], Quantity::Velocity, s);
+            fill(gs[2], Quantity::Torque, s);
         }
-    }
-    m_setpoint->point1->setCoords(0.0, e.input.setpoint);
-    m_setpoint->point2->setCoords(1.0, e.input.setpoint);
-    updateMarkers();
-    updateVisibility();
-    if (!m_userZoomed) {
-        resetView();
-    } else {
-        replot();
     }
 }
 
@@ -273,12 +333,14 @@ QStringList ResponsePlots::markerLabels() const {
 void ResponsePlots::setPlantMode(PlantMode mode) {
     m_mode = mode;
     updateVisibility();
+    refreshData();
     replot();
 }
 
 void ResponsePlots::setControllerVisible(Controller c, bool visible) {
     m_visible[static_cast<int>(c)] = visible;
     updateVisibility();
+    refreshData();
     replot();
 }
 
@@ -310,25 +372,38 @@ void ResponsePlots::updateVisibility() {
 }
 
 void ResponsePlots::resetView() {
+    fitView();
+    refreshData();
+    replot();
+}
+
+void ResponsePlots::fitView() {
     m_userZoomed = false;
     if (!m_evaluation) {
         return;
     }
     const double duration =
         m_evaluation->response(Controller::None, Plant::Linear).result.value->time.back();
+    {
+        const QSignalBlocker noResample(m_rects[0]->axis(QCPAxis::atBottom));
+        for (int q = 0; q < 3; ++q) {
+            m_rects[q]->axis(QCPAxis::atBottom)->setRange(0.0, std::max(duration, 1e-9));
+        }
+    }
+    // The value ranges from the full traces (the drawn points are thinned to the pixels).
     for (int q = 0; q < 3; ++q) {
-        m_rects[q]->axis(QCPAxis::atBottom)->setRange(0.0, std::max(duration, 1e-9));
         double lo = INFINITY, hi = -INFINITY;
-        for (const auto& perController : m_graphs[q]) {
-            for (QCPGraph* g : perController) {
-                if (!g->visible()) {
+        for (Controller c : kControllers) {
+            for (Plant p : kPlants) {
+                if (!graph(static_cast<Quantity>(q), c, p)->visible()) {
                     continue;
                 }
-                bool found = false;
-                const QCPRange r = g->getValueRange(found);
-                if (found) {
-                    lo = std::min(lo, r.lower);
-                    hi = std::max(hi, r.upper);
+                const std::vector<double>& y =
+                    curve(static_cast<Quantity>(q), *m_evaluation->response(c, p).result.value).second;
+                if (!y.empty()) {
+                    const auto [min, max] = std::minmax_element(y.begin(), y.end());
+                    lo = std::min(lo, *min);
+                    hi = std::max(hi, *max);
                 }
             }
         }
@@ -341,9 +416,9 @@ void ResponsePlots::resetView() {
             hi = 1.0;
         }
         const double pad = std::max(0.06 * (hi - lo), 1e-9);
+        const QSignalBlocker noResample(m_rects[q]->axis(QCPAxis::atLeft));
         m_rects[q]->axis(QCPAxis::atLeft)->setRange(lo - pad, hi + pad);
     }
-    replot();
 }
 
 void ResponsePlots::setFastDrawing(bool fast) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <vector>
 
 class QCustomPlot;
 class QCPAxisRect;
@@ -44,6 +45,9 @@ public:
     bool isFastDrawing() const { return m_fast; }
 
     QCustomPlot* plot() const { return m_plot; }
+    /// Resamples the curves for `columns` pixel columns (an export's width) instead of the
+    /// width on screen; 0 goes back to the screen.
+    void resample(int columns);
     QCPGraph* graph(Quantity q, Controller c, Plant p) const;
     QCPAxisRect* axisRect(Quantity q) const { return m_rects[static_cast<int>(q)]; }
     /// The times of the disturbance markers, in order, and their labels.
@@ -59,6 +63,12 @@ private:
     void updateVisibility();
     void updateMarkers();
     void replot();
+    /// resetView() without the replot.
+    void fitView();
+    /// Fills the shown graphs from the evaluation, decimated to columns() over the visible
+    /// time range; hidden graphs hold no data.
+    void refreshData();
+    int columns() const;
 
     QCustomPlot* m_plot = nullptr;
     QLabel* m_readout = nullptr;
@@ -75,6 +85,8 @@ private:
     std::array<bool, 4> m_visible{true, true, true, false};
     bool m_userZoomed = false;
     bool m_fast = false;
+    int m_resampleColumns = 0;
+    std::vector<std::size_t> m_indices; ///< refreshData's buffer, kept between calls
 };
 
 } // namespace armtune::ui

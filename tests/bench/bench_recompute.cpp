@@ -3,6 +3,7 @@
 // figure, "name: median unit".
 
 #include "evaluation.h"
+#include "lane_integrator.h"
 #include "sweep.h"
 #include "main_window.h"
 #include "parameter_panel.h"
@@ -31,21 +32,28 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-template <class F> double medianMicroseconds(int runs, F&& f) {
+/// Median of `runs` timings of f(i); between runs (untimed) `between()`.
+template <class F, class G> double medianMicroseconds(int runs, F&& f, G&& between) {
     std::vector<double> times;
     QElapsedTimer t;
     for (int i = 0; i < runs; ++i) {
         t.start();
         f(i);
         times.push_back(t.nsecsElapsed() / 1e3);
+        between();
     }
     return median(times);
+}
+
+template <class F> double medianMicroseconds(int runs, F&& f) {
+    return medianMicroseconds(runs, f, [] {});
 }
 } // namespace
 
 int main(int argc, char** argv) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
+    std::printf("lane kernel: %s\n", laneKernel());
     for (int n : {100, 1000, 10000}) {
         DesignInput in = presetInput(Preset::Paper);
         in.simulation.duration = n * in.period;
@@ -84,31 +92,50 @@ int main(int argc, char** argv) {
         w.show();
         DesignInput in = presetInput(Preset::Paper);
         in.simulation.duration = n * in.period;
-        auto settle = [&w] { // large designs are evaluated in the background
-            while (w.presenter()->isBusy()) {
+        // "Finished replot": the response plot has drawn the new responses once (its
+        // afterReplot), with whatever else the event loop does before that (large designs are
+        // evaluated in the background, the other panels update).
+        bool replotted = false;
+        QObject::connect(w.plots()->plot(), &QCustomPlot::afterReplot, [&replotted] { replotted = true; });
+        auto finish = [&] {
+            while (!replotted || w.presenter()->isBusy()) {
                 QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
             }
         };
+        auto idle = [] { // the rest of the window repaints, outside the timed part
+            QCoreApplication::sendPostedEvents();
+            QCoreApplication::processEvents();
+        };
         w.setDesign(in);
-        settle();
+        replotted = false;
+        finish();
+        idle();
         ui::ParameterControl* q1 = w.parameters()->control("q1");
         const double us = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
+            replotted = false;
             q1->setValue(i % 2 ? 4.0 : 4.5);
-            settle();
-            w.plots()->plot()->replot(QCustomPlot::rpImmediateRefresh);
-        });
+            finish();
+        }, idle);
         std::printf("slider change to replot N=%d: %.2f ms\n", n, us / 1e3);
         // The same while the slider is held (a drag draws without antialiasing).
         QSlider* slider = q1->slider();
         slider->setSliderDown(true);
         const int start = slider->value();
         const double drag = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
+            replotted = false;
             slider->setValue(start + (i % 2 ? 7 : -7));
-            settle();
-            w.plots()->plot()->replot(QCustomPlot::rpImmediateRefresh);
-        });
+            finish();
+        }, idle);
         slider->setSliderDown(false);
         std::printf("slider drag step to replot N=%d: %.2f ms\n", n, drag / 1e3);
+        // And until every panel of the window has repainted.
+        const double window = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
+            replotted = false;
+            q1->setValue(i % 2 ? 4.0 : 4.5);
+            finish();
+            idle();
+        }, [] {});
+        std::printf("slider change to whole window repainted N=%d: %.2f ms\n", n, window / 1e3);
         if (n == 10000) {
             std::printf("resident memory with the window at N=10000: %.0f MB\n", armtune::ui::residentMegabytes());
         }

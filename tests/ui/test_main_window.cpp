@@ -62,6 +62,7 @@ private slots:
     void divergenceNeverPlotsNan();
     void controlsHoldExactValuesAndTooltips();
     void everyControlHasATooltip();
+    void curvesAreDecimatedToPixels();
 };
 
 void TestMainWindow::opensOnPaperExample() {
@@ -114,15 +115,17 @@ void TestMainWindow::plantSwitchChangesCurves() {
     QCOMPARE(plots->plantMode(), PlantMode::Linear);
     QVERIFY(lin->visible() && !non->visible());
     QVERIFY(w.gains()->table()->parentWidget()->findChild<QLabel*>() != nullptr);
-    // The linear model reaches the setpoint exactly at 2T, the nonlinear arm does not.
+    // The linear model reaches the setpoint exactly at 2T, the nonlinear arm does not; a
+    // hidden curve holds no points (only what is shown is resampled).
     ARMTUNE_COMPARE_ABS(valueAt(lin, 0.2), 0.5, 1e-12);
-    QVERIFY(std::abs(valueAt(non, 0.2) - 0.5) > 1e-4);
+    QCOMPARE(non->dataCount(), 0);
     // The metrics follow the plant: overshoot 0 on the linear model, 1.72 % on the arm.
     QCOMPARE(w.gains()->cell("overshoot", Controller::Deadbeat).left(5), QStringLiteral("2.22e"));
     w.plantChoice()->setCurrentIndex(1);
     QCOMPARE(w.gains()->cell("overshoot", Controller::Deadbeat), QStringLiteral("1.72"));
     w.plantChoice()->setCurrentIndex(2);
     QVERIFY(lin->visible() && non->visible());
+    QVERIFY(std::abs(valueAt(non, 0.2) - 0.5) > 1e-4);
     QCOMPARE(lin->pen().style(), Qt::DashLine);
     QCOMPARE(non->pen().style(), Qt::SolidLine);
 }
@@ -335,4 +338,44 @@ void TestMainWindow::everyControlHasATooltip() {
 }
 
 QTEST_MAIN(TestMainWindow)
+void TestMainWindow::curvesAreDecimatedToPixels() {
+    // N = 10000 samples x 10 substeps: the shown curve holds at most two points per pixel
+    // column (and so does an export at its own width), keeps the extremes of the RK4 trace,
+    // and a zoom resamples the visible range from the full trace.
+    MainWindow w;
+    w.resize(1500, 950);
+    w.show();
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 10000 * in.period;
+    w.setDesign(in);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 10000);
+    QCOMPARE(w.presenter()->evaluation().input, in);
+    ResponsePlots* plots = w.plots();
+    const QCPGraph* g = plots->graph(Quantity::Velocity, Controller::None, Plant::Nonlinear);
+    const SimulationResult& s = *w.presenter()->evaluation().response(Controller::None, Plant::Nonlinear).result.value;
+    QCOMPARE(s.fineTime.size(), std::size_t(100003));
+    const int columns = plots->axisRect(Quantity::Velocity)->width();
+    QVERIFY(columns > 100);
+    QVERIFY2(g->dataCount() <= 2 * columns + 2, qPrintable(QString::number(g->dataCount())));
+    bool found = false;
+    const QCPRange shown = g->getValueRange(found);
+    QVERIFY(found);
+    QCOMPARE(shown.upper, *std::max_element(s.fineVelocity.begin(), s.fineVelocity.end()));
+    QCOMPARE(shown.lower, *std::min_element(s.fineVelocity.begin(), s.fineVelocity.end()));
+    QVERIFY(allFinite(g));
+    // Zoomed to 0.5 s (500 RK4 points): every point of the trace in range is drawn.
+    plots->axisRect(Quantity::Velocity)->axis(QCPAxis::atBottom)->setRange(3.0, 3.5);
+    int inRange = 0;
+    for (double t : s.fineTime) {
+        inRange += t >= 3.0 && t <= 3.5;
+    }
+    QCOMPARE(g->dataCount(), inRange + 2); // and the neighbour on each side
+    // Resampled for an export 4000 columns wide, and back.
+    plots->resetView();
+    plots->resample(4000);
+    QVERIFY(g->dataCount() > 2 * columns + 2 && g->dataCount() <= 8002);
+    plots->resample(0);
+    QVERIFY(g->dataCount() <= 2 * columns + 2);
+}
+
 #include "test_main_window.moc"
