@@ -494,7 +494,11 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             }
         }
         if (o.command == "design") {
-            emit(o, designReport(evaluate(o.input), o.format), out);
+            const Evaluation e = evaluate(o.input);
+            emit(o, designReport(e, o.format), out);
+            for (const std::string& w : e.warnings()) {
+                err << "armtune-cli: warning: " << w << "\n";
+            }
             return kExitOk;
         }
         if (o.command == "sweep") {

@@ -8,6 +8,7 @@ add_library(armtune_core STATIC
     design.cpp design.h
     design_file.cpp design_file.h
     design_input.cpp design_input.h
+    diagnostics.cpp diagnostics.h
     discretization.cpp discretization.h
     evaluation.cpp evaluation.h
     lqr.cpp lqr.h

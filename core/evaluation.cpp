@@ -29,6 +29,7 @@ void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& 
         e.design = computeDesign(input);
     }
     e.input = input;
+    e.diagnostics = diagnose(input, e.design);
     // Each plant's available controllers are integrated together (simulateTogether).
     for (Plant p : kPlants) {
         Controller together[kControllers.size()];
@@ -61,6 +62,16 @@ void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& 
             }
         }
     }
+}
+
+std::vector<std::string> Evaluation::warnings() const {
+    std::vector<std::string> all = diagnostics.warnings;
+    for (const Response& r : responses) {
+        if (r.result.ok() && r.result.value->status != SimulationStatus::Completed) {
+            all.push_back(r.result.value->message);
+        }
+    }
+    return all;
 }
 
 } // namespace armtune

@@ -2,6 +2,7 @@
 
 #include "design.h"
 #include "design_input.h"
+#include "diagnostics.h"
 #include "metrics.h"
 #include "simulation.h"
 
@@ -28,12 +29,17 @@ struct Response {
 struct Evaluation {
     DesignInput input;
     Design design;
+    Diagnostics diagnostics; ///< diagnose(input, design)
     std::array<Response, kControllers.size() * kPlants.size()> responses; ///< see index()
 
     static constexpr std::size_t index(Controller c, Plant p) {
         return static_cast<std::size_t>(c) * kPlants.size() + static_cast<std::size_t>(p);
     }
     const Response& response(Controller c, Plant p) const { return responses[index(c, p)]; }
+
+    /// Everything the user should be told: the design's warnings, then why any response
+    /// stopped early (diverged).
+    std::vector<std::string> warnings() const;
 };
 
 /// True when a and b give the same Design (they differ at most in the simulation options and

@@ -226,7 +226,8 @@ ordered_json metricsJson(const Response& s) {
 
 std::string designJson(const DesignInput& in, const Design& d,
                        const std::array<Response, 8>& responses,
-                       const std::vector<PaperComparison>& paper) {
+                       const std::vector<PaperComparison>& paper,
+                       const Diagnostics& diagnostics, const std::vector<std::string>& warnings) {
     ordered_json j;
     j["armtune"] = ARMTUNE_VERSION;
     j["input"] = ordered_json::parse(designToJson(in));
@@ -277,6 +278,19 @@ std::string designJson(const DesignInput& in, const Design& d,
         fin["error"] = d.finiteLqr.error;
     }
     j["lqrFinite"] = fin;
+    ordered_json cond;
+    if (diagnostics.deadbeat) {
+        cond["deadbeat"] = {{"condition", diagnostics.deadbeat->condition},
+                            {"twoStepResidual", diagnostics.deadbeat->twoStepResidual}};
+    }
+    if (diagnostics.lqr) {
+        cond["lqr"] = {{"residual", diagnostics.lqr->residual},
+                       {"condition", diagnostics.lqr->condition},
+                       {"errorEstimate", diagnostics.lqr->errorEstimate},
+                       {"stabilityMargin", diagnostics.lqr->stabilityMargin}};
+    }
+    j["conditioning"] = cond.is_null() ? ordered_json::object() : cond;
+    j["warnings"] = warnings;
     j["responses"] = ordered_json::array();
     for (const Response& s : responses) {
         j["responses"].push_back(metricsJson(s));
@@ -440,12 +454,24 @@ std::string designReport(const Evaluation& e, ReportFormat format) {
     const auto& responses = e.responses;
     const std::vector<PaperComparison> paper = comparePaper(in, d);
     if (format == ReportFormat::Json) {
-        return designJson(in, d, responses, paper);
+        return designJson(in, d, responses, paper, e.diagnostics, e.warnings());
     }
     if (format == ReportFormat::Header) {
         return gainsHeader(e);
     }
-    const std::vector<Row> rows = designRows(in, d);
+    std::vector<Row> rows = designRows(in, d);
+    if (const auto& c = e.diagnostics.deadbeat) {
+        rows.push_back({"conditioning", "deadbeat cond([H GH]), scaled state", num(c->condition), ""});
+        rows.push_back({"conditioning", "deadbeat two-step residual", num(c->twoStepResidual), ""});
+    }
+    if (const auto& c = e.diagnostics.lqr) {
+        rows.push_back({"conditioning", "LQR DARE condition", num(c->condition), ""});
+        rows.push_back({"conditioning", "LQR relative error estimate of P", num(c->errorEstimate), ""});
+        rows.push_back({"conditioning", "LQR stability margin 1 - rho", num(c->stabilityMargin), ""});
+    }
+    for (const std::string& w : e.warnings()) {
+        rows.push_back({"warning", "", w, ""});
+    }
     std::ostringstream out;
     if (format == ReportFormat::Csv) {
         out << "section,quantity,value,unit\n";

@@ -70,12 +70,19 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     m_errors->setStyleSheet(QStringLiteral("color: #b00020;"));
     m_errors->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_errors->hide();
+    m_warnings = new QLabel(this);
+    m_warnings->setObjectName("designWarnings");
+    m_warnings->setWordWrap(true);
+    m_warnings->setStyleSheet(QStringLiteral("color: #8a4b00;"));
+    m_warnings->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_warnings->hide();
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(m_plantLabel);
     layout->addWidget(m_table, 1);
     layout->addWidget(m_errors);
+    layout->addWidget(m_warnings);
 }
 
 void GainsPanel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
@@ -194,6 +201,19 @@ void GainsPanel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     m_table->resizeColumnsToContents();
     m_errors->setText(errors.join(QStringLiteral("<br>")));
     m_errors->setVisible(!errors.isEmpty());
+    // Results that lose digits, a barely stable loop, a torque limit that cannot hold the arm,
+    // a response that diverged: said in words, not only as numbers in the table.
+    QStringList warnings;
+    for (const std::string& w : e.warnings()) {
+        warnings << QStringLiteral("⚠ ") + QString::fromStdString(w).toHtmlEscaped();
+    }
+    m_warnings->setText(warnings.join(QStringLiteral("<br>")));
+    m_warnings->setVisible(!warnings.isEmpty());
+}
+
+QStringList GainsPanel::warnings() const {
+    return m_warnings->isHidden() ? QStringList()
+                                  : m_warnings->text().split(QStringLiteral("<br>"));
 }
 
 QString GainsPanel::cell(const QString& row, Controller c) const {

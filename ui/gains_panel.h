@@ -26,11 +26,14 @@ public:
     /// The error shown for a controller (empty when it was designed).
     QString error(Controller c) const;
     QTableWidget* table() const { return m_table; }
+    /// The warnings shown under the table (Evaluation::warnings()), one a line.
+    QStringList warnings() const;
 
 private:
     QTableWidget* m_table = nullptr;
     QLabel* m_plantLabel = nullptr;
     QLabel* m_errors = nullptr;
+    QLabel* m_warnings = nullptr;
     QStringList m_rowKeys;
     std::array<QString, 4> m_error;
 };

@@ -345,6 +345,19 @@ void ResponsePlots::setControllerVisible(Controller c, bool visible) {
 }
 
 void ResponsePlots::updateVisibility() {
+    // What is shown, as a key: the legend (and the pens) are rebuilt only when it changes, not
+    // on every evaluation of a drag.
+    QString key = QString::number(static_cast<int>(m_mode));
+    for (Controller c : kControllers) {
+        for (Plant p : kPlants) {
+            const bool available = m_evaluation && m_evaluation->response(c, p).result.ok();
+            key += available && m_visible[static_cast<int>(c)] ? QLatin1Char('1') : QLatin1Char('0');
+        }
+    }
+    if (key == m_shownKey) {
+        return;
+    }
+    m_shownKey = key;
     m_legend->clearItems();
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {

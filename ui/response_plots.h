@@ -86,6 +86,7 @@ private:
     bool m_userZoomed = false;
     bool m_fast = false;
     int m_resampleColumns = 0;
+    QString m_shownKey; ///< see updateVisibility()
     std::vector<std::size_t> m_indices; ///< refreshData's buffer, kept between calls
 };
 

@@ -74,6 +74,14 @@ void TestCli::designJsonPaper() {
     QVERIFY(j["lqr"].toObject()["residual"].toDouble() < 1e-12);
     QCOMPARE(j["lqr"].toObject()["P"].toArray().size(), 2);
     QCOMPARE(j["deadbeat"].toObject()["poles"].toArray().size(), 2);
+    // Conditioning: the example is well conditioned, so no warnings.
+    const QJsonObject c = j["conditioning"].toObject();
+    const double cond = c["deadbeat"].toObject()["condition"].toDouble();
+    QVERIFY2(cond > 1.0 && cond < 10.0, qPrintable(QString::number(cond)));
+    QVERIFY(c["deadbeat"].toObject()["twoStepResidual"].toDouble() < 1e-15);
+    QVERIFY(c["lqr"].toObject()["errorEstimate"].toDouble() < 1e-13);
+    ARMTUNE_COMPARE_REL(c["lqr"].toObject()["stabilityMargin"].toDouble(), 1.0 - 0.8115616905, 1e-9);
+    QVERIFY(j["warnings"].toArray().isEmpty());
 }
 
 void TestCli::designJsonTheta0Zero() {
@@ -139,6 +147,13 @@ void TestCli::singularPeriodKeepsLqr() {
     const QJsonObject j = json(r.out);
     QVERIFY(j["deadbeat"].toObject()["error"].toString().contains("nearest singular periods"));
     QCOMPARE(j["lqr"].toObject()["K"].toArray().size(), 2);
+    // The LQR exists but is barely stable there (pole -0.9999999994): a warning on stderr, one
+    // line each, and in the report.
+    QVERIFY2(r.err.contains("armtune-cli: warning: LQR: a closed-loop pole is at |z| = 0.999999999"),
+             r.err.constData());
+    QVERIFY(r.err.contains("warning: LQR: the Riccati solution P is accurate to about"));
+    QCOMPARE(j["warnings"].toArray().size(), 2);
+    QVERIFY(j["conditioning"].toObject()["lqr"].toObject()["stabilityMargin"].toDouble() < 1e-9);
     const Run s = runCli({"simulate", "--period", "0.4788355371", "--controller", "deadbeat"});
     QCOMPARE(s.exitCode, 2);
     QVERIFY(s.err.contains("singular"));

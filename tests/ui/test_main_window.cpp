@@ -162,10 +162,16 @@ void TestMainWindow::singularPeriodKeepsLqr() {
     QVERIFY(!w.plots()->graph(Quantity::Angle, Controller::Deadbeat, Plant::Nonlinear)->visible());
     QVERIFY(w.poles()->poles(Controller::Deadbeat).isEmpty());
     QCOMPARE(w.poles()->poles(Controller::Lqr).size(), 2);
-    // Back to a regular period: the deadbeat returns.
+    // But the LQR has a pole at -0.9999999994 there, and P carries a condition of 1e9: the
+    // window says so in words.
+    const QString warned = w.gains()->warnings().join('\n');
+    QVERIFY2(warned.contains("barely stable") && warned.contains("0.999999999"), qPrintable(warned));
+    QVERIFY2(warned.contains("Riccati solution P is accurate to about"), qPrintable(warned));
+    // Back to a regular period: the deadbeat returns, the warnings go.
     w.parameters()->control("period")->setValue(0.1);
     QVERIFY(w.gains()->error(Controller::Deadbeat).isEmpty());
     QVERIFY(errors->isHidden());
+    QVERIFY(w.gains()->warnings().isEmpty());
 }
 
 void TestMainWindow::disturbanceMarkers() {
