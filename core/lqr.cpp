@@ -164,13 +164,41 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
             "cannot be steered)");
     }
     sol.residual = dareResidual(A, B, Q, R, sol.P);
-    const Eigen::Matrix2d refined = newtonStep(A, B, Q, R, sol.P);
-    if (refined.allFinite()) {
-        const double r2 = dareResidual(A, B, Q, R, refined);
-        if (r2 < sol.residual) {
-            sol.P = refined;
-            sol.residual = r2;
+    // Newton (Hewer) steps polish what doubling left, each kept only while it lowers the
+    // residual. One is usually enough, and is taken even when the residual is already tiny:
+    // where the equation is ill-conditioned a residual of 5e-16 can still hide an error of
+    // 2e-9 in P (th0 = 2.8, T = 1 s in test_lqr), which one step removes. With a very cheap
+    // control (R far below H'PH) several are needed.
+    for (int step = 0; step < 8; ++step) {
+        const Eigen::Matrix2d refined = newtonStep(A, B, Q, R, sol.P);
+        if (!refined.allFinite()) {
+            break;
         }
+        const double r2 = dareResidual(A, B, Q, R, refined);
+        if (!(r2 < sol.residual)) {
+            break;
+        }
+        sol.P = refined;
+        sol.residual = r2;
+    }
+    if (!(sol.residual <= kDareResidualBound)) {
+        // Doubling can stall on a wrong fixed point when the control is very cheap (R far
+        // below H'PH: it then inverts I + G_k H_k with entries near 1e23). Newton from the
+        // deadbeat gain only ever solves Stein equations with a stable closed loop.
+        DareSolution alt;
+        if (newtonFromDeadbeat(A, B, Q, R, alt.P, alt.iterations)) {
+            alt.residual = dareResidual(A, B, Q, R, alt.P);
+            if (alt.residual < sol.residual) {
+                sol = alt;
+            }
+        }
+    }
+    if (!(sol.residual <= kDareResidualBound)) {
+        throw std::runtime_error(
+            "solveDare: the Riccati equation is too ill-conditioned here: the best solution "
+            "found leaves a relative residual of " + formatNumber(sol.residual, 3) +
+            ", above the bound " + formatNumber(kDareResidualBound) +
+            " (try a larger R or smaller weights q1, q2)");
     }
     const double rho = spectralRadius(A - B * gainOf(A, B, R, sol.P));
     if (!(rho < 1.0 - 1e-12)) {

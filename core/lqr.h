@@ -20,6 +20,10 @@
 
 namespace armtune {
 
+/// A DARE solution whose relative residual (DareSolution::residual) is above this is not
+/// returned: solveDare reports the equation as too ill-conditioned instead.
+inline constexpr double kDareResidualBound = 1e-12;
+
 /// A solution of the DARE P = Q + A'PA - A'PB (R + B'PB)^-1 B'PA.
 struct DareSolution {
     Eigen::Matrix2d P = Eigen::Matrix2d::Zero(); ///< the stabilizing solution, symmetric PSD.

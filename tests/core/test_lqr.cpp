@@ -37,6 +37,7 @@ private slots:
     void throwsOnBadWeights();
     void throwsWhenNotStabilizable();
     void throwsWithoutStabilizingSolution();
+    void cheapControlFindsTheRealSolution();
 };
 
 void TestLqr::dareProperties_data() {
@@ -244,6 +245,28 @@ void TestLqr::throwsWithoutStabilizingSolution() {
     const Eigen::Matrix2d closed = du.discrete.G - du.discrete.H * l.K;
     ARMTUNE_COMPARE_REL(closed.trace(), 2.0 * mirrored, 1e-12);
     ARMTUNE_COMPARE_REL(closed.determinant(), mirrored * mirrored, 1e-11);
+}
+
+void TestLqr::cheapControlFindsTheRealSolution() {
+    // Found by the envelope test: m = 1e-3 kg, l = 1 cm, T = 2 s, Q = diag(1e6, 1e6), R = 1e-6.
+    // Doubling stopped after two steps on a matrix that is no solution (relative residual
+    // 3.6e-4, P close to Q) whose gain happened to stabilize. The reference is the Riccati
+    // recursion iterated 200000 times in long double from P = Q (residual 4e-17).
+    DesignInput in = presetInput(Preset::Paper);
+    in.linearization = Linearization::AtTheta0;
+    in.theta0 = in.setpoint = 0.0;
+    in.arm.mass = 1e-3;
+    in.arm.length = 1e-2;
+    in.period = 2.0;
+    in.q1 = in.q2 = 1e6;
+    in.r = 1e-6;
+    const Design d = computeDesign(in);
+    QVERIFY2(d.lqr.ok(), d.lqr.error.c_str());
+    const LqrDesign& l = *d.lqr.value;
+    ARMTUNE_VERIFY_BELOW(l.residual, 1e-15);
+    ARMTUNE_COMPARE_REL(l.P(0, 0), 25661077.118147251, 1e-12);
+    ARMTUNE_COMPARE_REL(l.P(0, 1), 500000.00000000142, 1e-12);
+    ARMTUNE_COMPARE_REL(l.P(1, 1), 1010137.4323109364, 1e-12);
 }
 
 QTEST_APPLESS_MAIN(TestLqr)

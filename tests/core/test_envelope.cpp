@@ -1,0 +1,236 @@
+// The numerical envelope (issue 6): designs drawn over the whole range the controls and files
+// allow, and its corners. Every design either has the properties it promises or a clear
+// error, and nothing that is not finite reaches a result or a report:
+// * deadbeat: finite gains, and the two-step residual ||(G - HK)^2|| / (|G| + |HK|)^2 in the
+//   scaled state below 100 eps cond([H GH]) (the bound README.md states), or an error naming
+//   the singular sampling;
+// * LQR: relative DARE residual below 1e-12, P symmetric positive semi-definite, the closed
+//   loop strictly inside the unit circle, finite diagnostics, or an error;
+// * finite horizon: finite gains and F(0), or an error;
+// * the responses: every stored value finite, each either completed or stopped with a message;
+// * reports (JSON, CSV, Markdown): no "nan" or "inf".
+
+#include "compare.h"
+
+#include "evaluation.h"
+#include "report.h"
+#include "validation.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <regex>
+#include <vector>
+
+using namespace armtune;
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+/// log-uniform in [lo, hi].
+double logUniform(std::mt19937_64& rng, double lo, double hi) {
+    std::uniform_real_distribution<double> u(std::log(lo), std::log(hi));
+    return std::exp(u(rng));
+}
+
+/// The envelope: the corners of mass, length, T, the weights and theta_0, then random designs
+/// over all of it (fixed seed, so a failure names a reproducible row).
+std::vector<DesignInput> envelope() {
+    std::vector<DesignInput> designs;
+    DesignInput base = presetInput(Preset::Paper);
+    base.linearization = Linearization::AtTheta0;
+    base.disturbances = {{0.0, 0.1, DisturbanceUnit::FractionOfSetpoint}};
+    for (double m : {1e-3, 1e3}) {
+        for (double l : {1e-2, 10.0}) {
+            for (double T : {1e-4, 2.0}) {
+                for (double q : {1e-6, 1e6}) {
+                    for (double r : {1e-6, 1e6}) {
+                        for (double th : {0.0, 1.7, kPi}) {
+                            DesignInput in = base;
+                            in.arm.mass = m;
+                            in.arm.length = l;
+                            in.period = T;
+                            in.q1 = in.q2 = q;
+                            in.r = r;
+                            in.theta0 = th;
+                            in.setpoint = th;
+                            designs.push_back(in);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    std::mt19937_64 rng(20261212);
+    std::uniform_real_distribution<double> angle(-kPi, kPi), unit(0.0, 1.0);
+    for (int i = 0; i < 1500; ++i) {
+        DesignInput in = base;
+        in.arm.mass = logUniform(rng, 1e-3, 1e3);
+        in.arm.length = logUniform(rng, 1e-2, 10.0);
+        in.arm.gravity = unit(rng) < 0.1 ? 0.0 : 9.81;
+        in.arm.damping = unit(rng) < 0.3 ? 0.0 : logUniform(rng, 1e-6, 1e3);
+        in.period = logUniform(rng, 1e-4, 2.0);
+        in.q1 = unit(rng) < 0.05 ? 0.0 : logUniform(rng, 1e-6, 1e6);
+        in.q2 = unit(rng) < 0.05 ? 0.0 : logUniform(rng, 1e-6, 1e6);
+        in.r = logUniform(rng, 1e-6, 1e6);
+        in.theta0 = angle(rng);
+        in.setpoint = unit(rng) < 0.5 ? in.theta0 : angle(rng);
+        in.horizon = static_cast<int>(std::round(logUniform(rng, 1.0, 1e5)));
+        designs.push_back(in);
+    }
+    for (DesignInput& in : designs) {
+        // Short responses: the properties, not the run time, are under test.
+        in.simulation.substeps = 2;
+        in.simulation.duration = 60.0 * in.period;
+        in.disturbances[0].time = 20.0 * in.period;
+    }
+    return designs;
+}
+
+bool finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+
+bool finite(const std::array<std::complex<double>, 2>& p) {
+    return std::isfinite(p[0].real()) && std::isfinite(p[0].imag()) &&
+           std::isfinite(p[1].real()) && std::isfinite(p[1].imag());
+}
+
+std::string describeRow(std::size_t i, const DesignInput& in) {
+    return "row " + std::to_string(i) + ": m " + std::to_string(in.arm.mass) + " l " +
+           std::to_string(in.arm.length) + " b " + std::to_string(in.arm.damping) + " T " +
+           std::to_string(in.period) + " q " + std::to_string(in.q1) + "," +
+           std::to_string(in.q2) + " R " + std::to_string(in.r) + " th0 " +
+           std::to_string(in.theta0) + " N " + std::to_string(in.horizon);
+}
+
+/// An error message with its numbers taken out, cut short: its kind, to count.
+std::string kindOf(const std::string& message) {
+    const std::string plain = std::regex_replace(message, std::regex("[-+0-9.e]{2,}|[0-9]"), "#");
+    return plain.substr(0, 90);
+}
+
+} // namespace
+
+class TestEnvelope : public QObject {
+    Q_OBJECT
+private slots:
+    void everyDesignKeepsItsPromises();
+};
+
+void TestEnvelope::everyDesignKeepsItsPromises() {
+    const std::vector<DesignInput> designs = envelope();
+    const std::regex notFinite("(^|[^A-Za-z])(nan|inf)([^A-Za-z]|$)", std::regex::icase);
+    int deadbeatOk = 0, lqrOk = 0, finiteOk = 0, diverged = 0;
+    // Every broken promise is collected (and the first ones printed), not just the first.
+    std::vector<std::string> failures;
+    std::map<std::string, int> errorKinds; // the clear errors, by kind
+#define CHECK(condition, message)                                                              \
+    do {                                                                                       \
+        if (!(condition)) {                                                                    \
+            failures.push_back(std::string(message) + " [" #condition "]");                    \
+        }                                                                                      \
+    } while (false)
+    double worstTwoStep = 0.0; // residual / (eps cond), the bound's constant in use
+    for (std::size_t i = 0; i < designs.size(); ++i) {
+        const DesignInput& in = designs[i];
+        const std::string row = describeRow(i, in);
+        CHECK(validate(in).empty(), row.c_str());
+        Evaluation e;
+        try {
+            e = evaluate(in);
+        } catch (const std::exception& ex) {
+            failures.push_back(row + ": threw " + ex.what());
+            continue;
+        }
+        const Design& d = e.design;
+        CHECK(finite(d.discrete.G) && finite(d.discrete.H), row.c_str());
+        if (d.deadbeat.ok()) {
+            ++deadbeatOk;
+            const DeadbeatDesign& db = *d.deadbeat.value;
+            CHECK(finite(db.K) && std::isfinite(db.feedForward) && finite(db.poles), row.c_str());
+            CHECK(e.diagnostics.deadbeat, row.c_str());
+            const DeadbeatConditioning& c = *e.diagnostics.deadbeat;
+            CHECK(std::isfinite(c.condition) && std::isfinite(c.twoStepResidual), row.c_str());
+            const double bound = 100.0 * kEps * c.condition;
+            CHECK(c.twoStepResidual <= bound,
+                     (row + ": two-step residual " + std::to_string(c.twoStepResidual) +
+                      " above 100 eps cond = " + std::to_string(bound)).c_str());
+            worstTwoStep = std::max(worstTwoStep, c.twoStepResidual / (kEps * c.condition));
+        } else {
+            CHECK(!d.deadbeat.error.empty(), row.c_str());
+            ++errorKinds[kindOf(d.deadbeat.error)];
+        }
+        if (d.lqr.ok()) {
+            ++lqrOk;
+            const LqrDesign& l = *d.lqr.value;
+            CHECK(finite(l.K) && finite(l.P) && std::isfinite(l.feedForward) && finite(l.poles),
+                     row.c_str());
+            CHECK(l.residual <= 1e-12, (row + ": DARE residual " + std::to_string(l.residual)).c_str());
+            CHECK(l.P(0, 1) == l.P(1, 0), row.c_str());
+            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(l.P, Eigen::EigenvaluesOnly);
+            CHECK(eig.eigenvalues()(0) >= -1e-12 * std::abs(eig.eigenvalues()(1)), row.c_str());
+            CHECK(std::max(std::abs(l.poles[0]), std::abs(l.poles[1])) < 1.0, row.c_str());
+            CHECK(e.diagnostics.lqr, row.c_str());
+            const LqrConditioning& c = *e.diagnostics.lqr;
+            CHECK(std::isfinite(c.condition) && std::isfinite(c.errorEstimate) &&
+                         c.stabilityMargin > 0.0,
+                     row.c_str());
+        } else {
+            CHECK(!d.lqr.error.empty(), row.c_str());
+            ++errorKinds[kindOf(d.lqr.error)];
+        }
+        if (d.finiteLqr.ok()) {
+            ++finiteOk;
+            const FiniteHorizonLqr& f = *d.finiteLqr.value;
+            CHECK(finite(f.F0), row.c_str());
+            for (const Eigen::RowVector2d& K : f.gains) {
+                CHECK(finite(K), row.c_str());
+            }
+        } else {
+            CHECK(!d.finiteLqr.error.empty(), row.c_str());
+            ++errorKinds[kindOf(d.finiteLqr.error)];
+        }
+        for (const Response& r : e.responses) {
+            if (!r.result.ok()) {
+                CHECK(!r.result.error.empty(), row.c_str());
+                continue;
+            }
+            const SimulationResult& s = *r.result.value;
+            for (const std::vector<double>* v : {&s.time, &s.angle, &s.velocity, &s.torque,
+                                                 &s.fineTime, &s.fineAngle, &s.fineVelocity}) {
+                for (double x : *v) {
+                    CHECK(std::isfinite(x), row.c_str());
+                }
+            }
+            if (s.status != SimulationStatus::Completed) {
+                ++diverged;
+                CHECK(s.message.find("diverged at t = ") != std::string::npos, row.c_str());
+            }
+        }
+        for (ReportFormat f : {ReportFormat::Json, ReportFormat::Csv, ReportFormat::Markdown}) {
+            const std::string report = designReport(e, f);
+            CHECK(!std::regex_search(report, notFinite), (row + ": a report has nan or inf").c_str());
+        }
+    }
+    qInfo("%zu designs: deadbeat %d, LQR %d, finite horizon %d; %d responses stopped; "
+          "worst deadbeat two-step residual %.3g eps cond",
+          designs.size(), deadbeatOk, lqrOk, finiteOk, diverged, worstTwoStep);
+#undef CHECK
+    for (const auto& [kind, count] : errorKinds) {
+        qInfo("%d x %s", count, kind.c_str());
+    }
+    for (std::size_t i = 0; i < failures.size() && i < 25; ++i) {
+        qWarning("%s", failures[i].c_str());
+    }
+    QVERIFY2(failures.empty(), (std::to_string(failures.size()) + " broken promises").c_str());
+    // Most of the envelope is designable: these are not vacuous.
+    QVERIFY(deadbeatOk > 1000 && lqrOk > 1000 && finiteOk > 1000 && diverged > 0);
+}
+
+QTEST_APPLESS_MAIN(TestEnvelope)
+#include "test_envelope.moc"
