@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -243,9 +244,17 @@ FiniteHorizonLqr designFiniteHorizonLqr(const DiscreteModel& discrete, double q1
     for (int k = horizon - 1; k >= 0; --k) {
         const Eigen::RowVector2d K = gainOf(G, H, r, F);
         const Eigen::Matrix2d Ac = G - H * K;
-        F = symmetrize(Q + r * K.transpose() * K + Ac.transpose() * F * Ac);
+        const Eigen::Matrix2d next = symmetrize(Q + r * K.transpose() * K + Ac.transpose() * F * Ac);
         d.gains[static_cast<std::size_t>(k)] = K;
         d.feedForward[static_cast<std::size_t>(k)] = uss + K(0) * setpoint;
+        if (next == F) {
+            // A fixed point to the last bit: every earlier step would compute exactly this K
+            // and F again, so they are copied (a horizon of 10^5 costs what convergence costs).
+            std::fill(d.gains.begin(), d.gains.begin() + k, K);
+            std::fill(d.feedForward.begin(), d.feedForward.begin() + k, uss + K(0) * setpoint);
+            break;
+        }
+        F = next;
     }
     if (!F.allFinite()) {
         throw std::runtime_error("designFiniteHorizonLqr: the Riccati recursion overflowed");

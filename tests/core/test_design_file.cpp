@@ -12,7 +12,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <csignal>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace armtune;
@@ -49,6 +51,7 @@ private slots:
     void atomicWriteKeepsOldFileOnFailure();
     void atomicWriteToFullDevice();
     void atomicWritePreservesMode();
+    void crashDuringWriteKeepsOldFile();
     void examplesLoad();
 };
 
@@ -232,6 +235,44 @@ void TestDesignFile::atomicWritePreservesMode() {
     QCOMPARE(::stat(path.toLocal8Bit().constData(), &st), 0);
     QCOMPARE(st.st_mode & 0777, 0600u);
     QCOMPARE(readAll(path), std::string("b"));
+}
+
+void TestDesignFile::crashDuringWriteKeepsOldFile() {
+    // A process killed in the middle of a save (SIGKILL: no handler, no cleanup) leaves the
+    // previous file whole: the new contents go to a temporary in the same folder first, and
+    // only a complete, fsynced temporary is renamed over it.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("design.json");
+    writeDesignFile(path.toStdString(), presetInput(Preset::Paper));
+    const std::string before = readAll(path);
+    const pid_t child = ::fork();
+    QVERIFY(child >= 0);
+    if (child == 0) {
+        // 512 MB take about a second to write here: long enough to be caught in the middle.
+        writeFileAtomically(path.toStdString(), std::string(512u << 20, 'x'));
+        ::_exit(0);
+    }
+    // Wait until the temporary exists and has grown, then kill the writer.
+    bool caught = false;
+    for (int i = 0; i < 20000 && !caught; ++i) {
+        for (const QFileInfo& f : QDir(dir.path()).entryInfoList({"design.json.tmp-*"}, QDir::Files)) {
+            caught = caught || f.size() > (1 << 20);
+        }
+        if (!caught) {
+            ::usleep(500);
+        }
+    }
+    ::kill(child, SIGKILL);
+    int status = 0;
+    QCOMPARE(::waitpid(child, &status, 0), child);
+    QVERIFY2(caught, "the writer was not caught in the middle of its write");
+    QVERIFY(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    // The old file is intact and still opens; the dead writer's temporary is left beside it
+    // (nothing reads it), and the next save works.
+    QCOMPARE(readAll(path), before);
+    QVERIFY(readDesignFile(path.toStdString()) == presetInput(Preset::Paper));
+    writeDesignFile(path.toStdString(), presetInput(Preset::PaperTheta0Zero));
+    QVERIFY(readDesignFile(path.toStdString()) == presetInput(Preset::PaperTheta0Zero));
 }
 
 void TestDesignFile::examplesLoad() {

@@ -38,6 +38,7 @@ private slots:
     void throwsWhenNotStabilizable();
     void throwsWithoutStabilizingSolution();
     void cheapControlFindsTheRealSolution();
+    void longHorizonEqualsFullRecursion();
 };
 
 void TestLqr::dareProperties_data() {
@@ -267,6 +268,28 @@ void TestLqr::cheapControlFindsTheRealSolution() {
     ARMTUNE_COMPARE_REL(l.P(0, 0), 25661077.118147251, 1e-12);
     ARMTUNE_COMPARE_REL(l.P(0, 1), 500000.00000000142, 1e-12);
     ARMTUNE_COMPARE_REL(l.P(1, 1), 1010137.4323109364, 1e-12);
+}
+
+void TestLqr::longHorizonEqualsFullRecursion() {
+    // designFiniteHorizonLqr stops computing once F(k) is a fixed point to the last bit and
+    // copies the gain; the table must equal the recursion run over every step.
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    const int N = 5000;
+    const FiniteHorizonLqr f = designFiniteHorizonLqr(d.discrete, in.q1, in.q2, in.r, N, in.setpoint,
+                                                      d.holdingTorque);
+    const Eigen::Matrix2d& G = d.discrete.G;
+    const Eigen::Vector2d& H = d.discrete.H;
+    const Eigen::Matrix2d Q = Eigen::Vector2d(in.q1, in.q2).asDiagonal();
+    Eigen::Matrix2d F = Eigen::Matrix2d::Zero();
+    for (int k = N - 1; k >= 0; --k) {
+        const Eigen::RowVector2d K = (H.transpose() * F * G) / (in.r + H.dot(F * H));
+        const Eigen::Matrix2d Ac = G - H * K;
+        const Eigen::Matrix2d next = Q + in.r * K.transpose() * K + Ac.transpose() * F * Ac;
+        F = 0.5 * (next + next.transpose());
+        QCOMPARE(f.gains[static_cast<std::size_t>(k)], K);
+    }
+    QCOMPARE(f.F0, F);
 }
 
 QTEST_APPLESS_MAIN(TestLqr)

@@ -76,6 +76,7 @@ private slots:
     void exportImages();
     void exportPaperFigureAndSeries();
     void exportFailuresLeaveFilesIntact();
+    void fileVanishesBeforeSave();
     void examplesLoad();
 };
 
@@ -378,6 +379,33 @@ void TestWorkflow::exportFailuresLeaveFilesIntact() {
     h.nextPath = "/dev/full";
     QVERIFY(!h.window.saveFileAs("/dev/full"));
     QVERIFY(h.errors.last().contains("No space left on device"));
+}
+
+void TestWorkflow::fileVanishesBeforeSave() {
+    // The design's file is deleted while it is open: Save writes it anew. Its folder is then
+    // deleted too: Save fails, says where and why, and the design stays as it was, unsaved.
+    QTemporaryDir dir;
+    const QString folder = dir.filePath("project");
+    QVERIFY(QDir().mkpath(folder));
+    const QString path = folder + "/arm.json";
+    Harness h;
+    MainWindow& w = h.window;
+    QVERIFY(w.saveFileAs(path));
+    QVERIFY(w.openFile(path));
+    w.parameters()->control("period")->setValue(0.05);
+    QVERIFY(QFile::remove(path));
+    QVERIFY(w.saveFile());
+    QVERIFY(!w.isWindowModified());
+    QCOMPARE(readDesignFile(path.toStdString()), w.presenter()->input());
+    w.parameters()->control("period")->setValue(0.06);
+    const DesignInput edited = w.presenter()->input();
+    QVERIFY(QDir(folder).removeRecursively());
+    QVERIFY(!w.saveFile());
+    QVERIFY2(h.errors.last().contains(path) && h.errors.last().contains("No such file or directory"),
+             qPrintable(h.errors.last()));
+    QVERIFY(w.isWindowModified());
+    QCOMPARE(w.presenter()->input(), edited);
+    QVERIFY(!QFileInfo::exists(folder));
 }
 
 void TestWorkflow::examplesLoad() {

@@ -1,0 +1,169 @@
+// Soak test (issue 6): 10^4 random edits in one window, through the same controls the user
+// has: parameter changes over each control's whole range, the switches, undo and redo, and
+// save/open round trips. No crash, no leak (the sanitizer pass of scripts/test checks leaks),
+// resident memory that stays put, and at the end a window whose evaluation equals a fresh
+// computation of its final input, bit for bit.
+
+#include "compare.h"
+
+#include "design_file.h"
+#include "document.h"
+#include "evaluation.h"
+#include "gains_panel.h"
+#include "main_window.h"
+#include "parameter_control.h"
+#include "parameter_panel.h"
+#include "presenter.h"
+#include "resident_memory.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <cmath>
+#include <random>
+
+using namespace armtune;
+using namespace armtune::ui;
+
+class TestSoak : public QObject {
+    Q_OBJECT
+private slots:
+    void tenThousandEdits();
+};
+
+namespace {
+void sameResponse(const Response& a, const Response& b) {
+    QCOMPARE(a.result.ok(), b.result.ok());
+    QCOMPARE(a.result.error, b.result.error);
+    if (!a.result.ok()) {
+        return;
+    }
+    const SimulationResult& x = *a.result.value;
+    const SimulationResult& y = *b.result.value;
+    QCOMPARE(x.angle, y.angle);
+    QCOMPARE(x.velocity, y.velocity);
+    QCOMPARE(x.torque, y.torque);
+    QCOMPARE(x.fineTime, y.fineTime);
+    QCOMPARE(x.fineAngle, y.fineAngle);
+    QCOMPARE(x.status, y.status);
+    QCOMPARE(a.metrics.cost, b.metrics.cost);
+}
+} // namespace
+
+void TestSoak::tenThousandEdits() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    MainWindow w(&settings);
+    w.setErrorSink([](const QString&) {}); // refused edits are part of the soak
+    w.setSaveQuestion([] { return QMessageBox::Discard; });
+    w.resize(1200, 800);
+    // Not shown: the soak is about state, not pixels (the other ui tests draw), and 10^4
+    // replots would be most of its time.
+    // Short responses, so 10^4 evaluations stay quick: 2 s, periods from 1 ms.
+    w.parameters()->control("simulation.duration")->setValue(2.0);
+    QList<ParameterControl*> controls;
+    for (ParameterControl* c : w.parameters()->findChildren<ParameterControl*>()) {
+        if (c->spec().name != "simulation.duration" && c->spec().name != "simulation.substeps") {
+            controls << c;
+        }
+    }
+    QVERIFY(controls.size() >= 12);
+    std::mt19937_64 rng(6);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto randomValue = [&](const ParameterSpec& s) {
+        const double lo = s.name == "period" ? 1e-3 : s.min;
+        const double hi = s.name == "period" ? 1.0 : s.max;
+        const double x = unit(rng);
+        if (unit(rng) < 0.05) {
+            return x < 0.5 ? lo : hi; // the ends of the valid range
+        }
+        if (s.scale == SliderScale::Logarithmic && lo > 0.0) {
+            return std::exp(std::log(lo) + x * (std::log(hi) - std::log(lo)));
+        }
+        return lo + x * (hi - lo);
+    };
+    const QString file = dir.filePath("soak.json");
+    QUndoStack* undo = w.document()->undoStack();
+    const double startMegabytes = residentMegabytes();
+    int edits = 0, undos = 0, redos = 0, trips = 0;
+    for (int i = 0; i < 10000; ++i) {
+        const double pick = unit(rng);
+        if (pick < 0.62) {
+            ParameterControl* c = controls[static_cast<int>(unit(rng) * controls.size()) % controls.size()];
+            c->setValue(randomValue(c->spec()));
+            ++edits;
+        } else if (pick < 0.66) {
+            const double which = unit(rng);
+            if (which < 0.4) {
+                w.parameters()->linearizeAtSetpoint()->toggle();
+            } else if (which < 0.7) {
+                w.parameters()->limitTorque()->toggle();
+            } else {
+                QComboBox* h = w.parameters()->holdingTorque();
+                h->setCurrentIndex((h->currentIndex() + 1) % h->count());
+            }
+            ++edits;
+        } else if (pick < 0.81) {
+            if (undo->canUndo()) {
+                undo->undo();
+                ++undos;
+            }
+        } else if (pick < 0.96) {
+            if (undo->canRedo()) {
+                undo->redo();
+                ++redos;
+            }
+        } else {
+            const DesignInput before = w.presenter()->input();
+            QVERIFY(w.saveFileAs(file));
+            QVERIFY(w.openFile(file));
+            QCOMPARE(w.presenter()->input(), before);
+            ++trips;
+        }
+        // The window always ends up showing the input it was given: long designs run in the
+        // background (undo can bring back the 9 s duration), so wait for it now and then; in
+        // between, edits arrive while it computes, as in a drag.
+        if (i % 97 == 0) {
+            QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 30000);
+            QCOMPARE(w.presenter()->evaluation().input, w.presenter()->input());
+            QCOMPARE(w.parameters()->input(), w.presenter()->input());
+        }
+    }
+    qInfo("%d edits, %d undos, %d redos, %d save/open round trips; resident %.0f -> %.0f MB",
+          edits, undos, redos, trips, startMegabytes, residentMegabytes());
+    QVERIFY(edits > 5000 && undos > 500 && redos > 100 && trips > 200);
+    // The end state equals a fresh computation of the final input.
+    QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 30000);
+    const DesignInput last = w.presenter()->input();
+    QCOMPARE(w.presenter()->evaluation().input, last);
+    const Evaluation fresh = evaluate(last);
+    const Evaluation& shown = w.presenter()->evaluation();
+    QCOMPARE(shown.design.deadbeat.ok(), fresh.design.deadbeat.ok());
+    if (fresh.design.deadbeat.ok()) {
+        QCOMPARE(shown.design.deadbeat.value->K, fresh.design.deadbeat.value->K);
+    }
+    QCOMPARE(shown.design.lqr.ok(), fresh.design.lqr.ok());
+    if (fresh.design.lqr.ok()) {
+        QCOMPARE(shown.design.lqr.value->K, fresh.design.lqr.value->K);
+        QCOMPARE(shown.design.lqr.value->P, fresh.design.lqr.value->P);
+    }
+    for (std::size_t k = 0; k < fresh.responses.size(); ++k) {
+        sameResponse(shown.responses[k], fresh.responses[k]);
+    }
+    QCOMPARE(shown.warnings(), fresh.warnings());
+    // Undoing everything returns to the state of the last file opened.
+    while (undo->canUndo()) {
+        undo->undo();
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 30000);
+    QCOMPARE(w.presenter()->input(), readDesignFile(file.toStdString()));
+    // No growth beyond the buffers of the largest design seen.
+    QVERIFY2(residentMegabytes() < startMegabytes + 100.0, qPrintable(QString::number(residentMegabytes())));
+}
+
+QTEST_MAIN(TestSoak)
+#include "test_soak.moc"
