@@ -168,9 +168,10 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
     // Newton (Hewer) steps polish what doubling left, each kept only while it lowers the
     // residual. One is usually enough, and is taken even when the residual is already tiny:
     // where the equation is ill-conditioned a residual of 5e-16 can still hide an error of
-    // 2e-9 in P (th0 = 2.8, T = 1 s in test_lqr), which one step removes. With a very cheap
-    // control (R far below H'PH) several are needed.
-    for (int step = 0; step < 8; ++step) {
+    // 2e-9 in P (th0 = 2.8, T = 1 s in test_lqr), which one step removes. More follow only
+    // while the residual is still above 1e-14: with a very cheap control (R far below H'PH)
+    // several are needed.
+    for (int step = 0; step < 8 && (step == 0 || sol.residual > 1e-14); ++step) {
         const Eigen::Matrix2d refined = newtonStep(A, B, Q, R, sol.P);
         if (!refined.allFinite()) {
             break;

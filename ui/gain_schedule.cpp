@@ -58,7 +58,14 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
 void GainSchedulePanel::invalidate(double currentTheta0) {
     m_theta0 = currentTheta0;
     m_dirty = true;
-    if (isVisible()) {
+    if (m_shown && isVisible()) {
+        refresh();
+    }
+}
+
+void GainSchedulePanel::setShown(bool shown) {
+    m_shown = shown;
+    if (shown && m_dirty) {
         refresh();
     }
 }

@@ -22,6 +22,10 @@ public:
 
     /// The design changed: recompute now if shown, else when shown.
     void invalidate(double currentTheta0);
+    /// Whether the panel can be seen (its dock's visibilityChanged: false while another tab
+    /// of its dock area is in front, where isVisible() may still say true). A sweep of 181
+    /// designs is computed only for a panel that can be seen.
+    void setShown(bool shown);
     const std::vector<GainRow>& rows() const { return m_rows; }
     QCustomPlot* plot() const { return m_plot; }
 
@@ -36,6 +40,7 @@ private:
     Source m_source;
     std::vector<GainRow> m_rows;
     bool m_dirty = true;
+    bool m_shown = true;
     double m_theta0 = 0.0;
     QCustomPlot* m_plot = nullptr;
     QCPGraph* m_graphs[2][2] = {}; ///< [gain][controller: deadbeat, lqr]

@@ -127,6 +127,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     splitDockWidget(poles, arm, Qt::Horizontal);
     tabifyDockWidget(gains, paper);
     tabifyDockWidget(paper, schedule);
+    connect(schedule, &QDockWidget::visibilityChanged, m_schedule, &GainSchedulePanel::setShown);
     gains->raise();
     resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
 
