@@ -87,6 +87,11 @@ void ResponsePlots::buildPlots() {
     m_legend->setBrush(QColor(255, 255, 255, 220));
     m_legend->setFont(QFont(font().family(), 8));
 
+    // The curves on a buffered layer of their own: when only they change (a drag that leaves
+    // the axes, markers and legend as they are) that layer alone is redrawn.
+    m_plot->addLayer("curves", m_plot->layer("main"), QCustomPlot::limAbove);
+    m_curves = m_plot->layer("curves");
+    m_curves->setMode(QCPLayer::lmBuffered);
     for (int q = 0; q < 3; ++q) {
         QCPAxisRect* rect = m_rects[q];
         for (Controller c : kControllers) {
@@ -100,6 +105,7 @@ void ResponsePlots::buildPlots() {
                     g->setLineStyle(QCPGraph::lsStepLeft);
                 }
                 g->removeFromLegend();
+                g->setLayer(m_curves);
                 m_graphs[q][static_cast<int>(c)][static_cast<int>(p)] = g;
             }
         }
@@ -117,6 +123,10 @@ void ResponsePlots::buildPlots() {
     m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
     m_setpoint->setPen(QPen(Qt::black, 1.0, Qt::DashDotLine));
 
+    connect(m_plot, &QCustomPlot::afterReplot, this, [this] {
+        m_drawnScene = sceneKey();
+        emit drawn();
+    });
     // A pan or zoom resamples the visible range (the axes above follow this one), and so does
     // a vertical zoom (the half-pixel resolution changes).
     for (QCPAxis* axis : {m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft),
@@ -155,12 +165,43 @@ void ResponsePlots::setEvaluation(std::shared_ptr<const Evaluation> shared) {
     updateMarkers();
     updateVisibility();
     if (!m_userZoomed) {
-        fitView();
+        fitView(true);
     }
     refreshData();
     // Drawn now rather than queued: the window's next flush then shows the new curves with
     // everything else that changed, instead of painting once before the plot and once after.
-    m_plot->replot(QCustomPlot::rpRefreshHint);
+    if (sceneKey() == m_drawnScene) {
+        m_curves->replot();
+        emit drawn();
+    } else {
+        m_plot->replot(QCustomPlot::rpRefreshHint);
+    }
+}
+
+std::vector<double> ResponsePlots::sceneKey() const {
+    // Everything but the curves that a replot draws.
+    std::vector<double> key{static_cast<double>(m_plot->width()),
+                            static_cast<double>(m_plot->height()), m_fast ? 1.0 : 0.0};
+    for (const QCPAxisRect* rect : m_rects) {
+        for (QCPAxis::AxisType a : {QCPAxis::atBottom, QCPAxis::atLeft}) {
+            key.push_back(rect->axis(a)->range().lower);
+            key.push_back(rect->axis(a)->range().upper);
+        }
+    }
+    key.push_back(m_setpoint->point1->coords().y());
+    for (const QCPItemStraightLine* c : m_cursor) {
+        key.push_back(c->visible() ? c->point1->coords().x() : -1e300);
+    }
+    if (m_evaluation) {
+        for (const Disturbance& d : m_evaluation->input.disturbances) {
+            key.insert(key.end(), {d.time, d.size, static_cast<double>(d.kind),
+                                   static_cast<double>(d.unit), d.width});
+        }
+    }
+    for (const QChar ch : m_shownKey) {
+        key.push_back(ch.unicode());
+    }
+    return key;
 }
 
 int ResponsePlots::columns() const {
@@ -385,12 +426,12 @@ void ResponsePlots::updateVisibility() {
 }
 
 void ResponsePlots::resetView() {
-    fitView();
+    fitView(false);
     refreshData();
     replot();
 }
 
-void ResponsePlots::fitView() {
+void ResponsePlots::fitView(bool keepIfClose) {
     m_userZoomed = false;
     if (!m_evaluation) {
         return;
@@ -429,8 +470,16 @@ void ResponsePlots::fitView() {
             hi = 1.0;
         }
         const double pad = std::max(0.06 * (hi - lo), 1e-9);
-        const QSignalBlocker noResample(m_rects[q]->axis(QCPAxis::atLeft));
-        m_rects[q]->axis(QCPAxis::atLeft)->setRange(lo - pad, hi + pad);
+        QCPAxis* axis = m_rects[q]->axis(QCPAxis::atLeft);
+        // A range that still holds the curves, and not much more, is kept: a drag then
+        // neither jitters the axes nor redraws them.
+        const QCPRange now = axis->range();
+        if (keepIfClose && now.lower <= lo && now.upper >= hi &&
+            now.size() <= 1.5 * (hi - lo + 2.0 * pad)) {
+            continue;
+        }
+        const QSignalBlocker noResample(axis);
+        axis->setRange(lo - pad, hi + pad);
     }
 }
 

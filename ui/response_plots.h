@@ -14,6 +14,7 @@ class QCPAxisRect;
 class QCPGraph;
 class QCPItemStraightLine;
 class QCPItemText;
+class QCPLayer;
 class QCPLegend;
 class QLabel;
 
@@ -55,6 +56,12 @@ public:
     QStringList markerLabels() const;
     /// The hover read-out (also shown under the plots).
     QString hoverText() const;
+
+signals:
+    /// The plot has drawn new content (a full replot, or the curves alone).
+    void drawn();
+
+public:
     /// Shows the read-out for time t on quantity q, as hovering there does.
     void hoverAt(Quantity q, double t);
 
@@ -63,8 +70,12 @@ private:
     void updateVisibility();
     void updateMarkers();
     void replot();
-    /// resetView() without the replot.
-    void fitView();
+    /// The view over the whole duration and the curves' value ranges, without the replot;
+    /// `keepIfClose` keeps a value range that still holds the curves and is at most 1.5 times
+    /// the fitted one.
+    void fitView(bool keepIfClose);
+    /// What a replot draws besides the curves; equal keys: only the curves layer changed.
+    std::vector<double> sceneKey() const;
     /// Fills the shown graphs from the evaluation, decimated to columns() over the visible
     /// time range; hidden graphs hold no data.
     void refreshData();
@@ -87,6 +98,8 @@ private:
     bool m_fast = false;
     int m_resampleColumns = 0;
     QString m_shownKey; ///< see updateVisibility()
+    QCPLayer* m_curves = nullptr;      ///< the graphs' buffered layer
+    std::vector<double> m_drawnScene;  ///< sceneKey() of the last full replot
     std::vector<std::size_t> m_indices; ///< refreshData's buffer, kept between calls
 };
 

@@ -92,11 +92,12 @@ int main(int argc, char** argv) {
         w.show();
         DesignInput in = presetInput(Preset::Paper);
         in.simulation.duration = n * in.period;
-        // "Finished replot": the response plot has drawn the new responses once (its
-        // afterReplot), with whatever else the event loop does before that (large designs are
-        // evaluated in the background, the other panels update).
+        // "Finished replot": the response plot has drawn the new responses once (its drawn()
+        // signal: a full replot, or the curves layer alone when nothing else changed), with
+        // whatever else the event loop does before that (large designs are evaluated in the
+        // background, the other panels update).
         bool replotted = false;
-        QObject::connect(w.plots()->plot(), &QCustomPlot::afterReplot, [&replotted] { replotted = true; });
+        QObject::connect(w.plots(), &ui::ResponsePlots::drawn, [&replotted] { replotted = true; });
         auto finish = [&] {
             while (!replotted || w.presenter()->isBusy()) {
                 QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);

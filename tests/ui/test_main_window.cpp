@@ -63,6 +63,7 @@ private slots:
     void controlsHoldExactValuesAndTooltips();
     void everyControlHasATooltip();
     void curvesAreDecimatedToPixels();
+    void curvesLayerAloneDrawsTheSame();
 };
 
 void TestMainWindow::opensOnPaperExample() {
@@ -382,6 +383,35 @@ void TestMainWindow::curvesAreDecimatedToPixels() {
     QVERIFY(g->dataCount() > 2 * columns + 2 && g->dataCount() <= 8002);
     plots->resample(0);
     QVERIFY(g->dataCount() <= 2 * columns + 2);
+}
+
+void TestMainWindow::curvesLayerAloneDrawsTheSame() {
+    // A small weight change leaves the axes, markers and legend as they were: only the curves'
+    // layer is redrawn. What the widget shows must be what a full replot shows.
+    MainWindow w;
+    w.resize(1300, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    ResponsePlots* plots = w.plots();
+    QCustomPlot* plot = plots->plot();
+    int full = 0, any = 0;
+    connect(plot, &QCustomPlot::afterReplot, [&full] { ++full; });
+    connect(plots, &ResponsePlots::drawn, [&any] { ++any; });
+    w.parameters()->control("q1")->setValue(4.02);
+    QCoreApplication::processEvents();
+    const int fullBefore = full, anyBefore = any;
+    w.parameters()->control("q1")->setValue(4.04);
+    QCOMPARE(any, anyBefore + 1); // drawn, and
+    QCOMPARE(full, fullBefore);   // by the curves layer alone
+    const QImage partial = plot->grab().toImage();
+    plot->replot(QCustomPlot::rpImmediateRefresh);
+    const QImage whole = plot->grab().toImage();
+    QCOMPARE(partial.size(), whole.size());
+    QVERIFY(partial == whole);
+    // A change that moves the curves out of the axes refits them: a full replot.
+    const int before = full;
+    w.parameters()->control("setpoint")->setValue(1.2);
+    QVERIFY(full > before);
 }
 
 #include "test_main_window.moc"
