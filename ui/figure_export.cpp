@@ -11,6 +11,7 @@
 #include <QPdfWriter>
 #include <QSvgGenerator>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace armtune::ui {
@@ -36,8 +37,25 @@ QByteArray renderPlot(QCustomPlot* plot, const QString& caption, ImageFormat for
     if (!caption.isEmpty()) {
         const int row = plot->plotLayout()->rowCount();
         plot->plotLayout()->insertRow(row);
-        captionElement = new QCPTextElement(plot, caption, QFont(plot->font().family(), 8));
-        captionElement->setTextFlags(Qt::TextWordWrap | Qt::AlignLeft);
+        // Broken into lines that fit the image here: QCPTextElement sizes its row for the
+        // lines it is given, so a word-wrapped long caption lost its second line.
+        const QFont font(plot->font().family(), 8);
+        const QFontMetrics metrics(font);
+        const int width = std::max(100, size.width - 12);
+        QStringList lines;
+        QString line;
+        for (const QString& word : caption.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+            const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+            if (!line.isEmpty() && metrics.horizontalAdvance(longer) > width) {
+                lines << line;
+                line = word;
+            } else {
+                line = longer;
+            }
+        }
+        lines << line;
+        captionElement = new QCPTextElement(plot, lines.join(QLatin1Char('\n')), font);
+        captionElement->setTextFlags(Qt::AlignLeft);
         plot->plotLayout()->addElement(row, 0, captionElement);
     }
     QByteArray bytes;
