@@ -6,6 +6,7 @@
 #include "compare.h"
 
 #include "design.h"
+#include "evaluation.h"
 #include "lane_integrator.h"
 #include "simulation.h"
 
@@ -27,6 +28,7 @@ private slots:
     void nonlinearRk4Converges();
     void realArmHoldingTorqueSettlesOnTarget();
     void torqueLimitClips();
+    void torqueLimitThatCannotHoldIsSaid();
     void finiteHorizonEnds();
     void divergenceStopsCleanly();
     void parsesNames();
@@ -179,6 +181,26 @@ void TestSimulation::torqueLimitClips() {
     ARMTUNE_COMPARE_ABS(peak, 0.1, 0.0);
     ARMTUNE_COMPARE_ABS(r.torque[0], 0.1, 0.0);
     QVERIFY(std::abs(r.angle[2] - 0.5) > 1e-3); // no longer deadbeat
+}
+
+void TestSimulation::torqueLimitThatCannotHoldIsSaid() {
+    // Holding the arm at 0.5 rad takes (1/2) m g l sin(0.5) = 0.0719 N m; a limit of 0.05 N m
+    // cannot: the clipped arm falls back, and the evaluation says why in words. At 0.1 N m it
+    // can, and nothing is said.
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.limitTorque = true;
+    in.simulation.maxTorque = 0.05;
+    Evaluation e = evaluate(in);
+    const std::vector<std::string> w = e.warnings();
+    QVERIFY(std::any_of(w.begin(), w.end(), [](const std::string& s) {
+        return s.find("torque limit: u_max = 0.05 N m is below the 0.0719") != std::string::npos &&
+               s.find("no controller can hold it") != std::string::npos;
+    }));
+    const SimulationResult& r = *e.response(Controller::Lqr, Plant::Nonlinear).result.value;
+    QVERIFY(std::abs(r.angle.back() - 0.5) > 0.1); // it does not get there
+    in.simulation.maxTorque = 0.1;
+    e = evaluate(in);
+    QVERIFY(e.diagnostics.warnings.empty());
 }
 
 void TestSimulation::finiteHorizonEnds() {
