@@ -26,6 +26,15 @@
 #include <cmath>
 #include <random>
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ARMTUNE_HAS_ASAN 1
+#endif
+#endif
+#ifndef ARMTUNE_HAS_ASAN
+#define ARMTUNE_HAS_ASAN 0
+#endif
+
 using namespace armtune;
 using namespace armtune::ui;
 
@@ -63,8 +72,15 @@ void TestSoak::tenThousandEdits() {
     w.resize(1200, 800);
     // Not shown: the soak is about state, not pixels (the other ui tests draw), and 10^4
     // replots would be most of its time.
-    // Short responses, so 10^4 evaluations stay quick: 2 s, periods from 1 ms.
-    w.parameters()->control("simulation.duration")->setValue(2.0);
+    // Short responses and horizons, so 10^4 evaluations stay quick also in the sanitizer pass
+    // (a Debug build, 20 times slower): 0.5 s with periods from 5 ms, horizons up to 2000
+    // (test_envelope covers the extremes). The base design is opened from a file, so no undo
+    // brings back the 9 s default.
+    DesignInput base = presetInput(Preset::Paper);
+    base.simulation.duration = 0.5;
+    const QString file = dir.filePath("soak.json");
+    writeDesignFile(file.toStdString(), base);
+    QVERIFY(w.openFile(file));
     QList<ParameterControl*> controls;
     for (ParameterControl* c : w.parameters()->findChildren<ParameterControl*>()) {
         if (c->spec().name != "simulation.duration" && c->spec().name != "simulation.substeps") {
@@ -75,8 +91,8 @@ void TestSoak::tenThousandEdits() {
     std::mt19937_64 rng(6);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     auto randomValue = [&](const ParameterSpec& s) {
-        const double lo = s.name == "period" ? 1e-3 : s.min;
-        const double hi = s.name == "period" ? 1.0 : s.max;
+        const double lo = s.name == "period" ? 5e-3 : s.min;
+        const double hi = s.name == "period" ? 1.0 : s.name == "horizon" ? 2000.0 : s.max;
         const double x = unit(rng);
         if (unit(rng) < 0.05) {
             return x < 0.5 ? lo : hi; // the ends of the valid range
@@ -86,7 +102,6 @@ void TestSoak::tenThousandEdits() {
         }
         return lo + x * (hi - lo);
     };
-    const QString file = dir.filePath("soak.json");
     QUndoStack* undo = w.document()->undoStack();
     const double startMegabytes = residentMegabytes();
     int edits = 0, undos = 0, redos = 0, trips = 0;
@@ -161,8 +176,11 @@ void TestSoak::tenThousandEdits() {
     }
     QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 30000);
     QCOMPARE(w.presenter()->input(), readDesignFile(file.toStdString()));
-    // No growth beyond the buffers of the largest design seen.
+    // No growth beyond the buffers of the largest design seen. (Under AddressSanitizer freed
+    // memory sits in its quarantine, so there the leak check at exit is the test.)
+#if !defined(__SANITIZE_ADDRESS__) && !ARMTUNE_HAS_ASAN
     QVERIFY2(residentMegabytes() < startMegabytes + 100.0, qPrintable(QString::number(residentMegabytes())));
+#endif
 }
 
 QTEST_MAIN(TestSoak)
