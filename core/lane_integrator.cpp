@@ -7,8 +7,10 @@
 #include <immintrin.h>
 // glibc's libmvec under the x86_64 vector function ABI names: b = SSE4, d = AVX2; N<lanes>v =
 // one vector argument.
+// The AVX2 one is declared for AVX2 callers: clang refuses to pass a __m256d to a function
+// whose declaration lacks AVX (the ABI would differ).
 extern "C" __m128d _ZGVbN2v_sin(__m128d);
-extern "C" __m256d _ZGVdN4v_sin(__m256d);
+extern "C" __attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_sin(__m256d);
 #endif
 
 namespace armtune {
