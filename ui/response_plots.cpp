@@ -92,6 +92,9 @@ void ResponsePlots::buildPlots() {
     m_plot->addLayer("curves", m_plot->layer("main"), QCustomPlot::limAbove);
     m_curves = m_plot->layer("curves");
     m_curves->setMode(QCPLayer::lmBuffered);
+    // The cursor, the setpoint line and the markers stay drawn over the curves.
+    m_plot->addLayer("items", m_curves, QCustomPlot::limAbove);
+    m_plot->setCurrentLayer("items");
     for (int q = 0; q < 3; ++q) {
         QCPAxisRect* rect = m_rects[q];
         for (Controller c : kControllers) {
@@ -123,6 +126,14 @@ void ResponsePlots::buildPlots() {
     m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
     m_setpoint->setPen(QPen(Qt::black, 1.0, Qt::DashDotLine));
 
+    // A new size (the window resized, the first layout) resamples for the new pixel count
+    // before the replot draws.
+    connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
+        const QSize size(m_rects[0]->width(), m_rects[0]->height());
+        if (size != m_sampledSize && m_resampleColumns == 0) {
+            refreshData();
+        }
+    });
     connect(m_plot, &QCustomPlot::afterReplot, this, [this] {
         m_drawnScene = sceneKey();
         emit drawn();
@@ -198,6 +209,11 @@ std::vector<double> ResponsePlots::sceneKey() const {
                                    static_cast<double>(d.unit), d.width});
         }
     }
+    // Where the markers are drawn (a sample time, so the period moves them) and whether they
+    // are (a duration can end before them).
+    for (const auto& lines : m_markers) {
+        key.push_back(lines[0]->visible() ? lines[0]->point1->coords().x() : -1e300);
+    }
     for (const QChar ch : m_shownKey) {
         key.push_back(ch.unicode());
     }
@@ -226,6 +242,7 @@ void ResponsePlots::refreshData() {
     }
     const QCPRange range = m_rects[0]->axis(QCPAxis::atBottom)->range();
     const auto cols = static_cast<std::size_t>(columns());
+    m_sampledSize = QSize(m_rects[0]->width(), m_rects[0]->height());
     auto fill = [&](QCPGraph* g, Quantity q, const SimulationResult& s) {
         const auto [t, y] = curve(q, s);
         // Half a pixel of the value axis: a column whose values stay within it is one point.

@@ -2,6 +2,7 @@
 
 #include "evaluation.h"
 
+#include <QSize>
 #include <QWidget>
 
 #include <array>
@@ -100,6 +101,7 @@ private:
     QString m_shownKey; ///< see updateVisibility()
     QCPLayer* m_curves = nullptr;      ///< the graphs' buffered layer
     std::vector<double> m_drawnScene;  ///< sceneKey() of the last full replot
+    QSize m_sampledSize;               ///< the axis rect's size refreshData() sampled for
     std::vector<std::size_t> m_indices; ///< refreshData's buffer, kept between calls
 };
 

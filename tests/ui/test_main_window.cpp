@@ -412,6 +412,34 @@ void TestMainWindow::curvesLayerAloneDrawsTheSame() {
     const int before = full;
     w.parameters()->control("setpoint")->setValue(1.2);
     QVERIFY(full > before);
+    // A new period moves a marker to another sample time while the time axis stays 0 ... 2 s:
+    // that is a full replot too, and what is shown is what a full replot shows.
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 2.0;
+    in.disturbances = {{0.125, 0.1, DisturbanceUnit::FractionOfSetpoint}};
+    w.setDesign(in);
+    QCoreApplication::processEvents();
+    QCOMPARE(plots->markerTimes().value(0), 0.2);
+    // A click on the plot (the start of a pan) keeps the axes as they are from now on.
+    QTest::mouseClick(plot, Qt::LeftButton, {}, plot->rect().center());
+    w.parameters()->control("period")->setValue(0.05);
+    QCOMPARE(plots->markerTimes().value(0), 0.15);
+    const QImage moved = plot->grab().toImage();
+    plot->replot(QCustomPlot::rpImmediateRefresh);
+    QVERIFY(moved == plot->grab().toImage());
+    // A wider window resamples for its new width.
+    const QCPGraph* g = plots->graph(Quantity::Angle, Controller::None, Plant::Nonlinear);
+    in.simulation.duration = 200.0; // 20000 fine points
+    w.setDesign(in);
+    QTRY_VERIFY(!w.presenter()->isBusy());
+    plots->resetView(); // the whole duration again
+    QCoreApplication::processEvents();
+    const int narrow = plots->axisRect(Quantity::Angle)->width();
+    QVERIFY(g->dataCount() <= 2 * narrow + 2);
+    w.resize(1900, 900);
+    QTRY_VERIFY(plots->axisRect(Quantity::Angle)->width() > narrow + 200);
+    QTRY_VERIFY(g->dataCount() > 2 * narrow + 2);
+    QVERIFY(g->dataCount() <= 2 * plots->axisRect(Quantity::Angle)->width() + 2);
 }
 
 #include "test_main_window.moc"
