@@ -40,17 +40,9 @@ DeadbeatConditioning deadbeatConditioning(const Design& d) {
 LqrConditioning lqrConditioning(const Design& d) {
     const LqrDesign& l = *d.lqr.value;
     const Eigen::Matrix2d Ac = d.discrete.G - d.discrete.H * l.K;
-    // vec(P - Ac' P Ac) = (I - Ac' (x) Ac') vec(P).
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
-    const Eigen::Matrix2d At = Ac.transpose();
-    for (int i = 0; i < 2; ++i) {
-        for (int j = 0; j < 2; ++j) {
-            M.block<2, 2>(2 * j, 2 * i) -= At(j, i) * At;
-        }
-    }
     LqrConditioning c;
     c.residual = l.residual;
-    const Eigen::FullPivLU<Eigen::Matrix4d> lu(M);
+    const Eigen::FullPivLU<Eigen::Matrix4d> lu(steinOperator(Ac));
     c.condition = lu.isInvertible() ? lu.inverse().norm() : std::numeric_limits<double>::infinity();
     c.errorEstimate = c.condition * std::max(c.residual, kEps);
     c.stabilityMargin = 1.0 - spectralRadius2(Ac);

@@ -42,8 +42,6 @@ void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& 
             r.result.error = controllerUnavailable(e.design, c);
             r.metrics = ResponseMetrics{};
             if (!r.result.error.empty()) {
-                r.result.error = std::string("simulate: controller '") + toString(c) +
-                                 "' is not available: " + r.result.error;
                 r.result.value.reset();
                 continue;
             }

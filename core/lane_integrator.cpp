@@ -20,10 +20,6 @@ namespace {
 using Kernel = unsigned (*)(double*, double*, const double*, const ArmCoefficients&, double, int,
                             const LaneTrace*);
 
-bool inBounds(double theta, double omega) {
-    return std::abs(theta) <= kLaneAngleBound && std::abs(omega) <= kLaneVelocityBound;
-}
-
 /// sin of 2 kLanes arguments, lane by lane.
 template <class Sin>
 unsigned integrateGeneric(double* theta, double* omega, const double* applied,
@@ -58,7 +54,7 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
             omega[l] += h / 6.0 * (k1w[l] + 2.0 * k2w[l] + 2.0 * k3w + k4w);
             out[l].angle[s] = theta[l];
             out[l].velocity[s] = omega[l];
-            ok[l] = ok[l] && inBounds(theta[l], omega[l]);
+            ok[l] = ok[l] && withinLaneBounds(theta[l], omega[l]);
         }
     }
     unsigned mask = 0;

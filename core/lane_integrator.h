@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ struct LaneTrace {
 /// rad/s.
 inline constexpr double kLaneAngleBound = 1e4;
 inline constexpr double kLaneVelocityBound = 1e6;
+
+/// |theta| <= kLaneAngleBound and |omega| <= kLaneVelocityBound (false for NaN).
+inline bool withinLaneBounds(double theta, double omega) {
+    return std::abs(theta) <= kLaneAngleBound && std::abs(omega) <= kLaneVelocityBound;
+}
 
 /// Advances kLanes arms by `substeps` classical RK4 steps of `h` under the constant torques
 /// applied[l]: theta and omega (kLanes each) hold the start and receive the end; the state

@@ -3,7 +3,6 @@
 #include "matrix2.h"
 #include "number_format.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -45,21 +44,12 @@ Eigen::RowVector2d gainOf(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, do
     return (B.transpose() * P * A) / s;
 }
 
-double spectralRadius(const Eigen::Matrix2d& M) { return spectralRadius2(M); }
-
 Eigen::Matrix2d symmetrize(const Eigen::Matrix2d& M) { return 0.5 * (M + M.transpose()); }
 
 /// Solves the Stein (discrete Lyapunov) equation P = Ac' P Ac + W for symmetric W.
 Eigen::Matrix2d solveStein(const Eigen::Matrix2d& Ac, const Eigen::Matrix2d& W) {
-    // vec(P) - kron(Ac', Ac') vec(P) = vec(W), column-major vec.
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
-    for (int i = 0; i < 2; ++i) {
-        for (int j = 0; j < 2; ++j) {
-            M.block<2, 2>(2 * j, 2 * i) -= Ac(i, j) * Ac.transpose();
-        }
-    }
     const Eigen::Vector4d v(W(0, 0), W(1, 0), W(0, 1), W(1, 1));
-    const Eigen::Vector4d x = M.fullPivLu().solve(v);
+    const Eigen::Vector4d x = steinOperator(Ac).fullPivLu().solve(v);
     Eigen::Matrix2d P;
     P << x(0), x(2), x(1), x(3);
     return symmetrize(P);
@@ -73,6 +63,18 @@ Eigen::Matrix2d newtonStep(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
 }
 
 } // namespace
+
+Eigen::Matrix4d steinOperator(const Eigen::Matrix2d& Ac) {
+    // vec(P) - kron(Ac', Ac') vec(P), column-major vec: block (j, i) of kron(Ac', Ac') is
+    // Ac(i, j) Ac'.
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+            M.block<2, 2>(2 * j, 2 * i) -= Ac(i, j) * Ac.transpose();
+        }
+    }
+    return M;
+}
 
 double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
                     double R, const Eigen::Matrix2d& P) {
@@ -155,7 +157,7 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
     }
     DareSolution sol;
     bool found = doubling(A, B, Q, R, sol.P, sol.iterations) &&
-                 spectralRadius(A - B * gainOf(A, B, R, sol.P)) < 1.0;
+                 spectralRadius2(A - B * gainOf(A, B, R, sol.P)) < 1.0;
     if (!found) {
         found = newtonFromDeadbeat(A, B, Q, R, sol.P, sol.iterations);
     }
@@ -202,7 +204,7 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
             ", above the bound " + formatNumber(kDareResidualBound) +
             " (try a larger R or smaller weights q1, q2)");
     }
-    const double rho = spectralRadius(A - B * gainOf(A, B, R, sol.P));
+    const double rho = spectralRadius2(A - B * gainOf(A, B, R, sol.P));
     if (!(rho < 1.0 - 1e-12)) {
         throw std::runtime_error(
             "solveDare: no stabilizing solution (closed-loop spectral radius " +

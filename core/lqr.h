@@ -32,6 +32,10 @@ struct DareSolution {
     int iterations = 0; ///< doubling (or, in the fallback, Newton) steps taken.
 };
 
+/// I - Ac' (x) Ac': the 4 x 4 matrix of the Stein equation P - Ac' P Ac = W acting on the
+/// column-major vec(P) (used to solve it, and its inverse's norm as the DARE's condition).
+Eigen::Matrix4d steinOperator(const Eigen::Matrix2d& Ac);
+
 /// Relative residual of P in the DARE, as defined in DareSolution::residual.
 double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
                     double R, const Eigen::Matrix2d& P);

@@ -33,34 +33,30 @@ struct ControlLaw {
     }
 };
 
-template <class T> const T& require(const Outcome<T>& outcome, Controller controller) {
-    if (!outcome.ok()) {
-        throw std::invalid_argument(std::string("simulate: controller '") + toString(controller) +
-                                    "' is not available: " + outcome.error);
-    }
-    return *outcome.value;
-}
-
 ControlLaw lawFor(const Design& design, Controller controller) {
+    const std::string unavailable = controllerUnavailable(design, controller);
+    if (!unavailable.empty()) {
+        throw std::invalid_argument(unavailable);
+    }
     ControlLaw law;
     switch (controller) {
     case Controller::None:
         law.constant = design.holdingTorque;
         break;
     case Controller::Deadbeat: {
-        const DeadbeatDesign& d = require(design.deadbeat, controller);
+        const DeadbeatDesign& d = *design.deadbeat.value;
         law.gain = d.K;
         law.constant = d.feedForward;
         break;
     }
     case Controller::Lqr: {
-        const LqrDesign& d = require(design.lqr, controller);
+        const LqrDesign& d = *design.lqr.value;
         law.gain = d.K;
         law.constant = d.feedForward;
         break;
     }
     case Controller::LqrFinite: {
-        const FiniteHorizonLqr& d = require(design.finiteLqr, controller);
+        const FiniteHorizonLqr& d = *design.finiteLqr.value;
         law.gains = d.gains.data();
         law.feedForward = d.feedForward.data();
         law.size = d.gains.size();
@@ -72,13 +68,7 @@ ControlLaw lawFor(const Design& design, Controller controller) {
     return law;
 }
 
-static_assert(kDivergedAngle == kLaneAngleBound && kDivergedVelocity == kLaneVelocityBound);
-
-bool inBounds(double theta, double omega) {
-    return std::abs(theta) <= kDivergedAngle && std::abs(omega) <= kDivergedVelocity;
-}
-
-bool diverged(double theta, double omega) { return !inBounds(theta, omega); }
+bool diverged(double theta, double omega) { return !withinLaneBounds(theta, omega); }
 
 /// Output jumps (rad) and disturbance torques (N m) by sample index k = 0 ... n (the sampling
 /// grid, see Disturbance). Kept per thread so a recompute allocates nothing.
@@ -173,7 +163,7 @@ struct LinearRows {
 };
 
 // The loops of one sample's substeps, as functions so the compiler may take the restrict
-// qualifiers (and vectorize). They return whether every point is inBounds().
+// qualifiers (and vectorize). They return whether every point is withinLaneBounds().
 bool linearBlock(std::size_t points, double t, double x0, double x1, double v, double theta0,
                  const double* __restrict offset, const LinearRows& r, double* __restrict ft,
                  double* __restrict fa, double* __restrict fv) {
@@ -186,7 +176,7 @@ bool linearBlock(std::size_t points, double t, double x0, double x1, double v, d
         const double velocity = g10[i] * x0 + g11[i] * x1 + h1[i] * v;
         fa[i] = angle;
         fv[i] = velocity;
-        outside += inBounds(angle, velocity) ? 0.0 : 1.0;
+        outside += withinLaneBounds(angle, velocity) ? 0.0 : 1.0;
     }
     return outside == 0.0;
 }
@@ -194,17 +184,25 @@ bool linearBlock(std::size_t points, double t, double x0, double x1, double v, d
 } // namespace
 
 std::string controllerUnavailable(const Design& design, Controller controller) {
+    const std::string* error = nullptr;
     switch (controller) {
     case Controller::None:
         return {};
     case Controller::Deadbeat:
-        return design.deadbeat.ok() ? std::string() : design.deadbeat.error;
+        error = &design.deadbeat.error;
+        break;
     case Controller::Lqr:
-        return design.lqr.ok() ? std::string() : design.lqr.error;
+        error = &design.lqr.error;
+        break;
     case Controller::LqrFinite:
-        return design.finiteLqr.ok() ? std::string() : design.finiteLqr.error;
+        error = &design.finiteLqr.error;
+        break;
     }
-    return {};
+    if (!error || error->empty()) {
+        return {};
+    }
+    return std::string("simulate: controller '") + toString(controller) +
+           "' is not available: " + *error;
 }
 
 SimulationResult simulate(const DesignInput& in, const Design& design, Plant plant,
@@ -224,7 +222,6 @@ void simulateTogether(const DesignInput& in, const Design& design, Plant plant,
                       const Controller* controllers, SimulationResult* const* results,
                       std::size_t count) {
     constexpr std::size_t L = kLanes;
-    static_assert(kSimulationLanes == kLanes);
     if (count > L) {
         throw std::invalid_argument("simulateTogether: at most " + std::to_string(L) +
                                     " responses at once, not " + std::to_string(count));

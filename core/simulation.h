@@ -2,6 +2,7 @@
 
 #include "design.h"
 #include "design_input.h"
+#include "lane_integrator.h"
 
 #include <string>
 #include <vector>
@@ -32,8 +33,8 @@ enum class SimulationStatus {
               ///< (checked at every substep), or the torque was not finite.
 };
 
-inline constexpr double kDivergedAngle = 1e4;    ///< rad
-inline constexpr double kDivergedVelocity = 1e6; ///< rad/s
+inline constexpr double kDivergedAngle = kLaneAngleBound;       ///< rad
+inline constexpr double kDivergedVelocity = kLaneVelocityBound; ///< rad/s
 
 /// One response. Arrays at the samples hold k = 0 ... n (n = round(duration / T)); torque(k) is
 /// the (possibly clipped) torque held over [t_k, t_{k+1}); the last one is what the law would
@@ -67,7 +68,7 @@ void simulate(const DesignInput& input, const Design& design, Plant plant, Contr
               SimulationResult& result);
 
 /// How many responses simulateTogether() integrates at once.
-inline constexpr std::size_t kSimulationLanes = 4;
+inline constexpr std::size_t kSimulationLanes = kLanes;
 
 /// Up to kSimulationLanes controllers on one plant, integrated together (the nonlinear arm's
 /// sines are taken for all of them at once, see sin8): results[i] receives controllers[i],
@@ -77,7 +78,8 @@ void simulateTogether(const DesignInput& input, const Design& design, Plant plan
                       const Controller* controllers, SimulationResult* const* results,
                       std::size_t count);
 
-/// Why `controller` cannot be simulated with `design` (its design's error), or "" when it can.
+/// Why `controller` cannot be simulated with `design` ("simulate: controller 'lqr' is not
+/// available: " and its design's error), or "" when it can.
 std::string controllerUnavailable(const Design& design, Controller controller);
 
 const char* toString(Plant plant);           ///< "linear", "nonlinear"

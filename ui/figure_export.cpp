@@ -37,25 +37,15 @@ QByteArray renderPlot(QCustomPlot* plot, const QString& caption, ImageFormat for
     if (!caption.isEmpty()) {
         const int row = plot->plotLayout()->rowCount();
         plot->plotLayout()->insertRow(row);
-        // Broken into lines that fit the image here: QCPTextElement sizes its row for the
-        // lines it is given, so a word-wrapped long caption lost its second line.
+        // Qt wraps the caption to the image; QCPTextElement sizes its row for one line, so the
+        // row is given the wrapped height (a long caption lost its second line below 1200 px).
         const QFont font(plot->font().family(), 8);
-        const QFontMetrics metrics(font);
-        const int width = std::max(100, size.width - 12);
-        QStringList lines;
-        QString line;
-        for (const QString& word : caption.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
-            const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
-            if (!line.isEmpty() && metrics.horizontalAdvance(longer) > width) {
-                lines << line;
-                line = word;
-            } else {
-                line = longer;
-            }
-        }
-        lines << line;
-        captionElement = new QCPTextElement(plot, lines.join(QLatin1Char('\n')), font);
-        captionElement->setTextFlags(Qt::AlignLeft);
+        captionElement = new QCPTextElement(plot, caption, font);
+        captionElement->setTextFlags(Qt::TextWordWrap | Qt::AlignLeft);
+        const QRect wrapped = QFontMetrics(font).boundingRect(
+            QRect(0, 0, std::max(100, size.width - 12), 1 << 20), Qt::TextWordWrap | Qt::AlignLeft,
+            caption);
+        captionElement->setMinimumSize(0, wrapped.height() + 2); // + the descenders of the last line
         plot->plotLayout()->addElement(row, 0, captionElement);
     }
     QByteArray bytes;
