@@ -12,6 +12,7 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+option(ARMTUNE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz)" OFF)
 option(ARMTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ARMTUNE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -40,7 +41,6 @@ if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()
 
-option(ARMTUNE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz)" OFF)
 if(ARMTUNE_FUZZ)
     add_subdirectory(tests/fuzz)
 endif()

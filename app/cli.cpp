@@ -4,12 +4,15 @@
 #include "design.h"
 #include "design_file.h"
 #include "evaluation.h"
+#include "fields.h"
 #include "number_format.h"
 #include "report.h"
 #include "simulation.h"
 #include "sweep.h"
 #include "validation.h"
+#include "version.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -28,14 +31,14 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-constexpr const char* kHelp = R"(armtune-cli - optimal position control of a one-link robot arm
+constexpr const char* kUsage = R"(armtune-cli - optimal position control of a one-link robot arm
 
 Usage:
-  armtune-cli design   [design options] [--format markdown|json|csv|latex] [--output FILE]
-                       [--save DESIGN.json]
+  armtune-cli design   [design options] [--format markdown|json|csv|latex|header]
+                       [--output FILE] [--save DESIGN.json]
   armtune-cli simulate [design options] [--plant linear|nonlinear]
                        [--controller none|deadbeat|lqr|lqr-finite]
-                       [--format csv|json|markdown|latex] [--output FILE]
+                       [--format csv|json|markdown|latex] [--output FILE] [--save DESIGN.json]
   armtune-cli sweep    [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
                        [--threads N] [--format csv|json] [--output FILE]
   armtune-cli plot     [design options] --output FILE.png|FILE.pdf|FILE.svg
@@ -53,13 +56,9 @@ the responses, or the paper's Fig. 3/4 layout, headless (no display needed).
 Design options (applied in this order: preset or file, then each flag; SI units, angles in rad):
   --preset paper|paper-theta0-zero   start from a preset (default: paper)
   --design FILE                      start from a design file (JSON, see README)
-  --mass KG  --length M  --gravity M/S^2  --damping NMS/RAD
-  --theta0 RAD|setpoint              linearize at RAD, or at the setpoint (default)
-  --period S  --setpoint RAD  --q1 X  --q2 X  --r X  --horizon N
-  --duration S  --substeps N  --umax NM|off
-  --initial-angle RAD  --initial-velocity RAD/S
-  --holding linear-model|real-arm    feed-forward torque (default linear-model)
-  --disturbance TIME:SIZE            add an event; SIZE as 10% (of the setpoint) or 0.05rad for
+)";
+
+constexpr const char* kHelpTail = R"(  --disturbance TIME:SIZE            add an event; SIZE as 10% (of the setpoint) or 0.05rad for
                                      an output jump, 0.05Nm for a torque step, 0.05Nm/0.3 for
                                      a 0.3 s torque pulse; repeatable; the first one replaces
                                      the defaults
@@ -71,6 +70,43 @@ Output options:
 
 Exit status: 0 success, 2 bad input (the message names the flag), 1 internal failure.
 )";
+
+/// "a|b|c": the names of a choice field.
+std::string enumList(const FieldSpec& f) {
+    std::string text;
+    for (const char* n : f.optionNames) {
+        text += (text.empty() ? "" : "|") + std::string(n);
+    }
+    return text;
+}
+
+/// The help: the usage, one line per field of the table, then the rest.
+std::string helpText() {
+    std::string text = kUsage;
+    for (const FieldSpec& f : designFields()) {
+        if (f.flag[0] == '\0') {
+            continue;
+        }
+        std::string left = std::string("  ") + f.flag + " " +
+                           (f.type == FieldType::Choice ? enumList(f) : std::string(f.metavar));
+        left.resize(std::max<std::size_t>(left.size() + 1, 37), ' ');
+        std::string right = f.textLabel();
+        if (f.isNumeric()) {
+            right += ", " + std::string(f.type == FieldType::Integer ? "whole, " : "") + "in [" +
+                     formatNumber(f.range.min) + ", " + formatNumber(f.range.max) + "]" +
+                     (f.range.unit[0] ? std::string(" ") + f.range.unit : "");
+        }
+        if (f.offWord[0] != '\0') {
+            right += std::string(", or ") + f.offWord;
+        }
+        right += " (default " + (f.enable && !f.appliesTo(DesignInput{})
+                                     ? std::string(f.offWord)
+                                     : fieldText(f, DesignInput{})) +
+                 ")";
+        text += left + right + "\n";
+    }
+    return text + kHelpTail;
+}
 
 /// Parses a finite double; rejects empty strings, trailing characters, hex, nan, inf, overflow.
 double parseNumber(const std::string& flag, const std::string& text) {
@@ -139,34 +175,59 @@ Disturbance parseDisturbance(const std::string& flag, const std::string& text) {
     return d;
 }
 
-/// The flag that sets each validated field, for messages.
-std::string flagForField(const std::string& field) {
-    static const std::map<std::string, std::string> flags = {
-        {"arm.mass", "--mass"},
-        {"arm.length", "--length"},
-        {"arm.gravity", "--gravity"},
-        {"arm.damping", "--damping"},
-        {"theta0", "--theta0"},
-        {"period", "--period"},
-        {"setpoint", "--setpoint"},
-        {"q1", "--q1"},
-        {"q2", "--q2"},
-        {"r", "--r"},
-        {"horizon", "--horizon"},
-        {"simulation.duration", "--duration"},
-        {"simulation.substeps", "--substeps"},
-        {"simulation.maxTorque", "--umax"},
-        {"simulation.initialAngle", "--initial-angle"},
-        {"simulation.initialVelocity", "--initial-velocity"},
-    };
-    const auto it = flags.find(field);
-    if (it != flags.end()) {
-        return it->second;
+/// The flag that sets a validated field, for messages: its own, or that of the field it
+/// switches (linearization: --theta0).
+std::string flagForField(const std::string& key) {
+    if (const FieldSpec* f = findField(key)) {
+        if (f->flag[0] != '\0') {
+            return f->flag;
+        }
+        for (const FieldSpec& g : designFields()) {
+            if (g.enable && g.flag[0] != '\0') {
+                DesignInput on, off;
+                g.enable(on, true);
+                g.enable(off, false);
+                if (f->get(on) != f->get(off)) {
+                    return g.flag;
+                }
+            }
+        }
     }
-    if (field.rfind("disturbances", 0) == 0) {
-        return "--disturbance (" + field + ")";
+    if (key.rfind("disturbances", 0) == 0) {
+        return "--disturbance (" + key + ")";
     }
-    return field;
+    return key;
+}
+
+/// Sets a field of the table from its flag's text.
+void setField(const FieldSpec& f, const std::string& flag, const std::string& value,
+              DesignInput& in) {
+    if (f.enable && value == f.offWord) {
+        f.enable(in, false);
+        return;
+    }
+    switch (f.type) {
+    case FieldType::Real:
+        f.set(in, parseNumber(flag, value));
+        break;
+    case FieldType::Integer:
+        f.set(in, parseInteger(flag, value));
+        break;
+    case FieldType::Boolean:
+    case FieldType::Choice: {
+        const auto it = std::find(f.optionNames.begin(), f.optionNames.end(), value);
+        if (it == f.optionNames.end()) {
+            std::string valid = enumList(f);
+            std::replace(valid.begin(), valid.end(), '|', ',');
+            throw UsageError(flag + ": unknown value '" + value + "' (valid: " + valid + ")");
+        }
+        f.set(in, static_cast<double>(it - f.optionNames.begin()));
+        break;
+    }
+    }
+    if (f.enable) {
+        f.enable(in, true);
+    }
 }
 
 struct Options {
@@ -185,23 +246,11 @@ struct Options {
     std::optional<std::string> save; ///< write the effective design input here
 };
 
-Options parse(const std::vector<std::string>& args) {
-    Options o;
-    if (args.empty()) {
-        throw UsageError("missing command: design or simulate (see --help)");
-    }
-    o.command = args[0];
-    if (o.command != "design" && o.command != "simulate" && o.command != "sweep" &&
-        o.command != "plot") {
-        throw UsageError("unknown command '" + o.command +
-                         "' (valid: design, simulate, sweep, plot)");
-    }
-    const bool simulate = o.command == "simulate";
-    const bool sweep = o.command == "sweep";
-    const bool plot = o.command == "plot";
+using Flags = std::vector<std::pair<std::string, std::string>>;
 
-    // Split into (flag, value) pairs; --flag=value and --flag value are both accepted.
-    std::vector<std::pair<std::string, std::string>> flags;
+/// Splits into (flag, value) pairs; --flag=value and --flag value are both accepted.
+Flags tokenize(const std::vector<std::string>& args) {
+    Flags flags;
     static const std::vector<std::string> noValue = {"--no-disturbances"};
     for (std::size_t i = 1; i < args.size(); ++i) {
         std::string flag = args[i];
@@ -221,8 +270,11 @@ Options parse(const std::vector<std::string>& args) {
         }
         flags.emplace_back(flag, value);
     }
+    return flags;
+}
 
-    // The starting point first.
+/// The design the flags start from: --preset or --design, else the paper's example.
+DesignInput startingPoint(const Flags& flags) {
     std::optional<std::string> preset, designFile;
     for (const auto& [flag, value] : flags) {
         if (flag == "--preset") {
@@ -236,193 +288,150 @@ Options parse(const std::vector<std::string>& args) {
     }
     if (preset) {
         try {
-            o.input = presetInput(parsePreset(*preset));
+            return presetInput(parsePreset(*preset));
         } catch (const std::invalid_argument&) {
-            throw UsageError("--preset: unknown preset '" + *preset +
-                             "' (valid: paper, paper-theta0-zero)");
+            throw UsageError("--preset: unknown preset '" + *preset + "' (valid: " +
+                             enumNameList<Preset>() + ")");
         }
-    } else if (designFile) {
+    }
+    if (designFile) {
         try {
-            o.input = readDesignFile(*designFile);
+            return readDesignFile(*designFile);
         } catch (const DesignFileError& e) {
             throw UsageError(std::string("--design: ") + e.what());
         }
     }
+    return presetInput(Preset::Paper);
+}
 
-    DesignInput& in = o.input;
-    bool disturbancesReplaced = false;
-    using Setter = std::function<void(const std::string&, const std::string&)>;
-    auto number = [](double& target) {
-        return Setter([&target](const std::string& f, const std::string& v) {
-            target = parseNumber(f, v);
-        });
-    };
-    auto integer = [](int& target) {
-        return Setter([&target](const std::string& f, const std::string& v) {
-            target = parseInteger(f, v);
-        });
-    };
-    const std::map<std::string, Setter> setters = {
-        {"--mass", number(in.arm.mass)},
-        {"--length", number(in.arm.length)},
-        {"--gravity", number(in.arm.gravity)},
-        {"--damping", number(in.arm.damping)},
-        {"--theta0",
-         [&in](const std::string& f, const std::string& v) {
-             if (v == "setpoint") {
-                 in.linearization = Linearization::AtSetpoint;
-             } else {
-                 in.linearization = Linearization::AtTheta0;
-                 in.theta0 = parseNumber(f, v);
-             }
-         }},
-        {"--period", number(in.period)},
-        {"--setpoint", number(in.setpoint)},
-        {"--q1", number(in.q1)},
-        {"--q2", number(in.q2)},
-        {"--r", number(in.r)},
-        {"--horizon", integer(in.horizon)},
-        {"--duration", number(in.simulation.duration)},
-        {"--substeps", integer(in.simulation.substeps)},
-        {"--umax",
-         [&in](const std::string& f, const std::string& v) {
-             if (v == "off") {
-                 in.simulation.limitTorque = false;
-             } else {
-                 in.simulation.limitTorque = true;
-                 in.simulation.maxTorque = parseNumber(f, v);
-             }
-         }},
-        {"--initial-angle", number(in.simulation.initialAngle)},
-        {"--initial-velocity", number(in.simulation.initialVelocity)},
-        {"--holding",
-         [&in](const std::string& f, const std::string& v) {
-             if (v == "linear-model") {
-                 in.holdingTorque = HoldingTorque::LinearModel;
-             } else if (v == "real-arm") {
-                 in.holdingTorque = HoldingTorque::RealArm;
-             } else {
-                 throw UsageError(f + ": unknown value '" + v +
-                                  "' (valid: linear-model, real-arm)");
-             }
-         }},
-        {"--disturbance",
-         [&](const std::string& f, const std::string& v) {
-             if (!disturbancesReplaced) {
-                 in.disturbances.clear();
-                 disturbancesReplaced = true;
-             }
-             in.disturbances.push_back(parseDisturbance(f, v));
-         }},
-        {"--no-disturbances",
-         [&](const std::string&, const std::string&) {
-             in.disturbances.clear();
-             disturbancesReplaced = true;
-         }},
-        {"--format",
-         [&o](const std::string& f, const std::string& v) {
-             try {
-                 o.format = parseReportFormat(v);
-                 o.formatGiven = true;
-             } catch (const std::invalid_argument&) {
-                 throw UsageError(f + ": unknown format '" + v +
-                                  "' (valid: json, csv, markdown, latex, header)");
-             }
-         }},
-        {"--output", [&o](const std::string&, const std::string& v) { o.output = v; }},
-        {"--save", [&o](const std::string&, const std::string& v) { o.save = v; }},
-    };
-    for (const auto& [flag, value] : flags) {
-        if (flag == "--preset" || flag == "--design") {
-            continue;
+/// A flag of sweep; false when it is not one.
+bool sweepFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--theta0" || flag == "--period") {
+        try {
+            (flag == "--theta0" ? o.theta0Grid : o.periodGrid) = parseGrid(value);
+        } catch (const std::invalid_argument&) {
+            throw UsageError(flag + ": '" + value + "' must be FROM:TO:COUNT (COUNT >= 1)");
         }
-        if (sweep && (flag == "--theta0" || flag == "--period")) {
-            try {
-                (flag == "--theta0" ? o.theta0Grid : o.periodGrid) = parseGrid(value);
-            } catch (const std::invalid_argument&) {
-                throw UsageError(flag + ": '" + value + "' must be FROM:TO:COUNT (COUNT >= 1)");
-            }
-            continue;
-        }
-        if (sweep && flag == "--threads") {
-            const int t = parseInteger(flag, value);
-            if (t < 0 || t > 1024) {
-                throw UsageError(flag + ": must be in [0, 1024] (0: all cores)");
-            }
-            o.threads = static_cast<unsigned>(t);
-            continue;
-        }
-        if (plot && flag == "--figure") {
-            if (value != "responses" && value != "paper") {
-                throw UsageError(flag + ": unknown figure '" + value + "' (valid: responses, paper)");
-            }
-            o.plot.paper = value == "paper";
-            continue;
-        }
-        if (plot && flag == "--plant") {
-            if (value != "linear" && value != "nonlinear" && value != "both") {
-                throw UsageError(flag + ": unknown plant '" + value +
-                                 "' (valid: linear, nonlinear, both)");
-            }
-            o.plot.plant = value;
-            continue;
-        }
-        if (plot && (flag == "--width" || flag == "--height")) {
-            const int px = parseInteger(flag, value);
-            if (px < 100 || px > 10000) {
-                throw UsageError(flag + ": must be in [100, 10000] pixels (got " + value + ")");
-            }
-            (flag == "--width" ? o.plot.width : o.plot.height) = px;
-            continue;
-        }
-        if (plot && flag == "--scale") {
-            const double sc = parseNumber(flag, value);
-            if (!(sc >= 0.25 && sc <= 8)) {
-                throw UsageError(flag + ": must be in [0.25, 8] (got " + value + ")");
-            }
-            o.plot.scale = sc;
-            continue;
-        }
-        if (simulate && flag == "--plant") {
-            try {
-                o.plant = parsePlant(value);
-            } catch (const std::invalid_argument&) {
-                throw UsageError("--plant: unknown plant '" + value +
-                                 "' (valid: linear, nonlinear)");
-            }
-            continue;
-        }
-        if (simulate && flag == "--controller") {
-            try {
-                o.controller = parseController(value);
-            } catch (const std::invalid_argument&) {
-                throw UsageError("--controller: unknown controller '" + value +
-                                 "' (valid: none, deadbeat, lqr, lqr-finite)");
-            }
-            continue;
-        }
-        const auto it = setters.find(flag);
-        if (it == setters.end()) {
-            throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
-        }
-        it->second(flag, value);
+        return true;
     }
-    if ((simulate || sweep) && !o.formatGiven) {
-        o.format = ReportFormat::Csv;
+    if (flag == "--threads") {
+        const int t = parseInteger(flag, value);
+        if (t < 0 || t > 1024) {
+            throw UsageError(flag + ": must be in [0, 1024] (0: all cores)");
+        }
+        o.threads = static_cast<unsigned>(t);
+        return true;
     }
+    return false;
+}
+
+/// A flag of plot; false when it is not one.
+bool plotFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--figure") {
+        if (value != "responses" && value != "paper") {
+            throw UsageError(flag + ": unknown figure '" + value + "' (valid: responses, paper)");
+        }
+        o.plot.paper = value == "paper";
+    } else if (flag == "--plant") {
+        if (value != "linear" && value != "nonlinear" && value != "both") {
+            throw UsageError(flag + ": unknown plant '" + value +
+                             "' (valid: linear, nonlinear, both)");
+        }
+        o.plot.plant = value;
+    } else if (flag == "--width" || flag == "--height") {
+        const int px = parseInteger(flag, value);
+        if (px < 100 || px > 10000) {
+            throw UsageError(flag + ": must be in [100, 10000] pixels (got " + value + ")");
+        }
+        (flag == "--width" ? o.plot.width : o.plot.height) = px;
+    } else if (flag == "--scale") {
+        const double sc = parseNumber(flag, value);
+        if (!(sc >= 0.25 && sc <= 8)) {
+            throw UsageError(flag + ": must be in [0.25, 8] (got " + value + ")");
+        }
+        o.plot.scale = sc;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// A flag of simulate; false when it is not one.
+bool simulateFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--plant") {
+        try {
+            o.plant = parsePlant(value);
+        } catch (const std::invalid_argument&) {
+            throw UsageError("--plant: unknown plant '" + value + "' (valid: linear, nonlinear)");
+        }
+        return true;
+    }
+    if (flag == "--controller") {
+        try {
+            o.controller = parseController(value);
+        } catch (const std::invalid_argument&) {
+            throw UsageError("--controller: unknown controller '" + value +
+                             "' (valid: none, deadbeat, lqr, lqr-finite)");
+        }
+        return true;
+    }
+    return false;
+}
+
+/// A flag every command takes: output and format; false when it is not one.
+bool outputFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--format") {
+        try {
+            o.format = parseReportFormat(value);
+            o.formatGiven = true;
+        } catch (const std::invalid_argument&) {
+            throw UsageError(flag + ": unknown format '" + value +
+                             "' (valid: json, csv, markdown, latex, header)");
+        }
+    } else if (flag == "--output") {
+        o.output = value;
+    } else if (flag == "--save") {
+        o.save = value;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// A design flag: a field of the table, or the disturbance list; false when it is not one.
+bool designFlag(DesignInput& in, bool& disturbancesReplaced, const std::string& flag,
+                const std::string& value) {
+    if (const FieldSpec* f = findFieldByFlag(flag)) {
+        setField(*f, flag, value, in);
+    } else if (flag == "--disturbance" || flag == "--no-disturbances") {
+        if (!disturbancesReplaced || flag == "--no-disturbances") {
+            in.disturbances.clear();
+            disturbancesReplaced = true;
+        }
+        if (flag == "--disturbance") {
+            in.disturbances.push_back(parseDisturbance(flag, value));
+        }
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// The checks that span flags, after all of them are read.
+void checkOptions(const Options& o) {
     if (o.format == ReportFormat::Header && o.command != "design") {
         throw UsageError("--format: header is a format of design only");
     }
-    if (sweep && o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
+    if (o.command == "sweep" && o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
         throw UsageError("--format: a sweep is written as csv or json");
     }
-    if (sweep && !o.theta0Grid) {
+    if (o.command == "sweep" && !o.theta0Grid) {
         throw UsageError("--theta0: sweep needs --theta0 FROM:TO:COUNT");
     }
-    if (plot && !o.output) {
+    if (o.command == "plot" && !o.output) {
         throw UsageError("--output: plot needs --output FILE.png, FILE.pdf or FILE.svg");
     }
-    const std::vector<ValidationIssue> issues = validate(in);
+    const std::vector<ValidationIssue> issues = validate(o.input);
     if (!issues.empty()) {
         const ValidationIssue& first = issues.front();
         std::string msg = flagForField(first.field) + ": " + first.message;
@@ -435,6 +444,37 @@ Options parse(const std::vector<std::string>& args) {
         }
         throw UsageError(msg);
     }
+}
+
+Options parse(const std::vector<std::string>& args) {
+    Options o;
+    if (args.empty()) {
+        throw UsageError("missing command: design or simulate (see --help)");
+    }
+    o.command = args[0];
+    if (o.command != "design" && o.command != "simulate" && o.command != "sweep" &&
+        o.command != "plot") {
+        throw UsageError("unknown command '" + o.command +
+                         "' (valid: design, simulate, sweep, plot)");
+    }
+    const Flags flags = tokenize(args);
+    o.input = startingPoint(flags);
+    bool disturbancesReplaced = false;
+    for (const auto& [flag, value] : flags) {
+        const bool known =
+            flag == "--preset" || flag == "--design" ||
+            (o.command == "sweep" && sweepFlag(o, flag, value)) ||
+            (o.command == "plot" && plotFlag(o, flag, value)) ||
+            (o.command == "simulate" && simulateFlag(o, flag, value)) ||
+            outputFlag(o, flag, value) || designFlag(o.input, disturbancesReplaced, flag, value);
+        if (!known) {
+            throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
+        }
+    }
+    if ((o.command == "simulate" || o.command == "sweep") && !o.formatGiven) {
+        o.format = ReportFormat::Csv;
+    }
+    checkOptions(o);
     return o;
 }
 
@@ -471,7 +511,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         FigureRenderer renderer) {
     try {
         if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
-            out << kHelp;
+            out << helpText();
             return kExitOk;
         }
         if (!args.empty() && args[0] == "--version") {
@@ -480,7 +520,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         for (const std::string& a : args) {
             if (a == "--help" || a == "-h") {
-                out << kHelp;
+                out << helpText();
                 return kExitOk;
             }
         }

@@ -1,6 +1,7 @@
 // The ArmTune design window.
 
 #include "main_window.h"
+#include "version.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -1,37 +1,59 @@
-# Pure C++17 + Eigen (+ nlohmann_json for file formats). No Qt: this target links none, so a
-# Qt include here fails to compile.
-add_library(armtune_core STATIC
+# Two libraries, no Qt in either (they link none, so a Qt include here fails to compile):
+# armtune_numerics, pure C++17 + Eigen: the model, the laws, the simulations, the field table
+# and validation; armtune_formats, the design file, the reports and atomic writes, the only
+# target that links nlohmann_json. armtune_core is both.
+find_package(Threads REQUIRED)
+
+add_library(armtune_numerics STATIC
     arm_model.cpp arm_model.h
-    atomic_file.cpp atomic_file.h
     deadbeat.cpp deadbeat.h
     decimation.cpp decimation.h
     design.cpp design.h
-    design_file.cpp design_file.h
     design_input.cpp design_input.h
     diagnostics.cpp diagnostics.h
     discretization.cpp discretization.h
+    enum_names.h
     evaluation.cpp evaluation.h
+    fields.cpp fields.h
+    lane_integrator.cpp lane_integrator.h
     lqr.cpp lqr.h
     matrix2.h
     metrics.cpp metrics.h
     number_format.cpp number_format.h
     paper_reference.cpp paper_reference.h
-    report.cpp report.h
     simulation.cpp simulation.h
     sweep.cpp sweep.h
     validation.cpp validation.h
-    lane_integrator.cpp lane_integrator.h
+    ${CMAKE_CURRENT_BINARY_DIR}/version.h
 )
-target_include_directories(armtune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Threads REQUIRED)
-target_link_libraries(armtune_core PUBLIC Eigen3::Eigen Threads::Threads
-                                   PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(armtune_core PUBLIC ARMTUNE_VERSION="${PROJECT_VERSION}")
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
+target_include_directories(armtune_numerics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                   ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(armtune_numerics PUBLIC Eigen3::Eigen Threads::Threads)
 # glibc's vector math library (libc6-dev) for integrateLanes(); without it, std::sin.
 find_library(ARMTUNE_LIBMVEC mvec)
 if(ARMTUNE_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    target_link_libraries(armtune_core PUBLIC ${ARMTUNE_LIBMVEC} m)
+    target_link_libraries(armtune_numerics PUBLIC ${ARMTUNE_LIBMVEC} m)
 else()
-    target_compile_definitions(armtune_core PRIVATE ARMTUNE_NO_LIBMVEC)
+    target_compile_definitions(armtune_numerics PRIVATE ARMTUNE_NO_LIBMVEC)
 endif()
-set_target_properties(armtune_core PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+add_library(armtune_formats STATIC
+    atomic_file.cpp atomic_file.h
+    design_file.cpp design_file.h
+    json_enums.h
+    report.cpp report.h
+    report_detail.cpp report_detail.h
+    report_header.cpp
+    report_json.cpp
+    report_text.cpp
+)
+target_include_directories(armtune_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(armtune_formats PUBLIC armtune_numerics
+                                      PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(armtune_core INTERFACE)
+target_link_libraries(armtune_core INTERFACE armtune_numerics armtune_formats)
+
+set_target_properties(armtune_numerics armtune_formats PROPERTIES AUTOMOC OFF AUTOUIC OFF
+                                                                  AUTORCC OFF)

@@ -19,10 +19,11 @@ template <class T, class F> Outcome<T> attempt(F&& f) {
 } // namespace
 
 Design computeDesign(const DesignInput& in) {
-    const std::vector<ValidationIssue> issues = validate(in);
-    if (!issues.empty()) {
-        throw std::invalid_argument("computeDesign: " + describe(issues));
-    }
+    requireValid(in, "computeDesign");
+    return computeValidDesign(in);
+}
+
+Design computeValidDesign(const DesignInput& in) {
     Design d;
     d.operatingPoint = in.operatingPoint();
     d.model = linearize(in.arm, d.operatingPoint);

@@ -38,4 +38,8 @@ struct Design {
 /// cannot be sampled; controller failures are reported in the Outcomes.
 Design computeDesign(const DesignInput& input);
 
+/// The same for an input the caller has validated (validate(input) is empty): no second
+/// check. Undefined for an invalid input.
+Design computeValidDesign(const DesignInput& input);
+
 } // namespace armtune

@@ -1,10 +1,13 @@
 #include "design_file.h"
 
 #include "atomic_file.h"
+#include "fields.h"
+#include "json_enums.h"
 #include "validation.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -12,37 +15,9 @@
 namespace armtune {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 namespace {
-
-const char* linearizationName(Linearization l) {
-    return l == Linearization::AtSetpoint ? "setpoint" : "theta0";
-}
-const char* holdingName(HoldingTorque h) {
-    return h == HoldingTorque::LinearModel ? "linear-model" : "real-arm";
-}
-const char* unitName(DisturbanceUnit u) {
-    switch (u) {
-    case DisturbanceUnit::FractionOfSetpoint:
-        return "fraction";
-    case DisturbanceUnit::Radians:
-        return "rad";
-    case DisturbanceUnit::NewtonMetres:
-        return "N m";
-    }
-    return "fraction";
-}
-const char* kindName(DisturbanceKind k) {
-    switch (k) {
-    case DisturbanceKind::OutputJump:
-        return "output";
-    case DisturbanceKind::TorqueStep:
-        return "torque-step";
-    case DisturbanceKind::TorquePulse:
-        return "torque-pulse";
-    }
-    return "output";
-}
 
 [[noreturn]] void bad(const std::string& field, const std::string& what) {
     throw DesignFileError(field + ": " + what, field, 0);
@@ -107,19 +82,27 @@ public:
         }
     }
 
-    template <class E>
-    void choice(const std::string& key, E& out, std::initializer_list<std::pair<const char*, E>> options) {
+    /// A string naming one of `names`; `out` receives its index.
+    void option(const std::string& key, double& out, const std::vector<const char*>& names) {
         if (const json* v = find(key)) {
-            std::string valid;
-            for (const auto& [name, value] : options) {
-                if (v->is_string() && v->get<std::string>() == name) {
-                    out = value;
+            for (std::size_t i = 0; i < names.size(); ++i) {
+                if (v->is_string() && v->get<std::string>() == names[i]) {
+                    out = static_cast<double>(i);
                     return;
                 }
-                valid += (valid.empty() ? "" : ", ") + std::string("\"") + name + "\"";
+            }
+            std::string valid;
+            for (const char* n : names) {
+                valid += (valid.empty() ? "" : ", ") + std::string("\"") + n + "\"";
             }
             bad(field(key), "must be one of " + valid + " (got " + v->dump() + ")");
         }
+    }
+
+    template <class E> void choice(const std::string& key, E& out) {
+        double index = static_cast<double>(out);
+        option(key, index, {EnumNames<E>::names.begin(), EnumNames<E>::names.end()});
+        out = static_cast<E>(index);
     }
 
     /// Call after reading every member.
@@ -146,46 +129,16 @@ int lineOf(const std::string& text, std::size_t byte) {
     return line;
 }
 
-/// The offset of the first byte that is not part of well-formed UTF-8, or npos.
-std::size_t invalidUtf8(const std::string& text) {
-    const auto* p = reinterpret_cast<const unsigned char*>(text.data());
-    const std::size_t n = text.size();
-    std::size_t i = 0;
-    while (i < n) {
-        const unsigned c = p[i];
-        std::size_t len = 0;
-        unsigned min = 0;
-        if (c < 0x80) {
-            ++i;
-            continue;
-        } else if ((c & 0xE0) == 0xC0) {
-            len = 2;
-            min = 0x80;
-        } else if ((c & 0xF0) == 0xE0) {
-            len = 3;
-            min = 0x800;
-        } else if ((c & 0xF8) == 0xF0) {
-            len = 4;
-            min = 0x10000;
-        } else {
-            return i;
-        }
-        if (i + len > n) {
-            return i;
-        }
-        unsigned code = c & (0x7F >> len);
-        for (std::size_t k = 1; k < len; ++k) {
-            if ((p[i + k] & 0xC0) != 0x80) {
-                return i;
-            }
-            code = (code << 6) | (p[i + k] & 0x3F);
-        }
-        if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
-            return i; // overlong, out of range or a surrogate
-        }
-        i += len;
+/// "[json.exception.parse_error.101] parse error at line 3, column 5: ..." without the id,
+/// and with any byte >= 0x80 (which may be a piece of the invalid input) written as '?'.
+std::string libraryMessage(const json::exception& e) {
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    what = pos == std::string::npos ? what : what.substr(pos + 2);
+    for (char& c : what) {
+        c = static_cast<unsigned char>(c) >= 0x80 ? '?' : c;
     }
-    return std::string::npos;
+    return what;
 }
 
 /// Parses with a callback that refuses duplicate keys and excessive nesting.
@@ -226,17 +179,16 @@ json parseStrict(const std::string& text) {
     try {
         return json::parse(text, cb);
     } catch (const json::parse_error& e) {
-        std::string what = e.what();
-        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> keep the
-        // part after the id.
-        const auto pos = what.find("] ");
-        what = pos == std::string::npos ? what : what.substr(pos + 2);
+        // nlohmann's lexer checks UTF-8 in strings (RFC 3629: no overlong forms, surrogates or
+        // code points past U+10FFFF), and no byte >= 0x80 is valid outside a string.
+        const std::string what = libraryMessage(e);
+        if (what.find("ill-formed UTF-8") != std::string::npos) {
+            throw DesignFileError("not valid UTF-8 (byte " + std::to_string(e.byte) + ")", "",
+                                  lineOf(text, e.byte));
+        }
         throw DesignFileError("not valid JSON: " + what, "", lineOf(text, e.byte));
     } catch (const json::exception& e) { // e.g. out_of_range.406: number overflow
-        std::string what = e.what();
-        const auto pos = what.find("] ");
-        what = pos == std::string::npos ? what : what.substr(pos + 2);
-        throw DesignFileError("not valid JSON: " + what, "", 0);
+        throw DesignFileError("not valid JSON: " + libraryMessage(e), "", 0);
     } catch (const std::length_error&) {
         if (tooDeep) {
             throw DesignFileError("nested deeper than " + std::to_string(kMaxDesignNesting) +
@@ -247,60 +199,111 @@ json parseStrict(const std::string& text) {
     }
 }
 
-} // namespace
-
-std::string designToJson(const DesignInput& in) {
-    nlohmann::ordered_json j; // keys in this order, "format" and "version" first
-    j["format"] = kDesignFormatName;
-    j["version"] = kDesignFormatVersion;
-    j["arm"] = {{"mass", in.arm.mass},
-                {"length", in.arm.length},
-                {"gravity", in.arm.gravity},
-                {"damping", in.arm.damping}};
-    j["linearization"] = linearizationName(in.linearization);
-    j["theta0"] = in.theta0;
-    j["period"] = in.period;
-    j["setpoint"] = in.setpoint;
-    j["q1"] = in.q1;
-    j["q2"] = in.q2;
-    j["r"] = in.r;
-    j["horizon"] = in.horizon;
-    j["holdingTorque"] = holdingName(in.holdingTorque);
-    const SimulationOptions& s = in.simulation;
-    j["simulation"] = {{"duration", s.duration},
-                       {"substeps", s.substeps},
-                       {"limitTorque", s.limitTorque},
-                       {"maxTorque", s.maxTorque},
-                       {"initialAngle", s.initialAngle},
-                       {"initialVelocity", s.initialVelocity}};
-    j["disturbances"] = nlohmann::ordered_json::array();
-    for (const Disturbance& d : in.disturbances) {
-        nlohmann::ordered_json e = {{"kind", kindName(d.kind)},
-                                    {"time", d.time},
-                                    {"size", d.size},
-                                    {"unit", unitName(d.unit)}};
-        if (d.kind == DisturbanceKind::TorquePulse) {
-            e["width"] = d.width;
-        }
-        j["disturbances"].push_back(e);
+/// The JSON value of a scalar field.
+ordered_json fieldJson(const FieldSpec& f, const DesignInput& in) {
+    const double v = f.get(in);
+    switch (f.type) {
+    case FieldType::Integer:
+        return static_cast<long long>(v);
+    case FieldType::Boolean:
+        return v != 0.0;
+    case FieldType::Choice:
+        return f.optionNames.at(static_cast<std::size_t>(v));
+    case FieldType::Real:
+        break;
     }
-    return j.dump(2) + "\n";
+    return v;
 }
 
-DesignInput designFromJson(const std::string& text) {
-    if (text.size() > kMaxDesignFileBytes) {
-        throw DesignFileError("larger than the limit of " + std::to_string(kMaxDesignFileBytes) +
-                                  " bytes",
-                              "", 0);
+/// "arm.mass" -> ("arm", "mass"); "period" -> ("", "period").
+std::pair<std::string, std::string> splitKey(const std::string& key) {
+    const auto dot = key.find('.');
+    return dot == std::string::npos ? std::pair<std::string, std::string>{"", key}
+                                    : std::pair{key.substr(0, dot), key.substr(dot + 1)};
+}
+
+/// Reads the table's fields that live in `object` (prefix "" for the top level).
+void readFields(ObjectReader& r, const std::string& prefix, DesignInput& in) {
+    for (const FieldSpec& f : designFields()) {
+        const auto [object, member] = splitKey(f.key);
+        if (object != prefix) {
+            continue;
+        }
+        double v = f.get(in);
+        switch (f.type) {
+        case FieldType::Real:
+            r.number(member, v);
+            break;
+        case FieldType::Integer: {
+            int i = static_cast<int>(v);
+            r.integer(member, i);
+            v = i;
+            break;
+        }
+        case FieldType::Boolean: {
+            bool b = v != 0.0;
+            r.boolean(member, b);
+            v = b ? 1.0 : 0.0;
+            break;
+        }
+        case FieldType::Choice:
+            r.option(member, v, f.optionNames);
+            break;
+        }
+        f.set(in, v);
     }
-    const std::size_t badByte = invalidUtf8(text);
-    if (badByte != std::string::npos) {
-        throw DesignFileError("not valid UTF-8 (byte " + std::to_string(badByte + 1) + ")", "",
-                              lineOf(text, badByte));
+}
+
+/// The nested objects of the table ("arm", "simulation"), in table order.
+std::vector<std::string> fieldObjects() {
+    std::vector<std::string> objects;
+    for (const FieldSpec& f : designFields()) {
+        const std::string object = splitKey(f.key).first;
+        if (!object.empty() && std::find(objects.begin(), objects.end(), object) == objects.end()) {
+            objects.push_back(object);
+        }
     }
-    const json j = parseStrict(text);
-    DesignInput in;
-    ObjectReader top(j, "");
+    return objects;
+}
+
+Disturbance readDisturbance(const json& value, const std::string& path) {
+    ObjectReader r(value, path);
+    Disturbance d;
+    r.choice("kind", d.kind);
+    if (d.isTorque()) {
+        d.unit = DisturbanceUnit::NewtonMetres; // the default for a torque
+    }
+    r.number("time", d.time);
+    r.number("size", d.size);
+    r.choice("unit", d.unit);
+    if (d.hasWidth()) {
+        r.number("width", d.width);
+    } else if (r.find("width")) {
+        bad(r.field("width"), std::string("only a torque pulse has a width (this event is ") +
+                                  (d.kind == DisturbanceKind::OutputJump ? "an output jump"
+                                                                         : "a torque step") +
+                                  ")");
+    }
+    r.refuseUnknown();
+    return d;
+}
+
+void readDisturbances(const json& list, DesignInput& in) {
+    if (!list.is_array()) {
+        bad("disturbances", "must be an array (got " + typeName(list) + ")");
+    }
+    if (list.size() > limits::kMaxDisturbances) {
+        bad("disturbances", "at most " + std::to_string(limits::kMaxDisturbances) +
+                                " events are allowed (got " + std::to_string(list.size()) + ")");
+    }
+    in.disturbances.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        in.disturbances.push_back(readDisturbance(list[i], "disturbances[" + std::to_string(i) + "]"));
+    }
+}
+
+/// Checks "format" and "version"; returns the version.
+long long readHeader(ObjectReader& top) {
     const json* format = top.find("format");
     if (!format || !format->is_string() || format->get<std::string>() != kDesignFormatName) {
         bad("format", std::string("must be \"") + kDesignFormatName +
@@ -319,67 +322,50 @@ DesignInput designFromJson(const std::string& text) {
     if (v < 1) {
         bad("version", "must be >= 1 (got " + std::to_string(v) + ")");
     }
+    return v;
+}
 
-    if (const json* arm = top.find("arm")) {
-        ObjectReader r(*arm, "arm");
-        r.number("mass", in.arm.mass);
-        r.number("length", in.arm.length);
-        r.number("gravity", in.arm.gravity);
-        r.number("damping", in.arm.damping);
-        r.refuseUnknown();
+} // namespace
+
+std::string designToJson(const DesignInput& in) {
+    ordered_json j; // keys in the table's order, "format" and "version" first
+    j["format"] = kDesignFormatName;
+    j["version"] = kDesignFormatVersion;
+    for (const FieldSpec& f : designFields()) {
+        const auto [object, member] = splitKey(f.key);
+        (object.empty() ? j : j[object])[member] = fieldJson(f, in);
     }
-    top.choice("linearization", in.linearization,
-               {{"setpoint", Linearization::AtSetpoint}, {"theta0", Linearization::AtTheta0}});
-    top.number("theta0", in.theta0);
-    top.number("period", in.period);
-    top.number("setpoint", in.setpoint);
-    top.number("q1", in.q1);
-    top.number("q2", in.q2);
-    top.number("r", in.r);
-    top.integer("horizon", in.horizon);
-    top.choice("holdingTorque", in.holdingTorque,
-               {{"linear-model", HoldingTorque::LinearModel}, {"real-arm", HoldingTorque::RealArm}});
-    if (const json* sim = top.find("simulation")) {
-        ObjectReader r(*sim, "simulation");
-        SimulationOptions& s = in.simulation;
-        r.number("duration", s.duration);
-        r.integer("substeps", s.substeps);
-        r.boolean("limitTorque", s.limitTorque);
-        r.number("maxTorque", s.maxTorque);
-        r.number("initialAngle", s.initialAngle);
-        r.number("initialVelocity", s.initialVelocity);
-        r.refuseUnknown();
+    j["disturbances"] = ordered_json::array();
+    for (const Disturbance& d : in.disturbances) {
+        ordered_json e = {{"kind", d.kind}, {"time", d.time}, {"size", d.size}, {"unit", d.unit}};
+        if (d.hasWidth()) {
+            e["width"] = d.width;
+        }
+        j["disturbances"].push_back(e);
+    }
+    return j.dump(2) + "\n";
+}
+
+DesignInput designFromJson(const std::string& text) {
+    if (text.size() > kMaxDesignFileBytes) {
+        throw DesignFileError("larger than the limit of " + std::to_string(kMaxDesignFileBytes) +
+                                  " bytes",
+                              "", 0);
+    }
+    const json j = parseStrict(text);
+    DesignInput in;
+    ObjectReader top(j, "");
+    readHeader(top);
+    readFields(top, "", in);
+    for (const std::string& object : fieldObjects()) {
+        if (const json* value = top.find(object)) {
+            ObjectReader r(*value, object);
+            readFields(r, object, in);
+            r.refuseUnknown();
+        }
     }
     if (const json* list = top.find("disturbances")) {
-        if (!list->is_array()) {
-            bad("disturbances", "must be an array (got " + typeName(*list) + ")");
-        }
-        if (list->size() > limits::kMaxDisturbances) {
-            bad("disturbances", "at most " + std::to_string(limits::kMaxDisturbances) +
-                                    " events are allowed (got " + std::to_string(list->size()) +
-                                    ")");
-        }
-        in.disturbances.clear();
-        for (std::size_t i = 0; i < list->size(); ++i) {
-            ObjectReader r((*list)[i], "disturbances[" + std::to_string(i) + "]");
-            Disturbance d;
-            r.choice("kind", d.kind,
-                     {{"output", DisturbanceKind::OutputJump},
-                      {"torque-step", DisturbanceKind::TorqueStep},
-                      {"torque-pulse", DisturbanceKind::TorquePulse}});
-            if (d.isTorque()) {
-                d.unit = DisturbanceUnit::NewtonMetres; // the default for a torque
-            }
-            r.number("time", d.time);
-            r.number("size", d.size);
-            r.choice("unit", d.unit,
-                     {{"fraction", DisturbanceUnit::FractionOfSetpoint},
-                      {"rad", DisturbanceUnit::Radians},
-                      {"N m", DisturbanceUnit::NewtonMetres}});
-            r.number("width", d.width);
-            r.refuseUnknown();
-            in.disturbances.push_back(d);
-        }
+        readDisturbances(*list, in);
     }
     top.refuseUnknown();
 

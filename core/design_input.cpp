@@ -14,14 +14,7 @@ DesignInput presetInput(Preset preset) {
 }
 
 Preset parsePreset(const std::string& name) {
-    if (name == "paper") {
-        return Preset::Paper;
-    }
-    if (name == "paper-theta0-zero") {
-        return Preset::PaperTheta0Zero;
-    }
-    throw std::invalid_argument("parsePreset: unknown preset '" + name +
-                                "' (valid: paper, paper-theta0-zero)");
+    return parseEnum<Preset>(name, "parsePreset", "preset");
 }
 
 } // namespace armtune

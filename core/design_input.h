@@ -1,5 +1,7 @@
 #pragma once
 
+#include "enum_names.h"
+
 #include <string>
 #include <vector>
 
@@ -18,12 +20,6 @@ struct ArmParameters {
     double length = 0.3;      ///< l in m, (0, inf).
     double gravity = 9.81;    ///< g in m/s^2, [0, inf).
     double damping = 0.0;     ///< b in N m s/rad, [0, inf); a viscous joint torque b theta'.
-
-    bool operator==(const ArmParameters& o) const {
-        return mass == o.mass && length == o.length && gravity == o.gravity &&
-               damping == o.damping;
-    }
-    bool operator!=(const ArmParameters& o) const { return !(*this == o); }
 };
 
 /// Where the model is linearized.
@@ -32,10 +28,18 @@ enum class Linearization {
     AtTheta0,   ///< theta_0 = DesignInput::theta0, a fixed operating point.
 };
 
+template <> struct EnumNames<Linearization> {
+    static constexpr std::array<const char*, 2> names{"setpoint", "theta0"};
+};
+
 /// Which steady-state torque the tracking laws feed forward (REFERENCE.md section 3).
 enum class HoldingTorque {
     LinearModel, ///< u_ss = u_0 + (C1/C2)(theta_r - theta_0): holds theta_r on the linear model.
     RealArm,     ///< u_ss = (1/2) m g l sin(theta_r): holds theta_r on the nonlinear arm.
+};
+
+template <> struct EnumNames<HoldingTorque> {
+    static constexpr std::array<const char*, 2> names{"linear-model", "real-arm"};
 };
 
 /// How the size of a disturbance is given.
@@ -45,11 +49,19 @@ enum class DisturbanceUnit {
     NewtonMetres,       ///< torque disturbances: size N m.
 };
 
+template <> struct EnumNames<DisturbanceUnit> {
+    static constexpr std::array<const char*, 3> names{"fraction", "rad", "N m"};
+};
+
 /// What a disturbance does.
 enum class DisturbanceKind {
     OutputJump,  ///< a sudden change of the angle, as in the paper's Fig. 4.
     TorqueStep,  ///< a torque added at the joint from `time` on (beyond the paper).
     TorquePulse, ///< a torque added for `width` seconds from `time` (beyond the paper).
+};
+
+template <> struct EnumNames<DisturbanceKind> {
+    static constexpr std::array<const char*, 3> names{"output", "torque-step", "torque-pulse"};
 };
 
 /// An event during the simulation. Events act on the sampling grid: an output jump at the
@@ -61,12 +73,15 @@ struct Disturbance {
     double size = 0.1; ///< in `unit`.
     DisturbanceUnit unit = DisturbanceUnit::FractionOfSetpoint;
     DisturbanceKind kind = DisturbanceKind::OutputJump;
-    double width = 0.5; ///< s, the length of a torque pulse (> 0); unused otherwise.
+    /// s, the length of a torque pulse (> 0). Only a pulse has a width: for the other kinds it
+    /// is not written to files, a file that gives one is refused, and == ignores it.
+    double width = 0.5;
 
     bool isTorque() const { return kind != DisturbanceKind::OutputJump; }
+    bool hasWidth() const { return kind == DisturbanceKind::TorquePulse; }
     bool operator==(const Disturbance& o) const {
         return time == o.time && size == o.size && unit == o.unit && kind == o.kind &&
-               width == o.width;
+               (!hasWidth() || width == o.width);
     }
     bool operator!=(const Disturbance& o) const { return !(*this == o); }
 };
@@ -79,16 +94,11 @@ struct SimulationOptions {
     double maxTorque = 1.0;      ///< u_max in N m, (0, inf); used only when limitTorque is set.
     double initialAngle = 0.0;   ///< theta(0) in rad; the paper starts at rest at 0.
     double initialVelocity = 0.0; ///< theta'(0) in rad/s.
-
-    bool operator==(const SimulationOptions& o) const {
-        return duration == o.duration && substeps == o.substeps && limitTorque == o.limitTorque &&
-               maxTorque == o.maxTorque && initialAngle == o.initialAngle &&
-               initialVelocity == o.initialVelocity;
-    }
-    bool operator!=(const SimulationOptions& o) const { return !(*this == o); }
 };
 
-/// Everything a design is computed from. The defaults are the paper's worked example.
+/// Everything a design is computed from. The defaults are the paper's worked example. Every
+/// scalar field has its entry in the field table (fields.h), which says its range, its key
+/// in files, its flag and its label; a new field is declared here and there.
 struct DesignInput {
     ArmParameters arm;
     Linearization linearization = Linearization::AtSetpoint;
@@ -109,15 +119,11 @@ struct DesignInput {
     double operatingPoint() const {
         return linearization == Linearization::AtSetpoint ? setpoint : theta0;
     }
-
-    bool operator==(const DesignInput& o) const {
-        return arm == o.arm && linearization == o.linearization && theta0 == o.theta0 &&
-               period == o.period && setpoint == o.setpoint && q1 == o.q1 && q2 == o.q2 &&
-               r == o.r && horizon == o.horizon && holdingTorque == o.holdingTorque &&
-               simulation == o.simulation && disturbances == o.disturbances;
-    }
-    bool operator!=(const DesignInput& o) const { return !(*this == o); }
 };
+
+/// Every field of the table (fields.h) and the disturbances equal (defined in fields.cpp).
+bool operator==(const DesignInput& a, const DesignInput& b);
+inline bool operator!=(const DesignInput& a, const DesignInput& b) { return !(a == b); }
 
 /// Named starting points.
 enum class Preset {
@@ -127,6 +133,10 @@ enum class Preset {
 
 /// The design input of a preset.
 DesignInput presetInput(Preset preset);
+
+template <> struct EnumNames<Preset> {
+    static constexpr std::array<const char*, 2> names{"paper", "paper-theta0-zero"};
+};
 
 /// Parses "paper" or "paper-theta0-zero"; throws std::invalid_argument naming the value.
 Preset parsePreset(const std::string& name);

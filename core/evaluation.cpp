@@ -1,5 +1,6 @@
 #include "evaluation.h"
 
+#include "fields.h"
 #include "validation.h"
 
 #include <stdexcept>
@@ -7,9 +8,7 @@
 namespace armtune {
 
 bool sameDesign(const DesignInput& a, const DesignInput& b) {
-    return a.arm == b.arm && a.operatingPoint() == b.operatingPoint() && a.period == b.period &&
-           a.setpoint == b.setpoint && a.q1 == b.q1 && a.q2 == b.q2 && a.r == b.r &&
-           a.horizon == b.horizon && a.holdingTorque == b.holdingTorque;
+    return sameFields(a, b, FieldEffect::Design) && sameFields(a, b, FieldEffect::OperatingPoint);
 }
 
 Evaluation evaluate(const DesignInput& input, const Evaluation* previous) {
@@ -19,14 +18,15 @@ Evaluation evaluate(const DesignInput& input, const Evaluation* previous) {
 }
 
 void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& e) {
+    requireValid(input, "evaluate");
+    evaluateValid(input, previous, e);
+}
+
+void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluation& e) {
     if (previous && sameDesign(previous->input, input)) {
-        const std::vector<ValidationIssue> issues = validate(input);
-        if (!issues.empty()) {
-            throw std::invalid_argument("evaluate: " + describe(issues));
-        }
         e.design = previous->design;
     } else {
-        e.design = computeDesign(input);
+        e.design = computeValidDesign(input);
     }
     e.input = input;
     e.diagnostics = diagnose(input, e.design);

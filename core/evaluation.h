@@ -55,4 +55,8 @@ Evaluation evaluate(const DesignInput& input, const Evaluation* previous = nullp
 /// The same, into `out`, reusing its arrays (see simulate()); `previous` must not be `out`.
 void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& out);
 
+/// The same for an input the caller has validated (validate(input) is empty): the input is
+/// checked once per change, by the caller. Undefined for an invalid input.
+void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluation& out);
+
 } // namespace armtune

@@ -1,5 +1,6 @@
 #include "paper_reference.h"
 
+#include "evaluation.h"
 #include "number_format.h"
 
 #include <cmath>
@@ -7,10 +8,9 @@
 namespace armtune {
 
 bool isPaperExample(const DesignInput& in) {
-    const DesignInput p = presetInput(Preset::Paper);
-    return in.arm == p.arm && in.operatingPoint() == p.operatingPoint() &&
-           in.period == p.period && in.setpoint == p.setpoint && in.q1 == p.q1 &&
-           in.q2 == p.q2 && in.r == p.r && in.holdingTorque == p.holdingTorque;
+    DesignInput paper = presetInput(Preset::Paper);
+    paper.horizon = in.horizon; // the paper prints no finite-horizon numbers
+    return sameDesign(in, paper);
 }
 
 std::vector<PaperComparison> comparePaper(const DesignInput& in, const Design& d) {

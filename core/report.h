@@ -1,7 +1,9 @@
 #pragma once
 
 #include "evaluation.h"
+#include "fields.h"
 #include "simulation.h"
+#include "sweep.h"
 
 #include <string>
 
@@ -20,6 +22,11 @@ enum class ReportFormat {
     Header, ///< a C/C++ header with the gains as constants (design reports only)
 };
 
+template <> struct EnumNames<ReportFormat> {
+    static constexpr std::array<const char*, 5> names{"json", "csv", "markdown", "latex",
+                                                      "header"};
+};
+
 /// Parses "json", "csv", "markdown", "latex", "header"; throws std::invalid_argument naming
 /// the value.
 ReportFormat parseReportFormat(const std::string& name);
@@ -36,7 +43,9 @@ std::string simulationReport(const SimulationResult& result, ReportFormat format
 /// .omega and .u for each (empty cells after a response stopped).
 std::string responsesCsv(const Evaluation& evaluation);
 
-/// One line with the design parameters, for captions and file headers.
-std::string designCaption(const DesignInput& input);
+/// One row per grid point: theta0, T, C1, u_ss, the deadbeat's K1, K2, R and the LQR's K1,
+/// K2, u_ff (empty cells / null where a controller failed, with its error). CSV or JSON;
+/// throws std::invalid_argument for another format.
+std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format);
 
 } // namespace armtune

@@ -9,8 +9,6 @@
 #include "number_format.h"
 #include "validation.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -111,13 +109,13 @@ std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
                                     " grid points; at most " + formatNumber(kMaxSweepPoints));
     }
     for (double x : {theta0.from, theta0.to}) {
-        if (!limits::kAngle.contains(x)) {
-            throw std::invalid_argument("sweepGains: theta0 " + rangeMessage(limits::kAngle, x));
+        if (const FieldRange& r = findField("theta0")->range; !r.contains(x)) {
+            throw std::invalid_argument("sweepGains: theta0 " + rangeMessage(r, x));
         }
     }
     for (double x : {period.from, period.to}) {
-        if (!limits::kPeriod.contains(x)) {
-            throw std::invalid_argument("sweepGains: period " + rangeMessage(limits::kPeriod, x));
+        if (const FieldRange& r = findField("period")->range; !r.contains(x)) {
+            throw std::invalid_argument("sweepGains: period " + rangeMessage(r, x));
         }
     }
     DesignInput probe = base;
@@ -155,66 +153,6 @@ std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
         t.join();
     }
     return rows;
-}
-
-std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format) {
-    if (format == ReportFormat::Json) {
-        nlohmann::ordered_json list = nlohmann::ordered_json::array();
-        for (const GainRow& r : rows) {
-            nlohmann::ordered_json j;
-            j["theta0"] = r.theta0;
-            j["T"] = r.period;
-            j["C1"] = r.C1;
-            j["holdingTorque"] = r.holdingTorque;
-            if (r.deadbeatOk) {
-                j["deadbeat"] = {{"K", {r.deadbeatK(0), r.deadbeatK(1)}},
-                                 {"R", r.deadbeatFeedForward}};
-            } else {
-                j["deadbeat"] = {{"error", r.deadbeatError}};
-            }
-            if (r.lqrOk) {
-                j["lqr"] = {{"K", {r.lqrK(0), r.lqrK(1)}},
-                            {"feedForward", r.lqrFeedForward},
-                            {"residual", r.lqrResidual}};
-            } else {
-                j["lqr"] = {{"error", r.lqrError}};
-            }
-            list.push_back(j);
-        }
-        return list.dump(2) + "\n";
-    }
-    if (format != ReportFormat::Csv) {
-        throw std::invalid_argument("sweepReport: the sweep is written as csv or json");
-    }
-    std::string out = "theta0,T,C1,u_ss,deadbeat_K1,deadbeat_K2,deadbeat_R,lqr_K1,lqr_K2,lqr_uff,"
-                      "error\n";
-    out.reserve(rows.size() * 200);
-    for (const GainRow& r : rows) {
-        out += formatExact(r.theta0) + ',' + formatExact(r.period) + ',' + formatExact(r.C1) +
-               ',' + formatExact(r.holdingTorque) + ',';
-        if (r.deadbeatOk) {
-            out += formatExact(r.deadbeatK(0)) + ',' + formatExact(r.deadbeatK(1)) + ',' +
-                   formatExact(r.deadbeatFeedForward) + ',';
-        } else {
-            out += ",,,";
-        }
-        if (r.lqrOk) {
-            out += formatExact(r.lqrK(0)) + ',' + formatExact(r.lqrK(1)) + ',' +
-                   formatExact(r.lqrFeedForward) + ',';
-        } else {
-            out += ",,,";
-        }
-        std::string err = r.deadbeatOk ? std::string() : "deadbeat: " + r.deadbeatError;
-        if (!r.lqrOk) {
-            err += (err.empty() ? "" : "; ") + std::string("lqr: ") + r.lqrError;
-        }
-        if (!err.empty()) {
-            std::replace(err.begin(), err.end(), '"', '\'');
-            out += '"' + err + '"';
-        }
-        out += '\n';
-    }
-    return out;
 }
 
 } // namespace armtune

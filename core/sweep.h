@@ -1,7 +1,6 @@
 #pragma once
 
 #include "design_input.h"
-#include "report.h"
 
 #include <Eigen/Core>
 
@@ -46,15 +45,13 @@ struct GainRow {
 /// The gains of one design (the deadbeat and the steady-state LQR only).
 GainRow designGains(const DesignInput& input);
 
+/// The largest grid sweepGains() computes.
+inline constexpr double kMaxSweepPoints = 1e7;
+
 /// Gains over theta0 x period (theta0 varying fastest), linearized at each theta0, the other
 /// fields from `base`. Uses `threads` threads (0: all cores). Throws std::invalid_argument when
 /// a grid is empty or leaves the valid range, or the grid has more than kMaxSweepPoints points.
-inline constexpr double kMaxSweepPoints = 1e7;
 std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
                                 const GridSpec& period, unsigned threads = 0);
-
-/// One row per grid point: theta0, T, C1, u_ss, the deadbeat's K1, K2, R and the LQR's K1,
-/// K2, u_ff (empty cells / null where a controller failed, with its error). CSV or JSON.
-std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format);
 
 } // namespace armtune

@@ -1,4 +1,4 @@
-# Qt Widgets + QCustomPlot. The presenter is the only class that calls core's numerics.
+# Qt Widgets + QCustomPlot. The evaluator is the only class that calls core's numerics.
 add_library(armtune_ui STATIC
     arm_view.cpp arm_view.h
     colors.h
@@ -14,7 +14,7 @@ add_library(armtune_ui STATIC
     parameter_control.cpp parameter_control.h
     parameter_panel.cpp parameter_panel.h
     pole_plot.cpp pole_plot.h
-    presenter.cpp presenter.h
+    evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h
     response_plots.cpp response_plots.h
 )

@@ -1,7 +1,7 @@
 #include "document.h"
 
 #include "design_file.h"
-#include "presenter.h"
+#include "fields.h"
 
 #include <QFileInfo>
 #include <QUndoCommand>
@@ -12,9 +12,9 @@ namespace armtune::ui {
 /// One change of the design: the inputs before and after.
 class DesignCommand : public QUndoCommand {
 public:
-    DesignCommand(Document* doc, DesignInput before, DesignInput after, QString field,
-                  int generation, bool mergeable)
-        : QUndoCommand(QObject::tr("Change %1").arg(field)), m_doc(doc),
+    DesignCommand(Document* doc, DesignInput before, DesignInput after, const QString& what,
+                  QString field, int generation, bool mergeable)
+        : QUndoCommand(QObject::tr("Change %1").arg(what)), m_doc(doc),
           m_before(std::move(before)), m_after(std::move(after)), m_field(std::move(field)),
           m_generation(generation), m_mergeable(mergeable) {}
 
@@ -39,8 +39,7 @@ private:
     bool m_mergeable;
 };
 
-Document::Document(Presenter* presenter, QObject* parent)
-    : QObject(parent), m_presenter(presenter), m_undo(new QUndoStack(this)) {
+Document::Document(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)) {
     connect(m_undo, &QUndoStack::cleanChanged, this, &Document::titleChanged);
 }
 
@@ -54,21 +53,32 @@ QString Document::displayName() const {
 bool Document::isModified() const { return !m_undo->isClean(); }
 
 void Document::apply(const DesignInput& input) {
-    m_presenter->setInput(input);
-    emit inputReplaced(input);
+    m_input = input;
+    emit inputChanged(m_input);
 }
 
-void Document::edit(const DesignInput& after, const QString& field, bool dragging) {
-    if (after == m_presenter->input()) {
+void Document::setField(const QString& key, double value, bool dragging) {
+    const FieldSpec* f = findField(key.toStdString());
+    if (!f) {
+        return;
+    }
+    DesignInput after = m_input;
+    f->set(after, value);
+    clampToLimits(after);
+    push(after, QString::fromStdString(f->label()), dragging, key);
+}
+
+void Document::push(const DesignInput& after, const QString& what, bool dragging,
+                    const QString& key) {
+    if (after == m_input) {
         return; // nothing changed: no step
     }
-    if (!dragging || !m_dragOpen || field != m_dragField) {
+    if (!dragging || !m_dragOpen || key != m_dragField) {
         ++m_dragGeneration;
     }
     m_dragOpen = dragging;
-    m_dragField = field;
-    m_undo->push(new DesignCommand(this, m_presenter->input(), after, field, m_dragGeneration,
-                                   dragging));
+    m_dragField = key;
+    m_undo->push(new DesignCommand(this, m_input, after, what, key, m_dragGeneration, dragging));
 }
 
 void Document::endDrag() {
@@ -77,11 +87,8 @@ void Document::endDrag() {
 }
 
 void Document::replace(const DesignInput& after, const QString& what) {
-    if (after == m_presenter->input()) {
-        return;
-    }
     endDrag();
-    m_undo->push(new DesignCommand(this, m_presenter->input(), after, what, m_dragGeneration, false));
+    push(after, what, false, what);
 }
 
 void Document::load(const DesignInput& input, const QString& path) {
@@ -121,7 +128,7 @@ QString Document::openText(const QByteArray& json, const QString& name) {
 
 QString Document::saveAs(const QString& path) {
     try {
-        writeDesignFile(path.toStdString(), m_presenter->input());
+        writeDesignFile(path.toStdString(), m_input);
     } catch (const std::exception& e) {
         return QString::fromUtf8(e.what());
     }

@@ -10,25 +10,26 @@ class QUndoStack;
 
 namespace armtune::ui {
 
-class Presenter;
-
-/// The design being edited: its file, its undo history and its modified state. Every change
-/// goes through here as one QUndoCommand holding the inputs before and after; a whole slider
-/// drag is one step, and an edit that changes nothing is not pushed.
+/// The one owner of the design being edited: its input, its file, its undo history and its
+/// modified state. Every change goes through here as one QUndoCommand holding the inputs
+/// before and after; a whole slider drag is one step, and an edit that changes nothing is not
+/// pushed. Whoever shows the design (the panels, the evaluator) listens to inputChanged().
 class Document : public QObject {
     Q_OBJECT
 public:
-    explicit Document(Presenter* presenter, QObject* parent = nullptr);
+    explicit Document(QObject* parent = nullptr);
 
+    const DesignInput& input() const { return m_input; }
     QUndoStack* undoStack() const { return m_undo; }
     const QString& filePath() const { return m_path; }
     /// The file name, or "Untitled".
     QString displayName() const;
     bool isModified() const;
 
-    /// An edit of one field; `dragging` merges it with the previous edit of the same field
-    /// while the slider is held.
-    void edit(const DesignInput& after, const QString& field, bool dragging);
+    /// Sets one field of core's table (its key, its value in the table's double form); the
+    /// fields with cross limits follow (clampToLimits). `dragging` merges the step with the
+    /// previous edit of the same field while the slider is held.
+    void setField(const QString& key, double value, bool dragging);
     /// Ends a drag: the next edit is a new step.
     void endDrag();
     /// Replaces the design as one undoable step named `what` (a preset, the disturbances).
@@ -46,17 +47,18 @@ public:
     QString saveAs(const QString& path);
 
 signals:
-    /// The input changed through the document (undo, redo, open, presets): panels show it.
-    void inputReplaced(const armtune::DesignInput& input);
+    /// The input changed (an edit, undo, redo, open, a preset).
+    void inputChanged(const armtune::DesignInput& input);
     /// The file name or the modified state changed.
     void titleChanged();
 
 private:
     friend class DesignCommand;
+    void push(const DesignInput& after, const QString& what, bool dragging, const QString& key);
     void apply(const DesignInput& input);
     void load(const DesignInput& input, const QString& path);
 
-    Presenter* m_presenter;
+    DesignInput m_input;
     QUndoStack* m_undo;
     QString m_path;
     QString m_untitledName;

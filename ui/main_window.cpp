@@ -5,13 +5,13 @@
 #include "design_file.h"
 #include "disturbance_editor.h"
 #include "document.h"
+#include "evaluator.h"
 #include "exporter.h"
 #include "gain_schedule.h"
 #include "gains_panel.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
 #include "pole_plot.h"
-#include "presenter.h"
 #include "response_plots.h"
 
 #include <QAction>
@@ -80,8 +80,8 @@ const struct {
 MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     : QMainWindow(parent), m_settings(settings) {
     setObjectName("mainWindow");
-    m_presenter = new Presenter(this);
-    m_document = new Document(m_presenter, this);
+    m_document = new Document(this);
+    m_evaluator = new Evaluator(this);
     m_parameters = new ParameterPanel;
     m_plots = new ResponsePlots;
     m_gains = new GainsPanel;
@@ -89,9 +89,30 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_arm = new ArmPanel;
     m_paper = new PaperPanel;
     m_disturbances = new DisturbanceEditor;
-    m_schedule = new GainSchedulePanel([this] { return m_presenter->gainSchedule(); });
+    m_schedule = new GainSchedulePanel([this] { return m_evaluator->gainSchedule(); });
+    m_shown = m_evaluator->sharedEvaluation();
     setCentralWidget(m_plots);
+    setDefaultDialogs();
+    buildDocks();
+    buildToolBar();
+    m_status = new QLabel;
+    m_status->setObjectName("statusMessage");
+    m_status->setWordWrap(true);
+    statusBar()->addWidget(m_status, 1);
+    buildFileMenu();
+    buildEditMenu();
+    buildDesignMenu();
+    buildViewMenu();
+    rebuildRecentMenu();
+    connectPanels();
 
+    m_plots->setPlantMode(PlantMode::Nonlinear);
+    resize(1560, 960);
+    restoreSession();
+    updateTitle();
+}
+
+void MainWindow::setDefaultDialogs() {
     m_ask = [this] {
         return QMessageBox::warning(this, tr("Unsaved changes"),
                                     tr("“%1” has unsaved changes. Save them?")
@@ -106,7 +127,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_showError = [this](const QString& message) {
         QMessageBox::warning(this, tr("ArmTune"), message);
     };
+}
 
+void MainWindow::buildDocks() {
     auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
@@ -130,9 +153,12 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     connect(schedule, &QDockWidget::visibilityChanged, m_schedule, &GainSchedulePanel::setShown);
     gains->raise();
     resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
+}
 
+void MainWindow::buildToolBar() {
     QToolBar* bar = addToolBar(tr("View"));
     bar->setObjectName("viewToolBar");
+    m_toolBar = bar;
     bar->addWidget(new QLabel(tr(" Plant: ")));
     m_plantChoice = new QComboBox;
     m_plantChoice->setObjectName("plantChoice");
@@ -152,45 +178,39 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
         m_toggles[static_cast<int>(c)] = box;
         connect(box, &QCheckBox::toggled, this, [this, c](bool on) { m_plots->setControllerVisible(c, on); });
     }
+}
 
-    m_status = new QLabel;
-    m_status->setObjectName("statusMessage");
-    m_status->setWordWrap(true);
-    statusBar()->addWidget(m_status, 1);
-
-    buildMenus();
-
-    connect(m_parameters, &ParameterPanel::edited, m_document, &Document::edit);
-    connect(m_parameters, &ParameterPanel::edited, this,
-            [this](const DesignInput&, const QString&, bool dragging) { m_plots->setFastDrawing(dragging); });
-    connect(m_parameters, &ParameterPanel::editFinished, m_document, &Document::endDrag);
+/// The one-way path of a design: control -> document -> evaluator -> panels.
+void MainWindow::connectPanels() {
+    connectPanel(m_parameters, m_document);
+    connect(m_document, &Document::inputChanged, m_evaluator, &Evaluator::setInput);
+    connect(m_document, &Document::inputChanged, this,
+            [this](const DesignInput& in) { m_disturbances->setDisturbances(in.disturbances); });
+    connect(m_parameters, &ParameterPanel::fieldEdited, this,
+            [this](const QString&, double, bool dragging) { m_plots->setFastDrawing(dragging); });
     connect(m_parameters, &ParameterPanel::editFinished, this, [this] { m_plots->setFastDrawing(false); });
     connect(m_disturbances, &DisturbanceEditor::edited, this, [this](const std::vector<Disturbance>& d) {
-        DesignInput in = m_presenter->input();
+        DesignInput in = m_document->input();
         in.disturbances = d;
         m_document->replace(in, tr("disturbances"));
     });
-    connect(m_document, &Document::inputReplaced, this, [this](const DesignInput& in) {
-        m_parameters->setInput(in);
-        m_disturbances->setDisturbances(in.disturbances);
-    });
     connect(m_document, &Document::titleChanged, this, &MainWindow::updateTitle);
-    connect(m_presenter, &Presenter::evaluated, this, &MainWindow::showEvaluation);
-    connect(m_presenter, &Presenter::rejected, this, [this](const QString&, const QString& message) {
+    connect(m_evaluator, &Evaluator::evaluated, this, &MainWindow::showEvaluation);
+    connect(m_evaluator, &Evaluator::rejected, this, [this](const QString&, const QString& message) {
         m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
         m_status->setText(tr("Not applied: %1. Showing the last valid design.").arg(message));
     });
-    connect(m_presenter, &Presenter::busyChanged, this, [this](bool busy) {
+    connect(m_evaluator, &Evaluator::busyChanged, this, [this](bool busy) {
         if (busy) {
             m_status->setStyleSheet(QString());
             m_status->setText(tr("Computing %1 samples per response in the background…")
-                                  .arg(std::llround(m_presenter->input().simulation.duration /
-                                                    m_presenter->input().period)));
+                                  .arg(std::llround(m_document->input().simulation.duration /
+                                                    m_document->input().period)));
         }
     });
     connect(m_plantChoice, &QComboBox::currentIndexChanged, this, [this](int i) {
         m_plots->setPlantMode(static_cast<PlantMode>(i));
-        m_gains->setEvaluation(m_presenter->evaluation(), metricsPlant());
+        m_gains->setEvaluation(*m_shown, metricsPlant());
     });
     connect(m_arm, &ArmPanel::timeChanged, this, [this](double t) { m_plots->setCursorTime(t); });
     connect(m_paper, &PaperPanel::loadPaperExample, this, [this] { setDesign(presetInput(Preset::Paper)); });
@@ -198,14 +218,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
         exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
                    [this](const QString& path) { return exportGainSchedule(m_schedule->rows(), path); });
     });
-
-    m_plots->setPlantMode(PlantMode::Nonlinear);
-    resize(1560, 960);
-    restoreSession();
-    updateTitle();
 }
 
-void MainWindow::buildMenus() {
+void MainWindow::buildFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* newAction = file->addAction(tr("&New"), QKeySequence::New, this, [this] {
         if (maybeSave()) {
@@ -249,10 +264,15 @@ void MainWindow::buildMenus() {
         }
     });
     file->addSeparator();
-    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    buildExportMenu(file->addMenu(tr("&Export")));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::buildExportMenu(QMenu* exportMenu) {
     exportMenu->addAction(tr("&Gain table…"), QKeySequence(tr("Ctrl+E")), this, [this] {
         exportWith(tr("Export the gain table"), gainTableFilter(),
-                   [this](const QString& p) { return exportGainTable(m_presenter->evaluation(), p); });
+                   [this](const QString& p) { return exportGainTable(*m_shown, p); });
     });
     exportMenu->addAction(tr("&Plot…"), QKeySequence(tr("Ctrl+Shift+E")), this, [this] {
         ImageSize size;
@@ -261,7 +281,7 @@ void MainWindow::buildMenus() {
         }
         exportWith(tr("Export the plot"), imageFilter(), [this, size](const QString& p) {
             m_plots->resample(size.columns());
-            const auto result = exportImage(m_plots->plot(), m_presenter->evaluation().input, p, size);
+            const auto result = exportImage(m_plots->plot(), m_shown->input, p, size);
             m_plots->resample(0);
             return result;
         });
@@ -272,21 +292,21 @@ void MainWindow::buildMenus() {
             return;
         }
         exportWith(tr("Export the paper's figure"), imageFilter(), [this, size](const QString& p) {
-            return exportPaperFigure(m_presenter->disturbed(), m_presenter->undisturbed(),
+            return exportPaperFigure(m_evaluator->disturbed(), m_evaluator->undisturbed(),
                                      m_plots->plantMode(), p, size);
         });
     });
     exportMenu->addAction(tr("&Time series (CSV)…"), this, [this] {
         exportWith(tr("Export the time series"), tr("CSV (*.csv)"),
-                   [this](const QString& p) { return exportTimeSeries(m_presenter->evaluation(), p); });
+                   [this](const QString& p) { return exportTimeSeries(*m_shown, p); });
     });
     exportMenu->addAction(tr("Gain &schedule…"), this, [this] {
         exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
-                   [this](const QString& p) { return exportGainSchedule(m_presenter->gainSchedule(), p); });
+                   [this](const QString& p) { return exportGainSchedule(m_evaluator->gainSchedule(), p); });
     });
-    file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
 
+void MainWindow::buildEditMenu() {
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
@@ -298,7 +318,9 @@ void MainWindow::buildMenus() {
     QAction* reset = edit->addAction(tr("Reset to the &paper example"), this,
                                      [this] { setDesign(presetInput(Preset::Paper)); });
     reset->setObjectName("resetToPaper");
+}
 
+void MainWindow::buildDesignMenu() {
     QMenu* design = menuBar()->addMenu(tr("&Design"));
     QAction* paperAction = design->addAction(tr("Paper example"), this,
                                              [this] { setDesign(presetInput(Preset::Paper)); });
@@ -306,16 +328,16 @@ void MainWindow::buildMenus() {
     QAction* zeroAction = design->addAction(tr("θ0 = 0 reading"), this,
                                             [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
     zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));
-    QToolBar* bar = findChild<QToolBar*>("viewToolBar");
-    bar->addSeparator();
-    bar->addAction(paperAction);
-    bar->addAction(zeroAction);
+    m_toolBar->addSeparator();
+    m_toolBar->addAction(paperAction);
+    m_toolBar->addAction(zeroAction);
+}
 
+void MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* d : findChildren<QDockWidget*>()) {
         view->addAction(d->toggleViewAction());
     }
-    rebuildRecentMenu();
 }
 
 void MainWindow::setDesign(const DesignInput& input) { m_document->replace(input, tr("design")); }
@@ -453,7 +475,7 @@ void MainWindow::saveSession() {
     }
     m_settings->setValue("window/geometry", saveGeometry());
     m_settings->setValue("window/state", saveState());
-    m_settings->setValue("design/last", QString::fromStdString(designToJson(m_presenter->input())));
+    m_settings->setValue("design/last", QString::fromStdString(designToJson(m_document->input())));
     m_settings->setValue("design/path", m_document->filePath());
     m_settings->setValue("files/recent", m_recent);
     m_settings->sync();
@@ -463,17 +485,19 @@ Plant MainWindow::metricsPlant() const {
     return m_plantChoice->currentIndex() == 0 ? Plant::Linear : Plant::Nonlinear;
 }
 
-void MainWindow::showEvaluation(const Evaluation& e) {
+void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
+    m_shown = std::move(shown);
+    const Evaluation& e = *m_shown;
     m_status->setStyleSheet(QString());
     m_status->setText(tr("θ0 = %1 rad, C1 = %2 1/s², T = %3 s: %4 samples per response.")
                           .arg(QLocale::c().toString(e.design.operatingPoint, 'g', 6),
                                QLocale::c().toString(e.design.model.C1, 'g', 6),
                                QLocale::c().toString(e.input.period, 'g', 6))
                           .arg(e.response(Controller::None, Plant::Linear).result.value->time.size()));
-    m_plots->setEvaluation(m_presenter->sharedEvaluation());
+    m_plots->setEvaluation(m_shown);
     m_gains->setEvaluation(e, metricsPlant());
     m_poles->setEvaluation(e);
-    m_arm->setEvaluation(m_presenter->sharedEvaluation());
+    m_arm->setEvaluation(m_shown);
     m_paper->setEvaluation(e);
     m_schedule->invalidate(e.design.operatingPoint);
 }

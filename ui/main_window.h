@@ -6,12 +6,14 @@
 #include <QMessageBox>
 
 #include <functional>
+#include <memory>
 
 class QCheckBox;
 class QComboBox;
 class QLabel;
 class QMenu;
 class QSettings;
+class QToolBar;
 
 namespace armtune::ui {
 
@@ -23,11 +25,11 @@ class GainsPanel;
 class PaperPanel;
 class ParameterPanel;
 class PolePlot;
-class Presenter;
+class Evaluator;
 class ResponsePlots;
 
-/// The design window. It assembles the panels, the menus and the document, and wires them to
-/// the presenter. With a QSettings it restores the layout, the last design and the recent
+/// The design window. It assembles the panels, the menus, the document and the evaluator, and
+/// wires them so that a design flows one way: control -> document -> evaluator -> panels. With a QSettings it restores the layout, the last design and the recent
 /// files on start and saves them on close (tests pass a temporary file; without settings
 /// nothing persists).
 class MainWindow : public QMainWindow {
@@ -35,7 +37,7 @@ class MainWindow : public QMainWindow {
 public:
     explicit MainWindow(QSettings* settings = nullptr, QWidget* parent = nullptr);
 
-    Presenter* presenter() const { return m_presenter; }
+    Evaluator* evaluator() const { return m_evaluator; }
     Document* document() const { return m_document; }
     ParameterPanel* parameters() const { return m_parameters; }
     ResponsePlots* plots() const { return m_plots; }
@@ -71,8 +73,16 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
-    void buildMenus();
-    void showEvaluation(const Evaluation& e);
+    void setDefaultDialogs();
+    void buildDocks();
+    void buildToolBar();
+    void buildFileMenu();
+    void buildExportMenu(QMenu* menu);
+    void buildEditMenu();
+    void buildDesignMenu();
+    void buildViewMenu();
+    void connectPanels();
+    void showEvaluation(std::shared_ptr<const Evaluation> evaluation);
     void updateTitle();
     void addRecent(const QString& path);
     void rebuildRecentMenu();
@@ -83,7 +93,9 @@ private:
     Plant metricsPlant() const;
 
     QSettings* m_settings;
-    Presenter* m_presenter = nullptr;
+    Evaluator* m_evaluator = nullptr;
+    /// The evaluation the panels show (the last one the evaluator published).
+    std::shared_ptr<const Evaluation> m_shown;
     Document* m_document = nullptr;
     ParameterPanel* m_parameters = nullptr;
     ResponsePlots* m_plots = nullptr;
@@ -94,6 +106,7 @@ private:
     DisturbanceEditor* m_disturbances = nullptr;
     GainSchedulePanel* m_schedule = nullptr;
     QComboBox* m_plantChoice = nullptr;
+    QToolBar* m_toolBar = nullptr;
     std::array<QCheckBox*, 4> m_toggles{};
     QLabel* m_status = nullptr;
     QMenu* m_recentMenu = nullptr;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "design_input.h"
+#include "fields.h"
 #include "parameter_control.h"
 
 #include <QMap>
@@ -11,43 +12,48 @@ class QComboBox;
 
 namespace armtune::ui {
 
-/// The table of slider spans (here, in ui) within the hard limits of core's validation.
-std::vector<ParameterSpec> parameterSpecs();
+class Document;
 
-/// Every DesignInput parameter as a control. Edits are reported as a whole new input.
+/// A control's spec from a field of core's table (slider span, scale, range, label, help).
+ParameterSpec parameterSpec(const FieldSpec& field);
+
+/// A control for every field of core's table that has a panel group: sliders with spin boxes
+/// for numbers, check boxes and combo boxes for switches and choices. It keeps no design of
+/// its own: it shows the input it is given and reports each edit as (field key, value).
 class ParameterPanel : public QWidget {
     Q_OBJECT
 public:
     explicit ParameterPanel(QWidget* parent = nullptr);
 
-    /// Shows `input` without emitting edited().
-    void setInput(const DesignInput& input);
-    const DesignInput& input() const { return m_input; }
+    /// Shows `input` without emitting fieldEdited(): values, which controls are enabled (a
+    /// field that does not apply is greyed), and the ranges that depend on other fields.
+    void showInput(const DesignInput& input);
 
-    /// The control of a field ("period", "arm.mass", ...); nullptr if there is none.
-    ParameterControl* control(const QString& name) const { return m_controls.value(name); }
-    QCheckBox* linearizeAtSetpoint() const { return m_atSetpoint; }
-    QCheckBox* limitTorque() const { return m_limitTorque; }
-    QComboBox* holdingTorque() const { return m_holding; }
+    /// The slider of a numeric field ("period", "arm.mass"); nullptr if there is none.
+    ParameterControl* control(const QString& key) const { return m_controls.value(key); }
+    QCheckBox* check(const QString& key) const { return m_checks.value(key); }
+    QComboBox* choice(const QString& key) const { return m_choices.value(key); }
+    QCheckBox* linearizeAtSetpoint() const { return check(QStringLiteral("linearization")); }
+    QCheckBox* limitTorque() const { return check(QStringLiteral("simulation.limitTorque")); }
+    QComboBox* holdingTorque() const { return choice(QStringLiteral("holdingTorque")); }
 
 signals:
-    /// The user changed `field`; `dragging` is true while its slider is held.
-    void edited(const armtune::DesignInput& input, const QString& field, bool dragging);
+    /// The user set field `key` to `value` (the table's double form); `dragging` is true
+    /// while its slider is held.
+    void fieldEdited(const QString& key, double value, bool dragging);
     /// A slider was released or a value typed: the edit is complete.
     void editFinished();
 
 private:
-    void apply(const QString& field, double value);
-    void refreshEnabled();
-    /// Narrows the duration and substep ranges so that samples and integration steps stay
-    /// within core's limits for the current period; clamps values that fall outside.
-    void refreshLimits();
+    QWidget* makeControl(const FieldSpec& field);
 
-    DesignInput m_input;
     QMap<QString, ParameterControl*> m_controls;
-    QCheckBox* m_atSetpoint = nullptr;
-    QCheckBox* m_limitTorque = nullptr;
-    QComboBox* m_holding = nullptr;
+    QMap<QString, QCheckBox*> m_checks;
+    QMap<QString, QComboBox*> m_choices;
 };
+
+/// Wires a panel to the document that owns the design: edits go to the document, and the
+/// document's input comes back to the panel.
+void connectPanel(ParameterPanel* panel, Document* document);
 
 } // namespace armtune::ui

@@ -17,7 +17,7 @@
 
 #include <QFile>
 #include <QSlider>
-#include "presenter.h"
+#include "evaluator.h"
 
 #include <algorithm>
 #include <thread>
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
         bool replotted = false;
         QObject::connect(w.plots(), &ui::ResponsePlots::drawn, [&replotted] { replotted = true; });
         auto finish = [&] {
-            while (!replotted || w.presenter()->isBusy()) {
+            while (!replotted || w.evaluator()->isBusy()) {
                 QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
             }
         };

@@ -5,6 +5,7 @@
 
 #include "atomic_file.h"
 #include "design_file.h"
+#include "fields.h"
 #include "validation.h"
 
 #include <QDir>
@@ -42,6 +43,8 @@ class TestDesignFile : public QObject {
 private slots:
     void roundTrip();
     void roundTripEveryField();
+    void everyTableFieldRoundTrips();
+    void widthBelongsToPulses();
     void defaultsForMissingFields();
     void refuses_data();
     void refuses();
@@ -85,6 +88,44 @@ void TestDesignFile::roundTripEveryField() {
     QVERIFY(back != presetInput(Preset::Paper));
 }
 
+void TestDesignFile::everyTableFieldRoundTrips() {
+    // Each field of the table, moved off its default alone, is written, read back exactly and
+    // seen by ==: no field can be forgotten by the file or by equality.
+    for (const FieldSpec& f : designFields()) {
+        DesignInput in;
+        if (f.enable) {
+            f.enable(in, true);
+        }
+        const double v = f.isNumeric() ? (f.range.min + f.range.max == 0.0 ? 0.75 * f.range.max
+                                          : f.type == FieldType::Integer ? 7.0
+                                                                          : f.typical.max)
+                                       : 1.0 - defaultValue(f);
+        f.set(in, v);
+        clampToLimits(in);
+        QVERIFY2(validate(in).empty(), f.key);
+        QVERIFY2(in != DesignInput{}, f.key);
+        const DesignInput back = designFromJson(designToJson(in));
+        QVERIFY2(back == in, f.key);
+        ARMTUNE_COMPARE_ABS(f.get(back), f.get(in), 0.0);
+    }
+}
+
+void TestDesignFile::widthBelongsToPulses() {
+    // Issue 18: a width kept on an output jump is not written and not compared, so a design
+    // and its file agree; on a pulse it is both.
+    DesignInput in;
+    in.disturbances = {{1.0, 0.1, DisturbanceUnit::FractionOfSetpoint}};
+    in.disturbances[0].width = 5.3;
+    QVERIFY(designToJson(in).find("width") == std::string::npos);
+    QVERIFY(designFromJson(designToJson(in)) == in);
+    in.disturbances[0] = {1.0, 0.05, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorquePulse, 5.3};
+    QVERIFY(designToJson(in).find("\"width\": 5.3") != std::string::npos);
+    DesignInput other = in;
+    other.disturbances[0].width = 0.5;
+    QVERIFY(other != in);
+    QVERIFY(designFromJson(designToJson(in)) == in);
+}
+
 void TestDesignFile::defaultsForMissingFields() {
     const DesignInput in =
         designFromJson(R"({"format": "armtune-design", "version": 1, "period": 0.05})");
@@ -126,6 +167,17 @@ void TestDesignFile::refuses_data() {
         "disturbances", "at most 1000");
     row("deep nesting", std::string(40, '[') + std::string(40, ']'), "", "nested deeper than 16");
     row("not UTF-8", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xff\"}", "", "not valid UTF-8");
+    // What the hand-written UTF-8 check caught, nlohmann_json's lexer refuses too.
+    row("UTF-8 overlong", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xc0\xaf\"}", "", "not valid UTF-8");
+    row("UTF-8 surrogate", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xed\xa0\x80\"}", "", "not valid UTF-8");
+    row("UTF-8 beyond U+10FFFF", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xf4\x90\x80\x80\"}", "", "not valid UTF-8");
+    row("UTF-8 truncated", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xe2\x82\"}", "", "not valid UTF-8");
+    row("UTF-8 outside a string", "{\"format\": \"armtune-design\", \"version\": 1}\xc3\xa9", "", "not valid JSON");
+    // Found by scripts/fuzz (issue 18): a width means nothing for an output jump or a step.
+    row("width on an output jump", R"({"format": "armtune-design", "version": 1, "disturbances": [{"width": 5.3}]})",
+        "disturbances[0].width", "only a torque pulse has a width");
+    row("width on a torque step", R"({"format": "armtune-design", "version": 1, "disturbances": [{"kind": "torque-step", "size": 0.1, "width": 1}]})",
+        "disturbances[0].width", "only a torque pulse has a width");
     row("empty", "", "", "not valid JSON");
     row("trailing garbage", designToJson(presetInput(Preset::Paper)) + "x", "", "not valid JSON");
 }

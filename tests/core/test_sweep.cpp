@@ -4,6 +4,7 @@
 #include "compare.h"
 
 #include "design.h"
+#include "report.h"
 #include "sweep.h"
 
 #include <QTest>

@@ -6,12 +6,13 @@
 #include "compare.h"
 
 #include "arm_view.h"
+#include "document.h"
 #include "gains_panel.h"
 #include "main_window.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
 #include "pole_plot.h"
-#include "presenter.h"
+#include "evaluator.h"
 #include "response_plots.h"
 #include "validation.h"
 
@@ -68,7 +69,7 @@ private slots:
 
 void TestMainWindow::opensOnPaperExample() {
     MainWindow w;
-    QVERIFY(w.presenter()->input() == presetInput(Preset::Paper));
+    QVERIFY(w.document()->input() == presetInput(Preset::Paper));
     // REFERENCE.md section 4, paper's example.
     QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
     QCOMPARE(w.gains()->cell("K2", Controller::Deadbeat), QStringLiteral("0.04250701642"));
@@ -82,7 +83,7 @@ void TestMainWindow::opensOnPaperExample() {
 
 void TestMainWindow::periodSliderRecomputes() {
     MainWindow w;
-    QSignalSpy spy(w.presenter(), &Presenter::evaluated);
+    QSignalSpy spy(w.evaluator(), &Evaluator::evaluated);
     ParameterControl* period = w.parameters()->control("period");
     QVERIFY(period);
     // Dragging the slider: every position recomputes at once, with the slider's value.
@@ -90,20 +91,20 @@ void TestMainWindow::periodSliderRecomputes() {
     const int start = slider->value();
     slider->setValue(start + 100);
     QCOMPARE(spy.count(), 1);
-    const double dragged = w.presenter()->input().period;
+    const double dragged = w.document()->input().period;
     QVERIFY(dragged > 0.1);
-    ARMTUNE_COMPARE_ABS(w.presenter()->evaluation().input.period, dragged, 0.0);
+    ARMTUNE_COMPARE_ABS(w.evaluator()->evaluation().input.period, dragged, 0.0);
     QVERIFY(w.gains()->cell("K1", Controller::Deadbeat) != QStringLiteral("0.1853829893"));
     slider->setValue(start + 50);
     QCOMPARE(spy.count(), 2);
     // Typing the paper's period back gives REFERENCE.md's values.
     period->spinBox()->setValue(0.1);
     QCOMPARE(spy.count(), 3);
-    ARMTUNE_COMPARE_ABS(w.presenter()->input().period, 0.1, 0.0);
+    ARMTUNE_COMPARE_ABS(w.document()->input().period, 0.1, 0.0);
     QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
     QCOMPARE(w.gains()->cell("K1", Controller::Lqr), QStringLiteral("-0.07196384809"));
     // The last value is what is shown.
-    QCOMPARE(w.presenter()->evaluation().input, w.presenter()->input());
+    QCOMPARE(w.evaluator()->evaluation().input, w.document()->input());
 }
 
 void TestMainWindow::plantSwitchChangesCurves() {
@@ -195,29 +196,31 @@ void TestMainWindow::invalidInputKeepsLastGood() {
         // The controls keep cross-field limits too: the duration cannot go below one period,
         // shortening the period caps the duration at 1e6 samples, and the substeps at 2e7
         // integration steps (the panel alone: nothing is simulated).
+        Document doc;
         ParameterPanel panel;
+        connectPanel(&panel, &doc);
         ParameterControl* duration = panel.control("simulation.duration");
         duration->setValue(0.01);
-        ARMTUNE_COMPARE_ABS(panel.input().simulation.duration, 0.1, 0.0);
+        ARMTUNE_COMPARE_ABS(doc.input().simulation.duration, 0.1, 0.0);
         duration->setValue(1e4);
         panel.control("period")->setValue(1e-4);
-        ARMTUNE_COMPARE_REL(panel.input().simulation.duration, 100.0, 1e-12);
+        ARMTUNE_COMPARE_REL(doc.input().simulation.duration, 100.0, 1e-12);
         panel.control("simulation.substeps")->setValue(1000);
-        QCOMPARE(panel.input().simulation.substeps, 20);
-        QVERIFY(validate(panel.input()).empty());
+        QCOMPARE(doc.input().simulation.substeps, 20);
+        QVERIFY(validate(doc.input()).empty());
     }
     MainWindow w;
     // What core still rejects is a message, and the last good evaluation stays.
-    QSignalSpy rejected(w.presenter(), &Presenter::rejected);
+    QSignalSpy rejected(w.evaluator(), &Evaluator::rejected);
     DesignInput bad = presetInput(Preset::Paper);
     bad.simulation.duration = 0.01;
-    w.presenter()->setInput(bad);
+    w.evaluator()->setInput(bad);
     QCOMPARE(rejected.count(), 1);
     QVERIFY(w.statusText().contains("simulation.duration"));
     QVERIFY(w.statusText().contains("Showing the last valid design"));
-    QCOMPARE(w.presenter()->evaluation().input, presetInput(Preset::Paper));
+    QCOMPARE(w.evaluator()->evaluation().input, presetInput(Preset::Paper));
     QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
-    w.presenter()->setInput(presetInput(Preset::Paper));
+    w.evaluator()->setInput(presetInput(Preset::Paper));
     QVERIFY(!w.statusText().contains("Not applied"));
 }
 
@@ -240,7 +243,7 @@ void TestMainWindow::armScrubberMovesCursor() {
     ARMTUNE_COMPARE_ABS(w.arm()->time(), 4.5, 1e-12);
     // The drawing shows the selected response (LQR on the nonlinear arm) at that time.
     const SimulationResult& r =
-        *w.presenter()->evaluation().response(Controller::Lqr, Plant::Nonlinear).result.value;
+        *w.evaluator()->evaluation().response(Controller::Lqr, Plant::Nonlinear).result.value;
     ARMTUNE_COMPARE_ABS(w.arm()->drawing()->theta(), r.angle[45], 1e-12);
     w.arm()->setPlaying(true);
     QVERIFY(w.arm()->isPlaying());
@@ -274,7 +277,7 @@ void TestMainWindow::divergenceNeverPlotsNan() {
     MainWindow w;
     w.plantChoice()->setCurrentIndex(0); // metrics of the linear model
     w.parameters()->control("setpoint")->setValue(2.2); // above horizontal: the open loop runs away
-    const Response& r = w.presenter()->evaluation().response(Controller::None, Plant::Linear);
+    const Response& r = w.evaluator()->evaluation().response(Controller::None, Plant::Linear);
     QCOMPARE(r.result.value->status, SimulationStatus::Diverged);
     QCOMPARE(w.gains()->cell("diagnostic", Controller::None), QStringLiteral("diverged"));
     for (Quantity q : {Quantity::Angle, Quantity::Velocity, Quantity::Torque}) {
@@ -296,7 +299,11 @@ void TestMainWindow::divergenceNeverPlotsNan() {
 
 void TestMainWindow::controlsHoldExactValuesAndTooltips() {
     ParameterPanel panel;
-    for (const ParameterSpec& s : parameterSpecs()) {
+    for (const FieldSpec& f : designFields()) {
+        if (!f.isNumeric() || f.group[0] == '\0') {
+            continue;
+        }
+        const ParameterSpec s = parameterSpec(f);
         ParameterControl* c = panel.control(s.name);
         QVERIFY2(c, qPrintable(s.name));
         // Tooltips say what it is, its unit and its range.
@@ -355,11 +362,11 @@ void TestMainWindow::curvesAreDecimatedToPixels() {
     DesignInput in = presetInput(Preset::Paper);
     in.simulation.duration = 10000 * in.period;
     w.setDesign(in);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 10000);
-    QCOMPARE(w.presenter()->evaluation().input, in);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
+    QCOMPARE(w.evaluator()->evaluation().input, in);
     ResponsePlots* plots = w.plots();
     const QCPGraph* g = plots->graph(Quantity::Velocity, Controller::None, Plant::Nonlinear);
-    const SimulationResult& s = *w.presenter()->evaluation().response(Controller::None, Plant::Nonlinear).result.value;
+    const SimulationResult& s = *w.evaluator()->evaluation().response(Controller::None, Plant::Nonlinear).result.value;
     QCOMPARE(s.fineTime.size(), std::size_t(100003));
     const int columns = plots->axisRect(Quantity::Velocity)->width();
     QVERIFY(columns > 100);
@@ -431,7 +438,7 @@ void TestMainWindow::curvesLayerAloneDrawsTheSame() {
     const QCPGraph* g = plots->graph(Quantity::Angle, Controller::None, Plant::Nonlinear);
     in.simulation.duration = 200.0; // 20000 fine points
     w.setDesign(in);
-    QTRY_VERIFY(!w.presenter()->isBusy());
+    QTRY_VERIFY(!w.evaluator()->isBusy());
     plots->resetView(); // the whole duration again
     QCoreApplication::processEvents();
     const int narrow = plots->axisRect(Quantity::Angle)->width();

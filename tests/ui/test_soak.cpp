@@ -13,7 +13,7 @@
 #include "main_window.h"
 #include "parameter_control.h"
 #include "parameter_panel.h"
-#include "presenter.h"
+#include "evaluator.h"
 #include "resident_memory.h"
 
 #include <QCheckBox>
@@ -37,6 +37,22 @@
 
 using namespace armtune;
 using namespace armtune::ui;
+
+/// The input the panel's controls show: `in` with every control's value read back.
+DesignInput shownByPanel(const ParameterPanel& panel, DesignInput in) {
+    for (const FieldSpec& f : designFields()) {
+        const QString key = QString::fromLatin1(f.key);
+        if (const ParameterControl* c = panel.control(key)) {
+            f.set(in, c->value());
+        } else if (const QCheckBox* box = panel.check(key)) {
+            const bool on = box->isChecked();
+            f.set(in, f.type == FieldType::Boolean ? (on ? 1.0 : 0.0) : (on ? 0.0 : 1.0));
+        } else if (const QComboBox* combo = panel.choice(key)) {
+            f.set(in, combo->currentIndex());
+        }
+    }
+    return in;
+}
 
 class TestSoak : public QObject {
     Q_OBJECT
@@ -133,30 +149,30 @@ void TestSoak::tenThousandEdits() {
                 ++redos;
             }
         } else {
-            const DesignInput before = w.presenter()->input();
+            const DesignInput before = w.document()->input();
             QVERIFY(w.saveFileAs(file));
             QVERIFY(w.openFile(file));
-            QCOMPARE(w.presenter()->input(), before);
+            QCOMPARE(w.document()->input(), before);
             ++trips;
         }
         // The window always ends up showing the input it was given: long designs run in the
         // background (undo can bring back the 9 s duration), so wait for it now and then; in
         // between, edits arrive while it computes, as in a drag.
         if (i % 97 == 0) {
-            QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 30000);
-            QCOMPARE(w.presenter()->evaluation().input, w.presenter()->input());
-            QCOMPARE(w.parameters()->input(), w.presenter()->input());
+            QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 30000);
+            QCOMPARE(w.evaluator()->evaluation().input, w.document()->input());
+            QCOMPARE(shownByPanel(*w.parameters(), w.document()->input()), w.document()->input());
         }
     }
     qInfo("%d edits, %d undos, %d redos, %d save/open round trips; resident %.0f -> %.0f MB",
           edits, undos, redos, trips, startMegabytes, residentMegabytes());
     QVERIFY(edits > 5000 && undos > 500 && redos > 100 && trips > 200);
     // The end state equals a fresh computation of the final input.
-    QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 30000);
-    const DesignInput last = w.presenter()->input();
-    QCOMPARE(w.presenter()->evaluation().input, last);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 30000);
+    const DesignInput last = w.document()->input();
+    QCOMPARE(w.evaluator()->evaluation().input, last);
     const Evaluation fresh = evaluate(last);
-    const Evaluation& shown = w.presenter()->evaluation();
+    const Evaluation& shown = w.evaluator()->evaluation();
     QCOMPARE(shown.design.deadbeat.ok(), fresh.design.deadbeat.ok());
     if (fresh.design.deadbeat.ok()) {
         QCOMPARE(shown.design.deadbeat.value->K, fresh.design.deadbeat.value->K);
@@ -174,8 +190,8 @@ void TestSoak::tenThousandEdits() {
     while (undo->canUndo()) {
         undo->undo();
     }
-    QTRY_VERIFY_WITH_TIMEOUT(!w.presenter()->isBusy(), 30000);
-    QCOMPARE(w.presenter()->input(), readDesignFile(file.toStdString()));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 30000);
+    QCOMPARE(w.document()->input(), readDesignFile(file.toStdString()));
     // No growth beyond the buffers of the largest design seen. (Under AddressSanitizer freed
     // memory sits in its quarantine, so there the leak check at exit is the test.)
 #if !defined(__SANITIZE_ADDRESS__) && !ARMTUNE_HAS_ASAN

@@ -12,7 +12,7 @@
 #include "gain_schedule.h"
 #include "main_window.h"
 #include "parameter_panel.h"
-#include "presenter.h"
+#include "evaluator.h"
 #include "response_plots.h"
 
 #include <qcustomplot.h>
@@ -93,12 +93,12 @@ void TestWorkflow::saveOpenRoundTrip() {
     QVERIFY(w.saveFileAs(path));
     QVERIFY(!w.isWindowModified());
     QVERIFY(w.windowTitle().startsWith("arm.json"));
-    const DesignInput saved = w.presenter()->input();
+    const DesignInput saved = w.document()->input();
     QCOMPARE(readDesignFile(path.toStdString()), saved);
     // Open it in a fresh window: the same input, the same results.
     Harness other;
     QVERIFY(other.window.openFile(path));
-    QCOMPARE(other.window.presenter()->input(), saved);
+    QCOMPARE(other.window.document()->input(), saved);
     QCOMPARE(other.window.recentFiles().value(0), QFileInfo(path).absoluteFilePath());
     QVERIFY(other.window.windowTitle().startsWith("arm.json"));
     QCOMPARE(other.window.document()->undoStack()->count(), 0);
@@ -108,18 +108,18 @@ void TestWorkflow::badFileKeepsDesign() {
     QTemporaryDir dir;
     Harness h;
     h.window.parameters()->control("period")->setValue(0.07);
-    const DesignInput before = h.window.presenter()->input();
+    const DesignInput before = h.window.document()->input();
     const QString path = dir.filePath("bad.json");
     writeText(path, R"({"format": "armtune-design", "version": 1, "arm": {"mass": -2}})");
     QVERIFY(!h.window.openFile(path));
     QCOMPARE(h.errors.size(), 1);
     QVERIFY2(h.errors[0].contains("arm.mass: must be in [0.001, 1000] kg"), qPrintable(h.errors[0]));
-    QCOMPARE(h.window.presenter()->input(), before);
+    QCOMPARE(h.window.document()->input(), before);
     QVERIFY(h.window.isWindowModified());
     writeText(path, "{\n\"format\": \"armtune-design\",\n\"version\": 1,,\n}");
     QVERIFY(!h.window.openFile(path));
     QVERIFY2(h.errors[1].contains("bad.json:3:"), qPrintable(h.errors[1]));
-    QCOMPARE(h.window.presenter()->input(), before);
+    QCOMPARE(h.window.document()->input(), before);
 }
 
 void TestWorkflow::unsavedChangesAsk() {
@@ -152,7 +152,7 @@ void TestWorkflow::sliderDragIsOneUndoStep() {
     QVERIFY(!h.window.plots()->isFastDrawing());
     QCOMPARE(h.window.plots()->plot()->notAntialiasedElements(), QCP::aeNone);
     QCOMPARE(undo->count(), 1);
-    QVERIFY(h.window.presenter()->input().period > 0.1);
+    QVERIFY(h.window.document()->input().period > 0.1);
     // A second drag is a second step.
     slider->setSliderDown(true);
     slider->setValue(slider->value() - 30);
@@ -161,11 +161,11 @@ void TestWorkflow::sliderDragIsOneUndoStep() {
     QCOMPARE(undo->count(), 2);
     undo->undo();
     undo->undo();
-    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().period, 0.1, 0.0);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().period, 0.1, 0.0);
     ARMTUNE_COMPARE_ABS(h.window.parameters()->control("period")->value(), 0.1, 0.0);
     QVERIFY(!h.window.isWindowModified());
     undo->redo();
-    QVERIFY(h.window.presenter()->input().period > 0.1);
+    QVERIFY(h.window.document()->input().period > 0.1);
     // Typed values are separate steps, as are different fields.
     h.window.parameters()->control("q1")->setValue(5);
     h.window.parameters()->control("q1")->setValue(6);
@@ -183,9 +183,9 @@ void TestWorkflow::noStepWithoutChange() {
 void TestWorkflow::presetsAreUndoable() {
     Harness h;
     h.window.setDesign(presetInput(Preset::PaperTheta0Zero));
-    ARMTUNE_COMPARE_REL(h.window.presenter()->evaluation().design.model.C1, 49.05, 1e-12);
+    ARMTUNE_COMPARE_REL(h.window.evaluator()->evaluation().design.model.C1, 49.05, 1e-12);
     h.window.document()->undoStack()->undo();
-    ARMTUNE_COMPARE_REL(h.window.presenter()->evaluation().design.model.C1, 43.04542466, 1e-9);
+    ARMTUNE_COMPARE_REL(h.window.evaluator()->evaluation().design.model.C1, 43.04542466, 1e-9);
     QVERIFY(h.window.parameters()->linearizeAtSetpoint()->isChecked());
 }
 
@@ -206,14 +206,14 @@ void TestWorkflow::settingsRestoreLayoutAndDesign() {
     }
     QSettings settings(ini, QSettings::IniFormat);
     Harness h(&settings);
-    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().setpoint, 1.0, 0.0);
-    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().r, 3.0, 0.0);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().setpoint, 1.0, 0.0);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().r, 3.0, 0.0);
     QCOMPARE(h.window.recentFiles(), QStringList{QFileInfo(file).absoluteFilePath()});
     QVERIFY(h.window.findChild<QDockWidget*>("polesDock")->isHidden());
     QVERIFY(h.window.statusText().indexOf("could not be read") < 0);
     // Reset to the paper example is one action (and undoable).
     h.window.findChild<QAction*>("resetToPaper")->trigger();
-    QCOMPARE(h.window.presenter()->input(), presetInput(Preset::Paper));
+    QCOMPARE(h.window.document()->input(), presetInput(Preset::Paper));
 }
 
 void TestWorkflow::corruptSettingsFallBack() {
@@ -227,7 +227,7 @@ void TestWorkflow::corruptSettingsFallBack() {
     }
     QSettings settings(ini, QSettings::IniFormat);
     Harness h(&settings);
-    QCOMPARE(h.window.presenter()->input(), presetInput(Preset::Paper));
+    QCOMPARE(h.window.document()->input(), presetInput(Preset::Paper));
     QVERIFY2(h.window.statusText().contains("could not be read"), qPrintable(h.window.statusText()));
 }
 
@@ -236,36 +236,36 @@ void TestWorkflow::disturbanceEditor() {
     DisturbanceEditor* editor = h.window.disturbances();
     QCOMPARE(editor->table()->rowCount(), 2); // the paper's two events
     editor->addEvent();
-    QCOMPARE(h.window.presenter()->input().disturbances.size(), std::size_t(3));
+    QCOMPARE(h.window.document()->input().disturbances.size(), std::size_t(3));
     Disturbance pulse;
     pulse.time = 1.0;
     pulse.kind = DisturbanceKind::TorquePulse;
     pulse.size = 0.02;
     pulse.width = 0.3;
     editor->setEvent(2, pulse);
-    const Disturbance& stored = h.window.presenter()->input().disturbances[2];
+    const Disturbance& stored = h.window.document()->input().disturbances[2];
     QCOMPARE(stored.kind, DisturbanceKind::TorquePulse);
     QCOMPARE(stored.unit, DisturbanceUnit::NewtonMetres); // kept consistent with the kind
     // The pulse moves the deadbeat off the setpoint after 1 s on the linear model.
     const SimulationResult& r =
-        *h.window.presenter()->evaluation().response(Controller::Deadbeat, Plant::Linear).result.value;
+        *h.window.evaluator()->evaluation().response(Controller::Deadbeat, Plant::Linear).result.value;
     ARMTUNE_COMPARE_ABS(r.angle[10], 0.5, 1e-12);
     QVERIFY(std::abs(r.angle[11] - 0.5) > 1e-3);
     QCOMPARE(h.window.plots()->markerTimes().size(), 3);
     editor->table()->selectRow(0);
     editor->removeSelected();
-    QCOMPARE(h.window.presenter()->input().disturbances.size(), std::size_t(2));
+    QCOMPARE(h.window.document()->input().disturbances.size(), std::size_t(2));
     QCOMPARE(editor->table()->rowCount(), 2);
     // Every edit is an undo step; undo brings the rows back.
     h.window.document()->undoStack()->undo();
     QCOMPARE(editor->table()->rowCount(), 3);
     editor->restorePaperEvents();
-    QCOMPARE(h.window.presenter()->input().disturbances, presetInput(Preset::Paper).disturbances);
+    QCOMPARE(h.window.document()->input().disturbances, presetInput(Preset::Paper).disturbances);
 }
 
 void TestWorkflow::gainSchedule() {
     Harness h;
-    const std::vector<GainRow> rows = h.window.presenter()->gainSchedule(181);
+    const std::vector<GainRow> rows = h.window.evaluator()->gainSchedule(181);
     QCOMPARE(rows.size(), std::size_t(181));
     // theta0 = 0 is row 90: REFERENCE.md section 4, second case (setpoint 0.5, T = 0.1).
     ARMTUNE_COMPARE_ABS(rows[90].theta0, 0.0, 1e-15);
@@ -282,7 +282,7 @@ void TestWorkflow::gainSchedule() {
 void TestWorkflow::exportGainTables() {
     QTemporaryDir dir;
     Harness h;
-    const Evaluation& e = h.window.presenter()->evaluation();
+    const Evaluation& e = h.window.evaluator()->evaluation();
     // JSON parses back with the gains and the design parameters.
     QVERIFY(exportGainTable(e, dir.filePath("g.json")).isEmpty());
     const QJsonObject j = QJsonDocument::fromJson(readAll(dir.filePath("g.json"))).object();
@@ -292,7 +292,7 @@ void TestWorkflow::exportGainTables() {
     QVERIFY(exportGainTable(e, dir.filePath("g.csv")).isEmpty());
     QVERIFY(readAll(dir.filePath("g.csv")).startsWith("section,quantity,value,unit\ninput,mass m,"));
     QVERIFY(exportGainTable(e, dir.filePath("g.md")).isEmpty());
-    QVERIFY(readAll(dir.filePath("g.md")).contains("| period T | 0.1 | s |"));
+    QVERIFY(readAll(dir.filePath("g.md")).contains("| sampling period T | 0.1 | s |"));
     QVERIFY(exportGainTable(e, dir.filePath("g.tex")).isEmpty());
     const QByteArray tex = readAll(dir.filePath("g.tex"));
     QVERIFY(tex.contains("\\toprule") && tex.contains("\\midrule") && tex.contains("\\bottomrule"));
@@ -310,7 +310,7 @@ void TestWorkflow::exportImages() {
     Harness h;
     h.window.resize(1400, 900);
     QCustomPlot* plot = h.window.plots()->plot();
-    const DesignInput& in = h.window.presenter()->input();
+    const DesignInput& in = h.window.document()->input();
     QVERIFY(exportImage(plot, in, dir.filePath("p.png"), {800, 600, 2.0}).isEmpty());
     const QImage png(dir.filePath("p.png"));
     QCOMPARE(png.size(), QSize(1600, 1200)); // 800 x 600 at scale 2
@@ -334,23 +334,23 @@ void TestWorkflow::exportImages() {
 void TestWorkflow::exportPaperFigureAndSeries() {
     QTemporaryDir dir;
     Harness h;
-    QVERIFY(exportPaperFigure(h.window.presenter()->disturbed(), h.window.presenter()->undisturbed(),
+    QVERIFY(exportPaperFigure(h.window.evaluator()->disturbed(), h.window.evaluator()->undisturbed(),
                               PlantMode::Linear, dir.filePath("fig.png"), {1200, 900, 1.0})
                 .isEmpty());
     QCOMPARE(QImage(dir.filePath("fig.png")).size(), QSize(1200, 900));
-    QVERIFY(exportTimeSeries(h.window.presenter()->evaluation(), dir.filePath("ts.csv")).isEmpty());
+    QVERIFY(exportTimeSeries(h.window.evaluator()->evaluation(), dir.filePath("ts.csv")).isEmpty());
     const QList<QByteArray> lines = readAll(dir.filePath("ts.csv")).trimmed().split('\n');
     QCOMPARE(lines.size(), 92);
     QVERIFY(lines[0].startsWith("t,none.linear.theta,none.linear.omega,none.linear.u,"));
     QCOMPARE(lines[0].count(','), 8 * 3);
-    QVERIFY(exportGainSchedule(h.window.presenter()->gainSchedule(11), dir.filePath("s.csv")).isEmpty());
+    QVERIFY(exportGainSchedule(h.window.evaluator()->gainSchedule(11), dir.filePath("s.csv")).isEmpty());
     QCOMPARE(readAll(dir.filePath("s.csv")).count('\n'), 12);
 }
 
 void TestWorkflow::exportFailuresLeaveFilesIntact() {
     QTemporaryDir dir;
     Harness h;
-    const Evaluation& e = h.window.presenter()->evaluation();
+    const Evaluation& e = h.window.evaluator()->evaluation();
     const QString kept = dir.filePath("kept.csv");
     writeText(kept, "old contents");
     // A folder that does not exist, a "folder" that is a file, and a full disk.
@@ -396,15 +396,15 @@ void TestWorkflow::fileVanishesBeforeSave() {
     QVERIFY(QFile::remove(path));
     QVERIFY(w.saveFile());
     QVERIFY(!w.isWindowModified());
-    QCOMPARE(readDesignFile(path.toStdString()), w.presenter()->input());
+    QCOMPARE(readDesignFile(path.toStdString()), w.document()->input());
     w.parameters()->control("period")->setValue(0.06);
-    const DesignInput edited = w.presenter()->input();
+    const DesignInput edited = w.document()->input();
     QVERIFY(QDir(folder).removeRecursively());
     QVERIFY(!w.saveFile());
     QVERIFY2(h.errors.last().contains(path) && h.errors.last().contains("No such file or directory"),
              qPrintable(h.errors.last()));
     QVERIFY(w.isWindowModified());
-    QCOMPARE(w.presenter()->input(), edited);
+    QCOMPARE(w.document()->input(), edited);
     QVERIFY(!QFileInfo::exists(folder));
 }
 
@@ -413,8 +413,8 @@ void TestWorkflow::examplesLoad() {
     QFile f(":/examples/above-horizontal.json");
     QVERIFY(f.open(QIODevice::ReadOnly));
     QVERIFY(h.window.document()->openText(f.readAll(), "above").isEmpty());
-    ARMTUNE_COMPARE_ABS(h.window.presenter()->input().setpoint, 2.2, 0.0);
-    QVERIFY(h.window.presenter()->evaluation().design.model.C1 < 0);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().setpoint, 2.2, 0.0);
+    QVERIFY(h.window.evaluator()->evaluation().design.model.C1 < 0);
     QVERIFY(h.window.windowTitle().startsWith("above"));
 }
 

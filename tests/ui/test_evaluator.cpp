@@ -1,9 +1,9 @@
-// The presenter: small designs are evaluated at once; large ones in the background, where a
+// The evaluator: small designs are evaluated at once; large ones in the background, where a
 // storm of changes never builds a backlog and the last input is what is shown in the end.
 
 #include "compare.h"
 
-#include "presenter.h"
+#include "evaluator.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -11,7 +11,7 @@
 using namespace armtune;
 using namespace armtune::ui;
 
-class TestPresenter : public QObject {
+class TestEvaluator : public QObject {
     Q_OBJECT
 private slots:
     void smallDesignsAreImmediate();
@@ -20,9 +20,9 @@ private slots:
     void rejectedInputDropsPendingWork();
 };
 
-void TestPresenter::smallDesignsAreImmediate() {
-    Presenter p;
-    QSignalSpy spy(&p, &Presenter::evaluated);
+void TestEvaluator::smallDesignsAreImmediate() {
+    Evaluator p;
+    QSignalSpy spy(&p, &Evaluator::evaluated);
     DesignInput in = presetInput(Preset::Paper);
     in.q1 = 5.0;
     p.setInput(in);
@@ -31,9 +31,9 @@ void TestPresenter::smallDesignsAreImmediate() {
     QCOMPARE(p.evaluation().input, in);
 }
 
-void TestPresenter::evaluationsReuseTheirArrays() {
+void TestEvaluator::evaluationsReuseTheirArrays() {
     // Two evaluations alternate: the third is computed into the first one's arrays.
-    Presenter p;
+    Evaluator p;
     DesignInput in = presetInput(Preset::Paper);
     in.q1 = 5.0;
     p.setInput(in);
@@ -50,9 +50,9 @@ void TestPresenter::evaluationsReuseTheirArrays() {
     QCOMPARE(p.evaluation().design.lqr.value->K, fresh.design.lqr.value->K);
 }
 
-void TestPresenter::dragStormHasNoBacklog() {
-    Presenter p;
-    QSignalSpy spy(&p, &Presenter::evaluated);
+void TestEvaluator::dragStormHasNoBacklog() {
+    Evaluator p;
+    QSignalSpy spy(&p, &Evaluator::evaluated);
     DesignInput in = presetInput(Preset::Paper);
     in.simulation.duration = 2000.0; // 20000 samples x 10 substeps: in the background
     const int before = p.evaluationCount();
@@ -72,16 +72,16 @@ void TestPresenter::dragStormHasNoBacklog() {
     ARMTUNE_COMPARE_ABS(p.evaluation().input.q1, 1.0 + 0.01 * 999, 0.0);
 }
 
-void TestPresenter::rejectedInputDropsPendingWork() {
-    Presenter p;
+void TestEvaluator::rejectedInputDropsPendingWork() {
+    Evaluator p;
     DesignInput big = presetInput(Preset::Paper);
     big.simulation.duration = 2000.0;
     p.setInput(big);
     QVERIFY(p.isBusy());
     DesignInput bad = big;
     bad.r = -1.0;
-    QSignalSpy rejected(&p, &Presenter::rejected);
-    QSignalSpy busy(&p, &Presenter::busyChanged);
+    QSignalSpy rejected(&p, &Evaluator::rejected);
+    QSignalSpy busy(&p, &Evaluator::busyChanged);
     p.setInput(bad);
     QCOMPARE(rejected.count(), 1);
     while (p.isBusy()) {
@@ -91,5 +91,5 @@ void TestPresenter::rejectedInputDropsPendingWork() {
     QCOMPARE(p.evaluation().input, presetInput(Preset::Paper));
 }
 
-QTEST_MAIN(TestPresenter)
-#include "test_presenter.moc"
+QTEST_MAIN(TestEvaluator)
+#include "test_evaluator.moc"

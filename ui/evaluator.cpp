@@ -1,5 +1,6 @@
-#include "presenter.h"
+#include "evaluator.h"
 
+#include "arm_model.h"
 #include "figure_export.h"
 #include "validation.h"
 
@@ -14,17 +15,17 @@ double integrationSteps(const DesignInput& in) {
 }
 } // namespace
 
-Presenter::Presenter(QObject* parent) : QObject(parent) {
+Evaluator::Evaluator(QObject* parent) : QObject(parent) {
     m_pool.setMaxThreadCount(1);
     m_evaluation = std::make_shared<const Evaluation>(evaluate(m_input, nullptr));
 }
 
-Presenter::~Presenter() { m_pool.waitForDone(); }
+Evaluator::~Evaluator() { m_pool.waitForDone(); }
 
-void Presenter::setInput(const DesignInput& input) {
+void Evaluator::setInput(const DesignInput& input) {
     m_input = input;
     ++m_generation;
-    const std::vector<ValidationIssue> issues = validate(input);
+    const std::vector<ValidationIssue> issues = validate(input); // once per change
     if (!issues.empty()) {
         m_hasPending = false; // nothing valid to compute
         emit rejected(QString::fromStdString(issues.front().field),
@@ -44,14 +45,14 @@ void Presenter::setInput(const DesignInput& input) {
     try {
         ++m_evaluations;
         std::shared_ptr<Evaluation> next = takeSpare();
-        evaluate(input, m_evaluation.get(), *next);
+        evaluateValid(input, m_evaluation.get(), *next);
         accept(std::move(next));
     } catch (const std::exception& e) {
         emit rejected(QString(), QString::fromUtf8(e.what()));
     }
 }
 
-void Presenter::startBackground(const DesignInput& input) {
+void Evaluator::startBackground(const DesignInput& input) {
     m_running = true;
     emit busyChanged(true);
     const quint64 generation = m_generation;
@@ -59,19 +60,20 @@ void Presenter::startBackground(const DesignInput& input) {
     m_pool.start([this, input, generation, previous = m_evaluation, result = takeSpare()]() mutable {
         QString error;
         try {
-            evaluate(input, previous.get(), *result);
+            evaluateValid(input, previous.get(), *result);
         } catch (const std::exception& e) {
             error = QString::fromUtf8(e.what());
             result.reset();
         }
         previous.reset();
         QMetaObject::invokeMethod(
-            this, [this, result, error, generation] { finished(result, error, generation); },
+            this,
+            [this, result, error, generation] { finished(result, error, generation); },
             Qt::QueuedConnection);
     });
 }
 
-void Presenter::finished(std::shared_ptr<Evaluation> result, QString error,
+void Evaluator::finished(std::shared_ptr<Evaluation> result, QString error,
                          quint64 generation) {
     m_running = false;
     if (result && !m_spare) {
@@ -97,7 +99,7 @@ void Presenter::finished(std::shared_ptr<Evaluation> result, QString error,
     accept(std::move(result));
 }
 
-std::shared_ptr<Evaluation> Presenter::takeSpare() {
+std::shared_ptr<Evaluation> Evaluator::takeSpare() {
     std::shared_ptr<Evaluation> spare = std::move(m_spare);
     m_spare.reset();
     if (!spare || spare.use_count() > 1) {
@@ -106,31 +108,30 @@ std::shared_ptr<Evaluation> Presenter::takeSpare() {
     return spare;
 }
 
-void Presenter::accept(std::shared_ptr<Evaluation> result) {
+void Evaluator::accept(std::shared_ptr<Evaluation> result) {
     std::shared_ptr<const Evaluation> old = std::move(m_evaluation);
     m_evaluation = std::move(result);
-    emit evaluated(*m_evaluation);
+    emit evaluated(m_evaluation);
     // The panels now hold the new one; the old one is free to be computed into next time.
     if (old && old.use_count() == 1) {
         m_spare = std::const_pointer_cast<Evaluation>(old);
     }
 }
 
-std::vector<GainRow> Presenter::gainSchedule(int count) const {
-    const double pi = 3.141592653589793;
+std::vector<GainRow> Evaluator::gainSchedule(int count) const {
     try {
-        return sweepGains(m_evaluation->input, GridSpec{-pi, pi, count},
+        return sweepGains(m_evaluation->input, GridSpec{-kPi, kPi, count},
                           GridSpec{m_evaluation->input.period, m_evaluation->input.period, 1}, 1);
     } catch (const std::exception&) {
         return {}; // the last good input is valid, so this does not happen
     }
 }
 
-Evaluation Presenter::undisturbed() const {
+Evaluation Evaluator::undisturbed() const {
     return evaluate(withoutDisturbances(m_evaluation->input), m_evaluation.get());
 }
 
-Evaluation Presenter::disturbed() const {
+Evaluation Evaluator::disturbed() const {
     return evaluate(withPaperDisturbancesIfNone(m_evaluation->input), m_evaluation.get());
 }
 

@@ -12,23 +12,26 @@
 
 namespace armtune::ui {
 
-/// Owns the current DesignInput and its Evaluation. The only place in ui that calls core's
-/// numerics and the only place that turns a core exception into a message. An input that core
-/// rejects never replaces the last good evaluation.
+/// Evaluates the document's input (it observes Document::inputChanged) and publishes each
+/// result as one shared, immutable Evaluation that the panels receive. The only place in ui
+/// that calls core's numerics and the only place that turns a core exception into a message.
+/// Core validates the input once per change; an input it rejects never replaces the last good
+/// evaluation.
 ///
 /// Small designs are evaluated at once, on the GUI thread, so a slider drag shows every
 /// position. A design too large to fit a frame (more than kSyncIntegrationSteps RK4 steps
 /// per response) is evaluated on a worker thread; while it runs, newer inputs replace the one
 /// waiting, so stale work is dropped and the last input is always the one shown in the end.
-class Presenter : public QObject {
+class Evaluator : public QObject {
     Q_OBJECT
 public:
     /// samples x substeps below which an evaluation runs synchronously.
     static constexpr double kSyncIntegrationSteps = 3e4;
 
-    explicit Presenter(QObject* parent = nullptr);
-    ~Presenter() override;
+    explicit Evaluator(QObject* parent = nullptr);
+    ~Evaluator() override;
 
+    /// The input last given to setInput() (evaluated or not).
     const DesignInput& input() const { return m_input; }
     /// The last good evaluation (never null after construction).
     const Evaluation& evaluation() const { return *m_evaluation; }
@@ -52,8 +55,8 @@ public slots:
     void setInput(const armtune::DesignInput& input);
 
 signals:
-    /// A new evaluation of input().
-    void evaluated(const armtune::Evaluation& evaluation);
+    /// A new evaluation of input(), shared: receivers keep the pointer, not a copy.
+    void evaluated(std::shared_ptr<const armtune::Evaluation> evaluation);
     /// The input was rejected; the previous evaluation stays. `field` may be empty.
     void rejected(const QString& field, const QString& message);
     /// A background evaluation started (true) or the last one finished (false).

@@ -1,0 +1,370 @@
+#include "fields.h"
+
+#include "arm_model.h"
+#include "number_format.h"
+#include "validation.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace armtune {
+
+/// The hard limits of core: design files and the command line are checked against them; the
+/// GUI's sliders span `typical`, and its spin boxes the whole range.
+namespace {
+
+constexpr FieldRange kMass{1e-3, 1e3, "kg"};
+constexpr FieldRange kLength{1e-2, 10.0, "m"};
+constexpr FieldRange kGravity{0.0, 100.0, "m/s^2"};
+constexpr FieldRange kDamping{0.0, 1e3, "N m s/rad"};
+constexpr FieldRange kAngle{-kPi, kPi, "rad"};
+constexpr FieldRange kPeriod{1e-4, 2.0, "s"};
+constexpr FieldRange kStateWeight{0.0, 1e6, ""};
+constexpr FieldRange kTorqueWeight{1e-6, 1e6, ""};
+constexpr FieldRange kHorizon{1.0, 1e5, "samples"};
+constexpr FieldRange kDuration{1e-4, 1e4, "s"};
+constexpr FieldRange kSubsteps{1.0, 1000.0, ""};
+constexpr FieldRange kMaxTorque{1e-9, 1e6, "N m"};
+constexpr FieldRange kInitialVelocity{-1e3, 1e3, "rad/s"};
+using limits::kMaxIntegrationSteps;
+using limits::kMaxSamples;
+
+// Groups of the parameter panel, in their on-screen order.
+constexpr const char* kArm = "Arm";
+constexpr const char* kOperating = "Operating point and sampling";
+constexpr const char* kWeights = "LQR weights";
+constexpr const char* kSimulation = "Simulation";
+
+/// The duration covers at least one and at most kMaxSamples sampling periods.
+CrossLimit durationLimit(const DesignInput& in) {
+    CrossLimit l{{in.period, kMaxSamples * in.period, "s"}, {}};
+    if (!kPeriod.contains(in.period) || !kDuration.contains(in.simulation.duration)) {
+        return l; // the ranges of period and duration are reported on their own
+    }
+    const double samples = std::round(in.simulation.duration / in.period);
+    if (samples < 1.0) {
+        l.message = "must be at least one sampling period (" + formatNumber(in.period) +
+                    " s; got " + formatNumber(in.simulation.duration) + " s)";
+    } else if (samples > kMaxSamples) {
+        l.message = "gives " + formatNumber(samples) + " samples; at most " +
+                    formatNumber(kMaxSamples) + " are allowed (duration / period)";
+    }
+    return l;
+}
+
+/// samples x substeps stays within kMaxIntegrationSteps.
+CrossLimit substepsLimit(const DesignInput& in) {
+    const double samples = kPeriod.contains(in.period) && in.period > 0
+                               ? std::max(1.0, std::round(in.simulation.duration / in.period))
+                               : 1.0;
+    CrossLimit l{{1.0, std::max(1.0, std::floor(kMaxIntegrationSteps / samples)), ""}, {}};
+    if (!durationLimit(in).message.empty() || !kDuration.contains(in.simulation.duration) ||
+        !kPeriod.contains(in.period) || !kSubsteps.contains(in.simulation.substeps)) {
+        return l;
+    }
+    if (samples * in.simulation.substeps > kMaxIntegrationSteps) {
+        l.message = "gives " + formatNumber(samples * in.simulation.substeps) +
+                    " integration steps; at most " + formatNumber(kMaxIntegrationSteps) +
+                    " are allowed (samples x substeps)";
+    }
+    return l;
+}
+
+/// A symbol as (ASCII, UTF-8).
+struct Symbol {
+    const char* text;
+    const char* ui;
+};
+
+FieldSpec real(const char* key, const char* flag, const char* metavar, const char* name,
+               Symbol symbol, FieldRange range, FieldRange typical, FieldScale scale,
+               const char* group, const char* help) {
+    FieldSpec f;
+    f.key = key;
+    f.flag = flag;
+    f.metavar = metavar;
+    f.name = name;
+    f.symbol = symbol.text;
+    f.uiSymbol = symbol.ui;
+    f.range = range;
+    f.typical = typical;
+    f.scale = scale;
+    f.group = group;
+    f.help = help;
+    return f;
+}
+
+FieldSpec integer(FieldSpec f) {
+    f.type = FieldType::Integer;
+    return f;
+}
+
+FieldSpec angle(FieldSpec f) {
+    f.display = FieldDisplay::Angle;
+    return f;
+}
+
+FieldSpec affects(FieldEffect effect, FieldSpec f) {
+    f.effect = effect;
+    f.inCaption = effect != FieldEffect::Simulation;
+    return f;
+}
+
+template <class E>
+FieldSpec choice(const char* key, const char* flag, const char* name, const char* group,
+                 const char* help, std::vector<const char*> labels) {
+    FieldSpec f;
+    f.key = key;
+    f.flag = flag;
+    f.name = name;
+    f.type = FieldType::Choice;
+    f.group = group;
+    f.help = help;
+    f.optionLabels = std::move(labels);
+    f.optionNames.assign(EnumNames<E>::names.begin(), EnumNames<E>::names.end());
+    return f;
+}
+
+// The pair of accessors of a member: the member is named once.
+#define ARMTUNE_ACCESS(member)                                                                 \
+    [](const DesignInput& in) { return static_cast<double>(in.member); },                      \
+        [](DesignInput& in, double v) { in.member = static_cast<decltype(in.member)>(v); }
+
+template <class F> FieldSpec with(FieldSpec f, F&& edit) {
+    edit(f);
+    return f;
+}
+
+std::vector<FieldSpec> makeFields() {
+    using S = FieldScale;
+    using E = FieldEffect;
+    std::vector<FieldSpec> f;
+    auto add = [&f](FieldSpec s, double (*get)(const DesignInput&),
+                    void (*set)(DesignInput&, double)) {
+        s.get = get;
+        s.set = set;
+        f.push_back(std::move(s));
+        return &f.back();
+    };
+    add(real("arm.mass", "--mass", "KG", "Mass", {"m", "m"}, kMass, {0.01, 10.0, "kg"},
+             S::Logarithmic, kArm, "Mass of the uniform rod. The paper uses m = 1/g (m g = 1 N)."),
+        ARMTUNE_ACCESS(arm.mass));
+    add(real("arm.length", "--length", "M", "Length", {"l", "l"}, kLength, {0.05, 3.0, "m"},
+             S::Logarithmic, kArm, "Length of the rod, pivoting at one end."),
+        ARMTUNE_ACCESS(arm.length));
+    add(real("arm.gravity", "--gravity", "M/S^2", "Gravity", {"g", "g"}, kGravity,
+             {0.0, 20.0, "m/s^2"}, S::Linear, kArm,
+             "Gravitational acceleration; 0 makes the arm a free inertia (C1 = 0)."),
+        ARMTUNE_ACCESS(arm.gravity));
+    add(real("arm.damping", "--damping", "NMS/RAD", "Damping", {"b", "b"}, kDamping,
+             {0.0, 0.2, "N m s/rad"}, S::Linear, kArm,
+             "Viscous joint damping, a torque b θ'. The paper's model has none."),
+        ARMTUNE_ACCESS(arm.damping));
+    add(angle(real("setpoint", "--setpoint", "RAD", "Setpoint", {"theta_r", "θr"}, kAngle, kAngle,
+                   S::Linear, kOperating, "Target angle, from the downward vertical.")),
+        ARMTUNE_ACCESS(setpoint));
+    FieldSpec* lin = add(
+        affects(E::OperatingPoint,
+                choice<Linearization>("linearization", "", "Linearization", kOperating, "Where the model is linearized.",
+                                      {"linearized at the setpoint", "linearized at theta_0"})),
+        ARMTUNE_ACCESS(linearization));
+    lin->checkLabel = "Linearize at the setpoint (θ0 = θr)";
+    lin->help = "As in the paper's example: the model is linearized about the target.";
+    FieldSpec* theta0 = add(
+        affects(E::OperatingPoint,
+                angle(real("theta0", "--theta0", "RAD|setpoint", "Operating point",
+                           {"theta_0", "θ0"}, kAngle, kAngle, S::Linear, kOperating,
+                           "Angle the model is linearized about (when not at the setpoint)."))),
+        ARMTUNE_ACCESS(theta0));
+    theta0->applies = [](const DesignInput& in) {
+        return in.linearization == Linearization::AtTheta0;
+    };
+    theta0->offWord = "setpoint";
+    theta0->enable = [](DesignInput& in, bool on) {
+        in.linearization = on ? Linearization::AtTheta0 : Linearization::AtSetpoint;
+    };
+    add(real("period", "--period", "S", "Sampling period", {"T", "T"}, kPeriod, {0.001, 1.0, "s"},
+             S::Logarithmic, kOperating,
+             "Zero-order-hold sampling period of the digital controller."),
+        ARMTUNE_ACCESS(period));
+    add(choice<HoldingTorque>(
+            "holdingTorque", "--holding", "Holding torque", kOperating,
+            "Feed-forward torque. Linear model: u0 + (C1/C2)(θr − θ0), as in the paper. Real "
+            "arm: (1/2) m g l sin θr, which makes the nonlinear arm settle on target when "
+            "linearized elsewhere.",
+            {"Holding torque of the linear model", "Holding torque of the real arm"}),
+        ARMTUNE_ACCESS(holdingTorque));
+    add(real("q1", "--q1", "X", "Angle weight", {"q1", "q1"}, kStateWeight, {1e-6, 1e6, ""},
+             S::Logarithmic, kWeights, "LQR weight on the angle error, Q = diag(q1, q2)."),
+        ARMTUNE_ACCESS(q1));
+    add(real("q2", "--q2", "X", "Velocity weight", {"q2", "q2"}, kStateWeight, {1e-6, 1e6, ""},
+             S::Logarithmic, kWeights, "LQR weight on the velocity error, Q = diag(q1, q2)."),
+        ARMTUNE_ACCESS(q2));
+    add(real("r", "--r", "X", "Torque weight", {"R", "R"}, kTorqueWeight, {1e-6, 1e6, ""},
+             S::Logarithmic, kWeights,
+             "LQR weight on the torque deviation from the holding torque."),
+        ARMTUNE_ACCESS(r));
+    add(integer(real("horizon", "--horizon", "N", "LQR horizon", {"N", "N"}, kHorizon,
+                     {1.0, 500.0, "samples"}, S::Linear, kWeights,
+                     "Steps of the finite-horizon LQR (eq. 26 from F(N) = 0).")),
+        ARMTUNE_ACCESS(horizon));
+    FieldSpec* duration = add(
+        affects(E::Simulation, real("simulation.duration", "--duration", "S", "Duration",
+                                    {"", ""}, kDuration, {0.5, 60.0, "s"}, S::Linear,
+                                    kSimulation, "Simulated time.")),
+        ARMTUNE_ACCESS(simulation.duration));
+    duration->crossLimit = durationLimit;
+    FieldSpec* substeps = add(
+        affects(E::Simulation,
+                integer(real("simulation.substeps", "--substeps", "N", "RK4 substeps",
+                             {"", ""}, kSubsteps, {1.0, 100.0, "per sample"}, S::Linear,
+                             kSimulation,
+                             "Integration steps per sampling period for the nonlinear arm."))),
+        ARMTUNE_ACCESS(simulation.substeps));
+    substeps->crossLimit = substepsLimit;
+    substeps->range.unit = "";
+    FieldSpec* limit = add(
+        with(affects(E::Simulation,
+                     real("simulation.limitTorque", "", "", "Limit the torque", {"", ""},
+                          {0.0, 1.0, ""}, {0.0, 1.0, ""}, S::Linear, kSimulation,
+                          "Clip every applied torque to |u| ≤ u_max (off by default).")),
+             [](FieldSpec& s) { s.type = FieldType::Boolean; }),
+        ARMTUNE_ACCESS(simulation.limitTorque));
+    limit->checkLabel = "Limit the torque";
+    FieldSpec* umax = add(
+        affects(E::Simulation,
+                real("simulation.maxTorque", "--umax", "NM|off", "Torque limit", {"u_max", "u_max"},
+                     kMaxTorque, {1e-3, 10.0, "N m"}, S::Logarithmic, kSimulation,
+                     "Every applied torque is clipped to |u| ≤ u_max when the limit is on.")),
+        ARMTUNE_ACCESS(simulation.maxTorque));
+    umax->applies = [](const DesignInput& in) { return in.simulation.limitTorque; };
+    umax->inCaption = true;
+    umax->offWord = "off";
+    umax->enable = [](DesignInput& in, bool on) { in.simulation.limitTorque = on; };
+    add(affects(E::Simulation,
+                angle(real("simulation.initialAngle", "--initial-angle", "RAD",
+                           "Initial angle", {"theta(0)", "θ(0)"}, kAngle, kAngle, S::Linear,
+                           kSimulation, "The arm starts at rest at this angle."))),
+        ARMTUNE_ACCESS(simulation.initialAngle));
+    add(affects(E::Simulation,
+                real("simulation.initialVelocity", "--initial-velocity", "RAD/S",
+                     "Initial velocity", {"omega(0)", "ω(0)"}, kInitialVelocity,
+                     {-10.0, 10.0, "rad/s"}, S::Linear, "", "Angular velocity at t = 0.")),
+        ARMTUNE_ACCESS(simulation.initialVelocity));
+    return f;
+}
+
+#undef ARMTUNE_ACCESS
+
+} // namespace
+
+std::string FieldSpec::textLabel() const {
+    std::string text = symbol[0] ? std::string(name) + " " + symbol : std::string(name);
+    if (text.size() > 1 && !std::isupper(static_cast<unsigned char>(text[1])) &&
+        !std::isdigit(static_cast<unsigned char>(text[1]))) {
+        text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
+    }
+    return text;
+}
+
+const std::vector<FieldSpec>& designFields() {
+    static const std::vector<FieldSpec> fields = makeFields();
+    return fields;
+}
+
+const FieldSpec* findField(const std::string& key) {
+    for (const FieldSpec& f : designFields()) {
+        if (key == f.key) {
+            return &f;
+        }
+    }
+    return nullptr;
+}
+
+const FieldSpec* findFieldByFlag(const std::string& flag) {
+    for (const FieldSpec& f : designFields()) {
+        if (f.flag[0] != '\0' && flag == f.flag) {
+            return &f;
+        }
+    }
+    return nullptr;
+}
+
+double defaultValue(const FieldSpec& field) { return field.get(DesignInput{}); }
+
+std::string fieldText(const FieldSpec& field, const DesignInput& in, int digits) {
+    const double v = field.get(in);
+    switch (field.type) {
+    case FieldType::Real:
+        return formatNumber(v, digits);
+    case FieldType::Integer:
+        return std::to_string(static_cast<long long>(v));
+    case FieldType::Boolean:
+        return v != 0.0 ? "true" : "false";
+    case FieldType::Choice:
+        break;
+    }
+    const auto i = static_cast<std::size_t>(v);
+    return i < field.optionNames.size() ? field.optionNames[i] : "?";
+}
+
+std::string designCaption(const DesignInput& in) {
+    std::string text;
+    for (const FieldSpec& f : designFields()) {
+        if (!f.inCaption || !f.appliesTo(in)) {
+            continue;
+        }
+        std::string item;
+        if (f.type == FieldType::Choice) {
+            item = f.optionLabels.at(static_cast<std::size_t>(f.get(in)));
+            item[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(item[0])));
+        } else {
+            item = std::string(f.symbol) + " = " + fieldText(f, in) +
+                   (f.range.unit[0] ? std::string(" ") + f.range.unit : "");
+        }
+        text += (text.empty() ? "" : ", ") + item;
+    }
+    return text;
+}
+
+void clampToLimits(DesignInput& in) {
+    for (const FieldSpec& f : designFields()) {
+        if (!f.crossLimit) {
+            continue;
+        }
+        const FieldRange r = f.crossLimit(in).range;
+        double lo = std::max(r.min, f.range.min), hi = std::min(r.max, f.range.max);
+        if (f.type == FieldType::Integer) {
+            lo = std::ceil(lo);
+            hi = std::floor(hi);
+        }
+        const double v = f.get(in);
+        if (lo <= hi && (v < lo || v > hi)) {
+            f.set(in, std::clamp(v, lo, hi));
+        }
+    }
+}
+
+bool sameFields(const DesignInput& a, const DesignInput& b, FieldEffect effect) {
+    if (effect == FieldEffect::OperatingPoint) {
+        return a.operatingPoint() == b.operatingPoint();
+    }
+    for (const FieldSpec& f : designFields()) {
+        if (f.effect == effect && f.get(a) != f.get(b)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+bool operator==(const DesignInput& a, const DesignInput& b) {
+    for (const FieldSpec& f : designFields()) {
+        if (f.get(a) != f.get(b)) {
+            return false;
+        }
+    }
+    return a.disturbances == b.disturbances;
+}
+
+} // namespace armtune

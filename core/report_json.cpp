@@ -1,0 +1,183 @@
+#include "report_detail.h"
+
+#include "design_file.h"
+#include "paper_reference.h"
+#include "version.h"
+
+#include <nlohmann/json.hpp>
+
+namespace armtune::report_detail {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json optJson(const std::optional<double>& x) {
+    return x ? ordered_json(*x) : ordered_json(nullptr);
+}
+
+ordered_json polesJson(const std::array<std::complex<double>, 2>& p) {
+    return ordered_json::array({{p[0].real(), p[0].imag()}, {p[1].real(), p[1].imag()}});
+}
+
+ordered_json matrixJson(const Eigen::Matrix2d& m) {
+    return ordered_json::array({{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}});
+}
+
+ordered_json metricsJson(const Response& s) {
+    ordered_json j;
+    j["controller"] = toString(s.controller);
+    j["plant"] = toString(s.plant);
+    if (!s.result.ok()) {
+        j["error"] = s.result.error;
+        return j;
+    }
+    const ResponseMetrics& m = s.metrics;
+    const SimulationResult& r = *s.result.value;
+    j["status"] = r.status == SimulationStatus::Completed ? "completed" : "diverged";
+    if (!r.message.empty()) {
+        j["message"] = r.message;
+    }
+    j["riseTime"] = optJson(m.riseTime);
+    j["settlingTime"] = optJson(m.settlingTime);
+    j["overshoot"] = optJson(m.overshoot);
+    j["steadyStateError"] = optJson(m.steadyStateError);
+    j["peakTorque"] = m.peakTorque;
+    j["cost"] = m.cost;
+    j["recoveryTimes"] = ordered_json::array();
+    for (const auto& r : m.recoveryTimes) {
+        j["recoveryTimes"].push_back(optJson(r));
+    }
+    return j;
+}
+
+} // namespace
+
+std::string designJson(const Evaluation& e) {
+    const DesignInput& in = e.input;
+    const Design& d = e.design;
+    const Diagnostics& diagnostics = e.diagnostics;
+    const std::vector<PaperComparison> paper = comparePaper(in, d);
+    ordered_json j;
+    j["armtune"] = ARMTUNE_VERSION;
+    j["input"] = ordered_json::parse(designToJson(in));
+    ordered_json model;
+    model["theta0"] = d.operatingPoint;
+    model["u0"] = d.model.u0;
+    model["C1"] = d.model.C1;
+    model["C2"] = d.model.C2;
+    model["D"] = d.model.D;
+    model["T"] = d.discrete.period;
+    model["G"] = matrixJson(d.discrete.G);
+    model["H"] = {d.discrete.H(0), d.discrete.H(1)};
+    model["holdingTorque"] = d.holdingTorque;
+    model["singularPeriods"] = singularPeriods(d.model, in.period, 2);
+    j["model"] = model;
+    ordered_json db;
+    if (d.deadbeat.ok()) {
+        const DeadbeatDesign& x = *d.deadbeat.value;
+        db["K"] = {x.K(0), x.K(1)};
+        db["R"] = x.feedForward;
+        db["poles"] = polesJson(x.poles);
+        db["controllability"] = x.controllability;
+        db["conditionNumber"] = x.conditionNumber;
+    } else {
+        db["error"] = d.deadbeat.error;
+    }
+    j["deadbeat"] = db;
+    ordered_json lqr;
+    if (d.lqr.ok()) {
+        const LqrDesign& x = *d.lqr.value;
+        lqr["K"] = {x.K(0), x.K(1)};
+        lqr["feedForward"] = x.feedForward;
+        lqr["P"] = matrixJson(x.P);
+        lqr["poles"] = polesJson(x.poles);
+        lqr["residual"] = x.residual;
+        lqr["iterations"] = x.iterations;
+    } else {
+        lqr["error"] = d.lqr.error;
+    }
+    j["lqr"] = lqr;
+    ordered_json fin;
+    if (d.finiteLqr.ok()) {
+        const FiniteHorizonLqr& x = *d.finiteLqr.value;
+        fin["horizon"] = x.horizon();
+        fin["K0"] = {x.gains.front()(0), x.gains.front()(1)};
+        fin["F0"] = matrixJson(x.F0);
+    } else {
+        fin["error"] = d.finiteLqr.error;
+    }
+    j["lqrFinite"] = fin;
+    ordered_json cond;
+    if (diagnostics.deadbeat) {
+        cond["deadbeat"] = {{"condition", diagnostics.deadbeat->condition},
+                            {"twoStepResidual", diagnostics.deadbeat->twoStepResidual}};
+    }
+    if (diagnostics.lqr) {
+        cond["lqr"] = {{"residual", diagnostics.lqr->residual},
+                       {"condition", diagnostics.lqr->condition},
+                       {"errorEstimate", diagnostics.lqr->errorEstimate},
+                       {"stabilityMargin", diagnostics.lqr->stabilityMargin}};
+    }
+    j["conditioning"] = cond.is_null() ? ordered_json::object() : cond;
+    j["warnings"] = e.warnings();
+    j["responses"] = ordered_json::array();
+    for (const Response& s : e.responses) {
+        j["responses"].push_back(metricsJson(s));
+    }
+    if (!paper.empty()) {
+        ordered_json rows = ordered_json::array();
+        for (const PaperComparison& p : paper) {
+            rows.push_back({{"quantity", p.quantity},
+                            {"printed", p.printed},
+                            {"computed", p.computed},
+                            {"erratum", p.erratum},
+                            {"note", p.note}});
+        }
+        j["paper"] = rows;
+    }
+    return j.dump(2) + "\n";
+}
+
+std::string simulationJson(const SimulationResult& r) {
+    ordered_json j;
+        j["plant"] = toString(r.plant);
+        j["controller"] = toString(r.controller);
+        j["status"] = r.status == SimulationStatus::Completed ? "completed" : "diverged";
+        if (!r.message.empty()) {
+            j["message"] = r.message;
+        }
+        j["t"] = r.time;
+        j["theta"] = r.angle;
+        j["omega"] = r.velocity;
+        j["u"] = r.torque;
+        return j.dump(2) + "\n";
+}
+
+std::string sweepJson(const std::vector<GainRow>& rows) {
+        ordered_json list = ordered_json::array();
+        for (const GainRow& r : rows) {
+            ordered_json j;
+            j["theta0"] = r.theta0;
+            j["T"] = r.period;
+            j["C1"] = r.C1;
+            j["holdingTorque"] = r.holdingTorque;
+            if (r.deadbeatOk) {
+                j["deadbeat"] = {{"K", {r.deadbeatK(0), r.deadbeatK(1)}},
+                                 {"R", r.deadbeatFeedForward}};
+            } else {
+                j["deadbeat"] = {{"error", r.deadbeatError}};
+            }
+            if (r.lqrOk) {
+                j["lqr"] = {{"K", {r.lqrK(0), r.lqrK(1)}},
+                            {"feedForward", r.lqrFeedForward},
+                            {"residual", r.lqrResidual}};
+            } else {
+                j["lqr"] = {{"error", r.lqrError}};
+            }
+            list.push_back(j);
+        }
+    return list.dump(2) + "\n";
+}
+
+} // namespace armtune::report_detail

@@ -1,0 +1,173 @@
+#include "report_detail.h"
+
+#include "number_format.h"
+#include "paper_reference.h"
+
+#include <algorithm>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+
+namespace armtune::report_detail {
+
+std::string designText(const Evaluation& e, ReportFormat format) {
+    const std::vector<Row> rows = designRows(e);
+    const std::vector<PaperComparison> paper = comparePaper(e.input, e.design);
+    std::ostringstream out;
+    if (format == ReportFormat::Csv) {
+        out << "section,quantity,value,unit\n";
+        for (const Row& r : rows) {
+            out << csvField(r.section) << ',' << csvField(r.quantity) << ','
+                << csvField(r.value) << ',' << csvField(r.unit) << '\n';
+        }
+        const std::vector<std::string> header = metricsHeader();
+        for (const Response& s : e.responses) {
+            const std::vector<std::string> cells = metricsCells(s);
+            const std::string section = std::string("response ") + toString(s.controller) + " " +
+                                        toString(s.plant);
+            for (std::size_t i = 2; i < cells.size(); ++i) {
+                out << csvField(section) << ',' << csvField(header[i]) << ','
+                    << csvField(cells[i]) << ",\n";
+            }
+        }
+        for (const PaperComparison& p : paper) {
+            out << "paper," << csvField(p.quantity + " printed") << ',' << num(p.printed)
+                << ",\n";
+        }
+        return out.str();
+    }
+    if (format == ReportFormat::Markdown) {
+        out << "# ArmTune design\n";
+        std::string section;
+        for (const Row& r : rows) {
+            if (r.section != section) {
+                section = r.section;
+                out << "\n## " << section << "\n\n| quantity | value | unit |\n|---|---|---|\n";
+            }
+            out << markdownRow({r.quantity, r.value, r.unit});
+        }
+        out << "\n## responses\n\n" << markdownRow(metricsHeader())
+            << markdownRule(metricsHeader().size());
+        for (const Response& s : e.responses) {
+            out << markdownRow(metricsCells(s));
+        }
+        for (const Response& s : e.responses) {
+            if (s.result.ok() && !s.result.value->message.empty()) {
+                out << "\n" << s.result.value->message << "\n";
+            }
+        }
+        if (!paper.empty()) {
+            out << "\n## the paper's printed values\n\n"
+                << markdownRow({"quantity", "printed", "computed", "note"}) << markdownRule(4);
+            for (const PaperComparison& p : paper) {
+                out << markdownRow({p.quantity, num(p.printed), num(p.computed),
+                                    (p.erratum ? "erratum: " : "") + p.note});
+            }
+        }
+        return out.str();
+    }
+    // LaTeX (booktabs)
+    out << "% ArmTune design report; needs \\usepackage{booktabs}\n"
+        << "\\begin{tabular}{llll}\n\\toprule\nsection & quantity & value & unit \\\\\n\\midrule\n";
+    std::string section;
+    for (const Row& r : rows) {
+        if (!section.empty() && r.section != section) {
+            out << "\\midrule\n";
+        }
+        section = r.section;
+        out << latexEscape(r.section) << " & " << latexEscape(r.quantity) << " & "
+            << latexEscape(r.value) << " & " << latexEscape(r.unit) << " \\\\\n";
+    }
+    out << "\\bottomrule\n\\end{tabular}\n\n";
+    const std::vector<std::string> header = metricsHeader();
+    out << "\\begin{tabular}{" << std::string(header.size(), 'l') << "}\n\\toprule\n";
+    for (std::size_t i = 0; i < header.size(); ++i) {
+        out << (i ? " & " : "") << latexEscape(header[i]);
+    }
+    out << " \\\\\n\\midrule\n";
+    for (const Response& s : e.responses) {
+        const std::vector<std::string> cells = metricsCells(s);
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+            out << (i ? " & " : "") << latexEscape(cells[i]);
+        }
+        out << " \\\\\n";
+    }
+    out << "\\bottomrule\n\\end{tabular}\n";
+    return out.str();
+}
+
+std::string simulationText(const SimulationResult& r, ReportFormat format) {
+    std::ostringstream out;
+    const std::size_t n = r.time.size();
+    auto forEach = [&](const std::function<void(std::size_t)>& f) {
+        for (std::size_t k = 0; k < n; ++k) {
+            f(k);
+        }
+    };
+    switch (format) {
+    case ReportFormat::Header:
+    case ReportFormat::Json:
+        throw std::invalid_argument("simulationText: not a text format");
+    case ReportFormat::Csv:
+        out << "t,theta,omega,u\n";
+        forEach([&](std::size_t k) {
+            out << formatNumber(r.time[k], 15) << ',' << formatExact(r.angle[k]) << ','
+                << formatExact(r.velocity[k]) << ',' << formatExact(r.torque[k]) << '\n';
+        });
+        break;
+    case ReportFormat::Markdown:
+        out << "| t (s) | theta (rad) | omega (rad/s) | u (N m) |\n|---|---|---|---|\n";
+        forEach([&](std::size_t k) {
+            out << "| " << num(r.time[k]) << " | " << num(r.angle[k]) << " | "
+                << num(r.velocity[k]) << " | " << num(r.torque[k]) << " |\n";
+        });
+        break;
+    case ReportFormat::Latex:
+        out << "% needs \\usepackage{booktabs}\n\\begin{tabular}{rrrr}\n\\toprule\n"
+               "$t$ (s) & $\\theta$ (rad) & $\\omega$ (rad/s) & $u$ (N m) \\\\\n\\midrule\n";
+        forEach([&](std::size_t k) {
+            out << num(r.time[k]) << " & " << num(r.angle[k]) << " & " << num(r.velocity[k])
+                << " & " << num(r.torque[k]) << " \\\\\n";
+        });
+        out << "\\bottomrule\n\\end{tabular}\n";
+        break;
+    }
+    if (!r.message.empty() && format != ReportFormat::Csv) {
+        out << "\n" << r.message << "\n";
+    }
+    return out.str();
+}
+
+std::string sweepCsv(const std::vector<GainRow>& rows) {
+    std::string out = "theta0,T,C1,u_ss,deadbeat_K1,deadbeat_K2,deadbeat_R,lqr_K1,lqr_K2,lqr_uff,"
+                      "error\n";
+    out.reserve(rows.size() * 200);
+    for (const GainRow& r : rows) {
+        out += formatExact(r.theta0) + ',' + formatExact(r.period) + ',' + formatExact(r.C1) +
+               ',' + formatExact(r.holdingTorque) + ',';
+        if (r.deadbeatOk) {
+            out += formatExact(r.deadbeatK(0)) + ',' + formatExact(r.deadbeatK(1)) + ',' +
+                   formatExact(r.deadbeatFeedForward) + ',';
+        } else {
+            out += ",,,";
+        }
+        if (r.lqrOk) {
+            out += formatExact(r.lqrK(0)) + ',' + formatExact(r.lqrK(1)) + ',' +
+                   formatExact(r.lqrFeedForward) + ',';
+        } else {
+            out += ",,,";
+        }
+        std::string err = r.deadbeatOk ? std::string() : "deadbeat: " + r.deadbeatError;
+        if (!r.lqrOk) {
+            err += (err.empty() ? "" : "; ") + std::string("lqr: ") + r.lqrError;
+        }
+        if (!err.empty()) {
+            std::replace(err.begin(), err.end(), '"', '\'');
+            out += '"' + err + '"';
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+} // namespace armtune::report_detail
