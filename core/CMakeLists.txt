@@ -3,6 +3,7 @@
 add_library(armtune_core STATIC
     arm_model.cpp arm_model.h
     atomic_file.cpp atomic_file.h
+    control_law.cpp control_law.h
     deadbeat.cpp deadbeat.h
     decimation.cpp decimation.h
     design.cpp design.h
@@ -10,7 +11,9 @@ add_library(armtune_core STATIC
     design_input.cpp design_input.h
     diagnostics.cpp diagnostics.h
     discretization.cpp discretization.h
+    disturbance_grid.cpp disturbance_grid.h
     evaluation.cpp evaluation.h
+    linear_substeps.cpp linear_substeps.h
     lqr.cpp lqr.h
     matrix2.h
     metrics.cpp metrics.h
@@ -18,6 +21,8 @@ add_library(armtune_core STATIC
     paper_reference.cpp paper_reference.h
     report.cpp report.h
     simulation.cpp simulation.h
+    simulation_lanes.cpp simulation_lanes.h
+    simulation_limits.h
     sweep.cpp sweep.h
     validation.cpp validation.h
     lane_integrator.cpp lane_integrator.h

@@ -52,7 +52,7 @@ void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& 
             results[count] = &*r.result.value;
             ++count;
         }
-        simulateTogether(input, e.design, p, together, results, count);
+        simulateTogether(input, e.design, p, together, results, count, e.scratch);
         for (Controller c : kControllers) {
             Response& r = e.responses[Evaluation::index(c, p)];
             if (r.result.value) {

@@ -26,11 +26,15 @@ struct Response {
     ResponseMetrics metrics; ///< of result, when there is one
 };
 
+/// The design of one DesignInput and all its responses.
 struct Evaluation {
     DesignInput input;
     Design design;
     Diagnostics diagnostics; ///< diagnose(input, design)
     std::array<Response, kControllers.size() * kPlants.size()> responses; ///< see index()
+    /// No result: the buffers an evaluate() into this Evaluation simulates with, kept (as the
+    /// responses' arrays are) for the next.
+    SimulationScratch scratch;
 
     static constexpr std::size_t index(Controller c, Plant p) {
         return static_cast<std::size_t>(c) * kPlants.size() + static_cast<std::size_t>(p);

@@ -15,17 +15,20 @@ extern "C" __attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_sin(__m256d);
 
 namespace armtune {
 
+// Each kernel holds the lanes in one AVX register (integrateAvx2) or lists them (ok below).
+static_assert(kSimulationLanes == 4, "the kernels are written for four lanes");
+
 namespace {
 
 using Kernel = unsigned (*)(double*, double*, const double*, const ArmCoefficients&, double, int,
                             const LaneTrace*);
 
-/// sin of 2 kLanes arguments, lane by lane.
+/// sin of 2 kSimulationLanes arguments, lane by lane.
 template <class Sin>
 unsigned integrateGeneric(double* theta, double* omega, const double* applied,
                           const ArmCoefficients& c, double h, int substeps, const LaneTrace* out,
                           Sin sin8) {
-    constexpr std::size_t L = kLanes;
+    constexpr std::size_t L = kSimulationLanes;
     bool ok[L] = {true, true, true, true};
     auto accel = [&c](double u, double om, double sine) { return c.c2 * (u - c.b * om) - c.a * sine; };
     for (int s = 0; s < substeps; ++s) {
@@ -54,7 +57,7 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
             omega[l] += h / 6.0 * (k1w[l] + 2.0 * k2w[l] + 2.0 * k3w + k4w);
             out[l].angle[s] = theta[l];
             out[l].velocity[s] = omega[l];
-            ok[l] = ok[l] && withinLaneBounds(theta[l], omega[l]);
+            ok[l] = ok[l] && withinSimulationBounds(theta[l], omega[l]);
         }
     }
     unsigned mask = 0;
@@ -68,7 +71,7 @@ unsigned integrateScalar(double* theta, double* omega, const double* applied,
                          const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
     return integrateGeneric(theta, omega, applied, c, h, substeps, out,
                      [](const double* in, double* out) {
-                         for (std::size_t i = 0; i < 2 * kLanes; ++i) {
+                         for (std::size_t i = 0; i < 2 * kSimulationLanes; ++i) {
                              out[i] = std::sin(in[i]);
                          }
                      });
@@ -76,7 +79,7 @@ unsigned integrateScalar(double* theta, double* omega, const double* applied,
 
 #ifdef ARMTUNE_LIBMVEC
 __attribute__((target("sse4.1"))) void sin8Sse4(const double* in, double* out) {
-    for (std::size_t i = 0; i < 2 * kLanes; i += 2) {
+    for (std::size_t i = 0; i < 2 * kSimulationLanes; i += 2) {
         _mm_storeu_pd(out + i, _ZGVbN2v_sin(_mm_loadu_pd(in + i)));
     }
 }
@@ -119,8 +122,8 @@ __attribute__((target("avx2,fma"))) unsigned integrateAvx2(double* theta, double
     __m256d th = _mm256_loadu_pd(theta), om = _mm256_loadu_pd(omega);
     __m256d arg2 = _mm256_fmadd_pd(vHh, om, th);
     const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
-    const __m256d angleBound = _mm256_set1_pd(kLaneAngleBound);
-    const __m256d velocityBound = _mm256_set1_pd(kLaneVelocityBound);
+    const __m256d angleBound = _mm256_set1_pd(kDivergedAngle);
+    const __m256d velocityBound = _mm256_set1_pd(kDivergedVelocity);
     __m256d ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
     for (int s = 0; s < substeps; ++s) {
         const __m256d s0 = _ZGVdN4v_sin(th);
@@ -151,10 +154,10 @@ __attribute__((target("avx2,fma"))) unsigned integrateAvx2(double* theta, double
         arg2 = _mm256_fnmadd_pd(vS3Arg, s3,
                                 _mm256_fmadd_pd(vS2Arg, s2, _mm256_fmadd_pd(vHh, omRest, thRest)));
         // Written while the next sines are computed; NaN compares false (ordered).
-        alignas(32) double angles[kLanes], velocities[kLanes];
+        alignas(32) double angles[kSimulationLanes], velocities[kSimulationLanes];
         _mm256_store_pd(angles, th);
         _mm256_store_pd(velocities, om);
-        for (std::size_t l = 0; l < kLanes; ++l) {
+        for (std::size_t l = 0; l < kSimulationLanes; ++l) {
             out[l].angle[s] = angles[l];
             out[l].velocity[s] = velocities[l];
         }
@@ -213,9 +216,6 @@ bool useLaneKernel(const std::string& prefix) {
     }
     return false;
 }
-
-namespace {
-} // namespace
 
 unsigned integrateLanes(double* theta, double* omega, const double* applied,
                         const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {

@@ -1,6 +1,7 @@
 #pragma once
 
-#include <cmath>
+#include "simulation_limits.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -12,9 +13,6 @@
 /// instructions.
 
 namespace armtune {
-
-/// Responses integrated together.
-inline constexpr std::size_t kLanes = 4;
 
 /// theta'' = c2 (u - b omega) - a sin(theta), as armAcceleration().
 struct ArmCoefficients {
@@ -29,21 +27,11 @@ struct LaneTrace {
     double* velocity = nullptr;
 };
 
-/// |theta| and |omega| beyond which (or not finite) a response counts as diverged, rad and
-/// rad/s.
-inline constexpr double kLaneAngleBound = 1e4;
-inline constexpr double kLaneVelocityBound = 1e6;
-
-/// |theta| <= kLaneAngleBound and |omega| <= kLaneVelocityBound (false for NaN).
-inline bool withinLaneBounds(double theta, double omega) {
-    return std::abs(theta) <= kLaneAngleBound && std::abs(omega) <= kLaneVelocityBound;
-}
-
-/// Advances kLanes arms by `substeps` classical RK4 steps of `h` under the constant torques
-/// applied[l]: theta and omega (kLanes each) hold the start and receive the end; the state
-/// after step s (s = 0 ... substeps - 1) of lane l goes to out[l].angle[s] and
-/// out[l].velocity[s]. Returns a mask whose bit l is set when every state of lane l was within
-/// the bounds above (and finite). A lane's result depends on that lane's inputs only (not on
+/// Advances kSimulationLanes arms by `substeps` classical RK4 steps of `h` under the constant
+/// torques applied[l]: theta and omega (kSimulationLanes each) hold the start and receive the
+/// end; the state after step s (s = 0 ... substeps - 1) of lane l goes to out[l].angle[s] and
+/// out[l].velocity[s]. Returns a mask whose bit l is set when every state of lane l was
+/// withinSimulationBounds(). A lane's result depends on that lane's inputs only (not on
 /// the other lanes), so a response integrated with others equals it integrated alone, bit for
 /// bit. Different CPUs may differ in the last bits: libmvec's sin is within 4 ulp (glibc's
 /// manual) and the AVX2 kernel uses fused multiply-adds.

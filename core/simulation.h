@@ -2,7 +2,9 @@
 
 #include "design.h"
 #include "design_input.h"
-#include "lane_integrator.h"
+#include "disturbance_grid.h"
+#include "linear_substeps.h"
+#include "simulation_limits.h"
 
 #include <string>
 #include <vector>
@@ -27,14 +29,12 @@ enum class Controller {
     LqrFinite, ///< finite-horizon LQR u = u_ff(k) - K(k) X for k < N, u = u_ss after.
 };
 
+/// How a simulation ended.
 enum class SimulationStatus {
     Completed,
     Diverged, ///< the state left |theta| <= kDivergedAngle or |omega| <= kDivergedVelocity
               ///< (checked at every substep), or the torque was not finite.
 };
-
-inline constexpr double kDivergedAngle = kLaneAngleBound;       ///< rad
-inline constexpr double kDivergedVelocity = kLaneVelocityBound; ///< rad/s
 
 /// One response. Arrays at the samples hold k = 0 ... n (n = round(duration / T)); torque(k) is
 /// the (possibly clipped) torque held over [t_k, t_{k+1}); the last one is what the law would
@@ -56,6 +56,16 @@ struct SimulationResult {
     std::string message; ///< why it stopped, when status != Completed
 };
 
+/// The buffers a simulation fills anew at every call and keeps for the next: with the same
+/// scratch (and results) a recompute of the same size allocates nothing. Owned by the caller;
+/// a call writes it throughout, so one scratch serves one thread at a time.
+struct SimulationScratch {
+    DisturbanceGrid disturbances; ///< the disturbances by sample
+    LinearSubsteps linear;        ///< the linear plant between samples
+    std::vector<double> offsets;  ///< s h, s = 0 ... substeps: the substeps' times from t_k
+    std::vector<double> discard;  ///< where the nonlinear lanes without a response write
+};
+
 /// Simulates `controller` on `plant` for `input` with the controllers of `design`
 /// (computeDesign(input)). Throws std::invalid_argument when the chosen controller could not be
 /// designed (its message is included). A diverging response stops early with status Diverged.
@@ -63,20 +73,17 @@ SimulationResult simulate(const DesignInput& input, const Design& design, Plant 
                           Controller controller);
 
 /// The same, into `result`, whose arrays keep their capacity: a recompute of the same size
-/// allocates nothing (and touches no fresh memory pages).
+/// with the same `scratch` allocates nothing (and touches no fresh memory pages).
 void simulate(const DesignInput& input, const Design& design, Plant plant, Controller controller,
-              SimulationResult& result);
-
-/// How many responses simulateTogether() integrates at once.
-inline constexpr std::size_t kSimulationLanes = kLanes;
+              SimulationResult& result, SimulationScratch& scratch);
 
 /// Up to kSimulationLanes controllers on one plant, integrated together (the nonlinear arm's
-/// sines are taken for all of them at once, see sin8): results[i] receives controllers[i],
-/// equal bit for bit to simulate() of that controller alone. Throws like simulate() (before
-/// writing anything) when a controller is not available.
+/// sines are taken for all of them at once, see integrateLanes()): results[i] receives
+/// controllers[i], equal bit for bit to simulate() of that controller alone. Throws like
+/// simulate() (before writing anything) when a controller is not available.
 void simulateTogether(const DesignInput& input, const Design& design, Plant plant,
                       const Controller* controllers, SimulationResult* const* results,
-                      std::size_t count);
+                      std::size_t count, SimulationScratch& scratch);
 
 /// Why `controller` cannot be simulated with `design` ("simulate: controller 'lqr' is not
 /// available: " and its design's error), or "" when it can.

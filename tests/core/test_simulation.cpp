@@ -255,11 +255,12 @@ void TestSimulation::reusesBuffers() {
     DesignInput in = presetInput(Preset::Paper);
     const Design d = computeDesign(in);
     SimulationResult r;
-    simulate(in, d, Plant::Nonlinear, Controller::Lqr, r);
+    SimulationScratch scratch;
+    simulate(in, d, Plant::Nonlinear, Controller::Lqr, r, scratch);
     const double* fine = r.fineAngle.data();
     const double* samples = r.angle.data();
     in.simulation.initialAngle = 0.1;
-    simulate(in, d, Plant::Nonlinear, Controller::Lqr, r);
+    simulate(in, d, Plant::Nonlinear, Controller::Lqr, r, scratch);
     QCOMPARE(r.fineAngle.data(), fine);
     QCOMPARE(r.angle.data(), samples);
     const SimulationResult fresh = simulate(in, d, Plant::Nonlinear, Controller::Lqr);
@@ -299,7 +300,8 @@ void TestSimulation::togetherEqualsAlone() {
         for (Plant p : {Plant::Linear, Plant::Nonlinear}) {
             SimulationResult r[4];
             SimulationResult* out[] = {&r[0], &r[1], &r[2], &r[3]};
-            simulateTogether(in, d, p, cs, out, 4);
+            SimulationScratch scratch;
+            simulateTogether(in, d, p, cs, out, 4, scratch);
             for (int i = 0; i < 4; ++i) {
                 const SimulationResult alone = simulate(in, d, p, cs[i]);
                 QCOMPARE(r[i].angle, alone.angle);

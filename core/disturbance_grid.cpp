@@ -1,0 +1,38 @@
+#include "disturbance_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace armtune {
+
+void fillDisturbanceGrid(const DesignInput& in, std::size_t n, DisturbanceGrid& grid) {
+    const double T = in.period;
+    grid.jump.assign(n + 1, 0.0);
+    grid.torque.clear();
+    grid.samples.clear();
+    auto firstSampleAtOrAfter = [T](double t) {
+        return static_cast<std::size_t>(std::max(0.0, std::ceil(t / T - 1e-9)));
+    };
+    for (const Disturbance& d : in.disturbances) {
+        const std::size_t k = firstSampleAtOrAfter(d.time);
+        grid.samples.push_back(k);
+        if (k > n) {
+            continue;
+        }
+        if (!d.isTorque()) {
+            grid.jump[k] += disturbanceRadians(d, in.setpoint);
+            continue;
+        }
+        if (grid.torque.empty()) {
+            grid.torque.assign(n + 1, 0.0);
+        }
+        const std::size_t end = d.kind == DisturbanceKind::TorqueStep
+                                    ? n + 1
+                                    : std::min(n + 1, firstSampleAtOrAfter(d.time + d.width));
+        for (std::size_t j = k; j < std::max(end, k + 1); ++j) {
+            grid.torque[j] += d.size;
+        }
+    }
+}
+
+} // namespace armtune
