@@ -6,22 +6,27 @@ find_package(Threads REQUIRED)
 
 add_library(armtune_numerics STATIC
     arm_model.cpp arm_model.h
+    control_law.cpp control_law.h
     deadbeat.cpp deadbeat.h
     decimation.cpp decimation.h
     design.cpp design.h
     design_input.cpp design_input.h
     diagnostics.cpp diagnostics.h
     discretization.cpp discretization.h
+    disturbance_grid.cpp disturbance_grid.h
     enum_names.h
     evaluation.cpp evaluation.h
     fields.cpp fields.h
     lane_integrator.cpp lane_integrator.h
+    linear_substeps.cpp linear_substeps.h
     lqr.cpp lqr.h
     matrix2.h
     metrics.cpp metrics.h
     number_format.cpp number_format.h
     paper_reference.cpp paper_reference.h
     simulation.cpp simulation.h
+    simulation_lanes.cpp simulation_lanes.h
+    simulation_limits.h
     sweep.cpp sweep.h
     validation.cpp validation.h
     ${CMAKE_CURRENT_BINARY_DIR}/version.h
