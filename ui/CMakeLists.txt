@@ -8,6 +8,7 @@ add_library(armtune_ui STATIC
     figure_export.cpp figure_export.h
     format.cpp format.h
     gain_schedule.cpp gain_schedule.h
+    gains_model.cpp gains_model.h
     gains_panel.cpp gains_panel.h
     main_window.cpp main_window.h
     paper_panel.cpp paper_panel.h

@@ -1,22 +1,31 @@
 #pragma once
 
 #include "evaluation.h"
+#include "gains_model.h"
 
+#include <QFont>
 #include <QWidget>
 
+#include <array>
+
 class QLabel;
-class QTableWidget;
+class QStyle;
+class QTableView;
 
 namespace armtune::ui {
 
 /// For each controller: K1, K2, feed-forward, closed-loop poles, the metrics of its response
 /// on the chosen plant, and its diagnostics (the deadbeat's controllability, the DARE
-/// residual). A controller that could not be designed shows its message instead.
+/// residual). A controller that could not be designed shows its message instead. The table
+/// is a QTableView of a GainsModel; an evaluation changes cells in place, so the selection
+/// and the scroll position survive a slider drag.
 class GainsPanel : public QWidget {
     Q_OBJECT
 public:
     explicit GainsPanel(QWidget* parent = nullptr);
 
+    /// Shows `evaluation`: its gains and diagnostics, the metrics of its responses on
+    /// `metricsPlant`, the controllers' errors and its warnings.
     void setEvaluation(const Evaluation& evaluation, Plant metricsPlant);
 
     /// The text of a cell; row keys: "K1", "K2", "feed-forward", "pole 1", "pole 2",
@@ -25,17 +34,32 @@ public:
     QString cell(const QString& row, Controller c) const;
     /// The error shown for a controller (empty when it was designed).
     QString error(Controller c) const;
-    QTableWidget* table() const { return m_table; }
+    /// The view of the table ("gainsTable").
+    QTableView* table() const { return m_table; }
+    /// The model the table shows.
+    GainsModel* model() const { return m_model; }
     /// The warnings shown under the table (Evaluation::warnings()), one a line.
     QStringList warnings() const;
 
 private:
-    QTableWidget* m_table = nullptr;
+    /// A cell's width as last measured, and the text it was measured for.
+    struct MeasuredCell {
+        QString text;
+        int width = -1; ///< not measured
+    };
+
+    void resizeColumns();
+    void showMessages(const Evaluation& evaluation);
+
+    GainsModel* m_model = nullptr;
+    QTableView* m_table = nullptr;
     QLabel* m_plantLabel = nullptr;
     QLabel* m_errors = nullptr;
     QLabel* m_warnings = nullptr;
-    QStringList m_rowKeys;
     std::array<QString, 4> m_error;
+    std::array<MeasuredCell, GainsModel::kRowCount * GainsModel::kColumnCount> m_measured;
+    QFont m_measuredFont;                    ///< the table's font when m_measured was measured
+    const QStyle* m_measuredStyle = nullptr; ///< and its style
 };
 
 } // namespace armtune::ui

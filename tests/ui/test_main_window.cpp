@@ -6,6 +6,7 @@
 #include "compare.h"
 
 #include "arm_view.h"
+#include "colors.h"
 #include "gains_panel.h"
 #include "main_window.h"
 #include "paper_panel.h"
@@ -25,6 +26,7 @@
 #include <QComboBox>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTest>
 
@@ -51,6 +53,7 @@ class TestMainWindow : public QObject {
 private slots:
     void opensOnPaperExample();
     void periodSliderRecomputes();
+    void gainsTableKeepsSelection();
     void plantSwitchChangesCurves();
     void togglesHideResponses();
     void singularPeriodKeepsLqr();
@@ -104,6 +107,48 @@ void TestMainWindow::periodSliderRecomputes() {
     QCOMPARE(w.gains()->cell("K1", Controller::Lqr), QStringLiteral("-0.07196384809"));
     // The last value is what is shown.
     QCOMPARE(w.presenter()->evaluation().input, w.presenter()->input());
+}
+
+void TestMainWindow::gainsTableKeepsSelection() {
+    MainWindow w;
+    QTableView* table = w.gains()->table();
+    const QAbstractItemModel* cells = table->model();
+    QCOMPARE(cells->rowCount(), 13);
+    QCOMPARE(cells->columnCount(), 4);
+    // Headers: the quantities with their units, the controllers in their colours.
+    QCOMPARE(cells->headerData(0, Qt::Vertical).toString(), QStringLiteral("K1 (N m/rad)"));
+    QCOMPARE(cells->headerData(1, Qt::Horizontal).toString(), QStringLiteral("LQR"));
+    QCOMPARE(cells->headerData(1, Qt::Horizontal, Qt::ForegroundRole).value<QBrush>().color(),
+             controllerColor(Controller::Lqr));
+    QCOMPARE(cells->headerData(1, Qt::Horizontal, Qt::ToolTipRole).toString(),
+             controllerName(Controller::Lqr));
+    // A cell's tooltip explains it, or repeats its text.
+    const QModelIndex lqrK1 = cells->index(0, 1);
+    QCOMPARE(cells->data(lqrK1).toString(), QStringLiteral("-0.07196384809"));
+    QCOMPARE(cells->data(lqrK1, Qt::ToolTipRole).toString(), QStringLiteral("-0.07196384809"));
+    QCOMPARE(cells->data(cells->index(2, 1), Qt::ToolTipRole).toString(),
+             QStringLiteral("u_ff = u_ss + K1 θr"));
+    // Dragging a slider changes the cells in place: no reset, the selection stays.
+    table->setCurrentIndex(lqrK1);
+    QSignalSpy resets(cells, &QAbstractItemModel::modelReset);
+    QSignalSpy changes(cells, &QAbstractItemModel::dataChanged);
+    QSlider* slider = w.parameters()->control("q1")->slider();
+    slider->setSliderDown(true);
+    slider->setValue(slider->value() + 20);
+    slider->setSliderDown(false);
+    QCOMPARE(resets.count(), 0);
+    QVERIFY(changes.count() > 0);
+    QVERIFY(cells->data(lqrK1).toString() != QStringLiteral("-0.07196384809"));
+    QCOMPARE(table->currentIndex(), lqrK1);
+    QVERIFY(table->selectionModel()->isSelected(lqrK1));
+    // The columns fit their contents as QTableView measures them; the last one stretches.
+    QTableView reference;
+    reference.setModel(table->model());
+    reference.resizeColumnsToContents();
+    for (int c = 0; c < 4; ++c) {
+        QVERIFY(c == 3 ? table->columnWidth(c) >= reference.columnWidth(c)
+                       : table->columnWidth(c) == reference.columnWidth(c));
+    }
 }
 
 void TestMainWindow::plantSwitchChangesCurves() {
@@ -284,12 +329,13 @@ void TestMainWindow::divergenceNeverPlotsNan() {
             }
         }
     }
-    for (int row = 0; row < w.gains()->table()->rowCount(); ++row) {
-        for (int col = 0; col < w.gains()->table()->columnCount(); ++col) {
-            const QTableWidgetItem* item = w.gains()->table()->item(row, col);
-            QVERIFY(item);
-            QVERIFY2(!item->text().contains("nan") && !item->text().contains("inf"),
-                     qPrintable(item->text()));
+    const QAbstractItemModel* cells = w.gains()->table()->model();
+    for (int row = 0; row < cells->rowCount(); ++row) {
+        for (int col = 0; col < cells->columnCount(); ++col) {
+            const QVariant item = cells->data(cells->index(row, col));
+            QVERIFY(item.isValid());
+            const QString text = item.toString();
+            QVERIFY2(!text.contains("nan") && !text.contains("inf"), qPrintable(text));
         }
     }
 }

@@ -1,0 +1,312 @@
+#include "gains_model.h"
+
+#include "colors.h"
+#include "format.h"
+
+#include <QBrush>
+
+namespace armtune::ui {
+
+namespace {
+
+// Rows in this order; kRows follows it.
+enum Row : int {
+    kK1,
+    kK2,
+    kFeedForward,
+    kPole1,
+    kPole2,
+    kSettling,
+    kRise,
+    kOvershoot,
+    kSteadyStateError,
+    kPeakTorque,
+    kCost,
+    kRecovery,
+    kDiagnostic,
+};
+
+/// A row's key (GainsModel::row()) and its header.
+struct RowName {
+    const char* key;
+    const char* label;
+};
+
+const RowName kRows[] = {
+    {"K1", "K1 (N m/rad)"},
+    {"K2", "K2 (N m s/rad)"},
+    {"feed-forward", "Feed-forward (N m)"},
+    {"pole 1", "Closed-loop pole 1"},
+    {"pole 2", "Closed-loop pole 2"},
+    {"settling", "Settling time, 2 % (s)"},
+    {"rise", "Rise time 10–90 % (s)"},
+    {"overshoot", "Overshoot (%)"},
+    {"steady-state error", "Steady-state error (rad)"},
+    {"peak |u|", "Peak |u| (N m)"},
+    {"cost J", "Cost J, eq. (17)"},
+    {"recovery", "Recovery after disturbances (s)"},
+    {"diagnostic", "Diagnostic"},
+};
+static_assert(std::size(kRows) == GainsModel::kRowCount);
+
+// Columns in this order.
+constexpr Controller kColumns[] = {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite,
+                                   Controller::None};
+static_assert(std::size(kColumns) == GainsModel::kColumnCount);
+const char* const kColumnLabels[] = {
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Time-optimal"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQR"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQR, N steps"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Uncontrolled"),
+};
+
+const Row kGainRows[] = {kK1, kK2, kFeedForward, kPole1, kPole2};
+const Row kMetricRows[] = {kSettling,   kRise, kOvershoot, kSteadyStateError,
+                           kPeakTorque, kCost, kRecovery};
+
+QString dash() { return QStringLiteral("–"); }
+
+/// Writes the cells of one evaluation.
+class CellWriter {
+public:
+    explicit CellWriter(GainsModel::Cells& cells) : m_cells(cells) {}
+
+    /// The tooltip is the text unless `tip` says more.
+    void set(Row row, Controller c, const QString& text, const QString& tip = QString()) {
+        GainsCell& cell = m_cells[row * GainsModel::kColumnCount + GainsModel::column(c)];
+        cell.text = text;
+        cell.toolTip = tip.isEmpty() ? text : tip;
+    }
+
+    void setGainsUnavailable(Controller c) {
+        for (Row r : kGainRows) {
+            set(r, c, dash());
+        }
+    }
+
+private:
+    GainsModel::Cells& m_cells;
+};
+
+void writeDeadbeat(CellWriter& w, const Design& d) {
+    const Controller c = Controller::Deadbeat;
+    if (!d.deadbeat.ok()) {
+        w.setGainsUnavailable(c);
+        w.set(kDiagnostic, c, GainsModel::tr("not designed"),
+              QString::fromStdString(d.deadbeat.error));
+        return;
+    }
+    const DeadbeatDesign& db = *d.deadbeat.value;
+    w.set(kK1, c, formatValue(db.K(0)));
+    w.set(kK2, c, formatValue(db.K(1)));
+    w.set(kFeedForward, c, formatValue(db.feedForward), GainsModel::tr("R = u_ss + K1 θr"));
+    w.set(kPole1, c, formatComplex(db.poles[0], 3));
+    w.set(kPole2, c, formatComplex(db.poles[1], 3));
+    w.set(kDiagnostic, c,
+          GainsModel::tr("controllability %1").arg(formatValue(db.controllability, 3)),
+          GainsModel::tr("|det[H GH]| / (C2² T³): 1 for a free mass, 0 at singular sampling; "
+                         "cond([H GH]) = %1")
+              .arg(formatValue(db.conditionNumber, 3)));
+}
+
+void writeLqr(CellWriter& w, const Design& d) {
+    const Controller c = Controller::Lqr;
+    if (!d.lqr.ok()) {
+        w.setGainsUnavailable(c);
+        w.set(kDiagnostic, c, GainsModel::tr("not designed"), QString::fromStdString(d.lqr.error));
+        return;
+    }
+    const LqrDesign& l = *d.lqr.value;
+    w.set(kK1, c, formatValue(l.K(0)));
+    w.set(kK2, c, formatValue(l.K(1)));
+    w.set(kFeedForward, c, formatValue(l.feedForward), GainsModel::tr("u_ff = u_ss + K1 θr"));
+    w.set(kPole1, c, formatComplex(l.poles[0]));
+    w.set(kPole2, c, formatComplex(l.poles[1]));
+    w.set(kDiagnostic, c, GainsModel::tr("DARE residual %1").arg(formatValue(l.residual, 2)),
+          GainsModel::tr("Relative residual of the discrete algebraic Riccati equation"));
+}
+
+void writeFiniteLqr(CellWriter& w, const Design& d) {
+    const Controller c = Controller::LqrFinite;
+    if (!d.finiteLqr.ok()) {
+        w.setGainsUnavailable(c);
+        w.set(kDiagnostic, c, dash());
+        return;
+    }
+    const FiniteHorizonLqr& f = *d.finiteLqr.value;
+    w.set(kK1, c, formatValue(f.gains.front()(0)));
+    w.set(kK2, c, formatValue(f.gains.front()(1)));
+    w.set(kFeedForward, c, formatValue(f.feedForward.front()));
+    w.set(kPole1, c, dash(), GainsModel::tr("time-varying"));
+    w.set(kPole2, c, dash(), GainsModel::tr("time-varying"));
+    const QString diagnostic =
+        d.lqr.ok()
+            ? GainsModel::tr("|F(0) − P|/|P| = %1")
+                  .arg(formatValue((f.F0 - d.lqr.value->P).norm() / d.lqr.value->P.norm(), 2))
+            : GainsModel::tr("N = %1").arg(f.horizon());
+    w.set(kDiagnostic, c, diagnostic);
+}
+
+void writeUncontrolled(CellWriter& w, const Design& d) {
+    const Controller c = Controller::None;
+    w.setGainsUnavailable(c);
+    w.set(kFeedForward, c, formatValue(d.holdingTorque), GainsModel::tr("step torque u = u_ss"));
+    w.set(kDiagnostic, c, GainsModel::tr("open loop"));
+}
+
+/// The metrics of each response on `plant`; a diverged response overrides the diagnostic.
+void writeMetrics(CellWriter& w, const Evaluation& e, Plant plant) {
+    const SimulationOptions& sim = e.input.simulation;
+    const QString limit = sim.limitTorque
+                              ? QStringLiteral(" (u_max %1)").arg(formatValue(sim.maxTorque, 4))
+                              : QString();
+    for (Controller c : kControllers) {
+        const Response& r = e.response(c, plant);
+        if (!r.result.ok()) {
+            for (Row row : kMetricRows) {
+                w.set(row, c, dash());
+            }
+            continue;
+        }
+        const ResponseMetrics& m = r.metrics;
+        w.set(kSettling, c, formatOptional(m.settlingTime, 4));
+        w.set(kRise, c, formatOptional(m.riseTime, 4));
+        w.set(kOvershoot, c, formatOptional(m.overshoot, 3));
+        w.set(kSteadyStateError, c, formatOptional(m.steadyStateError, 3));
+        w.set(kPeakTorque, c, formatValue(m.peakTorque, 5) + limit);
+        w.set(kCost, c, formatValue(m.cost, 5));
+        QStringList recovery;
+        for (const auto& t : m.recoveryTimes) {
+            recovery << formatOptional(t, 3);
+        }
+        w.set(kRecovery, c, recovery.isEmpty() ? dash() : recovery.join(QStringLiteral(" / ")));
+        if (r.result.value->status == SimulationStatus::Diverged) {
+            w.set(kDiagnostic, c, GainsModel::tr("diverged"),
+                  QString::fromStdString(r.result.value->message));
+        }
+    }
+}
+
+} // namespace
+
+GainsModel::GainsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
+    Cells cells;
+    CellWriter w(cells);
+    writeDeadbeat(w, e.design);
+    writeLqr(w, e.design);
+    writeFiniteLqr(w, e.design);
+    writeUncontrolled(w, e.design);
+    writeMetrics(w, e, metricsPlant);
+    // One dataChanged() a changed cell, as QTableWidget did: a view repaints those cells
+    // alone (for a range, Qt 6.4's views repaint the whole viewport).
+    static const QList<int> kText = {Qt::DisplayRole};
+    static const QList<int> kTip = {Qt::ToolTipRole};
+    static const QList<int> kBoth = {Qt::DisplayRole, Qt::ToolTipRole};
+    for (int r = 0; r < kRowCount; ++r) {
+        for (int c = 0; c < kColumnCount; ++c) {
+            GainsCell& old = m_cells[offset(r, c)];
+            GainsCell& now = cells[offset(r, c)];
+            const bool text = old.text != now.text || old.text.isNull() != now.text.isNull();
+            const bool tip = old.toolTip != now.toolTip;
+            if (text || tip) {
+                old.text.swap(now.text);
+                old.toolTip.swap(now.toolTip);
+                const QModelIndex i = index(r, c);
+                emit dataChanged(i, i, text && tip ? kBoth : text ? kText : kTip);
+            }
+        }
+    }
+}
+
+int GainsModel::row(const QString& key) {
+    for (int r = 0; r < kRowCount; ++r) {
+        if (key == QLatin1String(kRows[r].key)) {
+            return r;
+        }
+    }
+    return -1;
+}
+
+int GainsModel::column(Controller c) {
+    for (int i = 0; i < kColumnCount; ++i) {
+        if (kColumns[i] == c) {
+            return i;
+        }
+    }
+    return 0;
+}
+
+QString GainsModel::text(const QString& rowKey, Controller c) const {
+    const int r = row(rowKey);
+    return r < 0 ? QString() : cell(r, column(c)).text;
+}
+
+int GainsModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : kRowCount;
+}
+
+int GainsModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : kColumnCount;
+}
+
+QVariant GainsModel::data(const QModelIndex& index, int role) const {
+    if (!index.isValid() || index.model() != this) {
+        return QVariant();
+    }
+    const GainsCell& c = cell(index.row(), index.column());
+    if (c.text.isNull()) {
+        return QVariant();
+    }
+    switch (role) {
+    case Qt::DisplayRole:
+        return c.text;
+    case Qt::ToolTipRole:
+        return c.toolTip;
+    default:
+        return QVariant();
+    }
+}
+
+void GainsModel::multiData(const QModelIndex& index, QModelRoleDataSpan roleDataSpan) const {
+    // The delegate asks for seven roles a cell at each paint and each measure: one look-up.
+    const GainsCell* c =
+        index.isValid() && index.model() == this ? &cell(index.row(), index.column()) : nullptr;
+    for (QModelRoleData& roleData : roleDataSpan) {
+        if (!c || c->text.isNull()) {
+            roleData.clearData();
+        } else if (roleData.role() == Qt::DisplayRole) {
+            roleData.setData(c->text);
+        } else if (roleData.role() == Qt::ToolTipRole) {
+            roleData.setData(c->toolTip);
+        } else {
+            roleData.clearData();
+        }
+    }
+}
+
+QVariant GainsModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation == Qt::Vertical) {
+        if (role == Qt::DisplayRole && section >= 0 && section < kRowCount) {
+            return QString::fromUtf8(kRows[section].label);
+        }
+        return QAbstractTableModel::headerData(section, orientation, role);
+    }
+    if (section < 0 || section >= kColumnCount) {
+        return QVariant();
+    }
+    const Controller c = kColumns[section];
+    switch (role) {
+    case Qt::DisplayRole:
+        return tr(kColumnLabels[section]);
+    case Qt::ForegroundRole:
+        return QBrush(controllerColor(c));
+    case Qt::ToolTipRole:
+        return controllerName(c);
+    default:
+        return QVariant();
+    }
+}
+
+} // namespace armtune::ui

@@ -1,0 +1,68 @@
+#pragma once
+
+#include "evaluation.h"
+
+#include <QAbstractTableModel>
+
+#include <array>
+
+namespace armtune::ui {
+
+/// The text and tooltip of one cell of the gains table.
+struct GainsCell {
+    QString text;    ///< null before the first evaluation
+    QString toolTip; ///< the text itself unless a cell explains more
+};
+
+/// The "Gains and metrics" table: one row per quantity (K1, K2, feed-forward, the closed-loop
+/// poles, the metrics of the responses on the chosen plant, a diagnostic), one column per
+/// controller (time-optimal, LQR, LQR N steps, uncontrolled). Holds the texts computed from
+/// the last evaluation. The shape never changes: a new evaluation emits dataChanged() for each
+/// cell whose text or tooltip changed (so a view repaints only those cells) and never resets,
+/// so a view keeps its selection and scroll position.
+class GainsModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    static constexpr int kRowCount = 13;
+    static constexpr int kColumnCount = 4;
+    /// All cells, row by row.
+    using Cells = std::array<GainsCell, kRowCount * kColumnCount>;
+
+    explicit GainsModel(QObject* parent = nullptr);
+
+    /// Recomputes every cell from `evaluation`, the metrics from its responses on
+    /// `metricsPlant`.
+    void setEvaluation(const Evaluation& evaluation, Plant metricsPlant);
+
+    /// The row of a key ("K1", "K2", "feed-forward", "pole 1", "pole 2", "settling", "rise",
+    /// "overshoot", "steady-state error", "peak |u|", "cost J", "recovery", "diagnostic");
+    /// -1 for any other key.
+    static int row(const QString& key);
+    /// The column of a controller.
+    static int column(Controller c);
+
+    /// A cell by row and column (both in range).
+    const GainsCell& cell(int row, int column) const { return m_cells[offset(row, column)]; }
+    /// The text of a cell by row key; empty for an unknown key or before the first evaluation.
+    QString text(const QString& rowKey, Controller c) const;
+
+    int rowCount(const QModelIndex& parent = QModelIndex()) const override;
+    int columnCount(const QModelIndex& parent = QModelIndex()) const override;
+    /// DisplayRole: the text; ToolTipRole: the tooltip; nothing before the first evaluation.
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    /// data() for several roles at once.
+    void multiData(const QModelIndex& index, QModelRoleDataSpan roleDataSpan) const override;
+    /// Rows: the quantity with its unit; columns: the controller, in its colour, with its full
+    /// name as tooltip.
+    QVariant headerData(int section, Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
+
+private:
+    static constexpr std::size_t offset(int row, int column) {
+        return static_cast<std::size_t>(row * kColumnCount + column);
+    }
+
+    Cells m_cells;
+};
+
+} // namespace armtune::ui
