@@ -362,7 +362,7 @@ bool simulateFlag(Options& o, const std::string& flag, const std::string& value)
         try {
             o.plant = parsePlant(value);
         } catch (const std::invalid_argument&) {
-            throw UsageError("--plant: unknown plant '" + value + "' (valid: linear, nonlinear)");
+            throw UsageError("--plant: unknown plant '" + value + "' (valid: " + enumNameList<Plant>() + ")");
         }
         return true;
     }
@@ -371,7 +371,7 @@ bool simulateFlag(Options& o, const std::string& flag, const std::string& value)
             o.controller = parseController(value);
         } catch (const std::invalid_argument&) {
             throw UsageError("--controller: unknown controller '" + value +
-                             "' (valid: none, deadbeat, lqr, lqr-finite)");
+                             "' (valid: " + enumNameList<Controller>() + ")");
         }
         return true;
     }
@@ -386,7 +386,7 @@ bool outputFlag(Options& o, const std::string& flag, const std::string& value) {
             o.formatGiven = true;
         } catch (const std::invalid_argument&) {
             throw UsageError(flag + ": unknown format '" + value +
-                             "' (valid: json, csv, markdown, latex, header)");
+                             "' (valid: " + enumNameList<ReportFormat>() + ")");
         }
     } else if (flag == "--output") {
         o.output = value;

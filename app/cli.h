@@ -28,13 +28,13 @@ std::string renderFigureForCli(const DesignInput& input, const PlotOptions& opti
                                const std::string& output);
 using FigureRenderer = std::string (*)(const DesignInput&, const PlotOptions&, const std::string&);
 
-/// Runs armtune-cli with `args` (without the program name), writing results to `out` and
-/// messages to `err`. Never throws.
 /// Parses `args` (without the program name) as run() does, without computing anything: the
 /// usage error run() would print, or an empty string. Reads a --design file. For the fuzzer.
 std::string checkArguments(const std::vector<std::string>& args);
 
-/// `plot` needs a renderer (armtune-plot passes renderFigureForCli); without one it fails.
+/// Runs armtune-cli with `args` (without the program name), writing results to `out` and
+/// messages to `err`; returns the exit status. Never throws. `plot` needs a renderer
+/// (armtune-plot passes renderFigureForCli); without one it fails.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
         FigureRenderer renderer = nullptr);
 

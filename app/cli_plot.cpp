@@ -1,4 +1,4 @@
-// armtune-cli plot: the figures of the design window, drawn offscreen.
+// `armtune-cli plot`, run by armtune-plot: the figures of the design window, drawn offscreen.
 
 #include "cli.h"
 
@@ -20,7 +20,7 @@ std::string renderFigureForCli(const DesignInput& input, const PlotOptions& opti
                                const std::string& output) {
     const ui::ImageFormat format = ui::imageFormatFor(QString::fromStdString(output));
     if (!QApplication::instance()) {
-        throw std::logic_error("renderFigureForCli: needs a QApplication (see cli_main.cpp)");
+        throw std::logic_error("renderFigureForCli: needs a QApplication (see plot_main.cpp)");
     }
     const ui::ImageSize size{options.width, options.height, options.scale};
     const QString caption = QString::fromStdString("ArmTune: " + designCaption(input));

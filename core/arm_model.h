@@ -8,7 +8,7 @@
 
 /// @file
 /// The one-link arm of eq. (1) and its linearization about an operating point (eq. 3,
-/// generalized as in REFERENCE.md section 3).
+/// generalized as in docs/method.md section 3).
 
 namespace armtune {
 
@@ -53,7 +53,7 @@ struct LinearModel {
 /// not positive and finite, or gravity or damping is negative or not finite.
 LinearModel linearize(const ArmParameters& arm, double theta0);
 
-/// The steady-state torque fed forward for setpoint theta_r (REFERENCE.md section 3):
+/// The steady-state torque fed forward for setpoint theta_r (docs/method.md section 3):
 /// u_0 + (C1/C2)(theta_r - theta_0) for HoldingTorque::LinearModel, (1/2) m g l sin(theta_r)
 /// for HoldingTorque::RealArm. N m.
 double holdingTorque(const ArmParameters& arm, const LinearModel& model, double setpoint,

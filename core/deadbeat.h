@@ -10,7 +10,7 @@
 #include <vector>
 
 /// @file
-/// The two-sample time-optimal (deadbeat) law of eq. (6)-(15), corrected as in REFERENCE.md
+/// The two-sample time-optimal (deadbeat) law of eq. (6)-(15), corrected as in docs/method.md
 /// sections 2 and 3: u = R - K1 x1 - K2 x2 places both closed-loop poles at z = 0, so the
 /// linear model reaches (theta_r, 0) at t = 2T from any initial state.
 
@@ -35,14 +35,14 @@ struct DeadbeatDesign {
 };
 
 /// Periods T_k = k pi / w_d (k = 1, 2, ...) at which the sampled arm is not controllable,
-/// w_d = sqrt(C1 - D^2/4) the damped natural frequency (REFERENCE.md section 3, "Singular
+/// w_d = sqrt(C1 - D^2/4) the damped natural frequency (docs/method.md section 3, "Singular
 /// sampling"). Returns the `count` periods nearest to T, ascending; empty when the linear
 /// model has no oscillatory mode (C1 <= D^2/4).
 std::vector<double> singularPeriods(const LinearModel& model, double T, int count = 2);
 
 /// Designs the deadbeat law on the sampled model for setpoint theta_r (rad) with feed-forward
 /// holding torque uss (N m). K = [0 1][H GH]^-1 G^2 (Ackermann); for zero damping the closed
-/// forms K1 = (2c - 1)/(2 C2 Phi), K2 = (1 + 2c)/(2 C2 S) are used (REFERENCE.md section 3).
+/// forms K1 = (2c - 1)/(2 C2 Phi), K2 = (1 + 2c)/(2 C2 S) are used (docs/method.md section 3).
 /// Throws std::runtime_error at singular sampling (controllability below
 /// kDeadbeatSingularTolerance), naming the nearest singular periods.
 DeadbeatDesign designDeadbeat(const LinearModel& model, const DiscreteModel& discrete,

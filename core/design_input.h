@@ -32,7 +32,7 @@ template <> struct EnumNames<Linearization> {
     static constexpr std::array<const char*, 2> names{"setpoint", "theta0"};
 };
 
-/// Which steady-state torque the tracking laws feed forward (REFERENCE.md section 3).
+/// Which steady-state torque the tracking laws feed forward (docs/method.md section 3).
 enum class HoldingTorque {
     LinearModel, ///< u_ss = u_0 + (C1/C2)(theta_r - theta_0): holds theta_r on the linear model.
     RealArm,     ///< u_ss = (1/2) m g l sin(theta_r): holds theta_r on the nonlinear arm.
@@ -127,8 +127,8 @@ inline bool operator!=(const DesignInput& a, const DesignInput& b) { return !(a 
 
 /// Named starting points.
 enum class Preset {
-    Paper,          ///< the paper's example, linearized at the setpoint (REFERENCE.md section 1).
-    PaperTheta0Zero ///< the same data linearized at theta_0 = 0 (REFERENCE.md section 4, case 2).
+    Paper,          ///< the paper's example, linearized at the setpoint (docs/method.md section 1).
+    PaperTheta0Zero ///< the same data linearized at theta_0 = 0 (docs/method.md section 4, case 2).
 };
 
 /// The design input of a preset.

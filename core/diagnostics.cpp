@@ -18,7 +18,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 double digitsLost(double condition) { return condition > 1.0 ? std::log10(condition) : 0.0; }
 
 DeadbeatConditioning deadbeatConditioning(const Design& d) {
-    // x~ = S x with S = diag(1, T): G~ = S G S^-1, H~ = S H (REFERENCE.md's state (theta,
+    // x~ = S x with S = diag(1, T): G~ = S G S^-1, H~ = S H (docs/method.md's state (theta,
     // omega) has velocity in rad/s, whose size depends on T; T omega is an angle too).
     const double T = d.discrete.period;
     const Eigen::Matrix2d S = Eigen::Vector2d(1.0, T).asDiagonal();

@@ -6,7 +6,7 @@
 
 /// @file
 /// Exact zero-order-hold sampling of the linearized arm (eq. 4, 5 and the Appendix, with the
-/// general forms of REFERENCE.md section 3): X(k+1) = G X(k) + H v(k).
+/// general forms of docs/method.md section 3): X(k+1) = G X(k) + H v(k).
 
 namespace armtune {
 
@@ -17,7 +17,7 @@ struct DiscreteModel {
     double period = 0.0;                             ///< T in s.
 };
 
-/// The three functions of C1 T^2 that make up the undamped ZOH model (REFERENCE.md section 3):
+/// The three functions of C1 T^2 that make up the undamped ZOH model (docs/method.md section 3):
 /// c = cos(wT), S = sin(wT)/w, Phi = (1 - c)/C1 for C1 > 0 (w = sqrt(C1)), their hyperbolic
 /// counterparts for C1 < 0 and the limits 1, T, T^2/2 at C1 = 0. Phi is evaluated as
 /// 2 sin^2(wT/2)/C1 and a Taylor series is used for |C1| T^2 < 1e-4, so there is no

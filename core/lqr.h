@@ -15,7 +15,7 @@
 /// equation (DARE)
 ///   P = Q + G'PG - G'PH (R + H'PH)^-1 H'PG,
 /// and K = (R + H'PH)^-1 H'PG, which equals the paper's R^-1 H' G^-T (F - Q).
-/// The law is u = u_ff - K X with u_ff = u_ss + K X_f (REFERENCE.md section 3), the paper's
+/// The law is u = u_ff - K X with u_ff = u_ss + K X_f (docs/method.md section 3), the paper's
 /// u = u_f + K (X_f - X).
 
 namespace armtune {

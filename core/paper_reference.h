@@ -7,7 +7,7 @@
 #include <vector>
 
 /// @file
-/// The paper's printed numbers beside the computed ones, with the errata of REFERENCE.md
+/// The paper's printed numbers beside the computed ones, with the errata of docs/method.md
 /// section 2 (Soliman & Zaher, "Optimal Position Control for Linearized Robot Arm").
 
 namespace armtune {

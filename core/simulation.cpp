@@ -115,42 +115,14 @@ void simulateTogether(const DesignInput& in, const Design& design, Plant plant,
     lanes.close();
 }
 
-const char* toString(Plant plant) { return plant == Plant::Linear ? "linear" : "nonlinear"; }
+const char* toString(Plant plant) { return enumName(plant); }
 
-const char* toString(Controller controller) {
-    switch (controller) {
-    case Controller::None:
-        return "none";
-    case Controller::Deadbeat:
-        return "deadbeat";
-    case Controller::Lqr:
-        return "lqr";
-    case Controller::LqrFinite:
-        return "lqr-finite";
-    }
-    return "none";
-}
+const char* toString(Controller controller) { return enumName(controller); }
 
-Plant parsePlant(const std::string& name) {
-    if (name == "linear") {
-        return Plant::Linear;
-    }
-    if (name == "nonlinear") {
-        return Plant::Nonlinear;
-    }
-    throw std::invalid_argument("parsePlant: unknown plant '" + name +
-                                "' (valid: linear, nonlinear)");
-}
+Plant parsePlant(const std::string& name) { return parseEnum<Plant>(name, "parsePlant", "plant"); }
 
 Controller parseController(const std::string& name) {
-    for (Controller c :
-         {Controller::None, Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
-        if (name == toString(c)) {
-            return c;
-        }
-    }
-    throw std::invalid_argument("parseController: unknown controller '" + name +
-                                "' (valid: none, deadbeat, lqr, lqr-finite)");
+    return parseEnum<Controller>(name, "parseController", "controller");
 }
 
 } // namespace armtune

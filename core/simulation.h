@@ -21,12 +21,20 @@ enum class Plant {
     Nonlinear, ///< eq. (1) integrated by RK4 with SimulationOptions::substeps steps a sample.
 };
 
+template <> struct EnumNames<Plant> {
+    static constexpr std::array<const char*, 2> names{"linear", "nonlinear"};
+};
+
 /// Which law computes u(k).
 enum class Controller {
     None,      ///< a step torque u = u_ss: the paper's "uncontrolled" arm (Fig. 3-a, 4-a).
     Deadbeat,  ///< u = R - K X (eq. 14), Fig. 3-b, 4-b.
     Lqr,       ///< steady-state LQR u = u_ff - K X, Fig. 3-c, 4-c.
     LqrFinite, ///< finite-horizon LQR u = u_ff(k) - K(k) X for k < N, u = u_ss after.
+};
+
+template <> struct EnumNames<Controller> {
+    static constexpr std::array<const char*, 4> names{"none", "deadbeat", "lqr", "lqr-finite"};
 };
 
 /// How a simulation ended.

@@ -42,10 +42,16 @@ armtune_add_test(test_workflow SOURCES ui/test_workflow.cpp LIBS armtune_ui Qt6:
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
 # check that it is not blank.
-add_test(NAME smoke_xvfb
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/smoke_xvfb.sh $<TARGET_FILE:armtune>
-                 ${CMAKE_CURRENT_BINARY_DIR}/main-window.png)
-set_tests_properties(smoke_xvfb PROPERTIES TIMEOUT 120)
+# Registered only where xvfb-run is installed (scripts/bootstrap installs it).
+find_program(ARMTUNE_XVFB_RUN xvfb-run)
+if(ARMTUNE_XVFB_RUN)
+    add_test(NAME smoke_xvfb
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/smoke_xvfb.sh $<TARGET_FILE:armtune>
+                     ${CMAKE_CURRENT_BINARY_DIR}/main-window.png)
+    set_tests_properties(smoke_xvfb PROPERTIES TIMEOUT 120)
+else()
+    message(STATUS "xvfb-run not found: the smoke_xvfb test is not registered")
+endif()
 
 # Benchmarks: built with the tests, run by scripts/bench, never by ctest.
 add_executable(bench_recompute bench/bench_recompute.cpp)

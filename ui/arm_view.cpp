@@ -49,7 +49,7 @@ void ArmDrawing::paintEvent(QPaintEvent*) {
     };
     p.setPen(QPen(palette().mid().color(), 1.0, Qt::DotLine));
     p.drawEllipse(pivot, len, len);
-    p.setPen(QPen(QColor(150, 0, 150), 1.5, Qt::DashLine));
+    p.setPen(QPen(colors::disturbance(), 1.5, Qt::DashLine));
     p.drawLine(pivot, tip(m_setpoint));
     if (std::isfinite(m_theta)) {
         p.setPen(QPen(m_color, 7.0, Qt::SolidLine, Qt::RoundCap));
@@ -166,14 +166,13 @@ void ArmPanel::show() {
     const auto index = static_cast<std::size_t>(m_choice->currentData().toInt());
     const Response& r = m_evaluation->responses[index];
     if (!r.result.ok()) {
-        m_drawing->setState(NAN, m_evaluation->input.setpoint, Qt::gray);
+        m_drawing->setState(NAN, m_evaluation->input.setpoint, colors::guide());
         m_drawing->setToolTip(QString::fromStdString(r.result.error));
         return;
     }
     const SimulationResult& s = *r.result.value;
-    const bool fine = !s.fineTime.empty();
-    const std::vector<double>& t = fine ? s.fineTime : s.time;
-    const std::vector<double>& a = fine ? s.fineAngle : s.angle;
+    const std::vector<double>& t = s.fineTime;
+    const std::vector<double>& a = s.fineAngle;
     // The last point at or before m_time (the fine trace repeats the time of a jump: take the
     // post-jump value).
     const auto it = std::upper_bound(t.begin(), t.end(), m_time + 1e-12);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "evaluation.h"
+#include "colors.h"
 
 #include <QWidget>
 
@@ -31,7 +32,7 @@ protected:
 private:
     double m_theta = 0.0;
     double m_setpoint = 0.0;
-    QColor m_color = Qt::black;
+    QColor m_color = colors::reference();
 };
 
 /// Animates one selected response: play/pause and a time scrubber; the time is sent to the

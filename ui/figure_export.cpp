@@ -1,6 +1,5 @@
 #include "figure_export.h"
 
-#include "atomic_file.h"
 #include "colors.h"
 
 #include <qcustomplot.h>
@@ -155,9 +154,8 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
                     continue;
                 }
                 const SimulationResult& s = *resp.result.value;
-                const bool fine = !s.fineTime.empty();
-                const std::vector<double>& t = fine ? s.fineTime : s.time;
-                const std::vector<double>& a = fine ? s.fineAngle : s.angle;
+                const std::vector<double>& t = s.fineTime;
+                const std::vector<double>& a = s.fineAngle;
                 QCPGraph* g = plot->addGraph(x, y);
                 g->setData(QVector<double>(t.begin(), t.end()), QVector<double>(a.begin(), a.end()), true);
                 QPen pen(controllerColor(rows[r].controller), 1.5);
@@ -187,7 +185,7 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
             sp->point2->setAxes(x, y);
             sp->point1->setCoords(0, e.input.setpoint);
             sp->point2->setCoords(1, e.input.setpoint);
-            sp->setPen(QPen(Qt::black, 1.0, Qt::DashDotLine));
+            sp->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
             const double pad = std::max(0.06 * (hi - lo), 1e-6);
             y->setRange(lo - pad, hi + pad);
             auto* label = new QCPItemText(plot.get());
@@ -198,14 +196,10 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
             label->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
             label->setText(QString::fromUtf8(rows[r].title));
             label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
-            label->setBrush(QColor(255, 255, 255, 200));
+            label->setBrush(colors::labelBackground());
         }
     }
     return plot;
-}
-
-void writeBytes(const QString& path, const QByteArray& bytes) {
-    writeFileAtomically(path.toStdString(), bytes.toStdString());
 }
 
 } // namespace armtune::ui

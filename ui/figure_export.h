@@ -45,8 +45,4 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
 DesignInput withoutDisturbances(const DesignInput& input);
 DesignInput withPaperDisturbancesIfNone(const DesignInput& input);
 
-/// Writes bytes atomically (core's writeFileAtomically); throws std::runtime_error with the
-/// path and the reason.
-void writeBytes(const QString& path, const QByteArray& bytes);
-
 } // namespace armtune::ui

@@ -1,4 +1,5 @@
 #include "format.h"
+#include "arm_model.h"
 
 #include <QLocale>
 
@@ -26,8 +27,5 @@ QString formatComplex(const std::complex<double>& z, int digits) {
              formatValue(std::abs(z.imag()), digits));
 }
 
-QString formatAngle(double rad) {
-    return QStringLiteral("%1 rad (%2°)").arg(formatValue(rad, 6), formatValue(rad * 180.0 / M_PI, 5));
-}
 
 } // namespace armtune::ui

@@ -17,7 +17,4 @@ QString formatOptional(const std::optional<double>& x, int digits = 6);
 /// "a ± bi".
 QString formatComplex(const std::complex<double>& z, int digits = 10);
 
-/// An angle in rad as "0.5 rad (28.65°)".
-QString formatAngle(double rad);
-
 } // namespace armtune::ui

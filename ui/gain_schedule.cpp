@@ -34,7 +34,7 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
         line->setClipAxisRect(rect);
         line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        line->setPen(QPen(Qt::black, 1.0, Qt::DashLine));
+        line->setPen(QPen(colors::reference(), 1.0, Qt::DashLine));
         m_current[g] = line;
     }
     auto* legend = new QCPLegend;

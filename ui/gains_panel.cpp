@@ -13,11 +13,11 @@
 namespace armtune::ui {
 
 namespace {
-QLabel* messageLabel(const char* name, const char* color, QWidget* parent) {
+QLabel* messageLabel(const char* name, const QColor& color, QWidget* parent) {
     auto* label = new QLabel(parent);
     label->setObjectName(QString::fromLatin1(name));
     label->setWordWrap(true);
-    label->setStyleSheet(QStringLiteral("color: %1;").arg(QLatin1String(color)));
+    label->setStyleSheet(colors::textStyle(color));
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
     label->hide();
     return label;
@@ -39,8 +39,8 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     m_table->setToolTip(tr("Gains of u = u_ff − K1 θ − K2 ω and the metrics of each response"));
 
     m_plantLabel = new QLabel(this);
-    m_errors = messageLabel("controllerErrors", "#b00020", this);
-    m_warnings = messageLabel("designWarnings", "#8a4b00", this);
+    m_errors = messageLabel("controllerErrors", colors::error(), this);
+    m_warnings = messageLabel("designWarnings", colors::warning(), this);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);

@@ -197,7 +197,7 @@ void MainWindow::connectPanels() {
     connect(m_document, &Document::titleChanged, this, &MainWindow::updateTitle);
     connect(m_evaluator, &Evaluator::evaluated, this, &MainWindow::showEvaluation);
     connect(m_evaluator, &Evaluator::rejected, this, [this](const QString&, const QString& message) {
-        m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
+        m_status->setStyleSheet(colors::textStyle(colors::error()));
         m_status->setText(tr("Not applied: %1. Showing the last valid design.").arg(message));
     });
     connect(m_evaluator, &Evaluator::busyChanged, this, [this](bool busy) {
@@ -464,7 +464,7 @@ void MainWindow::restoreSession() {
                              path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName());
     }
     if (!problem.isEmpty()) {
-        m_status->setStyleSheet(QStringLiteral("color: #b00020;"));
+        m_status->setStyleSheet(colors::textStyle(colors::error()));
         m_status->setText(problem);
     }
 }

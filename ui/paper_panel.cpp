@@ -1,4 +1,5 @@
 #include "paper_panel.h"
+#include "colors.h"
 
 #include "format.h"
 #include "paper_reference.h"
@@ -55,7 +56,7 @@ void PaperPanel::setEvaluation(const Evaluation& e) {
             auto* item = new QTableWidgetItem(cells[c]);
             item->setToolTip(cells[c]);
             if (r.erratum) {
-                item->setBackground(QColor(255, 236, 200));
+                item->setBackground(colors::erratum());
             }
             m_table->setItem(i, c, item);
         }

@@ -9,7 +9,7 @@ class QTableWidget;
 
 namespace armtune::ui {
 
-/// The paper's printed values beside the computed ones, with the errata of REFERENCE.md
+/// The paper's printed values beside the computed ones, with the errata of docs/method.md
 /// explained in one line each. For designs other than the paper's example it says so.
 class PaperPanel : public QWidget {
     Q_OBJECT

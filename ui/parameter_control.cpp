@@ -1,4 +1,5 @@
 #include "parameter_control.h"
+#include "arm_model.h"
 
 #include "format.h"
 
@@ -186,11 +187,11 @@ double ParameterControl::fromSlider(int position) const {
 }
 
 double ParameterControl::toDisplay(double value) const {
-    return m_spec.display == DisplayUnit::Degrees ? value * 180.0 / M_PI : value;
+    return m_spec.display == DisplayUnit::Degrees ? value * 180.0 / kPi : value;
 }
 
 double ParameterControl::fromDisplay(double shown) const {
-    return m_spec.display == DisplayUnit::Degrees ? shown * M_PI / 180.0 : shown;
+    return m_spec.display == DisplayUnit::Degrees ? shown * kPi / 180.0 : shown;
 }
 
 } // namespace armtune::ui

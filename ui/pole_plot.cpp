@@ -1,4 +1,5 @@
 #include "pole_plot.h"
+#include "arm_model.h"
 
 #include "colors.h"
 
@@ -21,11 +22,11 @@ PolePlot::PolePlot(QWidget* parent) : QWidget(parent) {
     auto* circle = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
     QVector<QCPCurveData> pts;
     for (int i = 0; i <= 360; ++i) {
-        const double a = i * M_PI / 180.0;
+        const double a = i * kPi / 180.0;
         pts.append(QCPCurveData(i, std::cos(a), std::sin(a)));
     }
     circle->data()->set(pts, true);
-    circle->setPen(QPen(Qt::gray, 1.0));
+    circle->setPen(QPen(colors::guide(), 1.0));
     circle->setName(tr("unit circle"));
     circle->removeFromLegend();
 
@@ -45,7 +46,7 @@ PolePlot::PolePlot(QWidget* parent) : QWidget(parent) {
     m_plot->yAxis->setRange(-1.3, 1.3);
     m_plot->legend->setVisible(true);
     m_plot->legend->setFont(QFont(font().family(), 8));
-    m_plot->legend->setBrush(QColor(255, 255, 255, 220));
+    m_plot->legend->setBrush(colors::legendBackground());
     m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignLeft | Qt::AlignTop);
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     // Equal scales need the final axis-rect size, known only once the layout is done.

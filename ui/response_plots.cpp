@@ -23,12 +23,11 @@ const char* kQuantityNames[3] = {"θ", "ω", "u"};
 /// the torque as held over each sample.
 std::pair<const std::vector<double>&, const std::vector<double>&> curve(Quantity q,
                                                                        const SimulationResult& s) {
-    const bool fine = !s.fineTime.empty();
     switch (q) {
     case Quantity::Angle:
-        return {fine ? s.fineTime : s.time, fine ? s.fineAngle : s.angle};
+        return {s.fineTime, s.fineAngle};
     case Quantity::Velocity:
-        return {fine ? s.fineTime : s.time, fine ? s.fineVelocity : s.velocity};
+        return {s.fineTime, s.fineVelocity};
     case Quantity::Torque:
         break;
     }
@@ -84,7 +83,7 @@ void ResponsePlots::buildPlots() {
     m_legend = new QCPLegend;
     m_rects[0]->insetLayout()->addElement(m_legend, Qt::AlignRight | Qt::AlignBottom);
     m_legend->setLayer("legend");
-    m_legend->setBrush(QColor(255, 255, 255, 220));
+    m_legend->setBrush(colors::legendBackground());
     m_legend->setFont(QFont(font().family(), 8));
 
     // The curves on a buffered layer of their own: when only they change (a drag that leaves
@@ -116,7 +115,7 @@ void ResponsePlots::buildPlots() {
         cursor->setClipAxisRect(rect);
         cursor->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         cursor->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        cursor->setPen(QPen(QColor(200, 0, 0), 1.0, Qt::SolidLine));
+        cursor->setPen(QPen(colors::cursor(), 1.0, Qt::SolidLine));
         cursor->setVisible(false);
         m_cursor[static_cast<std::size_t>(q)] = cursor;
     }
@@ -124,7 +123,7 @@ void ResponsePlots::buildPlots() {
     m_setpoint->setClipAxisRect(m_rects[0]);
     m_setpoint->point1->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
     m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
-    m_setpoint->setPen(QPen(Qt::black, 1.0, Qt::DashDotLine));
+    m_setpoint->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
 
     // A new size (the window resized, the first layout) resamples for the new pixel count
     // before the replot draws.
@@ -304,7 +303,7 @@ void ResponsePlots::updateMarkers() {
                 l->setClipAxisRect(rect);
                 l->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
                 l->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                l->setPen(QPen(QColor(150, 0, 150), 1.0, Qt::DashLine));
+                l->setPen(QPen(colors::disturbance(), 1.0, Qt::DashLine));
                 lines[static_cast<std::size_t>(q)] = l;
             }
             m_markers.push_back(lines);
@@ -318,7 +317,7 @@ void ResponsePlots::updateMarkers() {
                 text->position->setTypeX(QCPItemPosition::ptPlotCoords);
                 text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
                 text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-                text->setColor(QColor(150, 0, 150));
+                text->setColor(colors::disturbance());
                 text->setPadding(QMargins(3, 1, 3, 1));
                 texts[static_cast<std::size_t>(q)] = text;
             }

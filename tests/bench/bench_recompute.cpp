@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         const double us = medianMicroseconds(runs, [&](int i) {
             in.q1 = 4.0 + 1e-3 * (i % 2); // a real change every run
             evaluate(in, nullptr, e);
-            sink = sink + e.responses[5].metrics.cost;
+            sink = sink + e.responses[Evaluation::index(Controller::Lqr, Plant::Nonlinear)].metrics.cost;
         });
         std::printf("full recompute N=%d: %.1f us\n", n, us);
     }

@@ -1,5 +1,5 @@
 /* Compiles the header armtune-cli generates for the paper's example (as C) and checks its
- * gains against REFERENCE.md section 4 (relative 1e-9). Prints "N passed, N failed". */
+ * gains against docs/method.md section 4 (relative 1e-9). Prints "N passed, N failed". */
 #include "paper_gains.h"
 
 #include <math.h>

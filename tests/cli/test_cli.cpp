@@ -64,7 +64,7 @@ void TestCli::designJsonPaper() {
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.err.isEmpty());
     const QJsonObject j = json(r.out);
-    // REFERENCE.md section 4, paper's example.
+    // docs/method.md section 4, paper's example.
     ARMTUNE_COMPARE_REL(j["model"].toObject()["C1"].toDouble(), 43.04542466, 1e-9);
     ARMTUNE_COMPARE_REL(j["model"].toObject()["G"].toArray()[0].toArray()[1].toDouble(), 0.09297859850, 1e-9);
     ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[1].toDouble(), 0.04250701642, 1e-9);
@@ -88,7 +88,7 @@ void TestCli::designJsonTheta0Zero() {
     const Run r = runCli({"design", "--preset", "paper-theta0-zero", "--format", "json"});
     QCOMPARE(r.exitCode, 0);
     const QJsonObject j = json(r.out);
-    // REFERENCE.md section 4, second regression case.
+    // docs/method.md section 4, second regression case.
     ARMTUNE_COMPARE_REL(j["model"].toObject()["C1"].toDouble(), 49.05, 1e-9);
     ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["R"].toDouble(), 0.1593115156, 1e-9);
     ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[0].toDouble(), -0.08969977534, 1e-9);
@@ -301,7 +301,7 @@ void TestCli::sweepMatchesDesign() {
     const QJsonObject j = json(single.out);
     QCOMPARE(row[4].toDouble(), j["deadbeat"].toObject()["K"].toArray()[0].toDouble());
     QCOMPARE(row[7].toDouble(), j["lqr"].toObject()["K"].toArray()[0].toDouble());
-    ARMTUNE_COMPARE_REL(row[7].toDouble(), -0.08969977534, 1e-9); // REFERENCE.md section 4
+    ARMTUNE_COMPARE_REL(row[7].toDouble(), -0.08969977534, 1e-9); // docs/method.md section 4
     const Run js = runCli({"sweep", "--theta0", "0:0:1", "--format", "json", "--threads", "1"});
     QCOMPARE(js.exitCode, 0);
     QVERIFY(QJsonDocument::fromJson(js.out).isArray());

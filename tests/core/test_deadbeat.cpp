@@ -101,7 +101,7 @@ void TestDeadbeat::closedFormMatchesAckermann() {
 }
 
 void TestDeadbeat::freeMassClosedForm() {
-    // C1 = 0: K1 = 1/(C2 T^2), K2 = 3/(2 C2 T) (REFERENCE.md section 3).
+    // C1 = 0: K1 = 1/(C2 T^2), K2 = 3/(2 C2 T) (docs/method.md section 3).
     DesignInput in;
     in.arm.gravity = 0.0;
     const Design d = computeDesign(in);
@@ -115,7 +115,7 @@ void TestDeadbeat::singularSampling_data() {
     QTest::addColumn<int>("preset");
     QTest::addColumn<double>("period");
     QTest::addColumn<QString>("nearest");
-    // REFERENCE.md section 4: first singular T 0.4788355371 s (paper), 0.4485701465 s (theta0 = 0).
+    // docs/method.md section 4: first singular T 0.4788355371 s (paper), 0.4485701465 s (theta0 = 0).
     QTest::newRow("paper k=1") << int(Preset::Paper) << 0.4788355371 << "0.4788355371 s";
     QTest::newRow("paper k=2") << int(Preset::Paper) << 2 * 0.4788355371 << "0.957671074";
     QTest::newRow("theta0=0 k=1") << int(Preset::PaperTheta0Zero) << 0.4485701465

@@ -1,4 +1,4 @@
-// Exact ZOH: the closed forms of REFERENCE.md section 3 against the Van Loan matrix
+// Exact ZOH: the closed forms of docs/method.md section 3 against the Van Loan matrix
 // exponential over the property grid, and the behaviour near C1 = 0.
 
 #include "compare.h"
@@ -43,7 +43,7 @@ void TestDiscretization::closedFormMatchesMatrixExponential() {
         }
         ARMTUNE_COMPARE_ABS(a.H(i), b.H(i), 1e-12 * hScale);
     }
-    // det G = 1 for the undamped arm (REFERENCE.md section 3).
+    // det G = 1 for the undamped arm (docs/method.md section 3).
     ARMTUNE_COMPARE_ABS(a.G.determinant(), 1.0, 1e-12 * gScale * gScale);
 }
 

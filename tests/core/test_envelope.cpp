@@ -153,7 +153,7 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
             ++deadbeatOk;
             const DeadbeatDesign& db = *d.deadbeat.value;
             CHECK(finite(db.K) && std::isfinite(db.feedForward) && finite(db.poles), row.c_str());
-            CHECK(e.diagnostics.deadbeat, row.c_str());
+            QVERIFY2(e.diagnostics.deadbeat, row.c_str()); // fatal: dereferenced next
             const DeadbeatConditioning& c = *e.diagnostics.deadbeat;
             CHECK(std::isfinite(c.condition) && std::isfinite(c.twoStepResidual), row.c_str());
             const double bound = 100.0 * kEps * c.condition;
@@ -175,7 +175,7 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
             const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(l.P, Eigen::EigenvaluesOnly);
             CHECK(eig.eigenvalues()(0) >= -1e-12 * std::abs(eig.eigenvalues()(1)), row.c_str());
             CHECK(std::max(std::abs(l.poles[0]), std::abs(l.poles[1])) < 1.0, row.c_str());
-            CHECK(e.diagnostics.lqr, row.c_str());
+            QVERIFY2(e.diagnostics.lqr, row.c_str()); // fatal: dereferenced next
             const LqrConditioning& c = *e.diagnostics.lqr;
             CHECK(std::isfinite(c.condition) && std::isfinite(c.errorEstimate) &&
                          c.stabilityMargin > 0.0,

@@ -93,7 +93,7 @@ void TestLqr::dareProperties() {
     const __float128 det = static_cast<__float128>(closed(0, 0)) * closed(1, 1) -
                            static_cast<__float128>(closed(0, 1)) * closed(1, 0);
     ARMTUNE_COMPARE_REL(std::abs(l.poles[0] * l.poles[1]), std::abs(static_cast<double>(det)), 1e-13);
-    // K equals the paper's R^-1 H' G^-T (F - Q) at the fixed point (REFERENCE.md section 3).
+    // K equals the paper's R^-1 H' G^-T (F - Q) at the fixed point (docs/method.md section 3).
     // That form inverts G and subtracts Q from P, so it loses digits where Q dominates P
     // (Q = diag(1e3, 0), R = 1e-2 here loses up to 7); ArmTune uses (R + H'PH)^-1 H'PG, and
     // the two are compared on the paper's weights only.
@@ -168,7 +168,7 @@ void TestLqr::finiteHorizonLastGainIsZero() {
 }
 
 void TestLqr::paperConvergenceFigures() {
-    // REFERENCE.md section 3: the recursion is within 5e-5 of the DARE gains at N = 20. Its
+    // docs/method.md section 3: the recursion is within 5e-5 of the DARE gains at N = 20. Its
     // "1e-9 at N of about 40" is loose: the gain error shrinks by lambda_1^2 per step
     // (lambda_1 = 0.8116, the slow closed-loop pole), 1.1e-8 at N = 40, and is below 1e-9 from
     // N = 47 on. Check the figures and the rate.
@@ -181,7 +181,7 @@ void TestLqr::paperConvergenceFigures() {
     };
     ARMTUNE_VERIFY_BELOW(gainError(20), 5e-5);
     ARMTUNE_VERIFY_BELOW(gainError(47), 1e-9);
-    const double lambda1 = 0.8115616905; // REFERENCE.md section 4
+    const double lambda1 = 0.8115616905; // docs/method.md section 4
     ARMTUNE_COMPARE_REL(gainError(40) / gainError(30), std::pow(lambda1, 20), 1e-2);
 }
 
@@ -210,7 +210,7 @@ void TestLqr::throwsWhenNotStabilizable() {
     const Eigen::Vector2d B(0.0, 1.0);
     QVERIFY_THROWS_EXCEPTION(std::runtime_error,
                              solveDare(A, B, Eigen::Matrix2d::Identity(), 1.0));
-    // The arm sampled exactly at T = 2 pi / w (REFERENCE.md: k even, H = 0, G = I): its modes
+    // The arm sampled exactly at T = 2 pi / w (docs/method.md: k even, H = 0, G = I): its modes
     // are on the unit circle and unreachable. (A T typed to ten digits is only nearly
     // singular: there the LQR exists, with large gains.)
     DiscreteModel d;

@@ -1,6 +1,6 @@
 // The paper's worked example and the theta_0 = 0 reading against the ten-digit values of
-// ../shared/paper/REFERENCE.md section 4 (relative 1e-9), and against the numbers printed in
-// the paper (absolute 1e-5; 5e-3 for the printed x2(T) = 4.82), as REFERENCE.md's tolerances
+// docs/method.md section 4 (relative 1e-9), and against the numbers printed in
+// the paper (absolute 1e-5; 5e-3 for the printed x2(T) = 4.82), as docs/method.md's tolerances
 // say. The values are copied here so that a fresh clone tests the same.
 
 #include "compare.h"
@@ -18,7 +18,7 @@ using namespace armtune;
 
 namespace {
 
-/// The quantity of REFERENCE.md section 4 that a row names.
+/// The quantity of docs/method.md section 4 that a row names.
 double quantity(const DesignInput& in, const Design& d, const QString& name) {
     const DeadbeatDesign& db = *d.deadbeat.value;
     const LqrDesign& lqr = *d.lqr.value;
@@ -68,7 +68,7 @@ void TestReference::referenceValues_data() {
 
     const int paper = static_cast<int>(Preset::Paper);
     const int zero = static_cast<int>(Preset::PaperTheta0Zero);
-    // REFERENCE.md section 4, "Paper's example".
+    // docs/method.md section 4, "Paper's example".
     const struct {
         int preset;
         const char* name;
@@ -96,7 +96,7 @@ void TestReference::referenceValues_data() {
         {paper, "LQR eigenvalue 1", 0.8115616905},
         {paper, "LQR eigenvalue 2", 0.001092206296},
         {paper, "first singular T", 0.4788355371},
-        // REFERENCE.md section 4, "Second regression case, linearized at theta_0 = 0".
+        // docs/method.md section 4, "Second regression case, linearized at theta_0 = 0".
         {zero, "C1", 49.05},
         {zero, "G11", 0.7646121195},
         {zero, "G22", 0.7646121195},
@@ -138,7 +138,7 @@ void TestReference::referenceValues() {
     if (absoluteFloor > 0.0) {
         ARMTUNE_COMPARE_ABS(actual, expected, absoluteFloor);
     } else {
-        // REFERENCE.md's values have ten significant digits: relative 1e-9 holds.
+        // docs/method.md's values have ten significant digits: relative 1e-9 holds.
         ARMTUNE_COMPARE_REL(actual, expected, 1e-9);
     }
 }
@@ -147,8 +147,8 @@ void TestReference::printedValues_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<double>("printed");
     QTest::addColumn<double>("tolerance");
-    // The paper's printed example (REFERENCE.md section 4, "Tolerances that hold"); the LQR K1
-    // against the corrected -0.07196 (REFERENCE.md section 2: the paper prints -0.71963).
+    // The paper's printed example (docs/method.md section 4, "Tolerances that hold"); the LQR K1
+    // against the corrected -0.07196 (docs/method.md section 2: the paper prints -0.71963).
     QTest::newRow("printed deadbeat R = 0.164604") << "deadbeat R" << 0.164604 << 1e-5;
     QTest::newRow("printed deadbeat K1 = 0.18538") << "deadbeat K1" << 0.18538 << 1e-5;
     QTest::newRow("printed deadbeat K2 = 0.04251") << "deadbeat K2" << 0.04251 << 1e-5;
@@ -170,7 +170,7 @@ void TestReference::printedValues() {
 }
 
 void TestReference::paperComparisonRows() {
-    // The comparison shown to users flags exactly the errata of REFERENCE.md section 2 and
+    // The comparison shown to users flags exactly the errata of docs/method.md section 2 and
     // carries the computed values.
     const DesignInput in = presetInput(Preset::Paper);
     const Design d = computeDesign(in);
@@ -186,7 +186,7 @@ void TestReference::paperComparisonRows() {
         }
     }
     QCOMPARE(errata, 2);
-    // The printed -0.71963 really destabilizes the loop: pole modulus 2.28 (REFERENCE.md s. 2).
+    // The printed -0.71963 really destabilizes the loop: pole modulus 2.28 (docs/method.md section 2).
     Eigen::RowVector2d wrong(-0.71963, 0.02912);
     const Eigen::Matrix2d closed = d.discrete.G - d.discrete.H * wrong;
     const Eigen::EigenSolver<Eigen::Matrix2d> eig(closed, false);

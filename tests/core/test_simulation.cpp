@@ -64,7 +64,7 @@ void TestSimulation::sampleGridAndSizes() {
 
 void TestSimulation::uncontrolledOscillatesWithoutDecay() {
     // A step torque u = u_ss on the linear model linearized at the setpoint: from rest at 0,
-    // theta(t) = theta_r (1 - cos(w t)) between 0 and 2 theta_r, forever (REFERENCE.md s. 5).
+    // theta(t) = theta_r (1 - cos(w t)) between 0 and 2 theta_r, forever (docs/method.md section 5).
     DesignInput in = presetInput(Preset::Paper);
     in.disturbances.clear();
     in.simulation.duration = 20.0;
@@ -154,7 +154,7 @@ void TestSimulation::nonlinearRk4Converges() {
 
 void TestSimulation::realArmHoldingTorqueSettlesOnTarget() {
     // Linearized at 0 but tracking 0.5 rad: with the linear model's holding torque the real arm
-    // settles off target, with the real arm's it settles on it (REFERENCE.md section 3).
+    // settles off target, with the real arm's it settles on it (docs/method.md section 3).
     DesignInput in = presetInput(Preset::PaperTheta0Zero);
     in.disturbances.clear();
     in.simulation.duration = 20.0;

@@ -43,7 +43,7 @@ void TestSweep::matchesSingleDesigns() {
             QCOMPARE(r.lqrK, d.lqr.value->K);
         }
     }
-    // theta0 varies fastest; the paper's point theta0 = 0 is in the grid (REFERENCE.md s. 4).
+    // theta0 varies fastest; the paper's point theta0 = 0 is in the grid (docs/method.md section 4).
     ARMTUNE_COMPARE_ABS(rows[6].theta0, 0.0, 1e-15);
     ARMTUNE_COMPARE_ABS(rows[13].period, 0.01 + (0.2 - 0.01) / 3, 1e-15);
     const std::vector<GainRow> paper = sweepGains(base, GridSpec{0.0, 0.0, 1}, GridSpec{0.1, 0.1, 1});
@@ -64,7 +64,7 @@ void TestSweep::threadsGiveTheSameRows() {
 }
 
 void TestSweep::reportsFailuresPerRow() {
-    // T = 0.4788355371 s is singular at theta0 = 0.5 (REFERENCE.md section 4): that row carries
+    // T = 0.4788355371 s is singular at theta0 = 0.5 (docs/method.md section 4): that row carries
     // the deadbeat's error, the others are designed.
     const std::vector<GainRow> rows = sweepGains(presetInput(Preset::Paper), GridSpec{0.4, 0.5, 2},
                                                  GridSpec{0.4788355371, 0.4788355371, 1});

@@ -1,9 +1,10 @@
 // The design window under the offscreen platform: controls recompute everything, the gains
-// panel shows REFERENCE.md's values, the plant switch and toggles change the curves, a
+// panel shows docs/method.md's values, the plant switch and toggles change the curves, a
 // singular period is reported on the deadbeat while the LQR keeps working, disturbance markers
 // sit at the configured instants, and no NaN reaches a plot.
 
 #include "compare.h"
+#include "arm_model.h"
 
 #include "arm_view.h"
 #include "colors.h"
@@ -73,7 +74,7 @@ private slots:
 void TestMainWindow::opensOnPaperExample() {
     MainWindow w;
     QVERIFY(w.document()->input() == presetInput(Preset::Paper));
-    // REFERENCE.md section 4, paper's example.
+    // docs/method.md section 4, paper's example.
     QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
     QCOMPARE(w.gains()->cell("K2", Controller::Deadbeat), QStringLiteral("0.04250701642"));
     QCOMPARE(w.gains()->cell("feed-forward", Controller::Deadbeat), QStringLiteral("0.1646053254"));
@@ -100,7 +101,7 @@ void TestMainWindow::periodSliderRecomputes() {
     QVERIFY(w.gains()->cell("K1", Controller::Deadbeat) != QStringLiteral("0.1853829893"));
     slider->setValue(start + 50);
     QCOMPARE(spy.count(), 2);
-    // Typing the paper's period back gives REFERENCE.md's values.
+    // Typing the paper's period back gives docs/method.md's values.
     period->spinBox()->setValue(0.1);
     QCOMPARE(spy.count(), 3);
     ARMTUNE_COMPARE_ABS(w.document()->input().period, 0.1, 0.0);
@@ -166,8 +167,11 @@ void TestMainWindow::plantSwitchChangesCurves() {
     // hidden curve holds no points (only what is shown is resampled).
     ARMTUNE_COMPARE_ABS(valueAt(lin, 0.2), 0.5, 1e-12);
     QCOMPARE(non->dataCount(), 0);
-    // The metrics follow the plant: overshoot 0 on the linear model, 1.72 % on the arm.
-    QCOMPARE(w.gains()->cell("overshoot", Controller::Deadbeat).left(5), QStringLiteral("2.22e"));
+    // The metrics follow the plant: overshoot 0 on the linear model (to round-off), 1.72 % on
+    // the arm.
+    bool isNumber = false;
+    const double linearOvershoot = w.gains()->cell("overshoot", Controller::Deadbeat).toDouble(&isNumber);
+    QVERIFY(isNumber && std::abs(linearOvershoot) < 1e-9);
     w.plantChoice()->setCurrentIndex(1);
     QCOMPARE(w.gains()->cell("overshoot", Controller::Deadbeat), QStringLiteral("1.72"));
     w.plantChoice()->setCurrentIndex(2);
@@ -193,7 +197,7 @@ void TestMainWindow::togglesHideResponses() {
 
 void TestMainWindow::singularPeriodKeepsLqr() {
     MainWindow w;
-    w.parameters()->control("period")->setValue(0.4788355371); // REFERENCE.md: first singular T
+    w.parameters()->control("period")->setValue(0.4788355371); // docs/method.md: first singular T
     const QString err = w.gains()->error(Controller::Deadbeat);
     QVERIFY2(err.contains("singular"), qPrintable(err));
     QVERIFY2(err.contains("0.4788355371 s"), qPrintable(err));
@@ -300,7 +304,7 @@ void TestMainWindow::polesAndPaperPanel() {
     MainWindow w;
     const QVector<QPointF> lqr = w.poles()->poles(Controller::Lqr);
     QCOMPARE(lqr.size(), 2);
-    // REFERENCE.md section 4: LQR closed-loop eigenvalues.
+    // docs/method.md section 4: LQR closed-loop eigenvalues.
     ARMTUNE_COMPARE_REL(std::max(lqr[0].x(), lqr[1].x()), 0.8115616905, 1e-9);
     ARMTUNE_COMPARE_REL(std::min(lqr[0].x(), lqr[1].x()), 0.001092206296, 1e-9);
     QTableWidget* t = w.paper()->table();
@@ -364,9 +368,9 @@ void TestMainWindow::controlsHoldExactValuesAndTooltips() {
     ParameterControl* sp = panel.control("setpoint");
     sp->setValue(0.5);
     ARMTUNE_COMPARE_ABS(sp->value(), 0.5, 0.0);
-    ARMTUNE_COMPARE_REL(sp->spinBox()->value(), 0.5 * 180 / M_PI, 1e-15);
+    ARMTUNE_COMPARE_REL(sp->spinBox()->value(), 0.5 * 180 / kPi, 1e-15);
     sp->spinBox()->setValue(90.0);
-    ARMTUNE_COMPARE_REL(sp->value(), M_PI / 2, 1e-15);
+    ARMTUNE_COMPARE_REL(sp->value(), kPi / 2, 1e-15);
     // The log slider spans decades.
     ParameterControl* r = panel.control("r");
     r->slider()->setValue(0);

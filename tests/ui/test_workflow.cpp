@@ -267,7 +267,7 @@ void TestWorkflow::gainSchedule() {
     Harness h;
     const std::vector<GainRow> rows = h.window.evaluator()->gainSchedule(181);
     QCOMPARE(rows.size(), std::size_t(181));
-    // theta0 = 0 is row 90: REFERENCE.md section 4, second case (setpoint 0.5, T = 0.1).
+    // theta0 = 0 is row 90: docs/method.md section 4, second case (setpoint 0.5, T = 0.1).
     ARMTUNE_COMPARE_ABS(rows[90].theta0, 0.0, 1e-15);
     ARMTUNE_COMPARE_REL(rows[90].deadbeatK(0), 0.1686230312, 1e-9);
     ARMTUNE_COMPARE_REL(rows[90].lqrK(0), -0.08969977534, 1e-9);
