@@ -58,7 +58,8 @@ Design options (applied in this order: preset or file, then each flag; SI units,
   --design FILE                      start from a design file (JSON, see README)
 )";
 
-constexpr const char* kHelpTail = R"(  --disturbance TIME:SIZE            add an event; SIZE as 10% (of the setpoint) or 0.05rad for
+constexpr const char* kHelpTail =
+    R"(  --disturbance TIME:SIZE            add an event; SIZE as 10% (of the setpoint) or 0.05rad for
                                      an output jump, 0.05Nm for a torque step, 0.05Nm/0.3 for
                                      a 0.3 s torque pulse; repeatable; the first one replaces
                                      the defaults
@@ -99,9 +100,9 @@ std::string helpText() {
         if (f.offWord[0] != '\0') {
             right += std::string(", or ") + f.offWord;
         }
-        right += " (default " + (f.enable && !f.appliesTo(DesignInput{})
-                                     ? std::string(f.offWord)
-                                     : fieldText(f, DesignInput{})) +
+        right += " (default " +
+                 (f.enable && !f.appliesTo(DesignInput{}) ? std::string(f.offWord)
+                                                          : fieldText(f, DesignInput{})) +
                  ")";
         text += left + right + "\n";
     }
@@ -290,8 +291,8 @@ DesignInput startingPoint(const Flags& flags) {
         try {
             return presetInput(parsePreset(*preset));
         } catch (const std::invalid_argument&) {
-            throw UsageError("--preset: unknown preset '" + *preset + "' (valid: " +
-                             enumNameList<Preset>() + ")");
+            throw UsageError("--preset: unknown preset '" + *preset +
+                             "' (valid: " + enumNameList<Preset>() + ")");
         }
     }
     if (designFile) {
@@ -362,7 +363,8 @@ bool simulateFlag(Options& o, const std::string& flag, const std::string& value)
         try {
             o.plant = parsePlant(value);
         } catch (const std::invalid_argument&) {
-            throw UsageError("--plant: unknown plant '" + value + "' (valid: " + enumNameList<Plant>() + ")");
+            throw UsageError("--plant: unknown plant '" + value +
+                             "' (valid: " + enumNameList<Plant>() + ")");
         }
         return true;
     }
@@ -461,12 +463,12 @@ Options parse(const std::vector<std::string>& args) {
     o.input = startingPoint(flags);
     bool disturbancesReplaced = false;
     for (const auto& [flag, value] : flags) {
-        const bool known =
-            flag == "--preset" || flag == "--design" ||
-            (o.command == "sweep" && sweepFlag(o, flag, value)) ||
-            (o.command == "plot" && plotFlag(o, flag, value)) ||
-            (o.command == "simulate" && simulateFlag(o, flag, value)) ||
-            outputFlag(o, flag, value) || designFlag(o.input, disturbancesReplaced, flag, value);
+        const bool known = flag == "--preset" || flag == "--design" ||
+                           (o.command == "sweep" && sweepFlag(o, flag, value)) ||
+                           (o.command == "plot" && plotFlag(o, flag, value)) ||
+                           (o.command == "simulate" && simulateFlag(o, flag, value)) ||
+                           outputFlag(o, flag, value) ||
+                           designFlag(o.input, disturbancesReplaced, flag, value);
         if (!known) {
             throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
         }
@@ -542,7 +544,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             return kExitOk;
         }
         if (o.command == "sweep") {
-            const GridSpec period = o.periodGrid.value_or(GridSpec{o.input.period, o.input.period, 1});
+            const GridSpec period =
+                o.periodGrid.value_or(GridSpec{o.input.period, o.input.period, 1});
             std::vector<GainRow> rows;
             try {
                 rows = sweepGains(o.input, *o.theta0Grid, period, o.threads);

@@ -10,13 +10,13 @@ namespace armtune::cli {
 
 /// Exit codes of armtune-cli.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1; ///< an unexpected internal failure
+inline constexpr int kExitFailure = 1;  ///< an unexpected internal failure
 inline constexpr int kExitBadInput = 2; ///< bad flags, values, files, or a failed write
 
 /// What `plot` draws.
 struct PlotOptions {
-    bool paper = false;  ///< the paper's Fig. 3/4 layout instead of the stacked responses
-    std::string plant;   ///< "linear", "nonlinear", "both"; empty: the figure's default
+    bool paper = false; ///< the paper's Fig. 3/4 layout instead of the stacked responses
+    std::string plant;  ///< "linear", "nonlinear", "both"; empty: the figure's default
     int width = 1200, height = 900;
     double scale = 1.0;
 };

@@ -25,9 +25,12 @@ std::string renderFigureForCli(const DesignInput& input, const PlotOptions& opti
     const ui::ImageSize size{options.width, options.height, options.scale};
     const QString caption = QString::fromStdString("ArmTune: " + designCaption(input));
     auto plantMode = [&](ui::PlantMode fallback) {
-        if (options.plant == "linear") return ui::PlantMode::Linear;
-        if (options.plant == "nonlinear") return ui::PlantMode::Nonlinear;
-        if (options.plant == "both") return ui::PlantMode::Both;
+        if (options.plant == "linear")
+            return ui::PlantMode::Linear;
+        if (options.plant == "nonlinear")
+            return ui::PlantMode::Nonlinear;
+        if (options.plant == "both")
+            return ui::PlantMode::Both;
         return fallback;
     };
     QByteArray bytes;

@@ -3,9 +3,9 @@
 #include "main_window.h"
 #include "version.h"
 
+#include "resident_memory.h"
 #include <QApplication>
 #include <QElapsedTimer>
-#include "resident_memory.h"
 
 #include <QFile>
 #include <QSettings>
@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
         } else if (argv[i][0] != '-') {
             file = QString::fromLocal8Bit(argv[i]);
         } else {
-            std::fprintf(stderr, "armtune: unknown option '%s' (armtune [FILE] [--first-frame] "
-                                 "[--quit-after-first-frame])\n",
+            std::fprintf(stderr,
+                         "armtune: unknown option '%s' (armtune [FILE] [--first-frame] "
+                         "[--quit-after-first-frame])\n",
                          argv[i]);
             return 2;
         }
@@ -79,8 +80,8 @@ int main(int argc, char** argv) {
         auto* filter = new FirstFrameFilter([&] {
             window.repaint();
             QApplication::sync();
-            std::printf("first frame after %.1f ms, resident %.1f MB\n",
-                        clock.nsecsElapsed() / 1e6, armtune::ui::residentMegabytes());
+            std::printf("first frame after %.1f ms, resident %.1f MB\n", clock.nsecsElapsed() / 1e6,
+                        armtune::ui::residentMegabytes());
             std::fflush(stdout);
             if (quitAfter) {
                 window.close();

@@ -1,8 +1,8 @@
 #include "arm_model.h"
 
+#include "number_format.h"
 #include <cmath>
 #include <stdexcept>
-#include "number_format.h"
 
 #include <string>
 
@@ -19,12 +19,9 @@ void require(bool ok, const char* what, double value) {
 
 LinearModel linearize(const ArmParameters& arm, double theta0) {
     require(std::isfinite(arm.mass) && arm.mass > 0.0, "mass must be positive", arm.mass);
-    require(std::isfinite(arm.length) && arm.length > 0.0, "length must be positive",
-            arm.length);
-    require(std::isfinite(arm.gravity) && arm.gravity >= 0.0, "gravity must be >= 0",
-            arm.gravity);
-    require(std::isfinite(arm.damping) && arm.damping >= 0.0, "damping must be >= 0",
-            arm.damping);
+    require(std::isfinite(arm.length) && arm.length > 0.0, "length must be positive", arm.length);
+    require(std::isfinite(arm.gravity) && arm.gravity >= 0.0, "gravity must be >= 0", arm.gravity);
+    require(std::isfinite(arm.damping) && arm.damping >= 0.0, "damping must be >= 0", arm.damping);
     require(std::isfinite(theta0), "theta0 must be finite", theta0);
 
     LinearModel m;

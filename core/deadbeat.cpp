@@ -24,9 +24,8 @@ std::vector<double> singularPeriods(const LinearModel& model, double T, int coun
     for (double k = std::max(1.0, k0 - count); k <= k0 + count; k += 1.0) {
         periods.push_back(k * kPi / wd);
     }
-    std::sort(periods.begin(), periods.end(), [T](double a, double b) {
-        return std::abs(a - T) < std::abs(b - T);
-    });
+    std::sort(periods.begin(), periods.end(),
+              [T](double a, double b) { return std::abs(a - T) < std::abs(b - T); });
     periods.resize(std::min<std::size_t>(periods.size(), static_cast<std::size_t>(count)));
     std::sort(periods.begin(), periods.end());
     return periods;
@@ -67,8 +66,8 @@ DeadbeatDesign designDeadbeat(const LinearModel& model, const DiscreteModel& dis
         d.K = Eigen::RowVector2d(0.0, 1.0) * ctrb.inverse() * G * G;
     }
     if (!d.K.allFinite()) {
-        throw std::runtime_error("designDeadbeat: gains are not finite at T = " +
-                                 formatNumber(T) + " s");
+        throw std::runtime_error("designDeadbeat: gains are not finite at T = " + formatNumber(T) +
+                                 " s");
     }
     d.holdingTorque = uss;
     d.feedForward = uss + d.K(0) * setpoint;

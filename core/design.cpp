@@ -31,9 +31,8 @@ Design computeValidDesign(const DesignInput& in) {
     d.holdingTorque = holdingTorque(in.arm, d.model, in.setpoint, in.holdingTorque);
     d.deadbeat = attempt<DeadbeatDesign>(
         [&] { return designDeadbeat(d.model, d.discrete, in.setpoint, d.holdingTorque); });
-    d.lqr = attempt<LqrDesign>([&] {
-        return designLqr(d.discrete, in.q1, in.q2, in.r, in.setpoint, d.holdingTorque);
-    });
+    d.lqr = attempt<LqrDesign>(
+        [&] { return designLqr(d.discrete, in.q1, in.q2, in.r, in.setpoint, d.holdingTorque); });
     d.finiteLqr = attempt<FiniteHorizonLqr>([&] {
         return designFiniteHorizonLqr(d.discrete, in.q1, in.q2, in.r, in.horizon, in.setpoint,
                                       d.holdingTorque);

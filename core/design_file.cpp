@@ -191,9 +191,8 @@ json parseStrict(const std::string& text) {
         throw DesignFileError("not valid JSON: " + libraryMessage(e), "", 0);
     } catch (const std::length_error&) {
         if (tooDeep) {
-            throw DesignFileError("nested deeper than " + std::to_string(kMaxDesignNesting) +
-                                      " levels",
-                                  "", 0);
+            throw DesignFileError(
+                "nested deeper than " + std::to_string(kMaxDesignNesting) + " levels", "", 0);
         }
         throw DesignFileError("duplicate key \"" + duplicate + "\"", duplicate, 0);
     }
@@ -279,10 +278,9 @@ Disturbance readDisturbance(const json& value, const std::string& path) {
     if (d.hasWidth()) {
         r.number("width", d.width);
     } else if (r.find("width")) {
-        bad(r.field("width"), std::string("only a torque pulse has a width (this event is ") +
-                                  (d.kind == DisturbanceKind::OutputJump ? "an output jump"
-                                                                         : "a torque step") +
-                                  ")");
+        bad(r.field("width"),
+            std::string("only a torque pulse has a width (this event is ") +
+                (d.kind == DisturbanceKind::OutputJump ? "an output jump" : "a torque step") + ")");
     }
     r.refuseUnknown();
     return d;
@@ -298,7 +296,8 @@ void readDisturbances(const json& list, DesignInput& in) {
     }
     in.disturbances.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
-        in.disturbances.push_back(readDisturbance(list[i], "disturbances[" + std::to_string(i) + "]"));
+        in.disturbances.push_back(
+            readDisturbance(list[i], "disturbances[" + std::to_string(i) + "]"));
     }
 }
 
@@ -348,9 +347,8 @@ std::string designToJson(const DesignInput& in) {
 
 DesignInput designFromJson(const std::string& text) {
     if (text.size() > kMaxDesignFileBytes) {
-        throw DesignFileError("larger than the limit of " + std::to_string(kMaxDesignFileBytes) +
-                                  " bytes",
-                              "", 0);
+        throw DesignFileError(
+            "larger than the limit of " + std::to_string(kMaxDesignFileBytes) + " bytes", "", 0);
     }
     const json j = parseStrict(text);
     DesignInput in;

@@ -88,11 +88,11 @@ struct Disturbance {
 
 /// Simulation options.
 struct SimulationOptions {
-    double duration = 9.0;       ///< s, simulated time; the number of samples is round(duration/T).
-    int substeps = 10;           ///< RK4 steps per sampling period for the nonlinear arm, >= 1.
-    bool limitTorque = false;    ///< when true, every applied torque is clipped to |u| <= maxTorque.
-    double maxTorque = 1.0;      ///< u_max in N m, (0, inf); used only when limitTorque is set.
-    double initialAngle = 0.0;   ///< theta(0) in rad; the paper starts at rest at 0.
+    double duration = 9.0;     ///< s, simulated time; the number of samples is round(duration/T).
+    int substeps = 10;         ///< RK4 steps per sampling period for the nonlinear arm, >= 1.
+    bool limitTorque = false;  ///< when true, every applied torque is clipped to |u| <= maxTorque.
+    double maxTorque = 1.0;    ///< u_max in N m, (0, inf); used only when limitTorque is set.
+    double initialAngle = 0.0; ///< theta(0) in rad; the paper starts at rest at 0.
     double initialVelocity = 0.0; ///< theta'(0) in rad/s.
 };
 
@@ -107,8 +107,8 @@ struct DesignInput {
     double setpoint = 0.5; ///< theta_r in rad.
     double q1 = 4.0;       ///< Q = diag(q1, q2), weights on the angle and velocity errors, >= 0.
     double q2 = 1.0;
-    double r = 1.0;        ///< R, the torque weight, > 0.
-    int horizon = 100;     ///< N of the finite-horizon LQR (eq. 26 with F(N) = 0), >= 1.
+    double r = 1.0;    ///< R, the torque weight, > 0.
+    int horizon = 100; ///< N of the finite-horizon LQR (eq. 26 with F(N) = 0), >= 1.
     HoldingTorque holdingTorque = HoldingTorque::LinearModel;
     SimulationOptions simulation;
     /// The paper's Fig. 4: +10 % and +20 % of the setpoint, at 3 s and 6 s.

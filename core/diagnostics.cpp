@@ -76,8 +76,8 @@ Diagnostics diagnose(const DesignInput& in, const Design& d) {
         if (out.lqr->stabilityMargin < kWarnStabilityMargin) {
             out.warnings.push_back(
                 "LQR: a closed-loop pole is at |z| = " +
-                formatNumber(1.0 - out.lqr->stabilityMargin, 12) +
-                ", within " + formatNumber(kWarnStabilityMargin) +
+                formatNumber(1.0 - out.lqr->stabilityMargin, 12) + ", within " +
+                formatNumber(kWarnStabilityMargin) +
                 " of the unit circle: the loop is barely stable (the weights or the period "
                 "leave a mode almost uncontrolled)");
         }
@@ -85,10 +85,11 @@ Diagnostics diagnose(const DesignInput& in, const Design& d) {
     if (in.simulation.limitTorque) {
         const double hold = std::abs(gravityTorque(in.arm, in.setpoint));
         if (in.simulation.maxTorque < hold) {
-            out.warnings.push_back("torque limit: u_max = " + formatNumber(in.simulation.maxTorque) +
-                                   " N m is below the " + formatNumber(hold, 6) +
-                                   " N m that holds the arm at the setpoint: no controller can "
-                                   "hold it there, the arm falls back");
+            out.warnings.push_back(
+                "torque limit: u_max = " + formatNumber(in.simulation.maxTorque) +
+                " N m is below the " + formatNumber(hold, 6) +
+                " N m that holds the arm at the setpoint: no controller can "
+                "hold it there, the arm falls back");
         }
     }
     return out;

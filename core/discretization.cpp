@@ -22,9 +22,8 @@ void requirePeriod(const char* function, double T) {
 
 void requireFinite(const char* function, const DiscreteModel& d) {
     if (!d.G.allFinite() || !d.H.allFinite()) {
-        throw std::runtime_error(std::string(function) +
-                                 ": the sampled model overflows (T = " + formatNumber(d.period) +
-                                 " s is too long for this arm)");
+        throw std::runtime_error(std::string(function) + ": the sampled model overflows (T = " +
+                                 formatNumber(d.period) + " s is too long for this arm)");
     }
 }
 
@@ -85,8 +84,7 @@ DiscreteModel discretizeMatrixExponential(const LinearModel& model, double T) {
 }
 
 DiscreteModel discretize(const LinearModel& model, double T) {
-    return model.D == 0.0 ? discretizeClosedForm(model, T)
-                          : discretizeMatrixExponential(model, T);
+    return model.D == 0.0 ? discretizeClosedForm(model, T) : discretizeMatrixExponential(model, T);
 }
 
 } // namespace armtune

@@ -35,8 +35,7 @@ template <class E> std::optional<E> enumFromName(std::string_view name) {
 }
 
 /// The valid names joined by `separator` ("setpoint, theta0"), each wrapped in `quote`.
-template <class E>
-std::string enumNameList(const char* separator = ", ", const char* quote = "") {
+template <class E> std::string enumNameList(const char* separator = ", ", const char* quote = "") {
     std::string text;
     for (const char* n : EnumNames<E>::names) {
         text += (text.empty() ? "" : separator) + std::string(quote) + n + quote;
@@ -50,8 +49,8 @@ template <class E> E parseEnum(std::string_view name, const char* what, const ch
     if (const std::optional<E> e = enumFromName<E>(name)) {
         return *e;
     }
-    throw std::invalid_argument(std::string(what) + ": unknown " + kind + " '" +
-                                std::string(name) + "' (valid: " + enumNameList<E>() + ")");
+    throw std::invalid_argument(std::string(what) + ": unknown " + kind + " '" + std::string(name) +
+                                "' (valid: " + enumNameList<E>() + ")");
 }
 
 } // namespace armtune

@@ -14,8 +14,8 @@
 
 namespace armtune {
 
-inline constexpr std::array<Controller, 4> kControllers = {
-    Controller::None, Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite};
+inline constexpr std::array<Controller, 4> kControllers = {Controller::None, Controller::Deadbeat,
+                                                           Controller::Lqr, Controller::LqrFinite};
 inline constexpr std::array<Plant, 2> kPlants = {Plant::Linear, Plant::Nonlinear};
 
 /// One response: the simulation, or why there is none (its controller could not be designed).

@@ -127,8 +127,8 @@ FieldSpec choice(const char* key, const char* flag, const char* name, const char
 }
 
 // The pair of accessors of a member: the member is named once.
-#define ARMTUNE_ACCESS(member)                                                                 \
-    [](const DesignInput& in) { return static_cast<double>(in.member); },                      \
+#define ARMTUNE_ACCESS(member)                                                                     \
+    [](const DesignInput& in) { return static_cast<double>(in.member); },                          \
         [](DesignInput& in, double v) { in.member = static_cast<decltype(in.member)>(v); }
 
 template <class F> FieldSpec with(FieldSpec f, F&& edit) {
@@ -164,19 +164,20 @@ std::vector<FieldSpec> makeFields() {
     add(angle(real("setpoint", "--setpoint", "RAD", "Setpoint", {"theta_r", "θr"}, kAngle, kAngle,
                    S::Linear, kOperating, "Target angle, from the downward vertical.")),
         ARMTUNE_ACCESS(setpoint));
-    FieldSpec* lin = add(
-        affects(E::OperatingPoint,
-                choice<Linearization>("linearization", "", "Linearization", kOperating, "Where the model is linearized.",
-                                      {"linearized at the setpoint", "linearized at theta_0"})),
-        ARMTUNE_ACCESS(linearization));
+    FieldSpec* lin =
+        add(affects(E::OperatingPoint,
+                    choice<Linearization>("linearization", "", "Linearization", kOperating,
+                                          "Where the model is linearized.",
+                                          {"linearized at the setpoint", "linearized at theta_0"})),
+            ARMTUNE_ACCESS(linearization));
     lin->checkLabel = "Linearize at the setpoint (θ0 = θr)";
     lin->help = "As in the paper's example: the model is linearized about the target.";
-    FieldSpec* theta0 = add(
-        affects(E::OperatingPoint,
-                angle(real("theta0", "--theta0", "RAD|setpoint", "Operating point",
-                           {"theta_0", "θ0"}, kAngle, kAngle, S::Linear, kOperating,
-                           "Angle the model is linearized about (when not at the setpoint)."))),
-        ARMTUNE_ACCESS(theta0));
+    FieldSpec* theta0 =
+        add(affects(E::OperatingPoint,
+                    angle(real("theta0", "--theta0", "RAD|setpoint", "Operating point",
+                               {"theta_0", "θ0"}, kAngle, kAngle, S::Linear, kOperating,
+                               "Angle the model is linearized about (when not at the setpoint)."))),
+            ARMTUNE_ACCESS(theta0));
     theta0->applies = [](const DesignInput& in) {
         return in.linearization == Linearization::AtTheta0;
     };
@@ -209,28 +210,27 @@ std::vector<FieldSpec> makeFields() {
                      {1.0, 500.0, "samples"}, S::Linear, kWeights,
                      "Steps of the finite-horizon LQR (eq. 26 from F(N) = 0).")),
         ARMTUNE_ACCESS(horizon));
-    FieldSpec* duration = add(
-        affects(E::Simulation, real("simulation.duration", "--duration", "S", "Duration",
-                                    {"", ""}, kDuration, {0.5, 60.0, "s"}, S::Linear,
-                                    kSimulation, "Simulated time.")),
-        ARMTUNE_ACCESS(simulation.duration));
+    FieldSpec* duration =
+        add(affects(E::Simulation,
+                    real("simulation.duration", "--duration", "S", "Duration", {"", ""}, kDuration,
+                         {0.5, 60.0, "s"}, S::Linear, kSimulation, "Simulated time.")),
+            ARMTUNE_ACCESS(simulation.duration));
     duration->crossLimit = durationLimit;
-    FieldSpec* substeps = add(
-        affects(E::Simulation,
-                integer(real("simulation.substeps", "--substeps", "N", "RK4 substeps",
-                             {"", ""}, kSubsteps, {1.0, 100.0, "per sample"}, S::Linear,
-                             kSimulation,
-                             "Integration steps per sampling period for the nonlinear arm."))),
-        ARMTUNE_ACCESS(simulation.substeps));
+    FieldSpec* substeps =
+        add(affects(E::Simulation,
+                    integer(real("simulation.substeps", "--substeps", "N", "RK4 substeps", {"", ""},
+                                 kSubsteps, {1.0, 100.0, "per sample"}, S::Linear, kSimulation,
+                                 "Integration steps per sampling period for the nonlinear arm."))),
+            ARMTUNE_ACCESS(simulation.substeps));
     substeps->crossLimit = substepsLimit;
     substeps->range.unit = "";
-    FieldSpec* limit = add(
-        with(affects(E::Simulation,
-                     real("simulation.limitTorque", "", "", "Limit the torque", {"", ""},
-                          {0.0, 1.0, ""}, {0.0, 1.0, ""}, S::Linear, kSimulation,
-                          "Clip every applied torque to |u| ≤ u_max (off by default).")),
-             [](FieldSpec& s) { s.type = FieldType::Boolean; }),
-        ARMTUNE_ACCESS(simulation.limitTorque));
+    FieldSpec* limit =
+        add(with(affects(E::Simulation,
+                         real("simulation.limitTorque", "", "", "Limit the torque", {"", ""},
+                              {0.0, 1.0, ""}, {0.0, 1.0, ""}, S::Linear, kSimulation,
+                              "Clip every applied torque to |u| ≤ u_max (off by default).")),
+                 [](FieldSpec& s) { s.type = FieldType::Boolean; }),
+            ARMTUNE_ACCESS(simulation.limitTorque));
     limit->checkLabel = "Limit the torque";
     FieldSpec* umax = add(
         affects(E::Simulation,
@@ -243,9 +243,9 @@ std::vector<FieldSpec> makeFields() {
     umax->offWord = "off";
     umax->enable = [](DesignInput& in, bool on) { in.simulation.limitTorque = on; };
     add(affects(E::Simulation,
-                angle(real("simulation.initialAngle", "--initial-angle", "RAD",
-                           "Initial angle", {"theta(0)", "θ(0)"}, kAngle, kAngle, S::Linear,
-                           kSimulation, "The arm starts at rest at this angle."))),
+                angle(real("simulation.initialAngle", "--initial-angle", "RAD", "Initial angle",
+                           {"theta(0)", "θ(0)"}, kAngle, kAngle, S::Linear, kSimulation,
+                           "The arm starts at rest at this angle."))),
         ARMTUNE_ACCESS(simulation.initialAngle));
     add(affects(E::Simulation,
                 real("simulation.initialVelocity", "--initial-velocity", "RAD/S",

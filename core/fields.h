@@ -56,20 +56,20 @@ struct CrossLimit {
 
 /// One scalar field of DesignInput.
 struct FieldSpec {
-    const char* key = "";     ///< design-file path and control name: "arm.mass"
-    const char* flag = "";    ///< command-line flag, "--mass"; "" when set through another
-    const char* metavar = ""; ///< the flag's value in help: "KG"
+    const char* key = "";      ///< design-file path and control name: "arm.mass"
+    const char* flag = "";     ///< command-line flag, "--mass"; "" when set through another
+    const char* metavar = "";  ///< the flag's value in help: "KG"
     const char* name = "";     ///< what it is, in words: "Mass", "Sampling period"
     const char* symbol = "";   ///< ASCII symbol for captions and reports: "m", "theta_r"
     const char* uiSymbol = ""; ///< the same in UTF-8 for the window: "m", "θr"
     FieldType type = FieldType::Real;
     FieldEffect effect = FieldEffect::Design;
-    FieldRange range;         ///< hard limits (Real and Integer), SI units
-    FieldRange typical;       ///< the slider's span, within range
+    FieldRange range;   ///< hard limits (Real and Integer), SI units
+    FieldRange typical; ///< the slider's span, within range
     FieldScale scale = FieldScale::Linear;
     FieldDisplay display = FieldDisplay::Native;
-    const char* group = "";   ///< the panel's group; "" for a field with no control
-    const char* help = "";    ///< one sentence: what it is
+    const char* group = ""; ///< the panel's group; "" for a field with no control
+    const char* help = "";  ///< one sentence: what it is
     /// Choice: one UI label per option, in enum order (the names are EnumNames<E>).
     std::vector<const char*> optionLabels;
     std::vector<const char*> optionNames; ///< Choice: EnumNames<E>::names

@@ -11,10 +11,10 @@ namespace armtune {
 
 /// to_json/from_json for one enum, found by nlohmann through argument-dependent lookup.
 /// from_json throws std::invalid_argument naming the valid values.
-#define ARMTUNE_JSON_ENUM(E)                                                                   \
-    template <class Json> void to_json(Json& j, const E& e) { j = enumName(e); }              \
-    template <class Json> void from_json(const Json& j, E& e) {                               \
-        e = parseEnum<E>(j.template get<std::string>(), #E, "value");                          \
+#define ARMTUNE_JSON_ENUM(E)                                                                       \
+    template <class Json> void to_json(Json& j, const E& e) { j = enumName(e); }                   \
+    template <class Json> void from_json(const Json& j, E& e) {                                    \
+        e = parseEnum<E>(j.template get<std::string>(), #E, "value");                              \
     }
 
 ARMTUNE_JSON_ENUM(Linearization)

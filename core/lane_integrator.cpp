@@ -30,7 +30,9 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
                           Sin sin8) {
     constexpr std::size_t L = kSimulationLanes;
     bool ok[L] = {true, true, true, true};
-    auto accel = [&c](double u, double om, double sine) { return c.c2 * (u - c.b * om) - c.a * sine; };
+    auto accel = [&c](double u, double om, double sine) {
+        return c.c2 * (u - c.b * om) - c.a * sine;
+    };
     for (int s = 0; s < substeps; ++s) {
         // The sines of a step in two rounds: sin(theta) and sin(theta + h/2 k1t) need only the
         // state; the arguments of stages 3 and 4 need only k1w and k2w.
@@ -70,11 +72,11 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
 unsigned integrateScalar(double* theta, double* omega, const double* applied,
                          const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
     return integrateGeneric(theta, omega, applied, c, h, substeps, out,
-                     [](const double* in, double* out) {
-                         for (std::size_t i = 0; i < 2 * kSimulationLanes; ++i) {
-                             out[i] = std::sin(in[i]);
-                         }
-                     });
+                            [](const double* in, double* out) {
+                                for (std::size_t i = 0; i < 2 * kSimulationLanes; ++i) {
+                                    out[i] = std::sin(in[i]);
+                                }
+                            });
 }
 
 #ifdef ARMTUNE_LIBMVEC
@@ -107,17 +109,21 @@ __attribute__((target("avx2,fma"))) unsigned integrateAvx2(double* theta, double
                                                            int substeps, const LaneTrace* out) {
     const double hh = 0.5 * h, beta = c.c2 * c.b, bh = beta * hh, a = c.a;
     const double h26 = h * h / 6.0, h6 = h / 6.0;
-    const __m256d vHh = _mm256_set1_pd(hh), vH = _mm256_set1_pd(h), vBeta = _mm256_set1_pd(beta), vBh = _mm256_set1_pd(bh);
-    const __m256d vA = _mm256_set1_pd(a), vOneMinusBh = _mm256_set1_pd(1.0 - bh), vTwo = _mm256_set1_pd(2.0);
-    const __m256d vHh2 = _mm256_set1_pd(hh * hh), vHh2A = _mm256_set1_pd(hh * hh * a);            // arg3
-    const __m256d vHhh = _mm256_set1_pd(h * hh), vHhhA = _mm256_set1_pd(h * hh * a);              // arg4
-    const __m256d vHhhBhA = _mm256_set1_pd(h * hh * bh * a), vBhA = _mm256_set1_pd(bh * a);       // arg4, k2w
-    const __m256d vH26 = _mm256_set1_pd(h26), vH26A = _mm256_set1_pd(h26 * a);                    // theta'
-    const __m256d vH6 = _mm256_set1_pd(h6), vH6A = _mm256_set1_pd(h6 * a);                        // omega'
+    const __m256d vHh = _mm256_set1_pd(hh), vH = _mm256_set1_pd(h), vBeta = _mm256_set1_pd(beta),
+                  vBh = _mm256_set1_pd(bh);
+    const __m256d vA = _mm256_set1_pd(a), vOneMinusBh = _mm256_set1_pd(1.0 - bh),
+                  vTwo = _mm256_set1_pd(2.0);
+    const __m256d vHh2 = _mm256_set1_pd(hh * hh), vHh2A = _mm256_set1_pd(hh * hh * a); // arg3
+    const __m256d vHhh = _mm256_set1_pd(h * hh), vHhhA = _mm256_set1_pd(h * hh * a);   // arg4
+    const __m256d vHhhBhA = _mm256_set1_pd(h * hh * bh * a),
+                  vBhA = _mm256_set1_pd(bh * a);                               // arg4, k2w
+    const __m256d vH26 = _mm256_set1_pd(h26), vH26A = _mm256_set1_pd(h26 * a); // theta'
+    const __m256d vH6 = _mm256_set1_pd(h6), vH6A = _mm256_set1_pd(h6 * a);     // omega'
     const __m256d vTwoMinusBfull = _mm256_set1_pd(2.0 - beta * h);
-    const __m256d vS2Omega = _mm256_set1_pd(h6 * a * (beta * h - 2.0));                // omega' in s2
-    const __m256d vS2Arg = _mm256_set1_pd(hh * h6 * a * (beta * h - 2.0) - h26 * a);   // next arg2 in s2
-    const __m256d vS3Arg = _mm256_set1_pd(hh * h6 * a);                                // next arg2 in s3
+    const __m256d vS2Omega = _mm256_set1_pd(h6 * a * (beta * h - 2.0)); // omega' in s2
+    const __m256d vS2Arg =
+        _mm256_set1_pd(hh * h6 * a * (beta * h - 2.0) - h26 * a); // next arg2 in s2
+    const __m256d vS3Arg = _mm256_set1_pd(hh * h6 * a);           // next arg2 in s3
     const __m256d u = _mm256_mul_pd(_mm256_set1_pd(c.c2), _mm256_loadu_pd(applied));
     __m256d th = _mm256_loadu_pd(theta), om = _mm256_loadu_pd(omega);
     __m256d arg2 = _mm256_fmadd_pd(vHh, om, th);
@@ -142,11 +148,12 @@ __attribute__((target("avx2,fma"))) unsigned integrateAvx2(double* theta, double
         const __m256d s3 = _ZGVdN4v_sin(arg4);
         const __m256d e = _mm256_fnmadd_pd(vBh, k2w, p);
         // theta' = thw + h^2/6 (k1w + k2w + E) - h^2/6 a s2
-        const __m256d thRest = _mm256_fmadd_pd(vH26, _mm256_add_pd(_mm256_add_pd(k1w, k2w), e), thw);
+        const __m256d thRest =
+            _mm256_fmadd_pd(vH26, _mm256_add_pd(_mm256_add_pd(k1w, k2w), e), thw);
         // omega' = omega + h/6 (k1w + 2 k2w + (2 - beta h) E + P) + h/6 a (beta h - 2) s2
         //          - h/6 a s3
-        const __m256d omSum = _mm256_add_pd(
-            _mm256_fmadd_pd(vTwo, k2w, k1w), _mm256_fmadd_pd(vTwoMinusBfull, e, p));
+        const __m256d omSum =
+            _mm256_add_pd(_mm256_fmadd_pd(vTwo, k2w, k1w), _mm256_fmadd_pd(vTwoMinusBfull, e, p));
         const __m256d omRest = _mm256_fmadd_pd(vH6, omSum, om);
         th = _mm256_fnmadd_pd(vH26A, s2, thRest);
         om = _mm256_fnmadd_pd(vH6A, s3, _mm256_fmadd_pd(vS2Omega, s2, omRest));

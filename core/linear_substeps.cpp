@@ -37,9 +37,9 @@ void fillLinearSubsteps(const LinearModel& model, const DiscreteModel& sampled, 
 bool linearSubstepTrace(const LinearSubsteps& table, std::size_t points, double t, double x0,
                         double x1, double v, double theta0, const double* __restrict offset,
                         double* __restrict ft, double* __restrict fa, double* __restrict fv) {
-    const double *__restrict g00 = table.g00.data(), *__restrict g01 = table.g01.data();
-    const double *__restrict h0 = table.h0.data(), *__restrict g10 = table.g10.data();
-    const double *__restrict g11 = table.g11.data(), *__restrict h1 = table.h1.data();
+    const double* __restrict g00 = table.g00.data(), * __restrict g01 = table.g01.data();
+    const double* __restrict h0 = table.h0.data(), * __restrict g10 = table.g10.data();
+    const double* __restrict g11 = table.g11.data(), * __restrict h1 = table.h1.data();
     double outside = 0.0; // a count, so the loop vectorizes
     for (std::size_t i = 0; i < points; ++i) {
         ft[i] = t + offset[i];

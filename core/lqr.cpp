@@ -122,8 +122,7 @@ bool doubling(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::M
 /// controllable. It converges to the maximal solution, the stabilizing one where it exists,
 /// also when (A, Q) is not detectable and the doubling above stops at another solution.
 bool newtonFromDeadbeat(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
-                        const Eigen::Matrix2d& Q, double R, Eigen::Matrix2d& P,
-                        int& iterations) {
+                        const Eigen::Matrix2d& Q, double R, Eigen::Matrix2d& P, int& iterations) {
     Eigen::Matrix2d ctrb;
     ctrb << B, A * B;
     const Eigen::FullPivLU<Eigen::Matrix2d> lu(ctrb);
@@ -149,8 +148,8 @@ bool newtonFromDeadbeat(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
 
 } // namespace
 
-DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
-                       const Eigen::Matrix2d& Q, double R) {
+DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
+                       double R) {
     requireWeights("solveDare", Q, R);
     if (!A.allFinite() || !B.allFinite()) {
         throw std::invalid_argument("solveDare: A and B must be finite");
@@ -200,22 +199,22 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
     if (!(sol.residual <= kDareResidualBound)) {
         throw std::runtime_error(
             "solveDare: the Riccati equation is too ill-conditioned here: the best solution "
-            "found leaves a relative residual of " + formatNumber(sol.residual, 3) +
-            ", above the bound " + formatNumber(kDareResidualBound) +
-            " (try a larger R or smaller weights q1, q2)");
+            "found leaves a relative residual of " +
+            formatNumber(sol.residual, 3) + ", above the bound " +
+            formatNumber(kDareResidualBound) + " (try a larger R or smaller weights q1, q2)");
     }
     const double rho = spectralRadius2(A - B * gainOf(A, B, R, sol.P));
     if (!(rho < 1.0 - 1e-12)) {
         throw std::runtime_error(
-            "solveDare: no stabilizing solution (closed-loop spectral radius " +
-            formatNumber(rho) + " >= 1): (G, H) is not stabilizable or (G, Q) has "
+            "solveDare: no stabilizing solution (closed-loop spectral radius " + formatNumber(rho) +
+            " >= 1): (G, H) is not stabilizable or (G, Q) has "
             "unobservable modes on the unit circle (e.g. q1 = 0 with an undamped arm)");
     }
     return sol;
 }
 
-LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double r,
-                    double setpoint, double uss) {
+LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double r, double setpoint,
+                    double uss) {
     const Eigen::Matrix2d Q = diagonalQ("designLqr", q1, q2);
     const DareSolution sol = solveDare(discrete.G, discrete.H, Q, r);
     LqrDesign d;
@@ -247,7 +246,8 @@ FiniteHorizonLqr designFiniteHorizonLqr(const DiscreteModel& discrete, double q1
     for (int k = horizon - 1; k >= 0; --k) {
         const Eigen::RowVector2d K = gainOf(G, H, r, F);
         const Eigen::Matrix2d Ac = G - H * K;
-        const Eigen::Matrix2d next = symmetrize(Q + r * K.transpose() * K + Ac.transpose() * F * Ac);
+        const Eigen::Matrix2d next =
+            symmetrize(Q + r * K.transpose() * K + Ac.transpose() * F * Ac);
         d.gains[static_cast<std::size_t>(k)] = K;
         d.feedForward[static_cast<std::size_t>(k)] = uss + K(0) * setpoint;
         if (next == F) {

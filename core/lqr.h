@@ -48,8 +48,8 @@ double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Ei
 /// Preconditions: Q symmetric PSD, R > 0 (std::invalid_argument otherwise).
 /// Throws std::runtime_error when (A, B) is not stabilizable or no stabilizing solution exists
 /// (closed-loop spectral radius not below 1, or the doubling does not converge).
-DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
-                       const Eigen::Matrix2d& Q, double R);
+DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
+                       double R);
 
 /// Steady-state LQR design.
 struct LqrDesign {
@@ -64,8 +64,8 @@ struct LqrDesign {
 
 /// Designs the steady-state LQR for Q = diag(q1, q2) (q1, q2 >= 0), R = r > 0, setpoint
 /// theta_r (rad) and holding torque uss (N m). Throws as solveDare.
-LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double r,
-                    double setpoint, double uss);
+LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double r, double setpoint,
+                    double uss);
 
 /// Finite-horizon LQR: F(N) = 0 and, for k = N-1 ... 0,
 ///   K(k) = (R + H'F(k+1)H)^-1 H'F(k+1)G,

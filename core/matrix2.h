@@ -40,7 +40,8 @@ inline std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& M
     const double s = std::sqrt(-disc);
     const double modulus = std::sqrt(std::max(det, 0.0));
     const double scale = std::hypot(m, s) > 0.0 ? modulus / std::hypot(m, s) : 0.0;
-    return {std::complex<double>(m * scale, s * scale), std::complex<double>(m * scale, -s * scale)};
+    return {std::complex<double>(m * scale, s * scale),
+            std::complex<double>(m * scale, -s * scale)};
 }
 
 /// max |lambda_i(M)|.

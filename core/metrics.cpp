@@ -48,8 +48,7 @@ ResponseMetrics computeMetrics(const SimulationResult& r, const DesignInput& in,
     const double target = in.setpoint;
     const double start = r.angle.front();
     const double step = target - start;
-    const double scale =
-        std::abs(step) > 1e-9 ? std::abs(step) : std::max(std::abs(target), 0.01);
+    const double scale = std::abs(step) > 1e-9 ? std::abs(step) : std::max(std::abs(target), 0.01);
     const double band = kSettlingBand * scale;
     const double sign = step >= 0.0 ? 1.0 : -1.0;
 
@@ -101,8 +100,8 @@ ResponseMetrics computeMetrics(const SimulationResult& r, const DesignInput& in,
     const std::size_t lastStart = sorted.empty() ? 0 : sorted.back();
     const std::size_t tail = std::max<std::size_t>(2, (count - lastStart) / 5);
     if (count - lastStart >= tail && r.status == SimulationStatus::Completed) {
-        const auto [lo, hi] = std::minmax_element(r.angle.end() - static_cast<long>(tail),
-                                                  r.angle.end());
+        const auto [lo, hi] =
+            std::minmax_element(r.angle.end() - static_cast<long>(tail), r.angle.end());
         if (*hi - *lo <= band) {
             m.steadyStateError = r.angle.back() - target;
         }

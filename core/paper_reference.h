@@ -14,8 +14,8 @@ namespace armtune {
 
 /// One printed quantity of the paper's example.
 struct PaperComparison {
-    std::string quantity; ///< e.g. "deadbeat K1"
-    double printed = 0.0; ///< the number as printed in the paper
+    std::string quantity;  ///< e.g. "deadbeat K1"
+    double printed = 0.0;  ///< the number as printed in the paper
     double computed = 0.0; ///< what ArmTune computes for the same design
     bool erratum = false;  ///< the printed number (or formula) is wrong
     std::string note;      ///< one line: where it is printed and, for an erratum, what is wrong

@@ -23,8 +23,7 @@ enum class ReportFormat {
 };
 
 template <> struct EnumNames<ReportFormat> {
-    static constexpr std::array<const char*, 5> names{"json", "csv", "markdown", "latex",
-                                                      "header"};
+    static constexpr std::array<const char*, 5> names{"json", "csv", "markdown", "latex", "header"};
 };
 
 /// Parses "json", "csv", "markdown", "latex", "header"; throws std::invalid_argument naming

@@ -10,7 +10,9 @@ namespace {
 std::vector<Row> designInputRows(const DesignInput& in, const Design& d) {
     std::vector<Row> rows;
     auto add = [&rows](const std::string& s, const std::string& q, const std::string& v,
-                       const std::string& u) { rows.push_back({s, q, v, u}); };
+                       const std::string& u) {
+        rows.push_back({s, q, v, u});
+    };
     for (const FieldSpec& f : designFields()) {
         if (f.appliesTo(in)) {
             add("input", f.textLabel(), fieldText(f, in), f.range.unit);
@@ -96,13 +98,16 @@ std::string complexText(const std::complex<double>& z) {
 std::vector<Row> designRows(const Evaluation& e) {
     std::vector<Row> rows = designInputRows(e.input, e.design);
     if (const auto& c = e.diagnostics.deadbeat) {
-        rows.push_back({"conditioning", "deadbeat cond([H GH]), scaled state", num(c->condition), ""});
+        rows.push_back(
+            {"conditioning", "deadbeat cond([H GH]), scaled state", num(c->condition), ""});
         rows.push_back({"conditioning", "deadbeat two-step residual", num(c->twoStepResidual), ""});
     }
     if (const auto& c = e.diagnostics.lqr) {
         rows.push_back({"conditioning", "LQR DARE condition", num(c->condition), ""});
-        rows.push_back({"conditioning", "LQR relative error estimate of P", num(c->errorEstimate), ""});
-        rows.push_back({"conditioning", "LQR stability margin 1 - rho", num(c->stabilityMargin), ""});
+        rows.push_back(
+            {"conditioning", "LQR relative error estimate of P", num(c->errorEstimate), ""});
+        rows.push_back(
+            {"conditioning", "LQR stability margin 1 - rho", num(c->stabilityMargin), ""});
     }
     for (const std::string& w : e.warnings()) {
         rows.push_back({"warning", "", w, ""});
@@ -149,8 +154,9 @@ std::string csvField(const std::string& s) {
 }
 
 std::vector<std::string> metricsHeader() {
-    return {"controller", "plant", "rise time (s)", "settling time (s)", "overshoot (%)",
-            "steady-state error (rad)", "peak |u| (N m)", "cost J", "recovery (s)"};
+    return {"controller",        "plant",         "rise time (s)",
+            "settling time (s)", "overshoot (%)", "steady-state error (rad)",
+            "peak |u| (N m)",    "cost J",        "recovery (s)"};
 }
 
 std::vector<std::string> metricsCells(const Response& s) {
@@ -158,9 +164,9 @@ std::vector<std::string> metricsCells(const Response& s) {
         return {toString(s.controller), toString(s.plant), "-", "-", "-", "-", "-", "-", "-"};
     }
     const ResponseMetrics& m = s.metrics;
-    return {toString(s.controller), toString(s.plant), opt(m.riseTime), opt(m.settlingTime),
-            opt(m.overshoot), opt(m.steadyStateError), num(m.peakTorque), num(m.cost),
-            recoveryText(m)};
+    return {toString(s.controller), toString(s.plant), opt(m.riseTime),
+            opt(m.settlingTime),    opt(m.overshoot),  opt(m.steadyStateError),
+            num(m.peakTorque),      num(m.cost),       recoveryText(m)};
 }
 
 std::string markdownRow(const std::vector<std::string>& cells) {

@@ -70,7 +70,8 @@ std::string gainsHeader(const Evaluation& e) {
         }
         out << "/* Finite-horizon LQR: at sample k < ARMTUNE_LQR_HORIZON,\n"
             << " *   u = ARMTUNE_LQR_FINITE_UFF[k] - ARMTUNE_LQR_FINITE_K1[k] * theta\n"
-            << " *       - ARMTUNE_LQR_FINITE_K2[k] * omega, and u = ARMTUNE_HOLDING_TORQUE after. */\n"
+            << " *       - ARMTUNE_LQR_FINITE_K2[k] * omega, and u = ARMTUNE_HOLDING_TORQUE after. "
+               "*/\n"
             << "#define ARMTUNE_LQR_HORIZON " << f.horizon() << "\n"
             << "static const double ARMTUNE_LQR_FINITE_K1[" << f.horizon() << "] = {" << cArray(k1)
             << "};\n"

@@ -17,22 +17,21 @@ std::string designText(const Evaluation& e, ReportFormat format) {
     if (format == ReportFormat::Csv) {
         out << "section,quantity,value,unit\n";
         for (const Row& r : rows) {
-            out << csvField(r.section) << ',' << csvField(r.quantity) << ','
-                << csvField(r.value) << ',' << csvField(r.unit) << '\n';
+            out << csvField(r.section) << ',' << csvField(r.quantity) << ',' << csvField(r.value)
+                << ',' << csvField(r.unit) << '\n';
         }
         const std::vector<std::string> header = metricsHeader();
         for (const Response& s : e.responses) {
             const std::vector<std::string> cells = metricsCells(s);
-            const std::string section = std::string("response ") + toString(s.controller) + " " +
-                                        toString(s.plant);
+            const std::string section =
+                std::string("response ") + toString(s.controller) + " " + toString(s.plant);
             for (std::size_t i = 2; i < cells.size(); ++i) {
-                out << csvField(section) << ',' << csvField(header[i]) << ','
-                    << csvField(cells[i]) << ",\n";
+                out << csvField(section) << ',' << csvField(header[i]) << ',' << csvField(cells[i])
+                    << ",\n";
             }
         }
         for (const PaperComparison& p : paper) {
-            out << "paper," << csvField(p.quantity + " printed") << ',' << num(p.printed)
-                << ",\n";
+            out << "paper," << csvField(p.quantity + " printed") << ',' << num(p.printed) << ",\n";
         }
         return out.str();
     }
@@ -46,8 +45,8 @@ std::string designText(const Evaluation& e, ReportFormat format) {
             }
             out << markdownRow({r.quantity, r.value, r.unit});
         }
-        out << "\n## responses\n\n" << markdownRow(metricsHeader())
-            << markdownRule(metricsHeader().size());
+        out << "\n## responses\n\n"
+            << markdownRow(metricsHeader()) << markdownRule(metricsHeader().size());
         for (const Response& s : e.responses) {
             out << markdownRow(metricsCells(s));
         }
@@ -118,8 +117,8 @@ std::string simulationText(const SimulationResult& r, ReportFormat format) {
     case ReportFormat::Markdown:
         out << "| t (s) | theta (rad) | omega (rad/s) | u (N m) |\n|---|---|---|---|\n";
         forEach([&](std::size_t k) {
-            out << "| " << num(r.time[k]) << " | " << num(r.angle[k]) << " | "
-                << num(r.velocity[k]) << " | " << num(r.torque[k]) << " |\n";
+            out << "| " << num(r.time[k]) << " | " << num(r.angle[k]) << " | " << num(r.velocity[k])
+                << " | " << num(r.torque[k]) << " |\n";
         });
         break;
     case ReportFormat::Latex:
@@ -143,8 +142,8 @@ std::string sweepCsv(const std::vector<GainRow>& rows) {
                       "error\n";
     out.reserve(rows.size() * 200);
     for (const GainRow& r : rows) {
-        out += formatExact(r.theta0) + ',' + formatExact(r.period) + ',' + formatExact(r.C1) +
-               ',' + formatExact(r.holdingTorque) + ',';
+        out += formatExact(r.theta0) + ',' + formatExact(r.period) + ',' + formatExact(r.C1) + ',' +
+               formatExact(r.holdingTorque) + ',';
         if (r.deadbeatOk) {
             out += formatExact(r.deadbeatK(0)) + ',' + formatExact(r.deadbeatK(1)) + ',' +
                    formatExact(r.deadbeatFeedForward) + ',';

@@ -94,8 +94,8 @@ void simulateTogether(const DesignInput& in, const Design& design, Plant plant,
                       std::size_t count, SimulationScratch& scratch) {
     if (count > kSimulationLanes) {
         throw std::invalid_argument("simulateTogether: at most " +
-                                    std::to_string(kSimulationLanes) +
-                                    " responses at once, not " + std::to_string(count));
+                                    std::to_string(kSimulationLanes) + " responses at once, not " +
+                                    std::to_string(count));
     }
     ControlLaw laws[kSimulationLanes];
     for (std::size_t l = 0; l < count; ++l) {

@@ -147,9 +147,9 @@ void SimulationLanes::advanceNonlinear(double t, double next) {
 void SimulationLanes::stop(std::size_t l, double t) {
     SimulationResult& res = *m_writers[l].res;
     res.status = SimulationStatus::Diverged;
-    res.message = std::string("simulate: the ") + toString(m_controllers[l]) +
-                  " response on the " + toString(m_plan.plant) + " plant diverged at t = " +
-                  formatNumber(t, 6) + " s (theta = " + formatNumber(m_theta[l], 6) +
+    res.message = std::string("simulate: the ") + toString(m_controllers[l]) + " response on the " +
+                  toString(m_plan.plant) + " plant diverged at t = " + formatNumber(t, 6) +
+                  " s (theta = " + formatNumber(m_theta[l], 6) +
                   " rad, omega = " + formatNumber(m_omega[l], 6) + " rad/s); stopped there";
     m_active[l] = false;
     m_theta[l] = m_omega[l] = m_applied[l] = 0.0;

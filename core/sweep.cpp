@@ -12,9 +12,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
-#include <cstdint>
 #include <thread>
 
 namespace armtune {
@@ -133,7 +133,8 @@ std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
     if (threads == 0) {
         threads = std::max(1u, std::thread::hardware_concurrency());
     }
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, total / 64)));
+    threads =
+        static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, total / 64)));
     auto work = [&](std::size_t begin, std::size_t end) {
         DesignInput in = probe;
         for (std::size_t i = begin; i < end; ++i) {

@@ -80,8 +80,7 @@ std::vector<ValidationIssue> validate(const DesignInput& in) {
     return issues;
 }
 
-ValidationError::ValidationError(const std::string& function,
-                                 std::vector<ValidationIssue> issues)
+ValidationError::ValidationError(const std::string& function, std::vector<ValidationIssue> issues)
     : std::invalid_argument(function + ": " + describe(issues)), m_issues(std::move(issues)) {}
 
 void requireValid(const DesignInput& input, const char* function) {

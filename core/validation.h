@@ -37,7 +37,6 @@ inline constexpr double kMaxIntegrationSteps = 2e7; ///< samples * substeps
 inline constexpr std::size_t kMaxDisturbances = 1000;
 } // namespace limits
 
-
 /// A DesignInput that failed validate(): the message is "<function>: " + describe(issues).
 class ValidationError : public std::invalid_argument {
 public:

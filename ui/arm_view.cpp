@@ -71,7 +71,8 @@ ArmPanel::ArmPanel(QWidget* parent) : QWidget(parent) {
                               static_cast<int>(Evaluation::index(c, p)));
         }
     }
-    m_choice->setCurrentIndex(static_cast<int>(Evaluation::index(Controller::Lqr, Plant::Nonlinear)));
+    m_choice->setCurrentIndex(
+        static_cast<int>(Evaluation::index(Controller::Lqr, Plant::Nonlinear)));
     m_play = new QToolButton(this);
     m_play->setObjectName("playPause");
     m_play->setCheckable(true);
@@ -98,9 +99,8 @@ ArmPanel::ArmPanel(QWidget* parent) : QWidget(parent) {
 
     connect(m_choice, &QComboBox::currentIndexChanged, this, [this] { show(); });
     connect(m_play, &QToolButton::toggled, this, [this](bool on) { setPlaying(on); });
-    connect(m_scrubber, &QSlider::valueChanged, this, [this](int v) {
-        setTime(duration() * v / kScrubSteps);
-    });
+    connect(m_scrubber, &QSlider::valueChanged, this,
+            [this](int v) { setTime(duration() * v / kScrubSteps); });
     connect(m_timer, &QTimer::timeout, this, &ArmPanel::advance);
 }
 

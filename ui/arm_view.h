@@ -1,7 +1,7 @@
 #pragma once
 
-#include "evaluation.h"
 #include "colors.h"
+#include "evaluation.h"
 
 #include <QWidget>
 

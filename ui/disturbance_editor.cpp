@@ -25,8 +25,8 @@ double shownSize(const Disturbance& d) {
 DisturbanceEditor::DisturbanceEditor(QWidget* parent) : QWidget(parent) {
     m_table = new QTableWidget(0, kColumns, this);
     m_table->setObjectName("disturbanceTable");
-    m_table->setHorizontalHeaderLabels({tr("t (s)"), tr("Kind"), tr("Size"), tr("Unit"),
-                                        tr("Width (s)")});
+    m_table->setHorizontalHeaderLabels(
+        {tr("t (s)"), tr("Kind"), tr("Size"), tr("Unit"), tr("Width (s)")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_table->horizontalHeader()->setMinimumSectionSize(40);
     m_table->horizontalHeaderItem(kWidth)->setToolTip(tr("Length of a torque pulse, s"));
@@ -108,9 +108,10 @@ void DisturbanceEditor::setEvent(int row, const Disturbance& event) {
     } else if (d.unit == DisturbanceUnit::NewtonMetres) {
         d.unit = DisturbanceUnit::FractionOfSetpoint;
     }
-    const FieldRange range = d.unit == DisturbanceUnit::FractionOfSetpoint ? limits::kDisturbanceFraction
-                             : d.unit == DisturbanceUnit::Radians          ? limits::kDisturbanceRadians
-                                                                           : limits::kDisturbanceTorque;
+    const FieldRange range = d.unit == DisturbanceUnit::FractionOfSetpoint
+                                 ? limits::kDisturbanceFraction
+                             : d.unit == DisturbanceUnit::Radians ? limits::kDisturbanceRadians
+                                                                  : limits::kDisturbanceTorque;
     d.size = std::clamp(d.size, range.min, range.max);
     d.time = std::clamp(d.time, limits::kDisturbanceTime.min, limits::kDisturbanceTime.max);
     d.width = std::clamp(d.width, limits::kPulseWidth.min, limits::kPulseWidth.max);

@@ -14,9 +14,9 @@ class DesignCommand : public QUndoCommand {
 public:
     DesignCommand(Document* doc, DesignInput before, DesignInput after, const QString& what,
                   QString field, int generation, bool mergeable)
-        : QUndoCommand(QObject::tr("Change %1").arg(what)), m_doc(doc),
-          m_before(std::move(before)), m_after(std::move(after)), m_field(std::move(field)),
-          m_generation(generation), m_mergeable(mergeable) {}
+        : QUndoCommand(QObject::tr("Change %1").arg(what)), m_doc(doc), m_before(std::move(before)),
+          m_after(std::move(after)), m_field(std::move(field)), m_generation(generation),
+          m_mergeable(mergeable) {}
 
     void undo() override { m_doc->apply(m_before); }
     void redo() override { m_doc->apply(m_after); }

@@ -57,24 +57,23 @@ void Evaluator::startBackground(const DesignInput& input) {
     emit busyChanged(true);
     const quint64 generation = m_generation;
     ++m_evaluations;
-    m_pool.start([this, input, generation, previous = m_evaluation, result = takeSpare()]() mutable {
-        QString error;
-        try {
-            evaluateValid(input, previous.get(), *result);
-        } catch (const std::exception& e) {
-            error = QString::fromUtf8(e.what());
-            result.reset();
-        }
-        previous.reset();
-        QMetaObject::invokeMethod(
-            this,
-            [this, result, error, generation] { finished(result, error, generation); },
-            Qt::QueuedConnection);
-    });
+    m_pool.start(
+        [this, input, generation, previous = m_evaluation, result = takeSpare()]() mutable {
+            QString error;
+            try {
+                evaluateValid(input, previous.get(), *result);
+            } catch (const std::exception& e) {
+                error = QString::fromUtf8(e.what());
+                result.reset();
+            }
+            previous.reset();
+            QMetaObject::invokeMethod(
+                this, [this, result, error, generation] { finished(result, error, generation); },
+                Qt::QueuedConnection);
+        });
 }
 
-void Evaluator::finished(std::shared_ptr<Evaluation> result, QString error,
-                         quint64 generation) {
+void Evaluator::finished(std::shared_ptr<Evaluation> result, QString error, quint64 generation) {
     m_running = false;
     if (result && !m_spare) {
         m_spare = result; // not shown: its arrays serve the next evaluation

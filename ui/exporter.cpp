@@ -32,12 +32,18 @@ QString wrongExtension(const QString& path, const char* valid) {
 QString exportGainTable(const Evaluation& e, const QString& path) {
     const QString ext = extension(path);
     ReportFormat format;
-    if (ext == "csv") format = ReportFormat::Csv;
-    else if (ext == "json") format = ReportFormat::Json;
-    else if (ext == "md") format = ReportFormat::Markdown;
-    else if (ext == "tex") format = ReportFormat::Latex;
-    else if (ext == "h" || ext == "hpp") format = ReportFormat::Header;
-    else return wrongExtension(path, ".csv, .json, .md, .tex or .h");
+    if (ext == "csv")
+        format = ReportFormat::Csv;
+    else if (ext == "json")
+        format = ReportFormat::Json;
+    else if (ext == "md")
+        format = ReportFormat::Markdown;
+    else if (ext == "tex")
+        format = ReportFormat::Latex;
+    else if (ext == "h" || ext == "hpp")
+        format = ReportFormat::Header;
+    else
+        return wrongExtension(path, ".csv, .json, .md, .tex or .h");
     return write(path, designReport(e, format));
 }
 

@@ -41,10 +41,11 @@ QByteArray renderPlot(QCustomPlot* plot, const QString& caption, ImageFormat for
         const QFont font(plot->font().family(), 8);
         captionElement = new QCPTextElement(plot, caption, font);
         captionElement->setTextFlags(Qt::TextWordWrap | Qt::AlignLeft);
-        const QRect wrapped = QFontMetrics(font).boundingRect(
-            QRect(0, 0, std::max(100, size.width - 12), 1 << 20), Qt::TextWordWrap | Qt::AlignLeft,
-            caption);
-        captionElement->setMinimumSize(0, wrapped.height() + 2); // + the descenders of the last line
+        const QRect wrapped =
+            QFontMetrics(font).boundingRect(QRect(0, 0, std::max(100, size.width - 12), 1 << 20),
+                                            Qt::TextWordWrap | Qt::AlignLeft, caption);
+        captionElement->setMinimumSize(0,
+                                       wrapped.height() + 2); // + the descenders of the last line
         plot->plotLayout()->addElement(row, 0, captionElement);
     }
     QByteArray bytes;
@@ -157,7 +158,8 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
                 const std::vector<double>& t = s.fineTime;
                 const std::vector<double>& a = s.fineAngle;
                 QCPGraph* g = plot->addGraph(x, y);
-                g->setData(QVector<double>(t.begin(), t.end()), QVector<double>(a.begin(), a.end()), true);
+                g->setData(QVector<double>(t.begin(), t.end()), QVector<double>(a.begin(), a.end()),
+                           true);
                 QPen pen(controllerColor(rows[r].controller), 1.5);
                 if (plant == PlantMode::Both && p == Plant::Linear) {
                     pen.setStyle(Qt::DashLine);

@@ -23,9 +23,9 @@ QString formatComplex(const std::complex<double>& z, int digits) {
         return formatValue(z.real(), digits);
     }
     return QStringLiteral("%1 %2 %3i")
-        .arg(formatValue(z.real(), digits), z.imag() < 0 ? QStringLiteral("−") : QStringLiteral("+"),
+        .arg(formatValue(z.real(), digits),
+             z.imag() < 0 ? QStringLiteral("−") : QStringLiteral("+"),
              formatValue(std::abs(z.imag()), digits));
 }
-
 
 } // namespace armtune::ui

@@ -22,10 +22,12 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
         m_plot->plotLayout()->addElement(g, 0, rect);
         rect->setMarginGroup(QCP::msLeft, group);
         rect->axis(QCPAxis::atLeft)->setLabel(QString::fromUtf8(labels[g]));
-        rect->axis(QCPAxis::atBottom)->setLabel(g == 1 ? tr("operating point θ0 (rad)") : QString());
+        rect->axis(QCPAxis::atBottom)
+            ->setLabel(g == 1 ? tr("operating point θ0 (rad)") : QString());
         for (int c = 0; c < 2; ++c) {
             const Controller ctrl = c == 0 ? Controller::Deadbeat : Controller::Lqr;
-            QCPGraph* graph = m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            QCPGraph* graph =
+                m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
             graph->setPen(QPen(controllerColor(ctrl), 1.6));
             graph->setName(controllerName(ctrl));
             m_graphs[g][c] = graph;
@@ -101,7 +103,8 @@ void GainSchedulePanel::refresh() {
             bool f = false;
             const QCPRange r = m_graphs[g][c]->getValueRange(f);
             if (f) {
-                all = found ? QCPRange(std::min(all.lower, r.lower), std::max(all.upper, r.upper)) : r;
+                all = found ? QCPRange(std::min(all.lower, r.lower), std::max(all.upper, r.upper))
+                            : r;
                 found = true;
             }
         }

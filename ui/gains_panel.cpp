@@ -3,8 +3,8 @@
 #include "colors.h"
 
 #include <QHeaderView>
-#include <QStyle>
 #include <QLabel>
+#include <QStyle>
 #include <QTableView>
 #include <QVBoxLayout>
 

@@ -114,11 +114,10 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
 
 void MainWindow::setDefaultDialogs() {
     m_ask = [this] {
-        return QMessageBox::warning(this, tr("Unsaved changes"),
-                                    tr("“%1” has unsaved changes. Save them?")
-                                        .arg(m_document->displayName()),
-                                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
-                                    QMessageBox::Save);
+        return QMessageBox::warning(
+            this, tr("Unsaved changes"),
+            tr("“%1” has unsaved changes. Save them?").arg(m_document->displayName()),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     };
     m_choose = [this](const QString& caption, const QString& filter, bool save) {
         return save ? QFileDialog::getSaveFileName(this, caption, QString(), filter)
@@ -130,20 +129,27 @@ void MainWindow::setDefaultDialogs() {
 }
 
 void MainWindow::buildDocks() {
-    auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& title, const char* name, QWidget* w,
+                       Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
         addDockWidget(area, d);
         return d;
     };
-    QDockWidget* params = dock(tr("Parameters"), "parametersDock", m_parameters, Qt::LeftDockWidgetArea);
-    QDockWidget* events = dock(tr("Disturbances"), "disturbancesDock", m_disturbances, Qt::LeftDockWidgetArea);
-    QDockWidget* gains = dock(tr("Gains and metrics"), "gainsDock", m_gains, Qt::RightDockWidgetArea);
-    QDockWidget* poles = dock(tr("Closed-loop poles (z-plane)"), "polesDock", m_poles, Qt::RightDockWidgetArea);
+    QDockWidget* params =
+        dock(tr("Parameters"), "parametersDock", m_parameters, Qt::LeftDockWidgetArea);
+    QDockWidget* events =
+        dock(tr("Disturbances"), "disturbancesDock", m_disturbances, Qt::LeftDockWidgetArea);
+    QDockWidget* gains =
+        dock(tr("Gains and metrics"), "gainsDock", m_gains, Qt::RightDockWidgetArea);
+    QDockWidget* poles =
+        dock(tr("Closed-loop poles (z-plane)"), "polesDock", m_poles, Qt::RightDockWidgetArea);
     QDockWidget* arm = dock(tr("Arm"), "armDock", m_arm, Qt::RightDockWidgetArea);
-    QDockWidget* paper = dock(tr("The paper's values"), "paperDock", m_paper, Qt::RightDockWidgetArea);
-    QDockWidget* schedule = dock(tr("Gain schedule"), "scheduleDock", m_schedule, Qt::RightDockWidgetArea);
+    QDockWidget* paper =
+        dock(tr("The paper's values"), "paperDock", m_paper, Qt::RightDockWidgetArea);
+    QDockWidget* schedule =
+        dock(tr("Gain schedule"), "scheduleDock", m_schedule, Qt::RightDockWidgetArea);
     tabifyDockWidget(params, events);
     params->raise();
     splitDockWidget(gains, poles, Qt::Vertical);
@@ -162,7 +168,8 @@ void MainWindow::buildToolBar() {
     bar->addWidget(new QLabel(tr(" Plant: ")));
     m_plantChoice = new QComboBox;
     m_plantChoice->setObjectName("plantChoice");
-    m_plantChoice->addItems({tr("Linearized model"), tr("Nonlinear arm"), tr("Both (linear dashed)")});
+    m_plantChoice->addItems(
+        {tr("Linearized model"), tr("Nonlinear arm"), tr("Both (linear dashed)")});
     m_plantChoice->setCurrentIndex(1);
     m_plantChoice->setToolTip(tr("The plant the controllers act on in the plots"));
     bar->addWidget(m_plantChoice);
@@ -176,7 +183,8 @@ void MainWindow::buildToolBar() {
         box->setToolTip(tr("Show or hide this response"));
         bar->addWidget(box);
         m_toggles[static_cast<int>(c)] = box;
-        connect(box, &QCheckBox::toggled, this, [this, c](bool on) { m_plots->setControllerVisible(c, on); });
+        connect(box, &QCheckBox::toggled, this,
+                [this, c](bool on) { m_plots->setControllerVisible(c, on); });
     }
 }
 
@@ -188,18 +196,21 @@ void MainWindow::connectPanels() {
             [this](const DesignInput& in) { m_disturbances->setDisturbances(in.disturbances); });
     connect(m_parameters, &ParameterPanel::fieldEdited, this,
             [this](const QString&, double, bool dragging) { m_plots->setFastDrawing(dragging); });
-    connect(m_parameters, &ParameterPanel::editFinished, this, [this] { m_plots->setFastDrawing(false); });
-    connect(m_disturbances, &DisturbanceEditor::edited, this, [this](const std::vector<Disturbance>& d) {
-        DesignInput in = m_document->input();
-        in.disturbances = d;
-        m_document->replace(in, tr("disturbances"));
-    });
+    connect(m_parameters, &ParameterPanel::editFinished, this,
+            [this] { m_plots->setFastDrawing(false); });
+    connect(m_disturbances, &DisturbanceEditor::edited, this,
+            [this](const std::vector<Disturbance>& d) {
+                DesignInput in = m_document->input();
+                in.disturbances = d;
+                m_document->replace(in, tr("disturbances"));
+            });
     connect(m_document, &Document::titleChanged, this, &MainWindow::updateTitle);
     connect(m_evaluator, &Evaluator::evaluated, this, &MainWindow::showEvaluation);
-    connect(m_evaluator, &Evaluator::rejected, this, [this](const QString&, const QString& message) {
-        m_status->setStyleSheet(colors::textStyle(colors::error()));
-        m_status->setText(tr("Not applied: %1. Showing the last valid design.").arg(message));
-    });
+    connect(
+        m_evaluator, &Evaluator::rejected, this, [this](const QString&, const QString& message) {
+            m_status->setStyleSheet(colors::textStyle(colors::error()));
+            m_status->setText(tr("Not applied: %1. Showing the last valid design.").arg(message));
+        });
     connect(m_evaluator, &Evaluator::busyChanged, this, [this](bool busy) {
         if (busy) {
             m_status->setStyleSheet(QString());
@@ -213,10 +224,12 @@ void MainWindow::connectPanels() {
         m_gains->setEvaluation(*m_shown, metricsPlant());
     });
     connect(m_arm, &ArmPanel::timeChanged, this, [this](double t) { m_plots->setCursorTime(t); });
-    connect(m_paper, &PaperPanel::loadPaperExample, this, [this] { setDesign(presetInput(Preset::Paper)); });
+    connect(m_paper, &PaperPanel::loadPaperExample, this,
+            [this] { setDesign(presetInput(Preset::Paper)); });
     connect(m_schedule, &GainSchedulePanel::exportRequested, this, [this] {
-        exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
-                   [this](const QString& path) { return exportGainSchedule(m_schedule->rows(), path); });
+        exportWith(
+            tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
+            [this](const QString& path) { return exportGainSchedule(m_schedule->rows(), path); });
     });
 }
 
@@ -302,7 +315,9 @@ void MainWindow::buildExportMenu(QMenu* exportMenu) {
     });
     exportMenu->addAction(tr("Gain &schedule…"), this, [this] {
         exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
-                   [this](const QString& p) { return exportGainSchedule(m_evaluator->gainSchedule(), p); });
+                   [this](const QString& p) {
+                       return exportGainSchedule(m_evaluator->gainSchedule(), p);
+                   });
     });
 }
 
@@ -325,8 +340,8 @@ void MainWindow::buildDesignMenu() {
     QAction* paperAction = design->addAction(tr("Paper example"), this,
                                              [this] { setDesign(presetInput(Preset::Paper)); });
     paperAction->setToolTip(tr("Load the paper's worked example"));
-    QAction* zeroAction = design->addAction(tr("θ0 = 0 reading"), this,
-                                            [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
+    QAction* zeroAction = design->addAction(
+        tr("θ0 = 0 reading"), this, [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
     zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));
     m_toolBar->addSeparator();
     m_toolBar->addAction(paperAction);
@@ -345,7 +360,8 @@ void MainWindow::setDesign(const DesignInput& input) { m_document->replace(input
 bool MainWindow::openFile(const QString& path) {
     const QString error = m_document->open(path);
     if (!error.isEmpty()) {
-        m_showError(tr("The design was not opened; the current one is unchanged.\n\n%1").arg(error));
+        m_showError(
+            tr("The design was not opened; the current one is unchanged.\n\n%1").arg(error));
         return false;
     }
     addRecent(path);
@@ -429,11 +445,14 @@ void MainWindow::addRecent(const QString& path) {
 void MainWindow::rebuildRecentMenu() {
     m_recentMenu->clear();
     for (const QString& path : m_recent) {
-        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
-            if (maybeSave()) {
-                openFile(path);
-            }
-        })->setToolTip(path);
+        m_recentMenu
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path] {
+                            if (maybeSave()) {
+                                openFile(path);
+                            }
+                        })
+            ->setToolTip(path);
     }
     m_recentMenu->setEnabled(!m_recent.isEmpty());
 }
@@ -489,11 +508,12 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_shown = std::move(shown);
     const Evaluation& e = *m_shown;
     m_status->setStyleSheet(QString());
-    m_status->setText(tr("θ0 = %1 rad, C1 = %2 1/s², T = %3 s: %4 samples per response.")
-                          .arg(QLocale::c().toString(e.design.operatingPoint, 'g', 6),
-                               QLocale::c().toString(e.design.model.C1, 'g', 6),
-                               QLocale::c().toString(e.input.period, 'g', 6))
-                          .arg(e.response(Controller::None, Plant::Linear).result.value->time.size()));
+    m_status->setText(
+        tr("θ0 = %1 rad, C1 = %2 1/s², T = %3 s: %4 samples per response.")
+            .arg(QLocale::c().toString(e.design.operatingPoint, 'g', 6),
+                 QLocale::c().toString(e.design.model.C1, 'g', 6),
+                 QLocale::c().toString(e.input.period, 'g', 6))
+            .arg(e.response(Controller::None, Plant::Linear).result.value->time.size()));
     m_plots->setEvaluation(m_shown);
     m_gains->setEvaluation(e, metricsPlant());
     m_poles->setEvaluation(e);

@@ -29,9 +29,9 @@ class Evaluator;
 class ResponsePlots;
 
 /// The design window. It assembles the panels, the menus, the document and the evaluator, and
-/// wires them so that a design flows one way: control -> document -> evaluator -> panels. With a QSettings it restores the layout, the last design and the recent
-/// files on start and saves them on close (tests pass a temporary file; without settings
-/// nothing persists).
+/// wires them so that a design flows one way: control -> document -> evaluator -> panels. With a
+/// QSettings it restores the layout, the last design and the recent files on start and saves them
+/// on close (tests pass a temporary file; without settings nothing persists).
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -63,8 +63,11 @@ public:
     bool maybeSave();
 
     /// Test hooks for the dialogs: the unsaved-changes question, file choice, error display.
-    void setSaveQuestion(std::function<QMessageBox::StandardButton()> ask) { m_ask = std::move(ask); }
-    void setFileChooser(std::function<QString(const QString& caption, const QString& filter, bool save)> choose) {
+    void setSaveQuestion(std::function<QMessageBox::StandardButton()> ask) {
+        m_ask = std::move(ask);
+    }
+    void setFileChooser(
+        std::function<QString(const QString& caption, const QString& filter, bool save)> choose) {
         m_choose = std::move(choose);
     }
     void setErrorSink(std::function<void(const QString&)> show) { m_showError = std::move(show); }

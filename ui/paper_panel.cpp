@@ -49,7 +49,8 @@ void PaperPanel::setEvaluation(const Evaluation& e) {
     m_table->setRowCount(static_cast<int>(rows.size()));
     for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
         const PaperComparison& r = rows[static_cast<std::size_t>(i)];
-        const QString note = (r.erratum ? tr("Erratum: ") : QString()) + QString::fromStdString(r.note);
+        const QString note =
+            (r.erratum ? tr("Erratum: ") : QString()) + QString::fromStdString(r.note);
         const QString cells[4] = {QString::fromStdString(r.quantity), formatValue(r.printed, 6),
                                   formatValue(r.computed, 10), note};
         for (int c = 0; c < 4; ++c) {

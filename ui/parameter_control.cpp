@@ -75,17 +75,17 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
                          std::max(toDisplay(spec.min), toDisplay(spec.max)));
     }
     m_spin->setMinimumWidth(95);
-    m_unit = new QLabel(spec.display == DisplayUnit::Degrees ? QStringLiteral("°") : spec.unit, this);
+    m_unit =
+        new QLabel(spec.display == DisplayUnit::Degrees ? QStringLiteral("°") : spec.unit, this);
     m_unit->setMinimumWidth(28);
 
     const QString range = QStringLiteral("%1 … %2 %3")
                               .arg(formatValue(spec.min, 6), formatValue(spec.max, 6), spec.unit);
-    const QString tip = QStringLiteral("<b>%1</b><br>%2<br>Unit: %3. Valid range: %4%5")
-                            .arg(spec.label, spec.help, spec.unit.isEmpty() ? "none" : spec.unit,
-                                 range,
-                                 spec.scale == SliderScale::Logarithmic
-                                     ? QStringLiteral(" (logarithmic slider)")
-                                     : QString());
+    const QString tip =
+        QStringLiteral("<b>%1</b><br>%2<br>Unit: %3. Valid range: %4%5")
+            .arg(spec.label, spec.help, spec.unit.isEmpty() ? "none" : spec.unit, range,
+                 spec.scale == SliderScale::Logarithmic ? QStringLiteral(" (logarithmic slider)")
+                                                        : QString());
     for (QWidget* w : {static_cast<QWidget*>(m_label), static_cast<QWidget*>(m_slider),
                        static_cast<QWidget*>(m_spin), static_cast<QWidget*>(m_unit)}) {
         w->setToolTip(tip);

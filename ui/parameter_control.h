@@ -16,9 +16,9 @@ enum class DisplayUnit { Native, Degrees };
 /// What one ParameterControl edits. The slider covers the sensible span; the spin box accepts
 /// the whole valid range (the core's hard limits), so typed values beyond the slider pin it.
 struct ParameterSpec {
-    QString name;    ///< objectName, the DesignInput field it edits ("period")
-    QString label;   ///< "Sampling period T"
-    QString unit;    ///< "s"
+    QString name;  ///< objectName, the DesignInput field it edits ("period")
+    QString label; ///< "Sampling period T"
+    QString unit;  ///< "s"
     double sliderMin = 0.0, sliderMax = 1.0;
     double min = 0.0, max = 1.0; ///< valid range of the value (SI)
     SliderScale scale = SliderScale::Linear;

@@ -89,8 +89,6 @@ void PolePlot::resizeEvent(QResizeEvent* event) {
     keepAspect();
 }
 
-void PolePlot::keepAspect() {
-    m_plot->yAxis->setScaleRatio(m_plot->xAxis, 1.0);
-}
+void PolePlot::keepAspect() { m_plot->yAxis->setScaleRatio(m_plot->xAxis, 1.0); }
 
 } // namespace armtune::ui

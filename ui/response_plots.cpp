@@ -22,7 +22,7 @@ const char* kQuantityNames[3] = {"θ", "ω", "u"};
 /// The trace a graph draws: the fine (substep) trace of angle and velocity when there is one,
 /// the torque as held over each sample.
 std::pair<const std::vector<double>&, const std::vector<double>&> curve(Quantity q,
-                                                                       const SimulationResult& s) {
+                                                                        const SimulationResult& s) {
     switch (q) {
     case Quantity::Angle:
         return {s.fineTime, s.fineAngle};
@@ -98,8 +98,8 @@ void ResponsePlots::buildPlots() {
         QCPAxisRect* rect = m_rects[q];
         for (Controller c : kControllers) {
             for (Plant p : kPlants) {
-                QCPGraph* g = m_plot->addGraph(rect->axis(QCPAxis::atBottom),
-                                               rect->axis(QCPAxis::atLeft));
+                QCPGraph* g =
+                    m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
                 QPen pen(controllerColor(c), 1.0);
                 g->setPen(pen);
                 g->setAdaptiveSampling(false); // the data are decimated already (refreshData)
@@ -121,8 +121,10 @@ void ResponsePlots::buildPlots() {
     }
     m_setpoint = new QCPItemStraightLine(m_plot);
     m_setpoint->setClipAxisRect(m_rects[0]);
-    m_setpoint->point1->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
-    m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
+    m_setpoint->point1->setAxes(m_rects[0]->axis(QCPAxis::atBottom),
+                                m_rects[0]->axis(QCPAxis::atLeft));
+    m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom),
+                                m_rects[0]->axis(QCPAxis::atLeft));
     m_setpoint->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
 
     // A new size (the window resized, the first layout) resamples for the new pixel count
@@ -330,7 +332,8 @@ void ResponsePlots::updateMarkers() {
     const DesignInput& in = m_evaluation->input;
     const std::vector<std::size_t>& samples =
         m_evaluation->response(Controller::None, Plant::Linear).result.value->disturbanceSamples;
-    const double end = m_evaluation->response(Controller::None, Plant::Linear).result.value->time.back();
+    const double end =
+        m_evaluation->response(Controller::None, Plant::Linear).result.value->time.back();
     for (std::size_t i = 0; i < count; ++i) {
         const Disturbance& d = in.disturbances[i];
         const double t = static_cast<double>(samples[i]) * in.period;
@@ -341,10 +344,8 @@ void ResponsePlots::updateMarkers() {
             l->setVisible(reached);
         }
         const QString sign = d.size >= 0 ? QStringLiteral("+") : QStringLiteral("−");
-        const QString magnitude = formatValue(std::abs(d.unit == DisturbanceUnit::FractionOfSetpoint
-                                                           ? d.size * 100
-                                                           : d.size),
-                                              4);
+        const QString magnitude = formatValue(
+            std::abs(d.unit == DisturbanceUnit::FractionOfSetpoint ? d.size * 100 : d.size), 4);
         QString size;
         switch (d.kind) {
         case DisturbanceKind::OutputJump:
@@ -408,7 +409,8 @@ void ResponsePlots::updateVisibility() {
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
             const bool available = m_evaluation && m_evaluation->response(c, p).result.ok();
-            key += available && m_visible[static_cast<int>(c)] ? QLatin1Char('1') : QLatin1Char('0');
+            key +=
+                available && m_visible[static_cast<int>(c)] ? QLatin1Char('1') : QLatin1Char('0');
         }
     }
     if (key == m_shownKey) {
@@ -418,15 +420,15 @@ void ResponsePlots::updateVisibility() {
     m_legend->clearItems();
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
-            const bool plantShown = m_mode == PlantMode::Both ||
-                                    (m_mode == PlantMode::Linear) == (p == Plant::Linear);
+            const bool plantShown =
+                m_mode == PlantMode::Both || (m_mode == PlantMode::Linear) == (p == Plant::Linear);
             const bool available = m_evaluation && m_evaluation->response(c, p).result.ok();
             const bool shown = plantShown && m_visible[static_cast<int>(c)] && available;
             for (int q = 0; q < 3; ++q) {
                 QCPGraph* g = m_graphs[q][static_cast<int>(c)][static_cast<int>(p)];
                 QPen pen = g->pen();
                 pen.setStyle(m_mode == PlantMode::Both && p == Plant::Linear ? Qt::DashLine
-                                                                              : Qt::SolidLine);
+                                                                             : Qt::SolidLine);
                 g->setPen(pen);
                 g->setVisible(shown);
                 if (q == 0 && shown) {
@@ -469,7 +471,8 @@ void ResponsePlots::fitView(bool keepIfClose) {
                     continue;
                 }
                 const std::vector<double>& y =
-                    curve(static_cast<Quantity>(q), *m_evaluation->response(c, p).result.value).second;
+                    curve(static_cast<Quantity>(q), *m_evaluation->response(c, p).result.value)
+                        .second;
                 if (!y.empty()) {
                     const auto [min, max] = std::minmax_element(y.begin(), y.end());
                     lo = std::min(lo, *min);
@@ -538,8 +541,8 @@ void ResponsePlots::hoverAt(Quantity q, double t) {
             if (s.time.empty()) {
                 continue;
             }
-            const auto k = static_cast<std::size_t>(
-                std::clamp(std::floor(t / in.period + 1e-9), 0.0, static_cast<double>(s.time.size() - 1)));
+            const auto k = static_cast<std::size_t>(std::clamp(
+                std::floor(t / in.period + 1e-9), 0.0, static_cast<double>(s.time.size() - 1)));
             const double v = q == Quantity::Angle      ? s.angle[k]
                              : q == Quantity::Velocity ? s.velocity[k]
                                                        : s.torque[k];

@@ -98,10 +98,10 @@ private:
     bool m_userZoomed = false;
     bool m_fast = false;
     int m_resampleColumns = 0;
-    QString m_shownKey; ///< see updateVisibility()
-    QCPLayer* m_curves = nullptr;      ///< the graphs' buffered layer
-    std::vector<double> m_drawnScene;  ///< sceneKey() of the last full replot
-    QSize m_sampledSize;               ///< the axis rect's size refreshData() sampled for
+    QString m_shownKey;                 ///< see updateVisibility()
+    QCPLayer* m_curves = nullptr;       ///< the graphs' buffered layer
+    std::vector<double> m_drawnScene;   ///< sceneKey() of the last full replot
+    QSize m_sampledSize;                ///< the axis rect's size refreshData() sampled for
     std::vector<std::size_t> m_indices; ///< refreshData's buffer, kept between calls
 };
 

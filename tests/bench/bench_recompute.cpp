@@ -4,24 +4,24 @@
 
 #include "evaluation.h"
 #include "lane_integrator.h"
-#include "sweep.h"
 #include "main_window.h"
 #include "parameter_panel.h"
 #include "response_plots.h"
+#include "sweep.h"
 
 #include <qcustomplot.h>
 
+#include "resident_memory.h"
 #include <QApplication>
 #include <QElapsedTimer>
-#include "resident_memory.h"
 
+#include "evaluator.h"
 #include <QFile>
 #include <QSlider>
-#include "evaluator.h"
 
 #include <algorithm>
-#include <thread>
 #include <cstdio>
+#include <thread>
 #include <vector>
 
 using namespace armtune;
@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
         const double us = medianMicroseconds(runs, [&](int i) {
             in.q1 = 4.0 + 1e-3 * (i % 2); // a real change every run
             evaluate(in, nullptr, e);
-            sink = sink + e.responses[Evaluation::index(Controller::Lqr, Plant::Nonlinear)].metrics.cost;
+            sink = sink +
+                   e.responses[Evaluation::index(Controller::Lqr, Plant::Nonlinear)].metrics.cost;
         });
         std::printf("full recompute N=%d: %.1f us\n", n, us);
     }
@@ -112,33 +113,43 @@ int main(int argc, char** argv) {
         finish();
         idle();
         ui::ParameterControl* q1 = w.parameters()->control("q1");
-        const double us = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
-            replotted = false;
-            q1->setValue(i % 2 ? 4.0 : 4.5);
-            finish();
-        }, idle);
+        const double us = medianMicroseconds(
+            n >= 10000 ? 21 : 51,
+            [&](int i) {
+                replotted = false;
+                q1->setValue(i % 2 ? 4.0 : 4.5);
+                finish();
+            },
+            idle);
         std::printf("slider change to replot N=%d: %.2f ms\n", n, us / 1e3);
         // The same while the slider is held (a drag draws without antialiasing).
         QSlider* slider = q1->slider();
         slider->setSliderDown(true);
         const int start = slider->value();
-        const double drag = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
-            replotted = false;
-            slider->setValue(start + (i % 2 ? 7 : -7));
-            finish();
-        }, idle);
+        const double drag = medianMicroseconds(
+            n >= 10000 ? 21 : 51,
+            [&](int i) {
+                replotted = false;
+                slider->setValue(start + (i % 2 ? 7 : -7));
+                finish();
+            },
+            idle);
         slider->setSliderDown(false);
         std::printf("slider drag step to replot N=%d: %.2f ms\n", n, drag / 1e3);
         // And until every panel of the window has repainted.
-        const double window = medianMicroseconds(n >= 10000 ? 21 : 51, [&](int i) {
-            replotted = false;
-            q1->setValue(i % 2 ? 4.0 : 4.5);
-            finish();
-            idle();
-        }, [] {});
+        const double window = medianMicroseconds(
+            n >= 10000 ? 21 : 51,
+            [&](int i) {
+                replotted = false;
+                q1->setValue(i % 2 ? 4.0 : 4.5);
+                finish();
+                idle();
+            },
+            [] {});
         std::printf("slider change to whole window repainted N=%d: %.2f ms\n", n, window / 1e3);
         if (n == 10000) {
-            std::printf("resident memory with the window at N=10000: %.0f MB\n", armtune::ui::residentMegabytes());
+            std::printf("resident memory with the window at N=10000: %.0f MB\n",
+                        armtune::ui::residentMegabytes());
         }
     }
     return 0;

@@ -27,7 +27,8 @@ int main(void) {
     check("ARMTUNE_PERIOD", ARMTUNE_PERIOD, 0.1);
     /* The finite horizon's first gain is the steady state's at N = 100. */
     check("ARMTUNE_LQR_FINITE_K1[0]", ARMTUNE_LQR_FINITE_K1[0], -0.07196384809);
-    check("ARMTUNE_LQR_FINITE_K2[N-1] + 1", ARMTUNE_LQR_FINITE_K2[ARMTUNE_LQR_HORIZON - 1] + 1.0, 1.0);
+    check("ARMTUNE_LQR_FINITE_K2[N-1] + 1", ARMTUNE_LQR_FINITE_K2[ARMTUNE_LQR_HORIZON - 1] + 1.0,
+          1.0);
     printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }

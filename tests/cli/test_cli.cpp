@@ -66,7 +66,8 @@ void TestCli::designJsonPaper() {
     const QJsonObject j = json(r.out);
     // docs/method.md section 4, paper's example.
     ARMTUNE_COMPARE_REL(j["model"].toObject()["C1"].toDouble(), 43.04542466, 1e-9);
-    ARMTUNE_COMPARE_REL(j["model"].toObject()["G"].toArray()[0].toArray()[1].toDouble(), 0.09297859850, 1e-9);
+    ARMTUNE_COMPARE_REL(j["model"].toObject()["G"].toArray()[0].toArray()[1].toDouble(),
+                        0.09297859850, 1e-9);
     ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[1].toDouble(), 0.04250701642, 1e-9);
     ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["R"].toDouble(), 0.1646053254, 1e-9);
     ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[0].toDouble(), -0.07196384809, 1e-9);
@@ -80,7 +81,8 @@ void TestCli::designJsonPaper() {
     QVERIFY2(cond > 1.0 && cond < 10.0, qPrintable(QString::number(cond)));
     QVERIFY(c["deadbeat"].toObject()["twoStepResidual"].toDouble() < 1e-15);
     QVERIFY(c["lqr"].toObject()["errorEstimate"].toDouble() < 1e-13);
-    ARMTUNE_COMPARE_REL(c["lqr"].toObject()["stabilityMargin"].toDouble(), 1.0 - 0.8115616905, 1e-9);
+    ARMTUNE_COMPARE_REL(c["lqr"].toObject()["stabilityMargin"].toDouble(), 1.0 - 0.8115616905,
+                        1e-9);
     QVERIFY(j["warnings"].toArray().isEmpty());
 }
 
@@ -98,16 +100,19 @@ void TestCli::designJsonTheta0Zero() {
 void TestCli::designFlagsOverridePreset() {
     // --theta0 0 on the paper preset is the theta0 = 0 case; --gravity 0 makes C1 = 0.
     const Run a = runCli({"design", "--theta0=0", "--format", "json"});
-    ARMTUNE_COMPARE_REL(json(a.out)["deadbeat"].toObject()["K"].toArray()[0].toDouble(), 0.1686230312, 1e-9);
+    ARMTUNE_COMPARE_REL(json(a.out)["deadbeat"].toObject()["K"].toArray()[0].toDouble(),
+                        0.1686230312, 1e-9);
     const Run b = runCli({"design", "--gravity", "0", "--format", "json"});
     QCOMPARE(b.exitCode, 0);
     const QJsonObject j = json(b.out);
     ARMTUNE_COMPARE_ABS(j["model"].toObject()["C1"].toDouble(), 0.0, 0.0);
-    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[0].toDouble(), 1.0 / (327 * 0.01), 1e-12);
-    const Run c = runCli({"design", "--mass", "0.2", "--length", "0.5", "--period", "0.05",
-                          "--q1", "10", "--q2", "0.5", "--r", "2", "--setpoint", "1",
-                          "--damping", "0.01", "--horizon", "30", "--duration", "4",
-                          "--umax", "2", "--format", "json"});
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[0].toDouble(), 1.0 / (327 * 0.01),
+                        1e-12);
+    const Run c =
+        runCli({"design", "--mass",    "0.2",      "--length",  "0.5", "--period",   "0.05",
+                "--q1",   "10",        "--q2",     "0.5",       "--r", "2",          "--setpoint",
+                "1",      "--damping", "0.01",     "--horizon", "30",  "--duration", "4",
+                "--umax", "2",         "--format", "json"});
     QCOMPARE(c.exitCode, 0);
     const QJsonObject in = json(c.out)["input"].toObject();
     ARMTUNE_COMPARE_ABS(in["arm"].toObject()["mass"].toDouble(), 0.2, 0.0);
@@ -115,7 +120,8 @@ void TestCli::designFlagsOverridePreset() {
     ARMTUNE_COMPARE_ABS(in["simulation"].toObject()["maxTorque"].toDouble(), 2.0, 0.0);
     QCOMPARE(in["simulation"].toObject()["limitTorque"].toBool(), true);
     QCOMPARE(in["horizon"].toInt(), 30);
-    ARMTUNE_COMPARE_REL(json(c.out)["model"].toObject()["C2"].toDouble(), 3.0 / (0.2 * 0.25), 1e-15);
+    ARMTUNE_COMPARE_REL(json(c.out)["model"].toObject()["C2"].toDouble(), 3.0 / (0.2 * 0.25),
+                        1e-15);
 }
 
 void TestCli::designFormats() {
@@ -134,7 +140,8 @@ void TestCli::designFromFile() {
     const QString path = dir.filePath("d.json");
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(R"({"format": "armtune-design", "version": 1, "linearization": "theta0", "theta0": 0})");
+    f.write(
+        R"({"format": "armtune-design", "version": 1, "linearization": "theta0", "theta0": 0})");
     f.close();
     const Run r = runCli({"design", "--design", path, "--format", "json"});
     QCOMPARE(r.exitCode, 0);
@@ -149,8 +156,9 @@ void TestCli::singularPeriodKeepsLqr() {
     QCOMPARE(j["lqr"].toObject()["K"].toArray().size(), 2);
     // The LQR exists but is barely stable there (pole -0.9999999994): a warning on stderr, one
     // line each, and in the report.
-    QVERIFY2(r.err.contains("armtune-cli: warning: LQR: a closed-loop pole is at |z| = 0.999999999"),
-             r.err.constData());
+    QVERIFY2(
+        r.err.contains("armtune-cli: warning: LQR: a closed-loop pole is at |z| = 0.999999999"),
+        r.err.constData());
     QVERIFY(r.err.contains("warning: LQR: the Riccati solution P is accurate to about"));
     QCOMPARE(j["warnings"].toArray().size(), 2);
     QVERIFY(j["conditioning"].toObject()["lqr"].toObject()["stabilityMargin"].toDouble() < 1e-9);
@@ -173,8 +181,8 @@ void TestCli::simulateCsv() {
 }
 
 void TestCli::simulateNonlinearFine() {
-    const Run r = runCli({"simulate", "--plant", "nonlinear", "--controller", "none",
-                          "--format", "json", "--no-disturbances", "--duration", "1"});
+    const Run r = runCli({"simulate", "--plant", "nonlinear", "--controller", "none", "--format",
+                          "json", "--no-disturbances", "--duration", "1"});
     QCOMPARE(r.exitCode, 0);
     const QJsonObject j = json(r.out);
     QCOMPARE(j["controller"].toString(), QStringLiteral("none"));
@@ -215,17 +223,23 @@ void TestCli::badInput_data() {
     row("trailing garbage", {"design", "--length", "0.3m"}, "--length: '0.3m' is not a number");
     row("negative mass", {"design", "--mass", "-1"}, "--mass: must be in [0.001, 1000] kg");
     row("zero period", {"design", "--period", "0"}, "--period: must be in [0.0001, 2] s");
-    row("horizon not integer", {"design", "--horizon", "1.5"}, "--horizon: '1.5' is not a whole number");
+    row("horizon not integer", {"design", "--horizon", "1.5"},
+        "--horizon: '1.5' is not a whole number");
     row("bad preset", {"design", "--preset", "book"}, "--preset: unknown preset 'book'");
     row("bad format", {"design", "--format", "xml"}, "--format: unknown format 'xml'");
     row("bad plant", {"simulate", "--plant", "rigid"}, "--plant: unknown plant 'rigid'");
-    row("bad controller", {"simulate", "--controller", "pid"}, "--controller: unknown controller 'pid'");
+    row("bad controller", {"simulate", "--controller", "pid"},
+        "--controller: unknown controller 'pid'");
     row("plant on design", {"design", "--plant", "linear"}, "unknown flag '--plant' for design");
-    row("missing file", {"design", "--design", "/nonexistent.json"}, "--design: cannot open '/nonexistent.json'");
-    row("preset and design", {"design", "--preset", "paper", "--design", "x"}, "exclude each other");
-    row("bad disturbance", {"design", "--disturbance", "3"}, "--disturbance: '3' must be TIME:SIZE");
+    row("missing file", {"design", "--design", "/nonexistent.json"},
+        "--design: cannot open '/nonexistent.json'");
+    row("preset and design", {"design", "--preset", "paper", "--design", "x"},
+        "exclude each other");
+    row("bad disturbance", {"design", "--disturbance", "3"},
+        "--disturbance: '3' must be TIME:SIZE");
     row("disturbance without unit", {"design", "--disturbance", "3:0.1"}, "needs a unit");
-    row("disturbance time huge", {"design", "--disturbance", "2e4:10%"}, "--disturbance (disturbances[0].time)");
+    row("disturbance time huge", {"design", "--disturbance", "2e4:10%"},
+        "--disturbance (disturbances[0].time)");
     row("positional", {"design", "paper"}, "unexpected argument 'paper'");
     row("bad holding", {"design", "--holding", "magic"}, "--holding: unknown value 'magic'");
 }
@@ -289,7 +303,8 @@ void TestCli::saveDesignRoundTrip() {
 }
 
 void TestCli::sweepMatchesDesign() {
-    const Run r = runCli({"sweep", "--theta0", "-1:1:5", "--period", "0.05:0.1:2", "--format", "csv"});
+    const Run r =
+        runCli({"sweep", "--theta0", "-1:1:5", "--period", "0.05:0.1:2", "--format", "csv"});
     QCOMPARE(r.exitCode, 0);
     const QList<QByteArray> lines = r.out.trimmed().split('\n');
     QCOMPARE(lines.size(), 1 + 10);
@@ -320,8 +335,8 @@ void TestCli::sweepRefusesBadGrids() {
 
 void TestCli::plotFormats() {
     QTemporaryDir dir;
-    const Run png = runCli({"plot", "--output", dir.filePath("r.png"), "--width", "640",
-                            "--height", "480", "--scale", "2"});
+    const Run png = runCli({"plot", "--output", dir.filePath("r.png"), "--width", "640", "--height",
+                            "480", "--scale", "2"});
     QCOMPARE(png.exitCode, 0);
     QCOMPARE(QImage(dir.filePath("r.png")).size(), QSize(1280, 960));
     const Run svg = runCli({"plot", "--figure", "paper", "--output", dir.filePath("f.svg")});

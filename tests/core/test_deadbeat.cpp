@@ -54,8 +54,8 @@ void TestDeadbeat::nilpotentAndTwoSteps() {
     const double T = base.period;
     const Eigen::Matrix2d S = Eigen::Vector2d(1.0, T).asDiagonal();
     const Eigen::Matrix2d Si = Eigen::Vector2d(1.0, 1.0 / T).asDiagonal();
-    const double parts = (S * d.discrete.G * Si).norm() +
-                         (S * d.discrete.H * d.deadbeat.value->K * Si).norm();
+    const double parts =
+        (S * d.discrete.G * Si).norm() + (S * d.discrete.H * d.deadbeat.value->K * Si).norm();
     const double scale = parts * parts;
     ARMTUNE_VERIFY_BELOW((M * M).norm() / scale, 1e-13);
 
@@ -115,7 +115,8 @@ void TestDeadbeat::singularSampling_data() {
     QTest::addColumn<int>("preset");
     QTest::addColumn<double>("period");
     QTest::addColumn<QString>("nearest");
-    // docs/method.md section 4: first singular T 0.4788355371 s (paper), 0.4485701465 s (theta0 = 0).
+    // docs/method.md section 4: first singular T 0.4788355371 s (paper), 0.4485701465 s (theta0 =
+    // 0).
     QTest::newRow("paper k=1") << int(Preset::Paper) << 0.4788355371 << "0.4788355371 s";
     QTest::newRow("paper k=2") << int(Preset::Paper) << 2 * 0.4788355371 << "0.957671074";
     QTest::newRow("theta0=0 k=1") << int(Preset::PaperTheta0Zero) << 0.4485701465

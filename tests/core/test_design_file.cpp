@@ -97,8 +97,8 @@ void TestDesignFile::everyTableFieldRoundTrips() {
             f.enable(in, true);
         }
         const double v = f.isNumeric() ? (f.range.min + f.range.max == 0.0 ? 0.75 * f.range.max
-                                          : f.type == FieldType::Integer ? 7.0
-                                                                          : f.typical.max)
+                                          : f.type == FieldType::Integer   ? 7.0
+                                                                           : f.typical.max)
                                        : 1.0 - defaultValue(f);
         f.set(in, v);
         clampToLimits(in);
@@ -118,7 +118,8 @@ void TestDesignFile::widthBelongsToPulses() {
     in.disturbances[0].width = 5.3;
     QVERIFY(designToJson(in).find("width") == std::string::npos);
     QVERIFY(designFromJson(designToJson(in)) == in);
-    in.disturbances[0] = {1.0, 0.05, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorquePulse, 5.3};
+    in.disturbances[0] = {1.0, 0.05, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorquePulse,
+                          5.3};
     QVERIFY(designToJson(in).find("\"width\": 5.3") != std::string::npos);
     DesignInput other = in;
     other.disturbances[0].width = 0.5;
@@ -148,35 +149,58 @@ void TestDesignFile::refuses_data() {
     row("no version", R"({"format": "armtune-design"})", "version", "whole number");
     row("newer version", R"({"format": "armtune-design", "version": 2})", "version",
         "newer than this ArmTune reads");
-    row("unknown top-level key", withMember("period", "0.1, \"perod\": 0.2"), "perod", "unknown field");
-    row("unknown nested key", withMember("damping", "0, \"inertia\": 1"), "arm.inertia", "unknown field");
+    row("unknown top-level key", withMember("period", "0.1, \"perod\": 0.2"), "perod",
+        "unknown field");
+    row("unknown nested key", withMember("damping", "0, \"inertia\": 1"), "arm.inertia",
+        "unknown field");
     row("duplicate key", withMember("period", "0.1, \"period\": 0.2"), "period", "duplicate key");
-    row("string for number", withMember("mass", "\"heavy\""), "arm.mass", "must be a number (got a string)");
+    row("string for number", withMember("mass", "\"heavy\""), "arm.mass",
+        "must be a number (got a string)");
     row("null for number", withMember("q1", "null"), "q1", "must be a number (got a null)");
     row("float for integer", withMember("horizon", "10.5"), "horizon", "whole number");
-    row("bad choice", withMember("linearization", "\"origin\""), "linearization", "\"setpoint\", \"theta0\"");
+    row("bad choice", withMember("linearization", "\"origin\""), "linearization",
+        "\"setpoint\", \"theta0\"");
     row("out of range", withMember("period", "5"), "period", "must be in [0.0001, 2] s");
     row("huge number", withMember("period", "1e999"), "", "not valid JSON");
-    row("disturbances not array", R"({"format": "armtune-design", "version": 1, "disturbances": {}})", "disturbances", "must be an array");
+    row("disturbances not array",
+        R"({"format": "armtune-design", "version": 1, "disturbances": {}})", "disturbances",
+        "must be an array");
     row("disturbance bad unit",
         R"({"format": "armtune-design", "version": 1, "disturbances": [{"time": 1, "size": 0.1, "unit": "deg"}]})",
         "disturbances[0].unit", "\"fraction\", \"rad\"");
-    row("too many disturbances",
+    row(
+        "too many disturbances",
         R"({"format": "armtune-design", "version": 1, "disturbances": [)" +
-            [] { std::string s; for (int i = 0; i < 1001; ++i) s += (i ? "," : "") + std::string("{}"); return s; }() + "]}",
+            [] {
+                std::string s;
+                for (int i = 0; i < 1001; ++i)
+                    s += (i ? "," : "") + std::string("{}");
+                return s;
+            }() +
+            "]}",
         "disturbances", "at most 1000");
     row("deep nesting", std::string(40, '[') + std::string(40, ']'), "", "nested deeper than 16");
-    row("not UTF-8", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xff\"}", "", "not valid UTF-8");
+    row("not UTF-8", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xff\"}", "",
+        "not valid UTF-8");
     // What the hand-written UTF-8 check caught, nlohmann_json's lexer refuses too.
-    row("UTF-8 overlong", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xc0\xaf\"}", "", "not valid UTF-8");
-    row("UTF-8 surrogate", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xed\xa0\x80\"}", "", "not valid UTF-8");
-    row("UTF-8 beyond U+10FFFF", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xf4\x90\x80\x80\"}", "", "not valid UTF-8");
-    row("UTF-8 truncated", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xe2\x82\"}", "", "not valid UTF-8");
-    row("UTF-8 outside a string", "{\"format\": \"armtune-design\", \"version\": 1}\xc3\xa9", "", "not valid JSON");
+    row("UTF-8 overlong", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xc0\xaf\"}",
+        "", "not valid UTF-8");
+    row("UTF-8 surrogate",
+        "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xed\xa0\x80\"}", "",
+        "not valid UTF-8");
+    row("UTF-8 beyond U+10FFFF",
+        "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xf4\x90\x80\x80\"}", "",
+        "not valid UTF-8");
+    row("UTF-8 truncated", "{\"format\": \"armtune-design\", \"version\": 1, \"x\": \"\xe2\x82\"}",
+        "", "not valid UTF-8");
+    row("UTF-8 outside a string", "{\"format\": \"armtune-design\", \"version\": 1}\xc3\xa9", "",
+        "not valid JSON");
     // Found by scripts/fuzz (issue 18): a width means nothing for an output jump or a step.
-    row("width on an output jump", R"({"format": "armtune-design", "version": 1, "disturbances": [{"width": 5.3}]})",
+    row("width on an output jump",
+        R"({"format": "armtune-design", "version": 1, "disturbances": [{"width": 5.3}]})",
         "disturbances[0].width", "only a torque pulse has a width");
-    row("width on a torque step", R"({"format": "armtune-design", "version": 1, "disturbances": [{"kind": "torque-step", "size": 0.1, "width": 1}]})",
+    row("width on a torque step",
+        R"({"format": "armtune-design", "version": 1, "disturbances": [{"kind": "torque-step", "size": 0.1, "width": 1}]})",
         "disturbances[0].width", "only a torque pulse has a width");
     row("empty", "", "", "not valid JSON");
     row("trailing garbage", designToJson(presetInput(Preset::Paper)) + "x", "", "not valid JSON");
@@ -196,7 +220,8 @@ void TestDesignFile::refuses() {
 }
 
 void TestDesignFile::syntaxErrorHasLine() {
-    const std::string text = "{\n  \"format\": \"armtune-design\",\n  \"version\": 1,\n  \"period\": 0.1,,\n}";
+    const std::string text =
+        "{\n  \"format\": \"armtune-design\",\n  \"version\": 1,\n  \"period\": 0.1,,\n}";
     try {
         designFromJson(text);
         QFAIL("accepted bad JSON");
@@ -247,16 +272,16 @@ void TestDesignFile::atomicWriteKeepsOldFileOnFailure() {
     const std::string before = readAll(path);
     // A folder nobody can write to (root ignores modes, so use a folder that does not exist and
     // a path whose folder is a file).
-    QVERIFY_THROWS_EXCEPTION(std::runtime_error,
-                             writeDesignFile(dir.filePath("missing/x.json").toStdString(),
-                                             presetInput(Preset::Paper)));
-    QVERIFY_THROWS_EXCEPTION(std::runtime_error,
-                             writeDesignFile((path + "/x.json").toStdString(),
-                                             presetInput(Preset::Paper)));
+    QVERIFY_THROWS_EXCEPTION(
+        std::runtime_error,
+        writeDesignFile(dir.filePath("missing/x.json").toStdString(), presetInput(Preset::Paper)));
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, writeDesignFile((path + "/x.json").toStdString(),
+                                                                 presetInput(Preset::Paper)));
     if (geteuid() != 0) {
         QVERIFY(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner));
-        QVERIFY_THROWS_EXCEPTION(std::runtime_error,
-                                 writeDesignFile(path.toStdString(), presetInput(Preset::PaperTheta0Zero)));
+        QVERIFY_THROWS_EXCEPTION(
+            std::runtime_error,
+            writeDesignFile(path.toStdString(), presetInput(Preset::PaperTheta0Zero)));
         QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner |
                                               QFileDevice::ExeOwner);
     }
@@ -307,7 +332,8 @@ void TestDesignFile::crashDuringWriteKeepsOldFile() {
     // Wait until the temporary exists and has grown, then kill the writer.
     bool caught = false;
     for (int i = 0; i < 20000 && !caught; ++i) {
-        for (const QFileInfo& f : QDir(dir.path()).entryInfoList({"design.json.tmp-*"}, QDir::Files)) {
+        for (const QFileInfo& f :
+             QDir(dir.path()).entryInfoList({"design.json.tmp-*"}, QDir::Files)) {
             caught = caught || f.size() > (1 << 20);
         }
         if (!caught) {

@@ -89,9 +89,9 @@ void TestDiscretization::noCancellationNearZeroC1() {
     // c = sum (-x)^k/(2k)!, S = T sum (-x)^k/(2k+1)!, Phi = T^2 sum (-x)^k/(2k+2)!
     long double fact = 1;
     for (int k = 0; k < 30; ++k) {
-        const long double f2k = fact;                      // (2k)!
-        const long double f2k1 = fact * (2 * k + 1);       // (2k+1)!
-        const long double f2k2 = f2k1 * (2 * k + 2);       // (2k+2)!
+        const long double f2k = fact;                // (2k)!
+        const long double f2k1 = fact * (2 * k + 1); // (2k+1)!
+        const long double f2k2 = f2k1 * (2 * k + 2); // (2k+2)!
         c += term / f2k;
         s += term / f2k1;
         phi += term / f2k2;
@@ -121,8 +121,7 @@ void TestDiscretization::rejectsBadArguments() {
     const LinearModel m = linearize(arm, 0.5);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, discretizeClosedForm(m, 0.0));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, discretizeClosedForm(m, -0.1));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             discretizeMatrixExponential(m, std::nan("")));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, discretizeMatrixExponential(m, std::nan("")));
     arm.damping = 0.01;
     const LinearModel damped = linearize(arm, 0.5);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, discretizeClosedForm(damped, 0.1));

@@ -96,16 +96,16 @@ std::vector<DesignInput> envelope() {
 bool finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
 
 bool finite(const std::array<std::complex<double>, 2>& p) {
-    return std::isfinite(p[0].real()) && std::isfinite(p[0].imag()) &&
-           std::isfinite(p[1].real()) && std::isfinite(p[1].imag());
+    return std::isfinite(p[0].real()) && std::isfinite(p[0].imag()) && std::isfinite(p[1].real()) &&
+           std::isfinite(p[1].imag());
 }
 
 std::string describeRow(std::size_t i, const DesignInput& in) {
     return "row " + std::to_string(i) + ": m " + std::to_string(in.arm.mass) + " l " +
            std::to_string(in.arm.length) + " b " + std::to_string(in.arm.damping) + " T " +
-           std::to_string(in.period) + " q " + std::to_string(in.q1) + "," +
-           std::to_string(in.q2) + " R " + std::to_string(in.r) + " th0 " +
-           std::to_string(in.theta0) + " N " + std::to_string(in.horizon);
+           std::to_string(in.period) + " q " + std::to_string(in.q1) + "," + std::to_string(in.q2) +
+           " R " + std::to_string(in.r) + " th0 " + std::to_string(in.theta0) + " N " +
+           std::to_string(in.horizon);
 }
 
 /// An error message with its numbers taken out, cut short: its kind, to count.
@@ -129,11 +129,11 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
     // Every broken promise is collected (and the first ones printed), not just the first.
     std::vector<std::string> failures;
     std::map<std::string, int> errorKinds; // the clear errors, by kind
-#define CHECK(condition, message)                                                              \
-    do {                                                                                       \
-        if (!(condition)) {                                                                    \
-            failures.push_back(std::string(message) + " [" #condition "]");                    \
-        }                                                                                      \
+#define CHECK(condition, message)                                                                  \
+    do {                                                                                           \
+        if (!(condition)) {                                                                        \
+            failures.push_back(std::string(message) + " [" #condition "]");                        \
+        }                                                                                          \
     } while (false)
     double worstTwoStep = 0.0; // residual / (eps cond), the bound's constant in use
     for (std::size_t i = 0; i < designs.size(); ++i) {
@@ -158,8 +158,9 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
             CHECK(std::isfinite(c.condition) && std::isfinite(c.twoStepResidual), row.c_str());
             const double bound = 100.0 * kEps * c.condition;
             CHECK(c.twoStepResidual <= bound,
-                     (row + ": two-step residual " + std::to_string(c.twoStepResidual) +
-                      " above 100 eps cond = " + std::to_string(bound)).c_str());
+                  (row + ": two-step residual " + std::to_string(c.twoStepResidual) +
+                   " above 100 eps cond = " + std::to_string(bound))
+                      .c_str());
             worstTwoStep = std::max(worstTwoStep, c.twoStepResidual / (kEps * c.condition));
         } else {
             CHECK(!d.deadbeat.error.empty(), row.c_str());
@@ -169,8 +170,9 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
             ++lqrOk;
             const LqrDesign& l = *d.lqr.value;
             CHECK(finite(l.K) && finite(l.P) && std::isfinite(l.feedForward) && finite(l.poles),
-                     row.c_str());
-            CHECK(l.residual <= 1e-12, (row + ": DARE residual " + std::to_string(l.residual)).c_str());
+                  row.c_str());
+            CHECK(l.residual <= 1e-12,
+                  (row + ": DARE residual " + std::to_string(l.residual)).c_str());
             CHECK(l.P(0, 1) == l.P(1, 0), row.c_str());
             const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(l.P, Eigen::EigenvaluesOnly);
             CHECK(eig.eigenvalues()(0) >= -1e-12 * std::abs(eig.eigenvalues()(1)), row.c_str());
@@ -178,8 +180,8 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
             QVERIFY2(e.diagnostics.lqr, row.c_str()); // fatal: dereferenced next
             const LqrConditioning& c = *e.diagnostics.lqr;
             CHECK(std::isfinite(c.condition) && std::isfinite(c.errorEstimate) &&
-                         c.stabilityMargin > 0.0,
-                     row.c_str());
+                      c.stabilityMargin > 0.0,
+                  row.c_str());
         } else {
             CHECK(!d.lqr.error.empty(), row.c_str());
             ++errorKinds[kindOf(d.lqr.error)];
@@ -214,7 +216,8 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
         }
         for (ReportFormat f : {ReportFormat::Json, ReportFormat::Csv, ReportFormat::Markdown}) {
             const std::string report = designReport(e, f);
-            CHECK(!std::regex_search(report, notFinite), (row + ": a report has nan or inf").c_str());
+            CHECK(!std::regex_search(report, notFinite),
+                  (row + ": a report has nan or inf").c_str());
         }
     }
     qInfo("%zu designs: deadbeat %d, LQR %d, finite horizon %d; %d responses stopped; "

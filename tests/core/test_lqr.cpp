@@ -92,7 +92,8 @@ void TestLqr::dareProperties() {
                         std::max(1e-12 * rho, 4e-16 * closed.squaredNorm() / rho));
     const __float128 det = static_cast<__float128>(closed(0, 0)) * closed(1, 1) -
                            static_cast<__float128>(closed(0, 1)) * closed(1, 0);
-    ARMTUNE_COMPARE_REL(std::abs(l.poles[0] * l.poles[1]), std::abs(static_cast<double>(det)), 1e-13);
+    ARMTUNE_COMPARE_REL(std::abs(l.poles[0] * l.poles[1]), std::abs(static_cast<double>(det)),
+                        1e-13);
     // K equals the paper's R^-1 H' G^-T (F - Q) at the fixed point (docs/method.md section 3).
     // That form inverts G and subtracts Q from P, so it loses digits where Q dominates P
     // (Q = diag(1e3, 0), R = 1e-2 here loses up to 7); ArmTune uses (R + H'PH)^-1 H'PG, and
@@ -116,9 +117,10 @@ void TestLqr::finiteHorizonConverges() {
     QVERIFY2(steady.lqr.ok(), steady.lqr.error.c_str());
     // F(k) approaches P like rho^(2(N-k)), rho the closed-loop spectral radius: choose N so that
     // rho^(2N) < 1e-14.
-    const double rho = std::max(std::abs(steady.lqr.value->poles[0]),
-                                std::abs(steady.lqr.value->poles[1]));
-    in.horizon = static_cast<int>(std::min(1e5, std::ceil(std::log(1e-14) / (2 * std::log(rho))) + 5));
+    const double rho =
+        std::max(std::abs(steady.lqr.value->poles[0]), std::abs(steady.lqr.value->poles[1]));
+    in.horizon =
+        static_cast<int>(std::min(1e5, std::ceil(std::log(1e-14) / (2 * std::log(rho))) + 5));
     const Design d = computeDesign(in);
     QVERIFY2(d.finiteLqr.ok(), d.finiteLqr.error.c_str());
     const FiniteHorizonLqr& f = *d.finiteLqr.value;
@@ -208,8 +210,7 @@ void TestLqr::throwsWhenNotStabilizable() {
     // An unstable mode that the input cannot reach: A = diag(2, 0.5), B = [0; 1].
     const Eigen::Matrix2d A = Eigen::Vector2d(2.0, 0.5).asDiagonal();
     const Eigen::Vector2d B(0.0, 1.0);
-    QVERIFY_THROWS_EXCEPTION(std::runtime_error,
-                             solveDare(A, B, Eigen::Matrix2d::Identity(), 1.0));
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, solveDare(A, B, Eigen::Matrix2d::Identity(), 1.0));
     // The arm sampled exactly at T = 2 pi / w (docs/method.md: k even, H = 0, G = I): its modes
     // are on the unit circle and unreachable. (A T typed to ten digits is only nearly
     // singular: there the LQR exists, with large gains.)
@@ -276,8 +277,8 @@ void TestLqr::longHorizonEqualsFullRecursion() {
     const DesignInput in = presetInput(Preset::Paper);
     const Design d = computeDesign(in);
     const int N = 5000;
-    const FiniteHorizonLqr f = designFiniteHorizonLqr(d.discrete, in.q1, in.q2, in.r, N, in.setpoint,
-                                                      d.holdingTorque);
+    const FiniteHorizonLqr f =
+        designFiniteHorizonLqr(d.discrete, in.q1, in.q2, in.r, N, in.setpoint, d.holdingTorque);
     const Eigen::Matrix2d& G = d.discrete.G;
     const Eigen::Vector2d& H = d.discrete.H;
     const Eigen::Matrix2d Q = Eigen::Vector2d(in.q1, in.q2).asDiagonal();

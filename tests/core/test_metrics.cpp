@@ -102,9 +102,9 @@ void TestMetrics::paperDeadbeat() {
     const Design d = computeDesign(in);
     const SimulationResult r = simulate(in, d, Plant::Linear, Controller::Deadbeat);
     const ResponseMetrics m = computeMetrics(r, in, d.holdingTorque);
-    ARMTUNE_COMPARE_ABS(*m.settlingTime, 0.2, 1e-15);        // two samples
-    ARMTUNE_COMPARE_ABS(*m.riseTime, 0.18 - 0.02, 1e-12);     // 0.25 at T: linear pieces
-    ARMTUNE_COMPARE_ABS(m.peakTorque, 0.1646053254, 1e-10);  // R at rest at 0
+    ARMTUNE_COMPARE_ABS(*m.settlingTime, 0.2, 1e-15);       // two samples
+    ARMTUNE_COMPARE_ABS(*m.riseTime, 0.18 - 0.02, 1e-12);   // 0.25 at T: linear pieces
+    ARMTUNE_COMPARE_ABS(m.peakTorque, 0.1646053254, 1e-10); // R at rest at 0
     QCOMPARE(m.recoveryTimes.size(), std::size_t(2));
     ARMTUNE_COMPARE_ABS(*m.recoveryTimes[0], 0.2, 1e-12);
     ARMTUNE_COMPARE_ABS(*m.recoveryTimes[1], 0.2, 1e-12);

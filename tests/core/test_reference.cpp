@@ -22,29 +22,51 @@ namespace {
 double quantity(const DesignInput& in, const Design& d, const QString& name) {
     const DeadbeatDesign& db = *d.deadbeat.value;
     const LqrDesign& lqr = *d.lqr.value;
-    if (name == "C1") return d.model.C1;
-    if (name == "C2") return d.model.C2;
-    if (name == "G11") return d.discrete.G(0, 0);
-    if (name == "G22") return d.discrete.G(1, 1);
-    if (name == "G12") return d.discrete.G(0, 1);
-    if (name == "G21") return d.discrete.G(1, 0);
-    if (name == "H1") return d.discrete.H(0);
-    if (name == "H2") return d.discrete.H(1);
-    if (name == "deadbeat K1") return db.K(0);
-    if (name == "deadbeat K2") return db.K(1);
-    if (name == "u_ss") return d.holdingTorque;
-    if (name == "deadbeat R") return db.feedForward;
-    if (name == "LQR K1") return lqr.K(0);
-    if (name == "LQR K2") return lqr.K(1);
-    if (name == "LQR law constant") return lqr.feedForward;
-    if (name == "LQR eigenvalue 1") return std::max(lqr.poles[0].real(), lqr.poles[1].real());
-    if (name == "LQR eigenvalue 2") return std::min(lqr.poles[0].real(), lqr.poles[1].real());
-    if (name == "first singular T") return singularPeriods(d.model, 0.0, 1).front();
+    if (name == "C1")
+        return d.model.C1;
+    if (name == "C2")
+        return d.model.C2;
+    if (name == "G11")
+        return d.discrete.G(0, 0);
+    if (name == "G22")
+        return d.discrete.G(1, 1);
+    if (name == "G12")
+        return d.discrete.G(0, 1);
+    if (name == "G21")
+        return d.discrete.G(1, 0);
+    if (name == "H1")
+        return d.discrete.H(0);
+    if (name == "H2")
+        return d.discrete.H(1);
+    if (name == "deadbeat K1")
+        return db.K(0);
+    if (name == "deadbeat K2")
+        return db.K(1);
+    if (name == "u_ss")
+        return d.holdingTorque;
+    if (name == "deadbeat R")
+        return db.feedForward;
+    if (name == "LQR K1")
+        return lqr.K(0);
+    if (name == "LQR K2")
+        return lqr.K(1);
+    if (name == "LQR law constant")
+        return lqr.feedForward;
+    if (name == "LQR eigenvalue 1")
+        return std::max(lqr.poles[0].real(), lqr.poles[1].real());
+    if (name == "LQR eigenvalue 2")
+        return std::min(lqr.poles[0].real(), lqr.poles[1].real());
+    if (name == "first singular T")
+        return singularPeriods(d.model, 0.0, 1).front();
     const SimulationResult r = simulate(in, d, Plant::Linear, Controller::Deadbeat);
-    if (name == "x1(T)") return r.angle[1];
-    if (name == "x2(T)") return r.velocity[1];
-    if (name == "x1(2T)") return r.angle[2];
-    if (name == "x2(2T)") return r.velocity[2];
+    if (name == "x1(T)")
+        return r.angle[1];
+    if (name == "x2(T)")
+        return r.velocity[1];
+    if (name == "x1(2T)")
+        return r.angle[2];
+    if (name == "x2(2T)")
+        return r.velocity[2];
     qFatal("unknown quantity %s", qPrintable(name));
 }
 
@@ -120,8 +142,8 @@ void TestReference::referenceValues_data() {
                                   .arg(QString::fromLatin1(row.name));
         // x2(2T) is 0: compare it absolutely at the scale of x2(T) times 1e-9.
         const double floor = row.value == 0.0 ? 4.82e-9 : 0.0;
-        QTest::newRow(qPrintable(label)) << row.preset << QString::fromLatin1(row.name)
-                                         << row.value << floor;
+        QTest::newRow(qPrintable(label))
+            << row.preset << QString::fromLatin1(row.name) << row.value << floor;
     }
 }
 
@@ -186,7 +208,8 @@ void TestReference::paperComparisonRows() {
         }
     }
     QCOMPARE(errata, 2);
-    // The printed -0.71963 really destabilizes the loop: pole modulus 2.28 (docs/method.md section 2).
+    // The printed -0.71963 really destabilizes the loop: pole modulus 2.28 (docs/method.md section
+    // 2).
     Eigen::RowVector2d wrong(-0.71963, 0.02912);
     const Eigen::Matrix2d closed = d.discrete.G - d.discrete.H * wrong;
     const Eigen::EigenSolver<Eigen::Matrix2d> eig(closed, false);

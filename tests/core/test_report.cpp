@@ -134,8 +134,13 @@ void TestReport::evaluateReusesDesign() {
     const Evaluation fresh = evaluate(in);
     QCOMPARE(reused.design.deadbeat.value->K, fresh.design.deadbeat.value->K);
     QCOMPARE(reused.design.lqr.value->P, fresh.design.lqr.value->P);
-    QCOMPARE(reused.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].result.value->angle, fresh.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].result.value->angle);
-    QCOMPARE(reused.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].metrics.cost, fresh.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].metrics.cost);
+    QCOMPARE(reused.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)]
+                 .result.value->angle,
+             fresh.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)]
+                 .result.value->angle);
+    QCOMPARE(
+        reused.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].metrics.cost,
+        fresh.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].metrics.cost);
     in.q1 = 5.0;
     QVERIFY(!sameDesign(first.input, in));
     const Evaluation changed = evaluate(in, &first);

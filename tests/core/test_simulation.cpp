@@ -64,7 +64,8 @@ void TestSimulation::sampleGridAndSizes() {
 
 void TestSimulation::uncontrolledOscillatesWithoutDecay() {
     // A step torque u = u_ss on the linear model linearized at the setpoint: from rest at 0,
-    // theta(t) = theta_r (1 - cos(w t)) between 0 and 2 theta_r, forever (docs/method.md section 5).
+    // theta(t) = theta_r (1 - cos(w t)) between 0 and 2 theta_r, forever (docs/method.md section
+    // 5).
     DesignInput in = presetInput(Preset::Paper);
     in.disturbances.clear();
     in.simulation.duration = 20.0;
@@ -211,7 +212,8 @@ void TestSimulation::finiteHorizonEnds() {
     const SimulationResult r = simulate(in, d, Plant::Linear, Controller::LqrFinite);
     const FiniteHorizonLqr& f = *d.finiteLqr.value;
     for (std::size_t k = 0; k < 10; ++k) {
-        const double expected = f.feedForward[k] - f.gains[k].dot(Eigen::Vector2d(r.angle[k], r.velocity[k]));
+        const double expected =
+            f.feedForward[k] - f.gains[k].dot(Eigen::Vector2d(r.angle[k], r.velocity[k]));
         ARMTUNE_COMPARE_ABS(r.torque[k], expected, 1e-15);
     }
     for (std::size_t k = 10; k < r.torque.size(); ++k) {

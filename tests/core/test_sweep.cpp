@@ -43,18 +43,22 @@ void TestSweep::matchesSingleDesigns() {
             QCOMPARE(r.lqrK, d.lqr.value->K);
         }
     }
-    // theta0 varies fastest; the paper's point theta0 = 0 is in the grid (docs/method.md section 4).
+    // theta0 varies fastest; the paper's point theta0 = 0 is in the grid (docs/method.md section
+    // 4).
     ARMTUNE_COMPARE_ABS(rows[6].theta0, 0.0, 1e-15);
     ARMTUNE_COMPARE_ABS(rows[13].period, 0.01 + (0.2 - 0.01) / 3, 1e-15);
-    const std::vector<GainRow> paper = sweepGains(base, GridSpec{0.0, 0.0, 1}, GridSpec{0.1, 0.1, 1});
+    const std::vector<GainRow> paper =
+        sweepGains(base, GridSpec{0.0, 0.0, 1}, GridSpec{0.1, 0.1, 1});
     ARMTUNE_COMPARE_REL(paper[0].deadbeatK(0), 0.1686230312, 1e-9);
     ARMTUNE_COMPARE_REL(paper[0].lqrK(1), 0.02852407840, 1e-9);
 }
 
 void TestSweep::threadsGiveTheSameRows() {
     const DesignInput base = presetInput(Preset::Paper);
-    const std::vector<GainRow> one = sweepGains(base, GridSpec{-3, 3, 500}, GridSpec{0.05, 0.5, 3}, 1);
-    const std::vector<GainRow> two = sweepGains(base, GridSpec{-3, 3, 500}, GridSpec{0.05, 0.5, 3}, 2);
+    const std::vector<GainRow> one =
+        sweepGains(base, GridSpec{-3, 3, 500}, GridSpec{0.05, 0.5, 3}, 1);
+    const std::vector<GainRow> two =
+        sweepGains(base, GridSpec{-3, 3, 500}, GridSpec{0.05, 0.5, 3}, 2);
     QCOMPARE(one.size(), two.size());
     for (std::size_t i = 0; i < one.size(); ++i) {
         QCOMPARE(one[i].theta0, two[i].theta0);
@@ -87,7 +91,8 @@ void TestSweep::parsesGrids() {
 }
 
 void TestSweep::refusesBadGrids() {
-    for (const char* bad : {"", "1:2", "1:2:0", "1:2:1.5", "a:2:3", "1:2:3:4", "nan:1:2", "1:2:-1"}) {
+    for (const char* bad :
+         {"", "1:2", "1:2:0", "1:2:1.5", "a:2:3", "1:2:3:4", "nan:1:2", "1:2:-1"}) {
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parseGrid(bad));
     }
     const DesignInput base = presetInput(Preset::Paper);
@@ -103,7 +108,9 @@ void TestSweep::csvAndJson() {
     const std::vector<GainRow> rows =
         sweepGains(presetInput(Preset::Paper), GridSpec{0, 1, 3}, GridSpec{0.1, 0.1, 1});
     const std::string csv = sweepReport(rows, ReportFormat::Csv);
-    QVERIFY(csv.rfind("theta0,T,C1,u_ss,deadbeat_K1,deadbeat_K2,deadbeat_R,lqr_K1,lqr_K2,lqr_uff,error\n", 0) == 0);
+    QVERIFY(csv.rfind(
+                "theta0,T,C1,u_ss,deadbeat_K1,deadbeat_K2,deadbeat_R,lqr_K1,lqr_K2,lqr_uff,error\n",
+                0) == 0);
     QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), 4L);
     const std::string json = sweepReport(rows, ReportFormat::Json);
     QVERIFY(json.find("\"deadbeat\"") != std::string::npos);

@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // No files from the fuzzer: --design, --output and --save would touch the disk.
     for (const std::string& a : args) {
-        if (a.rfind("--design", 0) == 0 || a.rfind("--output", 0) == 0 || a.rfind("--save", 0) == 0) {
+        if (a.rfind("--design", 0) == 0 || a.rfind("--output", 0) == 0 ||
+            a.rfind("--save", 0) == 0) {
             return 0;
         }
     }

@@ -37,16 +37,24 @@ void TestEvaluator::evaluationsReuseTheirArrays() {
     DesignInput in = presetInput(Preset::Paper);
     in.q1 = 5.0;
     p.setInput(in);
-    const double* first = p.evaluation().responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].result.value->fineAngle.data();
+    const double* first = p.evaluation()
+                              .responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)]
+                              .result.value->fineAngle.data();
     in.q1 = 6.0;
     p.setInput(in);
     in.q1 = 7.0;
     p.setInput(in);
-    QCOMPARE(p.evaluation().responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].result.value->fineAngle.data(), first);
+    QCOMPARE(p.evaluation()
+                 .responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)]
+                 .result.value->fineAngle.data(),
+             first);
     // And the values are those of a fresh evaluation.
     const Evaluation fresh = evaluate(in);
-    QCOMPARE(p.evaluation().responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].result.value->fineAngle,
-             fresh.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].result.value->fineAngle);
+    QCOMPARE(p.evaluation()
+                 .responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)]
+                 .result.value->fineAngle,
+             fresh.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)]
+                 .result.value->fineAngle);
     QCOMPARE(p.evaluation().design.lqr.value->K, fresh.design.lqr.value->K);
 }
 

@@ -3,18 +3,18 @@
 // singular period is reported on the deadbeat while the LQR keeps working, disturbance markers
 // sit at the configured instants, and no NaN reaches a plot.
 
-#include "compare.h"
 #include "arm_model.h"
+#include "compare.h"
 
 #include "arm_view.h"
 #include "colors.h"
 #include "document.h"
+#include "evaluator.h"
 #include "gains_panel.h"
 #include "main_window.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
 #include "pole_plot.h"
-#include "evaluator.h"
 #include "response_plots.h"
 #include "validation.h"
 
@@ -23,11 +23,11 @@
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
 #include <QCheckBox>
-#include <QScrollBar>
-#include <QTabBar>
 #include <QComboBox>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QTabBar>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTest>
@@ -170,7 +170,8 @@ void TestMainWindow::plantSwitchChangesCurves() {
     // The metrics follow the plant: overshoot 0 on the linear model (to round-off), 1.72 % on
     // the arm.
     bool isNumber = false;
-    const double linearOvershoot = w.gains()->cell("overshoot", Controller::Deadbeat).toDouble(&isNumber);
+    const double linearOvershoot =
+        w.gains()->cell("overshoot", Controller::Deadbeat).toDouble(&isNumber);
     QVERIFY(isNumber && std::abs(linearOvershoot) < 1e-9);
     w.plantChoice()->setCurrentIndex(1);
     QCOMPARE(w.gains()->cell("overshoot", Controller::Deadbeat), QStringLiteral("1.72"));
@@ -216,7 +217,8 @@ void TestMainWindow::singularPeriodKeepsLqr() {
     // But the LQR has a pole at -0.9999999994 there, and P carries a condition of 1e9: the
     // window says so in words.
     const QString warned = w.gains()->warnings().join('\n');
-    QVERIFY2(warned.contains("barely stable") && warned.contains("0.999999999"), qPrintable(warned));
+    QVERIFY2(warned.contains("barely stable") && warned.contains("0.999999999"),
+             qPrintable(warned));
     QVERIFY2(warned.contains("Riccati solution P is accurate to about"), qPrintable(warned));
     // Back to a regular period: the deadbeat returns, the warnings go.
     w.parameters()->control("period")->setValue(0.1);
@@ -324,7 +326,7 @@ void TestMainWindow::polesAndPaperPanel() {
 
 void TestMainWindow::divergenceNeverPlotsNan() {
     MainWindow w;
-    w.plantChoice()->setCurrentIndex(0); // metrics of the linear model
+    w.plantChoice()->setCurrentIndex(0);                // metrics of the linear model
     w.parameters()->control("setpoint")->setValue(2.2); // above horizontal: the open loop runs away
     const Response& r = w.evaluator()->evaluation().response(Controller::None, Plant::Linear);
     QCOMPARE(r.result.value->status, SimulationStatus::Diverged);
@@ -385,9 +387,10 @@ void TestMainWindow::everyControlHasATooltip() {
     QStringList missing;
     const QList<QWidget*> widgets = w.findChildren<QWidget*>();
     for (QWidget* widget : widgets) {
-        const bool control = qobject_cast<QAbstractSpinBox*>(widget) ||
-                             (qobject_cast<QAbstractSlider*>(widget) && !qobject_cast<QScrollBar*>(widget)) ||
-                             qobject_cast<QComboBox*>(widget) || qobject_cast<QAbstractButton*>(widget);
+        const bool control =
+            qobject_cast<QAbstractSpinBox*>(widget) ||
+            (qobject_cast<QAbstractSlider*>(widget) && !qobject_cast<QScrollBar*>(widget)) ||
+            qobject_cast<QComboBox*>(widget) || qobject_cast<QAbstractButton*>(widget);
         // Qt's own: dock title buttons, the toolbar extension, a table's corner, tab scrolling.
         if (!control || widget->objectName().startsWith("qt_") ||
             qobject_cast<QTabBar*>(widget->parentWidget()) ||
@@ -395,7 +398,8 @@ void TestMainWindow::everyControlHasATooltip() {
             continue;
         }
         if (widget->toolTip().isEmpty()) {
-            missing << QStringLiteral("%1 '%2'").arg(widget->metaObject()->className(), widget->objectName());
+            missing << QStringLiteral("%1 '%2'").arg(widget->metaObject()->className(),
+                                                     widget->objectName());
         }
     }
     QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
@@ -416,7 +420,8 @@ void TestMainWindow::curvesAreDecimatedToPixels() {
     QCOMPARE(w.evaluator()->evaluation().input, in);
     ResponsePlots* plots = w.plots();
     const QCPGraph* g = plots->graph(Quantity::Velocity, Controller::None, Plant::Nonlinear);
-    const SimulationResult& s = *w.evaluator()->evaluation().response(Controller::None, Plant::Nonlinear).result.value;
+    const SimulationResult& s =
+        *w.evaluator()->evaluation().response(Controller::None, Plant::Nonlinear).result.value;
     QCOMPARE(s.fineTime.size(), std::size_t(100003));
     const int columns = plots->axisRect(Quantity::Velocity)->width();
     QVERIFY(columns > 100);

@@ -9,11 +9,11 @@
 #include "design_file.h"
 #include "document.h"
 #include "evaluation.h"
+#include "evaluator.h"
 #include "gains_panel.h"
 #include "main_window.h"
 #include "parameter_control.h"
 #include "parameter_panel.h"
-#include "evaluator.h"
 #include "resident_memory.h"
 
 #include <QCheckBox>
@@ -124,7 +124,8 @@ void TestSoak::tenThousandEdits() {
     for (int i = 0; i < 10000; ++i) {
         const double pick = unit(rng);
         if (pick < 0.62) {
-            ParameterControl* c = controls[static_cast<int>(unit(rng) * controls.size()) % controls.size()];
+            ParameterControl* c =
+                controls[static_cast<int>(unit(rng) * controls.size()) % controls.size()];
             c->setValue(randomValue(c->spec()));
             ++edits;
         } else if (pick < 0.66) {
@@ -164,8 +165,8 @@ void TestSoak::tenThousandEdits() {
             QCOMPARE(shownByPanel(*w.parameters(), w.document()->input()), w.document()->input());
         }
     }
-    qInfo("%d edits, %d undos, %d redos, %d save/open round trips; resident %.0f -> %.0f MB",
-          edits, undos, redos, trips, startMegabytes, residentMegabytes());
+    qInfo("%d edits, %d undos, %d redos, %d save/open round trips; resident %.0f -> %.0f MB", edits,
+          undos, redos, trips, startMegabytes, residentMegabytes());
     QVERIFY(edits > 5000 && undos > 500 && redos > 100 && trips > 200);
     // The end state equals a fresh computation of the final input.
     QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 30000);
@@ -195,7 +196,8 @@ void TestSoak::tenThousandEdits() {
     // No growth beyond the buffers of the largest design seen. (Under AddressSanitizer freed
     // memory sits in its quarantine, so there the leak check at exit is the test.)
 #if !defined(__SANITIZE_ADDRESS__) && !ARMTUNE_HAS_ASAN
-    QVERIFY2(residentMegabytes() < startMegabytes + 100.0, qPrintable(QString::number(residentMegabytes())));
+    QVERIFY2(residentMegabytes() < startMegabytes + 100.0,
+             qPrintable(QString::number(residentMegabytes())));
 #endif
 }
 

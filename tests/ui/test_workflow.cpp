@@ -8,11 +8,11 @@
 #include "design_file.h"
 #include "disturbance_editor.h"
 #include "document.h"
+#include "evaluator.h"
 #include "exporter.h"
 #include "gain_schedule.h"
 #include "main_window.h"
 #include "parameter_panel.h"
-#include "evaluator.h"
 #include "response_plots.h"
 
 #include <qcustomplot.h>
@@ -48,7 +48,10 @@ void writeText(const QString& path, const QByteArray& text) {
 struct Harness {
     explicit Harness(QSettings* settings = nullptr) : window(settings) {
         window.setErrorSink([this](const QString& m) { errors << m; });
-        window.setSaveQuestion([this] { ++questions; return answer; });
+        window.setSaveQuestion([this] {
+            ++questions;
+            return answer;
+        });
         window.setFileChooser([this](const QString&, const QString&, bool) { return nextPath; });
     }
     MainWindow window;
@@ -113,7 +116,8 @@ void TestWorkflow::badFileKeepsDesign() {
     writeText(path, R"({"format": "armtune-design", "version": 1, "arm": {"mass": -2}})");
     QVERIFY(!h.window.openFile(path));
     QCOMPARE(h.errors.size(), 1);
-    QVERIFY2(h.errors[0].contains("arm.mass: must be in [0.001, 1000] kg"), qPrintable(h.errors[0]));
+    QVERIFY2(h.errors[0].contains("arm.mass: must be in [0.001, 1000] kg"),
+             qPrintable(h.errors[0]));
     QCOMPARE(h.window.document()->input(), before);
     QVERIFY(h.window.isWindowModified());
     writeText(path, "{\n\"format\": \"armtune-design\",\n\"version\": 1,,\n}");
@@ -148,7 +152,7 @@ void TestWorkflow::sliderDragIsOneUndoStep() {
         slider->setValue(slider->value() + 5);
     }
     QVERIFY(h.window.plots()->isFastDrawing()); // no antialiasing while dragging
-    slider->setSliderDown(false); // release
+    slider->setSliderDown(false);               // release
     QVERIFY(!h.window.plots()->isFastDrawing());
     QCOMPARE(h.window.plots()->plot()->notAntialiasedElements(), QCP::aeNone);
     QCOMPARE(undo->count(), 1);
@@ -228,7 +232,8 @@ void TestWorkflow::corruptSettingsFallBack() {
     QSettings settings(ini, QSettings::IniFormat);
     Harness h(&settings);
     QCOMPARE(h.window.document()->input(), presetInput(Preset::Paper));
-    QVERIFY2(h.window.statusText().contains("could not be read"), qPrintable(h.window.statusText()));
+    QVERIFY2(h.window.statusText().contains("could not be read"),
+             qPrintable(h.window.statusText()));
 }
 
 void TestWorkflow::disturbanceEditor() {
@@ -247,8 +252,10 @@ void TestWorkflow::disturbanceEditor() {
     QCOMPARE(stored.kind, DisturbanceKind::TorquePulse);
     QCOMPARE(stored.unit, DisturbanceUnit::NewtonMetres); // kept consistent with the kind
     // The pulse moves the deadbeat off the setpoint after 1 s on the linear model.
-    const SimulationResult& r =
-        *h.window.evaluator()->evaluation().response(Controller::Deadbeat, Plant::Linear).result.value;
+    const SimulationResult& r = *h.window.evaluator()
+                                     ->evaluation()
+                                     .response(Controller::Deadbeat, Plant::Linear)
+                                     .result.value;
     ARMTUNE_COMPARE_ABS(r.angle[10], 0.5, 1e-12);
     QVERIFY(std::abs(r.angle[11] - 0.5) > 1e-3);
     QCOMPARE(h.window.plots()->markerTimes().size(), 3);
@@ -290,7 +297,8 @@ void TestWorkflow::exportGainTables() {
     QCOMPARE(j["input"].toObject()["period"].toDouble(), 0.1);
     // CSV, Markdown, LaTeX, header: structure and the parameters they came from.
     QVERIFY(exportGainTable(e, dir.filePath("g.csv")).isEmpty());
-    QVERIFY(readAll(dir.filePath("g.csv")).startsWith("section,quantity,value,unit\ninput,mass m,"));
+    QVERIFY(
+        readAll(dir.filePath("g.csv")).startsWith("section,quantity,value,unit\ninput,mass m,"));
     QVERIFY(exportGainTable(e, dir.filePath("g.md")).isEmpty());
     QVERIFY(readAll(dir.filePath("g.md")).contains("| sampling period T | 0.1 | s |"));
     QVERIFY(exportGainTable(e, dir.filePath("g.tex")).isEmpty());
@@ -325,7 +333,8 @@ void TestWorkflow::exportImages() {
     QVERIFY(exportImage(plot, in, dir.filePath("p.pdf"), {800, 600, 1.0}).isEmpty());
     const QByteArray pdf = readAll(dir.filePath("p.pdf"));
     QVERIFY(pdf.startsWith("%PDF-"));
-    QCOMPARE(pdf.count("/Type /Page\n") + pdf.count("/Type /Page\r") + pdf.count("/Type /Page "), 1);
+    QCOMPARE(pdf.count("/Type /Page\n") + pdf.count("/Type /Page\r") + pdf.count("/Type /Page "),
+             1);
     QVERIFY(pdf.contains("/MediaBox [0 0 800.000000 600.000000]")); // points: the layout size
     // The live plot's layout is as before (the caption row is removed again).
     QCOMPARE(plot->plotLayout()->rowCount(), 3);
@@ -334,8 +343,9 @@ void TestWorkflow::exportImages() {
 void TestWorkflow::exportPaperFigureAndSeries() {
     QTemporaryDir dir;
     Harness h;
-    QVERIFY(exportPaperFigure(h.window.evaluator()->disturbed(), h.window.evaluator()->undisturbed(),
-                              PlantMode::Linear, dir.filePath("fig.png"), {1200, 900, 1.0})
+    QVERIFY(exportPaperFigure(h.window.evaluator()->disturbed(),
+                              h.window.evaluator()->undisturbed(), PlantMode::Linear,
+                              dir.filePath("fig.png"), {1200, 900, 1.0})
                 .isEmpty());
     QCOMPARE(QImage(dir.filePath("fig.png")).size(), QSize(1200, 900));
     QVERIFY(exportTimeSeries(h.window.evaluator()->evaluation(), dir.filePath("ts.csv")).isEmpty());
@@ -343,7 +353,8 @@ void TestWorkflow::exportPaperFigureAndSeries() {
     QCOMPARE(lines.size(), 92);
     QVERIFY(lines[0].startsWith("t,none.linear.theta,none.linear.omega,none.linear.u,"));
     QCOMPARE(lines[0].count(','), 8 * 3);
-    QVERIFY(exportGainSchedule(h.window.evaluator()->gainSchedule(11), dir.filePath("s.csv")).isEmpty());
+    QVERIFY(exportGainSchedule(h.window.evaluator()->gainSchedule(11), dir.filePath("s.csv"))
+                .isEmpty());
     QCOMPARE(readAll(dir.filePath("s.csv")).count('\n'), 12);
 }
 
@@ -401,7 +412,8 @@ void TestWorkflow::fileVanishesBeforeSave() {
     const DesignInput edited = w.document()->input();
     QVERIFY(QDir(folder).removeRecursively());
     QVERIFY(!w.saveFile());
-    QVERIFY2(h.errors.last().contains(path) && h.errors.last().contains("No such file or directory"),
+    QVERIFY2(h.errors.last().contains(path) &&
+                 h.errors.last().contains("No such file or directory"),
              qPrintable(h.errors.last()));
     QVERIFY(w.isWindowModified());
     QCOMPARE(w.document()->input(), edited);
