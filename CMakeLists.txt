@@ -11,6 +11,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+option(ARMTUNE_WERROR "Treat warnings as errors (scripts/test, so CI, turns it on)" OFF)
+if(ARMTUNE_WERROR)
+    add_compile_options(-Werror)
+endif()
 
 option(ARMTUNE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz)" OFF)
 option(ARMTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -1,6 +1,6 @@
 # The command line links no Qt, so that it starts fast; `plot` is handed to armtune-plot
 # beside it, which draws with the ui's figures offscreen.
-add_library(armtune_cli STATIC cli.cpp cli.h)
+add_library(armtune_cli STATIC cli.cpp cli.h cli_parse.cpp cli_parse.h)
 target_include_directories(armtune_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(armtune_cli PUBLIC armtune_core)
 set_target_properties(armtune_cli PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)

@@ -131,53 +131,66 @@ FieldSpec choice(const char* key, const char* flag, const char* name, const char
     [](const DesignInput& in) { return static_cast<double>(in.member); },                          \
         [](DesignInput& in, double v) { in.member = static_cast<decltype(in.member)>(v); }
 
-template <class F> FieldSpec with(FieldSpec f, F&& edit) {
-    edit(f);
+FieldSpec boolean(FieldSpec f) {
+    f.type = FieldType::Boolean;
     return f;
 }
 
-std::vector<FieldSpec> makeFields() {
-    using S = FieldScale;
-    using E = FieldEffect;
-    std::vector<FieldSpec> f;
-    auto add = [&f](FieldSpec s, double (*get)(const DesignInput&),
-                    void (*set)(DesignInput&, double)) {
+/// The list being built: add() sets the accessors and returns the entry for its extras.
+class FieldList {
+public:
+    FieldSpec* add(FieldSpec s, double (*get)(const DesignInput&),
+                   void (*set)(DesignInput&, double)) {
         s.get = get;
         s.set = set;
-        f.push_back(std::move(s));
-        return &f.back();
-    };
-    add(real("arm.mass", "--mass", "KG", "Mass", {"m", "m"}, kMass, {0.01, 10.0, "kg"},
-             S::Logarithmic, kArm, "Mass of the uniform rod. The paper uses m = 1/g (m g = 1 N)."),
-        ARMTUNE_ACCESS(arm.mass));
-    add(real("arm.length", "--length", "M", "Length", {"l", "l"}, kLength, {0.05, 3.0, "m"},
-             S::Logarithmic, kArm, "Length of the rod, pivoting at one end."),
-        ARMTUNE_ACCESS(arm.length));
-    add(real("arm.gravity", "--gravity", "M/S^2", "Gravity", {"g", "g"}, kGravity,
-             {0.0, 20.0, "m/s^2"}, S::Linear, kArm,
-             "Gravitational acceleration; 0 makes the arm a free inertia (C1 = 0)."),
-        ARMTUNE_ACCESS(arm.gravity));
-    add(real("arm.damping", "--damping", "NMS/RAD", "Damping", {"b", "b"}, kDamping,
-             {0.0, 0.2, "N m s/rad"}, S::Linear, kArm,
-             "Viscous joint damping, a torque b θ'. The paper's model has none."),
-        ARMTUNE_ACCESS(arm.damping));
-    add(angle(real("setpoint", "--setpoint", "RAD", "Setpoint", {"theta_r", "θr"}, kAngle, kAngle,
-                   S::Linear, kOperating, "Target angle, from the downward vertical.")),
-        ARMTUNE_ACCESS(setpoint));
-    FieldSpec* lin =
-        add(affects(E::OperatingPoint,
-                    choice<Linearization>("linearization", "", "Linearization", kOperating,
-                                          "Where the model is linearized.",
-                                          {"linearized at the setpoint", "linearized at theta_0"})),
-            ARMTUNE_ACCESS(linearization));
+        m_fields.push_back(std::move(s));
+        return &m_fields.back();
+    }
+    std::vector<FieldSpec> take() { return std::move(m_fields); }
+
+private:
+    std::vector<FieldSpec> m_fields;
+};
+
+using S = FieldScale;
+using E = FieldEffect;
+
+void addArmFields(FieldList& f) {
+    f.add(real("arm.mass", "--mass", "KG", "Mass", {"m", "m"}, kMass, {0.01, 10.0, "kg"},
+               S::Logarithmic, kArm,
+               "Mass of the uniform rod. The paper uses m = 1/g (m g = 1 N)."),
+          ARMTUNE_ACCESS(arm.mass));
+    f.add(real("arm.length", "--length", "M", "Length", {"l", "l"}, kLength, {0.05, 3.0, "m"},
+               S::Logarithmic, kArm, "Length of the rod, pivoting at one end."),
+          ARMTUNE_ACCESS(arm.length));
+    f.add(real("arm.gravity", "--gravity", "M/S^2", "Gravity", {"g", "g"}, kGravity,
+               {0.0, 20.0, "m/s^2"}, S::Linear, kArm,
+               "Gravitational acceleration; 0 makes the arm a free inertia (C1 = 0)."),
+          ARMTUNE_ACCESS(arm.gravity));
+    f.add(real("arm.damping", "--damping", "NMS/RAD", "Damping", {"b", "b"}, kDamping,
+               {0.0, 0.2, "N m s/rad"}, S::Linear, kArm,
+               "Viscous joint damping, a torque b θ'. The paper's model has none."),
+          ARMTUNE_ACCESS(arm.damping));
+}
+
+void addOperatingPointFields(FieldList& f) {
+    f.add(angle(real("setpoint", "--setpoint", "RAD", "Setpoint", {"theta_r", "θr"}, kAngle, kAngle,
+                     S::Linear, kOperating, "Target angle, from the downward vertical.")),
+          ARMTUNE_ACCESS(setpoint));
+    FieldSpec* lin = f.add(
+        affects(E::OperatingPoint,
+                choice<Linearization>("linearization", "", "Linearization", kOperating,
+                                      "Where the model is linearized.",
+                                      {"linearized at the setpoint", "linearized at theta_0"})),
+        ARMTUNE_ACCESS(linearization));
     lin->checkLabel = "Linearize at the setpoint (θ0 = θr)";
     lin->help = "As in the paper's example: the model is linearized about the target.";
-    FieldSpec* theta0 =
-        add(affects(E::OperatingPoint,
-                    angle(real("theta0", "--theta0", "RAD|setpoint", "Operating point",
-                               {"theta_0", "θ0"}, kAngle, kAngle, S::Linear, kOperating,
-                               "Angle the model is linearized about (when not at the setpoint)."))),
-            ARMTUNE_ACCESS(theta0));
+    FieldSpec* theta0 = f.add(
+        affects(E::OperatingPoint,
+                angle(real("theta0", "--theta0", "RAD|setpoint", "Operating point",
+                           {"theta_0", "θ0"}, kAngle, kAngle, S::Linear, kOperating,
+                           "Angle the model is linearized about (when not at the setpoint)."))),
+        ARMTUNE_ACCESS(theta0));
     theta0->applies = [](const DesignInput& in) {
         return in.linearization == Linearization::AtTheta0;
     };
@@ -185,54 +198,59 @@ std::vector<FieldSpec> makeFields() {
     theta0->enable = [](DesignInput& in, bool on) {
         in.linearization = on ? Linearization::AtTheta0 : Linearization::AtSetpoint;
     };
-    add(real("period", "--period", "S", "Sampling period", {"T", "T"}, kPeriod, {0.001, 1.0, "s"},
-             S::Logarithmic, kOperating,
-             "Zero-order-hold sampling period of the digital controller."),
-        ARMTUNE_ACCESS(period));
-    add(choice<HoldingTorque>(
-            "holdingTorque", "--holding", "Holding torque", kOperating,
-            "Feed-forward torque. Linear model: u0 + (C1/C2)(θr − θ0), as in the paper. Real "
-            "arm: (1/2) m g l sin θr, which makes the nonlinear arm settle on target when "
-            "linearized elsewhere.",
-            {"Holding torque of the linear model", "Holding torque of the real arm"}),
-        ARMTUNE_ACCESS(holdingTorque));
-    add(real("q1", "--q1", "X", "Angle weight", {"q1", "q1"}, kStateWeight, {1e-6, 1e6, ""},
-             S::Logarithmic, kWeights, "LQR weight on the angle error, Q = diag(q1, q2)."),
-        ARMTUNE_ACCESS(q1));
-    add(real("q2", "--q2", "X", "Velocity weight", {"q2", "q2"}, kStateWeight, {1e-6, 1e6, ""},
-             S::Logarithmic, kWeights, "LQR weight on the velocity error, Q = diag(q1, q2)."),
-        ARMTUNE_ACCESS(q2));
-    add(real("r", "--r", "X", "Torque weight", {"R", "R"}, kTorqueWeight, {1e-6, 1e6, ""},
-             S::Logarithmic, kWeights,
-             "LQR weight on the torque deviation from the holding torque."),
-        ARMTUNE_ACCESS(r));
-    add(integer(real("horizon", "--horizon", "N", "LQR horizon", {"N", "N"}, kHorizon,
-                     {1.0, 500.0, "samples"}, S::Linear, kWeights,
-                     "Steps of the finite-horizon LQR (eq. 26 from F(N) = 0).")),
-        ARMTUNE_ACCESS(horizon));
+    f.add(real("period", "--period", "S", "Sampling period", {"T", "T"}, kPeriod, {0.001, 1.0, "s"},
+               S::Logarithmic, kOperating,
+               "Zero-order-hold sampling period of the digital controller."),
+          ARMTUNE_ACCESS(period));
+    f.add(choice<HoldingTorque>(
+              "holdingTorque", "--holding", "Holding torque", kOperating,
+              "Feed-forward torque. Linear model: u0 + (C1/C2)(θr − θ0), as in the paper. Real "
+              "arm: (1/2) m g l sin θr, which makes the nonlinear arm settle on target when "
+              "linearized elsewhere.",
+              {"Holding torque of the linear model", "Holding torque of the real arm"}),
+          ARMTUNE_ACCESS(holdingTorque));
+}
+
+void addWeightFields(FieldList& f) {
+    f.add(real("q1", "--q1", "X", "Angle weight", {"q1", "q1"}, kStateWeight, {1e-6, 1e6, ""},
+               S::Logarithmic, kWeights, "LQR weight on the angle error, Q = diag(q1, q2)."),
+          ARMTUNE_ACCESS(q1));
+    f.add(real("q2", "--q2", "X", "Velocity weight", {"q2", "q2"}, kStateWeight, {1e-6, 1e6, ""},
+               S::Logarithmic, kWeights, "LQR weight on the velocity error, Q = diag(q1, q2)."),
+          ARMTUNE_ACCESS(q2));
+    f.add(real("r", "--r", "X", "Torque weight", {"R", "R"}, kTorqueWeight, {1e-6, 1e6, ""},
+               S::Logarithmic, kWeights,
+               "LQR weight on the torque deviation from the holding torque."),
+          ARMTUNE_ACCESS(r));
+    f.add(integer(real("horizon", "--horizon", "N", "LQR horizon", {"N", "N"}, kHorizon,
+                       {1.0, 500.0, "samples"}, S::Linear, kWeights,
+                       "Steps of the finite-horizon LQR (eq. 26 from F(N) = 0).")),
+          ARMTUNE_ACCESS(horizon));
+}
+
+void addSimulationFields(FieldList& f) {
     FieldSpec* duration =
-        add(affects(E::Simulation,
-                    real("simulation.duration", "--duration", "S", "Duration", {"", ""}, kDuration,
-                         {0.5, 60.0, "s"}, S::Linear, kSimulation, "Simulated time.")),
-            ARMTUNE_ACCESS(simulation.duration));
+        f.add(affects(E::Simulation,
+                      real("simulation.duration", "--duration", "S", "Duration", {"", ""},
+                           kDuration, {0.5, 60.0, "s"}, S::Linear, kSimulation, "Simulated time.")),
+              ARMTUNE_ACCESS(simulation.duration));
     duration->crossLimit = durationLimit;
-    FieldSpec* substeps =
-        add(affects(E::Simulation,
-                    integer(real("simulation.substeps", "--substeps", "N", "RK4 substeps", {"", ""},
-                                 kSubsteps, {1.0, 100.0, "per sample"}, S::Linear, kSimulation,
-                                 "Integration steps per sampling period for the nonlinear arm."))),
-            ARMTUNE_ACCESS(simulation.substeps));
+    FieldSpec* substeps = f.add(
+        affects(E::Simulation,
+                integer(real("simulation.substeps", "--substeps", "N", "RK4 substeps", {"", ""},
+                             kSubsteps, {1.0, 100.0, "per sample"}, S::Linear, kSimulation,
+                             "Integration steps per sampling period for the nonlinear arm."))),
+        ARMTUNE_ACCESS(simulation.substeps));
     substeps->crossLimit = substepsLimit;
     substeps->range.unit = "";
     FieldSpec* limit =
-        add(with(affects(E::Simulation,
-                         real("simulation.limitTorque", "", "", "Limit the torque", {"", ""},
-                              {0.0, 1.0, ""}, {0.0, 1.0, ""}, S::Linear, kSimulation,
-                              "Clip every applied torque to |u| ≤ u_max (off by default).")),
-                 [](FieldSpec& s) { s.type = FieldType::Boolean; }),
-            ARMTUNE_ACCESS(simulation.limitTorque));
+        f.add(boolean(affects(E::Simulation,
+                              real("simulation.limitTorque", "", "", "Limit the torque", {"", ""},
+                                   {0.0, 1.0, ""}, {0.0, 1.0, ""}, S::Linear, kSimulation,
+                                   "Clip every applied torque to |u| ≤ u_max (off by default)."))),
+              ARMTUNE_ACCESS(simulation.limitTorque));
     limit->checkLabel = "Limit the torque";
-    FieldSpec* umax = add(
+    FieldSpec* umax = f.add(
         affects(E::Simulation,
                 real("simulation.maxTorque", "--umax", "NM|off", "Torque limit", {"u_max", "u_max"},
                      kMaxTorque, {1e-3, 10.0, "N m"}, S::Logarithmic, kSimulation,
@@ -242,17 +260,25 @@ std::vector<FieldSpec> makeFields() {
     umax->inCaption = true;
     umax->offWord = "off";
     umax->enable = [](DesignInput& in, bool on) { in.simulation.limitTorque = on; };
-    add(affects(E::Simulation,
-                angle(real("simulation.initialAngle", "--initial-angle", "RAD", "Initial angle",
-                           {"theta(0)", "θ(0)"}, kAngle, kAngle, S::Linear, kSimulation,
-                           "The arm starts at rest at this angle."))),
-        ARMTUNE_ACCESS(simulation.initialAngle));
-    add(affects(E::Simulation,
-                real("simulation.initialVelocity", "--initial-velocity", "RAD/S",
-                     "Initial velocity", {"omega(0)", "ω(0)"}, kInitialVelocity,
-                     {-10.0, 10.0, "rad/s"}, S::Linear, "", "Angular velocity at t = 0.")),
-        ARMTUNE_ACCESS(simulation.initialVelocity));
-    return f;
+    f.add(affects(E::Simulation,
+                  angle(real("simulation.initialAngle", "--initial-angle", "RAD", "Initial angle",
+                             {"theta(0)", "θ(0)"}, kAngle, kAngle, S::Linear, kSimulation,
+                             "The arm starts at rest at this angle."))),
+          ARMTUNE_ACCESS(simulation.initialAngle));
+    f.add(affects(E::Simulation,
+                  real("simulation.initialVelocity", "--initial-velocity", "RAD/S",
+                       "Initial velocity", {"omega(0)", "ω(0)"}, kInitialVelocity,
+                       {-10.0, 10.0, "rad/s"}, S::Linear, "", "Angular velocity at t = 0.")),
+          ARMTUNE_ACCESS(simulation.initialVelocity));
+}
+
+std::vector<FieldSpec> makeFields() {
+    FieldList f;
+    addArmFields(f);
+    addOperatingPointFields(f);
+    addWeightFields(f);
+    addSimulationFields(f);
+    return f.take();
 }
 
 #undef ARMTUNE_ACCESS

@@ -51,16 +51,7 @@ ordered_json metricsJson(const Response& s) {
     return j;
 }
 
-} // namespace
-
-std::string designJson(const Evaluation& e) {
-    const DesignInput& in = e.input;
-    const Design& d = e.design;
-    const Diagnostics& diagnostics = e.diagnostics;
-    const std::vector<PaperComparison> paper = comparePaper(in, d);
-    ordered_json j;
-    j["armtune"] = ARMTUNE_VERSION;
-    j["input"] = ordered_json::parse(designToJson(in));
+ordered_json modelJson(const DesignInput& in, const Design& d) {
     ordered_json model;
     model["theta0"] = d.operatingPoint;
     model["u0"] = d.model.u0;
@@ -72,7 +63,11 @@ std::string designJson(const Evaluation& e) {
     model["H"] = {d.discrete.H(0), d.discrete.H(1)};
     model["holdingTorque"] = d.holdingTorque;
     model["singularPeriods"] = singularPeriods(d.model, in.period, 2);
-    j["model"] = model;
+    return model;
+}
+
+/// "deadbeat", "lqr" and "lqrFinite", each its design or its error, added to `j`.
+void controllersJson(const Design& d, ordered_json& j) {
     ordered_json db;
     if (d.deadbeat.ok()) {
         const DeadbeatDesign& x = *d.deadbeat.value;
@@ -108,7 +103,10 @@ std::string designJson(const Evaluation& e) {
         fin["error"] = d.finiteLqr.error;
     }
     j["lqrFinite"] = fin;
-    ordered_json cond;
+}
+
+ordered_json conditioningJson(const Diagnostics& diagnostics) {
+    ordered_json cond = ordered_json::object();
     if (diagnostics.deadbeat) {
         cond["deadbeat"] = {{"condition", diagnostics.deadbeat->condition},
                             {"twoStepResidual", diagnostics.deadbeat->twoStepResidual}};
@@ -119,22 +117,38 @@ std::string designJson(const Evaluation& e) {
                        {"errorEstimate", diagnostics.lqr->errorEstimate},
                        {"stabilityMargin", diagnostics.lqr->stabilityMargin}};
     }
-    j["conditioning"] = cond.is_null() ? ordered_json::object() : cond;
+    return cond;
+}
+
+ordered_json paperJson(const std::vector<PaperComparison>& paper) {
+    ordered_json rows = ordered_json::array();
+    for (const PaperComparison& p : paper) {
+        rows.push_back({{"quantity", p.quantity},
+                        {"printed", p.printed},
+                        {"computed", p.computed},
+                        {"erratum", p.erratum},
+                        {"note", p.note}});
+    }
+    return rows;
+}
+
+} // namespace
+
+std::string designJson(const Evaluation& e) {
+    ordered_json j;
+    j["armtune"] = ARMTUNE_VERSION;
+    j["input"] = ordered_json::parse(designToJson(e.input));
+    j["model"] = modelJson(e.input, e.design);
+    controllersJson(e.design, j);
+    j["conditioning"] = conditioningJson(e.diagnostics);
     j["warnings"] = e.warnings();
     j["responses"] = ordered_json::array();
     for (const Response& s : e.responses) {
         j["responses"].push_back(metricsJson(s));
     }
+    const std::vector<PaperComparison> paper = comparePaper(e.input, e.design);
     if (!paper.empty()) {
-        ordered_json rows = ordered_json::array();
-        for (const PaperComparison& p : paper) {
-            rows.push_back({{"quantity", p.quantity},
-                            {"printed", p.printed},
-                            {"computed", p.computed},
-                            {"erratum", p.erratum},
-                            {"note", p.note}});
-        }
-        j["paper"] = rows;
+        j["paper"] = paperJson(paper);
     }
     return j.dump(2) + "\n";
 }

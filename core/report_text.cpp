@@ -10,61 +10,67 @@
 
 namespace armtune::report_detail {
 
-std::string designText(const Evaluation& e, ReportFormat format) {
-    const std::vector<Row> rows = designRows(e);
-    const std::vector<PaperComparison> paper = comparePaper(e.input, e.design);
+namespace {
+
+std::string designCsv(const Evaluation& e, const std::vector<Row>& rows,
+                      const std::vector<PaperComparison>& paper) {
     std::ostringstream out;
-    if (format == ReportFormat::Csv) {
-        out << "section,quantity,value,unit\n";
-        for (const Row& r : rows) {
-            out << csvField(r.section) << ',' << csvField(r.quantity) << ',' << csvField(r.value)
-                << ',' << csvField(r.unit) << '\n';
+    out << "section,quantity,value,unit\n";
+    for (const Row& r : rows) {
+        out << csvField(r.section) << ',' << csvField(r.quantity) << ',' << csvField(r.value) << ','
+            << csvField(r.unit) << '\n';
+    }
+    const std::vector<std::string> header = metricsHeader();
+    for (const Response& s : e.responses) {
+        const std::vector<std::string> cells = metricsCells(s);
+        const std::string section =
+            std::string("response ") + toString(s.controller) + " " + toString(s.plant);
+        for (std::size_t i = 2; i < cells.size(); ++i) {
+            out << csvField(section) << ',' << csvField(header[i]) << ',' << csvField(cells[i])
+                << ",\n";
         }
-        const std::vector<std::string> header = metricsHeader();
-        for (const Response& s : e.responses) {
-            const std::vector<std::string> cells = metricsCells(s);
-            const std::string section =
-                std::string("response ") + toString(s.controller) + " " + toString(s.plant);
-            for (std::size_t i = 2; i < cells.size(); ++i) {
-                out << csvField(section) << ',' << csvField(header[i]) << ',' << csvField(cells[i])
-                    << ",\n";
-            }
+    }
+    for (const PaperComparison& p : paper) {
+        out << "paper," << csvField(p.quantity + " printed") << ',' << num(p.printed) << ",\n";
+    }
+    return out.str();
+}
+
+std::string designMarkdown(const Evaluation& e, const std::vector<Row>& rows,
+                           const std::vector<PaperComparison>& paper) {
+    std::ostringstream out;
+    out << "# ArmTune design\n";
+    std::string section;
+    for (const Row& r : rows) {
+        if (r.section != section) {
+            section = r.section;
+            out << "\n## " << section << "\n\n| quantity | value | unit |\n|---|---|---|\n";
         }
+        out << markdownRow({r.quantity, r.value, r.unit});
+    }
+    out << "\n## responses\n\n"
+        << markdownRow(metricsHeader()) << markdownRule(metricsHeader().size());
+    for (const Response& s : e.responses) {
+        out << markdownRow(metricsCells(s));
+    }
+    for (const Response& s : e.responses) {
+        if (s.result.ok() && !s.result.value->message.empty()) {
+            out << "\n" << s.result.value->message << "\n";
+        }
+    }
+    if (!paper.empty()) {
+        out << "\n## the paper's printed values\n\n"
+            << markdownRow({"quantity", "printed", "computed", "note"}) << markdownRule(4);
         for (const PaperComparison& p : paper) {
-            out << "paper," << csvField(p.quantity + " printed") << ',' << num(p.printed) << ",\n";
+            out << markdownRow({p.quantity, num(p.printed), num(p.computed),
+                                (p.erratum ? "erratum: " : "") + p.note});
         }
-        return out.str();
     }
-    if (format == ReportFormat::Markdown) {
-        out << "# ArmTune design\n";
-        std::string section;
-        for (const Row& r : rows) {
-            if (r.section != section) {
-                section = r.section;
-                out << "\n## " << section << "\n\n| quantity | value | unit |\n|---|---|---|\n";
-            }
-            out << markdownRow({r.quantity, r.value, r.unit});
-        }
-        out << "\n## responses\n\n"
-            << markdownRow(metricsHeader()) << markdownRule(metricsHeader().size());
-        for (const Response& s : e.responses) {
-            out << markdownRow(metricsCells(s));
-        }
-        for (const Response& s : e.responses) {
-            if (s.result.ok() && !s.result.value->message.empty()) {
-                out << "\n" << s.result.value->message << "\n";
-            }
-        }
-        if (!paper.empty()) {
-            out << "\n## the paper's printed values\n\n"
-                << markdownRow({"quantity", "printed", "computed", "note"}) << markdownRule(4);
-            for (const PaperComparison& p : paper) {
-                out << markdownRow({p.quantity, num(p.printed), num(p.computed),
-                                    (p.erratum ? "erratum: " : "") + p.note});
-            }
-        }
-        return out.str();
-    }
+    return out.str();
+}
+
+std::string designLatex(const Evaluation& e, const std::vector<Row>& rows) {
+    std::ostringstream out;
     // LaTeX (booktabs)
     out << "% ArmTune design report; needs \\usepackage{booktabs}\n"
         << "\\begin{tabular}{llll}\n\\toprule\nsection & quantity & value & unit \\\\\n\\midrule\n";
@@ -93,6 +99,25 @@ std::string designText(const Evaluation& e, ReportFormat format) {
     }
     out << "\\bottomrule\n\\end{tabular}\n";
     return out.str();
+}
+
+} // namespace
+
+std::string designText(const Evaluation& e, ReportFormat format) {
+    const std::vector<Row> rows = designRows(e);
+    const std::vector<PaperComparison> paper = comparePaper(e.input, e.design);
+    switch (format) {
+    case ReportFormat::Csv:
+        return designCsv(e, rows, paper);
+    case ReportFormat::Markdown:
+        return designMarkdown(e, rows, paper);
+    case ReportFormat::Latex:
+        return designLatex(e, rows);
+    case ReportFormat::Json:
+    case ReportFormat::Header:
+        break;
+    }
+    throw std::invalid_argument("designText: not a text format");
 }
 
 std::string simulationText(const SimulationResult& r, ReportFormat format) {

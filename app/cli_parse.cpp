@@ -1,0 +1,380 @@
+#include "cli_parse.h"
+
+#include "design_file.h"
+#include "validation.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace armtune::cli {
+
+namespace {
+
+double parseNumber(const std::string& flag, const std::string& text) {
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    if (begin != end && *begin == '+' && end - begin > 1 && *(begin + 1) != '-' &&
+        *(begin + 1) != '+') {
+        ++begin;
+    }
+    double value = 0.0;
+    const auto res = std::from_chars(begin, end, value, std::chars_format::general);
+    if (text.empty() || res.ec == std::errc::invalid_argument || res.ptr != end) {
+        throw UsageError(flag + ": '" + text + "' is not a number");
+    }
+    if (res.ec == std::errc::result_out_of_range || !std::isfinite(value)) {
+        throw UsageError(flag + ": '" + text + "' is out of the range of finite numbers");
+    }
+    return value;
+}
+
+int parseInteger(const std::string& flag, const std::string& text) {
+    int value = 0;
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    const auto res = std::from_chars(begin, end, value);
+    if (text.empty() || res.ec == std::errc::invalid_argument || res.ptr != end) {
+        throw UsageError(flag + ": '" + text + "' is not a whole number");
+    }
+    if (res.ec == std::errc::result_out_of_range) {
+        throw UsageError(flag + ": '" + text + "' is out of range");
+    }
+    return value;
+}
+
+Disturbance parseDisturbance(const std::string& flag, const std::string& text) {
+    const auto colon = text.find(':');
+    if (colon == std::string::npos) {
+        throw UsageError(flag + ": '" + text + "' must be TIME:SIZE, e.g. 2:10% or 2:0.05rad");
+    }
+    Disturbance d;
+    d.time = parseNumber(flag + " time", text.substr(0, colon));
+    std::string size = text.substr(colon + 1);
+    if (size.size() > 1 && size.back() == '%') {
+        d.unit = DisturbanceUnit::FractionOfSetpoint;
+        d.size = parseNumber(flag + " size", size.substr(0, size.size() - 1)) / 100.0;
+    } else if (size.size() > 3 && size.compare(size.size() - 3, 3, "rad") == 0) {
+        d.unit = DisturbanceUnit::Radians;
+        d.size = parseNumber(flag + " size", size.substr(0, size.size() - 3));
+    } else if (const auto nm = size.find("Nm"); nm != std::string::npos && nm > 0) {
+        // 0.05Nm: a torque step; 0.05Nm/0.3: a torque pulse of 0.3 s.
+        d.unit = DisturbanceUnit::NewtonMetres;
+        d.size = parseNumber(flag + " size", size.substr(0, nm));
+        const std::string rest = size.substr(nm + 2);
+        if (rest.empty()) {
+            d.kind = DisturbanceKind::TorqueStep;
+        } else if (rest[0] == '/') {
+            d.kind = DisturbanceKind::TorquePulse;
+            d.width = parseNumber(flag + " width", rest.substr(1));
+        } else {
+            throw UsageError(flag + ": '" + text + "' must be TIME:SIZENm or TIME:SIZENm/WIDTH");
+        }
+    } else {
+        throw UsageError(flag + ": size '" + size +
+                         "' needs a unit: % (of the setpoint), rad, or Nm for a torque");
+    }
+    return d;
+}
+
+/// The flag that sets a validated field, for messages: its own, or that of the field it
+/// switches (linearization: --theta0).
+std::string flagForField(const std::string& key) {
+    if (const FieldSpec* f = findField(key)) {
+        if (f->flag[0] != '\0') {
+            return f->flag;
+        }
+        for (const FieldSpec& g : designFields()) {
+            if (g.enable && g.flag[0] != '\0') {
+                DesignInput on, off;
+                g.enable(on, true);
+                g.enable(off, false);
+                if (f->get(on) != f->get(off)) {
+                    return g.flag;
+                }
+            }
+        }
+    }
+    if (key.rfind("disturbances", 0) == 0) {
+        return "--disturbance (" + key + ")";
+    }
+    return key;
+}
+
+/// Sets a field of the table from its flag's text.
+void setField(const FieldSpec& f, const std::string& flag, const std::string& value,
+              DesignInput& in) {
+    if (f.enable && value == f.offWord) {
+        f.enable(in, false);
+        return;
+    }
+    switch (f.type) {
+    case FieldType::Real:
+        f.set(in, parseNumber(flag, value));
+        break;
+    case FieldType::Integer:
+        f.set(in, parseInteger(flag, value));
+        break;
+    case FieldType::Boolean:
+    case FieldType::Choice: {
+        const auto it = std::find(f.optionNames.begin(), f.optionNames.end(), value);
+        if (it == f.optionNames.end()) {
+            std::string valid = enumList(f);
+            std::replace(valid.begin(), valid.end(), '|', ',');
+            throw UsageError(flag + ": unknown value '" + value + "' (valid: " + valid + ")");
+        }
+        f.set(in, static_cast<double>(it - f.optionNames.begin()));
+        break;
+    }
+    }
+    if (f.enable) {
+        f.enable(in, true);
+    }
+}
+
+using Flags = std::vector<std::pair<std::string, std::string>>;
+
+/// Splits into (flag, value) pairs; --flag=value and --flag value are both accepted.
+Flags tokenize(const std::vector<std::string>& args) {
+    Flags flags;
+    static const std::vector<std::string> noValue = {"--no-disturbances"};
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        std::string flag = args[i];
+        if (flag.rfind("--", 0) != 0) {
+            throw UsageError("unexpected argument '" + flag + "' (flags start with --)");
+        }
+        std::string value;
+        const auto eq = flag.find('=');
+        if (eq != std::string::npos) {
+            value = flag.substr(eq + 1);
+            flag = flag.substr(0, eq);
+        } else if (std::find(noValue.begin(), noValue.end(), flag) == noValue.end()) {
+            if (i + 1 >= args.size()) {
+                throw UsageError(flag + ": missing value");
+            }
+            value = args[++i];
+        }
+        flags.emplace_back(flag, value);
+    }
+    return flags;
+}
+
+/// The design the flags start from: --preset or --design, else the paper's example.
+DesignInput startingPoint(const Flags& flags) {
+    std::optional<std::string> preset, designFile;
+    for (const auto& [flag, value] : flags) {
+        if (flag == "--preset") {
+            preset = value;
+        } else if (flag == "--design") {
+            designFile = value;
+        }
+    }
+    if (preset && designFile) {
+        throw UsageError("--preset and --design exclude each other");
+    }
+    if (preset) {
+        try {
+            return presetInput(parsePreset(*preset));
+        } catch (const std::invalid_argument&) {
+            throw UsageError("--preset: unknown preset '" + *preset +
+                             "' (valid: " + enumNameList<Preset>() + ")");
+        }
+    }
+    if (designFile) {
+        try {
+            return readDesignFile(*designFile);
+        } catch (const DesignFileError& e) {
+            throw UsageError(std::string("--design: ") + e.what());
+        }
+    }
+    return presetInput(Preset::Paper);
+}
+
+/// A flag of sweep; false when it is not one.
+bool sweepFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--theta0" || flag == "--period") {
+        try {
+            (flag == "--theta0" ? o.theta0Grid : o.periodGrid) = parseGrid(value);
+        } catch (const std::invalid_argument&) {
+            throw UsageError(flag + ": '" + value + "' must be FROM:TO:COUNT (COUNT >= 1)");
+        }
+        return true;
+    }
+    if (flag == "--threads") {
+        const int t = parseInteger(flag, value);
+        if (t < 0 || t > 1024) {
+            throw UsageError(flag + ": must be in [0, 1024] (0: all cores)");
+        }
+        o.threads = static_cast<unsigned>(t);
+        return true;
+    }
+    return false;
+}
+
+/// A flag of plot; false when it is not one.
+bool plotFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--figure") {
+        if (value != "responses" && value != "paper") {
+            throw UsageError(flag + ": unknown figure '" + value + "' (valid: responses, paper)");
+        }
+        o.plot.paper = value == "paper";
+    } else if (flag == "--plant") {
+        if (value != "linear" && value != "nonlinear" && value != "both") {
+            throw UsageError(flag + ": unknown plant '" + value +
+                             "' (valid: linear, nonlinear, both)");
+        }
+        o.plot.plant = value;
+    } else if (flag == "--width" || flag == "--height") {
+        const int px = parseInteger(flag, value);
+        if (px < 100 || px > 10000) {
+            throw UsageError(flag + ": must be in [100, 10000] pixels (got " + value + ")");
+        }
+        (flag == "--width" ? o.plot.width : o.plot.height) = px;
+    } else if (flag == "--scale") {
+        const double sc = parseNumber(flag, value);
+        if (!(sc >= 0.25 && sc <= 8)) {
+            throw UsageError(flag + ": must be in [0.25, 8] (got " + value + ")");
+        }
+        o.plot.scale = sc;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// A flag of simulate; false when it is not one.
+bool simulateFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--plant") {
+        try {
+            o.plant = parsePlant(value);
+        } catch (const std::invalid_argument&) {
+            throw UsageError("--plant: unknown plant '" + value +
+                             "' (valid: " + enumNameList<Plant>() + ")");
+        }
+        return true;
+    }
+    if (flag == "--controller") {
+        try {
+            o.controller = parseController(value);
+        } catch (const std::invalid_argument&) {
+            throw UsageError("--controller: unknown controller '" + value +
+                             "' (valid: " + enumNameList<Controller>() + ")");
+        }
+        return true;
+    }
+    return false;
+}
+
+/// A flag every command takes: output and format; false when it is not one.
+bool outputFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--format") {
+        try {
+            o.format = parseReportFormat(value);
+            o.formatGiven = true;
+        } catch (const std::invalid_argument&) {
+            throw UsageError(flag + ": unknown format '" + value +
+                             "' (valid: " + enumNameList<ReportFormat>() + ")");
+        }
+    } else if (flag == "--output") {
+        o.output = value;
+    } else if (flag == "--save") {
+        o.save = value;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// A design flag: a field of the table, or the disturbance list; false when it is not one.
+bool designFlag(DesignInput& in, bool& disturbancesReplaced, const std::string& flag,
+                const std::string& value) {
+    if (const FieldSpec* f = findFieldByFlag(flag)) {
+        setField(*f, flag, value, in);
+    } else if (flag == "--disturbance" || flag == "--no-disturbances") {
+        if (!disturbancesReplaced || flag == "--no-disturbances") {
+            in.disturbances.clear();
+            disturbancesReplaced = true;
+        }
+        if (flag == "--disturbance") {
+            in.disturbances.push_back(parseDisturbance(flag, value));
+        }
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// The checks that span flags, after all of them are read.
+void checkOptions(const Options& o) {
+    if (o.format == ReportFormat::Header && o.command != "design") {
+        throw UsageError("--format: header is a format of design only");
+    }
+    if (o.command == "sweep" && o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
+        throw UsageError("--format: a sweep is written as csv or json");
+    }
+    if (o.command == "sweep" && !o.theta0Grid) {
+        throw UsageError("--theta0: sweep needs --theta0 FROM:TO:COUNT");
+    }
+    if (o.command == "plot" && !o.output) {
+        throw UsageError("--output: plot needs --output FILE.png, FILE.pdf or FILE.svg");
+    }
+    const std::vector<ValidationIssue> issues = validate(o.input);
+    if (!issues.empty()) {
+        const ValidationIssue& first = issues.front();
+        std::string msg = flagForField(first.field) + ": " + first.message;
+        if (issues.size() > 1) {
+            msg += " (and " + std::to_string(issues.size() - 1) + " more: ";
+            for (std::size_t i = 1; i < issues.size(); ++i) {
+                msg += (i > 1 ? ", " : "") + flagForField(issues[i].field);
+            }
+            msg += ")";
+        }
+        throw UsageError(msg);
+    }
+}
+
+} // namespace
+
+std::string enumList(const FieldSpec& f) {
+    std::string text;
+    for (const char* n : f.optionNames) {
+        text += (text.empty() ? "" : "|") + std::string(n);
+    }
+    return text;
+}
+
+/// The help: the usage, one line per field of the table, then the rest.
+
+Options parse(const std::vector<std::string>& args) {
+    Options o;
+    if (args.empty()) {
+        throw UsageError("missing command: design or simulate (see --help)");
+    }
+    o.command = args[0];
+    if (o.command != "design" && o.command != "simulate" && o.command != "sweep" &&
+        o.command != "plot") {
+        throw UsageError("unknown command '" + o.command +
+                         "' (valid: design, simulate, sweep, plot)");
+    }
+    const Flags flags = tokenize(args);
+    o.input = startingPoint(flags);
+    bool disturbancesReplaced = false;
+    for (const auto& [flag, value] : flags) {
+        const bool known = flag == "--preset" || flag == "--design" ||
+                           (o.command == "sweep" && sweepFlag(o, flag, value)) ||
+                           (o.command == "plot" && plotFlag(o, flag, value)) ||
+                           (o.command == "simulate" && simulateFlag(o, flag, value)) ||
+                           outputFlag(o, flag, value) ||
+                           designFlag(o.input, disturbancesReplaced, flag, value);
+        if (!known) {
+            throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
+        }
+    }
+    if ((o.command == "simulate" || o.command == "sweep") && !o.formatGiven) {
+        o.format = ReportFormat::Csv;
+    }
+    checkOptions(o);
+    return o;
+}
+
+} // namespace armtune::cli

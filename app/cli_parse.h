@@ -1,0 +1,52 @@
+#pragma once
+
+#include "cli.h"
+#include "fields.h"
+#include "report.h"
+#include "simulation.h"
+#include "sweep.h"
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+/// @file
+/// The command line's parser (internal to armtune_cli): the arguments as (flag, value)
+/// pairs, the design they start from, then each command's flags; the design fields' flags
+/// come from core's field table.
+
+namespace armtune::cli {
+
+/// Bad command-line input: the message is printed as one line, exit 2.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Everything one invocation asks for.
+struct Options {
+    std::string command;
+    DesignInput input;
+    // sweep
+    std::optional<GridSpec> theta0Grid, periodGrid;
+    unsigned threads = 0;
+    // plot
+    PlotOptions plot;
+    ReportFormat format = ReportFormat::Markdown;
+    bool formatGiven = false;
+    Plant plant = Plant::Linear;
+    Controller controller = Controller::Lqr;
+    std::optional<std::string> output;
+    std::optional<std::string> save; ///< write the effective design input here
+};
+
+/// Parses `args` (without the program name); throws UsageError naming the flag, or
+/// std::invalid_argument.
+Options parse(const std::vector<std::string>& args);
+
+/// "a|b|c": the option names of a choice field.
+std::string enumList(const FieldSpec& field);
+
+} // namespace armtune::cli
