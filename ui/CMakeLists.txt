@@ -11,12 +11,14 @@ add_library(armtune_ui STATIC
     gains_model.cpp gains_model.h
     gains_panel.cpp gains_panel.h
     main_window.cpp main_window.h
+    main_window_menus.cpp
     paper_panel.cpp paper_panel.h
     parameter_control.cpp parameter_control.h
     parameter_panel.cpp parameter_panel.h
     pole_plot.cpp pole_plot.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h
+    response_overlays.cpp
     response_plots.cpp response_plots.h
 )
 target_include_directories(armtune_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -115,6 +115,72 @@ DesignInput withPaperDisturbancesIfNone(const DesignInput& input) {
     return in;
 }
 
+namespace {
+
+/// One panel of the paper's figure: the angle of `controller` on the plants `plant` shows,
+/// the setpoint, and the panel's title.
+void addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, const Evaluation& e, Controller controller,
+                   const char* title, PlantMode plant) {
+    QCPAxis* x = rect->axis(QCPAxis::atBottom);
+    QCPAxis* y = rect->axis(QCPAxis::atLeft);
+    x->setLabel(QStringLiteral("t (s)"));
+    y->setLabel(QStringLiteral("θ (rad)"));
+    double lo = e.input.setpoint, hi = e.input.setpoint;
+    for (Plant p : kPlants) {
+        const bool shown =
+            plant == PlantMode::Both || (plant == PlantMode::Linear) == (p == Plant::Linear);
+        const Response& resp = e.response(controller, p);
+        if (!shown || !resp.result.ok()) {
+            continue;
+        }
+        const SimulationResult& s = *resp.result.value;
+        const std::vector<double>& t = s.fineTime;
+        const std::vector<double>& a = s.fineAngle;
+        QCPGraph* g = plot->addGraph(x, y);
+        g->setData(QVector<double>(t.begin(), t.end()), QVector<double>(a.begin(), a.end()), true);
+        QPen pen(controllerColor(controller), 1.5);
+        if (plant == PlantMode::Both && p == Plant::Linear) {
+            pen.setStyle(Qt::DashLine);
+        }
+        g->setPen(pen);
+        bool found = false;
+        const QCPRange range = g->getValueRange(found);
+        if (found) {
+            lo = std::min(lo, range.lower);
+            hi = std::max(hi, range.upper);
+        }
+        x->setRange(0.0, t.back());
+    }
+    if (!e.response(controller, Plant::Linear).result.ok()) {
+        auto* note = new QCPItemText(plot);
+        note->setClipAxisRect(rect);
+        note->position->setAxisRect(rect);
+        note->position->setType(QCPItemPosition::ptAxisRectRatio);
+        note->position->setCoords(0.5, 0.5);
+        note->setText(QStringLiteral("not available: see the design report"));
+    }
+    auto* sp = new QCPItemStraightLine(plot);
+    sp->setClipAxisRect(rect);
+    sp->point1->setAxes(x, y);
+    sp->point2->setAxes(x, y);
+    sp->point1->setCoords(0, e.input.setpoint);
+    sp->point2->setCoords(1, e.input.setpoint);
+    sp->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
+    const double pad = std::max(0.06 * (hi - lo), 1e-6);
+    y->setRange(lo - pad, hi + pad);
+    auto* label = new QCPItemText(plot);
+    label->setClipAxisRect(rect);
+    label->position->setAxisRect(rect);
+    label->position->setType(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords(0.98, 0.96);
+    label->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
+    label->setText(QString::fromUtf8(title));
+    label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
+    label->setBrush(colors::labelBackground());
+}
+
+} // namespace
+
 std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
                                               const Evaluation& undisturbed, PlantMode plant) {
     auto plot = std::make_unique<QCustomPlot>();
@@ -142,63 +208,7 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
             auto* rect = new QCPAxisRect(plot.get());
             grid->addElement(1 + r, c, rect);
             rect->setMarginGroup(QCP::msLeft, group);
-            QCPAxis* x = rect->axis(QCPAxis::atBottom);
-            QCPAxis* y = rect->axis(QCPAxis::atLeft);
-            x->setLabel(QStringLiteral("t (s)"));
-            y->setLabel(QStringLiteral("θ (rad)"));
-            double lo = e.input.setpoint, hi = e.input.setpoint;
-            for (Plant p : kPlants) {
-                const bool shown = plant == PlantMode::Both ||
-                                   (plant == PlantMode::Linear) == (p == Plant::Linear);
-                const Response& resp = e.response(rows[r].controller, p);
-                if (!shown || !resp.result.ok()) {
-                    continue;
-                }
-                const SimulationResult& s = *resp.result.value;
-                const std::vector<double>& t = s.fineTime;
-                const std::vector<double>& a = s.fineAngle;
-                QCPGraph* g = plot->addGraph(x, y);
-                g->setData(QVector<double>(t.begin(), t.end()), QVector<double>(a.begin(), a.end()),
-                           true);
-                QPen pen(controllerColor(rows[r].controller), 1.5);
-                if (plant == PlantMode::Both && p == Plant::Linear) {
-                    pen.setStyle(Qt::DashLine);
-                }
-                g->setPen(pen);
-                bool found = false;
-                const QCPRange range = g->getValueRange(found);
-                if (found) {
-                    lo = std::min(lo, range.lower);
-                    hi = std::max(hi, range.upper);
-                }
-                x->setRange(0.0, t.back());
-            }
-            if (!e.response(rows[r].controller, Plant::Linear).result.ok()) {
-                auto* note = new QCPItemText(plot.get());
-                note->setClipAxisRect(rect);
-                note->position->setAxisRect(rect);
-                note->position->setType(QCPItemPosition::ptAxisRectRatio);
-                note->position->setCoords(0.5, 0.5);
-                note->setText(QStringLiteral("not available: see the design report"));
-            }
-            auto* sp = new QCPItemStraightLine(plot.get());
-            sp->setClipAxisRect(rect);
-            sp->point1->setAxes(x, y);
-            sp->point2->setAxes(x, y);
-            sp->point1->setCoords(0, e.input.setpoint);
-            sp->point2->setCoords(1, e.input.setpoint);
-            sp->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
-            const double pad = std::max(0.06 * (hi - lo), 1e-6);
-            y->setRange(lo - pad, hi + pad);
-            auto* label = new QCPItemText(plot.get());
-            label->setClipAxisRect(rect);
-            label->position->setAxisRect(rect);
-            label->position->setType(QCPItemPosition::ptAxisRectRatio);
-            label->position->setCoords(0.98, 0.96);
-            label->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
-            label->setText(QString::fromUtf8(rows[r].title));
-            label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
-            label->setBrush(colors::labelBackground());
+            addPaperPanel(plot.get(), rect, e, rows[r].controller, rows[r].title, plant);
         }
     }
     return plot;

@@ -17,7 +17,6 @@ namespace armtune::ui {
 
 namespace {
 const char* kAxisLabels[3] = {"θ (rad)", "ω (rad/s)", "u (N m)"};
-const char* kQuantityNames[3] = {"θ", "ω", "u"};
 
 /// The trace a graph draws: the fine (substep) trace of angle and velocity when there is one,
 /// the torque as held over each sample.
@@ -53,6 +52,16 @@ ResponsePlots::ResponsePlots(QWidget* parent) : QWidget(parent) {
 }
 
 void ResponsePlots::buildPlots() {
+    buildAxes();
+    buildLayers();
+    for (int q = 0; q < 3; ++q) {
+        buildGraphs(q);
+    }
+    buildSetpoint();
+    connectPlot();
+}
+
+void ResponsePlots::buildAxes() {
     m_plot->plotLayout()->clear();
     auto* group = new QCPMarginGroup(m_plot);
     for (int q = 0; q < 3; ++q) {
@@ -85,7 +94,9 @@ void ResponsePlots::buildPlots() {
     m_legend->setLayer("legend");
     m_legend->setBrush(colors::legendBackground());
     m_legend->setFont(QFont(font().family(), 8));
+}
 
+void ResponsePlots::buildLayers() {
     // The curves on a buffered layer of their own: when only they change (a drag that leaves
     // the axes, markers and legend as they are) that layer alone is redrawn.
     m_plot->addLayer("curves", m_plot->layer("main"), QCustomPlot::limAbove);
@@ -94,31 +105,35 @@ void ResponsePlots::buildPlots() {
     // The cursor, the setpoint line and the markers stay drawn over the curves.
     m_plot->addLayer("items", m_curves, QCustomPlot::limAbove);
     m_plot->setCurrentLayer("items");
-    for (int q = 0; q < 3; ++q) {
-        QCPAxisRect* rect = m_rects[q];
-        for (Controller c : kControllers) {
-            for (Plant p : kPlants) {
-                QCPGraph* g =
-                    m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                QPen pen(controllerColor(c), 1.0);
-                g->setPen(pen);
-                g->setAdaptiveSampling(false); // the data are decimated already (refreshData)
-                if (q == static_cast<int>(Quantity::Torque)) {
-                    g->setLineStyle(QCPGraph::lsStepLeft);
-                }
-                g->removeFromLegend();
-                g->setLayer(m_curves);
-                m_graphs[q][static_cast<int>(c)][static_cast<int>(p)] = g;
+}
+
+void ResponsePlots::buildGraphs(int q) {
+    QCPAxisRect* rect = m_rects[q];
+    for (Controller c : kControllers) {
+        for (Plant p : kPlants) {
+            QCPGraph* g =
+                m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            QPen pen(controllerColor(c), 1.0);
+            g->setPen(pen);
+            g->setAdaptiveSampling(false); // the data are decimated already (refreshData)
+            if (q == static_cast<int>(Quantity::Torque)) {
+                g->setLineStyle(QCPGraph::lsStepLeft);
             }
+            g->removeFromLegend();
+            g->setLayer(m_curves);
+            m_graphs[q][static_cast<int>(c)][static_cast<int>(p)] = g;
         }
-        auto* cursor = new QCPItemStraightLine(m_plot);
-        cursor->setClipAxisRect(rect);
-        cursor->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        cursor->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        cursor->setPen(QPen(colors::cursor(), 1.0, Qt::SolidLine));
-        cursor->setVisible(false);
-        m_cursor[static_cast<std::size_t>(q)] = cursor;
     }
+    auto* cursor = new QCPItemStraightLine(m_plot);
+    cursor->setClipAxisRect(rect);
+    cursor->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    cursor->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    cursor->setPen(QPen(colors::cursor(), 1.0, Qt::SolidLine));
+    cursor->setVisible(false);
+    m_cursor[static_cast<std::size_t>(q)] = cursor;
+}
+
+void ResponsePlots::buildSetpoint() {
     m_setpoint = new QCPItemStraightLine(m_plot);
     m_setpoint->setClipAxisRect(m_rects[0]);
     m_setpoint->point1->setAxes(m_rects[0]->axis(QCPAxis::atBottom),
@@ -126,7 +141,9 @@ void ResponsePlots::buildPlots() {
     m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom),
                                 m_rects[0]->axis(QCPAxis::atLeft));
     m_setpoint->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
+}
 
+void ResponsePlots::connectPlot() {
     // A new size (the window resized, the first layout) resamples for the new pixel count
     // before the replot draws.
     connect(m_plot, &QCustomPlot::afterLayout, this, [this] {
@@ -281,113 +298,6 @@ void ResponsePlots::refreshData() {
     }
 }
 
-void ResponsePlots::updateMarkers() {
-    const std::size_t count = m_evaluation ? m_evaluation->input.disturbances.size() : 0;
-    // Reuse the items while the count is unchanged (a slider drag), rebuild otherwise.
-    if (m_markers.size() != count) {
-        for (const auto& lines : m_markers) {
-            for (QCPItemStraightLine* l : lines) {
-                m_plot->removeItem(l);
-            }
-        }
-        for (const auto& texts : m_markerText) {
-            for (QCPItemText* t : texts) {
-                m_plot->removeItem(t);
-            }
-        }
-        m_markers.clear();
-        m_markerText.clear();
-        for (std::size_t i = 0; i < count; ++i) {
-            std::array<QCPItemStraightLine*, 3> lines{};
-            for (int q = 0; q < 3; ++q) {
-                QCPAxisRect* rect = m_rects[q];
-                auto* l = new QCPItemStraightLine(m_plot);
-                l->setClipAxisRect(rect);
-                l->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                l->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                l->setPen(QPen(colors::disturbance(), 1.0, Qt::DashLine));
-                lines[static_cast<std::size_t>(q)] = l;
-            }
-            m_markers.push_back(lines);
-            std::array<QCPItemText*, 3> texts{};
-            for (int q = 0; q < 3; ++q) {
-                QCPAxisRect* rect = m_rects[q];
-                auto* text = new QCPItemText(m_plot);
-                text->setClipAxisRect(rect);
-                text->position->setAxisRect(rect);
-                text->position->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                text->position->setTypeX(QCPItemPosition::ptPlotCoords);
-                text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-                text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-                text->setColor(colors::disturbance());
-                text->setPadding(QMargins(3, 1, 3, 1));
-                texts[static_cast<std::size_t>(q)] = text;
-            }
-            m_markerText.push_back(texts);
-        }
-    }
-    if (!m_evaluation) {
-        return;
-    }
-    const DesignInput& in = m_evaluation->input;
-    const std::vector<std::size_t>& samples =
-        m_evaluation->response(Controller::None, Plant::Linear).result.value->disturbanceSamples;
-    const double end =
-        m_evaluation->response(Controller::None, Plant::Linear).result.value->time.back();
-    for (std::size_t i = 0; i < count; ++i) {
-        const Disturbance& d = in.disturbances[i];
-        const double t = static_cast<double>(samples[i]) * in.period;
-        const bool reached = t <= end + 1e-12;
-        for (QCPItemStraightLine* l : m_markers[i]) {
-            l->point1->setCoords(t, 0.0);
-            l->point2->setCoords(t, 1.0);
-            l->setVisible(reached);
-        }
-        const QString sign = d.size >= 0 ? QStringLiteral("+") : QStringLiteral("−");
-        const QString magnitude = formatValue(
-            std::abs(d.unit == DisturbanceUnit::FractionOfSetpoint ? d.size * 100 : d.size), 4);
-        QString size;
-        switch (d.kind) {
-        case DisturbanceKind::OutputJump:
-            size = sign + magnitude +
-                   (d.unit == DisturbanceUnit::FractionOfSetpoint ? QStringLiteral(" %")
-                                                                  : QStringLiteral(" rad"));
-            break;
-        case DisturbanceKind::TorqueStep:
-            size = sign + magnitude + QStringLiteral(" N m step");
-            break;
-        case DisturbanceKind::TorquePulse:
-            size = sign + magnitude + QStringLiteral(" N m, %1 s").arg(formatValue(d.width, 3));
-            break;
-        }
-        for (QCPItemText* text : m_markerText[i]) {
-            text->setText(size);
-            text->position->setCoords(t, 0.02);
-            text->setVisible(reached);
-        }
-    }
-}
-
-QVector<double> ResponsePlots::markerTimes() const {
-    QVector<double> times;
-    for (const auto& lines : m_markers) {
-        if (lines[0]->visible()) {
-            times.push_back(lines[0]->point1->coords().x());
-        }
-    }
-    return times;
-}
-
-QStringList ResponsePlots::markerLabels() const {
-    QStringList labels;
-    for (const auto& texts : m_markerText) {
-        if (texts[0]->visible()) {
-            labels.push_back(texts[0]->text());
-        }
-    }
-    return labels;
-}
-
 void ResponsePlots::setPlantMode(PlantMode mode) {
     m_mode = mode;
     updateVisibility();
@@ -512,51 +422,6 @@ void ResponsePlots::setFastDrawing(bool fast) {
         replot(); // smooth again
     }
 }
-
-void ResponsePlots::setCursorTime(std::optional<double> t) {
-    for (QCPItemStraightLine* c : m_cursor) {
-        c->setVisible(t.has_value());
-        if (t) {
-            c->point1->setCoords(*t, 0.0);
-            c->point2->setCoords(*t, 1.0);
-        }
-    }
-    replot();
-}
-
-void ResponsePlots::hoverAt(Quantity q, double t) {
-    if (!m_evaluation) {
-        return;
-    }
-    const DesignInput& in = m_evaluation->input;
-    QStringList parts;
-    parts << QStringLiteral("t = %1 s").arg(formatValue(t, 4));
-    for (Controller c : kControllers) {
-        for (Plant p : kPlants) {
-            const QCPGraph* g = graph(q, c, p);
-            if (!g->visible()) {
-                continue;
-            }
-            const SimulationResult& s = *m_evaluation->response(c, p).result.value;
-            if (s.time.empty()) {
-                continue;
-            }
-            const auto k = static_cast<std::size_t>(std::clamp(
-                std::floor(t / in.period + 1e-9), 0.0, static_cast<double>(s.time.size() - 1)));
-            const double v = q == Quantity::Angle      ? s.angle[k]
-                             : q == Quantity::Velocity ? s.velocity[k]
-                                                       : s.torque[k];
-            parts << QStringLiteral("%1%2: %3 = %4")
-                         .arg(controllerName(c),
-                              m_mode == PlantMode::Both ? " (" + plantName(p) + ")" : QString(),
-                              QString::fromUtf8(kQuantityNames[static_cast<int>(q)]),
-                              formatValue(v, 5));
-        }
-    }
-    m_readout->setText(parts.join(QStringLiteral("   ")));
-}
-
-QString ResponsePlots::hoverText() const { return m_readout->text(); }
 
 void ResponsePlots::replot() { m_plot->replot(QCustomPlot::rpQueuedReplot); }
 

@@ -68,6 +68,12 @@ public:
 
 private:
     void buildPlots();
+    void buildAxes();
+    void buildLayers();
+    void buildGraphs(int quantity);
+    void buildSetpoint();
+    void connectPlot();
+    void rebuildMarkers(std::size_t count);
     void updateVisibility();
     void updateMarkers();
     void replot();

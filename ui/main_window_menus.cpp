@@ -1,0 +1,206 @@
+// The menus of the design window: one function per menu.
+
+#include "main_window.h"
+
+#include "arm_view.h"
+#include "colors.h"
+#include "design_file.h"
+#include "disturbance_editor.h"
+#include "document.h"
+#include "evaluator.h"
+#include "exporter.h"
+#include "gain_schedule.h"
+#include "gains_panel.h"
+#include "paper_panel.h"
+#include "parameter_panel.h"
+#include "pole_plot.h"
+#include "response_plots.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+
+namespace armtune::ui {
+
+namespace {
+
+/// Asks for the size of an exported picture; false when cancelled.
+bool askImageSize(QWidget* parent, ImageSize& size) {
+    QDialog dialog(parent);
+    dialog.setWindowTitle(QObject::tr("Picture size"));
+    auto* width = new QSpinBox;
+    width->setRange(100, 10000);
+    width->setValue(size.width);
+    auto* height = new QSpinBox;
+    height->setRange(100, 10000);
+    height->setValue(size.height);
+    auto* scale = new QDoubleSpinBox;
+    scale->setRange(0.25, 8.0);
+    scale->setValue(size.scale);
+    scale->setToolTip(QObject::tr("PNG only: 2 gives twice the pixels at the same layout"));
+    auto* form = new QFormLayout(&dialog);
+    form->addRow(QObject::tr("Width (px, pt for PDF/SVG)"), width);
+    form->addRow(QObject::tr("Height"), height);
+    form->addRow(QObject::tr("Scale (PNG)"), scale);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() != QDialog::Accepted) {
+        return false;
+    }
+    size = {width->value(), height->value(), scale->value()};
+    return true;
+}
+
+const struct {
+    const char* file;
+    const char* title;
+} kExamples[] = {{"paper.json", "The paper's example (θ0 = θr = 0.5 rad)"},
+                 {"paper-theta0-zero.json", "The paper's data linearized at θ0 = 0"},
+                 {"above-horizontal.json", "An arm above horizontal (θr = 2.2 rad)"},
+                 {"near-singular-sampling.json", "Near singular sampling (T = 0.47 s)"}};
+
+} // namespace
+
+void MainWindow::buildFileMenu() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newAction = file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+        if (maybeSave()) {
+            m_document->newDesign();
+        }
+    });
+    newAction->setToolTip(tr("A new design: the paper's example, untitled"));
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+        if (!maybeSave()) {
+            return;
+        }
+        const QString path = m_choose(tr("Open a design"), tr("ArmTune designs (*.json)"), false);
+        if (!path.isEmpty()) {
+            openFile(path);
+        }
+    });
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    QMenu* examples = file->addMenu(tr("E&xamples"));
+    for (const auto& ex : kExamples) {
+        const QString resource = QStringLiteral(":/examples/") + QString::fromLatin1(ex.file);
+        const QString title = QString::fromUtf8(ex.title);
+        examples->addAction(title, this, [this, resource, title] {
+            if (!maybeSave()) {
+                return;
+            }
+            QFile f(resource);
+            const QString error = f.open(QIODevice::ReadOnly)
+                                      ? m_document->openText(f.readAll(), title)
+                                      : tr("cannot read the example %1").arg(resource);
+            if (!error.isEmpty()) {
+                m_showError(error);
+            }
+        });
+    }
+    file->addSeparator();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveFile(); });
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
+        const QString path = m_choose(tr("Save the design"), tr("ArmTune designs (*.json)"), true);
+        if (!path.isEmpty()) {
+            saveFileAs(path);
+        }
+    });
+    file->addSeparator();
+    buildExportMenu(file->addMenu(tr("&Export")));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
+
+void MainWindow::buildExportMenu(QMenu* exportMenu) {
+    exportMenu->addAction(tr("&Gain table…"), QKeySequence(tr("Ctrl+E")), this, [this] {
+        exportWith(tr("Export the gain table"), gainTableFilter(),
+                   [this](const QString& p) { return exportGainTable(*m_shown, p); });
+    });
+    exportMenu->addAction(tr("&Plot…"), QKeySequence(tr("Ctrl+Shift+E")), this, [this] {
+        ImageSize size;
+        if (!askImageSize(this, size)) {
+            return;
+        }
+        exportWith(tr("Export the plot"), imageFilter(), [this, size](const QString& p) {
+            m_plots->resample(size.columns());
+            const auto result = exportImage(m_plots->plot(), m_shown->input, p, size);
+            m_plots->resample(0);
+            return result;
+        });
+    });
+    exportMenu->addAction(tr("The paper's &figure (Fig. 3/4)…"), this, [this] {
+        ImageSize size;
+        if (!askImageSize(this, size)) {
+            return;
+        }
+        exportWith(tr("Export the paper's figure"), imageFilter(), [this, size](const QString& p) {
+            return exportPaperFigure(m_evaluator->disturbed(), m_evaluator->undisturbed(),
+                                     m_plots->plantMode(), p, size);
+        });
+    });
+    exportMenu->addAction(tr("&Time series (CSV)…"), this, [this] {
+        exportWith(tr("Export the time series"), tr("CSV (*.csv)"),
+                   [this](const QString& p) { return exportTimeSeries(*m_shown, p); });
+    });
+    exportMenu->addAction(tr("Gain &schedule…"), this, [this] {
+        exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
+                   [this](const QString& p) {
+                       return exportGainSchedule(m_evaluator->gainSchedule(), p);
+                   });
+    });
+}
+
+void MainWindow::buildEditMenu() {
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    QAction* reset = edit->addAction(tr("Reset to the &paper example"), this,
+                                     [this] { setDesign(presetInput(Preset::Paper)); });
+    reset->setObjectName("resetToPaper");
+}
+
+void MainWindow::buildDesignMenu() {
+    QMenu* design = menuBar()->addMenu(tr("&Design"));
+    QAction* paperAction = design->addAction(tr("Paper example"), this,
+                                             [this] { setDesign(presetInput(Preset::Paper)); });
+    paperAction->setToolTip(tr("Load the paper's worked example"));
+    QAction* zeroAction = design->addAction(
+        tr("θ0 = 0 reading"), this, [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
+    zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));
+    m_toolBar->addSeparator();
+    m_toolBar->addAction(paperAction);
+    m_toolBar->addAction(zeroAction);
+}
+
+void MainWindow::buildViewMenu() {
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+        view->addAction(d->toggleViewAction());
+    }
+}
+
+void MainWindow::setDesign(const DesignInput& input) { m_document->replace(input, tr("design")); }
+
+} // namespace armtune::ui

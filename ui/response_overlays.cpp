@@ -1,0 +1,181 @@
+// The overlays of the response plots: disturbance markers, the time cursor, the hover read-out.
+
+#include "response_plots.h"
+
+#include "colors.h"
+#include "format.h"
+
+#include <qcustomplot.h>
+
+#include <QLabel>
+
+#include <algorithm>
+#include <cmath>
+
+namespace armtune::ui {
+
+namespace {
+
+const char* kQuantityNames[3] = {"θ", "ω", "u"};
+
+/// "+10 %", "−0.05 rad", "+0.02 N m step", "+0.02 N m, 0.3 s".
+QString markerLabel(const Disturbance& d) {
+    const QString sign = d.size >= 0 ? QStringLiteral("+") : QStringLiteral("−");
+    const QString magnitude = formatValue(
+        std::abs(d.unit == DisturbanceUnit::FractionOfSetpoint ? d.size * 100 : d.size), 4);
+    switch (d.kind) {
+    case DisturbanceKind::OutputJump:
+        return sign + magnitude +
+               (d.unit == DisturbanceUnit::FractionOfSetpoint ? QStringLiteral(" %")
+                                                              : QStringLiteral(" rad"));
+    case DisturbanceKind::TorqueStep:
+        return sign + magnitude + QStringLiteral(" N m step");
+    case DisturbanceKind::TorquePulse:
+        break;
+    }
+    return sign + magnitude + QStringLiteral(" N m, %1 s").arg(formatValue(d.width, 3));
+}
+
+} // namespace
+
+void ResponsePlots::updateMarkers() {
+    const std::size_t count = m_evaluation ? m_evaluation->input.disturbances.size() : 0;
+    // Reuse the items while the count is unchanged (a slider drag), rebuild otherwise.
+    if (m_markers.size() != count) {
+        rebuildMarkers(count);
+    }
+    if (!m_evaluation) {
+        return;
+    }
+    const DesignInput& in = m_evaluation->input;
+    const SimulationResult& none =
+        *m_evaluation->response(Controller::None, Plant::Linear).result.value;
+    const double end = none.time.back();
+    for (std::size_t i = 0; i < count; ++i) {
+        const double t = static_cast<double>(none.disturbanceSamples[i]) * in.period;
+        const bool reached = t <= end + 1e-12;
+        for (QCPItemStraightLine* l : m_markers[i]) {
+            l->point1->setCoords(t, 0.0);
+            l->point2->setCoords(t, 1.0);
+            l->setVisible(reached);
+        }
+        const QString size = markerLabel(in.disturbances[i]);
+        for (QCPItemText* text : m_markerText[i]) {
+            text->setText(size);
+            text->position->setCoords(t, 0.02);
+            text->setVisible(reached);
+        }
+    }
+}
+
+void ResponsePlots::rebuildMarkers(std::size_t count) {
+    {
+        for (const auto& lines : m_markers) {
+            for (QCPItemStraightLine* l : lines) {
+                m_plot->removeItem(l);
+            }
+        }
+        for (const auto& texts : m_markerText) {
+            for (QCPItemText* t : texts) {
+                m_plot->removeItem(t);
+            }
+        }
+        m_markers.clear();
+        m_markerText.clear();
+        for (std::size_t i = 0; i < count; ++i) {
+            std::array<QCPItemStraightLine*, 3> lines{};
+            for (int q = 0; q < 3; ++q) {
+                QCPAxisRect* rect = m_rects[q];
+                auto* l = new QCPItemStraightLine(m_plot);
+                l->setClipAxisRect(rect);
+                l->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                l->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                l->setPen(QPen(colors::disturbance(), 1.0, Qt::DashLine));
+                lines[static_cast<std::size_t>(q)] = l;
+            }
+            m_markers.push_back(lines);
+            std::array<QCPItemText*, 3> texts{};
+            for (int q = 0; q < 3; ++q) {
+                QCPAxisRect* rect = m_rects[q];
+                auto* text = new QCPItemText(m_plot);
+                text->setClipAxisRect(rect);
+                text->position->setAxisRect(rect);
+                text->position->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                text->position->setTypeX(QCPItemPosition::ptPlotCoords);
+                text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+                text->setColor(colors::disturbance());
+                text->setPadding(QMargins(3, 1, 3, 1));
+                texts[static_cast<std::size_t>(q)] = text;
+            }
+            m_markerText.push_back(texts);
+        }
+    }
+}
+
+QVector<double> ResponsePlots::markerTimes() const {
+    QVector<double> times;
+    for (const auto& lines : m_markers) {
+        if (lines[0]->visible()) {
+            times.push_back(lines[0]->point1->coords().x());
+        }
+    }
+    return times;
+}
+
+QStringList ResponsePlots::markerLabels() const {
+    QStringList labels;
+    for (const auto& texts : m_markerText) {
+        if (texts[0]->visible()) {
+            labels.push_back(texts[0]->text());
+        }
+    }
+    return labels;
+}
+
+void ResponsePlots::setCursorTime(std::optional<double> t) {
+    for (QCPItemStraightLine* c : m_cursor) {
+        c->setVisible(t.has_value());
+        if (t) {
+            c->point1->setCoords(*t, 0.0);
+            c->point2->setCoords(*t, 1.0);
+        }
+    }
+    replot();
+}
+
+void ResponsePlots::hoverAt(Quantity q, double t) {
+    if (!m_evaluation) {
+        return;
+    }
+    const DesignInput& in = m_evaluation->input;
+    QStringList parts;
+    parts << QStringLiteral("t = %1 s").arg(formatValue(t, 4));
+    for (Controller c : kControllers) {
+        for (Plant p : kPlants) {
+            const QCPGraph* g = graph(q, c, p);
+            if (!g->visible()) {
+                continue;
+            }
+            const SimulationResult& s = *m_evaluation->response(c, p).result.value;
+            if (s.time.empty()) {
+                continue;
+            }
+            const auto k = static_cast<std::size_t>(std::clamp(
+                std::floor(t / in.period + 1e-9), 0.0, static_cast<double>(s.time.size() - 1)));
+            const double v = q == Quantity::Angle      ? s.angle[k]
+                             : q == Quantity::Velocity ? s.velocity[k]
+                                                       : s.torque[k];
+            parts << QStringLiteral("%1%2: %3 = %4")
+                         .arg(controllerName(c),
+                              m_mode == PlantMode::Both ? " (" + plantName(p) + ")" : QString(),
+                              QString::fromUtf8(kQuantityNames[static_cast<int>(q)]),
+                              formatValue(v, 5));
+        }
+    }
+    m_readout->setText(parts.join(QStringLiteral("   ")));
+}
+
+QString ResponsePlots::hoverText() const { return m_readout->text(); }
+
+} // namespace armtune::ui
