@@ -22,11 +22,12 @@ LinearModel linearize(const ArmParameters& arm, double theta0) {
     require(std::isfinite(arm.length) && arm.length > 0.0, "length must be positive", arm.length);
     require(std::isfinite(arm.gravity) && arm.gravity >= 0.0, "gravity must be >= 0", arm.gravity);
     require(std::isfinite(arm.damping) && arm.damping >= 0.0, "damping must be >= 0", arm.damping);
+    require(std::isfinite(arm.payload) && arm.payload >= 0.0, "payload must be >= 0", arm.payload);
     require(std::isfinite(theta0), "theta0 must be finite", theta0);
 
     LinearModel m;
-    m.C2 = 3.0 / (arm.mass * arm.length * arm.length);
-    m.C1 = 1.5 * arm.gravity / arm.length * std::cos(theta0);
+    m.C2 = inverseInertia(arm);
+    m.C1 = gravityCoefficient(arm) * std::cos(theta0);
     m.D = m.C2 * arm.damping;
     m.theta0 = theta0;
     m.u0 = gravityTorque(arm, theta0);

@@ -14,7 +14,7 @@
 namespace armtune {
 
 inline constexpr const char* kDesignFormatName = "armtune-design";
-inline constexpr int kDesignFormatVersion = 1;
+inline constexpr int kDesignFormatVersion = 2;              ///< 2 added arm.payload; 1 still reads
 inline constexpr std::size_t kMaxDesignFileBytes = 1 << 20; ///< 1 MiB
 inline constexpr int kMaxDesignNesting = 16;
 

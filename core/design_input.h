@@ -12,14 +12,15 @@
 
 namespace armtune {
 
-/// Physical data of the one-link arm of eq. (1):
-///   u = (1/3) m l^2 theta'' + (1/2) m g l sin(theta) + b theta'.
-/// The damping b is an extension of the paper (which has b = 0).
+/// Physical data of the one-link arm of eq. (1), with a point mass m_p at the tip:
+///   u = (m/3 + m_p) l^2 theta'' + (m/2 + m_p) g l sin(theta) + b theta'.
+/// The damping b and the payload m_p are extensions of the paper (which has b = m_p = 0).
 struct ArmParameters {
     double mass = 1.0 / 9.81; ///< m in kg, (0, inf); the paper uses m = 1/g so that m g = 1 N.
     double length = 0.3;      ///< l in m, (0, inf).
     double gravity = 9.81;    ///< g in m/s^2, [0, inf).
     double damping = 0.0;     ///< b in N m s/rad, [0, inf); a viscous joint torque b theta'.
+    double payload = 0.0;     ///< m_p in kg, [0, inf): a point mass at the tip.
 };
 
 /// Where the model is linearized.

@@ -18,6 +18,7 @@ constexpr FieldRange kMass{1e-3, 1e3, "kg"};
 constexpr FieldRange kLength{1e-2, 10.0, "m"};
 constexpr FieldRange kGravity{0.0, 100.0, "m/s^2"};
 constexpr FieldRange kDamping{0.0, 1e3, "N m s/rad"};
+constexpr FieldRange kPayload{0.0, 1e3, "kg"};
 constexpr FieldRange kAngle{-kPi, kPi, "rad"};
 constexpr FieldRange kPeriod{1e-4, 2.0, "s"};
 constexpr FieldRange kStateWeight{0.0, 1e6, ""};
@@ -171,6 +172,10 @@ void addArmFields(FieldList& f) {
                {0.0, 0.2, "N m s/rad"}, S::Linear, kArm,
                "Viscous joint damping, a torque b θ'. The paper's model has none."),
           ARMTUNE_ACCESS(arm.damping));
+    f.add(real("arm.payload", "--payload", "KG", "Payload", {"m_p", "m_p"}, kPayload,
+               {0.0, 1.0, "kg"}, S::Linear, kArm,
+               "A point mass at the tip of the rod (a load in the gripper). 0 in the paper."),
+          ARMTUNE_ACCESS(arm.payload));
 }
 
 void addOperatingPointFields(FieldList& f) {

@@ -28,8 +28,7 @@ SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant
     plan.laws = laws;
     plan.model = design.model;
     // eq. (1) as armAcceleration(): theta'' = c2 (u - b omega) - a sin(theta).
-    plan.arm = {3.0 / (in.arm.mass * in.arm.length * in.arm.length),
-                1.5 * in.arm.gravity / in.arm.length, in.arm.damping};
+    plan.arm = {inverseInertia(in.arm), gravityCoefficient(in.arm), in.arm.damping};
     return plan;
 }
 

@@ -25,6 +25,7 @@ private slots:
     void noCancellationNearZeroC1();
     void freeMassLimit();
     void rejectsBadArguments();
+    void payloadAtTheTip();
 };
 
 void TestDiscretization::closedFormMatchesMatrixExponential() {
@@ -114,6 +115,34 @@ void TestDiscretization::freeMassLimit() {
     ARMTUNE_COMPARE_ABS(d.G(1, 0), 0.0, 0.0);
     ARMTUNE_COMPARE_REL(d.H(0), m.C2 * 0.005, 1e-15);
     ARMTUNE_COMPARE_REL(d.H(1), m.C2 * 0.1, 1e-15);
+}
+
+void TestDiscretization::payloadAtTheTip() {
+    // docs/method.md section 6.1: a point mass m_p at the tip adds m_p l^2 to the inertia and
+    // m_p g l sin(theta) to the gravity torque.
+    ArmParameters arm;
+    const LinearModel bare = linearize(arm, 0.5);
+    arm.payload = 0.0; // the default: the paper's numbers to the last bit
+    QVERIFY(linearize(arm, 0.5) == bare);
+    QCOMPARE(bare.C2, 3.0 / (arm.mass * arm.length * arm.length));
+    QCOMPARE(bare.C1, 1.5 * arm.gravity / arm.length * std::cos(0.5));
+    arm.payload = 0.25;
+    const double J =
+        arm.mass * arm.length * arm.length / 3.0 + arm.payload * arm.length * arm.length;
+    const double moment = (arm.mass / 2.0 + arm.payload) * arm.gravity * arm.length;
+    const LinearModel m = linearize(arm, 0.5);
+    ARMTUNE_COMPARE_REL(m.C2, 1.0 / J, 1e-15);
+    ARMTUNE_COMPARE_REL(m.C1, moment / J * std::cos(0.5), 1e-15);
+    ARMTUNE_COMPARE_REL(m.u0, moment * std::sin(0.5), 1e-15);
+    ARMTUNE_COMPARE_REL(holdingTorque(arm, m, 0.8, HoldingTorque::RealArm), moment * std::sin(0.8),
+                        1e-15);
+    // eq. (1) with the payload: J theta'' = u - moment sin(theta) - b omega.
+    arm.damping = 0.02;
+    const double theta = 1.1, omega = -0.7, u = 0.3;
+    ARMTUNE_COMPARE_REL(armAcceleration(arm, theta, omega, u),
+                        (u - moment * std::sin(theta) - arm.damping * omega) / J, 1e-14);
+    arm.payload = -0.1;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, linearize(arm, 0.5));
 }
 
 void TestDiscretization::rejectsBadArguments() {
