@@ -117,15 +117,20 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
         setValue(fromDisplay(shown));
         emit editFinished();
     });
-    setValueSilently(spec.min);
+    assign(spec.min);
 }
 
 bool ParameterControl::setRange(double min, double max) {
-    m_min = std::max(min, m_spec.min);
-    m_max = std::min(max, m_spec.max);
+    min = std::max(min, m_spec.min);
+    max = std::min(max, m_spec.max);
+    if (min == m_min && max == m_max) {
+        return false;
+    }
+    m_min = min;
+    m_max = max;
     m_spin->setRange(toDisplay(m_min), toDisplay(m_max));
     const double old = m_value;
-    setValueSilently(m_value);
+    assign(m_value);
     return m_value != old;
 }
 
@@ -140,6 +145,12 @@ void ParameterControl::setValue(double value) {
 }
 
 void ParameterControl::setValueSilently(double value) {
+    if (value != m_value) { // the value it shows already (the control that made the edit)
+        assign(value);
+    }
+}
+
+void ParameterControl::assign(double value) {
     if (!std::isfinite(value)) {
         return;
     }

@@ -73,6 +73,8 @@ private:
     double fromSlider(int position) const;
     double toDisplay(double value) const;
     double fromDisplay(double shown) const;
+    /// Clamps, stores and shows `value` (the slider and spin box follow, silently).
+    void assign(double value);
     void show();
     void updateSecondary();
 
