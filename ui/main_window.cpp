@@ -298,16 +298,27 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::restoreSession() {
     DesignInput start = presetInput(Preset::Paper);
     QString path, problem;
+    m_document->newDesign(); // an empty history, untitled
     if (m_settings) {
         m_recent = m_settings->value("files/recent").toStringList();
         rebuildRecentMenu();
         restoreGeometry(m_settings->value("window/geometry").toByteArray());
         restoreState(m_settings->value("window/state").toByteArray());
+        // A design with a file is reopened from the file, by its absolute path: what the
+        // user kept is what is on disk, and Save writes there again.
+        const QString file = m_settings->value("design/file").toString();
+        if (!file.isEmpty()) {
+            const QString error = m_document->open(file);
+            if (error.isEmpty()) {
+                return;
+            }
+            problem = tr("The last design could not be reopened (%1).").arg(error);
+        }
         const QString last = m_settings->value("design/last").toString();
         if (!last.isEmpty()) {
             try {
                 start = designFromJson(last.toStdString());
-                path = m_settings->value("design/path").toString();
+                path = m_settings->value("design/name").toString();
             } catch (const std::exception& e) {
                 problem = tr("The last design in the settings could not be read (%1); starting "
                              "from the paper's example.")
@@ -315,10 +326,9 @@ void MainWindow::restoreSession() {
             }
         }
     }
-    m_document->newDesign(); // an empty history, untitled
     if (start != presetInput(Preset::Paper) || !path.isEmpty()) {
         m_document->openText(QByteArray::fromStdString(designToJson(start)),
-                             path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName());
+                             path.isEmpty() ? tr("Untitled") : path);
     }
     if (!problem.isEmpty()) {
         m_status->setStyleSheet(colors::textStyle(colors::error()));
@@ -332,8 +342,20 @@ void MainWindow::saveSession() {
     }
     m_settings->setValue("window/geometry", saveGeometry());
     m_settings->setValue("window/state", saveState());
-    m_settings->setValue("design/last", QString::fromStdString(designToJson(m_document->input())));
-    m_settings->setValue("design/path", m_document->filePath());
+    // After Save / Discard / Cancel was answered, unsaved changes still there were discarded:
+    // keep what the user kept, the file's content (reopened from it) or, untitled, nothing.
+    const bool discarded = m_document->isModified();
+    const QString file = m_document->filePath();
+    m_settings->setValue("design/file",
+                         file.isEmpty() ? QString() : QFileInfo(file).absoluteFilePath());
+    if (file.isEmpty() && !discarded) { // an untitled design as it is (an example, say)
+        m_settings->setValue("design/last",
+                             QString::fromStdString(designToJson(m_document->input())));
+        m_settings->setValue("design/name", m_document->displayName());
+    } else {
+        m_settings->remove("design/last");
+        m_settings->remove("design/name");
+    }
     m_settings->setValue("files/recent", m_recent);
     m_settings->sync();
 }

@@ -72,6 +72,7 @@ private slots:
     void noStepWithoutChange();
     void presetsAreUndoable();
     void settingsRestoreLayoutAndDesign();
+    void discardedUntitledDesignIsGone();
     void corruptSettingsFallBack();
     void disturbanceEditor();
     void gainSchedule();
@@ -203,21 +204,60 @@ void TestWorkflow::settingsRestoreLayoutAndDesign() {
         h.window.show();
         h.window.parameters()->control("setpoint")->setValue(1.0);
         QVERIFY(h.window.saveFileAs(file));
-        h.window.parameters()->control("r")->setValue(3.0); // unsaved, but the session keeps it
+        h.window.parameters()->control("r")->setValue(3.0); // unsaved, then discarded
+        h.window.parameters()->limitTorque()->setChecked(true);
         h.answer = QMessageBox::Discard;
         h.window.findChild<QDockWidget*>("polesDock")->hide();
         QVERIFY(h.window.close());
     }
     QSettings settings(ini, QSettings::IniFormat);
     Harness h(&settings);
+    // Issue 11.1: what comes back is what the user kept, the file, linked to it (issue 19.16:
+    // Save writes there without asking), its title and modified mark matching the disk.
+    QCOMPARE(h.window.document()->input(), readDesignFile(file.toStdString()));
     ARMTUNE_COMPARE_ABS(h.window.document()->input().setpoint, 1.0, 0.0);
-    ARMTUNE_COMPARE_ABS(h.window.document()->input().r, 3.0, 0.0);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().r, 1.0, 0.0);
+    QVERIFY(!h.window.document()->input().simulation.limitTorque);
+    QCOMPARE(h.window.document()->filePath(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(h.window.windowTitle().startsWith("kept.json"));
+    QVERIFY(!h.window.isWindowModified());
     QCOMPARE(h.window.recentFiles(), QStringList{QFileInfo(file).absoluteFilePath()});
     QVERIFY(h.window.findChild<QDockWidget*>("polesDock")->isHidden());
     QVERIFY(h.window.statusText().indexOf("could not be read") < 0);
     // Reset to the paper example is one action (and undoable).
     h.window.findChild<QAction*>("resetToPaper")->trigger();
     QCOMPARE(h.window.document()->input(), presetInput(Preset::Paper));
+}
+
+void TestWorkflow::discardedUntitledDesignIsGone() {
+    // Issue 11.1, untitled: a discarded design is not brought back; an unmodified untitled
+    // one (an example) is, under its name.
+    QTemporaryDir dir;
+    const QString ini = dir.filePath("armtune.ini");
+    {
+        QSettings settings(ini, QSettings::IniFormat);
+        Harness h(&settings);
+        h.window.parameters()->control("arm.mass")->setValue(0.2);
+        h.answer = QMessageBox::Discard;
+        QVERIFY(h.window.close());
+    }
+    {
+        QSettings settings(ini, QSettings::IniFormat);
+        Harness h(&settings);
+        QCOMPARE(h.window.document()->input(), presetInput(Preset::Paper));
+        QVERIFY(!h.window.isWindowModified());
+        QVERIFY(h.window.document()
+                    ->openText(QByteArray::fromStdString(
+                                   designToJson(presetInput(Preset::PaperTheta0Zero))),
+                               "An example")
+                    .isEmpty());
+        QVERIFY(h.window.close());
+    }
+    QSettings settings(ini, QSettings::IniFormat);
+    Harness h(&settings);
+    QCOMPARE(h.window.document()->input(), presetInput(Preset::PaperTheta0Zero));
+    QVERIFY(h.window.windowTitle().startsWith("An example"));
+    QVERIFY(!h.window.isWindowModified());
 }
 
 void TestWorkflow::corruptSettingsFallBack() {
