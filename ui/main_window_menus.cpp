@@ -116,12 +116,16 @@ void MainWindow::buildFileMenu() {
     }
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveFile(); });
-    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
-        const QString path = m_choose(tr("Save the design"), tr("ArmTune designs (*.json)"), true);
-        if (!path.isEmpty()) {
-            saveFileAs(path);
-        }
-    });
+    // QKeySequence::SaveAs is empty on some platforms (this one): bind it explicitly.
+    QAction* saveAs =
+        file->addAction(tr("Save &As…"), QKeySequence(tr("Ctrl+Shift+S")), this, [this] {
+            const QString path =
+                m_choose(tr("Save the design"), tr("ArmTune designs (*.json)"), true);
+            if (!path.isEmpty()) {
+                saveFileAs(path);
+            }
+        });
+    saveAs->setObjectName("saveAs");
     file->addSeparator();
     buildExportMenu(file->addMenu(tr("&Export")));
     file->addSeparator();
@@ -186,6 +190,7 @@ void MainWindow::buildDesignMenu() {
     QAction* paperAction = design->addAction(tr("Paper example"), this,
                                              [this] { setDesign(presetInput(Preset::Paper)); });
     paperAction->setToolTip(tr("Load the paper's worked example"));
+    paperAction->setObjectName("paperExample");
     QAction* zeroAction = design->addAction(
         tr("θ0 = 0 reading"), this, [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
     zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));

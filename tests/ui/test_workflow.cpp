@@ -73,6 +73,7 @@ private slots:
     void presetsAreUndoable();
     void settingsRestoreLayoutAndDesign();
     void discardedUntitledDesignIsGone();
+    void saveAsKeyAndUnchangedPreset();
     void corruptSettingsFallBack();
     void disturbanceEditor();
     void gainSchedule();
@@ -258,6 +259,22 @@ void TestWorkflow::discardedUntitledDesignIsGone() {
     QCOMPARE(h.window.document()->input(), presetInput(Preset::PaperTheta0Zero));
     QVERIFY(h.window.windowTitle().startsWith("An example"));
     QVERIFY(!h.window.isWindowModified());
+}
+
+void TestWorkflow::saveAsKeyAndUnchangedPreset() {
+    Harness h;
+    // Issue 11.10: Save As has Ctrl+Shift+S (QKeySequence::SaveAs is empty here).
+    const QAction* saveAs = h.window.findChild<QAction*>("saveAs");
+    QVERIFY(saveAs);
+    QCOMPARE(saveAs->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+S")));
+    // Issue 11.22: loading the paper's example onto the paper's example changes nothing.
+    h.window.findChild<QAction*>("paperExample")->trigger();
+    QVERIFY(!h.window.isWindowModified());
+    QCOMPARE(h.window.document()->undoStack()->count(), 0);
+    h.window.parameters()->control("q1")->setValue(5.0);
+    h.window.findChild<QAction*>("paperExample")->trigger();
+    QCOMPARE(h.window.document()->input(), presetInput(Preset::Paper));
+    QCOMPARE(h.window.document()->undoStack()->count(), 2);
 }
 
 void TestWorkflow::corruptSettingsFallBack() {
