@@ -14,6 +14,7 @@
 #include "pole_plot.h"
 #include "response_plots.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -26,6 +27,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
@@ -68,6 +70,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     buildViewMenu();
     rebuildRecentMenu();
     connectPanels();
+    for (QAbstractSpinBox* spin : findChildren<QAbstractSpinBox*>()) {
+        spin->installEventFilter(this);
+    }
 
     m_plots->setPlantMode(PlantMode::Nonlinear);
     resize(1560, 960);
@@ -236,6 +241,22 @@ bool MainWindow::maybeSave() {
     default:
         return false;
     }
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() != QEvent::ShortcutOverride) {
+        return QMainWindow::eventFilter(watched, event);
+    }
+    auto* spin = qobject_cast<QAbstractSpinBox*>(watched);
+    const auto* key = static_cast<QKeyEvent*>(event);
+    const QKeySequence pressed(key->keyCombination());
+    for (const QAction* action : findChildren<QAction*>()) {
+        if (spin && action->isEnabled() && action->shortcuts().contains(pressed)) {
+            spin->interpretText(); // commit what was typed, as Enter would
+            return true;           // not accepted: the shortcut map runs the window's action
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

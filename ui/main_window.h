@@ -74,6 +74,9 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    /// Lets the window's shortcuts (undo, redo, save, export...) win over a spin box that has
+    /// focus: its typed value is committed first, then the shortcut runs.
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     void setDefaultDialogs();

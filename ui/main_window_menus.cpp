@@ -176,7 +176,7 @@ void MainWindow::buildEditMenu() {
     QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    redo->setShortcuts(QKeySequence::Redo); // Ctrl+Y and Ctrl+Shift+Z here
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();

@@ -17,6 +17,7 @@
 
 #include <qcustomplot.h>
 
+#include <QAbstractSpinBox>
 #include <QDomDocument>
 #include <QFile>
 #include <QImage>
@@ -74,6 +75,7 @@ private slots:
     void settingsRestoreLayoutAndDesign();
     void discardedUntitledDesignIsGone();
     void saveAsKeyAndUnchangedPreset();
+    void shortcutsWorkFromASpinBox();
     void corruptSettingsFallBack();
     void disturbanceEditor();
     void gainSchedule();
@@ -275,6 +277,30 @@ void TestWorkflow::saveAsKeyAndUnchangedPreset() {
     h.window.findChild<QAction*>("paperExample")->trigger();
     QCOMPARE(h.window.document()->input(), presetInput(Preset::Paper));
     QCOMPARE(h.window.document()->undoStack()->count(), 2);
+}
+
+void TestWorkflow::shortcutsWorkFromASpinBox() {
+    // Issue 11.9: after typing a value the spin box keeps focus; Ctrl+Z must still undo.
+    Harness h;
+    h.window.show();
+    QVERIFY(QTest::qWaitForWindowActive(&h.window));
+    QAbstractSpinBox* spin = h.window.parameters()->control("q1")->spinBox();
+    spin->setFocus();
+    QTRY_VERIFY(spin->hasFocus());
+    spin->selectAll();
+    QTest::keyClicks(spin, "7");
+    QTest::keyClick(spin, Qt::Key_Return);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().q1, 7.0, 0.0);
+    QVERIFY(spin->hasFocus());
+    QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().q1, 4.0, 0.0);
+    QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().q1, 7.0, 0.0);
+    // A value typed but not yet committed is committed by the shortcut, then undone.
+    spin->selectAll();
+    QTest::keyClicks(spin, "9");
+    QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier);
+    ARMTUNE_COMPARE_ABS(h.window.document()->input().q1, 7.0, 0.0);
 }
 
 void TestWorkflow::corruptSettingsFallBack() {
