@@ -35,6 +35,7 @@ target_compile_definitions(test_design_file PRIVATE
     ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 
 armtune_add_test(test_main_window SOURCES ui/test_main_window.cpp LIBS armtune_ui)
+armtune_add_test(test_response_plots SOURCES ui/test_response_plots.cpp LIBS armtune_ui)
 armtune_add_test(test_evaluator SOURCES ui/test_evaluator.cpp LIBS armtune_ui)
 armtune_add_test(test_soak SOURCES ui/test_soak.cpp LIBS armtune_ui)
 find_package(Qt6 REQUIRED COMPONENTS Xml)

@@ -48,6 +48,142 @@ template <class F, class G> double medianMicroseconds(int runs, F&& f, G&& betwe
 template <class F> double medianMicroseconds(int runs, F&& f) {
     return medianMicroseconds(runs, f, [] {});
 }
+
+/// "full recompute N=...": evaluate() of the paper's example with N samples.
+void benchFullRecompute(int n) {
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = n * in.period;
+    const int runs = n >= 10000 ? 21 : 101;
+    // As the window does: into the arrays of an earlier evaluation, the design recomputed.
+    Evaluation e;
+    evaluate(in, nullptr, e);
+    volatile double sink = 0;
+    const double us = medianMicroseconds(runs, [&](int i) {
+        in.q1 = 4.0 + 1e-3 * (i % 2); // a real change every run
+        evaluate(in, nullptr, e);
+        sink =
+            sink + e.responses[Evaluation::index(Controller::Lqr, Plant::Nonlinear)].metrics.cost;
+    });
+    std::printf("full recompute N=%d: %.1f us\n", n, us);
+}
+
+/// "sweep of 10^6 designs": a gain sweep of 10^6 designs (both controllers' gains) on all
+/// cores. False when the sweep did not return every row.
+bool benchSweep() {
+    const DesignInput base = presetInput(Preset::Paper);
+    std::vector<double> times;
+    for (int run = 0; run < 3; ++run) {
+        QElapsedTimer t;
+        t.start();
+        const std::vector<GainRow> rows =
+            sweepGains(base, GridSpec{-3.0, 3.0, 1000}, GridSpec{0.01, 0.3, 1000}, 0);
+        times.push_back(t.nsecsElapsed() / 1e6);
+        if (rows.size() != 1000000u) {
+            return false;
+        }
+    }
+    std::printf("sweep of 10^6 designs on %u threads: %.0f ms\n",
+                std::max(1u, std::thread::hardware_concurrency()), median(times));
+    return true;
+}
+
+/// A design window on the paper's example with N samples, and its "finished replot": the
+/// response plot has drawn the new responses once (its drawn() signal: a full replot, or the
+/// curves layer alone when nothing else changed), with whatever else the event loop does
+/// before that (large designs are evaluated in the background, the other panels update).
+class WindowBench {
+public:
+    explicit WindowBench(int n) : n_(n) {
+        w_.resize(1500, 950);
+        w_.show();
+        DesignInput in = presetInput(Preset::Paper);
+        in.simulation.duration = n * in.period;
+        QObject::connect(w_.plots(), &ui::ResponsePlots::drawn, [this] { replotted_ = true; });
+        w_.setDesign(in);
+        replotted_ = false;
+        finish();
+        idle();
+        q1_ = w_.parameters()->control("q1");
+    }
+
+    int runs() const { return n_ >= 10000 ? 21 : 51; }
+
+    void finish() {
+        while (!replotted_ || w_.evaluator()->isBusy()) {
+            QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+        }
+    }
+
+    /// The rest of the window repaints, outside the timed part.
+    static void idle() {
+        QCoreApplication::sendPostedEvents();
+        QCoreApplication::processEvents();
+    }
+
+    /// "slider change to replot N=...".
+    void sliderChange() {
+        const double us = medianMicroseconds(
+            runs(),
+            [&](int i) {
+                replotted_ = false;
+                q1_->setValue(i % 2 ? 4.0 : 4.5);
+                finish();
+            },
+            idle);
+        std::printf("slider change to replot N=%d: %.2f ms\n", n_, us / 1e3);
+    }
+
+    /// "slider drag step to replot N=...": the same while the slider is held (a drag draws
+    /// without antialiasing).
+    void sliderDrag() {
+        QSlider* slider = q1_->slider();
+        slider->setSliderDown(true);
+        const int start = slider->value();
+        const double drag = medianMicroseconds(
+            runs(),
+            [&](int i) {
+                replotted_ = false;
+                slider->setValue(start + (i % 2 ? 7 : -7));
+                finish();
+            },
+            idle);
+        slider->setSliderDown(false);
+        std::printf("slider drag step to replot N=%d: %.2f ms\n", n_, drag / 1e3);
+    }
+
+    /// "slider change to whole window repainted N=...": until every panel of the window has
+    /// repainted.
+    void wholeWindow() {
+        const double window = medianMicroseconds(
+            runs(),
+            [&](int i) {
+                replotted_ = false;
+                q1_->setValue(i % 2 ? 4.0 : 4.5);
+                finish();
+                idle();
+            },
+            [] {});
+        std::printf("slider change to whole window repainted N=%d: %.2f ms\n", n_, window / 1e3);
+    }
+
+private:
+    const int n_;
+    ui::MainWindow w_;
+    bool replotted_ = false;
+    ui::ParameterControl* q1_ = nullptr;
+};
+
+/// The window's figures for N samples, in this order, and its resident memory at N = 10000.
+void benchWindow(int n) {
+    WindowBench bench(n);
+    bench.sliderChange();
+    bench.sliderDrag();
+    bench.wholeWindow();
+    if (n == 10000) {
+        std::printf("resident memory with the window at N=10000: %.0f MB\n",
+                    armtune::ui::residentMegabytes());
+    }
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -55,102 +191,13 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     std::printf("lane kernel: %s\n", laneKernel());
     for (int n : {100, 1000, 10000}) {
-        DesignInput in = presetInput(Preset::Paper);
-        in.simulation.duration = n * in.period;
-        const int runs = n >= 10000 ? 21 : 101;
-        // As the window does: into the arrays of an earlier evaluation, the design recomputed.
-        Evaluation e;
-        evaluate(in, nullptr, e);
-        volatile double sink = 0;
-        const double us = medianMicroseconds(runs, [&](int i) {
-            in.q1 = 4.0 + 1e-3 * (i % 2); // a real change every run
-            evaluate(in, nullptr, e);
-            sink = sink +
-                   e.responses[Evaluation::index(Controller::Lqr, Plant::Nonlinear)].metrics.cost;
-        });
-        std::printf("full recompute N=%d: %.1f us\n", n, us);
+        benchFullRecompute(n);
     }
-    {
-        // A gain sweep of 10^6 designs (both controllers' gains) on all cores.
-        const DesignInput base = presetInput(Preset::Paper);
-        std::vector<double> times;
-        for (int run = 0; run < 3; ++run) {
-            QElapsedTimer t;
-            t.start();
-            const std::vector<GainRow> rows =
-                sweepGains(base, GridSpec{-3.0, 3.0, 1000}, GridSpec{0.01, 0.3, 1000}, 0);
-            times.push_back(t.nsecsElapsed() / 1e6);
-            if (rows.size() != 1000000u) {
-                return 1;
-            }
-        }
-        std::printf("sweep of 10^6 designs on %u threads: %.0f ms\n",
-                    std::max(1u, std::thread::hardware_concurrency()), median(times));
+    if (!benchSweep()) {
+        return 1;
     }
     for (int n : {1000, 10000}) {
-        ui::MainWindow w;
-        w.resize(1500, 950);
-        w.show();
-        DesignInput in = presetInput(Preset::Paper);
-        in.simulation.duration = n * in.period;
-        // "Finished replot": the response plot has drawn the new responses once (its drawn()
-        // signal: a full replot, or the curves layer alone when nothing else changed), with
-        // whatever else the event loop does before that (large designs are evaluated in the
-        // background, the other panels update).
-        bool replotted = false;
-        QObject::connect(w.plots(), &ui::ResponsePlots::drawn, [&replotted] { replotted = true; });
-        auto finish = [&] {
-            while (!replotted || w.evaluator()->isBusy()) {
-                QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
-            }
-        };
-        auto idle = [] { // the rest of the window repaints, outside the timed part
-            QCoreApplication::sendPostedEvents();
-            QCoreApplication::processEvents();
-        };
-        w.setDesign(in);
-        replotted = false;
-        finish();
-        idle();
-        ui::ParameterControl* q1 = w.parameters()->control("q1");
-        const double us = medianMicroseconds(
-            n >= 10000 ? 21 : 51,
-            [&](int i) {
-                replotted = false;
-                q1->setValue(i % 2 ? 4.0 : 4.5);
-                finish();
-            },
-            idle);
-        std::printf("slider change to replot N=%d: %.2f ms\n", n, us / 1e3);
-        // The same while the slider is held (a drag draws without antialiasing).
-        QSlider* slider = q1->slider();
-        slider->setSliderDown(true);
-        const int start = slider->value();
-        const double drag = medianMicroseconds(
-            n >= 10000 ? 21 : 51,
-            [&](int i) {
-                replotted = false;
-                slider->setValue(start + (i % 2 ? 7 : -7));
-                finish();
-            },
-            idle);
-        slider->setSliderDown(false);
-        std::printf("slider drag step to replot N=%d: %.2f ms\n", n, drag / 1e3);
-        // And until every panel of the window has repainted.
-        const double window = medianMicroseconds(
-            n >= 10000 ? 21 : 51,
-            [&](int i) {
-                replotted = false;
-                q1->setValue(i % 2 ? 4.0 : 4.5);
-                finish();
-                idle();
-            },
-            [] {});
-        std::printf("slider change to whole window repainted N=%d: %.2f ms\n", n, window / 1e3);
-        if (n == 10000) {
-            std::printf("resident memory with the window at N=10000: %.0f MB\n",
-                        armtune::ui::residentMegabytes());
-        }
+        benchWindow(n);
     }
     return 0;
 }

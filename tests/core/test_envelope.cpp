@@ -114,6 +114,153 @@ std::string kindOf(const std::string& message) {
     return plain.substr(0, 90);
 }
 
+/// What the envelope found: the designs that kept their promises, the responses stopped,
+/// the clear errors by kind, and the deadbeat's worst two-step residual / (eps cond), the
+/// bound's constant in use.
+struct Counts {
+    int deadbeatOk = 0, lqrOk = 0, finiteOk = 0, diverged = 0;
+    double worstTwoStep = 0.0;
+    std::map<std::string, int> errorKinds;
+};
+
+// Every broken promise is collected in `failures` (and the first ones printed), not just the
+// first.
+#define CHECK(condition, message)                                                                  \
+    do {                                                                                           \
+        if (!(condition)) {                                                                        \
+            failures.push_back(std::string(message) + " [" #condition "]");                        \
+        }                                                                                          \
+    } while (false)
+
+/// The deadbeat design of `e`: its gains, conditioning and the two-step residual bound. A
+/// missing conditioning is a fatal failure (QTest::currentTestFailed() after the call).
+void checkDeadbeat(const Evaluation& e, const std::string& row, std::vector<std::string>& failures,
+                   Counts& counts) {
+    const Design& d = e.design;
+    if (d.deadbeat.ok()) {
+        ++counts.deadbeatOk;
+        const DeadbeatDesign& db = *d.deadbeat.value;
+        CHECK(finite(db.K) && std::isfinite(db.feedForward) && finite(db.poles), row.c_str());
+        QVERIFY2(e.diagnostics.deadbeat, row.c_str()); // fatal: dereferenced next
+        const DeadbeatConditioning& c = *e.diagnostics.deadbeat;
+        CHECK(std::isfinite(c.condition) && std::isfinite(c.twoStepResidual), row.c_str());
+        const double bound = 100.0 * kEps * c.condition;
+        CHECK(c.twoStepResidual <= bound,
+              (row + ": two-step residual " + std::to_string(c.twoStepResidual) +
+               " above 100 eps cond = " + std::to_string(bound))
+                  .c_str());
+        counts.worstTwoStep =
+            std::max(counts.worstTwoStep, c.twoStepResidual / (kEps * c.condition));
+    } else {
+        CHECK(!d.deadbeat.error.empty(), row.c_str());
+        ++counts.errorKinds[kindOf(d.deadbeat.error)];
+    }
+}
+
+/// The LQR design of `e`: DARE residual, P symmetric PSD, a stable loop, finite diagnostics. A
+/// missing conditioning is a fatal failure (QTest::currentTestFailed() after the call).
+void checkLqr(const Evaluation& e, const std::string& row, std::vector<std::string>& failures,
+              Counts& counts) {
+    const Design& d = e.design;
+    if (d.lqr.ok()) {
+        ++counts.lqrOk;
+        const LqrDesign& l = *d.lqr.value;
+        CHECK(finite(l.K) && finite(l.P) && std::isfinite(l.feedForward) && finite(l.poles),
+              row.c_str());
+        CHECK(l.residual <= 1e-12, (row + ": DARE residual " + std::to_string(l.residual)).c_str());
+        CHECK(l.P(0, 1) == l.P(1, 0), row.c_str());
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(l.P, Eigen::EigenvaluesOnly);
+        CHECK(eig.eigenvalues()(0) >= -1e-12 * std::abs(eig.eigenvalues()(1)), row.c_str());
+        CHECK(std::max(std::abs(l.poles[0]), std::abs(l.poles[1])) < 1.0, row.c_str());
+        QVERIFY2(e.diagnostics.lqr, row.c_str()); // fatal: dereferenced next
+        const LqrConditioning& c = *e.diagnostics.lqr;
+        CHECK(std::isfinite(c.condition) && std::isfinite(c.errorEstimate) &&
+                  c.stabilityMargin > 0.0,
+              row.c_str());
+    } else {
+        CHECK(!d.lqr.error.empty(), row.c_str());
+        ++counts.errorKinds[kindOf(d.lqr.error)];
+    }
+}
+
+/// The finite-horizon LQR of `e`: finite gains and F(0), or an error.
+void checkFiniteHorizon(const Evaluation& e, const std::string& row,
+                        std::vector<std::string>& failures, Counts& counts) {
+    const Design& d = e.design;
+    if (d.finiteLqr.ok()) {
+        ++counts.finiteOk;
+        const FiniteHorizonLqr& f = *d.finiteLqr.value;
+        CHECK(finite(f.F0), row.c_str());
+        for (const Eigen::RowVector2d& K : f.gains) {
+            CHECK(finite(K), row.c_str());
+        }
+    } else {
+        CHECK(!d.finiteLqr.error.empty(), row.c_str());
+        ++counts.errorKinds[kindOf(d.finiteLqr.error)];
+    }
+}
+
+/// The responses of `e`: every stored value finite, each completed or stopped with a message.
+void checkResponses(const Evaluation& e, const std::string& row, std::vector<std::string>& failures,
+                    Counts& counts) {
+    for (const Response& r : e.responses) {
+        if (!r.result.ok()) {
+            CHECK(!r.result.error.empty(), row.c_str());
+            continue;
+        }
+        const SimulationResult& s = *r.result.value;
+        for (const std::vector<double>* v : {&s.time, &s.angle, &s.velocity, &s.torque, &s.fineTime,
+                                             &s.fineAngle, &s.fineVelocity}) {
+            for (double x : *v) {
+                CHECK(std::isfinite(x), row.c_str());
+            }
+        }
+        if (s.status != SimulationStatus::Completed) {
+            ++counts.diverged;
+            CHECK(s.message.find("diverged at t = ") != std::string::npos, row.c_str());
+        }
+    }
+}
+
+/// The reports of `e` (JSON, CSV, Markdown): no "nan" or "inf".
+void checkReports(const Evaluation& e, const std::string& row, std::vector<std::string>& failures) {
+    static const std::regex notFinite("(^|[^A-Za-z])(nan|inf)([^A-Za-z]|$)", std::regex::icase);
+    for (ReportFormat f : {ReportFormat::Json, ReportFormat::Csv, ReportFormat::Markdown}) {
+        const std::string report = designReport(e, f);
+        CHECK(!std::regex_search(report, notFinite), (row + ": a report has nan or inf").c_str());
+    }
+}
+
+/// Design i of the envelope: valid, evaluated without throwing, and every promise of its
+/// designs, responses and reports. A fatal failure is QTest::currentTestFailed() after the call.
+void checkDesign(std::size_t i, const DesignInput& in, std::vector<std::string>& failures,
+                 Counts& counts) {
+    const std::string row = describeRow(i, in);
+    CHECK(validate(in).empty(), row.c_str());
+    Evaluation e;
+    try {
+        e = evaluate(in);
+    } catch (const std::exception& ex) {
+        failures.push_back(row + ": threw " + ex.what());
+        return;
+    }
+    const Design& d = e.design;
+    CHECK(finite(d.discrete.G) && finite(d.discrete.H), row.c_str());
+    checkDeadbeat(e, row, failures, counts);
+    if (QTest::currentTestFailed()) {
+        return;
+    }
+    checkLqr(e, row, failures, counts);
+    if (QTest::currentTestFailed()) {
+        return;
+    }
+    checkFiniteHorizon(e, row, failures, counts);
+    checkResponses(e, row, failures, counts);
+    checkReports(e, row, failures);
+}
+
+#undef CHECK
+
 } // namespace
 
 class TestEnvelope : public QObject {
@@ -124,106 +271,18 @@ private slots:
 
 void TestEnvelope::everyDesignKeepsItsPromises() {
     const std::vector<DesignInput> designs = envelope();
-    const std::regex notFinite("(^|[^A-Za-z])(nan|inf)([^A-Za-z]|$)", std::regex::icase);
-    int deadbeatOk = 0, lqrOk = 0, finiteOk = 0, diverged = 0;
-    // Every broken promise is collected (and the first ones printed), not just the first.
+    Counts counts;
     std::vector<std::string> failures;
-    std::map<std::string, int> errorKinds; // the clear errors, by kind
-#define CHECK(condition, message)                                                                  \
-    do {                                                                                           \
-        if (!(condition)) {                                                                        \
-            failures.push_back(std::string(message) + " [" #condition "]");                        \
-        }                                                                                          \
-    } while (false)
-    double worstTwoStep = 0.0; // residual / (eps cond), the bound's constant in use
     for (std::size_t i = 0; i < designs.size(); ++i) {
-        const DesignInput& in = designs[i];
-        const std::string row = describeRow(i, in);
-        CHECK(validate(in).empty(), row.c_str());
-        Evaluation e;
-        try {
-            e = evaluate(in);
-        } catch (const std::exception& ex) {
-            failures.push_back(row + ": threw " + ex.what());
-            continue;
-        }
-        const Design& d = e.design;
-        CHECK(finite(d.discrete.G) && finite(d.discrete.H), row.c_str());
-        if (d.deadbeat.ok()) {
-            ++deadbeatOk;
-            const DeadbeatDesign& db = *d.deadbeat.value;
-            CHECK(finite(db.K) && std::isfinite(db.feedForward) && finite(db.poles), row.c_str());
-            QVERIFY2(e.diagnostics.deadbeat, row.c_str()); // fatal: dereferenced next
-            const DeadbeatConditioning& c = *e.diagnostics.deadbeat;
-            CHECK(std::isfinite(c.condition) && std::isfinite(c.twoStepResidual), row.c_str());
-            const double bound = 100.0 * kEps * c.condition;
-            CHECK(c.twoStepResidual <= bound,
-                  (row + ": two-step residual " + std::to_string(c.twoStepResidual) +
-                   " above 100 eps cond = " + std::to_string(bound))
-                      .c_str());
-            worstTwoStep = std::max(worstTwoStep, c.twoStepResidual / (kEps * c.condition));
-        } else {
-            CHECK(!d.deadbeat.error.empty(), row.c_str());
-            ++errorKinds[kindOf(d.deadbeat.error)];
-        }
-        if (d.lqr.ok()) {
-            ++lqrOk;
-            const LqrDesign& l = *d.lqr.value;
-            CHECK(finite(l.K) && finite(l.P) && std::isfinite(l.feedForward) && finite(l.poles),
-                  row.c_str());
-            CHECK(l.residual <= 1e-12,
-                  (row + ": DARE residual " + std::to_string(l.residual)).c_str());
-            CHECK(l.P(0, 1) == l.P(1, 0), row.c_str());
-            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(l.P, Eigen::EigenvaluesOnly);
-            CHECK(eig.eigenvalues()(0) >= -1e-12 * std::abs(eig.eigenvalues()(1)), row.c_str());
-            CHECK(std::max(std::abs(l.poles[0]), std::abs(l.poles[1])) < 1.0, row.c_str());
-            QVERIFY2(e.diagnostics.lqr, row.c_str()); // fatal: dereferenced next
-            const LqrConditioning& c = *e.diagnostics.lqr;
-            CHECK(std::isfinite(c.condition) && std::isfinite(c.errorEstimate) &&
-                      c.stabilityMargin > 0.0,
-                  row.c_str());
-        } else {
-            CHECK(!d.lqr.error.empty(), row.c_str());
-            ++errorKinds[kindOf(d.lqr.error)];
-        }
-        if (d.finiteLqr.ok()) {
-            ++finiteOk;
-            const FiniteHorizonLqr& f = *d.finiteLqr.value;
-            CHECK(finite(f.F0), row.c_str());
-            for (const Eigen::RowVector2d& K : f.gains) {
-                CHECK(finite(K), row.c_str());
-            }
-        } else {
-            CHECK(!d.finiteLqr.error.empty(), row.c_str());
-            ++errorKinds[kindOf(d.finiteLqr.error)];
-        }
-        for (const Response& r : e.responses) {
-            if (!r.result.ok()) {
-                CHECK(!r.result.error.empty(), row.c_str());
-                continue;
-            }
-            const SimulationResult& s = *r.result.value;
-            for (const std::vector<double>* v : {&s.time, &s.angle, &s.velocity, &s.torque,
-                                                 &s.fineTime, &s.fineAngle, &s.fineVelocity}) {
-                for (double x : *v) {
-                    CHECK(std::isfinite(x), row.c_str());
-                }
-            }
-            if (s.status != SimulationStatus::Completed) {
-                ++diverged;
-                CHECK(s.message.find("diverged at t = ") != std::string::npos, row.c_str());
-            }
-        }
-        for (ReportFormat f : {ReportFormat::Json, ReportFormat::Csv, ReportFormat::Markdown}) {
-            const std::string report = designReport(e, f);
-            CHECK(!std::regex_search(report, notFinite),
-                  (row + ": a report has nan or inf").c_str());
+        checkDesign(i, designs[i], failures, counts);
+        if (QTest::currentTestFailed()) {
+            return; // a failed QVERIFY2 in the checks ends the test
         }
     }
+    const auto& [deadbeatOk, lqrOk, finiteOk, diverged, worstTwoStep, errorKinds] = counts;
     qInfo("%zu designs: deadbeat %d, LQR %d, finite horizon %d; %d responses stopped; "
           "worst deadbeat two-step residual %.3g eps cond",
           designs.size(), deadbeatOk, lqrOk, finiteOk, diverged, worstTwoStep);
-#undef CHECK
     for (const auto& [kind, count] : errorKinds) {
         qInfo("%d x %s", count, kind.c_str());
     }

@@ -29,15 +29,16 @@ void TestValidation::presetsAreValid() {
     QVERIFY(validate(presetInput(Preset::PaperTheta0Zero)).empty());
 }
 
-void TestValidation::reportsField_data() {
-    QTest::addColumn<Mutation>("mutate");
-    QTest::addColumn<QString>("field");
-    QTest::addColumn<QString>("range"); // part of the message
+namespace {
+/// One row of reportsField: `name`, its mutation, the field reported and part of the message.
+void row(const char* name, Mutation m, const char* field, const char* range) {
+    QTest::newRow(name) << m << QString::fromLatin1(field) << QString::fromLatin1(range);
+}
+
+/// The arm, the linearization, the period, the setpoint, the weights and the horizon.
+void addDesignRows() {
     const double nan = std::nan("");
     const double inf = INFINITY;
-    auto row = [](const char* name, Mutation m, const char* field, const char* range) {
-        QTest::newRow(name) << m << QString::fromLatin1(field) << QString::fromLatin1(range);
-    };
     row(
         "mass 0", [](DesignInput& i) { i.arm.mass = 0; }, "arm.mass", "[0.001, 1000] kg");
     row(
@@ -74,6 +75,10 @@ void TestValidation::reportsField_data() {
         "horizon 0", [](DesignInput& i) { i.horizon = 0; }, "horizon", "[1, 100000] samples");
     row(
         "horizon 1e6", [](DesignInput& i) { i.horizon = 1000000; }, "horizon", "(got 1000000)");
+}
+
+/// The simulation: duration, substeps, torque limit and initial state.
+void addSimulationRows() {
     row(
         "duration negative", [](DesignInput& i) { i.simulation.duration = -1; },
         "simulation.duration", "[0.0001, 10000] s");
@@ -115,6 +120,10 @@ void TestValidation::reportsField_data() {
     row(
         "initial velocity", [](DesignInput& i) { i.simulation.initialVelocity = 1e4; },
         "simulation.initialVelocity", "rad/s");
+}
+
+/// The disturbances.
+void addDisturbanceRows() {
     row(
         "disturbance time huge", [](DesignInput& i) { i.disturbances[1].time = 2e4; },
         "disturbances[1].time", "[0, 10000] s");
@@ -134,6 +143,16 @@ void TestValidation::reportsField_data() {
     row(
         "too many disturbances", [](DesignInput& i) { i.disturbances.assign(1001, Disturbance{}); },
         "disturbances", "at most 1000");
+}
+} // namespace
+
+void TestValidation::reportsField_data() {
+    QTest::addColumn<Mutation>("mutate");
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("range"); // part of the message
+    addDesignRows();
+    addSimulationRows();
+    addDisturbanceRows();
 }
 
 void TestValidation::reportsField() {

@@ -77,6 +77,87 @@ void sameResponse(const Response& a, const Response& b) {
     QCOMPARE(x.status, y.status);
     QCOMPARE(a.metrics.cost, b.metrics.cost);
 }
+
+/// The designs of `shown` and `fresh`: the same gains (and P), bit for bit.
+void sameDesign(const Evaluation& shown, const Evaluation& fresh) {
+    QCOMPARE(shown.design.deadbeat.ok(), fresh.design.deadbeat.ok());
+    if (fresh.design.deadbeat.ok()) {
+        QCOMPARE(shown.design.deadbeat.value->K, fresh.design.deadbeat.value->K);
+    }
+    QCOMPARE(shown.design.lqr.ok(), fresh.design.lqr.ok());
+    if (fresh.design.lqr.ok()) {
+        QCOMPARE(shown.design.lqr.value->K, fresh.design.lqr.value->K);
+        QCOMPARE(shown.design.lqr.value->P, fresh.design.lqr.value->P);
+    }
+}
+
+/// The soak's random draws: one generator and one distribution, drawn from in a fixed order.
+struct Draws {
+    std::mt19937_64 rng{6};
+    std::uniform_real_distribution<double> unit{0.0, 1.0};
+    double operator()() { return unit(rng); }
+};
+
+/// A random value over the control's range (periods from 5 ms, horizons up to 2000), one of
+/// its ends 5 % of the time.
+double randomValue(const ParameterSpec& s, Draws& draw) {
+    const double lo = s.name == "period" ? 5e-3 : s.min;
+    const double hi = s.name == "period" ? 1.0 : s.name == "horizon" ? 2000.0 : s.max;
+    const double x = draw();
+    if (draw() < 0.05) {
+        return x < 0.5 ? lo : hi; // the ends of the valid range
+    }
+    if (s.scale == SliderScale::Logarithmic && lo > 0.0) {
+        return std::exp(std::log(lo) + x * (std::log(hi) - std::log(lo)));
+    }
+    return lo + x * (hi - lo);
+}
+
+struct SoakCounts {
+    int edits = 0, undos = 0, redos = 0, trips = 0;
+};
+
+/// One random operation: a control edit (62 %), a switch (4 %), undo (15 %), redo (15 %) or a
+/// save/open round trip of `file` (4 %). A failed round trip is fatal
+/// (QTest::currentTestFailed() after the call).
+void randomOperation(MainWindow& w, const QList<ParameterControl*>& controls, const QString& file,
+                     Draws& draw, SoakCounts& n) {
+    QUndoStack* undo = w.document()->undoStack();
+    const double pick = draw();
+    if (pick < 0.62) {
+        ParameterControl* c =
+            controls[static_cast<int>(draw() * controls.size()) % controls.size()];
+        c->setValue(randomValue(c->spec(), draw));
+        ++n.edits;
+    } else if (pick < 0.66) {
+        const double which = draw();
+        if (which < 0.4) {
+            w.parameters()->linearizeAtSetpoint()->toggle();
+        } else if (which < 0.7) {
+            w.parameters()->limitTorque()->toggle();
+        } else {
+            QComboBox* h = w.parameters()->holdingTorque();
+            h->setCurrentIndex((h->currentIndex() + 1) % h->count());
+        }
+        ++n.edits;
+    } else if (pick < 0.81) {
+        if (undo->canUndo()) {
+            undo->undo();
+            ++n.undos;
+        }
+    } else if (pick < 0.96) {
+        if (undo->canRedo()) {
+            undo->redo();
+            ++n.redos;
+        }
+    } else {
+        const DesignInput before = w.document()->input();
+        QVERIFY(w.saveFileAs(file));
+        QVERIFY(w.openFile(file));
+        QCOMPARE(w.document()->input(), before);
+        ++n.trips;
+    }
+}
 } // namespace
 
 void TestSoak::tenThousandEdits() {
@@ -104,57 +185,14 @@ void TestSoak::tenThousandEdits() {
         }
     }
     QVERIFY(controls.size() >= 12);
-    std::mt19937_64 rng(6);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    auto randomValue = [&](const ParameterSpec& s) {
-        const double lo = s.name == "period" ? 5e-3 : s.min;
-        const double hi = s.name == "period" ? 1.0 : s.name == "horizon" ? 2000.0 : s.max;
-        const double x = unit(rng);
-        if (unit(rng) < 0.05) {
-            return x < 0.5 ? lo : hi; // the ends of the valid range
-        }
-        if (s.scale == SliderScale::Logarithmic && lo > 0.0) {
-            return std::exp(std::log(lo) + x * (std::log(hi) - std::log(lo)));
-        }
-        return lo + x * (hi - lo);
-    };
+    Draws draw;
     QUndoStack* undo = w.document()->undoStack();
     const double startMegabytes = residentMegabytes();
-    int edits = 0, undos = 0, redos = 0, trips = 0;
+    SoakCounts n;
     for (int i = 0; i < 10000; ++i) {
-        const double pick = unit(rng);
-        if (pick < 0.62) {
-            ParameterControl* c =
-                controls[static_cast<int>(unit(rng) * controls.size()) % controls.size()];
-            c->setValue(randomValue(c->spec()));
-            ++edits;
-        } else if (pick < 0.66) {
-            const double which = unit(rng);
-            if (which < 0.4) {
-                w.parameters()->linearizeAtSetpoint()->toggle();
-            } else if (which < 0.7) {
-                w.parameters()->limitTorque()->toggle();
-            } else {
-                QComboBox* h = w.parameters()->holdingTorque();
-                h->setCurrentIndex((h->currentIndex() + 1) % h->count());
-            }
-            ++edits;
-        } else if (pick < 0.81) {
-            if (undo->canUndo()) {
-                undo->undo();
-                ++undos;
-            }
-        } else if (pick < 0.96) {
-            if (undo->canRedo()) {
-                undo->redo();
-                ++redos;
-            }
-        } else {
-            const DesignInput before = w.document()->input();
-            QVERIFY(w.saveFileAs(file));
-            QVERIFY(w.openFile(file));
-            QCOMPARE(w.document()->input(), before);
-            ++trips;
+        randomOperation(w, controls, file, draw, n);
+        if (QTest::currentTestFailed()) {
+            return; // a failed save/open round trip ends the test
         }
         // The window always ends up showing the input it was given: long designs run in the
         // background (undo can bring back the 9 s duration), so wait for it now and then; in
@@ -165,6 +203,7 @@ void TestSoak::tenThousandEdits() {
             QCOMPARE(shownByPanel(*w.parameters(), w.document()->input()), w.document()->input());
         }
     }
+    const auto [edits, undos, redos, trips] = n;
     qInfo("%d edits, %d undos, %d redos, %d save/open round trips; resident %.0f -> %.0f MB", edits,
           undos, redos, trips, startMegabytes, residentMegabytes());
     QVERIFY(edits > 5000 && undos > 500 && redos > 100 && trips > 200);
@@ -174,14 +213,9 @@ void TestSoak::tenThousandEdits() {
     QCOMPARE(w.evaluator()->evaluation().input, last);
     const Evaluation fresh = evaluate(last);
     const Evaluation& shown = w.evaluator()->evaluation();
-    QCOMPARE(shown.design.deadbeat.ok(), fresh.design.deadbeat.ok());
-    if (fresh.design.deadbeat.ok()) {
-        QCOMPARE(shown.design.deadbeat.value->K, fresh.design.deadbeat.value->K);
-    }
-    QCOMPARE(shown.design.lqr.ok(), fresh.design.lqr.ok());
-    if (fresh.design.lqr.ok()) {
-        QCOMPARE(shown.design.lqr.value->K, fresh.design.lqr.value->K);
-        QCOMPARE(shown.design.lqr.value->P, fresh.design.lqr.value->P);
+    sameDesign(shown, fresh);
+    if (QTest::currentTestFailed()) {
+        return;
     }
     for (std::size_t k = 0; k < fresh.responses.size(); ++k) {
         sameResponse(shown.responses[k], fresh.responses[k]);
