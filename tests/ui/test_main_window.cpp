@@ -5,6 +5,7 @@
 
 #include "arm_model.h"
 #include "compare.h"
+#include "plot_checks.h"
 
 #include "arm_view.h"
 #include "colors.h"
@@ -34,16 +35,9 @@
 
 using namespace armtune;
 using namespace armtune::ui;
+using armtune::test::allFinite;
 
 namespace {
-bool allFinite(const QCPGraph* g) {
-    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
-        if (!std::isfinite(it->key) || !std::isfinite(it->value)) {
-            return false;
-        }
-    }
-    return true;
-}
 double valueAt(const QCPGraph* g, double key) {
     const auto it = g->data()->findBegin(key, false);
     return it == g->data()->constEnd() ? NAN : it->value;

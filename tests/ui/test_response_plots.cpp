@@ -2,6 +2,8 @@
 // decimated to the plot's pixel columns (and resampled for a zoom, an export and a wider
 // window), and a redraw of the curves' layer alone shows what a full replot shows.
 
+#include "plot_checks.h"
+
 #include "evaluator.h"
 #include "main_window.h"
 #include "parameter_panel.h"
@@ -16,17 +18,7 @@
 
 using namespace armtune;
 using namespace armtune::ui;
-
-namespace {
-bool allFinite(const QCPGraph* g) {
-    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
-        if (!std::isfinite(it->key) || !std::isfinite(it->value)) {
-            return false;
-        }
-    }
-    return true;
-}
-} // namespace
+using armtune::test::allFinite;
 
 class TestResponsePlots : public QObject {
     Q_OBJECT
