@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 
 namespace armtune::cli {
 
@@ -305,7 +306,23 @@ bool designFlag(DesignInput& in, bool& disturbancesReplaced, const std::string& 
 }
 
 /// The checks that span flags, after all of them are read.
+/// The path made absolute and normal, symbolic links resolved where they exist.
+std::filesystem::path normalPath(const std::string& p) {
+    std::error_code ec;
+    std::filesystem::path c = std::filesystem::weakly_canonical(p, ec);
+    return ec ? std::filesystem::path(p).lexically_normal() : c;
+}
+
+/// True when a and b name the same file (existing or not).
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return std::filesystem::equivalent(a, b, ec) || normalPath(a) == normalPath(b);
+}
+
 void checkOptions(const Options& o) {
+    if (o.save && o.output && sameFile(*o.save, *o.output)) {
+        throw UsageError("--save: '" + *o.save + "' is also the --output file");
+    }
     if (o.format == ReportFormat::Header && o.command != "design") {
         throw UsageError("--format: header is a format of design only");
     }

@@ -64,7 +64,9 @@ QByteArray renderPlot(QCustomPlot* plot, const QString& caption, ImageFormat for
         svg.setSize(QSize(size.width, size.height));
         svg.setViewBox(QRect(0, 0, size.width, size.height));
         svg.setTitle(QStringLiteral("ArmTune"));
-        svg.setDescription(caption);
+        // QSvgGenerator writes the description into <desc> as it is: escape it (a torque
+        // limit's "|u| <= 0.05" would otherwise make the file malformed XML; issue 19.2).
+        svg.setDescription(caption.toHtmlEscaped());
         QCPPainter painter;
         ok = painter.begin(&svg);
         if (ok) {

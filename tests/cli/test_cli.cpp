@@ -242,6 +242,10 @@ void TestCli::badInput_data() {
         "--disturbance (disturbances[0].time)");
     row("positional", {"design", "paper"}, "unexpected argument 'paper'");
     row("bad holding", {"design", "--holding", "magic"}, "--holding: unknown value 'magic'");
+    // Issue 19.13: the design and the report into one file would leave only one of them.
+    row("save over output",
+        {"design", "--save", "/tmp/armtune-same.json", "--output", "/tmp/../tmp/armtune-same.json"},
+        "--save: '/tmp/armtune-same.json' is also the --output file");
 }
 
 void TestCli::badInput() {

@@ -339,6 +339,13 @@ void TestWorkflow::exportImages() {
     QVERIFY(svg.elementsByTagName("polyline").size() + svg.elementsByTagName("path").size() > 10);
     QVERIFY(svg.elementsByTagName("text").size() > 10);
     QVERIFY(readAll(dir.filePath("p.svg")).contains("theta_r = 0.5 rad")); // the caption
+    // Issue 19.2: a caption with XML's special characters stays well-formed XML.
+    const QByteArray special = renderPlot(plot, QStringLiteral("|u| <= 0.05 N m & \"more\""),
+                                          ImageFormat::Svg, {800, 600, 1.0});
+    QDomDocument specialSvg;
+    QVERIFY(specialSvg.setContent(special));
+    QCOMPARE(specialSvg.elementsByTagName("desc").item(0).toElement().text(),
+             QStringLiteral("|u| <= 0.05 N m & \"more\""));
     QVERIFY(exportImage(plot, in, dir.filePath("p.pdf"), {800, 600, 1.0}).isEmpty());
     const QByteArray pdf = readAll(dir.filePath("p.pdf"));
     QVERIFY(pdf.startsWith("%PDF-"));
