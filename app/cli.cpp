@@ -81,10 +81,10 @@ std::string helpText() {
         if (f.offWord[0] != '\0') {
             right += std::string(", or ") + f.offWord;
         }
-        right += " (default " +
-                 (f.enable && !f.appliesTo(DesignInput{}) ? std::string(f.offWord)
-                                                          : fieldText(f, DesignInput{})) +
-                 ")";
+        right +=
+            " (default " +
+            (!f.appliesTo(DesignInput{}) ? std::string(f.offWord) : fieldText(f, DesignInput{})) +
+            ")";
         text += left + right + "\n";
     }
     return text + kHelpTail;

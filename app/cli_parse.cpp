@@ -78,21 +78,16 @@ Disturbance parseDisturbance(const std::string& flag, const std::string& text) {
     return d;
 }
 
-/// The flag that sets a validated field, for messages: its own, or that of the field it
-/// switches (linearization: --theta0).
+/// The flag that sets a validated field, for messages: its own or, for a switch, the flag of
+/// the field it turns on (linearization: --theta0).
 std::string flagForField(const std::string& key) {
     if (const FieldSpec* f = findField(key)) {
         if (f->flag[0] != '\0') {
             return f->flag;
         }
         for (const FieldSpec& g : designFields()) {
-            if (g.enable && g.flag[0] != '\0') {
-                DesignInput on, off;
-                g.enable(on, true);
-                g.enable(off, false);
-                if (f->get(on) != f->get(off)) {
-                    return g.flag;
-                }
+            if (key == g.switchKey && g.flag[0] != '\0') {
+                return g.flag;
             }
         }
     }
@@ -105,8 +100,8 @@ std::string flagForField(const std::string& key) {
 /// Sets a field of the table from its flag's text.
 void setField(const FieldSpec& f, const std::string& flag, const std::string& value,
               DesignInput& in) {
-    if (f.enable && value == f.offWord) {
-        f.enable(in, false);
+    if (f.hasSwitch() && value == f.offWord) {
+        f.setSwitch(in, false);
         return;
     }
     switch (f.type) {
@@ -128,9 +123,7 @@ void setField(const FieldSpec& f, const std::string& flag, const std::string& va
         break;
     }
     }
-    if (f.enable) {
-        f.enable(in, true);
-    }
+    f.setSwitch(in, true);
 }
 
 using Flags = std::vector<std::pair<std::string, std::string>>;

@@ -196,13 +196,9 @@ void addOperatingPointFields(FieldList& f) {
                            {"theta_0", "θ0"}, kAngle, kAngle, S::Linear, kOperating,
                            "Angle the model is linearized about (when not at the setpoint)."))),
         ARMTUNE_ACCESS(theta0));
-    theta0->applies = [](const DesignInput& in) {
-        return in.linearization == Linearization::AtTheta0;
-    };
+    theta0->switchKey = "linearization";
+    theta0->switchOn = static_cast<double>(Linearization::AtTheta0);
     theta0->offWord = "setpoint";
-    theta0->enable = [](DesignInput& in, bool on) {
-        in.linearization = on ? Linearization::AtTheta0 : Linearization::AtSetpoint;
-    };
     f.add(real("period", "--period", "S", "Sampling period", {"T", "T"}, kPeriod, {0.001, 1.0, "s"},
                S::Logarithmic, kOperating,
                "Zero-order-hold sampling period of the digital controller."),
@@ -261,10 +257,9 @@ void addSimulationFields(FieldList& f) {
                      kMaxTorque, {1e-3, 10.0, "N m"}, S::Logarithmic, kSimulation,
                      "Every applied torque is clipped to |u| ≤ u_max when the limit is on.")),
         ARMTUNE_ACCESS(simulation.maxTorque));
-    umax->applies = [](const DesignInput& in) { return in.simulation.limitTorque; };
+    umax->switchKey = "simulation.limitTorque";
     umax->inCaption = true;
     umax->offWord = "off";
-    umax->enable = [](DesignInput& in, bool on) { in.simulation.limitTorque = on; };
     f.add(affects(E::Simulation,
                   angle(real("simulation.initialAngle", "--initial-angle", "RAD", "Initial angle",
                              {"theta(0)", "θ(0)"}, kAngle, kAngle, S::Linear, kSimulation,
@@ -297,6 +292,16 @@ std::string FieldSpec::textLabel() const {
         text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
     }
     return text;
+}
+
+bool FieldSpec::appliesTo(const DesignInput& in) const {
+    return !hasSwitch() || findField(switchKey)->get(in) == switchOn;
+}
+
+void FieldSpec::setSwitch(DesignInput& in, bool on) const {
+    if (hasSwitch()) {
+        findField(switchKey)->set(in, on ? switchOn : 1.0 - switchOn); // two-valued
+    }
 }
 
 const std::vector<FieldSpec>& designFields() {

@@ -79,13 +79,14 @@ struct FieldSpec {
 
     double (*get)(const DesignInput&) = nullptr;
     void (*set)(DesignInput&, double) = nullptr;
-    /// nullptr: always in use. Otherwise the field is validated, reported and editable only
-    /// where this returns true (the torque limit only when it is switched on).
-    bool (*applies)(const DesignInput&) = nullptr;
-    /// A field switched on by giving it a value: the command-line word that switches it off
-    /// ("off", "setpoint") and the switch (on = the field applies).
+    /// "": always in use. Otherwise the key of the two-valued switch (a Boolean or a
+    /// two-option Choice) that turns the field on, and the switch's value when it is on; the
+    /// field is validated, reported and editable only then (the torque limit only when it is
+    /// switched on). Giving the field a value on the command line turns the switch on; the
+    /// word `offWord` ("off", "setpoint") turns it off.
+    const char* switchKey = "";
+    double switchOn = 1.0;
     const char* offWord = "";
-    void (*enable)(DesignInput&, bool) = nullptr;
     /// nullptr: no limit beyond `range`.
     CrossLimit (*crossLimit)(const DesignInput&) = nullptr;
 
@@ -97,7 +98,11 @@ struct FieldSpec {
     /// "setpoint theta_r": the reports' quantity (an initial capital is kept in "LQR").
     std::string textLabel() const;
     bool isNumeric() const { return type == FieldType::Real || type == FieldType::Integer; }
-    bool appliesTo(const DesignInput& in) const { return !applies || applies(in); }
+    bool hasSwitch() const { return switchKey[0] != '\0'; }
+    /// True when the field is in use in `in` (always, without a switch).
+    bool appliesTo(const DesignInput& in) const;
+    /// Turns the field's switch on or off in `in` (nothing without a switch).
+    void setSwitch(DesignInput& in, bool on) const;
 };
 
 /// Every scalar field, in the order of the panel, the file and the reports.

@@ -70,6 +70,11 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     buildViewMenu();
     rebuildRecentMenu();
     connectPanels();
+    for (QAction* action : findChildren<QAction*>()) { // once: a spin box's every key asks
+        if (!action->shortcuts().isEmpty()) {
+            m_shortcutActions.push_back(action);
+        }
+    }
     for (QAbstractSpinBox* spin : findChildren<QAbstractSpinBox*>()) {
         spin->installEventFilter(this);
     }
@@ -250,7 +255,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     auto* spin = qobject_cast<QAbstractSpinBox*>(watched);
     const auto* key = static_cast<QKeyEvent*>(event);
     const QKeySequence pressed(key->keyCombination());
-    for (const QAction* action : findChildren<QAction*>()) {
+    for (const QAction* action : m_shortcutActions) {
         if (spin && action->isEnabled() && action->shortcuts().contains(pressed)) {
             spin->interpretText(); // commit what was typed, as Enter would
             return true;           // not accepted: the shortcut map runs the window's action

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -113,6 +114,7 @@ private:
     GainSchedulePanel* m_schedule = nullptr;
     QComboBox* m_plantChoice = nullptr;
     QToolBar* m_toolBar = nullptr;
+    std::vector<const QAction*> m_shortcutActions; ///< the actions with a key, for eventFilter()
     std::array<QCheckBox*, 4> m_toggles{};
     QLabel* m_status = nullptr;
     QMenu* m_recentMenu = nullptr;

@@ -93,9 +93,7 @@ void TestDesignFile::everyTableFieldRoundTrips() {
     // seen by ==: no field can be forgotten by the file or by equality.
     for (const FieldSpec& f : designFields()) {
         DesignInput in;
-        if (f.enable) {
-            f.enable(in, true);
-        }
+        f.setSwitch(in, true);
         const double v = f.isNumeric() ? (f.range.min + f.range.max == 0.0 ? 0.75 * f.range.max
                                           : f.type == FieldType::Integer   ? 7.0
                                                                            : f.typical.max)
