@@ -104,6 +104,7 @@ void setField(const FieldSpec& f, const std::string& flag, const std::string& va
         f.setSwitch(in, false);
         return;
     }
+    f.setSwitch(in, true); // first: it may copy the value of the field the switch follows
     switch (f.type) {
     case FieldType::Real:
         f.set(in, parseNumber(flag, value));
@@ -123,7 +124,6 @@ void setField(const FieldSpec& f, const std::string& flag, const std::string& va
         break;
     }
     }
-    f.setSwitch(in, true);
 }
 
 using Flags = std::vector<std::pair<std::string, std::string>>;

@@ -97,6 +97,48 @@ struct SimulationOptions {
     double initialVelocity = 0.0; ///< theta'(0) in rad/s.
 };
 
+/// The real arm the responses run on, where it differs from the model the controllers are
+/// designed on (docs/method.md section 7). Each physical value is used only when its `same`
+/// switch is off; with every switch on and no friction the real arm is the model.
+struct RealArm {
+    bool sameMass = true;     ///< the real arm's m is the model's
+    double mass = 1.0 / 9.81; ///< kg, when !sameMass
+    bool sameLength = true;
+    double length = 0.3; ///< m, when !sameLength
+    bool samePayload = true;
+    double payload = 0.0; ///< kg, when !samePayload
+    bool sameDamping = true;
+    double damping = 0.0; ///< N m s/rad, when !sameDamping
+    bool sameGravity = true;
+    double gravity = 9.81; ///< m/s^2, when !sameGravity
+    double friction = 0.0; ///< F in N m, [0, inf): Coulomb friction at the joint (stick-slip)
+};
+
+/// What the controller uses for the angular velocity.
+enum class VelocitySource {
+    State,      ///< the true omega(t_k), as in the paper
+    Difference, ///< (theta_m(k) - theta_m(k-1)) / T of the measured angle
+};
+
+template <> struct EnumNames<VelocitySource> {
+    static constexpr std::array<const char*, 2> names{"state", "difference"};
+};
+
+/// The controller's sensor and timing, on both plants (docs/method.md section 7).
+struct SensorOptions {
+    double delay = 0.0;    ///< s, [0, 3T]: the torque computed at t_k acts from t_k + delay
+    int encoderCounts = 0; ///< counts per revolution; 0 = an ideal angle sensor
+    double noise = 0.0;    ///< rad, standard deviation of Gaussian noise on the measured angle
+    int seed = 1;          ///< of the noise: the same seed gives the same response bit for bit
+    VelocitySource velocity = VelocitySource::State;
+
+    /// True when the controller sees the arm's true state at t_k and acts at once.
+    bool ideal() const {
+        return delay == 0.0 && encoderCounts == 0 && noise == 0.0 &&
+               velocity == VelocitySource::State;
+    }
+};
+
 /// Everything a design is computed from. The defaults are the paper's worked example. Every
 /// scalar field has its entry in the field table (fields.h), which says its range, its key
 /// in files, its flag and its label; a new field is declared here and there.
@@ -112,6 +154,8 @@ struct DesignInput {
     int horizon = 100; ///< N of the finite-horizon LQR (eq. 26 with F(N) = 0), >= 1.
     HoldingTorque holdingTorque = HoldingTorque::LinearModel;
     SimulationOptions simulation;
+    RealArm realArm;
+    SensorOptions sensor;
     /// The paper's Fig. 4: +10 % and +20 % of the setpoint, at 3 s and 6 s.
     std::vector<Disturbance> disturbances{{3.0, 0.1, DisturbanceUnit::FractionOfSetpoint},
                                           {6.0, 0.2, DisturbanceUnit::FractionOfSetpoint}};
@@ -121,6 +165,19 @@ struct DesignInput {
         return linearization == Linearization::AtSetpoint ? setpoint : theta0;
     }
 };
+
+/// The arm the responses on the nonlinear plant run on: the model's arm with every value
+/// whose `same` switch is off taken from `in.realArm` (friction apart).
+inline ArmParameters realArmParameters(const DesignInput& in) {
+    const RealArm& r = in.realArm;
+    ArmParameters a = in.arm;
+    a.mass = r.sameMass ? a.mass : r.mass;
+    a.length = r.sameLength ? a.length : r.length;
+    a.payload = r.samePayload ? a.payload : r.payload;
+    a.damping = r.sameDamping ? a.damping : r.damping;
+    a.gravity = r.sameGravity ? a.gravity : r.gravity;
+    return a;
+}
 
 /// Every field of the table (fields.h) and the disturbances equal (defined in fields.cpp).
 bool operator==(const DesignInput& a, const DesignInput& b);

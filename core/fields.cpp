@@ -28,6 +28,11 @@ constexpr FieldRange kDuration{1e-4, 1e4, "s"};
 constexpr FieldRange kSubsteps{1.0, 1000.0, ""};
 constexpr FieldRange kMaxTorque{1e-9, 1e6, "N m"};
 constexpr FieldRange kInitialVelocity{-1e3, 1e3, "rad/s"};
+constexpr FieldRange kFriction{0.0, 1e3, "N m"};
+constexpr FieldRange kDelay{0.0, 6.0, "s"}; // 3 T at the longest period
+constexpr FieldRange kEncoderCounts{0.0, 1e9, "counts/rev"};
+constexpr FieldRange kNoise{0.0, 1.0, "rad"};
+constexpr FieldRange kSeed{0.0, 2147483647.0, ""};
 using limits::kMaxIntegrationSteps;
 using limits::kMaxSamples;
 
@@ -36,6 +41,8 @@ constexpr const char* kArm = "Arm";
 constexpr const char* kOperating = "Operating point and sampling";
 constexpr const char* kWeights = "LQR weights";
 constexpr const char* kSimulation = "Simulation";
+constexpr const char* kRealArm = "Real arm";
+constexpr const char* kSensor = "Sensor and timing";
 
 /// The duration covers at least one and at most kMaxSamples sampling periods.
 CrossLimit durationLimit(const DesignInput& in) {
@@ -68,6 +75,19 @@ CrossLimit substepsLimit(const DesignInput& in) {
         l.message = "gives " + formatNumber(samples * in.simulation.substeps) +
                     " integration steps; at most " + formatNumber(kMaxIntegrationSteps) +
                     " are allowed (samples x substeps)";
+    }
+    return l;
+}
+
+/// The computation delay is at most three sampling periods.
+CrossLimit delayLimit(const DesignInput& in) {
+    CrossLimit l{{0.0, 3.0 * in.period, "s"}, {}};
+    if (!kPeriod.contains(in.period) || !kDelay.contains(in.sensor.delay)) {
+        return l;
+    }
+    if (in.sensor.delay > 3.0 * in.period) {
+        l.message = "must be at most 3 sampling periods (" + formatNumber(3.0 * in.period) +
+                    " s; got " + formatNumber(in.sensor.delay) + " s)";
     }
     return l;
 }
@@ -272,12 +292,123 @@ void addSimulationFields(FieldList& f) {
           ARMTUNE_ACCESS(simulation.initialVelocity));
 }
 
+/// One value of the real arm, with its "same as the model" switch before it.
+void addRealValue(FieldList& f, FieldSpec value, const char* sameKey, const char* follows,
+                  double (*getSame)(const DesignInput&), void (*setSame)(DesignInput&, double),
+                  double (*get)(const DesignInput&), void (*set)(DesignInput&, double)) {
+    FieldSpec same =
+        boolean(affects(E::Simulation, real(sameKey, "", "", value.name, {"", ""}, {0.0, 1.0, ""},
+                                            {0.0, 1.0, ""}, S::Linear, kRealArm, "")));
+    same.checkLabel = "same as the model";
+    same.help = "Off: the real arm's value differs from the model the controllers are "
+                "designed on.";
+    same.page = FieldSpec::Page::RealArm;
+    f.add(same, getSame, setSame);
+    value = affects(E::Simulation, value);
+    value.group = kRealArm;
+    value.switchKey = sameKey;
+    value.switchOn = 0.0;
+    value.offWord = "same";
+    value.follows = follows;
+    value.inCaption = true;
+    value.page = FieldSpec::Page::RealArm;
+    f.add(value, get, set);
+}
+
+void addRealArmFields(FieldList& f) {
+    addRealValue(f,
+                 real("realArm.mass", "--true-mass", "KG|same", "Real mass", {"m_true", "m_true"},
+                      kMass, {0.01, 10.0, "kg"}, S::Logarithmic, kRealArm,
+                      "Mass of the real rod, when it is not the model's."),
+                 "realArm.sameMass", "arm.mass", ARMTUNE_ACCESS(realArm.sameMass),
+                 ARMTUNE_ACCESS(realArm.mass));
+    addRealValue(f,
+                 real("realArm.length", "--true-length", "M|same", "Real length",
+                      {"l_true", "l_true"}, kLength, {0.05, 3.0, "m"}, S::Logarithmic, kRealArm,
+                      "Length of the real rod, when it is not the model's."),
+                 "realArm.sameLength", "arm.length", ARMTUNE_ACCESS(realArm.sameLength),
+                 ARMTUNE_ACCESS(realArm.length));
+    addRealValue(f,
+                 real("realArm.payload", "--true-payload", "KG|same", "Real payload",
+                      {"m_p_true", "m_p_true"}, kPayload, {0.0, 1.0, "kg"}, S::Linear, kRealArm,
+                      "The point mass the real arm carries at its tip."),
+                 "realArm.samePayload", "arm.payload", ARMTUNE_ACCESS(realArm.samePayload),
+                 ARMTUNE_ACCESS(realArm.payload));
+    addRealValue(f,
+                 real("realArm.damping", "--true-damping", "NMS/RAD|same", "Real damping",
+                      {"b_true", "b_true"}, kDamping, {0.0, 0.2, "N m s/rad"}, S::Linear, kRealArm,
+                      "Viscous damping of the real joint."),
+                 "realArm.sameDamping", "arm.damping", ARMTUNE_ACCESS(realArm.sameDamping),
+                 ARMTUNE_ACCESS(realArm.damping));
+    addRealValue(f,
+                 real("realArm.gravity", "--true-gravity", "M/S^2|same", "Real gravity",
+                      {"g_true", "g_true"}, kGravity, {0.0, 20.0, "m/s^2"}, S::Linear, kRealArm,
+                      "Gravitational acceleration where the real arm works."),
+                 "realArm.sameGravity", "arm.gravity", ARMTUNE_ACCESS(realArm.sameGravity),
+                 ARMTUNE_ACCESS(realArm.gravity));
+    FieldSpec* friction =
+        f.add(affects(E::Simulation,
+                      real("realArm.friction", "--friction", "NM", "Coulomb friction", {"F", "F"},
+                           kFriction, {0.0, 0.1, "N m"}, S::Linear, kRealArm,
+                           "Dry friction torque of the real joint: it sticks while the net "
+                           "torque is within ±F (nonlinear arm only).")),
+              ARMTUNE_ACCESS(realArm.friction));
+    friction->inCaption = friction->quietAtDefault = true;
+    friction->page = FieldSpec::Page::RealArm;
+}
+
+void addSensorFields(FieldList& f) {
+    std::vector<FieldSpec*> added;
+    FieldSpec* delay =
+        f.add(affects(E::Simulation, real("sensor.delay", "--delay", "S", "Computation delay",
+                                          {"tau", "τ"}, kDelay, {0.0, 0.3, "s"}, S::Linear, kSensor,
+                                          "From sampling to the torque update, at most 3 T: "
+                                          "the torque computed at t_k acts from t_k + τ.")),
+              ARMTUNE_ACCESS(sensor.delay));
+    delay->crossLimit = delayLimit;
+    added.push_back(delay);
+    added.push_back(
+        f.add(affects(E::Simulation,
+                      integer(real("sensor.encoderCounts", "--encoder-counts", "N",
+                                   "Encoder counts", {"N_enc", "N_enc"}, kEncoderCounts,
+                                   {16.0, 1e6, "counts/rev"}, S::Logarithmic, kSensor,
+                                   "Counts per revolution of the angle encoder; 0 = ideal sensor. "
+                                   "The controller sees the angle rounded down to a count."))),
+              ARMTUNE_ACCESS(sensor.encoderCounts)));
+    added.push_back(f.add(
+        affects(E::Simulation, real("sensor.noise", "--noise", "RAD", "Angle noise", {"sigma", "σ"},
+                                    kNoise, {0.0, 0.01, "rad"}, S::Linear, kSensor,
+                                    "Standard deviation of Gaussian noise on the measured "
+                                    "angle, a new draw each sample.")),
+        ARMTUNE_ACCESS(sensor.noise)));
+    added.push_back(
+        f.add(affects(E::Simulation,
+                      integer(real("sensor.seed", "--seed", "N", "Noise seed", {"seed", "seed"},
+                                   kSeed, {0.0, 1000.0, ""}, S::Linear, kSensor,
+                                   "Seed of the noise: the same seed gives the same response."))),
+              ARMTUNE_ACCESS(sensor.seed)));
+    added.push_back(
+        f.add(affects(E::Simulation,
+                      choice<VelocitySource>(
+                          "sensor.velocity", "--velocity", "Velocity", kSensor,
+                          "What the controller uses for ω: the true velocity, or the backward "
+                          "difference of the measured angle over one period.",
+                          {"true velocity", "difference of the measured angle"})),
+              ARMTUNE_ACCESS(sensor.velocity)));
+    for (FieldSpec* s : added) {
+        s->inCaption = s->quietAtDefault = true;
+        s->page = FieldSpec::Page::RealArm;
+    }
+}
+
 std::vector<FieldSpec> makeFields() {
     FieldList f;
     addArmFields(f);
     addOperatingPointFields(f);
     addWeightFields(f);
     addSimulationFields(f);
+    addRealArmFields(f);
+    addSensorFields(f);
     return f.take();
 }
 
@@ -299,9 +430,14 @@ bool FieldSpec::appliesTo(const DesignInput& in) const {
 }
 
 void FieldSpec::setSwitch(DesignInput& in, bool on) const {
-    if (hasSwitch()) {
-        findField(switchKey)->set(in, on ? switchOn : 1.0 - switchOn); // two-valued
+    if (!hasSwitch()) {
+        return;
     }
+    const FieldSpec* sw = findField(switchKey);
+    if (on && follows[0] != '\0' && sw->get(in) != switchOn) {
+        set(in, findField(follows)->get(in));
+    }
+    sw->set(in, on ? switchOn : 1.0 - switchOn); // two-valued
 }
 
 const std::vector<FieldSpec>& designFields() {
@@ -348,7 +484,8 @@ std::string fieldText(const FieldSpec& field, const DesignInput& in, int digits)
 std::string designCaption(const DesignInput& in) {
     std::string text;
     for (const FieldSpec& f : designFields()) {
-        if (!f.inCaption || !f.appliesTo(in)) {
+        if (!f.inCaption || !f.appliesTo(in) ||
+            (f.quietAtDefault && f.get(in) == defaultValue(f))) {
             continue;
         }
         std::string item;

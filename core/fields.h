@@ -92,6 +92,14 @@ struct FieldSpec {
 
     /// Written in the one-line caption of figures and headers (when it applies).
     bool inCaption = true;
+    /// ...and then only when its value differs from the default (friction, delay: a caption
+    /// does not list what is not there).
+    bool quietAtDefault = false;
+    /// "": none. Otherwise the key of the model's field whose value this one takes when its
+    /// switch turns it on (the real arm's mass starts from the model's mass).
+    const char* follows = "";
+    /// The window's page that shows the field: the Parameters tab, or the Real arm tab.
+    enum class Page { Parameters, RealArm } page = Page::Parameters;
 
     /// "Setpoint θr": the panel's label and the undo text.
     std::string label() const { return uiSymbol[0] ? std::string(name) + " " + uiSymbol : name; }
@@ -101,7 +109,8 @@ struct FieldSpec {
     bool hasSwitch() const { return switchKey[0] != '\0'; }
     /// True when the field is in use in `in` (always, without a switch).
     bool appliesTo(const DesignInput& in) const;
-    /// Turns the field's switch on or off in `in` (nothing without a switch).
+    /// Turns the field's switch on or off in `in` (nothing without a switch). Turning it on
+    /// copies the value of the field it `follows`, when it was off.
     void setSwitch(DesignInput& in, bool on) const;
 };
 

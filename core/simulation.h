@@ -54,6 +54,9 @@ struct SimulationResult {
     std::vector<double> angle;    ///< theta(t_k) in rad
     std::vector<double> velocity; ///< omega(t_k) in rad/s
     std::vector<double> torque;   ///< u(k) in N m
+    /// theta_m(k), the angle the controller measured at t_k (encoder, noise); empty when the
+    /// sensor and timing are ideal (SensorOptions::ideal()), where it is angle itself.
+    std::vector<double> measuredAngle;
     /// The motion between samples, at every substep (SimulationOptions::substeps a sample):
     /// the RK4 steps of the nonlinear arm, the exact ZOH solution of the linear model. A time
     /// repeats where an output jump happens (before and after).
