@@ -26,6 +26,7 @@ add_library(armtune_numerics STATIC
     paper_reference.cpp paper_reference.h
     simulation.cpp simulation.h
     simulation_lanes.cpp simulation_lanes.h
+    stick_slip.cpp stick_slip.h
     simulation_limits.h
     sweep.cpp sweep.h
     validation.cpp validation.h

@@ -348,7 +348,7 @@ void addRealArmFields(FieldList& f) {
                  ARMTUNE_ACCESS(realArm.gravity));
     FieldSpec* friction =
         f.add(affects(E::Simulation,
-                      real("realArm.friction", "--friction", "NM", "Coulomb friction", {"F", "F"},
+                      real("realArm.friction", "--friction", "NM", "Friction torque", {"F", "F"},
                            kFriction, {0.0, 0.1, "N m"}, S::Linear, kRealArm,
                            "Dry friction torque of the real joint: it sticks while the net "
                            "torque is within ±F (nonlinear arm only).")),
@@ -383,7 +383,7 @@ void addSensorFields(FieldList& f) {
         ARMTUNE_ACCESS(sensor.noise)));
     added.push_back(
         f.add(affects(E::Simulation,
-                      integer(real("sensor.seed", "--seed", "N", "Noise seed", {"seed", "seed"},
+                      integer(real("sensor.seed", "--seed", "N", "Noise seed", {"", ""},
                                    kSeed, {0.0, 1000.0, ""}, S::Linear, kSensor,
                                    "Seed of the noise: the same seed gives the same response."))),
               ARMTUNE_ACCESS(sensor.seed)));

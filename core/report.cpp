@@ -65,6 +65,9 @@ std::string responsesCsv(const Evaluation& e) {
         samples = std::max(samples, r.result.value->time.size());
         const std::string prefix = std::string(toString(r.controller)) + "." + toString(r.plant);
         out << ',' << prefix << ".theta," << prefix << ".omega," << prefix << ".u";
+        if (!r.result.value->measuredAngle.empty()) {
+            out << ',' << prefix << ".measured_theta";
+        }
     }
     out << '\n';
     for (std::size_t k = 0; k < samples; ++k) {
@@ -73,8 +76,11 @@ std::string responsesCsv(const Evaluation& e) {
             if (k < s->time.size()) {
                 out << ',' << formatExact(s->angle[k]) << ',' << formatExact(s->velocity[k]) << ','
                     << formatExact(s->torque[k]);
+                if (!s->measuredAngle.empty()) {
+                    out << ',' << formatExact(s->measuredAngle[k]);
+                }
             } else {
-                out << ",,,";
+                out << (s->measuredAngle.empty() ? ",,," : ",,,,");
             }
         }
         out << '\n';

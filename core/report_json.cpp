@@ -165,6 +165,9 @@ std::string simulationJson(const SimulationResult& r) {
     j["theta"] = r.angle;
     j["omega"] = r.velocity;
     j["u"] = r.torque;
+    if (!r.measuredAngle.empty()) {
+        j["measured_theta"] = r.measuredAngle;
+    }
     return j.dump(2) + "\n";
 }
 

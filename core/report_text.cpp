@@ -123,6 +123,7 @@ std::string designText(const Evaluation& e, ReportFormat format) {
 std::string simulationText(const SimulationResult& r, ReportFormat format) {
     std::ostringstream out;
     const std::size_t n = r.time.size();
+    const bool measured = !r.measuredAngle.empty(); // the sensor is not ideal
     auto forEach = [&](const std::function<void(std::size_t)>& f) {
         for (std::size_t k = 0; k < n; ++k) {
             f(k);
@@ -133,25 +134,41 @@ std::string simulationText(const SimulationResult& r, ReportFormat format) {
     case ReportFormat::Json:
         throw std::invalid_argument("simulationText: not a text format");
     case ReportFormat::Csv:
-        out << "t,theta,omega,u\n";
+        out << "t,theta,omega,u" << (measured ? ",measured_theta" : "") << "\n";
         forEach([&](std::size_t k) {
             out << formatNumber(r.time[k], 15) << ',' << formatExact(r.angle[k]) << ','
-                << formatExact(r.velocity[k]) << ',' << formatExact(r.torque[k]) << '\n';
+                << formatExact(r.velocity[k]) << ',' << formatExact(r.torque[k]);
+            if (measured) {
+                out << ',' << formatExact(r.measuredAngle[k]);
+            }
+            out << '\n';
         });
         break;
     case ReportFormat::Markdown:
-        out << "| t (s) | theta (rad) | omega (rad/s) | u (N m) |\n|---|---|---|---|\n";
+        out << "| t (s) | theta (rad) | omega (rad/s) | u (N m) |"
+            << (measured ? " measured theta (rad) |\n|---|---|---|---|---|\n"
+                         : "\n|---|---|---|---|\n");
         forEach([&](std::size_t k) {
             out << "| " << num(r.time[k]) << " | " << num(r.angle[k]) << " | " << num(r.velocity[k])
-                << " | " << num(r.torque[k]) << " |\n";
+                << " | " << num(r.torque[k]) << " |";
+            if (measured) {
+                out << ' ' << num(r.measuredAngle[k]) << " |";
+            }
+            out << '\n';
         });
         break;
     case ReportFormat::Latex:
-        out << "% needs \\usepackage{booktabs}\n\\begin{tabular}{rrrr}\n\\toprule\n"
-               "$t$ (s) & $\\theta$ (rad) & $\\omega$ (rad/s) & $u$ (N m) \\\\\n\\midrule\n";
+        out << "% needs \\usepackage{booktabs}\n\\begin{tabular}{" << (measured ? "rrrrr" : "rrrr")
+            << "}\n\\toprule\n"
+               "$t$ (s) & $\\theta$ (rad) & $\\omega$ (rad/s) & $u$ (N m)"
+            << (measured ? " & $\\theta_m$ (rad)" : "") << " \\\\\n\\midrule\n";
         forEach([&](std::size_t k) {
             out << num(r.time[k]) << " & " << num(r.angle[k]) << " & " << num(r.velocity[k])
-                << " & " << num(r.torque[k]) << " \\\\\n";
+                << " & " << num(r.torque[k]);
+            if (measured) {
+                out << " & " << num(r.measuredAngle[k]);
+            }
+            out << " \\\\\n";
         });
         out << "\\bottomrule\n\\end{tabular}\n";
         break;

@@ -4,11 +4,65 @@
 #include "simulation_lanes.h"
 
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <stdexcept>
 
 namespace armtune {
 
 namespace {
+
+/// The steps of one sampling period of `plan`, split at the delay's switch (planDelay()).
+void planSteps(SimulationPlan& plan) {
+    const int S = plan.substeps;
+    const double h = plan.substep, f = plan.delayFraction;
+    std::size_t g = 0;
+    if (f == 0.0) {
+        plan.groups[g++] = {h, S, false};
+        plan.points = static_cast<std::size_t>(S);
+        plan.switchPoint = 0;
+        plan.groupCount = g;
+        return;
+    }
+    int j = static_cast<int>(std::floor(f / h)); // whole substeps before the switch
+    double partial = f - j * h;
+    if (partial <= 1e-9 * h) {
+        partial = 0.0;
+    } else if (h - partial <= 1e-9 * h) {
+        ++j;
+        partial = 0.0;
+    }
+    if (j > 0) {
+        plan.groups[g++] = {h, j, true};
+    }
+    if (partial > 0.0) {
+        plan.groups[g++] = {partial, 1, true};
+        plan.groups[g++] = {(j + 1) * h - f, 1, false};
+        if (S - j - 1 > 0) {
+            plan.groups[g++] = {h, S - j - 1, false};
+        }
+    } else if (S - j > 0) {
+        plan.groups[g++] = {h, S - j, false};
+    }
+    plan.groupCount = g;
+    plan.points = static_cast<std::size_t>(S) + (partial > 0.0 ? 1 : 0);
+    plan.switchPoint = static_cast<std::size_t>(j) + (partial > 0.0 ? 1 : 0);
+}
+
+/// The delay as whole periods and a fraction; a fraction within 1e-9 T of 0 or T is rounded.
+void planDelay(const DesignInput& in, SimulationPlan& plan) {
+    const double T = in.period, delay = in.sensor.delay;
+    auto whole = static_cast<std::size_t>(std::floor(delay / T));
+    double f = delay - static_cast<double>(whole) * T;
+    if (f <= 1e-9 * T) {
+        f = 0.0;
+    } else if (T - f <= 1e-9 * T) {
+        ++whole;
+        f = 0.0;
+    }
+    plan.delaySamples = whole;
+    plan.delayFraction = f;
+}
 
 /// The numbers of one simulateTogether() call, from `in` and `design`.
 SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant plant,
@@ -23,30 +77,94 @@ SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant
     plan.maxTorque = in.simulation.maxTorque;
     plan.initialAngle = in.simulation.initialAngle;
     plan.initialVelocity = in.simulation.initialVelocity;
-    plan.finePoints =
-        plan.samples * static_cast<std::size_t>(plan.substeps) + 1 + in.disturbances.size();
     plan.laws = laws;
     plan.model = design.model;
-    // eq. (1) as armAcceleration(): theta'' = c2 (u - b omega) - a sin(theta).
-    plan.arm = {inverseInertia(in.arm), gravityCoefficient(in.arm), in.arm.damping};
+    // eq. (1) as armAcceleration(), on the real arm: theta'' = c2 (u - b omega) - a sin(theta).
+    const ArmParameters real = realArmParameters(in);
+    plan.arm = {inverseInertia(real), gravityCoefficient(real), real.damping};
+    plan.friction = plant == Plant::Nonlinear ? in.realArm.friction : 0.0;
+    planDelay(in, plan);
+    planSteps(plan);
+    // Before the first command arrives the joint holds the arm at rest at its initial angle,
+    // as the controller's model says: on the linear plant its equilibrium, on the nonlinear
+    // one the model's gravity torque.
+    plan.preTorque =
+        holdingTorque(in.arm, design.model, in.simulation.initialAngle,
+                      plant == Plant::Linear ? HoldingTorque::LinearModel : HoldingTorque::RealArm);
+    plan.finePoints = plan.samples * plan.points + 1 + in.disturbances.size();
+    const int counts = in.sensor.encoderCounts;
+    plan.quantum = counts > 0 ? 2.0 * kPi / counts : 0.0;
+    plan.differenceVelocity = in.sensor.velocity == VelocitySource::Difference;
+    plan.measures = !in.sensor.ideal();
     return plan;
 }
 
-/// The buffers the substeps of `plan` read: the linear model's table or the nonlinear lanes'
-/// discard, and the substeps' offsets from the sample.
-void fillSubstepBuffers(const SimulationPlan& plan, const Design& design,
-                        SimulationScratch& scratch) {
-    const auto points = static_cast<std::size_t>(plan.substeps);
-    if (plan.plant == Plant::Linear) {
-        fillLinearSubsteps(design.model, design.discrete, plan.substeps, plan.substep,
-                           scratch.linear);
-    } else {
-        scratch.discard.resize(points);
+/// The angle noise of every sample: the same seed gives the same draws, in sample order, on
+/// either plant and for every controller.
+void fillNoise(const DesignInput& in, std::size_t samples, std::vector<double>& noise) {
+    noise.resize(samples + 1);
+    std::mt19937_64 generator(static_cast<std::uint64_t>(in.sensor.seed));
+    std::normal_distribution<double> normal(0.0, in.sensor.noise);
+    for (double& n : noise) {
+        n = normal(generator);
     }
+}
+
+/// The linear plant from t_k to each point up to the delay's switch, and from the switch on.
+void fillSplitLinear(const SimulationPlan& plan, SimulationScratch& scratch) {
+    const auto fill = [&plan](LinearSubsteps& table, const double* tau, std::size_t n) {
+        for (std::vector<double>* v :
+             {&table.g00, &table.g01, &table.h0, &table.g10, &table.g11, &table.h1}) {
+            v->resize(n);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const DiscreteModel d = discretize(plan.model, tau[i]);
+            table.g00[i] = d.G(0, 0);
+            table.g01[i] = d.G(0, 1);
+            table.h0[i] = d.H(0);
+            table.g10[i] = d.G(1, 0);
+            table.g11[i] = d.G(1, 1);
+            table.h1[i] = d.H(1);
+        }
+    };
+    const std::vector<double>& offsets = scratch.offsets;
+    fill(scratch.linearBefore, offsets.data() + 1, plan.switchPoint);
+    std::vector<double> after(offsets.begin() + 1 + static_cast<std::ptrdiff_t>(plan.switchPoint),
+                              offsets.end());
+    for (double& tau : after) {
+        tau -= plan.delayFraction;
+    }
+    fill(scratch.linearAfter, after.data(), after.size());
+}
+
+/// The buffers the substeps of `plan` read: the linear model's table or the nonlinear lanes'
+/// discard, the points' offsets from the sample, and the noise.
+void fillSubstepBuffers(const DesignInput& in, SimulationPlan& plan, const Design& design,
+                        SimulationScratch& scratch) {
+    const std::size_t points = plan.points;
     // The last offset is not used: the sample time is k T itself.
     scratch.offsets.resize(points + 1);
-    for (std::size_t s = 0; s < scratch.offsets.size(); ++s) {
-        scratch.offsets[s] = static_cast<double>(s) * plan.substep;
+    const bool between = points > static_cast<std::size_t>(plan.substeps);
+    std::size_t i = 0;
+    for (int s = 0; s <= plan.substeps; ++s) {
+        scratch.offsets[i++] = static_cast<double>(s) * plan.substep;
+        if (between && i == plan.switchPoint) {
+            scratch.offsets[i++] = plan.delayFraction; // the switch, between two substeps
+        }
+    }
+    if (plan.plant == Plant::Linear) {
+        if (plan.delayFraction == 0.0) {
+            fillLinearSubsteps(design.model, design.discrete, plan.substeps, plan.substep,
+                               scratch.linear);
+        } else {
+            fillSplitLinear(plan, scratch);
+        }
+    } else {
+        scratch.discard.resize(points + 1);
+    }
+    if (in.sensor.noise > 0.0) {
+        fillNoise(in, plan.samples, scratch.noise);
+        plan.noise = scratch.noise.data();
     }
 }
 
@@ -100,10 +218,10 @@ void simulateTogether(const DesignInput& in, const Design& design, Plant plant,
     for (std::size_t l = 0; l < count; ++l) {
         laws[l] = controlLaw(design, controllers[l]); // throws before anything is written
     }
-    const SimulationPlan plan = simulationPlan(in, design, plant, laws);
+    SimulationPlan plan = simulationPlan(in, design, plant, laws);
     fillDisturbanceGrid(in, plan.samples, scratch.disturbances);
+    fillSubstepBuffers(in, plan, design, scratch);
     SimulationLanes lanes(plan, scratch, controllers, results, count);
-    fillSubstepBuffers(plan, design, scratch);
     for (std::size_t k = 0;; ++k) {
         lanes.sample(k);
         if (k == plan.samples || lanes.running() == 0) {

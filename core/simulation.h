@@ -53,7 +53,9 @@ struct SimulationResult {
     std::vector<double> time;     ///< t_k in s
     std::vector<double> angle;    ///< theta(t_k) in rad
     std::vector<double> velocity; ///< omega(t_k) in rad/s
-    std::vector<double> torque;   ///< u(k) in N m
+    /// u(k) in N m, commanded at t_k; it acts over [t_k, t_{k+1}), or from t_k + delay with a
+    /// computation delay (SensorOptions::delay). Torque disturbances are not included.
+    std::vector<double> torque;
     /// theta_m(k), the angle the controller measured at t_k (encoder, noise); empty when the
     /// sensor and timing are ideal (SensorOptions::ideal()), where it is angle itself.
     std::vector<double> measuredAngle;
@@ -73,8 +75,14 @@ struct SimulationResult {
 struct SimulationScratch {
     DisturbanceGrid disturbances; ///< the disturbances by sample
     LinearSubsteps linear;        ///< the linear plant between samples
-    std::vector<double> offsets;  ///< s h, s = 0 ... substeps: the substeps' times from t_k
-    std::vector<double> discard;  ///< where the nonlinear lanes without a response write
+    /// With a fractional delay: the linear plant from t_k to the points up to the switch, and
+    /// from the switch to the points after it.
+    LinearSubsteps linearBefore, linearAfter;
+    /// The times of the points of a period from t_k: s h, s = 0 ... substeps, and the delay's
+    /// switch among them when it falls between two.
+    std::vector<double> offsets;
+    std::vector<double> noise;   ///< the angle noise at each sample
+    std::vector<double> discard; ///< where the nonlinear lanes without a response write
 };
 
 /// Simulates `controller` on `plant` for `input` with the controllers of `design`

@@ -14,6 +14,14 @@
 
 namespace armtune {
 
+/// A run of equal integration steps within a sampling period, under one torque: the one
+/// commanded for this period, or (before a fractional delay's switch) the one before it.
+struct StepGroup {
+    double h = 0.0;      ///< step length in s
+    int count = 0;       ///< steps
+    bool before = false; ///< under the torque before the delay's switch
+};
+
 /// What the steps of one simulateTogether() call read, fixed for the call.
 struct SimulationPlan {
     Plant plant = Plant::Linear;
@@ -28,7 +36,23 @@ struct SimulationPlan {
     std::size_t finePoints = 0;       ///< the most fine-trace points a response can have
     const ControlLaw* laws = nullptr; ///< one a lane
     LinearModel model;                ///< the linear plant (its operating point theta0, u0)
-    ArmCoefficients arm;              ///< the nonlinear plant
+    ArmCoefficients arm;              ///< the nonlinear plant: the real arm
+    double friction = 0.0;            ///< F in N m, on the nonlinear plant
+    /// The computation delay: m whole periods and a fraction f in s (0 <= f < T), so that the
+    /// torque commanded at t_k acts over [t_{k+m} + f, t_{k+m+1} + f).
+    std::size_t delaySamples = 0;
+    double delayFraction = 0.0;
+    double preTorque = 0.0; ///< the joint's torque before the first command arrives, N m
+    /// The steps of one sampling period: groups[0 ... groupCount) with `points` steps in all;
+    /// the first `switchPoint` of them end at or before the delay's switch.
+    StepGroup groups[4];
+    std::size_t groupCount = 0;
+    std::size_t points = 0;
+    std::size_t switchPoint = 0;
+    double quantum = 0.0;            ///< the encoder's count in rad; 0 = an ideal angle
+    const double* noise = nullptr;   ///< the angle noise at each sample, or nullptr
+    bool differenceVelocity = false; ///< the controller's omega is the measured angle's difference
+    bool measures = false;           ///< the sensor is not ideal: record the measured angle
 };
 
 /// Where one response writes: its arrays sized for the longest run, filled by index and cut
@@ -37,12 +61,16 @@ struct ResultWriter {
     SimulationResult* res = nullptr;
     double *time = nullptr, *angle = nullptr, *velocity = nullptr, *torque = nullptr;
     double *fineTime = nullptr, *fineAngle = nullptr, *fineVelocity = nullptr;
+    double* measured = nullptr;        ///< when the plan measures
     std::size_t samples = 0, fine = 0; ///< how many samples and fine points are written
 
     /// Makes the arrays of `r` at least maxSamples and maxFine long (keeping their capacity).
-    void open(SimulationResult& r, std::size_t maxSamples, std::size_t maxFine);
+    void open(SimulationResult& r, std::size_t maxSamples, std::size_t maxFine, bool measures);
     /// Writes the next sample.
-    void sample(double t, double theta, double omega, double u) {
+    void sample(double t, double theta, double omega, double u, double thetaMeasured) {
+        if (measured) {
+            measured[samples] = thetaMeasured;
+        }
         time[samples] = t;
         angle[samples] = theta;
         velocity[samples] = omega;
@@ -82,8 +110,11 @@ public:
     void close();
 
 private:
+    double measure(std::size_t l, std::size_t k);
     void advanceLinear(double t, double next);
+    void advanceLinearSplit(double t, double next);
     void advanceNonlinear(double t, double next);
+    unsigned frictionStep(const double* applied, double h, LaneTrace* out);
     void stop(std::size_t l, double t);
     void commit(std::size_t l, std::size_t points, bool allInBounds);
 
@@ -95,7 +126,10 @@ private:
     ResultWriter m_writers[kSimulationLanes];
     double m_theta[kSimulationLanes] = {};
     double m_omega[kSimulationLanes] = {};
-    double m_applied[kSimulationLanes] = {}; ///< the torque the joint feels, N m
+    double m_applied[kSimulationLanes] = {};       ///< the torque the joint feels, N m
+    double m_appliedBefore[kSimulationLanes] = {}; ///< ...before the delay's switch
+    double m_commands[kSimulationLanes][8] = {};   ///< u(k) by k mod 8, for the delay
+    double m_lastMeasured[kSimulationLanes] = {};  ///< theta_m(k - 1)
     bool m_active[kSimulationLanes] = {};
 };
 
