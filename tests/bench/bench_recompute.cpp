@@ -49,10 +49,16 @@ template <class F> double medianMicroseconds(int runs, F&& f) {
     return medianMicroseconds(runs, f, [] {});
 }
 
-/// "full recompute N=...": evaluate() of the paper's example with N samples.
-void benchFullRecompute(int n) {
+/// "full recompute N=...": evaluate() of the paper's example with N samples; with `realArm`,
+/// on a real arm with Coulomb friction, angle noise and a fractional computation delay.
+void benchFullRecompute(int n, bool realArm = false) {
     DesignInput in = presetInput(Preset::Paper);
     in.simulation.duration = n * in.period;
+    if (realArm) {
+        in.realArm.friction = 0.003;
+        in.sensor.noise = 1e-3;
+        in.sensor.delay = 0.0234; // not on the substep grid
+    }
     const int runs = n >= 10000 ? 21 : 101;
     // As the window does: into the arrays of an earlier evaluation, the design recomputed.
     Evaluation e;
@@ -64,7 +70,8 @@ void benchFullRecompute(int n) {
         sink =
             sink + e.responses[Evaluation::index(Controller::Lqr, Plant::Nonlinear)].metrics.cost;
     });
-    std::printf("full recompute N=%d: %.1f us\n", n, us);
+    std::printf("full recompute N=%d%s: %.1f us\n", n, realArm ? " (friction, noise, delay)" : "",
+                us);
 }
 
 /// "sweep of 10^6 designs": a gain sweep of 10^6 designs (both controllers' gains) on all
@@ -192,6 +199,9 @@ int main(int argc, char** argv) {
     std::printf("lane kernel: %s\n", laneKernel());
     for (int n : {100, 1000, 10000}) {
         benchFullRecompute(n);
+    }
+    for (int n : {1000, 10000}) {
+        benchFullRecompute(n, true);
     }
     if (!benchSweep()) {
         return 1;

@@ -57,6 +57,8 @@ private slots:
     void plotFailures();
     void headerFormat();
     void torqueDisturbanceFlags();
+    void realArmFlags();
+    void sensorColumns();
 };
 
 void TestCli::designJsonPaper() {
@@ -242,6 +244,13 @@ void TestCli::badInput_data() {
         "--disturbance (disturbances[0].time)");
     row("positional", {"design", "paper"}, "unexpected argument 'paper'");
     row("bad holding", {"design", "--holding", "magic"}, "--holding: unknown value 'magic'");
+    row("delay over 3 T", {"design", "--delay", "0.5"},
+        "--delay: must be at most 3 sampling periods (0.3 s; got 0.5 s)");
+    row("bad velocity", {"simulate", "--velocity", "fast"},
+        "--velocity: unknown value 'fast' (valid: state,difference)");
+    row("fractional counts", {"design", "--encoder-counts", "1.5"}, "not a whole number");
+    row("negative friction", {"design", "--friction", "-1"},
+        "--friction: must be in [0, 1000] N m");
     // Issue 19.13: the design and the report into one file would leave only one of them.
     row("save over output",
         {"design", "--save", "/tmp/armtune-same.json", "--output", "/tmp/../tmp/armtune-same.json"},
@@ -397,6 +406,57 @@ void TestCli::torqueDisturbanceFlags() {
     QCOMPARE(events[1].toObject()["unit"].toString(), QStringLiteral("N m"));
     const Run bad = runCli({"design", "--disturbance", "1:0.02Nm/x"});
     QCOMPARE(bad.exitCode, 2);
+}
+
+void TestCli::realArmFlags() {
+    // A real arm 20 % heavier than the model: saved, read back, and "same" returns to the model.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("heavy.json");
+    const Run r = runCli({"design", "--true-mass", "0.12", "--friction", "0.002", "--save", path,
+                          "--format", "json"});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject real = json(r.out)["input"].toObject()["realArm"].toObject();
+    QCOMPARE(real["sameMass"].toBool(), false);
+    QCOMPARE(real["mass"].toDouble(), 0.12);
+    QCOMPARE(real["sameLength"].toBool(), true);
+    QCOMPARE(real["friction"].toDouble(), 0.002);
+    const Run back =
+        runCli({"design", "--design", path, "--true-mass", "same", "--format", "json"});
+    QCOMPARE(back.exitCode, 0);
+    QCOMPARE(json(back.out)["input"].toObject()["realArm"].toObject()["sameMass"].toBool(), true);
+    // The real arm moves the nonlinear responses only.
+    const Run model = runCli({"simulate", "--plant", "linear", "--controller", "lqr"});
+    const Run heavy =
+        runCli({"simulate", "--plant", "linear", "--controller", "lqr", "--true-mass", "0.12"});
+    QCOMPARE(heavy.out, model.out);
+    const QStringList nonlinear{"simulate", "--plant", "nonlinear", "--controller", "lqr"};
+    const Run heavyNl = runCli(nonlinear + QStringList{"--true-mass", "0.12"});
+    QCOMPARE(heavyNl.exitCode, 0);
+    QVERIFY(heavyNl.out != runCli(nonlinear).out);
+}
+
+void TestCli::sensorColumns() {
+    const Run ideal = runCli({"simulate", "--controller", "lqr"});
+    QVERIFY(ideal.out.startsWith("t,theta,omega,u\n"));
+    const Run enc = runCli({"simulate", "--controller", "lqr", "--encoder-counts", "64"});
+    QCOMPARE(enc.exitCode, 0);
+    const QList<QByteArray> lines = enc.out.trimmed().split('\n');
+    QCOMPARE(lines[0], QByteArray("t,theta,omega,u,measured_theta"));
+    const double count = 2.0 * 3.141592653589793 / 64;
+    for (int i = 1; i < lines.size(); ++i) {
+        const QList<QByteArray> cells = lines[i].split(',');
+        const double theta = cells[1].toDouble(), measured = cells[4].toDouble();
+        QVERIFY(theta - measured >= 0.0 && theta - measured < count);
+    }
+    // The same seed, the same response; another seed, another one.
+    const QStringList noisy{"simulate", "--noise", "0.001", "--format", "json"};
+    const Run a = runCli(noisy + QStringList{"--seed", "3"});
+    const Run b = runCli(noisy + QStringList{"--seed", "3"});
+    const Run c = runCli(noisy + QStringList{"--seed", "4"});
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(a.out, b.out);
+    QVERIFY(a.out != c.out);
+    QCOMPARE(json(a.out)["measured_theta"].toArray().size(), 91);
 }
 
 QTEST_APPLESS_MAIN(TestCli)

@@ -131,6 +131,15 @@ void TestDesignFile::defaultsForMissingFields() {
     DesignInput expected;
     expected.period = 0.05;
     QVERIFY(in == expected);
+    // A version 2 file (before the real arm and the sensor): the real arm is the model, the
+    // sensor ideal.
+    const DesignInput v2 = designFromJson(
+        R"({"format": "armtune-design", "version": 2, "arm": {"mass": 0.2, "payload": 0.1}})");
+    QCOMPARE(v2.arm.mass, 0.2);
+    QVERIFY(v2.realArm.sameMass && v2.realArm.samePayload && v2.realArm.friction == 0.0);
+    QVERIFY(v2.sensor.ideal());
+    QCOMPARE(realArmParameters(v2).mass, 0.2);
+    QCOMPARE(realArmParameters(v2).payload, 0.1);
 }
 
 void TestDesignFile::refuses_data() {
