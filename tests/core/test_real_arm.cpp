@@ -15,8 +15,11 @@
 #include <Eigen/Eigenvalues>
 #include <QTest>
 
+#include "validation.h"
+
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace armtune;
 
@@ -92,6 +95,7 @@ private slots:
     void delayedNonlinearConverges();
     void deadbeatDelayMargin();
     void wholeSampleDelayShiftsTheTorque();
+    void envelopeOfRealArms();
 };
 
 void TestRealArm::realArmEqualToModelIsBitForBit() {
@@ -377,6 +381,61 @@ void TestRealArm::wholeSampleDelayShiftsTheTorque() {
     QCOMPARE(r.angle[1], 0.0);
     QCOMPARE(r.velocity[1], 0.0);
     QVERIFY(r.angle[2] > 0.0);
+}
+
+void TestRealArm::envelopeOfRealArms() {
+    // 300 real arms drawn over the ranges (fixed seed): mass and length off by up to 10x,
+    // friction up to 100 times the holding torque, delays up to 3 T, coarse encoders, noise,
+    // both velocity sources. Every response completes or stops with a message, finite.
+    std::mt19937_64 draw(20261216);
+    auto uniform = [&draw](double lo, double hi) {
+        return std::uniform_real_distribution<double>(lo, hi)(draw);
+    };
+    int stuck = 0, diverged = 0;
+    for (int i = 0; i < 300; ++i) {
+        DesignInput in = presetInput(Preset::Paper);
+        in.period = std::exp(uniform(std::log(0.005), std::log(0.5)));
+        in.simulation.duration = 3.0;
+        in.simulation.substeps = 1 + static_cast<int>(uniform(0.0, 20.0));
+        RealArm& r = in.realArm;
+        r.sameMass = uniform(0.0, 1.0) < 0.5;
+        r.mass = in.arm.mass * std::exp(uniform(-2.3, 2.3));
+        r.sameLength = uniform(0.0, 1.0) < 0.5;
+        r.length = std::clamp(in.arm.length * std::exp(uniform(-2.3, 2.3)), 0.01, 10.0);
+        r.friction =
+            uniform(0.0, 1.0) < 0.3 ? 0.0 : std::exp(uniform(std::log(1e-5), std::log(7.0)));
+        in.sensor.delay = uniform(0.0, 1.0) < 0.3 ? 0.0 : uniform(0.0, 3.0 * in.period);
+        in.sensor.encoderCounts = uniform(0.0, 1.0) < 0.5 ? 0 : static_cast<int>(uniform(4, 1e5));
+        in.sensor.noise = uniform(0.0, 1.0) < 0.5 ? 0.0 : uniform(0.0, 0.05);
+        in.sensor.seed = i;
+        in.sensor.velocity =
+            uniform(0.0, 1.0) < 0.5 ? VelocitySource::State : VelocitySource::Difference;
+        QVERIFY(validate(in).empty());
+        const Design d = computeDesign(in);
+        for (Plant p : {Plant::Linear, Plant::Nonlinear}) {
+            for (Controller c : {Controller::None, Controller::Deadbeat, Controller::Lqr}) {
+                if (!controllerUnavailable(d, c).empty()) {
+                    continue;
+                }
+                const SimulationResult res = simulate(in, d, p, c);
+                const bool done = res.status == SimulationStatus::Completed;
+                QVERIFY(done || !res.message.empty());
+                diverged += done ? 0 : 1;
+                for (const std::vector<double>* v :
+                     {&res.angle, &res.velocity, &res.torque, &res.fineAngle, &res.measuredAngle}) {
+                    QVERIFY(std::all_of(v->begin(), v->end(),
+                                        [](double x) { return std::isfinite(x); }));
+                }
+                QVERIFY(std::is_sorted(res.fineTime.begin(), res.fineTime.end()));
+                if (p == Plant::Nonlinear && r.friction > 0.0 && done &&
+                    res.velocity.back() == 0.0) {
+                    ++stuck;
+                }
+            }
+        }
+    }
+    QVERIFY(stuck > 20);    // friction does stop arms
+    QVERIFY(diverged > 20); // and delays do destabilize loops: the draws reach both
 }
 
 QTEST_APPLESS_MAIN(TestRealArm)
