@@ -293,11 +293,12 @@ void addSimulationFields(FieldList& f) {
 }
 
 /// One value of the real arm, with its "same as the model" switch before it.
-void addRealValue(FieldList& f, FieldSpec value, const char* sameKey, const char* follows,
-                  double (*getSame)(const DesignInput&), void (*setSame)(DesignInput&, double),
-                  double (*get)(const DesignInput&), void (*set)(DesignInput&, double)) {
+void addRealValue(FieldList& f, FieldSpec value, const char* sameKey, const char* sameName,
+                  const char* follows, double (*getSame)(const DesignInput&),
+                  void (*setSame)(DesignInput&, double), double (*get)(const DesignInput&),
+                  void (*set)(DesignInput&, double)) {
     FieldSpec same =
-        boolean(affects(E::Simulation, real(sameKey, "", "", value.name, {"", ""}, {0.0, 1.0, ""},
+        boolean(affects(E::Simulation, real(sameKey, "", "", sameName, {"", ""}, {0.0, 1.0, ""},
                                             {0.0, 1.0, ""}, S::Linear, kRealArm, "")));
     same.checkLabel = "same as the model";
     same.help = "Off: the real arm's value differs from the model the controllers are "
@@ -320,32 +321,32 @@ void addRealArmFields(FieldList& f) {
                  real("realArm.mass", "--true-mass", "KG|same", "Real mass", {"m_true", "m_true"},
                       kMass, {0.01, 10.0, "kg"}, S::Logarithmic, kRealArm,
                       "Mass of the real rod, when it is not the model's."),
-                 "realArm.sameMass", "arm.mass", ARMTUNE_ACCESS(realArm.sameMass),
-                 ARMTUNE_ACCESS(realArm.mass));
+                 "realArm.sameMass", "Real mass same as the model", "arm.mass",
+                 ARMTUNE_ACCESS(realArm.sameMass), ARMTUNE_ACCESS(realArm.mass));
     addRealValue(f,
                  real("realArm.length", "--true-length", "M|same", "Real length",
                       {"l_true", "l_true"}, kLength, {0.05, 3.0, "m"}, S::Logarithmic, kRealArm,
                       "Length of the real rod, when it is not the model's."),
-                 "realArm.sameLength", "arm.length", ARMTUNE_ACCESS(realArm.sameLength),
-                 ARMTUNE_ACCESS(realArm.length));
+                 "realArm.sameLength", "Real length same as the model", "arm.length",
+                 ARMTUNE_ACCESS(realArm.sameLength), ARMTUNE_ACCESS(realArm.length));
     addRealValue(f,
                  real("realArm.payload", "--true-payload", "KG|same", "Real payload",
                       {"m_p_true", "m_p_true"}, kPayload, {0.0, 1.0, "kg"}, S::Linear, kRealArm,
                       "The point mass the real arm carries at its tip."),
-                 "realArm.samePayload", "arm.payload", ARMTUNE_ACCESS(realArm.samePayload),
-                 ARMTUNE_ACCESS(realArm.payload));
+                 "realArm.samePayload", "Real payload same as the model", "arm.payload",
+                 ARMTUNE_ACCESS(realArm.samePayload), ARMTUNE_ACCESS(realArm.payload));
     addRealValue(f,
                  real("realArm.damping", "--true-damping", "NMS/RAD|same", "Real damping",
                       {"b_true", "b_true"}, kDamping, {0.0, 0.2, "N m s/rad"}, S::Linear, kRealArm,
                       "Viscous damping of the real joint."),
-                 "realArm.sameDamping", "arm.damping", ARMTUNE_ACCESS(realArm.sameDamping),
-                 ARMTUNE_ACCESS(realArm.damping));
+                 "realArm.sameDamping", "Real damping same as the model", "arm.damping",
+                 ARMTUNE_ACCESS(realArm.sameDamping), ARMTUNE_ACCESS(realArm.damping));
     addRealValue(f,
                  real("realArm.gravity", "--true-gravity", "M/S^2|same", "Real gravity",
                       {"g_true", "g_true"}, kGravity, {0.0, 20.0, "m/s^2"}, S::Linear, kRealArm,
                       "Gravitational acceleration where the real arm works."),
-                 "realArm.sameGravity", "arm.gravity", ARMTUNE_ACCESS(realArm.sameGravity),
-                 ARMTUNE_ACCESS(realArm.gravity));
+                 "realArm.sameGravity", "Real gravity same as the model", "arm.gravity",
+                 ARMTUNE_ACCESS(realArm.sameGravity), ARMTUNE_ACCESS(realArm.gravity));
     FieldSpec* friction =
         f.add(affects(E::Simulation,
                       real("realArm.friction", "--friction", "NM", "Friction torque", {"F", "F"},
