@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace armtune {
@@ -65,6 +66,7 @@ SimulationLanes::SimulationLanes(const SimulationPlan& plan, SimulationScratch& 
         m_theta[l] = plan.initialAngle;
         m_omega[l] = plan.initialVelocity;
         m_active[l] = true;
+        m_restTheta[l] = std::numeric_limits<double>::quiet_NaN(); // no stick test yet
     }
 }
 
@@ -193,42 +195,81 @@ void SimulationLanes::advanceLinearSplit(double t, double next) {
     }
 }
 
-// One step of h on every lane with Coulomb friction: the lanes that slip are integrated
-// together with the friction torque against their motion, then any lane whose velocity
-// reached zero is cut at that instant and sticks or reverses (stick_slip.h).
-unsigned SimulationLanes::frictionStep(const double* applied, double h, LaneTrace* out) {
+// The slip of lane l at the start of a run of steps under `u`: its velocity's sign, or at rest
+// the stick test (kept while the lane stays at rest under the same torque).
+int SimulationLanes::slipAtStart(std::size_t l, double u) {
+    const double w = m_omega[l];
+    if (w != 0.0) {
+        return w > 0.0 ? 1 : -1;
+    }
+    if (m_theta[l] != m_restTheta[l] || u != m_restTorque[l]) {
+        m_restTheta[l] = m_theta[l];
+        m_restTorque[l] = u;
+        m_restSlip[l] = slipFromRest(m_theta[l], u, m_plan.arm, m_plan.friction);
+    }
+    return m_restSlip[l];
+}
+
+// `count` steps of h on every lane with Coulomb friction, under torques that stay constant
+// over them: the lanes are integrated together with the friction torque against their motion
+// at the start; a lane whose velocity reaches zero is taken from the step where it does by
+// stepFriction() (stick_slip.h), and a stuck lane stays exactly at rest throughout.
+unsigned SimulationLanes::frictionGroup(const double* applied, double h, int count,
+                                        LaneTrace* out) {
     constexpr std::size_t L = kSimulationLanes;
     const double F = m_plan.friction;
-    const ArmCoefficients& c = m_plan.arm;
     double effective[L] = {}, startTheta[L], startOmega[L];
     int slip[L] = {};
     for (std::size_t l = 0; l < L; ++l) {
         startTheta[l] = m_theta[l];
         startOmega[l] = m_omega[l];
         if (l < m_count && m_active[l]) {
-            const double w = m_omega[l];
-            slip[l] = w > 0.0 ? 1 : w < 0.0 ? -1 : slipFromRest(m_theta[l], applied[l], c, F);
+            slip[l] = slipAtStart(l, applied[l]);
             effective[l] = applied[l] - F * slip[l];
         }
     }
-    integrateLanes(m_theta, m_omega, effective, c, h, 1, out);
-    unsigned ok = 0;
-    for (std::size_t l = 0; l < L; ++l) {
-        if (l >= m_count || !m_active[l]) {
-            ok |= 1u << l;
+    unsigned ok = integrateLanes(m_theta, m_omega, effective, m_plan.arm, h, count, out);
+    const auto n = static_cast<std::size_t>(count);
+    for (std::size_t l = 0; l < m_count; ++l) {
+        if (!m_active[l]) {
             continue;
         }
-        if (slip[l] == 0) { // stuck: exactly at rest
-            m_theta[l] = startTheta[l];
-            m_omega[l] = 0.0;
-        } else if (m_omega[l] * slip[l] <= 0.0) { // the velocity reached zero within the step
-            m_theta[l] = startTheta[l];
-            m_omega[l] = startOmega[l];
-            stopOrReverse(m_theta[l], m_omega[l], applied[l], slip[l], c, F, h);
+        double* angle = out[l].angle;
+        double* velocity = out[l].velocity;
+        std::size_t from = n; // the first step that needs the stick-slip treatment
+        if (slip[l] == 0) {
+            from = 0;
+        } else {
+            for (std::size_t s = 0; s < n; ++s) {
+                if (velocity[s] * slip[l] <= 0.0) {
+                    from = s;
+                    break;
+                }
+            }
         }
-        out[l].angle[0] = m_theta[l];
-        out[l].velocity[0] = m_omega[l];
-        ok |= withinSimulationBounds(m_theta[l], m_omega[l]) ? 1u << l : 0u;
+        if (from == n) {
+            continue; // slipped throughout: the lanes' result stands
+        }
+        double theta = from == 0 ? startTheta[l] : angle[from - 1];
+        double omega = from == 0 ? startOmega[l] : velocity[from - 1];
+        bool inBounds = true;
+        bool stuck = slip[l] == 0;
+        for (std::size_t s = from; s < n; ++s) {
+            if (!stuck) {
+                stepFriction(theta, omega, applied[l], m_plan.arm, F, h);
+                // Stopped and held: at rest for the rest of the run (the torque is constant).
+                stuck = omega == 0.0 && slipFromRest(theta, applied[l], m_plan.arm, F) == 0;
+                inBounds = inBounds && withinSimulationBounds(theta, omega);
+            }
+            angle[s] = theta;
+            velocity[s] = omega;
+        }
+        for (std::size_t s = 0; s < from && inBounds; ++s) {
+            inBounds = withinSimulationBounds(angle[s], velocity[s]);
+        }
+        m_theta[l] = theta;
+        m_omega[l] = omega;
+        ok = inBounds ? ok | (1u << l) : ok & ~(1u << l);
     }
     return ok;
 }
@@ -248,16 +289,12 @@ void SimulationLanes::advanceNonlinear(double t, double next) {
     for (std::size_t g = 0; g < m_plan.groupCount; ++g) {
         const StepGroup& group = m_plan.groups[g];
         const double* applied = group.before ? m_appliedBefore : m_applied;
-        for (int s = 0; s < group.count;) {
-            const int steps = m_plan.friction > 0.0 ? 1 : group.count;
-            ok &= m_plan.friction > 0.0
-                      ? frictionStep(applied, group.h, out)
-                      : integrateLanes(m_theta, m_omega, applied, m_plan.arm, group.h, steps, out);
-            for (LaneTrace& o : out) {
-                o.angle += steps;
-                o.velocity += steps;
-            }
-            s += steps;
+        ok &= m_plan.friction > 0.0 ? frictionGroup(applied, group.h, group.count, out)
+                                    : integrateLanes(m_theta, m_omega, applied, m_plan.arm, group.h,
+                                                     group.count, out);
+        for (LaneTrace& o : out) {
+            o.angle += group.count;
+            o.velocity += group.count;
         }
     }
     const double* offset = m_scratch.offsets.data();
@@ -282,7 +319,7 @@ void SimulationLanes::stop(std::size_t l, double t) {
                   " s (theta = " + formatNumber(m_theta[l], 6) +
                   " rad, omega = " + formatNumber(m_omega[l], 6) + " rad/s); stopped there";
     m_active[l] = false;
-    m_theta[l] = m_omega[l] = m_applied[l] = 0.0;
+    m_theta[l] = m_omega[l] = m_applied[l] = m_appliedBefore[l] = 0.0; // integrates zeros
     --m_running;
 }
 

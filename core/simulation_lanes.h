@@ -114,7 +114,8 @@ private:
     void advanceLinear(double t, double next);
     void advanceLinearSplit(double t, double next);
     void advanceNonlinear(double t, double next);
-    unsigned frictionStep(const double* applied, double h, LaneTrace* out);
+    int slipAtStart(std::size_t l, double u);
+    unsigned frictionGroup(const double* applied, double h, int count, LaneTrace* out);
     void stop(std::size_t l, double t);
     void commit(std::size_t l, std::size_t points, bool allInBounds);
 
@@ -130,6 +131,10 @@ private:
     double m_appliedBefore[kSimulationLanes] = {}; ///< ...before the delay's switch
     double m_commands[kSimulationLanes][8] = {};   ///< u(k) by k mod 8, for the delay
     double m_lastMeasured[kSimulationLanes] = {};  ///< theta_m(k - 1)
+    /// The last stick test of a lane at rest: its angle and torque, and the outcome.
+    double m_restTheta[kSimulationLanes] = {};
+    double m_restTorque[kSimulationLanes] = {};
+    int m_restSlip[kSimulationLanes] = {};
     bool m_active[kSimulationLanes] = {};
 };
 

@@ -1,6 +1,7 @@
 #include "stick_slip.h"
 
 #include <cmath>
+#include <limits>
 
 namespace armtune {
 
@@ -28,26 +29,45 @@ void stopOrReverse(double& theta, double& omega, double u, int slip, const ArmCo
                    double friction, double h) {
     const double startTheta = theta, startOmega = omega;
     const double effective = u - friction * slip;
-    // omega(tau) of one RK4 step of length tau is smooth in tau; its sign changes in (0, h].
-    double lo = 0.0, hi = h;
-    double stopTheta = theta;
-    for (int i = 0; i < 200; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi) {
-            break;
-        }
+    // g(tau) = slip * omega after one RK4 step of length tau is smooth in tau, > 0 just after
+    // 0 and <= 0 at h: its root by the Illinois variant of regula falsi (superlinear; a few
+    // steps), bisecting when the start is at rest (g(0) = 0 is no bracket) or when the
+    // interpolated point stalls at an end.
+    auto g = [&](double tau) {
         double th = startTheta, om = startOmega;
-        rk4Step(th, om, effective, c, mid);
-        if (om * slip > 0.0) {
+        rk4Step(th, om, effective, c, tau);
+        return om * slip;
+    };
+    double lo = 0.0, hi = h, glo = startOmega * slip, ghi = g(h);
+    int side = 0;
+    for (int i = 0; i < 100 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * h; ++i) {
+        double mid = glo > 0.0 && ghi < 0.0 ? (lo * ghi - hi * glo) / (ghi - glo) : 0.5 * (lo + hi);
+        if (!(mid > lo && mid < hi)) {
+            mid = 0.5 * (lo + hi);
+        }
+        const double gm = g(mid);
+        if (gm > 0.0) {
             lo = mid;
+            glo = gm;
+            if (side == -1) {
+                ghi *= 0.5; // the same end twice: halve the other's weight (Illinois)
+            }
+            side = -1;
         } else {
             hi = mid;
+            ghi = gm;
+            if (gm == 0.0) {
+                break;
+            }
+            if (side == 1) {
+                glo *= 0.5;
+            }
+            side = 1;
         }
     }
     double om = startOmega;
-    stopTheta = startTheta;
-    rk4Step(stopTheta, om, effective, c, hi);
-    theta = stopTheta;
+    theta = startTheta;
+    rk4Step(theta, om, effective, c, hi);
     omega = 0.0;
     const double rest = h - hi;
     const int next = slipFromRest(theta, u, c, friction);
@@ -57,6 +77,21 @@ void stopOrReverse(double& theta, double& omega, double u, int slip, const ArmCo
     rk4Step(theta, omega, u - friction * next, c, rest);
     if (omega * next < 0.0) {
         omega = 0.0; // a second reversal within the remainder of one step: at rest
+    }
+}
+
+void stepFriction(double& theta, double& omega, double u, const ArmCoefficients& c, double friction,
+                  double h) {
+    const int slip = omega > 0.0 ? 1 : omega < 0.0 ? -1 : slipFromRest(theta, u, c, friction);
+    if (slip == 0) {
+        return; // stuck: exactly at rest
+    }
+    const double startTheta = theta, startOmega = omega;
+    rk4Step(theta, omega, u - friction * slip, c, h);
+    if (omega * slip <= 0.0) {
+        theta = startTheta;
+        omega = startOmega;
+        stopOrReverse(theta, omega, u, slip, c, friction, h);
     }
 }
 

@@ -28,4 +28,10 @@ void rk4Step(double& theta, double& omega, double effective, const ArmCoefficien
 void stopOrReverse(double& theta, double& omega, double u, int slip, const ArmCoefficients& c,
                    double friction, double h);
 
+/// One step of h from (theta, omega) under torque u with friction F, scalar: at rest, the
+/// stick test, then either exactly at rest or slipping; slipping, an RK4 step, cut where the
+/// velocity reaches zero (stopOrReverse()).
+void stepFriction(double& theta, double& omega, double u, const ArmCoefficients& c, double friction,
+                  double h);
+
 } // namespace armtune
