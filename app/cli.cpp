@@ -28,6 +28,7 @@ Usage:
   armtune-cli simulate [design options] [--plant linear|nonlinear]
                        [--controller none|deadbeat|lqr|lqr-finite]
                        [--format csv|json|markdown|latex] [--output FILE] [--save DESIGN.json]
+  armtune-cli margins  [design options] [--format markdown|json|csv] [--output FILE]
   armtune-cli sweep    [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
                        [--threads N] [--format csv|json] [--output FILE]
   armtune-cli plot     [design options] --output FILE.png|FILE.pdf|FILE.svg
@@ -38,7 +39,9 @@ Usage:
 design prints the linear and sampled models, the deadbeat and LQR designs with their
 diagnostics, the metrics of every response and, for the paper's example, the printed numbers
 beside the computed ones (--format header: a C/C++ header with the gains as constants).
-simulate prints the time series t, theta, omega, u at the samples. sweep prints both
+simulate prints the time series t, theta, omega, u at the samples. margins prints the
+deadbeat's and the LQR's gain, phase and delay margins and peak sensitivity (with --delay).
+sweep prints both
 controllers' gains over a grid of operating points (and periods), on all cores. plot draws
 the responses, or the paper's Fig. 3/4 layout, headless (no display needed).
 
@@ -139,6 +142,11 @@ int runSweep(const Options& o, std::ostream& out) {
     return kExitOk;
 }
 
+int runMargins(const Options& o, const Design& design, std::ostream& out) {
+    emit(o, marginsReport(controllerMargins(o.input, design), o.format), out);
+    return kExitOk;
+}
+
 int runPlot(const Options& o, std::ostream& out, FigureRenderer renderer) {
     std::string bytes;
     try {
@@ -208,6 +216,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         if (o.command == "sweep") {
             return runSweep(o, out);
+        }
+        if (o.command == "margins") {
+            return runMargins(o, design, out);
         }
         if (o.command == "plot") {
             return runPlot(o, out, renderer);

@@ -322,6 +322,10 @@ void checkOptions(const Options& o) {
     if (o.command == "sweep" && o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
         throw UsageError("--format: a sweep is written as csv or json");
     }
+    if (o.command == "margins" && o.format != ReportFormat::Csv && o.format != ReportFormat::Json &&
+        o.format != ReportFormat::Markdown) {
+        throw UsageError("--format: margins are written as json, csv or markdown");
+    }
     if (o.command == "sweep" && !o.theta0Grid) {
         throw UsageError("--theta0: sweep needs --theta0 FROM:TO:COUNT");
     }
@@ -358,13 +362,13 @@ std::string enumList(const FieldSpec& f) {
 Options parse(const std::vector<std::string>& args) {
     Options o;
     if (args.empty()) {
-        throw UsageError("missing command: design or simulate (see --help)");
+        throw UsageError("missing command: design, simulate, margins, sweep or plot (see --help)");
     }
     o.command = args[0];
-    if (o.command != "design" && o.command != "simulate" && o.command != "sweep" &&
-        o.command != "plot") {
+    if (o.command != "design" && o.command != "simulate" && o.command != "margins" &&
+        o.command != "sweep" && o.command != "plot") {
         throw UsageError("unknown command '" + o.command +
-                         "' (valid: design, simulate, sweep, plot)");
+                         "' (valid: design, simulate, margins, sweep, plot)");
     }
     const Flags flags = tokenize(args);
     o.input = startingPoint(flags);

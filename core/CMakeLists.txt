@@ -27,6 +27,7 @@ add_library(armtune_numerics STATIC
     simulation.cpp simulation.h
     simulation_lanes.cpp simulation_lanes.h
     stick_slip.cpp stick_slip.h
+    margins.cpp margins.h
     simulation_limits.h
     sweep.cpp sweep.h
     validation.cpp validation.h
@@ -52,6 +53,7 @@ add_library(armtune_formats STATIC
     report_detail.cpp report_detail.h
     report_header.cpp
     report_json.cpp
+    report_margins.cpp
     report_text.cpp
 )
 target_include_directories(armtune_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -30,6 +30,7 @@ void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluat
     }
     e.input = input;
     e.diagnostics = diagnose(input, e.design);
+    e.margins = controllerMargins(input, e.design); // depends on the delay: always anew
     // Each plant's available controllers are integrated together (simulateTogether).
     for (Plant p : kPlants) {
         Controller together[kControllers.size()];

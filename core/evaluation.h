@@ -3,6 +3,7 @@
 #include "design.h"
 #include "design_input.h"
 #include "diagnostics.h"
+#include "margins.h"
 #include "metrics.h"
 #include "simulation.h"
 
@@ -30,7 +31,8 @@ struct Response {
 struct Evaluation {
     DesignInput input;
     Design design;
-    Diagnostics diagnostics; ///< diagnose(input, design)
+    Diagnostics diagnostics;   ///< diagnose(input, design)
+    ControllerMargins margins; ///< controllerMargins(input, design)
     std::array<Response, kControllers.size() * kPlants.size()> responses; ///< see index()
     /// No result: the buffers an evaluate() into this Evaluation simulates with, kept (as the
     /// responses' arrays are) for the next.

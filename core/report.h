@@ -42,6 +42,11 @@ std::string simulationReport(const SimulationResult& result, ReportFormat format
 /// .omega and .u for each (empty cells after a response stopped).
 std::string responsesCsv(const Evaluation& evaluation);
 
+/// The stability margins of the deadbeat and the LQR (docs/method.md section 8): JSON (one
+/// object per controller), CSV (one row per controller) or Markdown; throws
+/// std::invalid_argument for another format.
+std::string marginsReport(const ControllerMargins& margins, ReportFormat format);
+
 /// One row per grid point: theta0, T, C1, u_ss, the deadbeat's K1, K2, R and the LQR's K1,
 /// K2, u_ff (empty cells / null where a controller failed, with its error). CSV or JSON;
 /// throws std::invalid_argument for another format.

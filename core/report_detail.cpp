@@ -97,6 +97,7 @@ std::string complexText(const std::complex<double>& z) {
 
 std::vector<Row> designRows(const Evaluation& e) {
     std::vector<Row> rows = designInputRows(e.input, e.design);
+    addMarginRows(e.margins, rows);
     if (const auto& c = e.diagnostics.deadbeat) {
         rows.push_back(
             {"conditioning", "deadbeat cond([H GH]), scaled state", num(c->condition), ""});

@@ -29,6 +29,11 @@ struct Row {
 /// the warnings.
 std::vector<Row> designRows(const Evaluation& evaluation);
 
+/// The margins of each controller as rows of section "margins".
+void addMarginRows(const ControllerMargins& margins, std::vector<Row>& rows);
+/// The margins as JSON text (an object with "deadbeat" and "lqr").
+std::string marginsJson(const ControllerMargins& margins);
+
 /// The header and the cells of one response's metrics row.
 std::vector<std::string> metricsHeader();
 std::vector<std::string> metricsCells(const Response& response);

@@ -120,6 +120,38 @@ ordered_json conditioningJson(const Diagnostics& diagnostics) {
     return cond;
 }
 
+ordered_json loopMarginsJson(const LoopMargins& m) {
+    ordered_json j;
+    j["stable"] = m.stable;
+    j["gainMargin"] = optJson(m.gainMargin);
+    j["gainMarginFrequency"] = optJson(m.gainMarginFrequency);
+    j["lowerGainMargin"] = optJson(m.lowerGainMargin);
+    j["lowerGainMarginFrequency"] = optJson(m.lowerGainMarginFrequency);
+    j["phaseMargin"] = optJson(m.phaseMargin);
+    j["phaseMarginFrequency"] = optJson(m.phaseMarginFrequency);
+    j["crossovers"] = ordered_json::array();
+    for (const Crossover& c : m.crossovers) {
+        j["crossovers"].push_back({{"frequency", c.frequency}, {"phaseMargin", c.phaseMargin}});
+    }
+    j["delayMargin"] = optJson(m.delayMargin);
+    j["delayMarginSamples"] = optJson(m.delayMarginSamples);
+    j["sensitivityPeak"] = m.sensitivityPeak;
+    j["sensitivityPeakFrequency"] = m.sensitivityPeakFrequency;
+    j["modulusMargin"] = m.modulusMargin;
+    return j;
+}
+
+ordered_json controllerMarginsJson(const ControllerMargins& margins) {
+    ordered_json j = ordered_json::object();
+    if (margins.deadbeat) {
+        j["deadbeat"] = loopMarginsJson(*margins.deadbeat);
+    }
+    if (margins.lqr) {
+        j["lqr"] = loopMarginsJson(*margins.lqr);
+    }
+    return j;
+}
+
 ordered_json paperJson(const std::vector<PaperComparison>& paper) {
     ordered_json rows = ordered_json::array();
     for (const PaperComparison& p : paper) {
@@ -141,6 +173,7 @@ std::string designJson(const Evaluation& e) {
     j["model"] = modelJson(e.input, e.design);
     controllersJson(e.design, j);
     j["conditioning"] = conditioningJson(e.diagnostics);
+    j["margins"] = controllerMarginsJson(e.margins);
     j["warnings"] = e.warnings();
     j["responses"] = ordered_json::array();
     for (const Response& s : e.responses) {
@@ -151,6 +184,10 @@ std::string designJson(const Evaluation& e) {
         j["paper"] = paperJson(paper);
     }
     return j.dump(2) + "\n";
+}
+
+std::string marginsJson(const ControllerMargins& margins) {
+    return controllerMarginsJson(margins).dump(2) + "\n";
 }
 
 std::string simulationJson(const SimulationResult& r) {

@@ -1,0 +1,280 @@
+#include "margins.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace armtune {
+
+namespace {
+
+constexpr double kMaxGainMargin = 1e6;
+constexpr int kGridPoints = 200;
+
+using Complex = std::complex<double>;
+
+/// The frequencies of the sweep: log-spaced on [1e-5, 1] pi/T and evenly spaced on (0, pi/T],
+/// pi/T itself, and a cluster
+/// around the arm's own resonance (the angle of G's eigenvalues), where |L| may peak sharply.
+std::vector<double> sweepGrid(const DelayedPlant& p) {
+    const double nyquist = kPi / p.period;
+    std::vector<double> grid;
+    grid.reserve(kGridPoints + 40);
+    for (int i = 0; i < kGridPoints; ++i) { // log-spaced for the low frequencies
+        grid.push_back(nyquist * std::pow(10.0, -5.0 + 5.0 * i / (kGridPoints - 1)));
+    }
+    for (int i = 1; i < kGridPoints; ++i) { // evenly spaced for the band up to pi/T
+        grid.push_back(nyquist * i / kGridPoints);
+    }
+    const Eigen::EigenSolver<Eigen::Matrix2d> eig(p.G, false);
+    const double resonance = std::abs(std::arg(eig.eigenvalues()(0))) / p.period;
+    if (resonance > 0.0 && resonance < nyquist) {
+        for (int i = 1; i <= 12; ++i) {
+            const double d = std::pow(10.0, -i);
+            for (double w : {resonance * (1.0 - d), resonance * (1.0 + d)}) {
+                if (w > grid.front() && w < nyquist) {
+                    grid.push_back(w);
+                }
+            }
+        }
+    }
+    grid.back() = nyquist; // exactly
+    std::sort(grid.begin(), grid.end());
+    grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+    return grid;
+}
+
+/// A root of f on [a, b] where f(a) and f(b) differ in sign, by bisection to the last bits.
+template <class F> double bisect(F&& f, double a, double b) {
+    double fa = f(a);
+    for (int i = 0; i < 200; ++i) {
+        const double m = 0.5 * (a + b);
+        if (m <= a || m >= b) {
+            break;
+        }
+        const double fm = f(m);
+        if ((fm < 0.0) == (fa < 0.0)) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    return 0.5 * (a + b);
+}
+
+/// The maximum of f on [a, b] by golden-section search (f unimodal there), as (x, f(x)).
+template <class F> std::pair<double, double> goldenMax(F&& f, double a, double b) {
+    const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+    double c = b - r * (b - a), d = a + r * (b - a);
+    double fc = f(c), fd = f(d);
+    for (int i = 0; i < 100 && b - a > 1e-14 * b; ++i) {
+        if (fc > fd) {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - r * (b - a);
+            fc = f(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + r * (b - a);
+            fd = f(d);
+        }
+    }
+    return fc > fd ? std::pair{c, fc} : std::pair{d, fd};
+}
+
+double degrees(double radians) { return radians * 180.0 / kPi; }
+
+/// 180 deg + angle(L), wrapped to (-180, 180].
+double phaseMarginOf(Complex L) {
+    double pm = 180.0 + degrees(std::arg(L));
+    while (pm > 180.0) {
+        pm -= 360.0;
+    }
+    while (pm <= -180.0) {
+        pm += 360.0;
+    }
+    return pm;
+}
+
+void findCrossovers(const DelayedPlant& p, const Eigen::RowVector2d& K,
+                    const std::vector<double>& grid, const std::vector<Complex>& L,
+                    LoopMargins& out) {
+    auto logMagnitude = [&](double w) { return std::log(std::abs(loopGain(p, K, w))); };
+    for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
+        const double a = std::log(std::abs(L[i])), b = std::log(std::abs(L[i + 1]));
+        if (!std::isfinite(a) || !std::isfinite(b) || (a < 0.0) == (b < 0.0)) {
+            continue;
+        }
+        const double w = bisect(logMagnitude, grid[i], grid[i + 1]);
+        out.crossovers.push_back({w, phaseMarginOf(loopGain(p, K, w))});
+    }
+    double best = HUGE_VAL, delay = HUGE_VAL;
+    for (const Crossover& c : out.crossovers) {
+        if (std::abs(c.phaseMargin) < std::abs(best)) {
+            best = c.phaseMargin;
+            out.phaseMarginFrequency = c.frequency;
+        }
+        const double lag = c.phaseMargin < 0.0 ? c.phaseMargin + 360.0 : c.phaseMargin;
+        delay = std::min(delay, lag * kPi / 180.0 / c.frequency);
+    }
+    if (!out.crossovers.empty()) {
+        out.phaseMargin = best;
+        out.delayMargin = delay;
+        out.delayMarginSamples = delay / p.period;
+    }
+}
+
+/// The gains k = -1 / L at which a closed-loop pole is on the unit circle: where L is real
+/// and negative (Im L changes sign with L finite), and at 0 and pi/T, where L is real.
+void findGainMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
+                     const std::vector<double>& grid, const std::vector<Complex>& L,
+                     LoopMargins& out) {
+    auto imag = [&](double w) { return loopGain(p, K, w).imag(); };
+    std::vector<std::pair<double, double>> candidates; // (k, frequency)
+    auto consider = [&](double w) {
+        const Complex l = loopGain(p, K, w);
+        if (std::isfinite(std::abs(l)) && l.real() < 0.0 &&
+            std::abs(l.imag()) <= 1e-9 * std::abs(l)) {
+            candidates.emplace_back(-1.0 / l.real(), w);
+        }
+    };
+    for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
+        if ((L[i].imag() < 0.0) != (L[i + 1].imag() < 0.0) &&
+            (L[i].real() < 0.0 || L[i + 1].real() < 0.0)) {
+            consider(bisect(imag, grid[i], grid[i + 1]));
+        }
+    }
+    consider(0.0); // z = 1, where L is real (unless the arm has a pole there)
+    consider(grid.back());
+    for (const auto& [k, w] : candidates) {
+        if (k > 1.0 && k < kMaxGainMargin && (!out.gainMargin || k < *out.gainMargin)) {
+            out.gainMargin = k;
+            out.gainMarginFrequency = w;
+        }
+        if (k < 1.0 && (!out.lowerGainMargin || k > *out.lowerGainMargin)) {
+            out.lowerGainMargin = k;
+            out.lowerGainMarginFrequency = w;
+        }
+    }
+}
+
+void findSensitivityPeak(const DelayedPlant& p, const Eigen::RowVector2d& K,
+                         const std::vector<double>& grid, const std::vector<Complex>& L,
+                         LoopMargins& out) {
+    auto s = [&](double w) { return 1.0 / std::abs(1.0 + loopGain(p, K, w)); };
+    std::vector<double> v(grid.size());
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        v[i] = 1.0 / std::abs(1.0 + L[i]);
+        v[i] = std::isfinite(v[i]) ? v[i] : 0.0;
+    }
+    out.sensitivityPeak = v.back();
+    out.sensitivityPeakFrequency = grid.back();
+    for (const double w : {0.0, grid.front()}) { // the low end, where |S| may be largest
+        const double at = s(w);
+        if (std::isfinite(at) && at > out.sensitivityPeak) {
+            out.sensitivityPeak = at;
+            out.sensitivityPeakFrequency = w;
+        }
+    }
+    for (std::size_t i = 1; i + 1 < grid.size(); ++i) {
+        if (v[i] >= v[i - 1] && v[i] >= v[i + 1]) {
+            const auto [w, peak] = goldenMax(s, grid[i - 1], grid[i + 1]);
+            if (peak > out.sensitivityPeak) {
+                out.sensitivityPeak = peak;
+                out.sensitivityPeakFrequency = w;
+            }
+        }
+    }
+    out.modulusMargin = 1.0 / out.sensitivityPeak;
+}
+
+} // namespace
+
+DelayedPlant delayedPlant(const LinearModel& model, const DiscreteModel& sampled, double delay) {
+    DelayedPlant p;
+    p.G = sampled.G;
+    p.period = sampled.period;
+    const double T = sampled.period;
+    auto whole = static_cast<int>(std::floor(delay / T));
+    double f = delay - whole * T;
+    if (f <= 1e-9 * T) {
+        f = 0.0;
+    } else if (T - f <= 1e-9 * T) {
+        ++whole;
+        f = 0.0;
+    }
+    p.wholeSamples = whole;
+    if (f == 0.0) {
+        p.H0 = sampled.H;
+        return p;
+    }
+    const DiscreteModel first = discretize(model, f), rest = discretize(model, T - f);
+    p.H0 = rest.H;
+    p.H1 = rest.G * first.H;
+    return p;
+}
+
+std::complex<double> loopGain(const DelayedPlant& p, const Eigen::RowVector2d& K, double omega) {
+    const Complex z = std::polar(1.0, omega * p.period);
+    const Complex a = z - p.G(0, 0), b = -p.G(0, 1), c = -p.G(1, 0), d = z - p.G(1, 1);
+    const Complex det = a * d - b * c;
+    const Complex v0 = p.H0(0) + p.H1(0) / z, v1 = p.H0(1) + p.H1(1) / z;
+    // K (zI - G)^-1 v with the adjugate of [[a, b], [c, d]].
+    const Complex x0 = d * v0 - b * v1, x1 = -c * v0 + a * v1;
+    return (K(0) * x0 + K(1) * x1) / det * std::pow(z, -p.wholeSamples);
+}
+
+double closedLoopRadius(const DelayedPlant& p, const Eigen::RowVector2d& K, double k) {
+    const int m = p.wholeSamples;
+    const int n = 2 + m + 1; // x, then u(k-1) ... u(k-m-1)
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+    A.topLeftCorner<2, 2>() = p.G;
+    const Eigen::RowVector2d gain = -k * K;
+    if (m == 0) {
+        A.topLeftCorner<2, 2>() += p.H0 * gain;
+    } else {
+        A.block<2, 1>(0, 2 + m - 1) += p.H0;
+    }
+    A.block<2, 1>(0, 2 + m) += p.H1;
+    A.block<1, 2>(2, 0) = gain; // u(k) becomes u(k-1)
+    for (int i = 3; i < n; ++i) {
+        A(i, i - 1) = 1.0;
+    }
+    return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K) {
+    LoopMargins out;
+    out.stable = closedLoopRadius(p, K) < 1.0;
+    const std::vector<double> grid = sweepGrid(p);
+    std::vector<Complex> L(grid.size());
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        L[i] = loopGain(p, K, grid[i]);
+    }
+    findSensitivityPeak(p, K, grid, L, out);
+    if (!out.stable) {
+        return out; // margins of an unstable loop mean nothing
+    }
+    findCrossovers(p, K, grid, L, out);
+    findGainMargins(p, K, grid, L, out);
+    return out;
+}
+
+ControllerMargins controllerMargins(const DesignInput& input, const Design& design) {
+    const DelayedPlant plant = delayedPlant(design.model, design.discrete, input.sensor.delay);
+    ControllerMargins m;
+    if (design.deadbeat.ok()) {
+        m.deadbeat = loopMargins(plant, design.deadbeat.value->K);
+    }
+    if (design.lqr.ok()) {
+        m.lqr = loopMargins(plant, design.lqr.value->K);
+    }
+    return m;
+}
+
+} // namespace armtune

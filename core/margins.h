@@ -1,0 +1,81 @@
+#pragma once
+
+#include "arm_model.h"
+#include "design.h"
+#include "discretization.h"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <optional>
+#include <vector>
+
+/// @file
+/// Stability margins of a sampled state-feedback loop broken at the torque input
+/// (docs/method.md section 8): the loop gain L(z) = K (zI - G)^-1 (H0 + H1 z^-1) z^-m of the
+/// exactly sampled model with the computation delay tau = m T + f (H0 = H(T - f),
+/// H1 = G(T - f) H(f); H0 = H, H1 = 0 without delay), the closed loop 1 + L(z) = 0. Frequencies
+/// are in rad/s, on (0, pi/T].
+
+namespace armtune {
+
+/// The sampled plant with its delayed input, as the loop sees it.
+struct DelayedPlant {
+    Eigen::Matrix2d G = Eigen::Matrix2d::Identity();
+    Eigen::Vector2d H0 = Eigen::Vector2d::Zero(); ///< acts on u(k - m)
+    Eigen::Vector2d H1 = Eigen::Vector2d::Zero(); ///< acts on u(k - m - 1)
+    int wholeSamples = 0;                         ///< m
+    double period = 0.0;                          ///< T in s
+};
+
+/// The plant of `model` sampled with `sampled` (its period) and a computation delay in s,
+/// 0 <= delay <= 3 T, split as the simulation splits it (a fraction within 1e-9 T of 0 or T is
+/// rounded).
+DelayedPlant delayedPlant(const LinearModel& model, const DiscreteModel& sampled, double delay);
+
+/// L(e^{j omega T}) for the gain K.
+std::complex<double> loopGain(const DelayedPlant& plant, const Eigen::RowVector2d& K, double omega);
+
+/// The spectral radius of the closed loop u(k) = -k K x(k) on `plant` (its state: x and the
+/// m + 1 inputs still to act).
+double closedLoopRadius(const DelayedPlant& plant, const Eigen::RowVector2d& K, double k = 1.0);
+
+/// A gain crossover |L| = 1 and its phase margin 180 deg + angle L, wrapped to (-180, 180].
+struct Crossover {
+    double frequency = 0.0;   ///< rad/s
+    double phaseMargin = 0.0; ///< degrees
+};
+
+/// The margins of one loop; a margin that is infinite or does not exist is empty.
+struct LoopMargins {
+    bool stable = false; ///< the closed loop (k = 1) is asymptotically stable
+    /// The smallest k > 1 for which the loop with k K is not asymptotically stable (below 1e6),
+    /// and the frequency of its pole on the unit circle.
+    std::optional<double> gainMargin, gainMarginFrequency;
+    /// The largest k < 1 for which it is not (empty when stable for every k in (0, 1]).
+    std::optional<double> lowerGainMargin, lowerGainMarginFrequency;
+    std::vector<Crossover> crossovers;          ///< every gain crossover, by frequency
+    std::optional<double> phaseMargin;          ///< the crossover margin of least magnitude
+    std::optional<double> phaseMarginFrequency; ///< rad/s
+    std::optional<double> delayMargin;          ///< s: min over crossovers of
+                                                ///< ((180 + angle L) mod 360) / omega_c
+    std::optional<double> delayMarginSamples;   ///< delayMargin / T
+    double sensitivityPeak = 0.0;               ///< Ms = max 1/|1 + L| on [0, pi/T]
+    double sensitivityPeakFrequency = 0.0;      ///< rad/s
+    double modulusMargin = 0.0;                 ///< 1 / Ms
+};
+
+/// The margins of the loop K on `plant`: a frequency sweep on (0, pi/T] (log-spaced, with the
+/// arm's resonance and pi/T itself), each crossing refined to the last digits by bisection.
+LoopMargins loopMargins(const DelayedPlant& plant, const Eigen::RowVector2d& K);
+
+/// The margins of the controllers that are constant state feedback: the deadbeat and the
+/// steady-state LQR (the finite horizon's gains change with k), with the delay of `input`.
+struct ControllerMargins {
+    std::optional<LoopMargins> deadbeat; ///< empty when the deadbeat could not be designed
+    std::optional<LoopMargins> lqr;
+};
+
+ControllerMargins controllerMargins(const DesignInput& input, const Design& design);
+
+} // namespace armtune

@@ -1,0 +1,109 @@
+#include "report_detail.h"
+
+#include "number_format.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace armtune {
+
+namespace report_detail {
+
+namespace {
+
+/// The quantities of one controller's margins: (name, value, unit), "-" where none.
+std::vector<Row> marginQuantities(const char* controller, const LoopMargins& m) {
+    std::vector<Row> rows;
+    auto add = [&](const std::string& q, const std::string& v, const char* u) {
+        rows.push_back({std::string("margins (") + controller + ")", q, v, u});
+    };
+    add("closed loop", m.stable ? "stable" : "unstable", "");
+    add("gain margin", opt(m.gainMargin), "");
+    add("gain margin frequency", opt(m.gainMarginFrequency), "rad/s");
+    add("lower gain margin", opt(m.lowerGainMargin), "");
+    add("phase margin", opt(m.phaseMargin), "deg");
+    add("phase margin frequency", opt(m.phaseMarginFrequency), "rad/s");
+    for (std::size_t i = 0; i < m.crossovers.size(); ++i) {
+        add("crossover " + std::to_string(i + 1),
+            num(m.crossovers[i].frequency) + " rad/s, " + num(m.crossovers[i].phaseMargin) + " deg",
+            "");
+    }
+    add("delay margin", opt(m.delayMargin), "s");
+    add("delay margin", opt(m.delayMarginSamples), "samples");
+    add("peak sensitivity Ms", num(m.sensitivityPeak), "");
+    add("modulus margin 1/Ms", num(m.modulusMargin), "");
+    return rows;
+}
+
+std::string cell(const std::optional<double>& x) { return x ? formatExact(*x) : ""; }
+
+std::string marginsCsv(const ControllerMargins& margins) {
+    std::ostringstream out;
+    out << "controller,stable,gain_margin,gain_margin_frequency,lower_gain_margin,"
+           "lower_gain_margin_frequency,phase_margin,phase_margin_frequency,delay_margin,"
+           "delay_margin_samples,sensitivity_peak,sensitivity_peak_frequency,modulus_margin,"
+           "crossover_frequencies,crossover_phase_margins\n";
+    auto row = [&out](const char* name, const LoopMargins& m) {
+        std::string frequencies, phases;
+        for (const Crossover& c : m.crossovers) {
+            frequencies += (frequencies.empty() ? "" : " ") + formatExact(c.frequency);
+            phases += (phases.empty() ? "" : " ") + formatExact(c.phaseMargin);
+        }
+        out << name << ',' << (m.stable ? "true" : "false") << ',' << cell(m.gainMargin) << ','
+            << cell(m.gainMarginFrequency) << ',' << cell(m.lowerGainMargin) << ','
+            << cell(m.lowerGainMarginFrequency) << ',' << cell(m.phaseMargin) << ','
+            << cell(m.phaseMarginFrequency) << ',' << cell(m.delayMargin) << ','
+            << cell(m.delayMarginSamples) << ',' << formatExact(m.sensitivityPeak) << ','
+            << formatExact(m.sensitivityPeakFrequency) << ',' << formatExact(m.modulusMargin) << ','
+            << frequencies << ',' << phases << '\n';
+    };
+    if (margins.deadbeat) {
+        row("deadbeat", *margins.deadbeat);
+    }
+    if (margins.lqr) {
+        row("lqr", *margins.lqr);
+    }
+    return out.str();
+}
+
+std::string marginsMarkdown(const ControllerMargins& margins) {
+    std::vector<Row> rows;
+    addMarginRows(margins, rows);
+    std::string out = "# ArmTune stability margins\n\n" +
+                      markdownRow({"section", "quantity", "value", "unit"}) + markdownRule(4);
+    for (const Row& r : rows) {
+        out += markdownRow({r.section, r.quantity, r.value, r.unit});
+    }
+    return out;
+}
+
+} // namespace
+
+void addMarginRows(const ControllerMargins& margins, std::vector<Row>& rows) {
+    for (const auto& [name, m] :
+         {std::pair{"deadbeat", &margins.deadbeat}, std::pair{"lqr", &margins.lqr}}) {
+        if (*m) {
+            const std::vector<Row> more = marginQuantities(name, **m);
+            rows.insert(rows.end(), more.begin(), more.end());
+        }
+    }
+}
+
+} // namespace report_detail
+
+std::string marginsReport(const ControllerMargins& margins, ReportFormat format) {
+    switch (format) {
+    case ReportFormat::Json:
+        return report_detail::marginsJson(margins);
+    case ReportFormat::Csv:
+        return report_detail::marginsCsv(margins);
+    case ReportFormat::Markdown:
+        return report_detail::marginsMarkdown(margins);
+    case ReportFormat::Latex:
+    case ReportFormat::Header:
+        break;
+    }
+    throw std::invalid_argument("marginsReport: margins are written as json, csv or markdown");
+}
+
+} // namespace armtune
