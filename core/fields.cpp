@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <deque>
 
 namespace armtune {
 
@@ -157,7 +158,8 @@ FieldSpec boolean(FieldSpec f) {
     return f;
 }
 
-/// The list being built: add() sets the accessors and returns the entry for its extras.
+/// The list being built: add() sets the accessors and returns the entry for its extras (a
+/// deque: an entry kept to be finished later stays where it is while more are added).
 class FieldList {
 public:
     FieldSpec* add(FieldSpec s, double (*get)(const DesignInput&),
@@ -167,10 +169,10 @@ public:
         m_fields.push_back(std::move(s));
         return &m_fields.back();
     }
-    std::vector<FieldSpec> take() { return std::move(m_fields); }
+    std::vector<FieldSpec> take() const { return {m_fields.begin(), m_fields.end()}; }
 
 private:
-    std::vector<FieldSpec> m_fields;
+    std::deque<FieldSpec> m_fields;
 };
 
 using S = FieldScale;
