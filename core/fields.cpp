@@ -385,8 +385,8 @@ void addSensorFields(FieldList& f) {
         ARMTUNE_ACCESS(sensor.noise)));
     added.push_back(
         f.add(affects(E::Simulation,
-                      integer(real("sensor.seed", "--seed", "N", "Noise seed", {"seed", "seed"},
-                                   kSeed, {0.0, 1000.0, ""}, S::Linear, kSensor,
+                      integer(real("sensor.seed", "--seed", "N", "Noise seed", {"seed", ""}, kSeed,
+                                   {0.0, 1000.0, ""}, S::Linear, kSensor,
                                    "Seed of the noise: the same seed gives the same response."))),
               ARMTUNE_ACCESS(sensor.seed)));
     added.push_back(
