@@ -7,7 +7,18 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include <string>
+
 namespace armtune::ui {
+
+const FieldSpec* followerOf(const FieldSpec& field) {
+    for (const FieldSpec& f : designFields()) {
+        if (f.follows[0] != '\0' && std::string(f.switchKey) == field.key) {
+            return &f;
+        }
+    }
+    return nullptr;
+}
 
 /// One change of the design: the inputs before and after.
 class DesignCommand : public QUndoCommand {
@@ -63,7 +74,12 @@ void Document::setField(const QString& key, double value, bool dragging) {
         return;
     }
     DesignInput after = m_input;
-    f->set(after, value);
+    const FieldSpec* follower = followerOf(*f);
+    if (follower && value == follower->switchOn) {
+        follower->setSwitch(after, true); // from the model's value
+    } else {
+        f->set(after, value);
+    }
     clampToLimits(after);
     push(after, QString::fromStdString(f->label()), dragging, key);
 }

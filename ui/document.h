@@ -1,6 +1,7 @@
 #pragma once
 
 #include "design_input.h"
+#include "fields.h"
 
 #include <QObject>
 #include <QString>
@@ -9,6 +10,10 @@
 class QUndoStack;
 
 namespace armtune::ui {
+
+/// The field whose switch is `field` and that `follows` a model field when it turns on (the
+/// real arm's mass for "same as the model"), or nullptr.
+const FieldSpec* followerOf(const FieldSpec& field);
 
 /// The one owner of the design being edited: its input, its file, its undo history and its
 /// modified state. Every change goes through here as one QUndoCommand holding the inputs
@@ -27,8 +32,10 @@ public:
     bool isModified() const;
 
     /// Sets one field of core's table (its key, its value in the table's double form); the
-    /// fields with cross limits follow (clampToLimits). `dragging` merges the step with the
-    /// previous edit of the same field while the slider is held.
+    /// fields with cross limits follow (clampToLimits). A switch turned to the value that puts
+    /// a following field in use starts that field at the model's value, in the same step
+    /// (FieldSpec::setSwitch). `dragging` merges the step with the previous edit of the same
+    /// field while the slider is held.
     void setField(const QString& key, double value, bool dragging);
     /// Ends a drag: the next edit is a new step.
     void endDrag();

@@ -95,10 +95,11 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
     grid->setContentsMargins(0, 2, 0, 2);
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(0);
+    // Row 1 is empty (no height) unless setAccessory() fills it.
     grid->addWidget(m_label, 0, 0, 1, 3);
-    grid->addWidget(m_slider, 1, 0);
-    grid->addWidget(m_spin, 1, 1);
-    grid->addWidget(m_unit, 1, 2);
+    grid->addWidget(m_slider, 2, 0);
+    grid->addWidget(m_spin, 2, 1);
+    grid->addWidget(m_unit, 2, 2);
     if (spec.display == DisplayUnit::Degrees) {
         m_secondary = new QLabel(this);
         m_secondary->setToolTip(tip);
@@ -133,6 +134,27 @@ bool ParameterControl::setRange(double min, double max) {
     assign(m_value);
     return m_value != old;
 }
+
+void ParameterControl::setAccessory(QWidget* widget) {
+    static_cast<QGridLayout*>(layout())->addWidget(widget, 1, 0, 1, 3);
+}
+
+void ParameterControl::setColumnWidths(int spin, int unit) {
+    m_spin->setMinimumWidth(spin);
+    m_unit->setMinimumWidth(unit);
+}
+
+void ParameterControl::setEditable(bool editable) {
+    for (QWidget* w : {static_cast<QWidget*>(m_label), static_cast<QWidget*>(m_slider),
+                       static_cast<QWidget*>(m_spin), static_cast<QWidget*>(m_unit)}) {
+        w->setEnabled(editable);
+    }
+    if (m_secondary) {
+        m_secondary->setEnabled(editable);
+    }
+}
+
+bool ParameterControl::isEditable() const { return m_spin->isEnabled(); }
 
 bool ParameterControl::isSliderDown() const { return m_slider->isSliderDown(); }
 

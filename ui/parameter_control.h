@@ -51,6 +51,17 @@ public:
     QSlider* slider() const { return m_slider; }
     NumberSpinBox* spinBox() const { return m_spin; }
     QLabel* label() const { return m_label; }
+    QLabel* unitLabel() const { return m_unit; }
+
+    /// Puts `widget` (a check box that switches the value, say) in a row between the label and
+    /// the slider; the control takes it over. setEditable() leaves it enabled.
+    void setAccessory(QWidget* widget);
+    /// Gives the spin box and the unit these widths (at least), so that the controls of a
+    /// column line up.
+    void setColumnWidths(int spin, int unit);
+    /// Enables or greys the value's label, slider, spin box and unit (not the accessory).
+    void setEditable(bool editable);
+    bool isEditable() const;
 
     /// Sets the value (clamped to the valid range) and emits valueChanged when it changed.
     void setValue(double value);

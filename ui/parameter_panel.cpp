@@ -5,13 +5,49 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QScrollArea>
 #include <QSignalBlocker>
+#include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <vector>
 
 namespace armtune::ui {
 
 namespace {
+
+constexpr FieldSpec::Page kPages[] = {FieldSpec::Page::Parameters, FieldSpec::Page::RealArm};
+
+QString pageTitle(FieldSpec::Page page) {
+    return page == FieldSpec::Page::RealArm ? QObject::tr("Real arm") : QObject::tr("Parameters");
+}
+
+/// A line at the top of the page, or "".
+QString pageNote(FieldSpec::Page page) {
+    return page == FieldSpec::Page::RealArm
+               ? QObject::tr("What the responses run on: the controllers are designed on the "
+                             "model of the Parameters page.")
+               : QString();
+}
+
+/// The spin boxes and units of a page in one column: every control's as wide as the widest,
+/// so the sliders are of one width.
+void alignColumns(const std::vector<ParameterControl*>& controls) {
+    int spin = 0, unit = 0;
+    for (const ParameterControl* c : controls) {
+        for (const QWidget* w : {static_cast<const QWidget*>(c->spinBox()),
+                                 static_cast<const QWidget*>(c->unitLabel())}) {
+            int& width = w == c->spinBox() ? spin : unit;
+            width = std::max({width, w->sizeHint().width(), w->minimumWidth()});
+        }
+    }
+    for (ParameterControl* c : controls) {
+        c->setColumnWidths(spin, unit);
+    }
+}
 
 /// "m/s^2" -> "m/s²" for the window.
 QString unitText(const char* unit) {
@@ -37,12 +73,39 @@ ParameterSpec parameterSpec(const FieldSpec& f) {
 }
 
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+    QMap<QString, QWidget*> widgets;
+    for (const FieldSpec& f : designFields()) {
+        if (f.group[0] != '\0') {
+            widgets.insert(QString::fromLatin1(f.key), makeControl(f));
+        }
+    }
+    m_pages = new QTabWidget;
+    m_pages->setObjectName("parameterPages");
+    m_pages->setDocumentMode(true);
+    for (FieldSpec::Page page : kPages) {
+        m_pages->addTab(buildPage(page, widgets), pageTitle(page));
+    }
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->addWidget(m_pages);
+    showInput(DesignInput{});
+}
+
+QWidget* ParameterPanel::buildPage(FieldSpec::Page page, const QMap<QString, QWidget*>& widgets) {
     auto* inner = new QWidget;
     auto* column = new QVBoxLayout(inner);
+    if (const QString note = pageNote(page); !note.isEmpty()) {
+        auto* label = new QLabel(note);
+        label->setWordWrap(true);
+        column->addWidget(label);
+    }
     QMap<QString, QVBoxLayout*> groups;
+    std::vector<ParameterControl*> controls;
     for (const FieldSpec& f : designFields()) {
-        if (f.group[0] == '\0') {
-            continue;
+        const QString key = QString::fromLatin1(f.key);
+        const FieldSpec* follower = followerOf(f);
+        if (f.group[0] == '\0' || f.page != page || (follower && follower->group[0] != '\0')) {
+            continue; // a follower's switch is drawn in the follower's control
         }
         const QString title = QString::fromUtf8(f.group);
         if (!groups.contains(title)) {
@@ -52,18 +115,26 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
             column->addWidget(box);
             groups.insert(title, layout);
         }
-        groups.value(title)->addWidget(makeControl(f));
+        if (ParameterControl* c = m_controls.value(key)) {
+            if (f.follows[0] != '\0' && f.hasSwitch()) {
+                c->setAccessory(widgets.value(QString::fromLatin1(f.switchKey)));
+            }
+            controls.push_back(c);
+        }
+        groups.value(title)->addWidget(widgets.value(key));
     }
     column->addStretch(1);
+    alignColumns(controls);
 
     auto* scroll = new QScrollArea;
     scroll->setWidget(inner);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    auto* outer = new QVBoxLayout(this);
-    outer->setContentsMargins(0, 0, 0, 0);
-    outer->addWidget(scroll);
-    showInput(DesignInput{});
+    return scroll;
+}
+
+void ParameterPanel::showPage(FieldSpec::Page page) {
+    m_pages->setCurrentIndex(static_cast<int>(page));
 }
 
 QWidget* ParameterPanel::makeControl(const FieldSpec& f) {
@@ -97,7 +168,23 @@ QWidget* ParameterPanel::makeControl(const FieldSpec& f) {
     m_choices.insert(key, combo);
     connect(combo, &QComboBox::currentIndexChanged, this,
             [this, key](int i) { emit fieldEdited(key, i, false); });
-    return combo;
+    const QString name = tr(f.name);
+    if (std::any_of(f.optionLabels.begin(), f.optionLabels.end(), [&name](const char* label) {
+            return tr(label).startsWith(name, Qt::CaseInsensitive);
+        })) {
+        return combo; // "Holding torque of the linear model" says what it is
+    }
+    // "Velocity [true velocity]": the name before options that do not say it.
+    auto* row = new QWidget;
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 2, 0, 2);
+    auto* label = new QLabel(name);
+    label->setToolTip(combo->toolTip());
+    layout->addWidget(label);
+    layout->addWidget(combo, 1);
+    combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    combo->setMinimumContentsLength(8); // a long option is elided, the panel keeps its width
+    return row;
 }
 
 void ParameterPanel::showInput(const DesignInput& in) {
@@ -109,8 +196,11 @@ void ParameterPanel::showInput(const DesignInput& in) {
                 const FieldRange r = f.crossLimit(in).range;
                 c->setRange(std::max(r.min, f.range.min), std::min(r.max, f.range.max));
             }
-            c->setValueSilently(v);
-            c->setEnabled(f.appliesTo(in));
+            // A value that follows a model field shows the model's while its own is not used.
+            const bool applies = f.appliesTo(in);
+            c->setValueSilently(!applies && f.follows[0] != '\0' ? findField(f.follows)->get(in)
+                                                                 : v);
+            c->setEditable(applies);
         } else if (QCheckBox* box = m_checks.value(key)) {
             const QSignalBlocker block(box);
             box->setChecked(f.type == FieldType::Boolean ? v != 0.0 : v == 0.0);

@@ -9,6 +9,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QTabWidget;
 
 namespace armtune::ui {
 
@@ -18,8 +19,11 @@ class Document;
 ParameterSpec parameterSpec(const FieldSpec& field);
 
 /// A control for every field of core's table that has a panel group: sliders with spin boxes
-/// for numbers, check boxes and combo boxes for switches and choices. It keeps no design of
-/// its own: it shows the input it is given and reports each edit as (field key, value).
+/// for numbers, check boxes and combo boxes for switches and choices, on one tab per
+/// FieldSpec::Page ("Parameters", "Real arm"), in boxes by group; the spin boxes and units of a
+/// page line up. A value that follows a model field has its switch ("same as the model") under
+/// its label, and shows the model's value while it does not apply. It keeps no design of its own:
+/// it shows the input it is given and reports each edit as (field key, value).
 class ParameterPanel : public QWidget {
     Q_OBJECT
 public:
@@ -36,6 +40,10 @@ public:
     QCheckBox* linearizeAtSetpoint() const { return check(QStringLiteral("linearization")); }
     QCheckBox* limitTorque() const { return check(QStringLiteral("simulation.limitTorque")); }
     QComboBox* holdingTorque() const { return choice(QStringLiteral("holdingTorque")); }
+    /// The tabs, one per page in FieldSpec::Page order.
+    QTabWidget* pages() const { return m_pages; }
+    /// Shows the tab of `page`.
+    void showPage(FieldSpec::Page page);
 
 signals:
     /// The user set field `key` to `value` (the table's double form); `dragging` is true
@@ -46,6 +54,10 @@ signals:
 
 private:
     QWidget* makeControl(const FieldSpec& field);
+    /// The scrolled column of `page`'s groups, from the controls made for every field.
+    QWidget* buildPage(FieldSpec::Page page, const QMap<QString, QWidget*>& widgets);
+
+    QTabWidget* m_pages = nullptr;
 
     QMap<QString, ParameterControl*> m_controls;
     QMap<QString, QCheckBox*> m_checks;
