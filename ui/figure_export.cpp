@@ -119,6 +119,28 @@ DesignInput withPaperDisturbancesIfNone(const DesignInput& input) {
 
 namespace {
 
+/// The angle the controller measured, held over each sample (thin, dotted), with an entry in
+/// the panel's legend (made with the first one).
+QCPGraph* addMeasured(QCPAxisRect* rect, const SimulationResult& s, Controller controller) {
+    QCustomPlot* plot = rect->parentPlot();
+    QCPGraph* g = plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    g->setData(QVector<double>(s.time.begin(), s.time.end()),
+               QVector<double>(s.measuredAngle.begin(), s.measuredAngle.end()), true);
+    g->setLineStyle(QCPGraph::lsStepLeft);
+    g->setPen(QPen(controllerColor(controller), 1.0, Qt::DotLine));
+    g->setName(QStringLiteral("measured θ (held)"));
+    g->removeFromLegend();
+    if (rect->insetLayout()->elementCount() == 0) {
+        auto* legend = new QCPLegend;
+        rect->insetLayout()->addElement(legend, Qt::AlignRight | Qt::AlignTop);
+        legend->setLayer(QStringLiteral("legend"));
+        legend->setBrush(colors::legendBackground());
+        legend->setFont(QFont(plot->font().family(), 8));
+        g->addToLegend(legend);
+    }
+    return g;
+}
+
 /// One panel of the paper's figure: the angle of `controller` on the plants `plant` shows,
 /// the setpoint, and the panel's title.
 void addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, const Evaluation& e, Controller controller,
@@ -145,11 +167,14 @@ void addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, const Evaluation& e, Co
             pen.setStyle(Qt::DashLine);
         }
         g->setPen(pen);
-        bool found = false;
-        const QCPRange range = g->getValueRange(found);
-        if (found) {
-            lo = std::min(lo, range.lower);
-            hi = std::max(hi, range.upper);
+        QCPGraph* measured = s.measuredAngle.empty() ? nullptr : addMeasured(rect, s, controller);
+        for (const QCPGraph* shown : {g, measured}) {
+            bool found = false;
+            const QCPRange range = shown ? shown->getValueRange(found) : QCPRange();
+            if (found) {
+                lo = std::min(lo, range.lower);
+                hi = std::max(hi, range.upper);
+            }
         }
         x->setRange(0.0, t.back());
     }

@@ -166,11 +166,15 @@ void ResponsePlots::hoverAt(Quantity q, double t) {
             const double v = q == Quantity::Angle      ? s.angle[k]
                              : q == Quantity::Velocity ? s.velocity[k]
                                                        : s.torque[k];
-            parts << QStringLiteral("%1%2: %3 = %4")
-                         .arg(controllerName(c),
-                              m_mode == PlantMode::Both ? " (" + plantName(p) + ")" : QString(),
-                              QString::fromUtf8(kQuantityNames[static_cast<int>(q)]),
-                              formatValue(v, 5));
+            QString part =
+                QStringLiteral("%1%2: %3 = %4")
+                    .arg(controllerName(c),
+                         m_mode == PlantMode::Both ? " (" + plantName(p) + ")" : QString(),
+                         QString::fromUtf8(kQuantityNames[static_cast<int>(q)]), formatValue(v, 5));
+            if (q == Quantity::Angle && k < s.measuredAngle.size()) {
+                part += QStringLiteral(", θm = %1").arg(formatValue(s.measuredAngle[k], 5));
+            }
+            parts << part;
         }
     }
     m_readout->setText(parts.join(QStringLiteral("   ")));

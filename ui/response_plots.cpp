@@ -57,6 +57,7 @@ void ResponsePlots::buildPlots() {
     for (int q = 0; q < 3; ++q) {
         buildGraphs(q);
     }
+    buildMeasuredGraphs();
     buildSetpoint();
     connectPlot();
 }
@@ -131,6 +132,27 @@ void ResponsePlots::buildGraphs(int q) {
     cursor->setPen(QPen(colors::cursor(), 1.0, Qt::SolidLine));
     cursor->setVisible(false);
     m_cursor[static_cast<std::size_t>(q)] = cursor;
+}
+
+void ResponsePlots::buildMeasuredGraphs() {
+    QCPAxisRect* rect = m_rects[static_cast<int>(Quantity::Angle)];
+    auto add = [&](const QColor& color) {
+        QCPGraph* g = m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        g->setPen(QPen(color, 1.0, Qt::DotLine));
+        g->setLineStyle(QCPGraph::lsStepLeft); // the controller holds its sample
+        g->setAdaptiveSampling(false);
+        g->removeFromLegend();
+        g->setLayer(m_curves);
+        g->setVisible(false);
+        return g;
+    };
+    for (Controller c : kControllers) {
+        for (Plant p : kPlants) {
+            m_measured[static_cast<int>(c)][static_cast<int>(p)] = add(controllerColor(c));
+        }
+    }
+    m_measuredEntry = add(colors::reference());
+    m_measuredEntry->setName(tr("measured θ (held)"));
 }
 
 void ResponsePlots::buildSetpoint() {
@@ -261,15 +283,15 @@ void ResponsePlots::refreshData() {
     const QCPRange range = m_rects[0]->axis(QCPAxis::atBottom)->range();
     const auto cols = static_cast<std::size_t>(columns());
     m_sampledSize = QSize(m_rects[0]->width(), m_rects[0]->height());
-    auto fill = [&](QCPGraph* g, Quantity q, const SimulationResult& s) {
-        const auto [t, y] = curve(q, s);
+    auto fill = [&](QCPGraph* g, Quantity q, const std::vector<double>& t,
+                    const std::vector<double>& y, bool steps) {
         // Half a pixel of the value axis: a column whose values stay within it is one point.
         const QCPAxisRect* rect = m_rects[static_cast<std::size_t>(q)];
         const double resolution =
             0.5 * rect->axis(QCPAxis::atLeft)->range().size() / std::max(rect->height(), 100);
         minMaxIndices(t.data(), y.data(), std::min(t.size(), y.size()), range.lower, range.upper,
                       cols, m_indices, resolution);
-        if (q == Quantity::Torque) {
+        if (steps) {
             thinSteps(y.data(), m_indices, resolution); // drawn as held steps
         }
         QVector<QCPGraphData> points(static_cast<int>(m_indices.size()));
@@ -281,9 +303,10 @@ void ResponsePlots::refreshData() {
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
             const Response& r = m_evaluation->response(c, p);
-            std::array<QCPGraph*, 3> gs{graph(Quantity::Angle, c, p),
+            QCPGraph* measured = measuredGraph(c, p);
+            std::array<QCPGraph*, 4> gs{graph(Quantity::Angle, c, p),
                                         graph(Quantity::Velocity, c, p),
-                                        graph(Quantity::Torque, c, p)};
+                                        graph(Quantity::Torque, c, p), measured};
             if (!r.result.ok() || !gs[0]->visible()) {
                 for (QCPGraph* g : gs) {
                     g->data()->clear();
@@ -291,9 +314,16 @@ void ResponsePlots::refreshData() {
                 continue;
             }
             const SimulationResult& s = *r.result.value;
-            fill(gs[0], Quantity::Angle, s);
-            fill(gs[1], Quantity::Velocity, s);
-            fill(gs[2], Quantity::Torque, s);
+            for (int q = 0; q < 3; ++q) {
+                const auto [t, y] = curve(static_cast<Quantity>(q), s);
+                fill(gs[q], static_cast<Quantity>(q), t, y,
+                     q == static_cast<int>(Quantity::Torque));
+            }
+            if (measured->visible()) {
+                fill(measured, Quantity::Angle, s.time, s.measuredAngle, true);
+            } else {
+                measured->data()->clear();
+            }
         }
     }
 }
@@ -314,13 +344,20 @@ void ResponsePlots::setControllerVisible(Controller c, bool visible) {
 
 void ResponsePlots::updateVisibility() {
     // What is shown, as a key: the legend (and the pens) are rebuilt only when it changes, not
-    // on every evaluation of a drag.
+    // on every evaluation of a drag. Per response: 0 hidden, 1 shown, 2 with a measured angle.
+    auto shownAs = [this](Controller c, Plant p) {
+        const bool plantShown =
+            m_mode == PlantMode::Both || (m_mode == PlantMode::Linear) == (p == Plant::Linear);
+        const Response* r = m_evaluation ? &m_evaluation->response(c, p) : nullptr;
+        if (!plantShown || !m_visible[static_cast<int>(c)] || !r || !r->result.ok()) {
+            return '0';
+        }
+        return r->result.value->measuredAngle.empty() ? '1' : '2';
+    };
     QString key = QString::number(static_cast<int>(m_mode));
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
-            const bool available = m_evaluation && m_evaluation->response(c, p).result.ok();
-            key +=
-                available && m_visible[static_cast<int>(c)] ? QLatin1Char('1') : QLatin1Char('0');
+            key += QLatin1Char(shownAs(c, p));
         }
     }
     if (key == m_shownKey) {
@@ -328,27 +365,30 @@ void ResponsePlots::updateVisibility() {
     }
     m_shownKey = key;
     m_legend->clearItems();
+    bool anyMeasured = false;
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
-            const bool plantShown =
-                m_mode == PlantMode::Both || (m_mode == PlantMode::Linear) == (p == Plant::Linear);
-            const bool available = m_evaluation && m_evaluation->response(c, p).result.ok();
-            const bool shown = plantShown && m_visible[static_cast<int>(c)] && available;
+            const char as = shownAs(c, p);
             for (int q = 0; q < 3; ++q) {
                 QCPGraph* g = m_graphs[q][static_cast<int>(c)][static_cast<int>(p)];
                 QPen pen = g->pen();
                 pen.setStyle(m_mode == PlantMode::Both && p == Plant::Linear ? Qt::DashLine
                                                                              : Qt::SolidLine);
                 g->setPen(pen);
-                g->setVisible(shown);
-                if (q == 0 && shown) {
+                g->setVisible(as != '0');
+                if (q == 0 && as != '0') {
                     g->setName(m_mode == PlantMode::Both
                                    ? controllerName(c) + " (" + plantName(p) + ")"
                                    : controllerName(c));
                     g->addToLegend(m_legend);
                 }
             }
+            measuredGraph(c, p)->setVisible(as == '2');
+            anyMeasured = anyMeasured || as == '2';
         }
+    }
+    if (anyMeasured) {
+        m_measuredEntry->addToLegend(m_legend);
     }
     m_legend->setVisible(m_legend->itemCount() > 0);
 }
@@ -375,18 +415,22 @@ void ResponsePlots::fitView(bool keepIfClose) {
     // The value ranges from the full traces (the drawn points are thinned to the pixels).
     for (int q = 0; q < 3; ++q) {
         double lo = INFINITY, hi = -INFINITY;
+        auto widen = [&lo, &hi](const std::vector<double>& y) {
+            if (!y.empty()) {
+                const auto [min, max] = std::minmax_element(y.begin(), y.end());
+                lo = std::min(lo, *min);
+                hi = std::max(hi, *max);
+            }
+        };
         for (Controller c : kControllers) {
             for (Plant p : kPlants) {
                 if (!graph(static_cast<Quantity>(q), c, p)->visible()) {
                     continue;
                 }
-                const std::vector<double>& y =
-                    curve(static_cast<Quantity>(q), *m_evaluation->response(c, p).result.value)
-                        .second;
-                if (!y.empty()) {
-                    const auto [min, max] = std::minmax_element(y.begin(), y.end());
-                    lo = std::min(lo, *min);
-                    hi = std::max(hi, *max);
+                const SimulationResult& s = *m_evaluation->response(c, p).result.value;
+                widen(curve(static_cast<Quantity>(q), s).second);
+                if (q == 0) {
+                    widen(s.measuredAngle); // empty for an ideal sensor
                 }
             }
         }

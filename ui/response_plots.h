@@ -25,8 +25,10 @@ enum class PlantMode { Linear, Nonlinear, Both };
 enum class Quantity { Angle, Velocity, Torque };
 
 /// Three stacked plots with a shared time axis: theta(t) with the setpoint, omega(t), and u(t)
-/// drawn as zero-order-hold steps, for every response; disturbance markers on each; zoom and
-/// pan with the mouse (double-click resets); hovering shows the values at that time.
+/// drawn as zero-order-hold steps, for every response; beside theta(t), thin and dotted in
+/// the response's colour, the angle its controller measured (held over each sample) wherever
+/// the sensor is not ideal; disturbance markers on each; zoom and pan with the mouse
+/// (double-click resets); hovering shows the values at that time.
 class ResponsePlots : public QWidget {
     Q_OBJECT
 public:
@@ -51,6 +53,13 @@ public:
     /// width on screen; 0 goes back to the screen.
     void resample(int columns);
     QCPGraph* graph(Quantity q, Controller c, Plant p) const;
+    /// The measured angle theta_m(k) of a response, on the theta plot: visible with the
+    /// response when its SimulationResult::measuredAngle is not empty.
+    QCPGraph* measuredGraph(Controller c, Plant p) const {
+        return m_measured[static_cast<int>(c)][static_cast<int>(p)];
+    }
+    /// The theta plot's legend.
+    QCPLegend* legend() const { return m_legend; }
     QCPAxisRect* axisRect(Quantity q) const { return m_rects[static_cast<int>(q)]; }
     /// The times of the disturbance markers, in order, and their labels.
     QVector<double> markerTimes() const;
@@ -71,6 +80,7 @@ private:
     void buildAxes();
     void buildLayers();
     void buildGraphs(int quantity);
+    void buildMeasuredGraphs();
     void buildSetpoint();
     void connectPlot();
     void rebuildMarkers(std::size_t count);
@@ -94,6 +104,8 @@ private:
     QCPLegend* m_legend = nullptr;
     /// [quantity][controller][plant]
     std::array<std::array<std::array<QCPGraph*, 2>, 4>, 3> m_graphs{};
+    std::array<std::array<QCPGraph*, 2>, 4> m_measured{}; ///< [controller][plant]
+    QCPGraph* m_measuredEntry = nullptr; ///< no data: the legend's "measured θ" line
     QCPItemStraightLine* m_setpoint = nullptr;
     std::array<QCPItemStraightLine*, 3> m_cursor{};
     std::vector<std::array<QCPItemStraightLine*, 3>> m_markers;
