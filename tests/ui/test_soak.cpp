@@ -38,12 +38,15 @@
 using namespace armtune;
 using namespace armtune::ui;
 
-/// The input the panel's controls show: `in` with every control's value read back.
+/// The input the panel's controls show: `in` with every control's value read back. A value
+/// that follows a model field while it does not apply shows the model's (kept when it does).
 DesignInput shownByPanel(const ParameterPanel& panel, DesignInput in) {
     for (const FieldSpec& f : designFields()) {
         const QString key = QString::fromLatin1(f.key);
         if (const ParameterControl* c = panel.control(key)) {
-            f.set(in, c->value());
+            const bool showsModel = f.follows[0] != '\0' && !f.appliesTo(in) &&
+                                    c->value() == findField(f.follows)->get(in);
+            f.set(in, showsModel ? f.get(in) : c->value());
         } else if (const QCheckBox* box = panel.check(key)) {
             const bool on = box->isChecked();
             f.set(in, f.type == FieldType::Boolean ? (on ? 1.0 : 0.0) : (on ? 0.0 : 1.0));
