@@ -212,6 +212,7 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
                                               const Evaluation& undisturbed, PlantMode plant) {
     auto plot = std::make_unique<QCustomPlot>();
     plot->plotLayout()->clear();
+    plot->setAutoAddPlottableToLegend(false); // a panel's legend lists only what is added to it
     // One column at the top level, so that a caption row spans the whole figure.
     auto* grid = new QCPLayoutGrid;
     plot->plotLayout()->addElement(0, 0, grid);

@@ -266,6 +266,17 @@ void TestRealArmTab::measuredAngleOfAnEncoder() {
     };
     auto paper = buildPaperFigure(e, e, PlantMode::Nonlinear);
     QVERIFY(countMeasured(*paper) >= 4); // time-optimal and LQR, in both columns
+    int entries = 0;                     // one per panel, and nothing else
+    for (QCPAxisRect* rect : paper->axisRects()) {
+        for (int i = 0; i < rect->insetLayout()->elementCount(); ++i) {
+            if (auto* legend = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(i))) {
+                QCOMPARE(legend->itemCount(), 1);
+                QVERIFY(legendHas(legend, "measured θ"));
+                ++entries;
+            }
+        }
+    }
+    QVERIFY(entries >= 4);
 
     // The ideal sensor again: nothing measured, nothing drawn.
     w.parameters()->control("sensor.encoderCounts")->spinBox()->setValue(0);
