@@ -38,10 +38,11 @@ std::pair<const std::vector<double>&, const std::vector<double>&> curve(Quantity
 ResponsePlots::ResponsePlots(QWidget* parent) : QWidget(parent) {
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("responsePlot");
-    m_plot->setMinimumSize(500, 420);
+    m_plot->setMinimumSize(460, 420); // with the docks, the window fits 1280 px
     m_readout = new QLabel(this);
     m_readout->setObjectName("hoverReadout");
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_readout->setWordWrap(true); // eight responses' values would widen the window otherwise
     m_readout->setText(tr("Hover over a plot to read the values; drag to pan, wheel to zoom, "
                           "double-click to reset."));
     auto* layout = new QVBoxLayout(this);

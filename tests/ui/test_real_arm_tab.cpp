@@ -19,6 +19,7 @@
 #include <qcustomplot.h>
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QGroupBox>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -120,6 +121,7 @@ void TestRealArmTab::tabHoldsTheRealArmFields() {
     w.show();
     w.parameters()->showPage(FieldSpec::Page::RealArm);
     QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.width() <= 1280, qPrintable(QString::number(w.width())));
     QCOMPARE(tabs->currentWidget(), real);
     auto* scroll = qobject_cast<QScrollArea*>(real);
     QVERIFY(scroll);
@@ -251,6 +253,16 @@ void TestRealArmTab::measuredAngleOfAnEncoder() {
     }
     QCOMPARE(drawn, 2);
     QVERIFY(legendHas(plots->legend(), "measured θ"));
+    // Eight responses' values with θm in the read-out: the plots (and so the window) keep
+    // their width.
+    w.plantChoice()->setCurrentIndex(static_cast<int>(PlantMode::Both));
+    w.controllerToggle(Controller::LqrFinite)->setChecked(true);
+    const int width = plots->minimumSizeHint().width();
+    plots->hoverAt(Quantity::Angle, 1.0);
+    QCOMPARE(plots->hoverText().count(QStringLiteral("θm = ")), 8);
+    QCOMPARE(plots->minimumSizeHint().width(), width);
+    w.plantChoice()->setCurrentIndex(static_cast<int>(PlantMode::Nonlinear));
+    w.controllerToggle(Controller::LqrFinite)->setChecked(false);
     // At an export's width too.
     plots->resample(4000);
     QVERIFY(plots->measuredGraph(Controller::Lqr, Plant::Nonlinear)->dataCount() > 0);
