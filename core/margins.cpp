@@ -21,8 +21,10 @@ std::vector<double> sweepGrid(const DelayedPlant& p) {
     const double nyquist = kPi / p.period;
     std::vector<double> grid;
     grid.reserve(kGridPoints + 40);
-    for (int i = 0; i < kGridPoints; ++i) { // log-spaced for the low frequencies
-        grid.push_back(nyquist * std::pow(10.0, -5.0 + 5.0 * i / (kGridPoints - 1)));
+    const double ratio = std::pow(10.0, 5.0 / (kGridPoints - 1));
+    double w = nyquist * 1e-5;
+    for (int i = 0; i < kGridPoints; ++i, w *= ratio) { // log-spaced for the low frequencies
+        grid.push_back(w);
     }
     for (int i = 1; i < kGridPoints; ++i) { // evenly spaced for the band up to pi/T
         grid.push_back(nyquist * i / kGridPoints);
@@ -104,13 +106,13 @@ double phaseMarginOf(Complex L) {
 void findCrossovers(const DelayedPlant& p, const Eigen::RowVector2d& K,
                     const std::vector<double>& grid, const std::vector<Complex>& L,
                     LoopMargins& out) {
-    auto logMagnitude = [&](double w) { return std::log(std::abs(loopGain(p, K, w))); };
+    auto excess = [&](double w) { return std::norm(loopGain(p, K, w)) - 1.0; }; // |L|^2 - 1
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
-        const double a = std::log(std::abs(L[i])), b = std::log(std::abs(L[i + 1]));
+        const double a = std::norm(L[i]) - 1.0, b = std::norm(L[i + 1]) - 1.0;
         if (!std::isfinite(a) || !std::isfinite(b) || (a < 0.0) == (b < 0.0)) {
             continue;
         }
-        const double w = bisect(logMagnitude, grid[i], grid[i + 1]);
+        const double w = bisect(excess, grid[i], grid[i + 1]);
         out.crossovers.push_back({w, phaseMarginOf(loopGain(p, K, w))});
     }
     double best = HUGE_VAL, delay = HUGE_VAL;
@@ -166,10 +168,10 @@ void findGainMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
 void findSensitivityPeak(const DelayedPlant& p, const Eigen::RowVector2d& K,
                          const std::vector<double>& grid, const std::vector<Complex>& L,
                          LoopMargins& out) {
-    auto s = [&](double w) { return 1.0 / std::abs(1.0 + loopGain(p, K, w)); };
+    auto s = [&](double w) { return 1.0 / std::sqrt(std::norm(1.0 + loopGain(p, K, w))); };
     std::vector<double> v(grid.size());
     for (std::size_t i = 0; i < grid.size(); ++i) {
-        v[i] = 1.0 / std::abs(1.0 + L[i]);
+        v[i] = 1.0 / std::sqrt(std::norm(1.0 + L[i]));
         v[i] = std::isfinite(v[i]) ? v[i] : 0.0;
     }
     out.sensitivityPeak = v.back();
@@ -219,14 +221,26 @@ DelayedPlant delayedPlant(const LinearModel& model, const DiscreteModel& sampled
     return p;
 }
 
-std::complex<double> loopGain(const DelayedPlant& p, const Eigen::RowVector2d& K, double omega) {
+std::array<std::complex<double>, 2> delayedResolvent(const DelayedPlant& p, double omega) {
     const Complex z = std::polar(1.0, omega * p.period);
+    const Complex zinv = std::conj(z); // |z| = 1
     const Complex a = z - p.G(0, 0), b = -p.G(0, 1), c = -p.G(1, 0), d = z - p.G(1, 1);
     const Complex det = a * d - b * c;
-    const Complex v0 = p.H0(0) + p.H1(0) / z, v1 = p.H0(1) + p.H1(1) / z;
-    // K (zI - G)^-1 v with the adjugate of [[a, b], [c, d]].
-    const Complex x0 = d * v0 - b * v1, x1 = -c * v0 + a * v1;
-    return (K(0) * x0 + K(1) * x1) / det * std::pow(z, -p.wholeSamples);
+    const Complex v0 = p.H0(0) + p.H1(0) * zinv, v1 = p.H0(1) + p.H1(1) * zinv;
+    // (zI - G)^-1 v with the adjugate of [[a, b], [c, d]], divided by det without the
+    // library's careful (slow) complex division: det is far from 0 and infinity except at an
+    // open-loop pole on the circle, where the result is infinite either way.
+    Complex x0 = d * v0 - b * v1, x1 = -c * v0 + a * v1;
+    Complex scale = std::conj(det) / std::norm(det);
+    if (p.wholeSamples != 0) {
+        scale *= std::polar(1.0, -p.wholeSamples * omega * p.period);
+    }
+    return {x0 * scale, x1 * scale};
+}
+
+std::complex<double> loopGain(const DelayedPlant& p, const Eigen::RowVector2d& K, double omega) {
+    const std::array<Complex, 2> x = delayedResolvent(p, omega);
+    return K(0) * x[0] + K(1) * x[1];
 }
 
 double closedLoopRadius(const DelayedPlant& p, const Eigen::RowVector2d& K, double k) {
@@ -248,13 +262,28 @@ double closedLoopRadius(const DelayedPlant& p, const Eigen::RowVector2d& K, doub
     return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
+LoopSweep loopSweep(const DelayedPlant& plant) {
+    LoopSweep sweep;
+    sweep.frequencies = sweepGrid(plant);
+    sweep.resolvent.reserve(sweep.frequencies.size());
+    for (double w : sweep.frequencies) {
+        sweep.resolvent.push_back(delayedResolvent(plant, w));
+    }
+    return sweep;
+}
+
 LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K) {
+    return loopMargins(p, K, loopSweep(p));
+}
+
+LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
+                        const LoopSweep& sweep) {
     LoopMargins out;
     out.stable = closedLoopRadius(p, K) < 1.0;
-    const std::vector<double> grid = sweepGrid(p);
+    const std::vector<double>& grid = sweep.frequencies;
     std::vector<Complex> L(grid.size());
     for (std::size_t i = 0; i < grid.size(); ++i) {
-        L[i] = loopGain(p, K, grid[i]);
+        L[i] = K(0) * sweep.resolvent[i][0] + K(1) * sweep.resolvent[i][1];
     }
     findSensitivityPeak(p, K, grid, L, out);
     if (!out.stable) {
@@ -268,11 +297,12 @@ LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K) {
 ControllerMargins controllerMargins(const DesignInput& input, const Design& design) {
     const DelayedPlant plant = delayedPlant(design.model, design.discrete, input.sensor.delay);
     ControllerMargins m;
+    const LoopSweep sweep = loopSweep(plant); // the plant's part, shared by both gains
     if (design.deadbeat.ok()) {
-        m.deadbeat = loopMargins(plant, design.deadbeat.value->K);
+        m.deadbeat = loopMargins(plant, design.deadbeat.value->K, sweep);
     }
     if (design.lqr.ok()) {
-        m.lqr = loopMargins(plant, design.lqr.value->K);
+        m.lqr = loopMargins(plant, design.lqr.value->K, sweep);
     }
     return m;
 }

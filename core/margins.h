@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <complex>
 #include <optional>
 #include <vector>
@@ -32,6 +33,10 @@ struct DelayedPlant {
 /// 0 <= delay <= 3 T, split as the simulation splits it (a fraction within 1e-9 T of 0 or T is
 /// rounded).
 DelayedPlant delayedPlant(const LinearModel& model, const DiscreteModel& sampled, double delay);
+
+/// (e^{j omega T} I - G)^-1 (H0 + H1 e^{-j omega T}) e^{-j m omega T}: the plant's part of
+/// the loop gain, L = K times it.
+std::array<std::complex<double>, 2> delayedResolvent(const DelayedPlant& plant, double omega);
 
 /// L(e^{j omega T}) for the gain K.
 std::complex<double> loopGain(const DelayedPlant& plant, const Eigen::RowVector2d& K, double omega);
@@ -68,6 +73,18 @@ struct LoopMargins {
 /// The margins of the loop K on `plant`: a frequency sweep on (0, pi/T] (log-spaced, with the
 /// arm's resonance and pi/T itself), each crossing refined to the last digits by bisection.
 LoopMargins loopMargins(const DelayedPlant& plant, const Eigen::RowVector2d& K);
+
+/// The sweep's frequencies and the plant's part of L at each: shared by every gain on one
+/// plant.
+struct LoopSweep {
+    std::vector<double> frequencies;
+    std::vector<std::array<std::complex<double>, 2>> resolvent;
+};
+LoopSweep loopSweep(const DelayedPlant& plant);
+
+/// The same with a sweep of `plant` made once for several gains.
+LoopMargins loopMargins(const DelayedPlant& plant, const Eigen::RowVector2d& K,
+                        const LoopSweep& sweep);
 
 /// The margins of the controllers that are constant state feedback: the deadbeat and the
 /// steady-state LQR (the finite horizon's gains change with k), with the delay of `input`.

@@ -5,6 +5,7 @@
 #include "evaluation.h"
 #include "lane_integrator.h"
 #include "main_window.h"
+#include "margins.h"
 #include "parameter_panel.h"
 #include "response_plots.h"
 #include "sweep.h"
@@ -72,6 +73,19 @@ void benchFullRecompute(int n, bool realArm = false) {
     });
     std::printf("full recompute N=%d%s: %.1f us\n", n, realArm ? " (friction, noise, delay)" : "",
                 us);
+}
+
+/// "margins of both controllers": controllerMargins() of the paper's example (the sweep of
+/// L and every refinement).
+void benchMargins() {
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    volatile double sink = 0;
+    const double us = medianMicroseconds(2001, [&](int) {
+        const ControllerMargins m = controllerMargins(in, d);
+        sink = sink + m.lqr->sensitivityPeak;
+    });
+    std::printf("margins of both controllers: %.1f us\n", us);
 }
 
 /// "sweep of 10^6 designs": a gain sweep of 10^6 designs (both controllers' gains) on all
@@ -203,6 +217,7 @@ int main(int argc, char** argv) {
     for (int n : {1000, 10000}) {
         benchFullRecompute(n, true);
     }
+    benchMargins();
     if (!benchSweep()) {
         return 1;
     }
