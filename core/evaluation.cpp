@@ -23,14 +23,20 @@ void evaluate(const DesignInput& input, const Evaluation* previous, Evaluation& 
 }
 
 void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluation& e) {
-    if (previous && sameDesign(previous->input, input)) {
+    const bool reuse = previous && sameDesign(previous->input, input);
+    if (reuse) {
         e.design = previous->design;
     } else {
         e.design = computeValidDesign(input);
     }
     e.input = input;
     e.diagnostics = diagnose(input, e.design);
-    e.margins = controllerMargins(input, e.design); // depends on the delay: always anew
+    // The margins depend on the design and the computation delay only.
+    if (reuse && previous->input.sensor.delay == input.sensor.delay) {
+        e.margins = previous->margins;
+    } else {
+        e.margins = controllerMargins(input, e.design);
+    }
     // Each plant's available controllers are integrated together (simulateTogether).
     for (Plant p : kPlants) {
         Controller together[kControllers.size()];

@@ -10,7 +10,7 @@ namespace armtune {
 namespace {
 
 constexpr double kMaxGainMargin = 1e6;
-constexpr int kGridPoints = 200;
+constexpr int kGridPoints = 128;
 
 using Complex = std::complex<double>;
 

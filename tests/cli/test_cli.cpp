@@ -59,6 +59,7 @@ private slots:
     void torqueDisturbanceFlags();
     void realArmFlags();
     void sensorColumns();
+    void marginsCommand();
 };
 
 void TestCli::designJsonPaper() {
@@ -249,6 +250,8 @@ void TestCli::badInput_data() {
     row("bad velocity", {"simulate", "--velocity", "fast"},
         "--velocity: unknown value 'fast' (valid: state,difference)");
     row("fractional counts", {"design", "--encoder-counts", "1.5"}, "not a whole number");
+    row("margins as latex", {"margins", "--format", "latex"},
+        "--format: margins are written as json, csv or markdown");
     row("negative friction", {"design", "--friction", "-1"},
         "--friction: must be in [0, 1000] N m");
     // Issue 19.13: the design and the report into one file would leave only one of them.
@@ -457,6 +460,33 @@ void TestCli::sensorColumns() {
     QCOMPARE(a.out, b.out);
     QVERIFY(a.out != c.out);
     QCOMPARE(json(a.out)["measured_theta"].toArray().size(), 91);
+}
+
+void TestCli::marginsCommand() {
+    const Run j = runCli({"margins", "--format", "json"});
+    QCOMPARE(j.exitCode, 0);
+    const QJsonObject db = json(j.out)["deadbeat"].toObject();
+    ARMTUNE_COMPARE_REL(db["gainMargin"].toDouble(), 1.386882097, 1e-9); // docs/method.md 8.3
+    ARMTUNE_COMPARE_REL(db["delayMarginSamples"].toDouble(), 0.2690604857, 1e-9);
+    QVERIFY(db["lowerGainMargin"].isNull());
+    const QJsonObject lqr = json(j.out)["lqr"].toObject();
+    QCOMPARE(lqr["crossovers"].toArray().size(), 2);
+    ARMTUNE_COMPARE_REL(lqr["phaseMargin"].toDouble(), -56.09451204, 1e-9);
+    // The design report carries the same object.
+    const Run d = runCli({"design", "--format", "json"});
+    QCOMPARE(json(d.out)["margins"].toObject()["deadbeat"].toObject()["gainMargin"].toDouble(),
+             db["gainMargin"].toDouble());
+    // CSV: a row per controller; a delay that destabilizes the deadbeat leaves it unstable,
+    // its margins empty.
+    const Run c = runCli({"margins", "--format", "csv", "--delay", "0.05"});
+    QCOMPARE(c.exitCode, 0);
+    const QList<QByteArray> lines = c.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 3);
+    QVERIFY(lines[0].startsWith("controller,stable,gain_margin,"));
+    QVERIFY(lines[1].startsWith("deadbeat,false,,"));
+    QVERIFY(lines[2].startsWith("lqr,true,"));
+    const Run m = runCli({"margins"});
+    QVERIFY(m.out.contains("| margins (lqr) | crossover 2 | 13.29714143 rad/s, 61.19146402 deg |"));
 }
 
 QTEST_APPLESS_MAIN(TestCli)

@@ -7,6 +7,7 @@
 #include "compare.h"
 
 #include "design.h"
+#include "evaluation.h"
 #include "margins.h"
 
 #include <QTest>
@@ -41,6 +42,7 @@ private slots:
     void properties();
     void openLoopUnstableHasLowerGainMargin();
     void delayMarginIsAPhaseLag();
+    void evaluationKeepsMarginsUpToDate();
 };
 
 void TestMargins::paperDeadbeat() {
@@ -207,6 +209,27 @@ void TestMargins::delayMarginIsAPhaseLag() {
     QVERIFY(*ml.delayMarginSamples < 1.0);
     QVERIFY(closedLoopRadius(delayedPlant(l.design.model, l.design.discrete, in.period), lqr) >
             1.0);
+}
+
+void TestMargins::evaluationKeepsMarginsUpToDate() {
+    // evaluate() reuses the margins when only the simulation changed, and computes them anew
+    // when the delay or the design changed.
+    DesignInput in = presetInput(Preset::Paper);
+    const Evaluation first = evaluate(in);
+    ARMTUNE_COMPARE_REL(*first.margins.deadbeat->gainMargin, 1.386882097, 1e-9);
+    in.simulation.duration = 5.0;
+    const Evaluation longer = evaluate(in, &first);
+    QCOMPARE(*longer.margins.deadbeat->gainMargin, *first.margins.deadbeat->gainMargin);
+    in.sensor.delay = 0.01;
+    const Evaluation delayed = evaluate(in, &longer);
+    const LoopMargins fresh = controllerMargins(in, delayed.design).deadbeat.value();
+    QCOMPARE(*delayed.margins.deadbeat->gainMargin, *fresh.gainMargin);
+    QVERIFY(*fresh.phaseMargin < *first.margins.deadbeat->phaseMargin); // delay costs phase
+    in.q1 = 9.0;
+    const Evaluation redesigned = evaluate(in, &delayed);
+    QCOMPARE(*redesigned.margins.lqr->phaseMargin,
+             *controllerMargins(in, redesigned.design).lqr->phaseMargin);
+    QVERIFY(*redesigned.margins.lqr->phaseMargin != *delayed.margins.lqr->phaseMargin);
 }
 
 QTEST_APPLESS_MAIN(TestMargins)
