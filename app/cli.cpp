@@ -9,8 +9,10 @@
 #include "number_format.h"
 #include "report.h"
 #include "simulation.h"
+
 #include "sweep.h"
 #include "version.h"
+#include <sstream>
 
 #include <algorithm>
 #include <ostream>
@@ -29,6 +31,10 @@ Usage:
                        [--controller none|deadbeat|lqr|lqr-finite]
                        [--format csv|json|markdown|latex] [--output FILE] [--save DESIGN.json]
   armtune-cli margins  [design options] [--format markdown|json|csv] [--output FILE]
+  armtune-cli robustness [design options] --mass-ratio FROM:TO:COUNT
+                       (--length-ratio FROM:TO:COUNT | --delay-range FROM:TO:COUNT)
+                       [--plant nonlinear|linear] [--threads N] [--format csv|json]
+  armtune-cli robustness [design options] --monte-carlo N [--spread 0.2] [--seed S] ...
   armtune-cli sweep    [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
                        [--threads N] [--format csv|json] [--output FILE]
   armtune-cli plot     [design options] --output FILE.png|FILE.pdf|FILE.svg
@@ -41,6 +47,8 @@ diagnostics, the metrics of every response and, for the paper's example, the pri
 beside the computed ones (--format header: a C/C++ header with the gains as constants).
 simulate prints the time series t, theta, omega, u at the samples. margins prints the
 deadbeat's and the LQR's gain, phase and delay margins and peak sensitivity (with --delay).
+robustness runs both controllers, designed on the model, on real arms: a grid of mass and
+length ratios (or delays), or N arms drawn within +-spread (--seed also seeds the draws).
 sweep prints both
 controllers' gains over a grid of operating points (and periods), on all cores. plot draws
 the responses, or the paper's Fig. 3/4 layout, headless (no display needed).
@@ -147,6 +155,30 @@ int runMargins(const Options& o, const Design& design, std::ostream& out) {
     return kExitOk;
 }
 
+int runRobustness(const Options& o, std::ostream& out, std::ostream& err) {
+    try {
+        if (o.monteCarlo) {
+            const MonteCarloResult r =
+                monteCarlo(o.input, *o.monteCarlo, o.spread,
+                           static_cast<std::uint64_t>(o.input.sensor.seed), o.plant, o.threads);
+            emit(o, robustnessReport(r.rows, &r, o.format), out);
+            std::istringstream lines(monteCarloSummaryText(r));
+            for (std::string line; std::getline(lines, line);) {
+                err << "armtune-cli: " << line << "\n";
+            }
+            return kExitOk;
+        }
+        const bool delay = o.delayRange.has_value();
+        const std::vector<RobustnessRow> rows =
+            mismatchMap(o.input, *o.massRatio, delay ? *o.delayRange : *o.lengthRatio,
+                        delay ? SecondAxis::Delay : SecondAxis::LengthRatio, o.plant, o.threads);
+        emit(o, robustnessReport(rows, nullptr, o.format), out);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    return kExitOk;
+}
+
 int runPlot(const Options& o, std::ostream& out, FigureRenderer renderer) {
     std::string bytes;
     try {
@@ -219,6 +251,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         if (o.command == "margins") {
             return runMargins(o, design, out);
+        }
+        if (o.command == "robustness") {
+            return runRobustness(o, out, err);
         }
         if (o.command == "plot") {
             return runPlot(o, out, renderer);

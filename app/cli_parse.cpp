@@ -205,6 +205,43 @@ bool sweepFlag(Options& o, const std::string& flag, const std::string& value) {
     return false;
 }
 
+bool simulateFlag(Options& o, const std::string& flag, const std::string& value);
+
+/// A flag of robustness; false when it is not one.
+bool robustnessFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--mass-ratio" || flag == "--length-ratio" || flag == "--delay-range") {
+        std::optional<GridSpec>& grid = flag == "--mass-ratio"     ? o.massRatio
+                                        : flag == "--length-ratio" ? o.lengthRatio
+                                                                   : o.delayRange;
+        try {
+            grid = parseGrid(value);
+        } catch (const std::invalid_argument&) {
+            throw UsageError(flag + ": '" + value + "' must be FROM:TO:COUNT (COUNT >= 1)");
+        }
+        return true;
+    }
+    if (flag == "--monte-carlo") {
+        const int n = parseInteger(flag, value);
+        if (n < 1 || n > 1000000) {
+            throw UsageError(flag + ": must be in [1, 1000000] arms");
+        }
+        o.monteCarlo = n;
+        return true;
+    }
+    if (flag == "--spread") {
+        o.spread = parseNumber(flag, value);
+        if (!(o.spread >= 0.0 && o.spread < 1.0)) {
+            throw UsageError(flag + ": must be in [0, 1) (a fraction of the model's values)");
+        }
+        return true;
+    }
+    if (flag == "--plant" && value == "both") {
+        throw UsageError("--plant: robustness runs on one plant (linear or nonlinear)");
+    }
+    return flag == "--plant" ? simulateFlag(o, flag, value)
+                             : flag == "--threads" && sweepFlag(o, flag, value);
+}
+
 /// A flag of plot; false when it is not one.
 bool plotFlag(Options& o, const std::string& flag, const std::string& value) {
     if (flag == "--figure") {
@@ -241,6 +278,7 @@ bool simulateFlag(Options& o, const std::string& flag, const std::string& value)
     if (flag == "--plant") {
         try {
             o.plant = parsePlant(value);
+            o.plantGiven = true;
         } catch (const std::invalid_argument&) {
             throw UsageError("--plant: unknown plant '" + value +
                              "' (valid: " + enumNameList<Plant>() + ")");
@@ -326,6 +364,16 @@ void checkOptions(const Options& o) {
         o.format != ReportFormat::Markdown) {
         throw UsageError("--format: margins are written as json, csv or markdown");
     }
+    if (o.command == "robustness") {
+        const bool map = o.massRatio && (o.lengthRatio || o.delayRange);
+        if (map == o.monteCarlo.has_value() || (o.lengthRatio && o.delayRange)) {
+            throw UsageError("robustness needs either --mass-ratio FROM:TO:COUNT with "
+                             "--length-ratio or --delay-range, or --monte-carlo N");
+        }
+        if (o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
+            throw UsageError("--format: robustness is written as csv or json");
+        }
+    }
     if (o.command == "sweep" && !o.theta0Grid) {
         throw UsageError("--theta0: sweep needs --theta0 FROM:TO:COUNT");
     }
@@ -366,9 +414,9 @@ Options parse(const std::vector<std::string>& args) {
     }
     o.command = args[0];
     if (o.command != "design" && o.command != "simulate" && o.command != "margins" &&
-        o.command != "sweep" && o.command != "plot") {
+        o.command != "robustness" && o.command != "sweep" && o.command != "plot") {
         throw UsageError("unknown command '" + o.command +
-                         "' (valid: design, simulate, margins, sweep, plot)");
+                         "' (valid: design, simulate, margins, robustness, sweep, plot)");
     }
     const Flags flags = tokenize(args);
     o.input = startingPoint(flags);
@@ -378,14 +426,19 @@ Options parse(const std::vector<std::string>& args) {
                            (o.command == "sweep" && sweepFlag(o, flag, value)) ||
                            (o.command == "plot" && plotFlag(o, flag, value)) ||
                            (o.command == "simulate" && simulateFlag(o, flag, value)) ||
+                           (o.command == "robustness" && robustnessFlag(o, flag, value)) ||
                            outputFlag(o, flag, value) ||
                            designFlag(o.input, disturbancesReplaced, flag, value);
         if (!known) {
             throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
         }
     }
-    if ((o.command == "simulate" || o.command == "sweep") && !o.formatGiven) {
+    if ((o.command == "simulate" || o.command == "sweep" || o.command == "robustness") &&
+        !o.formatGiven) {
         o.format = ReportFormat::Csv;
+    }
+    if (o.command == "robustness" && !o.plantGiven) {
+        o.plant = Plant::Nonlinear; // the real arm
     }
     checkOptions(o);
     return o;

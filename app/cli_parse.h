@@ -32,11 +32,16 @@ struct Options {
     // sweep
     std::optional<GridSpec> theta0Grid, periodGrid;
     unsigned threads = 0;
+    // robustness
+    std::optional<GridSpec> massRatio, lengthRatio, delayRange;
+    std::optional<int> monteCarlo;
+    double spread = 0.2;
     // plot
     PlotOptions plot;
     ReportFormat format = ReportFormat::Markdown;
     bool formatGiven = false;
     Plant plant = Plant::Linear;
+    bool plantGiven = false;
     Controller controller = Controller::Lqr;
     std::optional<std::string> output;
     std::optional<std::string> save; ///< write the effective design input here

@@ -28,6 +28,7 @@ add_library(armtune_numerics STATIC
     simulation_lanes.cpp simulation_lanes.h
     stick_slip.cpp stick_slip.h
     margins.cpp margins.h
+    robustness.cpp robustness.h
     simulation_limits.h
     sweep.cpp sweep.h
     validation.cpp validation.h

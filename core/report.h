@@ -2,6 +2,7 @@
 
 #include "evaluation.h"
 #include "fields.h"
+#include "robustness.h"
 #include "simulation.h"
 #include "sweep.h"
 
@@ -46,6 +47,15 @@ std::string responsesCsv(const Evaluation& evaluation);
 /// object per controller), CSV (one row per controller) or Markdown; throws
 /// std::invalid_argument for another format.
 std::string marginsReport(const ControllerMargins& margins, ReportFormat format);
+
+/// The rows of a mismatch map or a Monte Carlo study (docs/method.md section 9), with the
+/// Monte Carlo summaries when given: CSV (the rows) or JSON ({"rows", "summary"}); throws
+/// std::invalid_argument for another format.
+std::string robustnessReport(const std::vector<RobustnessRow>& rows,
+                             const MonteCarloResult* monteCarlo, ReportFormat format);
+
+/// The Monte Carlo summary in one line per controller, for people.
+std::string monteCarloSummaryText(const MonteCarloResult& result);
 
 /// One row per grid point: theta0, T, C1, u_ss, the deadbeat's K1, K2, R and the LQR's K1,
 /// K2, u_ff (empty cells / null where a controller failed, with its error). CSV or JSON;

@@ -34,6 +34,9 @@ void addMarginRows(const ControllerMargins& margins, std::vector<Row>& rows);
 /// The margins as JSON text (an object with "deadbeat" and "lqr").
 std::string marginsJson(const ControllerMargins& margins);
 
+std::string robustnessJson(const std::vector<RobustnessRow>& rows,
+                           const MonteCarloResult* monteCarlo);
+
 /// The header and the cells of one response's metrics row.
 std::vector<std::string> metricsHeader();
 std::vector<std::string> metricsCells(const Response& response);

@@ -190,6 +190,48 @@ std::string marginsJson(const ControllerMargins& margins) {
     return controllerMarginsJson(margins).dump(2) + "\n";
 }
 
+std::string robustnessJson(const std::vector<RobustnessRow>& rows,
+                           const MonteCarloResult* monteCarlo) {
+    ordered_json j;
+    j["rows"] = ordered_json::array();
+    for (const RobustnessRow& r : rows) {
+        j["rows"].push_back({{"massRatio", r.massRatio},
+                             {"lengthRatio", r.lengthRatio},
+                             {"payloadRatio", r.payloadRatio},
+                             {"friction", r.friction},
+                             {"delay", r.delay},
+                             {"controller", toString(r.controller)},
+                             {"stable", r.stable},
+                             {"settlingTime", optJson(r.settlingTime)},
+                             {"overshoot", optJson(r.overshoot)},
+                             {"peakTorque", r.peakTorque},
+                             {"cost", r.cost},
+                             {"gainMargin", optJson(r.gainMargin)},
+                             {"phaseMargin", optJson(r.phaseMargin)},
+                             {"delayMargin", optJson(r.delayMargin)}});
+    }
+    if (monteCarlo) {
+        ordered_json summary = ordered_json::object();
+        for (const auto& [name, s] :
+             {std::pair{"deadbeat", &monteCarlo->deadbeat}, std::pair{"lqr", &monteCarlo->lqr}}) {
+            if (*s) {
+                const MonteCarloSummary& m = **s;
+                summary[name] = {{"arms", m.arms},
+                                 {"fractionStable", m.fractionStable},
+                                 {"medianSettlingTime", optJson(m.medianSettlingTime)},
+                                 {"p95SettlingTime", optJson(m.p95SettlingTime)},
+                                 {"medianPeakTorque", m.medianPeakTorque},
+                                 {"p95PeakTorque", m.p95PeakTorque},
+                                 {"worstGainMargin", optJson(m.worstGainMargin)},
+                                 {"worstPhaseMargin", optJson(m.worstPhaseMargin)},
+                                 {"worstDelayMargin", optJson(m.worstDelayMargin)}};
+            }
+        }
+        j["summary"] = summary;
+    }
+    return j.dump(2) + "\n";
+}
+
 std::string simulationJson(const SimulationResult& r) {
     ordered_json j;
     j["plant"] = toString(r.plant);

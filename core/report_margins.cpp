@@ -89,7 +89,56 @@ void addMarginRows(const ControllerMargins& margins, std::vector<Row>& rows) {
     }
 }
 
+std::string robustnessCsv(const std::vector<RobustnessRow>& rows) {
+    std::ostringstream out;
+    out << "mass_ratio,length_ratio,payload_ratio,friction,delay,controller,stable,settling_time,"
+           "overshoot,peak_torque,cost,gain_margin,phase_margin,delay_margin\n";
+    for (const RobustnessRow& r : rows) {
+        out << formatExact(r.massRatio) << ',' << formatExact(r.lengthRatio) << ','
+            << formatExact(r.payloadRatio) << ',' << formatExact(r.friction) << ','
+            << formatExact(r.delay) << ',' << toString(r.controller) << ','
+            << (r.stable ? "true" : "false") << ',' << cell(r.settlingTime) << ','
+            << cell(r.overshoot) << ',' << formatExact(r.peakTorque) << ',' << formatExact(r.cost)
+            << ',' << cell(r.gainMargin) << ',' << cell(r.phaseMargin) << ',' << cell(r.delayMargin)
+            << '\n';
+    }
+    return out.str();
+}
+
 } // namespace report_detail
+
+std::string robustnessReport(const std::vector<RobustnessRow>& rows,
+                             const MonteCarloResult* monteCarlo, ReportFormat format) {
+    if (format == ReportFormat::Csv) {
+        return report_detail::robustnessCsv(rows);
+    }
+    if (format == ReportFormat::Json) {
+        return report_detail::robustnessJson(rows, monteCarlo);
+    }
+    throw std::invalid_argument("robustnessReport: robustness is written as csv or json");
+}
+
+std::string monteCarloSummaryText(const MonteCarloResult& result) {
+    std::string text;
+    for (const auto& [name, s] :
+         {std::pair{"deadbeat", &result.deadbeat}, std::pair{"lqr", &result.lqr}}) {
+        if (!*s) {
+            continue;
+        }
+        const MonteCarloSummary& m = **s;
+        auto opt = [](const std::optional<double>& x, const char* unit) {
+            return x ? formatNumber(*x, 4) + unit : std::string("none");
+        };
+        text += std::string(name) + ": " + formatNumber(100.0 * m.fractionStable, 4) + " % of " +
+                std::to_string(m.arms) + " arms stable; settling time median " +
+                opt(m.medianSettlingTime, " s") + ", 95 % " + opt(m.p95SettlingTime, " s") +
+                "; peak |u| median " + formatNumber(m.medianPeakTorque, 4) + " N m, 95 % " +
+                formatNumber(m.p95PeakTorque, 4) + " N m; worst gain margin " +
+                opt(m.worstGainMargin, "") + ", phase margin " + opt(m.worstPhaseMargin, " deg") +
+                ", delay margin " + opt(m.worstDelayMargin, " s") + "\n";
+    }
+    return text;
+}
 
 std::string marginsReport(const ControllerMargins& margins, ReportFormat format) {
     switch (format) {
