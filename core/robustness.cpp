@@ -22,29 +22,42 @@ void simulateReal(const DesignInput& real, const Design& design, Plant plant,
     const ArmParameters arm = realArmParameters(real);
     const LinearModel realModel = linearize(arm, design.operatingPoint);
     const DiscreteModel realSampled = discretize(realModel, real.period);
-    Design onReal = design;
+    std::optional<Design> linearOnReal; // the linear plant: the real arm's linearization
     if (plant == Plant::Linear) {
-        onReal.model = realModel;
-        onReal.discrete = realSampled;
+        linearOnReal = design;
+        linearOnReal->model = realModel;
+        linearOnReal->discrete = realSampled;
     }
+    const Design& onReal = linearOnReal ? *linearOnReal : design;
     const DelayedPlant loop = delayedPlant(realModel, realSampled, real.sensor.delay);
+    const LoopSweep sweep = loopSweep(loop); // shared by both gains
+    Controller controllers[2];
+    std::size_t count = 0;
     for (Controller c : {Controller::Deadbeat, Controller::Lqr}) {
-        if (!controllerUnavailable(design, c).empty()) {
-            continue;
+        if (controllerUnavailable(design, c).empty()) {
+            controllers[count++] = c;
         }
-        const SimulationResult r = simulate(real, onReal, plant, c);
-        const ResponseMetrics m = computeMetrics(r, real, design.holdingTorque);
+    }
+    // Both responses integrated together, in two lanes.
+    SimulationResult results[2];
+    SimulationResult* targets[2] = {&results[0], &results[1]};
+    SimulationScratch scratch;
+    simulateTogether(real, onReal, plant, controllers, targets, count, scratch);
+    for (std::size_t i = 0; i < count; ++i) {
+        const Controller c = controllers[i];
+        const ResponseMetrics m = computeMetrics(results[i], real, design.holdingTorque);
         row.controller = c;
         // Stable: it did not diverge and came to rest (on target or not: the model's holding
         // torque does not hold a different arm at theta_r).
-        row.stable = r.status == SimulationStatus::Completed && m.steadyStateError.has_value();
+        row.stable =
+            results[i].status == SimulationStatus::Completed && m.steadyStateError.has_value();
         row.settlingTime = m.settlingTime;
         row.overshoot = m.overshoot;
         row.peakTorque = m.peakTorque;
         row.cost = m.cost;
         const Eigen::RowVector2d K =
             c == Controller::Deadbeat ? design.deadbeat.value->K : design.lqr.value->K;
-        const LoopMargins lm = loopMargins(loop, K);
+        const LoopMargins lm = loopMargins(loop, K, sweep);
         row.gainMargin = lm.gainMargin;
         row.phaseMargin = lm.phaseMargin;
         row.delayMargin = lm.delayMargin;

@@ -8,6 +8,7 @@
 #include "margins.h"
 #include "parameter_panel.h"
 #include "response_plots.h"
+#include "robustness.h"
 #include "sweep.h"
 
 #include <qcustomplot.h>
@@ -86,6 +87,29 @@ void benchMargins() {
         sink = sink + m.lqr->sensitivityPeak;
     });
     std::printf("margins of both controllers: %.1f us\n", us);
+}
+
+/// "mismatch map 41 x 41" and "Monte Carlo of 1000 arms": both controllers on the nonlinear
+/// arm at the paper's N = 90, on all cores.
+void benchRobustness() {
+    const DesignInput in = presetInput(Preset::Paper);
+    std::vector<double> map, mc;
+    for (int run = 0; run < 5; ++run) {
+        QElapsedTimer t;
+        t.start();
+        const auto rows = mismatchMap(in, GridSpec{0.5, 1.5, 41}, GridSpec{0.5, 1.5, 41},
+                                      SecondAxis::LengthRatio, Plant::Nonlinear);
+        map.push_back(t.nsecsElapsed() / 1e6);
+        t.start();
+        const MonteCarloResult r = monteCarlo(in, 1000, 0.2, 1, Plant::Nonlinear);
+        mc.push_back(t.nsecsElapsed() / 1e6);
+        if (rows.size() != 2u * 41 * 41 || r.rows.size() != 2000u) {
+            std::printf("robustness: wrong row count\n");
+        }
+    }
+    std::printf("mismatch map 41 x 41, both controllers, nonlinear, N = 90: %.1f ms\n",
+                median(map));
+    std::printf("Monte Carlo of 1000 arms, both controllers: %.1f ms\n", median(mc));
 }
 
 /// "sweep of 10^6 designs": a gain sweep of 10^6 designs (both controllers' gains) on all
@@ -218,6 +242,7 @@ int main(int argc, char** argv) {
         benchFullRecompute(n, true);
     }
     benchMargins();
+    benchRobustness();
     if (!benchSweep()) {
         return 1;
     }
