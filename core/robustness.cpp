@@ -134,7 +134,9 @@ MonteCarloSummary summarize(const std::vector<RobustnessRow>& rows, Controller c
         peaks.push_back(r.peakTorque);
         if (r.stable) {
             ++stable;
-            settling.push_back(*r.settlingTime);
+            if (r.settlingTime) { // an arm may come to rest off target: no settling time
+                settling.push_back(*r.settlingTime);
+            }
         }
         auto worse = [](std::optional<double>& worst, const std::optional<double>& v, bool abs) {
             if (v && (!worst || (abs ? std::abs(*v) < std::abs(*worst) : *v < *worst))) {

@@ -51,9 +51,10 @@ std::vector<RobustnessRow> mismatchMap(const DesignInput& input, const GridSpec&
 /// [0, tau] of `input` (std::mt19937_64 from `seed`).
 struct MonteCarloSummary {
     int arms = 0;
-    double fractionStable = 0.0;                               ///< per controller below
-    std::optional<double> medianSettlingTime, p95SettlingTime; ///< over the stable arms, s
-    double medianPeakTorque = 0.0, p95PeakTorque = 0.0;        ///< N m
+    double fractionStable = 0.0; ///< per controller below
+    /// Over the stable arms that settled into the band around theta_r, s.
+    std::optional<double> medianSettlingTime, p95SettlingTime;
+    double medianPeakTorque = 0.0, p95PeakTorque = 0.0; ///< N m
     std::optional<double> worstGainMargin, worstPhaseMargin, worstDelayMargin;
 };
 

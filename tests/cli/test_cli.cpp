@@ -60,6 +60,7 @@ private slots:
     void realArmFlags();
     void sensorColumns();
     void marginsCommand();
+    void robustnessCommand();
 };
 
 void TestCli::designJsonPaper() {
@@ -252,6 +253,12 @@ void TestCli::badInput_data() {
     row("fractional counts", {"design", "--encoder-counts", "1.5"}, "not a whole number");
     row("margins as latex", {"margins", "--format", "latex"},
         "--format: margins are written as json, csv or markdown");
+    row("robustness without a study", {"robustness"}, "robustness needs either --mass-ratio");
+    row("robustness ratio too small",
+        {"robustness", "--mass-ratio", "1e-5:1:2", "--length-ratio", "1:1:1"},
+        "robustness (--mass-ratio, --length-ratio): realArm.mass: must be in [0.001, 1000] kg");
+    row("robustness spread", {"robustness", "--monte-carlo", "5", "--spread", "1"},
+        "--spread: must be in [0, 1)");
     row("negative friction", {"design", "--friction", "-1"},
         "--friction: must be in [0, 1000] N m");
     // Issue 19.13: the design and the report into one file would leave only one of them.
@@ -487,6 +494,26 @@ void TestCli::marginsCommand() {
     QVERIFY(lines[2].startsWith("lqr,true,"));
     const Run m = runCli({"margins"});
     QVERIFY(m.out.contains("| margins (lqr) | crossover 2 | 13.29714143 rad/s, 61.19146402 deg |"));
+}
+
+void TestCli::robustnessCommand() {
+    const Run map = runCli({"robustness", "--mass-ratio", "0.6:1.4:3", "--length-ratio", "1:1:1"});
+    QCOMPARE(map.exitCode, 0);
+    const QList<QByteArray> lines = map.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 7); // header, 3 ratios x 2 controllers
+    QVERIFY(
+        lines[0].startsWith("mass_ratio,length_ratio,payload_ratio,friction,delay,controller,"));
+    QVERIFY(lines[3].startsWith("1,1,1,0,0,deadbeat,true,0.2,")); // the model itself
+    const QStringList mc{"robustness", "--monte-carlo", "8", "--format", "json", "--seed", "3"};
+    const Run a = runCli(mc), b = runCli(mc);
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(a.out, b.out);
+    const QJsonObject j = json(a.out);
+    QCOMPARE(j["rows"].toArray().size(), 16);
+    QCOMPARE(j["summary"].toObject()["lqr"].toObject()["arms"].toInt(), 8);
+    const Run csv = runCli({"robustness", "--monte-carlo", "8"});
+    QVERIFY(csv.err.contains("armtune-cli: deadbeat: "));
+    QVERIFY(csv.err.contains("arms stable"));
 }
 
 QTEST_APPLESS_MAIN(TestCli)
