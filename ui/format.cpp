@@ -18,6 +18,14 @@ QString formatOptional(const std::optional<double>& x, int digits) {
     return x ? formatValue(*x, digits) : QStringLiteral("–");
 }
 
+QString formatDegrees(double degrees, bool sign) {
+    if (!std::isfinite(degrees)) {
+        return QStringLiteral("–");
+    }
+    const QString text = QLocale::c().toString(degrees, 'f', 1) + QStringLiteral("°");
+    return sign && degrees > 0.0 ? QStringLiteral("+") + text : text;
+}
+
 QString formatComplex(const std::complex<double>& z, int digits) {
     if (z.imag() == 0.0) {
         return formatValue(z.real(), digits);

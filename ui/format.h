@@ -14,6 +14,10 @@ QString formatValue(double x, int digits = 10);
 /// "–" for an empty optional (not reached).
 QString formatOptional(const std::optional<double>& x, int digits = 6);
 
+/// An angle in degrees with one decimal and "°" ("-56.1°"); with `sign`, "+" before a
+/// positive one.
+QString formatDegrees(double degrees, bool sign = false);
+
 /// "a ± bi".
 QString formatComplex(const std::complex<double>& z, int digits = 10);
 

@@ -16,6 +16,10 @@ enum Row : int {
     kFeedForward,
     kPole1,
     kPole2,
+    kGainMargin,
+    kPhaseMargin,
+    kDelayMargin,
+    kSensitivityPeak,
     kSettling,
     kRise,
     kOvershoot,
@@ -38,6 +42,10 @@ const RowName kRows[] = {
     {"feed-forward", "Feed-forward (N m)"},
     {"pole 1", "Closed-loop pole 1"},
     {"pole 2", "Closed-loop pole 2"},
+    {"gain margin", "Gain margin (at ω)"},
+    {"phase margin", "Phase margin (at ω)"},
+    {"delay margin", "Delay margin"},
+    {"Ms", "Peak sensitivity Ms"},
     {"settling", "Settling time, 2 % (s)"},
     {"rise", "Rise time 10–90 % (s)"},
     {"overshoot", "Overshoot (%)"},
@@ -61,6 +69,7 @@ const char* const kColumnLabels[] = {
 };
 
 const Row kGainRows[] = {kK1, kK2, kFeedForward, kPole1, kPole2};
+const Row kMarginRows[] = {kGainMargin, kPhaseMargin, kDelayMargin, kSensitivityPeak};
 const Row kMetricRows[] = {kSettling,   kRise, kOvershoot, kSteadyStateError,
                            kPeakTorque, kCost, kRecovery};
 
@@ -81,6 +90,12 @@ public:
     void setGainsUnavailable(Controller c) {
         for (Row r : kGainRows) {
             set(r, c, dash());
+        }
+    }
+
+    void setMarginsUnavailable(Controller c, const QString& tip) {
+        for (Row r : kMarginRows) {
+            set(r, c, dash(), tip);
         }
     }
 
@@ -154,6 +169,81 @@ void writeUncontrolled(CellWriter& w, const Design& d) {
     w.set(kDiagnostic, c, GainsModel::tr("open loop"));
 }
 
+/// "1.387 at 31.42 rad/s".
+QString atFrequency(const QString& value, double omega) {
+    return GainsModel::tr("%1 at %2 rad/s").arg(value, formatValue(omega, 4));
+}
+
+/// The margins of one loop (docs/method.md section 8), "–" where a margin is infinite or
+/// does not exist; an unstable loop has none.
+void writeLoopMargins(CellWriter& w, Controller c, const LoopMargins& m, double delay) {
+    const QString with =
+        delay > 0.0
+            ? GainsModel::tr(" with the %1 ms computation delay").arg(formatValue(delay * 1e3, 4))
+            : QString();
+    if (!m.stable) {
+        const QString tip =
+            GainsModel::tr("The closed loop%1 is not stable: its margins do not apply").arg(with);
+        w.setMarginsUnavailable(c, tip);
+        w.set(kGainMargin, c, GainsModel::tr("unstable loop"), tip);
+        return;
+    }
+    const QString lower =
+        m.lowerGainMargin
+            ? GainsModel::tr("lower gain margin %1")
+                  .arg(atFrequency(formatValue(*m.lowerGainMargin, 4), *m.lowerGainMarginFrequency))
+            : GainsModel::tr("no lower gain margin (stable down to k → 0)");
+    if (m.gainMargin) {
+        w.set(kGainMargin, c, atFrequency(formatValue(*m.gainMargin, 4), *m.gainMarginFrequency),
+              GainsModel::tr("The loop%1 stays stable for the gain k K, k up to %2; %3")
+                  .arg(with, formatValue(*m.gainMargin, 6), lower));
+    } else {
+        w.set(kGainMargin, c, dash(),
+              GainsModel::tr("Stable for every gain k K with k > 1 (up to 10⁶)%1; %2")
+                  .arg(with, lower));
+    }
+    if (m.phaseMargin) {
+        QStringList crossovers;
+        for (const Crossover& x : m.crossovers) {
+            crossovers << GainsModel::tr("%1 at %2 rad/s")
+                              .arg(formatDegrees(x.phaseMargin, true), formatValue(x.frequency, 4));
+        }
+        w.set(kPhaseMargin, c, atFrequency(formatDegrees(*m.phaseMargin), *m.phaseMarginFrequency),
+              GainsModel::tr("Phase margin of each gain crossover |L| = 1%1: %2")
+                  .arg(with, crossovers.join(QStringLiteral("; "))));
+    } else {
+        w.set(kPhaseMargin, c, dash(), GainsModel::tr("|L| never crosses 1: no gain crossover"));
+    }
+    if (m.delayMargin) {
+        w.set(kDelayMargin, c,
+              GainsModel::tr("%1 samples, %2 ms")
+                  .arg(formatValue(*m.delayMarginSamples, 3), formatValue(*m.delayMargin * 1e3, 3)),
+              GainsModel::tr("The extra delay the loop%1 tolerates before it loses stability")
+                  .arg(with));
+    } else {
+        w.set(kDelayMargin, c, dash(), GainsModel::tr("no gain crossover: no delay margin"));
+    }
+    w.set(kSensitivityPeak, c, formatValue(m.sensitivityPeak, 4),
+          GainsModel::tr("max |1 / (1 + L)| = %1 at %2 rad/s; modulus margin 1/Ms = %3")
+              .arg(formatValue(m.sensitivityPeak, 6), formatValue(m.sensitivityPeakFrequency, 4),
+                   formatValue(m.modulusMargin, 4)));
+}
+
+void writeMargins(CellWriter& w, const Evaluation& e) {
+    const double delay = e.input.sensor.delay;
+    for (const auto& [c, m] : {std::pair{Controller::Deadbeat, &e.margins.deadbeat},
+                               std::pair{Controller::Lqr, &e.margins.lqr}}) {
+        if (*m) {
+            writeLoopMargins(w, c, **m, delay);
+        } else {
+            w.setMarginsUnavailable(c, GainsModel::tr("not designed"));
+        }
+    }
+    w.setMarginsUnavailable(Controller::LqrFinite,
+                            GainsModel::tr("time-varying gains: no frequency-domain margins"));
+    w.setMarginsUnavailable(Controller::None, GainsModel::tr("open loop"));
+}
+
 /// The metrics of each response on `plant`; a diverged response overrides the diagnostic.
 void writeMetrics(CellWriter& w, const Evaluation& e, Plant plant) {
     const SimulationOptions& sim = e.input.simulation;
@@ -198,6 +288,7 @@ void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     writeLqr(w, e.design);
     writeFiniteLqr(w, e.design);
     writeUncontrolled(w, e.design);
+    writeMargins(w, e);
     writeMetrics(w, e, metricsPlant);
     // One dataChanged() a changed cell, as QTableWidget did: a view repaints those cells
     // alone (for a range, Qt 6.4's views repaint the whole viewport).

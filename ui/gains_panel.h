@@ -14,11 +14,12 @@ class QTableView;
 
 namespace armtune::ui {
 
-/// For each controller: K1, K2, feed-forward, closed-loop poles, the metrics of its response
-/// on the chosen plant, and its diagnostics (the deadbeat's controllability, the DARE
-/// residual). A controller that could not be designed shows its message instead. The table
-/// is a QTableView of a GainsModel; an evaluation changes cells in place, so the selection
-/// and the scroll position survive a slider drag.
+/// For each controller: K1, K2, feed-forward, closed-loop poles, the stability margins of the
+/// loop (gain, phase and delay margins, Ms), the metrics of its response on the chosen plant,
+/// and its diagnostics (the deadbeat's controllability, the DARE residual). A controller that
+/// could not be designed shows its message instead. The table is a QTableView of a
+/// GainsModel; an evaluation changes cells in place, so the selection and the scroll position
+/// survive a slider drag.
 class GainsPanel : public QWidget {
     Q_OBJECT
 public:
@@ -28,9 +29,8 @@ public:
     /// `metricsPlant`, the controllers' errors and its warnings.
     void setEvaluation(const Evaluation& evaluation, Plant metricsPlant);
 
-    /// The text of a cell; row keys: "K1", "K2", "feed-forward", "pole 1", "pole 2",
-    /// "settling", "rise", "overshoot", "steady-state error", "peak |u|", "cost J",
-    /// "recovery", "diagnostic".
+    /// The text of a cell; row keys: see GainsModel::row() ("K1", "gain margin", "Ms",
+    /// "settling", "diagnostic", ...).
     QString cell(const QString& row, Controller c) const;
     /// The error shown for a controller (empty when it was designed).
     QString error(Controller c) const;

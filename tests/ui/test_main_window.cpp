@@ -107,7 +107,7 @@ void TestMainWindow::gainsTableKeepsSelection() {
     MainWindow w;
     QTableView* table = w.gains()->table();
     const QAbstractItemModel* cells = table->model();
-    QCOMPARE(cells->rowCount(), 13);
+    QCOMPARE(cells->rowCount(), 17);
     QCOMPARE(cells->columnCount(), 4);
     // Headers: the quantities with their units, the controllers in their colours.
     QCOMPARE(cells->headerData(0, Qt::Vertical).toString(), QStringLiteral("K1 (N m/rad)"));
