@@ -1,4 +1,5 @@
-# Qt Widgets + QCustomPlot. The evaluator is the only class that calls core's numerics.
+# Qt Widgets + QCustomPlot. The evaluator is the only class that calls core's numerics, but for
+# loop_response, which samples the loop gain of a published evaluation for the Loop panel.
 add_library(armtune_ui STATIC
     arm_view.cpp arm_view.h
     colors.h
@@ -10,6 +11,10 @@ add_library(armtune_ui STATIC
     gain_schedule.cpp gain_schedule.h
     gains_model.cpp gains_model.h
     gains_panel.cpp gains_panel.h
+    loop_bode.cpp loop_bode.h
+    loop_nyquist.cpp loop_nyquist.h
+    loop_panel.cpp loop_panel.h
+    loop_response.cpp loop_response.h
     main_window.cpp main_window.h
     main_window_menus.cpp
     paper_panel.cpp paper_panel.h

@@ -1,0 +1,86 @@
+#pragma once
+
+#include "loop_response.h"
+
+#include <array>
+#include <vector>
+
+class QCPAxisRect;
+class QCPGraph;
+class QCPItemLine;
+class QCPItemStraightLine;
+class QCPItemText;
+class QCustomPlot;
+class QWidget;
+
+namespace armtune::ui {
+
+/// The Bode plot of the Loop panel: 20 log10 |L| over a log frequency axis and angle L below
+/// it, with the 0 dB line, the odd multiples of 180° (−180° and its aliases of the unwrapped
+/// phase) and a line at π/T; for each loop its gain crossovers (dots on both, each phase
+/// margin drawn from the curve to −180°, the reported one labelled) and its gain margin (from
+/// |L| to 0 dB at its frequency, labelled; at the left edge when it is at ω = 0).
+class LoopBode {
+public:
+    /// The loops drawn: 0 the deadbeat, 1 the LQR.
+    static constexpr int kLoops = 2;
+
+    /// Builds the plot, a child of `parent`.
+    explicit LoopBode(QWidget* parent);
+
+    QCustomPlot* plot() const { return m_plot; }
+    QCPGraph* magnitude(int loop) const { return m_loops[loop].magnitude; }
+    QCPGraph* phase(int loop) const { return m_loops[loop].phase; }
+    /// The dots at the gain crossovers on the magnitude plot.
+    QCPGraph* crossovers(int loop) const { return m_loops[loop].crossMagnitude; }
+    /// The gain margin's label ("GM 1.39"; hidden when there is none).
+    QCPItemText* gainMarginLabel(int loop) const { return m_loops[loop].gmText; }
+
+    /// Draws `response`; `margins` (null for none: an unstable loop or no controller) marks
+    /// its crossovers and its gain margin.
+    void setLoop(int loop, const LoopResponse& response, const LoopMargins* margins);
+    void setLoopVisible(int loop, bool visible);
+    /// The frequency axis [lowest, π/T, a little beyond] and the line at π/T.
+    void setBand(double lowest, double nyquist);
+    /// Value ranges that hold what the visible loops draw.
+    void fitRanges();
+
+private:
+    struct Loop {
+        QCPGraph* magnitude = nullptr;
+        QCPGraph* phase = nullptr;
+        QCPGraph* crossMagnitude = nullptr;
+        QCPGraph* crossPhase = nullptr;
+        std::vector<QCPItemLine*> phaseMargins; ///< one a crossover, spares hidden
+        QCPItemText* pmText = nullptr;
+        QCPItemLine* gmLine = nullptr;
+        QCPItemText* gmText = nullptr;
+        bool visible = true;
+        bool marked = false; ///< margins drawn
+        int crossoverCount = 0;
+    };
+
+    void buildAxes();
+    void buildGuides();
+    void buildLoop(int loop);
+    QCPItemLine* phaseMarginLine(int loop, std::size_t index);
+    void markCrossovers(int loop, const LoopResponse& response, const LoopMargins& margins);
+    void markGainMargin(int loop, const LoopMargins& margins);
+    void showMarkers(int loop);
+    /// Places a label at frequency x on the top or bottom edge of its axis rect, to the right
+    /// of x in the left part of the axis and to its left beyond.
+    void placeLabel(QCPItemText* text, double x, bool top) const;
+    /// Keeps two labels on one edge apart (once the plot is laid out, again at each layout).
+    void layoutLabels();
+
+    QCustomPlot* m_plot = nullptr;
+    QCPAxisRect* m_magnitudeRect = nullptr;
+    QCPAxisRect* m_phaseRect = nullptr;
+    std::array<Loop, kLoops> m_loops;
+    std::array<QCPItemStraightLine*, 2> m_nyquistLines{};
+    QCPItemText* m_nyquistText = nullptr;
+    double m_lowest = 1e-2;
+    double m_nyquist = 31.4;
+};
+
+} // namespace armtune::ui
