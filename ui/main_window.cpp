@@ -9,6 +9,7 @@
 #include "exporter.h"
 #include "gain_schedule.h"
 #include "gains_panel.h"
+#include "loop_panel.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
 #include "pole_plot.h"
@@ -50,6 +51,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_parameters = new ParameterPanel;
     m_plots = new ResponsePlots;
     m_gains = new GainsPanel;
+    m_loop = new LoopPanel;
     m_poles = new PolePlot;
     m_arm = new ArmPanel;
     m_paper = new PaperPanel;
@@ -123,15 +125,19 @@ void MainWindow::buildDocks() {
         dock(tr("The paper's values"), "paperDock", m_paper, Qt::RightDockWidgetArea);
     QDockWidget* schedule =
         dock(tr("Gain schedule"), "scheduleDock", m_schedule, Qt::RightDockWidgetArea);
+    QDockWidget* loop = dock(tr("Loop"), "loopDock", m_loop, Qt::RightDockWidgetArea);
     tabifyDockWidget(params, events);
     params->raise();
     splitDockWidget(gains, poles, Qt::Vertical);
     splitDockWidget(poles, arm, Qt::Horizontal);
     tabifyDockWidget(gains, paper);
     tabifyDockWidget(paper, schedule);
+    tabifyDockWidget(schedule, loop);
     connect(schedule, &QDockWidget::visibilityChanged, m_schedule, &GainSchedulePanel::setShown);
     gains->raise();
     resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
+    // The gains table (17 rows) and the Loop panel's plots above, the z-plane and the arm below.
+    resizeDocks({gains, poles}, {480, 400}, Qt::Vertical);
 }
 
 void MainWindow::buildToolBar() {
@@ -156,8 +162,11 @@ void MainWindow::buildToolBar() {
         box->setToolTip(tr("Show or hide this response"));
         bar->addWidget(box);
         m_toggles[static_cast<int>(c)] = box;
-        connect(box, &QCheckBox::toggled, this,
-                [this, c](bool on) { m_plots->setControllerVisible(c, on); });
+        m_loop->setControllerVisible(c, box->isChecked());
+        connect(box, &QCheckBox::toggled, this, [this, c](bool on) {
+            m_plots->setControllerVisible(c, on);
+            m_loop->setControllerVisible(c, on);
+        });
     }
 }
 
@@ -402,6 +411,7 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
             .arg(e.response(Controller::None, Plant::Linear).result.value->time.size()));
     m_plots->setEvaluation(m_shown);
     m_gains->setEvaluation(e, metricsPlant());
+    m_loop->setEvaluation(e);
     m_poles->setEvaluation(e);
     m_arm->setEvaluation(m_shown);
     m_paper->setEvaluation(e);

@@ -23,6 +23,7 @@ class DisturbanceEditor;
 class Document;
 class GainSchedulePanel;
 class GainsPanel;
+class LoopPanel;
 class PaperPanel;
 class ParameterPanel;
 class PolePlot;
@@ -43,6 +44,7 @@ public:
     ParameterPanel* parameters() const { return m_parameters; }
     ResponsePlots* plots() const { return m_plots; }
     GainsPanel* gains() const { return m_gains; }
+    LoopPanel* loop() const { return m_loop; }
     PolePlot* poles() const { return m_poles; }
     ArmPanel* arm() const { return m_arm; }
     PaperPanel* paper() const { return m_paper; }
@@ -107,6 +109,7 @@ private:
     ParameterPanel* m_parameters = nullptr;
     ResponsePlots* m_plots = nullptr;
     GainsPanel* m_gains = nullptr;
+    LoopPanel* m_loop = nullptr;
     PolePlot* m_poles = nullptr;
     ArmPanel* m_arm = nullptr;
     PaperPanel* m_paper = nullptr;
