@@ -42,6 +42,7 @@ find_package(Qt6 REQUIRED COMPONENTS Xml)
 armtune_add_test(test_workflow SOURCES ui/test_workflow.cpp LIBS armtune_ui Qt6::Xml)
 armtune_add_test(test_session SOURCES ui/test_session.cpp LIBS armtune_ui)
 armtune_add_test(test_real_arm_tab SOURCES ui/test_real_arm_tab.cpp LIBS armtune_ui)
+armtune_add_test(test_loop_panel SOURCES ui/test_loop_panel.cpp LIBS armtune_ui)
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
 # check that it is not blank.
