@@ -2,6 +2,8 @@
 
 #include "arm_model.h"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 
