@@ -3,6 +3,7 @@
 add_library(armtune_ui STATIC
     arm_view.cpp arm_view.h
     colors.h
+    curve_layer.cpp curve_layer.h
     disturbance_editor.cpp disturbance_editor.h
     document.cpp document.h
     exporter.cpp exporter.h

@@ -1,6 +1,7 @@
 #include "loop_bode.h"
 
 #include "colors.h"
+#include "curve_layer.h"
 #include "format.h"
 
 #include <qcustomplot.h>
@@ -54,7 +55,10 @@ LoopBode::LoopBode(QWidget* parent) {
     m_plot = new QCustomPlot(parent);
     m_plot->setObjectName("bodePlot");
     m_plot->setMinimumSize(240, 180);
+    // Wide antialiased pens through Qt's stroker are slow (ResponsePlots does the same).
+    m_plot->setPlottingHint(QCP::phFastPolylines, true);
     buildAxes();
+    m_curves = std::make_unique<CurveLayer>(m_plot);
     buildGuides();
     for (int i = 0; i < kLoops; ++i) {
         buildLoop(i);
@@ -68,6 +72,10 @@ LoopBode::LoopBode(QWidget* parent) {
         m_plot->replot(QCustomPlot::rpQueuedReplot);
     });
 }
+
+LoopBode::~LoopBode() = default;
+
+void LoopBode::replot() { m_curves->replot(); }
 
 void LoopBode::buildAxes() {
     m_plot->plotLayout()->clear();
@@ -115,6 +123,7 @@ void LoopBode::buildGuides() {
         line->point1->setCoords(1.0, y);
         line->point2->setCoords(10.0, y);
         line->setPen(QPen(colors::reference(), 1.0));
+        line->setLayer("main"); // fixed: drawn with the axes
     };
     horizontal(m_magnitudeRect, 0.0);
     for (int k = kFirstHalfTurn; k <= kLastHalfTurn; ++k) {

@@ -3,6 +3,7 @@
 #include "loop_response.h"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 class QCPAxisRect;
@@ -14,6 +15,8 @@ class QCustomPlot;
 class QWidget;
 
 namespace armtune::ui {
+
+class CurveLayer;
 
 /// The Bode plot of the Loop panel: 20 log10 |L| over a log frequency axis and angle L below
 /// it, with the 0 dB line, the odd multiples of 180° (−180° and its aliases of the unwrapped
@@ -27,6 +30,7 @@ public:
 
     /// Builds the plot, a child of `parent`.
     explicit LoopBode(QWidget* parent);
+    ~LoopBode();
 
     QCustomPlot* plot() const { return m_plot; }
     QCPGraph* magnitude(int loop) const { return m_loops[loop].magnitude; }
@@ -44,6 +48,8 @@ public:
     void setBand(double lowest, double nyquist);
     /// Value ranges that hold what the visible loops draw.
     void fitRanges();
+    /// Draws what changed (see CurveLayer).
+    void replot();
 
 private:
     struct Loop {
@@ -74,6 +80,7 @@ private:
     void layoutLabels();
 
     QCustomPlot* m_plot = nullptr;
+    std::unique_ptr<CurveLayer> m_curves; ///< the loops' curves, markers and the line at π/T
     QCPAxisRect* m_magnitudeRect = nullptr;
     QCPAxisRect* m_phaseRect = nullptr;
     std::array<Loop, kLoops> m_loops;

@@ -2,6 +2,7 @@
 
 #include "arm_model.h"
 #include "colors.h"
+#include "curve_layer.h"
 
 #include <qcustomplot.h>
 
@@ -107,13 +108,6 @@ LoopNyquist::LoopNyquist(QWidget* parent) {
     unit->data()->set(circle(0.0, 0.0, 1.0, 180), true);
     unit->setPen(QPen(colors::guide(), 1.0));
     unit->setName(QObject::tr("unit circle"));
-    for (int i = 0; i < kLoops; ++i) {
-        Loop& l = m_loops[i];
-        l.msCircle = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
-        l.msCircle->setPen(QPen(controllerColor(kLoopControllers[i]), 1.0, Qt::DashLine));
-        l.msCircle->setName(QObject::tr("1/Ms around −1"));
-        l.msCircle->setVisible(false);
-    }
     m_minusOne = m_plot->addGraph();
     m_minusOne->setLineStyle(QCPGraph::lsNone);
     m_minusOne->setScatterStyle(
@@ -127,6 +121,17 @@ LoopNyquist::LoopNyquist(QWidget* parent) {
     label->setFont(font);
     label->setText(QObject::tr("−1"));
     label->setPadding(QMargins(0, 0, 4, 2));
+
+    // What changes with an evaluation, on a layer of its own.
+    m_plot->setPlottingHint(QCP::phFastPolylines, true);
+    m_curves = std::make_unique<CurveLayer>(m_plot);
+    for (int i = 0; i < kLoops; ++i) {
+        Loop& l = m_loops[i];
+        l.msCircle = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+        l.msCircle->setPen(QPen(controllerColor(kLoopControllers[i]), 1.0, Qt::DashLine));
+        l.msCircle->setName(QObject::tr("1/Ms around −1"));
+        l.msCircle->setVisible(false);
+    }
 
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     // The curves are cut to the view (see clipPolyline): again whenever it moves.
@@ -152,6 +157,10 @@ LoopNyquist::LoopNyquist(QWidget* parent) {
     });
     fitRanges();
 }
+
+LoopNyquist::~LoopNyquist() = default;
+
+void LoopNyquist::replot() { m_curves->replot(); }
 
 QCPCurve* LoopNyquist::piece(int i, std::size_t index, bool mirror) {
     std::vector<QCPCurve*>& pool = mirror ? m_loops[i].mirrors : m_loops[i].pieces;
@@ -242,8 +251,13 @@ void LoopNyquist::fitRanges() {
             box = unite(box, around(-1.0, 0.0, l.msRadius));
         }
     }
+    // Padded and rounded out to halves: a slider drag that moves the curves a little leaves
+    // the view (and so the axes) as they are, and only the curves are drawn again.
     const double pad = 0.06 * std::max(box.width(), box.height());
-    m_window = box.adjusted(-pad, -pad, pad, pad);
+    auto down = [](double v) { return 0.5 * std::floor(2.0 * v); };
+    auto up = [](double v) { return 0.5 * std::ceil(2.0 * v); };
+    m_window = QRectF(QPointF(down(box.left() - pad), down(box.top() - pad)),
+                      QPointF(up(box.right() + pad), up(box.bottom() + pad)));
     m_fitted = true;
     keepAspect();
     redraw();

@@ -5,6 +5,7 @@
 #include <QRectF>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 class QCPCurve;
@@ -13,6 +14,8 @@ class QCustomPlot;
 class QWidget;
 
 namespace armtune::ui {
+
+class CurveLayer;
 
 /// The Nyquist plot of the Loop panel: (Re L, Im L) for ω in (0, π/T] (solid; its mirror for
 /// −ω faint), the unit circle, the point −1 and, for each loop with margins, the circle of
@@ -27,6 +30,7 @@ public:
     static constexpr double kNyquistReach = 2.5;
 
     explicit LoopNyquist(QWidget* parent);
+    ~LoopNyquist();
 
     QCustomPlot* plot() const { return m_plot; }
     /// The pieces of a loop's curve in view (for ω > 0), cut at the view's edges (with a
@@ -43,6 +47,8 @@ public:
     void setLoopVisible(int loop, bool visible);
     /// Fits the view to what the visible loops draw (see the class comment) and draws them.
     void fitRanges();
+    /// Draws what changed (see CurveLayer).
+    void replot();
 
 private:
     struct Loop {
@@ -67,6 +73,7 @@ private:
     bool keepAspect();
 
     QCustomPlot* m_plot = nullptr;
+    std::unique_ptr<CurveLayer> m_curves; ///< the loops' curves and Ms circles
     QCPGraph* m_minusOne = nullptr;
     std::array<Loop, kLoops> m_loops;
     QRectF m_window;

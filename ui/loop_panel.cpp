@@ -196,8 +196,8 @@ void LoopPanel::replot() {
         return;
     }
     m_stale = false;
-    m_bode->plot()->replot(QCustomPlot::rpQueuedReplot);
-    m_nyquist->plot()->replot(QCustomPlot::rpQueuedReplot);
+    m_bode->replot();
+    m_nyquist->replot();
 }
 
 void LoopPanel::showEvent(QShowEvent* event) {

@@ -23,6 +23,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QMenuBar>
+#include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -106,6 +107,7 @@ private slots:
     void delayReplacesDeadbeatMarginsWithNote();
     void togglesHideCurves();
     void nyquistCutAtInfinity();
+    void curvesAloneRedrawnWhenTheAxesStay();
 };
 
 void TestLoopPanel::panelIsADockBesideTheGains() {
@@ -348,6 +350,37 @@ void TestLoopPanel::nyquistCutAtInfinity() {
     const QCPRange db = w.loop()->bodePlot()->axisRect(0)->axis(QCPAxis::atLeft)->range();
     QVERIFY(db.contains(0.0));
     ARMTUNE_VERIFY_BELOW(db.upper, 70.0);
+}
+
+void TestLoopPanel::curvesAloneRedrawnWhenTheAxesStay() {
+    // A small change (q1 4 -> 4.5, as a slider drag) keeps every axis range: only the curves'
+    // layer is drawn again, and it shows what a full replot shows.
+    LoopPanel panel;
+    panel.resize(700, 420);
+    DesignInput in = presetInput(Preset::Paper);
+    const Evaluation a = evaluate(in);
+    in.q1 = 4.5;
+    const Evaluation b = evaluate(in);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    panel.setEvaluation(a);
+    QCoreApplication::processEvents();
+    const QImage before = panel.grab().toImage();
+    const QCPRange phase = panel.bodePlot()->axisRect(1)->axis(QCPAxis::atLeft)->range();
+    const QCPRange re = panel.nyquistPlot()->xAxis->range();
+    QSignalSpy bodeFull(panel.bodePlot(), &QCustomPlot::afterReplot);
+    QSignalSpy nyquistFull(panel.nyquistPlot(), &QCustomPlot::afterReplot);
+    panel.setEvaluation(b);
+    QCoreApplication::processEvents();
+    QCOMPARE(bodeFull.count(), 0);
+    QCOMPARE(nyquistFull.count(), 0);
+    QCOMPARE(panel.bodePlot()->axisRect(1)->axis(QCPAxis::atLeft)->range(), phase);
+    QCOMPARE(panel.nyquistPlot()->xAxis->range(), re);
+    const QImage partial = panel.grab().toImage();
+    QVERIFY(partial != before); // the curves moved
+    panel.bodePlot()->replot(QCustomPlot::rpImmediateRefresh);
+    panel.nyquistPlot()->replot(QCustomPlot::rpImmediateRefresh);
+    QCOMPARE(partial, panel.grab().toImage());
 }
 
 QTEST_MAIN(TestLoopPanel)
