@@ -1,9 +1,10 @@
 // Benchmarks (reported, never asserted): a full recompute of the paper's example in core, and
 // a slider change to a finished replot in the design window (offscreen). Prints one line per
-// figure, "name: median unit".
+// figure, "name: median unit". "bench_recompute loop" prints the Loop panel's figures alone.
 
 #include "evaluation.h"
 #include "lane_integrator.h"
+#include "loop_panel.h"
 #include "main_window.h"
 #include "parameter_panel.h"
 #include "response_plots.h"
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -180,6 +182,30 @@ private:
     ui::ParameterControl* q1_ = nullptr;
 };
 
+/// "loop panel update": LoopPanel::setEvaluation() of the paper's example while the panel is
+/// hidden (both loops' curves from loopGain, their markers, the plots' data and ranges;
+/// alternately two designs, so every run changes every curve); "loop panel update and draw":
+/// the same with the panel shown, until both of its plots have drawn.
+void benchLoopPanel() {
+    ui::LoopPanel panel;
+    panel.resize(700, 420);
+    DesignInput in = presetInput(Preset::Paper);
+    const Evaluation a = evaluate(in);
+    in.q1 = 4.5;
+    const Evaluation b = evaluate(in);
+    panel.setEvaluation(a);
+    const double update =
+        medianMicroseconds(201, [&](int i) { panel.setEvaluation(i % 2 ? a : b); });
+    std::printf("loop panel update: %.1f us\n", update);
+    panel.show();
+    QCoreApplication::processEvents();
+    const double drawn = medianMicroseconds(101, [&](int i) {
+        panel.setEvaluation(i % 2 ? a : b);
+        QCoreApplication::processEvents(); // the queued replots and the paint
+    });
+    std::printf("loop panel update and draw: %.2f ms\n", drawn / 1e3);
+}
+
 /// The window's figures for N samples, in this order, and its resident memory at N = 10000.
 void benchWindow(int n) {
     WindowBench bench(n);
@@ -196,6 +222,10 @@ void benchWindow(int n) {
 int main(int argc, char** argv) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
+    if (argc > 1 && std::string(argv[1]) == "loop") { // the Loop panel's figures alone
+        benchLoopPanel();
+        return 0;
+    }
     std::printf("lane kernel: %s\n", laneKernel());
     for (int n : {100, 1000, 10000}) {
         benchFullRecompute(n);
@@ -206,6 +236,7 @@ int main(int argc, char** argv) {
     if (!benchSweep()) {
         return 1;
     }
+    benchLoopPanel();
     for (int n : {1000, 10000}) {
         benchWindow(n);
     }
