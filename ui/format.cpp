@@ -3,6 +3,7 @@
 
 #include <QLocale>
 
+#include <algorithm>
 #include <cmath>
 
 namespace armtune::ui {
@@ -24,6 +25,23 @@ QString formatDegrees(double degrees, bool sign) {
     }
     const QString text = QLocale::c().toString(degrees, 'f', 1) + QStringLiteral("°");
     return sign && degrees > 0.0 ? QStringLiteral("+") + text : text;
+}
+
+QString formatWhole(double x, int digits) {
+    if (!std::isfinite(x) || std::abs(x) < 1.0 || std::abs(x) >= 1e15) {
+        return formatValue(x, digits);
+    }
+    const int whole = static_cast<int>(std::log10(std::abs(x))) + 1;
+    QString text = QLocale::c().toString(x, 'f', std::max(0, digits - whole));
+    if (text.contains(QLatin1Char('.'))) { // as 'g' writes it: no trailing zeros
+        while (text.endsWith(QLatin1Char('0'))) {
+            text.chop(1);
+        }
+        if (text.endsWith(QLatin1Char('.'))) {
+            text.chop(1);
+        }
+    }
+    return text;
 }
 
 QString formatComplex(const std::complex<double>& z, int digits) {

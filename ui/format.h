@@ -18,6 +18,10 @@ QString formatOptional(const std::optional<double>& x, int digits = 6);
 /// positive one.
 QString formatDegrees(double degrees, bool sign = false);
 
+/// x with `digits` significant digits, or all of its whole digits when it has more (below
+/// 10^15): "26.9", "1196" (not "1.2e+03"); "–" for a non-finite value.
+QString formatWhole(double x, int digits = 3);
+
 /// "a ± bi".
 QString formatComplex(const std::complex<double>& z, int digits = 10);
 

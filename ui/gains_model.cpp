@@ -179,7 +179,7 @@ QString atFrequency(const QString& value, double omega) {
 void writeLoopMargins(CellWriter& w, Controller c, const LoopMargins& m, double delay) {
     const QString with =
         delay > 0.0
-            ? GainsModel::tr(" with the %1 ms computation delay").arg(formatValue(delay * 1e3, 4))
+            ? GainsModel::tr(" with the %1 ms computation delay").arg(formatWhole(delay * 1e3, 4))
             : QString();
     if (!m.stable) {
         const QString tip =
@@ -217,7 +217,7 @@ void writeLoopMargins(CellWriter& w, Controller c, const LoopMargins& m, double 
     if (m.delayMargin) {
         w.set(kDelayMargin, c,
               GainsModel::tr("%1 samples, %2 ms")
-                  .arg(formatValue(*m.delayMarginSamples, 3), formatValue(*m.delayMargin * 1e3, 3)),
+                  .arg(formatWhole(*m.delayMarginSamples), formatWhole(*m.delayMargin * 1e3)),
               GainsModel::tr("The extra delay the loop%1 tolerates before it loses stability")
                   .arg(with));
     } else {

@@ -54,14 +54,21 @@ QString marginsText(const LoopMargins& m, bool frequencies) {
         }
         parts << pm;
         parts << LoopPanel::tr("DM %1 ms (%2 T)")
-                     .arg(formatValue(*m.delayMargin * 1e3, 3),
-                          formatValue(*m.delayMarginSamples, 3));
+                     .arg(formatWhole(*m.delayMargin * 1e3), formatWhole(*m.delayMarginSamples));
     } else {
         parts << LoopPanel::tr("no gain crossover");
     }
     parts << LoopPanel::tr("Ms %1").arg(formatValue(m.sensitivityPeak, 4)) +
                  at(m.sensitivityPeakFrequency, frequencies);
     return parts.join(QStringLiteral(" · "));
+}
+
+/// The constant gain of the deadbeat or the LQR; null when it was not designed.
+const Eigen::RowVector2d* gain(const Design& d, Controller c) {
+    if (c == Controller::Deadbeat) {
+        return d.deadbeat.ok() ? &d.deadbeat.value->K : nullptr;
+    }
+    return d.lqr.ok() ? &d.lqr.value->K : nullptr;
 }
 
 QString shortName(Controller c) {
@@ -83,7 +90,7 @@ QString lineText(Controller c, const Evaluation& e, bool frequencies, bool& note
         const double delay = e.input.sensor.delay;
         return delay > 0.0 ? LoopPanel::tr("the closed loop is unstable with the %1 ms "
                                            "computation delay: no margins")
-                                 .arg(formatValue(delay * 1e3, 4))
+                                 .arg(formatWhole(delay * 1e3, 4))
                            : LoopPanel::tr("the closed loop is unstable: no margins");
     }
     return marginsText(*m, frequencies);
@@ -136,12 +143,8 @@ void LoopPanel::setEvaluation(const Evaluation& e) {
         const auto k = static_cast<std::size_t>(i);
         const Controller c = kLoopControllers[i];
         const std::optional<LoopMargins>& m = i == 0 ? e.margins.deadbeat : e.margins.lqr;
-        LoopResponse r;
-        if (m && c == Controller::Deadbeat && e.design.deadbeat.ok()) {
-            r = loopResponse(plant, e.design.deadbeat.value->K, lowest, &*m);
-        } else if (m && c == Controller::Lqr && e.design.lqr.ok()) {
-            r = loopResponse(plant, e.design.lqr.value->K, lowest, &*m);
-        }
+        const Eigen::RowVector2d* K = gain(e.design, c);
+        const LoopResponse r = K && m ? loopResponse(plant, *K, lowest, &*m) : LoopResponse();
         const LoopMargins* shown = m && m->stable ? &*m : nullptr;
         m_bode->setLoop(i, r, shown);
         m_nyquist->setLoop(i, r, shown);
