@@ -134,9 +134,11 @@ void LoopBode::buildGuides() {
         line->setPen(QPen(colors::guide(), 1.0, Qt::DashLine));
         m_nyquistLines[i] = line;
     }
-    m_nyquistText = itemOn<QCPItemText>(m_plot, m_phaseRect); // the top right is free there
+    // Bottom right of the magnitude: the margins' labels are on its top edge and on the phase's
+    // edges, and |L| near π/T is rarely low.
+    m_nyquistText = itemOn<QCPItemText>(m_plot, m_magnitudeRect);
     m_nyquistText->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    m_nyquistText->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
+    m_nyquistText->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
     m_nyquistText->setText(QObject::tr("π/T"));
     m_nyquistText->setFont(labelFont(m_plot));
     m_nyquistText->setColor(colors::guide());
@@ -299,7 +301,7 @@ void LoopBode::setBand(double lowest, double nyquist) {
         line->point1->setCoords(nyquist, 0.0);
         line->point2->setCoords(nyquist, 1.0);
     }
-    m_nyquistText->position->setCoords(nyquist, 0.0);
+    m_nyquistText->position->setCoords(nyquist, 1.0);
 }
 
 void LoopBode::placeLabel(QCPItemText* text, double x, bool top) const {
