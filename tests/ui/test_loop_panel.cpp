@@ -15,6 +15,7 @@
 #include "loop_panel.h"
 #include "loop_response.h"
 #include "main_window.h"
+#include "parameter_panel.h"
 
 #include <qcustomplot.h>
 
@@ -105,6 +106,7 @@ private slots:
     void exportedGainTableHasMargins();
     void magnitudeCrossesZeroDbAtCoreCrossovers();
     void delayReplacesDeadbeatMarginsWithNote();
+    void undesignedControllerShowsNote();
     void togglesHideCurves();
     void nyquistCutAtInfinity();
     void curvesAloneRedrawnWhenTheAxesStay();
@@ -281,6 +283,24 @@ void TestLoopPanel::delayReplacesDeadbeatMarginsWithNote() {
     QVERIFY(loop->hasMargins(Controller::Deadbeat));
     QVERIFY(loop->crossoverDots(Controller::Deadbeat)->visible());
     QCOMPARE(w.gains()->cell("Ms", Controller::Deadbeat), QStringLiteral("3.585"));
+}
+
+void TestLoopPanel::undesignedControllerShowsNote() {
+    MainWindow w;
+    // docs/method.md: the first singular period; the deadbeat cannot be designed there.
+    w.parameters()->control("period")->setValue(0.4788355371);
+    QVERIFY(!w.evaluator()->evaluation().design.deadbeat.ok());
+    LoopPanel* loop = w.loop();
+    const QString note = loop->summary(Controller::Deadbeat);
+    QVERIFY2(note.contains("not designed") && note.contains("singular"), qPrintable(note));
+    QCOMPARE(loop->magnitudeGraph(Controller::Deadbeat)->dataCount(), 0);
+    QVERIFY(loop->nyquistCurves(Controller::Deadbeat).empty());
+    QVERIFY(!loop->hasMargins(Controller::Deadbeat));
+    QCOMPARE(w.gains()->cell("gain margin", Controller::Deadbeat), QStringLiteral("–"));
+    // The LQR is still drawn, to pi/T of the new period.
+    QVERIFY(loop->magnitudeGraph(Controller::Lqr)->dataCount() > 100);
+    ARMTUNE_COMPARE_REL((loop->magnitudeGraph(Controller::Lqr)->data()->constEnd() - 1)->key,
+                        kPi / 0.4788355371, 1e-12);
 }
 
 void TestLoopPanel::togglesHideCurves() {
