@@ -106,6 +106,7 @@ void LoopBode::buildAxes() {
     auto ticker = QSharedPointer<QCPAxisTickerFixed>(new QCPAxisTickerFixed);
     ticker->setTickStep(90.0);
     ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+    ticker->setTickCount(4);
     m_phaseRect->axis(QCPAxis::atLeft)->setTicker(ticker);
     // One frequency axis.
     QCPAxis* top = m_magnitudeRect->axis(QCPAxis::atBottom);
