@@ -43,6 +43,10 @@ armtune_add_test(test_workflow SOURCES ui/test_workflow.cpp LIBS armtune_ui Qt6:
 armtune_add_test(test_session SOURCES ui/test_session.cpp LIBS armtune_ui)
 armtune_add_test(test_real_arm_tab SOURCES ui/test_real_arm_tab.cpp LIBS armtune_ui)
 armtune_add_test(test_loop_panel SOURCES ui/test_loop_panel.cpp LIBS armtune_ui)
+armtune_add_test(test_window_fit SOURCES ui/test_window_fit.cpp LIBS armtune_ui)
+# On a 1280 x 720 screen (the offscreen platform's own is 800 x 800).
+set_tests_properties(test_window_fit PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
 # check that it is not blank.

@@ -51,6 +51,18 @@ inline QString controllerName(Controller c) {
     return {};
 }
 
+/// The same, in one word, for a legend in a narrow dock (the colours match the long names').
+inline QString controllerShortName(Controller c) {
+    switch (c) {
+    case Controller::Deadbeat:
+        return QStringLiteral("Deadbeat");
+    case Controller::Lqr:
+        return QStringLiteral("LQR");
+    default:
+        return controllerName(c);
+    }
+}
+
 inline QString plantName(Plant p) {
     return p == Plant::Linear ? QStringLiteral("linear model") : QStringLiteral("nonlinear arm");
 }

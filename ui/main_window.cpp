@@ -30,12 +30,16 @@
 #include <QFormLayout>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLayout>
 #include <QMenuBar>
+#include <QScreen>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
+
+#include <algorithm>
 
 namespace armtune::ui {
 
@@ -82,9 +86,30 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     }
 
     m_plots->setPlantMode(PlantMode::Nonlinear);
+    // The layout's minimum size was last set while the docks were still side by side, before
+    // they were tabbed (1273 x 969): let it compute today's before any size is set.
+    layout()->activate();
     resize(1560, 960);
     restoreSession();
+    fitToScreen();
     updateTitle();
+}
+
+void MainWindow::fitToScreen() {
+    const QScreen* shown = screen();
+    if (!shown) {
+        return;
+    }
+    const QRect room = shown->availableGeometry();
+    QRect frame = geometry();
+    if (room.contains(frame)) {
+        return; // the default or the restored geometry fits: keep it
+    }
+    frame.setSize(frame.size().boundedTo(room.size()).expandedTo(minimumSizeHint()));
+    // Slide it onto the screen: left and top edges win when it is larger than the room.
+    frame.moveLeft(std::max(room.left(), std::min(frame.left(), room.right() - frame.width() + 1)));
+    frame.moveTop(std::max(room.top(), std::min(frame.top(), room.bottom() - frame.height() + 1)));
+    setGeometry(frame);
 }
 
 void MainWindow::setDefaultDialogs() {

@@ -96,6 +96,10 @@ private:
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void restoreSession();
+    /// Keeps the window on its screen's available area (issue 11.12, 11.13): the default size
+    /// or a restored geometry that does not fit is shrunk (never below the layout's minimum)
+    /// and moved onto the screen; one that fits is left alone.
+    void fitToScreen();
     void saveSession();
     void exportWith(const QString& caption, const QString& filter,
                     const std::function<QString(const QString&)>& write);

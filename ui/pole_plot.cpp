@@ -35,7 +35,7 @@ PolePlot::PolePlot(QWidget* parent) : QWidget(parent) {
         g->setLineStyle(QCPGraph::lsNone);
         g->setScatterStyle(QCPScatterStyle(shape, controllerColor(c), 11));
         g->setPen(QPen(controllerColor(c), 2.0));
-        g->setName(controllerName(c));
+        g->setName(controllerShortName(c)); // the dock is narrow at 1280 px
         return g;
     };
     m_deadbeat = poles(Controller::Deadbeat, QCPScatterStyle::ssCross);
