@@ -9,6 +9,7 @@ add_library(armtune_numerics STATIC
     control_law.cpp control_law.h
     deadbeat.cpp deadbeat.h
     decimation.cpp decimation.h
+    delay_split.h
     design.cpp design.h
     design_input.cpp design_input.h
     diagnostics.cpp diagnostics.h

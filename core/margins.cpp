@@ -1,5 +1,7 @@
 #include "margins.h"
 
+#include "delay_split.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -202,15 +204,9 @@ DelayedPlant delayedPlant(const LinearModel& model, const DiscreteModel& sampled
     p.G = sampled.G;
     p.period = sampled.period;
     const double T = sampled.period;
-    auto whole = static_cast<int>(std::floor(delay / T));
-    double f = delay - whole * T;
-    if (f <= 1e-9 * T) {
-        f = 0.0;
-    } else if (T - f <= 1e-9 * T) {
-        ++whole;
-        f = 0.0;
-    }
-    p.wholeSamples = whole;
+    const DelaySplit split = splitDelay(delay, T);
+    const double f = split.fraction;
+    p.wholeSamples = static_cast<int>(split.wholeSamples);
     if (f == 0.0) {
         p.H0 = sampled.H;
         return p;

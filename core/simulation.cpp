@@ -1,6 +1,7 @@
 #include "simulation.h"
 
 #include "control_law.h"
+#include "delay_split.h"
 #include "simulation_lanes.h"
 
 #include <cmath>
@@ -12,7 +13,7 @@ namespace armtune {
 
 namespace {
 
-/// The steps of one sampling period of `plan`, split at the delay's switch (planDelay()).
+/// The steps of one sampling period of `plan`, split at the delay's switch (splitDelay()).
 void planSteps(SimulationPlan& plan) {
     const int S = plan.substeps;
     const double h = plan.substep, f = plan.delayFraction;
@@ -50,20 +51,6 @@ void planSteps(SimulationPlan& plan) {
 }
 
 /// The delay as whole periods and a fraction; a fraction within 1e-9 T of 0 or T is rounded.
-void planDelay(const DesignInput& in, SimulationPlan& plan) {
-    const double T = in.period, delay = in.sensor.delay;
-    auto whole = static_cast<std::size_t>(std::floor(delay / T));
-    double f = delay - static_cast<double>(whole) * T;
-    if (f <= 1e-9 * T) {
-        f = 0.0;
-    } else if (T - f <= 1e-9 * T) {
-        ++whole;
-        f = 0.0;
-    }
-    plan.delaySamples = whole;
-    plan.delayFraction = f;
-}
-
 /// The numbers of one simulateTogether() call, from `in` and `design`.
 SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant plant,
                               const ControlLaw* laws) {
@@ -83,7 +70,9 @@ SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant
     const ArmParameters real = realArmParameters(in);
     plan.arm = {inverseInertia(real), gravityCoefficient(real), real.damping};
     plan.friction = plant == Plant::Nonlinear ? in.realArm.friction : 0.0;
-    planDelay(in, plan);
+    const DelaySplit delay = splitDelay(in.sensor.delay, in.period);
+    plan.delaySamples = delay.wholeSamples;
+    plan.delayFraction = delay.fraction;
     planSteps(plan);
     // Before the first command arrives the joint holds the arm at rest at its initial angle,
     // as the controller's model says: on the linear plant its equilibrium, on the nonlinear

@@ -137,39 +137,19 @@ void SimulationLanes::advance(std::size_t k) {
     const double next = static_cast<double>(k + 1) * m_plan.period;
     if (m_plan.plant == Plant::Nonlinear) {
         advanceNonlinear(t, next);
-    } else if (m_plan.delayFraction == 0.0) {
-        advanceLinear(t, next);
     } else {
-        advanceLinearSplit(t, next);
+        advanceLinear(t, next);
     }
 }
 
+// The linear plant over one period, exact at every substep. When a fractional delay switches
+// the torque inside the period: from t_k to the switch under the torque before, then from the
+// switch under the new one.
 void SimulationLanes::advanceLinear(double t, double next) {
-    const auto points = static_cast<std::size_t>(m_plan.substeps);
-    const LinearModel& lm = m_plan.model;
-    const double* offset = m_scratch.offsets.data() + 1;
-    for (std::size_t l = 0; l < m_count; ++l) {
-        if (!m_active[l]) {
-            continue;
-        }
-        ResultWriter& w = m_writers[l];
-        const double x0 = m_theta[l] - lm.theta0, x1 = m_omega[l];
-        const double v = m_applied[l] - lm.u0;
-        double* fa = w.fineAngle + w.fine;
-        double* fv = w.fineVelocity + w.fine;
-        const bool ok = linearSubstepTrace(m_scratch.linear, points, t, x0, x1, v, lm.theta0,
-                                           offset, w.fineTime + w.fine, fa, fv);
-        w.fineTime[w.fine + points - 1] = next;
-        m_theta[l] = fa[points - 1];
-        m_omega[l] = fv[points - 1];
-        commit(l, points, ok);
-    }
-}
-
-// The linear plant over a period in which a fractional delay switches the torque: exact from
-// t_k to the switch under the torque before, then from the switch under the new one.
-void SimulationLanes::advanceLinearSplit(double t, double next) {
-    const std::size_t points = m_plan.points, first = m_plan.switchPoint;
+    const bool split = m_plan.delayFraction != 0.0;
+    const std::size_t points = split ? m_plan.points : static_cast<std::size_t>(m_plan.substeps);
+    const std::size_t first = split ? m_plan.switchPoint : 0; // >= 1 when split
+    const LinearSubsteps& after = split ? m_scratch.linearAfter : m_scratch.linear;
     const LinearModel& lm = m_plan.model;
     const double* offset = m_scratch.offsets.data() + 1;
     for (std::size_t l = 0; l < m_count; ++l) {
@@ -180,13 +160,16 @@ void SimulationLanes::advanceLinearSplit(double t, double next) {
         double* ft = w.fineTime + w.fine;
         double* fa = w.fineAngle + w.fine;
         double* fv = w.fineVelocity + w.fine;
-        bool ok =
-            linearSubstepTrace(m_scratch.linearBefore, first, t, m_theta[l] - lm.theta0, m_omega[l],
-                               m_appliedBefore[l] - lm.u0, lm.theta0, offset, ft, fa, fv);
-        const double x0 = fa[first - 1] - lm.theta0, x1 = fv[first - 1];
-        ok = linearSubstepTrace(m_scratch.linearAfter, points - first, t, x0, x1,
-                                m_applied[l] - lm.u0, lm.theta0, offset + first, ft + first,
-                                fa + first, fv + first) &&
+        double x0 = m_theta[l] - lm.theta0, x1 = m_omega[l];
+        bool ok = true;
+        if (first > 0) {
+            ok = linearSubstepTrace(m_scratch.linearBefore, first, t, x0, x1,
+                                    m_appliedBefore[l] - lm.u0, lm.theta0, offset, ft, fa, fv);
+            x0 = fa[first - 1] - lm.theta0;
+            x1 = fv[first - 1];
+        }
+        ok = linearSubstepTrace(after, points - first, t, x0, x1, m_applied[l] - lm.u0, lm.theta0,
+                                offset + first, ft + first, fa + first, fv + first) &&
              ok;
         ft[points - 1] = next;
         m_theta[l] = fa[points - 1];

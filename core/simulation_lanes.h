@@ -112,7 +112,6 @@ public:
 private:
     double measure(std::size_t l, std::size_t k);
     void advanceLinear(double t, double next);
-    void advanceLinearSplit(double t, double next);
     void advanceNonlinear(double t, double next);
     int slipAtStart(std::size_t l, double u);
     unsigned frictionGroup(const double* applied, double h, int count, LaneTrace* out);
