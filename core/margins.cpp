@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace armtune {
 
@@ -16,53 +17,65 @@ constexpr int kGridPoints = 128;
 
 using Complex = std::complex<double>;
 
-/// The frequencies of the sweep: log-spaced on [1e-5, 1] pi/T and evenly spaced on (0, pi/T],
-/// pi/T itself, and a cluster
-/// around the arm's own resonance (the angle of G's eigenvalues), where |L| may peak sharply.
-std::vector<double> sweepGrid(const DelayedPlant& p) {
-    const double nyquist = kPi / p.period;
-    std::vector<double> grid;
-    grid.reserve(kGridPoints + 40);
-    const double ratio = std::pow(10.0, 5.0 / (kGridPoints - 1));
-    double w = nyquist * 1e-5;
-    for (int i = 0; i < kGridPoints; ++i, w *= ratio) { // log-spaced for the low frequencies
-        grid.push_back(w);
-    }
-    for (int i = 1; i < kGridPoints; ++i) { // evenly spaced for the band up to pi/T
-        grid.push_back(nyquist * i / kGridPoints);
-    }
-    const Eigen::EigenSolver<Eigen::Matrix2d> eig(p.G, false);
-    const double resonance = std::abs(std::arg(eig.eigenvalues()(0))) / p.period;
-    if (resonance > 0.0 && resonance < nyquist) {
-        for (int i = 1; i <= 12; ++i) {
-            const double d = std::pow(10.0, -i);
-            for (double w : {resonance * (1.0 - d), resonance * (1.0 + d)}) {
-                if (w > grid.front() && w < nyquist) {
-                    grid.push_back(w);
-                }
-            }
+/// The sweep's part that is the same for every plant, in units of omega T: 128 points
+/// log-spaced on [1e-5, 1] pi (the last exactly pi) and 127 evenly spaced on (0, pi), sorted,
+/// with e^{j omega T} at each, computed once.
+struct BaseGrid {
+    std::vector<double> phase;
+    std::vector<Complex> z;
+};
+
+const BaseGrid& baseGrid() {
+    static const BaseGrid grid = [] {
+        BaseGrid g;
+        const double ratio = std::pow(10.0, 5.0 / (kGridPoints - 1));
+        double x = kPi * 1e-5;
+        for (int i = 0; i < kGridPoints; ++i, x *= ratio) { // log-spaced for the low frequencies
+            g.phase.push_back(i + 1 == kGridPoints ? kPi : x);
         }
-    }
-    grid.back() = nyquist; // exactly
-    std::sort(grid.begin(), grid.end());
-    grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+        for (int i = 1; i < kGridPoints; ++i) { // evenly spaced for the band up to pi/T
+            g.phase.push_back(kPi * i / kGridPoints);
+        }
+        std::sort(g.phase.begin(), g.phase.end());
+        g.phase.erase(std::unique(g.phase.begin(), g.phase.end()), g.phase.end());
+        for (double p : g.phase) {
+            g.z.push_back(std::polar(1.0, p));
+        }
+        return g;
+    }();
     return grid;
 }
 
-/// A root of f on [a, b] where f(a) and f(b) differ in sign, by bisection to the last bits.
-template <class F> double bisect(F&& f, double a, double b) {
-    double fa = f(a);
+/// A root of f on [a, b] where f(a) and f(b) differ in sign (or are not finite): regula falsi
+/// with the Illinois modification, falling back to bisection, to the last bits.
+template <class F> double refineRoot(F&& f, double a, double b) {
+    double fa = f(a), fb = f(b);
+    int moved = 0; // which end the last step moved: -1 a, +1 b
     for (int i = 0; i < 200; ++i) {
-        const double m = 0.5 * (a + b);
+        double m = (a * fb - b * fa) / (fb - fa);
+        if (!(m > a && m < b) || i % 8 == 7) { // every eighth step halves, whatever the rest
+            m = 0.5 * (a + b);
+        }
         if (m <= a || m >= b) {
             break;
         }
         const double fm = f(m);
+        if (fm == 0.0) {
+            return m;
+        }
         if ((fm < 0.0) == (fa < 0.0)) {
             a = m;
             fa = fm;
+            fb = moved == -1 ? 0.5 * fb : fb; // a moved twice: pull the estimate towards b
+            moved = -1;
         } else {
             b = m;
+            fb = fm;
+            fa = moved == 1 ? 0.5 * fa : fa;
+            moved = 1;
+        }
+        if (b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(b)) {
+            break;
         }
     }
     return 0.5 * (a + b);
@@ -73,7 +86,7 @@ template <class F> std::pair<double, double> goldenMax(F&& f, double a, double b
     const double r = 0.5 * (std::sqrt(5.0) - 1.0);
     double c = b - r * (b - a), d = a + r * (b - a);
     double fc = f(c), fd = f(d);
-    for (int i = 0; i < 100 && b - a > 1e-14 * b; ++i) {
+    for (int i = 0; i < 100 && b - a > 1e-10 * b; ++i) { // the peak's value to ~1e-20
         if (fc > fd) {
             b = d;
             d = c;
@@ -114,7 +127,7 @@ void findCrossovers(const DelayedPlant& p, const Eigen::RowVector2d& K,
         if (!std::isfinite(a) || !std::isfinite(b) || (a < 0.0) == (b < 0.0)) {
             continue;
         }
-        const double w = bisect(excess, grid[i], grid[i + 1]);
+        const double w = refineRoot(excess, grid[i], grid[i + 1]);
         out.crossovers.push_back({w, phaseMarginOf(loopGain(p, K, w))});
     }
     double best = HUGE_VAL, delay = HUGE_VAL;
@@ -150,7 +163,7 @@ void findGainMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
         if ((L[i].imag() < 0.0) != (L[i + 1].imag() < 0.0) &&
             (L[i].real() < 0.0 || L[i + 1].real() < 0.0)) {
-            consider(bisect(imag, grid[i], grid[i + 1]));
+            consider(refineRoot(imag, grid[i], grid[i + 1]));
         }
     }
     consider(0.0); // z = 1, where L is real (unless the arm has a pole there)
@@ -197,6 +210,54 @@ void findSensitivityPeak(const DelayedPlant& p, const Eigen::RowVector2d& K,
     out.modulusMargin = 1.0 / out.sensitivityPeak;
 }
 
+/// p q without the checks for infinite parts that make the library's product a call (the
+/// sweep's values are finite except at an open-loop pole on the circle, infinite either way).
+inline Complex times(Complex p, Complex q) {
+    return {p.real() * q.real() - p.imag() * q.imag(), p.real() * q.imag() + p.imag() * q.real()};
+}
+
+/// delayedResolvent() at z = e^{j omega T}.
+std::array<Complex, 2> resolventAt(const DelayedPlant& p, Complex z) {
+    const Complex zinv = std::conj(z); // |z| = 1
+    const Complex a = z - p.G(0, 0), d = z - p.G(1, 1);
+    const double b = -p.G(0, 1), c = -p.G(1, 0);
+    const Complex det = times(a, d) - b * c;
+    const Complex v0 = p.H0(0) + p.H1(0) * zinv, v1 = p.H0(1) + p.H1(1) * zinv;
+    // (zI - G)^-1 v with the adjugate of [[a, b], [c, d]], divided by det without the
+    // library's careful (slow) complex division: det is far from 0 and infinity except at an
+    // open-loop pole on the circle, where the result is infinite either way.
+    const Complex x0 = times(d, v0) - b * v1, x1 = -c * v0 + times(a, v1);
+    Complex scale = std::conj(det) / std::norm(det);
+    for (int i = 0; i < p.wholeSamples; ++i) { // z^-m
+        scale = times(scale, zinv);
+    }
+    return {times(x0, scale), times(x1, scale)};
+}
+
+/// Frequencies clustered around the arm's own resonance (the angle of G's eigenvalues), where
+/// |L| may peak sharply, inside (low, pi/T), sorted.
+std::vector<double> resonanceCluster(const DelayedPlant& p, double low) {
+    const double nyquist = kPi / p.period;
+    const Eigen::EigenSolver<Eigen::Matrix2d> eig(p.G, false);
+    const double resonance = std::abs(std::arg(eig.eigenvalues()(0))) / p.period;
+    std::vector<double> cluster;
+    if (resonance > 0.0 && resonance < nyquist) {
+        for (int i = 12; i >= 1; --i) {
+            const double w = resonance * (1.0 - std::pow(10.0, -i));
+            if (w > low) {
+                cluster.insert(cluster.begin(), w);
+            }
+        }
+        for (int i = 12; i >= 1; --i) {
+            const double w = resonance * (1.0 + std::pow(10.0, -i));
+            if (w < nyquist) {
+                cluster.push_back(w);
+            }
+        }
+    }
+    return cluster;
+}
+
 } // namespace
 
 DelayedPlant delayedPlant(const LinearModel& model, const DiscreteModel& sampled, double delay) {
@@ -218,20 +279,7 @@ DelayedPlant delayedPlant(const LinearModel& model, const DiscreteModel& sampled
 }
 
 std::array<std::complex<double>, 2> delayedResolvent(const DelayedPlant& p, double omega) {
-    const Complex z = std::polar(1.0, omega * p.period);
-    const Complex zinv = std::conj(z); // |z| = 1
-    const Complex a = z - p.G(0, 0), b = -p.G(0, 1), c = -p.G(1, 0), d = z - p.G(1, 1);
-    const Complex det = a * d - b * c;
-    const Complex v0 = p.H0(0) + p.H1(0) * zinv, v1 = p.H0(1) + p.H1(1) * zinv;
-    // (zI - G)^-1 v with the adjugate of [[a, b], [c, d]], divided by det without the
-    // library's careful (slow) complex division: det is far from 0 and infinity except at an
-    // open-loop pole on the circle, where the result is infinite either way.
-    Complex x0 = d * v0 - b * v1, x1 = -c * v0 + a * v1;
-    Complex scale = std::conj(det) / std::norm(det);
-    if (p.wholeSamples != 0) {
-        scale *= std::polar(1.0, -p.wholeSamples * omega * p.period);
-    }
-    return {x0 * scale, x1 * scale};
+    return resolventAt(p, std::polar(1.0, omega * p.period));
 }
 
 std::complex<double> loopGain(const DelayedPlant& p, const Eigen::RowVector2d& K, double omega) {
@@ -259,11 +307,27 @@ double closedLoopRadius(const DelayedPlant& p, const Eigen::RowVector2d& K, doub
 }
 
 LoopSweep loopSweep(const DelayedPlant& plant) {
+    // The plant's grid: the base grid's points (whose e^{j omega T} are known) merged with the
+    // resonance cluster.
+    const BaseGrid& base = baseGrid();
+    const double T = plant.period;
+    const std::vector<double> cluster = resonanceCluster(plant, base.phase.front() / T);
     LoopSweep sweep;
-    sweep.frequencies = sweepGrid(plant);
-    sweep.resolvent.reserve(sweep.frequencies.size());
-    for (double w : sweep.frequencies) {
-        sweep.resolvent.push_back(delayedResolvent(plant, w));
+    sweep.frequencies.reserve(base.phase.size() + cluster.size());
+    sweep.resolvent.reserve(base.phase.size() + cluster.size());
+    std::size_t i = 0, j = 0;
+    while (i < base.phase.size() || j < cluster.size()) {
+        const double w = i < base.phase.size() ? base.phase[i] / T : HUGE_VAL;
+        if (j < cluster.size() && cluster[j] < w) {
+            sweep.frequencies.push_back(cluster[j]);
+            sweep.resolvent.push_back(delayedResolvent(plant, cluster[j++]));
+        } else {
+            if (j < cluster.size() && cluster[j] == w) {
+                ++j; // the same frequency once
+            }
+            sweep.frequencies.push_back(w);
+            sweep.resolvent.push_back(resolventAt(plant, base.z[i++]));
+        }
     }
     return sweep;
 }

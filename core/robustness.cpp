@@ -15,10 +15,17 @@ namespace armtune {
 
 namespace {
 
+/// What one thread reuses from one real arm to the next: a recompute of the same size then
+/// allocates nothing.
+struct Workspace {
+    SimulationScratch scratch;
+    SimulationResult results[2];
+};
+
 /// The design's laws on `real`: on the nonlinear plant the input's real arm is `real`; on the
 /// linear plant the model is replaced by the real arm's linearization (the gains kept).
 void simulateReal(const DesignInput& real, const Design& design, Plant plant,
-                  std::vector<RobustnessRow>& out, RobustnessRow row) {
+                  std::vector<RobustnessRow>& out, RobustnessRow row, Workspace& space) {
     const ArmParameters arm = realArmParameters(real);
     const LinearModel realModel = linearize(arm, design.operatingPoint);
     const DiscreteModel realSampled = discretize(realModel, real.period);
@@ -39,10 +46,9 @@ void simulateReal(const DesignInput& real, const Design& design, Plant plant,
         }
     }
     // Both responses integrated together, in two lanes.
-    SimulationResult results[2];
+    SimulationResult* results = space.results;
     SimulationResult* targets[2] = {&results[0], &results[1]};
-    SimulationScratch scratch;
-    simulateTogether(real, onReal, plant, controllers, targets, count, scratch);
+    simulateTogether(real, onReal, plant, controllers, targets, count, space.scratch);
     for (std::size_t i = 0; i < count; ++i) {
         const Controller c = controllers[i];
         const ResponseMetrics m = computeMetrics(results[i], real, design.holdingTorque);
@@ -85,8 +91,8 @@ void requireReal(const DesignInput& real, const char* what) {
     }
 }
 
-/// Runs work(i, rows) for i < count on `threads` threads, each into its own rows, then joins
-/// them in order.
+/// Runs work(i, rows, workspace) for i < count on `threads` threads, each into its own rows
+/// with its own workspace, then joins the rows in order.
 template <class F>
 std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&& work) {
     if (threads == 0) {
@@ -95,10 +101,11 @@ std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&&
     threads =
         static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, count)));
     std::vector<std::vector<RobustnessRow>> parts(threads);
+    std::vector<Workspace> spaces(threads);
     const std::size_t chunk = (count + threads - 1) / threads;
     auto run = [&](unsigned t) {
         for (std::size_t i = t * chunk; i < std::min(count, (t + 1) * chunk); ++i) {
-            work(i, parts[t]);
+            work(i, parts[t], spaces[t]);
         }
     };
     std::vector<std::thread> pool;
@@ -183,10 +190,11 @@ std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& ma
                     axis == SecondAxis::Delay ? "robustness (--mass-ratio, --delay-range)"
                                               : "robustness (--mass-ratio, --length-ratio)");
     }
-    return parallelRows(total, threads, [&](std::size_t i, std::vector<RobustnessRow>& out) {
-        const RobustnessRow row = point(i);
-        simulateReal(realArmAt(in, row), design, plant, out, row);
-    });
+    return parallelRows(total, threads,
+                        [&](std::size_t i, std::vector<RobustnessRow>& out, Workspace& space) {
+                            const RobustnessRow row = point(i);
+                            simulateReal(realArmAt(in, row), design, plant, out, row, space);
+                        });
 }
 
 MonteCarloResult monteCarlo(const DesignInput& in, int count, double spread, std::uint64_t seed,
@@ -210,9 +218,10 @@ MonteCarloResult monteCarlo(const DesignInput& in, int count, double spread, std
     }
     MonteCarloResult result;
     result.rows =
-        parallelRows(arms.size(), threads, [&](std::size_t i, std::vector<RobustnessRow>& out) {
-            simulateReal(realArmAt(in, arms[i]), design, plant, out, arms[i]);
-        });
+        parallelRows(arms.size(), threads,
+                     [&](std::size_t i, std::vector<RobustnessRow>& out, Workspace& space) {
+                         simulateReal(realArmAt(in, arms[i]), design, plant, out, arms[i], space);
+                     });
     if (design.deadbeat.ok()) {
         result.deadbeat = summarize(result.rows, Controller::Deadbeat);
     }
