@@ -26,6 +26,36 @@ std::string cArray(const std::vector<double>& v) {
     return out;
 }
 
+/// The margins of one loop as constants PREFIX_GAIN_MARGIN ... (docs/method.md section 8); a
+/// margin that is infinite or does not exist is not defined, and a comment says so; an
+/// unstable loop has none.
+void marginLines(std::ostringstream& out, const std::string& prefix, const LoopMargins& m) {
+    auto line = [&](const char* name, const std::optional<double>& v, const std::string& unit,
+                    const char* none) {
+        if (v) {
+            out << "#define " << prefix << name << ' ' << cNumber(*v) << " /* " << unit << " */\n";
+        } else {
+            out << "/* " << prefix << name << ": " << none << " */\n";
+        }
+    };
+    auto at = [](const std::optional<double>& w) {
+        return w ? ", at " + num(*w) + " rad/s" : std::string();
+    };
+    if (!m.stable) {
+        out << "/* " << prefix
+            << "*: no margins, the closed loop is unstable with this delay. */\n";
+        return;
+    }
+    line("GAIN_MARGIN", m.gainMargin, "factor" + at(m.gainMarginFrequency), "none below 1e6");
+    line("LOWER_GAIN_MARGIN", m.lowerGainMargin, "factor" + at(m.lowerGainMarginFrequency),
+         "none: stable for every gain factor in (0, 1]");
+    line("PHASE_MARGIN", m.phaseMargin, "deg" + at(m.phaseMarginFrequency),
+         "none: no gain crossover");
+    line("DELAY_MARGIN", m.delayMargin, "s", "none: no gain crossover");
+    out << "#define " << prefix << "SENSITIVITY_PEAK " << cNumber(m.sensitivityPeak)
+        << " /* Ms = max |1 / (1 + L)| */\n";
+}
+
 } // namespace
 
 std::string gainsHeader(const Evaluation& e) {
@@ -40,13 +70,19 @@ std::string gainsHeader(const Evaluation& e) {
         << "#ifndef ARMTUNE_GAINS_H\n#define ARMTUNE_GAINS_H\n\n"
         << "#define ARMTUNE_PERIOD " << cNumber(e.input.period) << " /* s */\n"
         << "#define ARMTUNE_SETPOINT " << cNumber(e.input.setpoint) << " /* rad */\n"
-        << "#define ARMTUNE_HOLDING_TORQUE " << cNumber(d.holdingTorque) << " /* N m */\n\n";
+        << "#define ARMTUNE_HOLDING_TORQUE " << cNumber(d.holdingTorque) << " /* N m */\n"
+        << "/* Stability margins: the loop broken at the torque input, with a computation delay of "
+        << num(e.input.sensor.delay) << " s (docs/method.md section 8). */\n\n";
     if (d.deadbeat.ok()) {
         const DeadbeatDesign& db = *d.deadbeat.value;
         out << "/* Time-optimal (deadbeat) law: both closed-loop poles at z = 0. */\n"
             << "#define ARMTUNE_DEADBEAT_K1 " << cNumber(db.K(0)) << " /* N m/rad */\n"
             << "#define ARMTUNE_DEADBEAT_K2 " << cNumber(db.K(1)) << " /* N m s/rad */\n"
-            << "#define ARMTUNE_DEADBEAT_UFF " << cNumber(db.feedForward) << " /* N m */\n\n";
+            << "#define ARMTUNE_DEADBEAT_UFF " << cNumber(db.feedForward) << " /* N m */\n";
+        if (e.margins.deadbeat) {
+            marginLines(out, "ARMTUNE_DEADBEAT_", *e.margins.deadbeat);
+        }
+        out << '\n';
     } else {
         out << "/* Time-optimal (deadbeat) law: not available: " << d.deadbeat.error << " */\n\n";
     }
@@ -57,7 +93,11 @@ std::string gainsHeader(const Evaluation& e) {
             << ", " << complexText(l.poles[1]) << ". */\n"
             << "#define ARMTUNE_LQR_K1 " << cNumber(l.K(0)) << " /* N m/rad */\n"
             << "#define ARMTUNE_LQR_K2 " << cNumber(l.K(1)) << " /* N m s/rad */\n"
-            << "#define ARMTUNE_LQR_UFF " << cNumber(l.feedForward) << " /* N m */\n\n";
+            << "#define ARMTUNE_LQR_UFF " << cNumber(l.feedForward) << " /* N m */\n";
+        if (e.margins.lqr) {
+            marginLines(out, "ARMTUNE_LQR_", *e.margins.lqr);
+        }
+        out << '\n';
     } else {
         out << "/* Steady-state LQR: not available: " << d.lqr.error << " */\n\n";
     }

@@ -397,6 +397,15 @@ void TestCli::headerFormat() {
     QCOMPARE(h.exitCode, 0);
     QVERIFY(h.out.contains("#ifndef ARMTUNE_GAINS_H"));
     QVERIFY(h.out.contains("#define ARMTUNE_DEADBEAT_K1 0.1853829893"));
+    QVERIFY(h.out.contains("#define ARMTUNE_DEADBEAT_GAIN_MARGIN 1.386882097"));
+    QVERIFY(h.out.contains("#define ARMTUNE_LQR_DELAY_MARGIN 0.08031745218"));
+    // One sample of delay: both loops unstable, no margin constants, the gains still there.
+    const Run delayed = runCli({"design", "--delay", "0.1", "--format", "header"});
+    QCOMPARE(delayed.exitCode, 0);
+    QVERIFY(delayed.out.contains("#define ARMTUNE_LQR_K1"));
+    QVERIFY(!delayed.out.contains("_MARGIN "));
+    QVERIFY(!delayed.out.contains("SENSITIVITY_PEAK"));
+    QCOMPARE(delayed.out.count("the closed loop is unstable with this delay"), 2);
     const Run s = runCli({"simulate", "--format", "header"});
     QCOMPARE(s.exitCode, 2);
     QVERIFY(s.err.contains("header is a format of design only"));
