@@ -20,17 +20,18 @@ static_assert(kSimulationLanes == 4, "the kernels are written for four lanes");
 
 namespace {
 
-using Kernel = unsigned (*)(double*, double*, const double*, const ArmCoefficients&, double, int,
+using Kernel = unsigned (*)(double*, double*, const double*, const ArmCoefficients*, double, int,
                             const LaneTrace*);
 
 /// sin of 2 kSimulationLanes arguments, lane by lane.
 template <class Sin>
 unsigned integrateGeneric(double* theta, double* omega, const double* applied,
-                          const ArmCoefficients& c, double h, int substeps, const LaneTrace* out,
+                          const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out,
                           Sin sin8) {
     constexpr std::size_t L = kSimulationLanes;
     bool ok[L] = {true, true, true, true};
-    auto accel = [&c](double u, double om, double sine) {
+    auto accel = [arms](std::size_t l, double u, double om, double sine) {
+        const ArmCoefficients& c = arms[l];
         return c.c2 * (u - c.b * om) - c.a * sine;
     };
     for (int s = 0; s < substeps; ++s) {
@@ -43,18 +44,18 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
         }
         sin8(arg, sine);
         for (std::size_t l = 0; l < L; ++l) {
-            k1w[l] = accel(applied[l], omega[l], sine[l]);
+            k1w[l] = accel(l, applied[l], omega[l], sine[l]);
             k2t[l] = omega[l] + 0.5 * h * k1w[l];
-            k2w[l] = accel(applied[l], omega[l] + 0.5 * h * k1w[l], sine[L + l]);
+            k2w[l] = accel(l, applied[l], omega[l] + 0.5 * h * k1w[l], sine[L + l]);
             k3t[l] = omega[l] + 0.5 * h * k2w[l];
             arg[l] = theta[l] + 0.5 * h * k2t[l];
             arg[L + l] = theta[l] + h * k3t[l];
         }
         sin8(arg, sine);
         for (std::size_t l = 0; l < L; ++l) {
-            const double k3w = accel(applied[l], omega[l] + 0.5 * h * k2w[l], sine[l]);
+            const double k3w = accel(l, applied[l], omega[l] + 0.5 * h * k2w[l], sine[l]);
             const double k4t = omega[l] + h * k3w;
-            const double k4w = accel(applied[l], omega[l] + h * k3w, sine[L + l]);
+            const double k4w = accel(l, applied[l], omega[l] + h * k3w, sine[L + l]);
             theta[l] += h / 6.0 * (omega[l] + 2.0 * k2t[l] + 2.0 * k3t[l] + k4t);
             omega[l] += h / 6.0 * (k1w[l] + 2.0 * k2w[l] + 2.0 * k3w + k4w);
             out[l].angle[s] = theta[l];
@@ -70,7 +71,7 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
 }
 
 unsigned integrateScalar(double* theta, double* omega, const double* applied,
-                         const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
+                         const ArmCoefficients* c, double h, int substeps, const LaneTrace* out) {
     return integrateGeneric(theta, omega, applied, c, h, substeps, out,
                             [](const double* in, double* out) {
                                 for (std::size_t i = 0; i < 2 * kSimulationLanes; ++i) {
@@ -87,7 +88,7 @@ __attribute__((target("sse4.1"))) void sin8Sse4(const double* in, double* out) {
 }
 
 unsigned integrateSse4(double* theta, double* omega, const double* applied,
-                       const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
+                       const ArmCoefficients* c, double h, int substeps, const LaneTrace* out) {
     return integrateGeneric(theta, omega, applied, c, h, substeps, out, sin8Sse4);
 }
 
@@ -103,28 +104,48 @@ unsigned integrateSse4(double* theta, double* omega, const double* applied,
 ///   omega' = omega + h/6 (k1w + 2 k2w + 2 k3w + k4w),
 /// which is classical RK4 with k1t ... k4t = omega, omega + h/2 k1w, omega + h/2 k2w,
 /// omega + h k3w substituted; each line is then expanded in the sines it waits for.
+/// The four lanes' values of a coefficient, each computed from its lane's arm by `f`.
+template <class F>
+__attribute__((target("avx2,fma"))) __m256d perLane(const ArmCoefficients* arms, F&& f) {
+    return _mm256_set_pd(f(arms[3]), f(arms[2]), f(arms[1]), f(arms[0]));
+}
+
 __attribute__((target("avx2,fma"))) unsigned integrateAvx2(double* theta, double* omega,
                                                            const double* applied,
-                                                           const ArmCoefficients& c, double h,
+                                                           const ArmCoefficients* arms, double h,
                                                            int substeps, const LaneTrace* out) {
-    const double hh = 0.5 * h, beta = c.c2 * c.b, bh = beta * hh, a = c.a;
-    const double h26 = h * h / 6.0, h6 = h / 6.0;
-    const __m256d vHh = _mm256_set1_pd(hh), vH = _mm256_set1_pd(h), vBeta = _mm256_set1_pd(beta),
-                  vBh = _mm256_set1_pd(bh);
-    const __m256d vA = _mm256_set1_pd(a), vOneMinusBh = _mm256_set1_pd(1.0 - bh),
-                  vTwo = _mm256_set1_pd(2.0);
-    const __m256d vHh2 = _mm256_set1_pd(hh * hh), vHh2A = _mm256_set1_pd(hh * hh * a); // arg3
-    const __m256d vHhh = _mm256_set1_pd(h * hh), vHhhA = _mm256_set1_pd(h * hh * a);   // arg4
-    const __m256d vHhhBhA = _mm256_set1_pd(h * hh * bh * a),
-                  vBhA = _mm256_set1_pd(bh * a);                               // arg4, k2w
-    const __m256d vH26 = _mm256_set1_pd(h26), vH26A = _mm256_set1_pd(h26 * a); // theta'
-    const __m256d vH6 = _mm256_set1_pd(h6), vH6A = _mm256_set1_pd(h6 * a);     // omega'
-    const __m256d vTwoMinusBfull = _mm256_set1_pd(2.0 - beta * h);
-    const __m256d vS2Omega = _mm256_set1_pd(h6 * a * (beta * h - 2.0)); // omega' in s2
-    const __m256d vS2Arg =
-        _mm256_set1_pd(hh * h6 * a * (beta * h - 2.0) - h26 * a); // next arg2 in s2
-    const __m256d vS3Arg = _mm256_set1_pd(hh * h6 * a);           // next arg2 in s3
-    const __m256d u = _mm256_mul_pd(_mm256_set1_pd(c.c2), _mm256_loadu_pd(applied));
+    // Every lane's coefficients, from its own arm (the same expressions as one arm's would be).
+    const double hh = 0.5 * h, h26 = h * h / 6.0, h6 = h / 6.0;
+    auto beta = [](const ArmCoefficients& c) { return c.c2 * c.b; };
+    auto bh = [&](const ArmCoefficients& c) { return beta(c) * hh; };
+    const __m256d vHh = _mm256_set1_pd(hh), vH = _mm256_set1_pd(h), vTwo = _mm256_set1_pd(2.0);
+    const __m256d vBeta = perLane(arms, beta), vBh = perLane(arms, bh);
+    const __m256d vA = perLane(arms, [](const ArmCoefficients& c) { return c.a; });
+    const __m256d vOneMinusBh =
+        perLane(arms, [&](const ArmCoefficients& c) { return 1.0 - bh(c); });
+    const __m256d vHh2 = _mm256_set1_pd(hh * hh); // arg3
+    const __m256d vHh2A = perLane(arms, [&](const ArmCoefficients& c) { return hh * hh * c.a; });
+    const __m256d vHhh = _mm256_set1_pd(h * hh); // arg4
+    const __m256d vHhhA = perLane(arms, [&](const ArmCoefficients& c) { return h * hh * c.a; });
+    const __m256d vHhhBhA =
+        perLane(arms, [&](const ArmCoefficients& c) { return h * hh * bh(c) * c.a; }); // arg4
+    const __m256d vBhA = perLane(arms, [&](const ArmCoefficients& c) { return bh(c) * c.a; });
+    const __m256d vH26 = _mm256_set1_pd(h26); // theta'
+    const __m256d vH26A = perLane(arms, [&](const ArmCoefficients& c) { return h26 * c.a; });
+    const __m256d vH6 = _mm256_set1_pd(h6); // omega'
+    const __m256d vH6A = perLane(arms, [&](const ArmCoefficients& c) { return h6 * c.a; });
+    const __m256d vTwoMinusBfull =
+        perLane(arms, [&](const ArmCoefficients& c) { return 2.0 - beta(c) * h; });
+    const __m256d vS2Omega = perLane(arms, [&](const ArmCoefficients& c) {
+        return h6 * c.a * (beta(c) * h - 2.0); // omega' in s2
+    });
+    const __m256d vS2Arg = perLane(arms, [&](const ArmCoefficients& c) {
+        return hh * h6 * c.a * (beta(c) * h - 2.0) - h26 * c.a; // next arg2 in s2
+    });
+    const __m256d vS3Arg =
+        perLane(arms, [&](const ArmCoefficients& c) { return hh * h6 * c.a; }); // in s3
+    const __m256d u = _mm256_mul_pd(perLane(arms, [](const ArmCoefficients& c) { return c.c2; }),
+                                    _mm256_loadu_pd(applied));
     __m256d th = _mm256_loadu_pd(theta), om = _mm256_loadu_pd(omega);
     __m256d arg2 = _mm256_fmadd_pd(vHh, om, th);
     const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
@@ -225,8 +246,8 @@ bool useLaneKernel(const std::string& prefix) {
 }
 
 unsigned integrateLanes(double* theta, double* omega, const double* applied,
-                        const ArmCoefficients& c, double h, int substeps, const LaneTrace* out) {
-    return chosen().fn(theta, omega, applied, c, h, substeps, out);
+                        const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out) {
+    return chosen().fn(theta, omega, applied, arms, h, substeps, out);
 }
 
 const char* laneKernel() { return chosen().name; }

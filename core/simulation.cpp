@@ -51,6 +51,11 @@ void planSteps(SimulationPlan& plan) {
 }
 
 /// The delay as whole periods and a fraction; a fraction within 1e-9 T of 0 or T is rounded.
+/// eq. (1)'s coefficients of `arm`.
+ArmCoefficients armCoefficients(const ArmParameters& arm) {
+    return {inverseInertia(arm), gravityCoefficient(arm), arm.damping};
+}
+
 /// The numbers of one simulateTogether() call, from `in` and `design`.
 SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant plant,
                               const ControlLaw* laws) {
@@ -67,8 +72,10 @@ SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant
     plan.laws = laws;
     plan.model = design.model;
     // eq. (1) as armAcceleration(), on the real arm: theta'' = c2 (u - b omega) - a sin(theta).
-    const ArmParameters real = realArmParameters(in);
-    plan.arm = {inverseInertia(real), gravityCoefficient(real), real.damping};
+    const ArmCoefficients real = armCoefficients(realArmParameters(in));
+    for (ArmCoefficients& lane : plan.arms) {
+        lane = real;
+    }
     plan.friction = plant == Plant::Nonlinear ? in.realArm.friction : 0.0;
     const DelaySplit delay = splitDelay(in.sensor.delay, in.period);
     plan.delaySamples = delay.wholeSamples;
@@ -157,6 +164,37 @@ void fillSubstepBuffers(const DesignInput& in, SimulationPlan& plan, const Desig
     }
 }
 
+/// simulateTogether() with lane l's real arm `arms[l]` when `arms` is given.
+void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
+                   const Controller* controllers, const ArmParameters* arms,
+                   SimulationResult* const* results, std::size_t count,
+                   SimulationScratch& scratch) {
+    if (count > kSimulationLanes) {
+        throw std::invalid_argument("simulateTogether: at most " +
+                                    std::to_string(kSimulationLanes) + " responses at once, not " +
+                                    std::to_string(count));
+    }
+    ControlLaw laws[kSimulationLanes];
+    for (std::size_t l = 0; l < count; ++l) {
+        laws[l] = controlLaw(design, controllers[l]); // throws before anything is written
+    }
+    SimulationPlan plan = simulationPlan(in, design, plant, laws);
+    for (std::size_t l = 0; arms && l < count; ++l) {
+        plan.arms[l] = armCoefficients(arms[l]);
+    }
+    fillDisturbanceGrid(in, plan.samples, scratch.disturbances);
+    fillSubstepBuffers(in, plan, design, scratch);
+    SimulationLanes lanes(plan, scratch, controllers, results, count);
+    for (std::size_t k = 0;; ++k) {
+        lanes.sample(k);
+        if (k == plan.samples || lanes.running() == 0) {
+            break;
+        }
+        lanes.advance(k);
+    }
+    lanes.close();
+}
+
 } // namespace
 
 std::string controllerUnavailable(const Design& design, Controller controller) {
@@ -198,27 +236,13 @@ void simulate(const DesignInput& in, const Design& design, Plant plant, Controll
 void simulateTogether(const DesignInput& in, const Design& design, Plant plant,
                       const Controller* controllers, SimulationResult* const* results,
                       std::size_t count, SimulationScratch& scratch) {
-    if (count > kSimulationLanes) {
-        throw std::invalid_argument("simulateTogether: at most " +
-                                    std::to_string(kSimulationLanes) + " responses at once, not " +
-                                    std::to_string(count));
-    }
-    ControlLaw laws[kSimulationLanes];
-    for (std::size_t l = 0; l < count; ++l) {
-        laws[l] = controlLaw(design, controllers[l]); // throws before anything is written
-    }
-    SimulationPlan plan = simulationPlan(in, design, plant, laws);
-    fillDisturbanceGrid(in, plan.samples, scratch.disturbances);
-    fillSubstepBuffers(in, plan, design, scratch);
-    SimulationLanes lanes(plan, scratch, controllers, results, count);
-    for (std::size_t k = 0;; ++k) {
-        lanes.sample(k);
-        if (k == plan.samples || lanes.running() == 0) {
-            break;
-        }
-        lanes.advance(k);
-    }
-    lanes.close();
+    simulateLanes(in, design, plant, controllers, nullptr, results, count, scratch);
+}
+
+void simulateOnArms(const DesignInput& in, const Design& design, const Controller* controllers,
+                    const ArmParameters* arms, SimulationResult* const* results, std::size_t count,
+                    SimulationScratch& scratch) {
+    simulateLanes(in, design, Plant::Nonlinear, controllers, arms, results, count, scratch);
 }
 
 const char* toString(Plant plant) { return enumName(plant); }

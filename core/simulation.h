@@ -104,6 +104,14 @@ void simulateTogether(const DesignInput& input, const Design& design, Plant plan
                       const Controller* controllers, SimulationResult* const* results,
                       std::size_t count, SimulationScratch& scratch);
 
+/// simulateTogether() on the nonlinear plant with each response on its own real arm:
+/// results[i] receives controllers[i] on the real arm arms[i], equal bit for bit to
+/// simulateTogether() of `input` with that real arm (realArmParameters(input) == arms[i]).
+/// Friction, the sensor and the timing are `input`'s for every response.
+void simulateOnArms(const DesignInput& input, const Design& design, const Controller* controllers,
+                    const ArmParameters* arms, SimulationResult* const* results, std::size_t count,
+                    SimulationScratch& scratch);
+
 /// Why `controller` cannot be simulated with `design` ("simulate: controller 'lqr' is not
 /// available: " and its design's error), or "" when it can.
 std::string controllerUnavailable(const Design& design, Controller controller);

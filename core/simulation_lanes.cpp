@@ -188,7 +188,7 @@ int SimulationLanes::slipAtStart(std::size_t l, double u) {
     if (m_theta[l] != m_restTheta[l] || u != m_restTorque[l]) {
         m_restTheta[l] = m_theta[l];
         m_restTorque[l] = u;
-        m_restSlip[l] = slipFromRest(m_theta[l], u, m_plan.arm, m_plan.friction);
+        m_restSlip[l] = slipFromRest(m_theta[l], u, m_plan.arms[l], m_plan.friction);
     }
     return m_restSlip[l];
 }
@@ -211,7 +211,7 @@ unsigned SimulationLanes::frictionGroup(const double* applied, double h, int cou
             effective[l] = applied[l] - F * slip[l];
         }
     }
-    unsigned ok = integrateLanes(m_theta, m_omega, effective, m_plan.arm, h, count, out);
+    unsigned ok = integrateLanes(m_theta, m_omega, effective, m_plan.arms, h, count, out);
     const auto n = static_cast<std::size_t>(count);
     for (std::size_t l = 0; l < m_count; ++l) {
         if (!m_active[l]) {
@@ -239,9 +239,9 @@ unsigned SimulationLanes::frictionGroup(const double* applied, double h, int cou
         bool stuck = slip[l] == 0;
         for (std::size_t s = from; s < n; ++s) {
             if (!stuck) {
-                stepFriction(theta, omega, applied[l], m_plan.arm, F, h);
+                stepFriction(theta, omega, applied[l], m_plan.arms[l], F, h);
                 // Stopped and held: at rest for the rest of the run (the torque is constant).
-                stuck = omega == 0.0 && slipFromRest(theta, applied[l], m_plan.arm, F) == 0;
+                stuck = omega == 0.0 && slipFromRest(theta, applied[l], m_plan.arms[l], F) == 0;
                 inBounds = inBounds && withinSimulationBounds(theta, omega);
             }
             angle[s] = theta;
@@ -273,8 +273,8 @@ void SimulationLanes::advanceNonlinear(double t, double next) {
         const StepGroup& group = m_plan.groups[g];
         const double* applied = group.before ? m_appliedBefore : m_applied;
         ok &= m_plan.friction > 0.0 ? frictionGroup(applied, group.h, group.count, out)
-                                    : integrateLanes(m_theta, m_omega, applied, m_plan.arm, group.h,
-                                                     group.count, out);
+                                    : integrateLanes(m_theta, m_omega, applied, m_plan.arms,
+                                                     group.h, group.count, out);
         for (LaneTrace& o : out) {
             o.angle += group.count;
             o.velocity += group.count;

@@ -36,8 +36,8 @@ struct SimulationPlan {
     std::size_t finePoints = 0;       ///< the most fine-trace points a response can have
     const ControlLaw* laws = nullptr; ///< one a lane
     LinearModel model;                ///< the linear plant (its operating point theta0, u0)
-    ArmCoefficients arm;              ///< the nonlinear plant: the real arm
-    double friction = 0.0;            ///< F in N m, on the nonlinear plant
+    ArmCoefficients arms[kSimulationLanes]; ///< the nonlinear plant: each lane's real arm
+    double friction = 0.0;                  ///< F in N m, on the nonlinear plant
     /// The computation delay: m whole periods and a fraction f in s (0 <= f < T), so that the
     /// torque commanded at t_k acts over [t_{k+m} + f, t_{k+m+1} + f).
     std::size_t delaySamples = 0;
