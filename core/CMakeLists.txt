@@ -29,6 +29,8 @@ add_library(armtune_numerics STATIC
     stick_slip.cpp stick_slip.h
     margins.cpp margins.h
     robustness.cpp robustness.h
+    robustness_band.cpp robustness_band.h
+    robustness_draw.h
     simulation_limits.h
     sweep.cpp sweep.h
     validation.cpp validation.h
@@ -54,6 +56,7 @@ add_library(armtune_formats STATIC
     report_detail.cpp report_detail.h
     report_header.cpp
     report_json.cpp
+    report_band.cpp
     report_margins.cpp
     report_text.cpp
 )

@@ -3,6 +3,7 @@
 #include "evaluation.h"
 #include "fields.h"
 #include "robustness.h"
+#include "robustness_band.h"
 #include "simulation.h"
 #include "sweep.h"
 
@@ -53,6 +54,13 @@ std::string marginsReport(const ControllerMargins& margins, ReportFormat format)
 /// std::invalid_argument for another format.
 std::string robustnessReport(const std::vector<RobustnessRow>& rows,
                              const MonteCarloResult* monteCarlo, ReportFormat format);
+
+/// The Monte Carlo band (monteCarloBand()) at the samples: CSV with columns t and, per
+/// controller, <controller>_theta_min and <controller>_theta_max (empty cells after all its
+/// arms stopped), or JSON {"arms", "spread", "seed", "plant", "time", and per controller
+/// {"arms", "diverged", "thetaMin", "thetaMax"}}; throws std::invalid_argument for another
+/// format.
+std::string bandReport(const RobustnessBand& band, ReportFormat format);
 
 /// The Monte Carlo summary in one line per controller, for people.
 std::string monteCarloSummaryText(const MonteCarloResult& result);

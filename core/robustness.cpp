@@ -2,6 +2,7 @@
 
 #include "fields.h"
 #include "metrics.h"
+#include "robustness_draw.h"
 #include "validation.h"
 
 #include <algorithm>
@@ -22,13 +23,6 @@ void simulateReal(const DesignInput& real, const Design& design, Plant plant,
     const ArmParameters arm = realArmParameters(real);
     const LinearModel realModel = linearize(arm, design.operatingPoint);
     const DiscreteModel realSampled = discretize(realModel, real.period);
-    std::optional<Design> linearOnReal; // the linear plant: the real arm's linearization
-    if (plant == Plant::Linear) {
-        linearOnReal = design;
-        linearOnReal->model = realModel;
-        linearOnReal->discrete = realSampled;
-    }
-    const Design& onReal = linearOnReal ? *linearOnReal : design;
     const DelayedPlant loop = delayedPlant(realModel, realSampled, real.sensor.delay);
     const LoopSweep sweep = loopSweep(loop); // shared by both gains
     Controller controllers[2];
@@ -42,7 +36,8 @@ void simulateReal(const DesignInput& real, const Design& design, Plant plant,
     SimulationResult results[2];
     SimulationResult* targets[2] = {&results[0], &results[1]};
     SimulationScratch scratch;
-    simulateTogether(real, onReal, plant, controllers, targets, count, scratch);
+    simulateOnRealArm(real, design, realModel, realSampled, plant, controllers, targets, count,
+                      scratch);
     for (std::size_t i = 0; i < count; ++i) {
         const Controller c = controllers[i];
         const ResponseMetrics m = computeMetrics(results[i], real, design.holdingTorque);
@@ -63,19 +58,6 @@ void simulateReal(const DesignInput& real, const Design& design, Plant plant,
         row.delayMargin = lm.delayMargin;
         out.push_back(row);
     }
-}
-
-/// The input with its real arm at the given ratios of the model (switches turned on).
-DesignInput realArmAt(const DesignInput& in, const RobustnessRow& row) {
-    DesignInput real = in;
-    RealArm& r = real.realArm;
-    r.sameMass = r.sameLength = r.samePayload = false;
-    r.mass = in.arm.mass * row.massRatio;
-    r.length = in.arm.length * row.lengthRatio;
-    r.payload = in.arm.payload * row.payloadRatio;
-    r.friction = row.friction;
-    real.sensor.delay = row.delay;
-    return real;
 }
 
 void requireReal(const DesignInput& real, const char* what) {
@@ -162,6 +144,52 @@ MonteCarloSummary summarize(const std::vector<RobustnessRow>& rows, Controller c
 
 } // namespace
 
+DesignInput realArmAt(const DesignInput& in, const RobustnessRow& row) {
+    DesignInput real = in;
+    RealArm& r = real.realArm;
+    r.sameMass = r.sameLength = r.samePayload = false;
+    r.mass = in.arm.mass * row.massRatio;
+    r.length = in.arm.length * row.lengthRatio;
+    r.payload = in.arm.payload * row.payloadRatio;
+    r.friction = row.friction;
+    real.sensor.delay = row.delay;
+    return real;
+}
+
+void simulateOnRealArm(const DesignInput& real, const Design& design, const LinearModel& realModel,
+                       const DiscreteModel& realSampled, Plant plant, const Controller* controllers,
+                       SimulationResult* const* results, std::size_t count,
+                       SimulationScratch& scratch) {
+    if (plant == Plant::Nonlinear) {
+        simulateTogether(real, design, plant, controllers, results, count, scratch);
+        return;
+    }
+    Design linearOnReal = design; // the linear plant: the real arm's linearization
+    linearOnReal.model = realModel;
+    linearOnReal.discrete = realSampled;
+    simulateTogether(real, linearOnReal, plant, controllers, results, count, scratch);
+}
+
+std::vector<RobustnessRow> drawRealArms(const DesignInput& in, int count, double spread,
+                                        std::uint64_t seed) {
+    if (count < 1 || count > 1000000 || !(spread >= 0.0 && spread < 1.0)) {
+        throw std::invalid_argument("robustness: --monte-carlo must be in [1, 1000000] and "
+                                    "--spread in [0, 1)");
+    }
+    // In order, so that the result does not depend on the threads.
+    std::mt19937_64 generator(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+    std::vector<RobustnessRow> arms(static_cast<std::size_t>(count));
+    for (RobustnessRow& a : arms) {
+        a.massRatio = 1.0 + spread * unit(generator);
+        a.lengthRatio = 1.0 + spread * unit(generator);
+        a.payloadRatio = 1.0 + spread * unit(generator);
+        a.friction = in.realArm.friction * fraction(generator);
+        a.delay = in.sensor.delay * fraction(generator);
+    }
+    return arms;
+}
+
 std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& massRatio,
                                        const GridSpec& second, SecondAxis axis, Plant plant,
                                        unsigned threads) {
@@ -192,22 +220,8 @@ std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& ma
 MonteCarloResult monteCarlo(const DesignInput& in, int count, double spread, std::uint64_t seed,
                             Plant plant, unsigned threads) {
     requireValid(in, "robustness");
-    if (count < 1 || count > 1000000 || !(spread >= 0.0 && spread < 1.0)) {
-        throw std::invalid_argument("robustness: --monte-carlo must be in [1, 1000000] and "
-                                    "--spread in [0, 1)");
-    }
+    const std::vector<RobustnessRow> arms = drawRealArms(in, count, spread, seed); // first
     const Design design = computeDesign(in);
-    // The draws first, in order, so that the result does not depend on the threads.
-    std::mt19937_64 generator(seed);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-    std::vector<RobustnessRow> arms(static_cast<std::size_t>(count));
-    for (RobustnessRow& a : arms) {
-        a.massRatio = 1.0 + spread * unit(generator);
-        a.lengthRatio = 1.0 + spread * unit(generator);
-        a.payloadRatio = 1.0 + spread * unit(generator);
-        a.friction = in.realArm.friction * fraction(generator);
-        a.delay = in.sensor.delay * fraction(generator);
-    }
     MonteCarloResult result;
     result.rows =
         parallelRows(arms.size(), threads, [&](std::size_t i, std::vector<RobustnessRow>& out) {

@@ -10,7 +10,7 @@ function(armtune_add_test name)
 endfunction()
 
 foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file
-             report sweep decimation envelope real_arm margins robustness)
+             report sweep decimation envelope real_arm margins robustness robustness_band)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
