@@ -34,7 +34,8 @@ Usage:
   armtune-cli robustness [design options] --mass-ratio FROM:TO:COUNT
                        (--length-ratio FROM:TO:COUNT | --delay-range FROM:TO:COUNT)
                        [--plant nonlinear|linear] [--threads N] [--format csv|json]
-  armtune-cli robustness [design options] --monte-carlo N [--spread 0.2] [--seed S] ...
+  armtune-cli robustness [design options] --monte-carlo N [--spread 0.2] [--seed S] [--band]
+                       ...
   armtune-cli sweep    [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
                        [--threads N] [--format csv|json] [--output FILE]
   armtune-cli plot     [design options] --output FILE.png|FILE.pdf|FILE.svg
@@ -48,7 +49,9 @@ beside the computed ones (--format header: a C/C++ header with the gains as cons
 simulate prints the time series t, theta, omega, u at the samples. margins prints the
 deadbeat's and the LQR's gain, phase and delay margins and peak sensitivity (with --delay).
 robustness runs both controllers, designed on the model, on real arms: a grid of mass and
-length ratios (or delays), or N arms drawn within +-spread (--seed also seeds the draws).
+length ratios (or delays), or N arms drawn within +-spread (--seed also seeds the draws);
+with --band, the envelope of theta over those arms at each sample (t, then per controller
+theta_min and theta_max).
 sweep prints both
 controllers' gains over a grid of operating points (and periods), on all cores. plot draws
 the responses, or the paper's Fig. 3/4 layout, headless (no display needed).
@@ -157,6 +160,15 @@ int runMargins(const Options& o, const Design& design, std::ostream& out) {
 
 int runRobustness(const Options& o, std::ostream& out, std::ostream& err) {
     try {
+        if (o.monteCarlo && o.band) {
+            emit(o,
+                 bandReport(monteCarloBand(o.input, *o.monteCarlo, o.spread,
+                                           static_cast<std::uint64_t>(o.input.sensor.seed), o.plant,
+                                           o.threads),
+                            o.format),
+                 out);
+            return kExitOk;
+        }
         if (o.monteCarlo) {
             const MonteCarloResult r =
                 monteCarlo(o.input, *o.monteCarlo, o.spread,

@@ -131,7 +131,7 @@ using Flags = std::vector<std::pair<std::string, std::string>>;
 /// Splits into (flag, value) pairs; --flag=value and --flag value are both accepted.
 Flags tokenize(const std::vector<std::string>& args) {
     Flags flags;
-    static const std::vector<std::string> noValue = {"--no-disturbances"};
+    static const std::vector<std::string> noValue = {"--no-disturbances", "--band"};
     for (std::size_t i = 1; i < args.size(); ++i) {
         std::string flag = args[i];
         if (flag.rfind("--", 0) != 0) {
@@ -233,6 +233,13 @@ bool robustnessFlag(Options& o, const std::string& flag, const std::string& valu
         if (!(o.spread >= 0.0 && o.spread < 1.0)) {
             throw UsageError(flag + ": must be in [0, 1) (a fraction of the model's values)");
         }
+        return true;
+    }
+    if (flag == "--band") {
+        if (!value.empty()) {
+            throw UsageError("--band takes no value");
+        }
+        o.band = true;
         return true;
     }
     if (flag == "--plant" && value == "both") {
@@ -372,6 +379,9 @@ void checkOptions(const Options& o) {
         }
         if (o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
             throw UsageError("--format: robustness is written as csv or json");
+        }
+        if (o.band && !o.monteCarlo) {
+            throw UsageError("--band: the band is that of a Monte Carlo study (--monte-carlo N)");
         }
     }
     if (o.command == "sweep" && !o.theta0Grid) {

@@ -36,6 +36,7 @@ struct Options {
     std::optional<GridSpec> massRatio, lengthRatio, delayRange;
     std::optional<int> monteCarlo;
     double spread = 0.2;
+    bool band = false; ///< --band: the Monte Carlo envelope of theta instead of the rows
     // plot
     PlotOptions plot;
     ReportFormat format = ReportFormat::Markdown;

@@ -61,6 +61,7 @@ private slots:
     void sensorColumns();
     void marginsCommand();
     void robustnessCommand();
+    void robustnessBand();
 };
 
 void TestCli::designJsonPaper() {
@@ -259,6 +260,11 @@ void TestCli::badInput_data() {
         "robustness (--mass-ratio, --length-ratio): realArm.mass: must be in [0.001, 1000] kg");
     row("robustness spread", {"robustness", "--monte-carlo", "5", "--spread", "1"},
         "--spread: must be in [0, 1)");
+    row("band without monte carlo",
+        {"robustness", "--mass-ratio", "1:1:1", "--length-ratio", "1:1:1", "--band"},
+        "--band: the band is that of a Monte Carlo study (--monte-carlo N)");
+    row("band with a value", {"robustness", "--monte-carlo", "5", "--band=yes"},
+        "--band takes no value");
     row("negative friction", {"design", "--friction", "-1"},
         "--friction: must be in [0, 1000] N m");
     // Issue 19.13: the design and the report into one file would leave only one of them.
@@ -514,6 +520,43 @@ void TestCli::robustnessCommand() {
     const Run csv = runCli({"robustness", "--monte-carlo", "8"});
     QVERIFY(csv.err.contains("armtune-cli: deadbeat: "));
     QVERIFY(csv.err.contains("arms stable"));
+}
+
+void TestCli::robustnessBand() {
+    // With spread 0 every arm is the model: the band is the nominal response of simulate.
+    const Run zero = runCli({"robustness", "--monte-carlo", "3", "--spread", "0", "--band"});
+    QCOMPARE(zero.exitCode, 0);
+    const QList<QByteArray> lines = zero.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 92); // header, t = 0 ... 9 s at T = 0.1 s
+    QCOMPARE(lines[0], QByteArray("t,deadbeat_theta_min,deadbeat_theta_max,lqr_theta_min,"
+                                  "lqr_theta_max"));
+    const Run lqr = runCli({"simulate", "--plant", "nonlinear", "--controller", "lqr"});
+    const QList<QByteArray> nominal = lqr.out.trimmed().split('\n');
+    QCOMPARE(nominal.size(), lines.size());
+    for (int k = 1; k < lines.size(); ++k) {
+        const QList<QByteArray> band = lines[k].split(','), sim = nominal[k].split(',');
+        QCOMPARE(band[0].toDouble(), sim[0].toDouble()); // t
+        QCOMPARE(band[3].toDouble(), sim[1].toDouble()); // theta, exactly
+        QCOMPARE(band[4].toDouble(), sim[1].toDouble());
+    }
+    // A spread: JSON, reproducible, min <= max, and wider than a point after the step.
+    const QStringList args{"robustness", "--monte-carlo", "20",  "--band", "--seed",
+                           "4",          "--format",      "json"};
+    const Run a = runCli(args), b = runCli(args);
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(a.out, b.out);
+    const QJsonObject j = json(a.out);
+    QCOMPARE(j["arms"].toInt(), 20);
+    QCOMPARE(j["time"].toArray().size(), 91);
+    const QJsonObject deadbeat = j["deadbeat"].toObject();
+    QCOMPARE(deadbeat["arms"].toInt(), 20);
+    const QJsonArray lo = deadbeat["thetaMin"].toArray(), hi = deadbeat["thetaMax"].toArray();
+    QCOMPARE(lo.size(), 91);
+    QCOMPARE(hi.size(), 91);
+    for (int k = 0; k < lo.size(); ++k) {
+        ARMTUNE_VERIFY_BELOW(lo[k].toDouble(), hi[k].toDouble());
+    }
+    QVERIFY(hi[2].toDouble() - lo[2].toDouble() > 0.01); // at 0.2 s the arms differ
 }
 
 QTEST_APPLESS_MAIN(TestCli)
