@@ -43,6 +43,7 @@ armtune_add_test(test_workflow SOURCES ui/test_workflow.cpp LIBS armtune_ui Qt6:
 armtune_add_test(test_session SOURCES ui/test_session.cpp LIBS armtune_ui)
 armtune_add_test(test_real_arm_tab SOURCES ui/test_real_arm_tab.cpp LIBS armtune_ui)
 armtune_add_test(test_loop_panel SOURCES ui/test_loop_panel.cpp LIBS armtune_ui)
+armtune_add_test(test_robustness_panel SOURCES ui/test_robustness_panel.cpp LIBS armtune_ui)
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
 # check that it is not blank.
@@ -60,3 +61,5 @@ endif()
 # Benchmarks: built with the tests, run by scripts/bench, never by ctest.
 add_executable(bench_recompute bench/bench_recompute.cpp)
 target_link_libraries(bench_recompute PRIVATE armtune_ui)
+add_executable(bench_robustness bench/bench_robustness.cpp)
+target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)

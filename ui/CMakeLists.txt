@@ -1,5 +1,6 @@
 # Qt Widgets + QCustomPlot. The evaluator is the only class that calls core's numerics, but for
-# loop_response, which samples the loop gain of a published evaluation for the Loop panel.
+# loop_response, which samples the loop gain of a published evaluation for the Loop panel, and
+# robustness_evaluator, the Robustness tab's worker (mismatch maps, Monte Carlo, band).
 add_library(armtune_ui STATIC
     arm_view.cpp arm_view.h
     colors.h
@@ -24,8 +25,12 @@ add_library(armtune_ui STATIC
     pole_plot.cpp pole_plot.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h
+    response_band.cpp
     response_overlays.cpp
     response_plots.cpp response_plots.h
+    robustness_evaluator.cpp robustness_evaluator.h
+    robustness_map.cpp robustness_map.h
+    robustness_panel.cpp robustness_panel.h
 )
 target_include_directories(armtune_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(armtune_ui PUBLIC armtune_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg

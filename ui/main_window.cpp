@@ -14,6 +14,7 @@
 #include "parameter_panel.h"
 #include "pole_plot.h"
 #include "response_plots.h"
+#include "robustness_panel.h"
 
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -57,6 +58,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_paper = new PaperPanel;
     m_disturbances = new DisturbanceEditor;
     m_schedule = new GainSchedulePanel([this] { return m_evaluator->gainSchedule(); });
+    m_robustness = new RobustnessPanel;
     m_shown = m_evaluator->sharedEvaluation();
     setCentralWidget(m_plots);
     setDefaultDialogs();
@@ -126,6 +128,8 @@ void MainWindow::buildDocks() {
     QDockWidget* schedule =
         dock(tr("Gain schedule"), "scheduleDock", m_schedule, Qt::RightDockWidgetArea);
     QDockWidget* loop = dock(tr("Loop"), "loopDock", m_loop, Qt::RightDockWidgetArea);
+    QDockWidget* robust =
+        dock(tr("Robustness"), "robustnessDock", m_robustness, Qt::RightDockWidgetArea);
     tabifyDockWidget(params, events);
     params->raise();
     splitDockWidget(gains, poles, Qt::Vertical);
@@ -133,7 +137,9 @@ void MainWindow::buildDocks() {
     tabifyDockWidget(gains, paper);
     tabifyDockWidget(paper, schedule);
     tabifyDockWidget(schedule, loop);
+    tabifyDockWidget(loop, robust);
     connect(schedule, &QDockWidget::visibilityChanged, m_schedule, &GainSchedulePanel::setShown);
+    connect(robust, &QDockWidget::visibilityChanged, m_robustness, &RobustnessPanel::setShown);
     gains->raise();
     resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
     // The gains table (17 rows) and the Loop panel's plots above, the z-plane and the arm below.
@@ -188,6 +194,7 @@ void MainWindow::connectPanels() {
             });
     connect(m_document, &Document::titleChanged, this, &MainWindow::updateTitle);
     connect(m_evaluator, &Evaluator::evaluated, this, &MainWindow::showEvaluation);
+    connectRobustness(m_robustness, m_evaluator, m_document, m_plots); // after the plots
     connect(
         m_evaluator, &Evaluator::rejected, this, [this](const QString&, const QString& message) {
             m_status->setStyleSheet(colors::textStyle(colors::error()));

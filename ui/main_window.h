@@ -29,6 +29,7 @@ class ParameterPanel;
 class PolePlot;
 class Evaluator;
 class ResponsePlots;
+class RobustnessPanel;
 
 /// The design window. It assembles the panels, the menus, the document and the evaluator, and
 /// wires them so that a design flows one way: control -> document -> evaluator -> panels. With a
@@ -50,6 +51,7 @@ public:
     PaperPanel* paper() const { return m_paper; }
     DisturbanceEditor* disturbances() const { return m_disturbances; }
     GainSchedulePanel* schedule() const { return m_schedule; }
+    RobustnessPanel* robustness() const { return m_robustness; }
     QComboBox* plantChoice() const { return m_plantChoice; }
     QCheckBox* controllerToggle(Controller c) const { return m_toggles[static_cast<int>(c)]; }
     QString statusText() const;
@@ -115,6 +117,7 @@ private:
     PaperPanel* m_paper = nullptr;
     DisturbanceEditor* m_disturbances = nullptr;
     GainSchedulePanel* m_schedule = nullptr;
+    RobustnessPanel* m_robustness = nullptr;
     QComboBox* m_plantChoice = nullptr;
     QToolBar* m_toolBar = nullptr;
     std::vector<const QAction*> m_shortcutActions; ///< the actions with a key, for eventFilter()

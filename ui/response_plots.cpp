@@ -59,6 +59,7 @@ void ResponsePlots::buildPlots() {
         buildGraphs(q);
     }
     buildMeasuredGraphs();
+    buildBand();
     buildSetpoint();
     connectPlot();
 }
@@ -327,6 +328,7 @@ void ResponsePlots::refreshData() {
             }
         }
     }
+    refreshBand();
 }
 
 void ResponsePlots::setPlantMode(PlantMode mode) {
@@ -361,6 +363,7 @@ void ResponsePlots::updateVisibility() {
             key += QLatin1Char(shownAs(c, p));
         }
     }
+    key += m_bandData ? QLatin1Char('B') : QLatin1Char('b');
     if (key == m_shownKey) {
         return;
     }
@@ -391,6 +394,7 @@ void ResponsePlots::updateVisibility() {
     if (anyMeasured) {
         m_measuredEntry->addToLegend(m_legend);
     }
+    addBandToLegend();
     m_legend->setVisible(m_legend->itemCount() > 0);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "evaluation.h"
+#include "robustness_band.h"
 
 #include <QSize>
 #include <QWidget>
@@ -58,6 +59,14 @@ public:
     QCPGraph* measuredGraph(Controller c, Plant p) const {
         return m_measured[static_cast<int>(c)][static_cast<int>(p)];
     }
+    /// The Monte Carlo band to draw behind the theta curves of the deadbeat and the LQR on
+    /// its plant (light, in the controller's colour), or nullptr for none.
+    void setBand(std::shared_ptr<const RobustnessBand> band);
+    /// The band's lower and upper edge of a controller (the deadbeat or the LQR); the upper
+    /// one fills down to the lower.
+    QCPGraph* bandGraph(Controller c, bool upper) const {
+        return m_band[c == Controller::Lqr ? 1 : 0][upper ? 1 : 0];
+    }
     /// The theta plot's legend.
     QCPLegend* legend() const { return m_legend; }
     QCPAxisRect* axisRect(Quantity q) const { return m_rects[static_cast<int>(q)]; }
@@ -82,6 +91,10 @@ private:
     void buildGraphs(int quantity);
     void buildMeasuredGraphs();
     void buildSetpoint();
+    void buildBand();
+    /// Fills the band's graphs (visible with their controller and plant).
+    void refreshBand();
+    void addBandToLegend();
     void connectPlot();
     void rebuildMarkers(std::size_t count);
     void updateVisibility();
@@ -121,6 +134,8 @@ private:
     std::vector<double> m_drawnScene;   ///< sceneKey() of the last full replot
     QSize m_sampledSize;                ///< the axis rect's size refreshData() sampled for
     std::vector<std::size_t> m_indices; ///< refreshData's buffer, kept between calls
+    std::shared_ptr<const RobustnessBand> m_bandData;
+    std::array<std::array<QCPGraph*, 2>, 2> m_band{}; ///< [deadbeat, lqr][lower, upper]
 };
 
 } // namespace armtune::ui
