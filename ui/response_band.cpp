@@ -63,14 +63,21 @@ void ResponsePlots::refreshBand() {
         const std::size_t n = std::min({t.size(), lo.size(), hi.size()});
         // At most a few points a pixel column: each bucket keeps its least and greatest.
         const std::size_t step = std::max<std::size_t>(1, n / (2 * cols));
+        // A diverging arm reaches 1e4 rad: its edge is cut a plot height beyond the view, so
+        // that the fill polygon stays within what the painter rasterizes.
+        const QCPRange view =
+            m_rects[static_cast<int>(Quantity::Angle)]->axis(QCPAxis::atLeft)->range();
+        auto cut = [&view](double y) {
+            return std::clamp(y, view.lower - view.size(), view.upper + view.size());
+        };
         QVector<double> x, ylo, yhi;
         for (std::size_t i = 0; i < n; i += step) {
             const std::size_t end = std::min(n, i + step);
             x << t[i];
-            ylo << *std::min_element(lo.begin() + static_cast<std::ptrdiff_t>(i),
-                                     lo.begin() + static_cast<std::ptrdiff_t>(end));
-            yhi << *std::max_element(hi.begin() + static_cast<std::ptrdiff_t>(i),
-                                     hi.begin() + static_cast<std::ptrdiff_t>(end));
+            ylo << cut(*std::min_element(lo.begin() + static_cast<std::ptrdiff_t>(i),
+                                         lo.begin() + static_cast<std::ptrdiff_t>(end)));
+            yhi << cut(*std::max_element(hi.begin() + static_cast<std::ptrdiff_t>(i),
+                                         hi.begin() + static_cast<std::ptrdiff_t>(end)));
         }
         m_band[c][0]->setData(x, ylo, true);
         m_band[c][1]->setData(x, yhi, true);

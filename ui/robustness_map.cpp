@@ -65,8 +65,8 @@ QString ms(const std::optional<double>& seconds) {
 RobustnessMap::RobustnessMap(QWidget* parent) : QWidget(parent) {
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("robustnessMapPlot");
-    m_plot->setMinimumSize(360, 200);
-    m_plot->setMouseTracking(true); // hovering reads a cell out
+    m_plot->setMinimumSize(320, 150); // the window still fits 1280 x 720
+    m_plot->setMouseTracking(true);   // hovering reads a cell out
     m_readout = new QLabel(this);
     m_readout->setObjectName("robustnessReadout");
     m_readout->setWordWrap(true);

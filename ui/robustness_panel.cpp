@@ -160,6 +160,7 @@ QWidget* RobustnessPanel::buildRanges() {
         m_count[a] = new QSpinBox;
         m_count[a]->setRange(2, 81);
         m_count[a]->setValue(21);
+        m_count[a]->setSuffix(tr(" points"));
         m_count[a]->setKeyboardTracking(false);
         m_count[a]->setToolTip(tr("Grid points on this axis (41 × 41 is the issue's benchmark)"));
         auto* label = new QLabel(labels[a]);
