@@ -45,7 +45,10 @@ void benchMap(int runs) {
         t.start();
         panel.setInput(in);
         panel.setShown(true);
-        QTest::qWaitFor([&] { return !panel.evaluator()->isBusy(); }, 600000);
+        if (!QTest::qWaitFor([&] { return !panel.evaluator()->isBusy(); }, 600000)) {
+            std::printf("robustness map 41x41: not finished in 10 min\n");
+            return;
+        }
         const double computed = t.nsecsElapsed() / 1e6;
         QElapsedTimer d;
         d.start();
