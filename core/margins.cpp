@@ -238,8 +238,10 @@ std::array<Complex, 2> resolventAt(const DelayedPlant& p, Complex z) {
 /// |L| may peak sharply, inside (low, pi/T), sorted.
 std::vector<double> resonanceCluster(const DelayedPlant& p, double low) {
     const double nyquist = kPi / p.period;
-    const Eigen::EigenSolver<Eigen::Matrix2d> eig(p.G, false);
-    const double resonance = std::abs(std::arg(eig.eigenvalues()(0))) / p.period;
+    // A complex pair of eigenvalues of G, tr/2 +- j sqrt(det - tr^2/4), has the angle of the
+    // resonance; real ones (angle 0 or pi) have none inside (0, pi/T).
+    const double half = 0.5 * p.G.trace(), disc = half * half - p.G.determinant();
+    const double resonance = disc < 0.0 ? std::atan2(std::sqrt(-disc), half) / p.period : 0.0;
     std::vector<double> cluster;
     if (resonance > 0.0 && resonance < nyquist) {
         for (int i = 12; i >= 1; --i) {
@@ -289,6 +291,13 @@ std::complex<double> loopGain(const DelayedPlant& p, const Eigen::RowVector2d& K
 
 double closedLoopRadius(const DelayedPlant& p, const Eigen::RowVector2d& K, double k) {
     const int m = p.wholeSamples;
+    if (m == 0 && p.H1.isZero(0.0)) {
+        // No delay: the 2 x 2 loop G - k H K, whose eigenvalues tr/2 +- sqrt(tr^2/4 - det)
+        // have the larger modulus sqrt(det) when complex, |tr/2| + sqrt(...) when real.
+        const Eigen::Matrix2d A = p.G - p.H0 * (k * K);
+        const double half = 0.5 * A.trace(), disc = half * half - A.determinant();
+        return disc < 0.0 ? std::sqrt(A.determinant()) : std::abs(half) + std::sqrt(disc);
+    }
     const int n = 2 + m + 1; // x, then u(k-1) ... u(k-m-1)
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
     A.topLeftCorner<2, 2>() = p.G;
@@ -336,8 +345,8 @@ LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K) {
     return loopMargins(p, K, loopSweep(p));
 }
 
-LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
-                        const LoopSweep& sweep) {
+LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K, const LoopSweep& sweep,
+                        bool sensitivity) {
     LoopMargins out;
     out.stable = closedLoopRadius(p, K) < 1.0;
     const std::vector<double>& grid = sweep.frequencies;
@@ -345,7 +354,9 @@ LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
     for (std::size_t i = 0; i < grid.size(); ++i) {
         L[i] = K(0) * sweep.resolvent[i][0] + K(1) * sweep.resolvent[i][1];
     }
-    findSensitivityPeak(p, K, grid, L, out);
+    if (sensitivity) {
+        findSensitivityPeak(p, K, grid, L, out);
+    }
     if (!out.stable) {
         return out; // margins of an unstable loop mean nothing
     }

@@ -82,9 +82,11 @@ struct LoopSweep {
 };
 LoopSweep loopSweep(const DelayedPlant& plant);
 
-/// The same with a sweep of `plant` made once for several gains.
+/// The same with a sweep of `plant` made once for several gains; without `sensitivity` the
+/// peak sensitivity and the modulus margin are left at 0 (a robustness study needs only the
+/// gain, phase and delay margins).
 LoopMargins loopMargins(const DelayedPlant& plant, const Eigen::RowVector2d& K,
-                        const LoopSweep& sweep);
+                        const LoopSweep& sweep, bool sensitivity = true);
 
 /// The margins of the controllers that are constant state feedback: the deadbeat and the
 /// steady-state LQR (the finite horizon's gains change with k), with the delay of `input`.

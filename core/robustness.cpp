@@ -2,9 +2,11 @@
 
 #include "fields.h"
 #include "metrics.h"
+#include "robustness_draw.h"
 #include "validation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -19,69 +21,98 @@ namespace {
 /// allocates nothing.
 struct Workspace {
     SimulationScratch scratch;
-    SimulationResult results[2];
+    SimulationResult results[kSimulationLanes];
 };
 
-/// The design's laws on `real`: on the nonlinear plant the input's real arm is `real`; on the
-/// linear plant the model is replaced by the real arm's linearization (the gains kept).
-void simulateReal(const DesignInput& real, const Design& design, Plant plant,
-                  std::vector<RobustnessRow>& out, RobustnessRow row, Workspace& space) {
-    const ArmParameters arm = realArmParameters(real);
-    const LinearModel realModel = linearize(arm, design.operatingPoint);
-    const DiscreteModel realSampled = discretize(realModel, real.period);
-    std::optional<Design> linearOnReal; // the linear plant: the real arm's linearization
-    if (plant == Plant::Linear) {
-        linearOnReal = design;
-        linearOnReal->model = realModel;
-        linearOnReal->discrete = realSampled;
-    }
-    const Design& onReal = linearOnReal ? *linearOnReal : design;
-    const DelayedPlant loop = delayedPlant(realModel, realSampled, real.sensor.delay);
-    const LoopSweep sweep = loopSweep(loop); // shared by both gains
-    Controller controllers[2];
-    std::size_t count = 0;
+/// The real arms of a job: at most two, whose responses (two controllers each) fill the four
+/// lanes of one integration.
+constexpr std::size_t kArmsTogether = kSimulationLanes / 2;
+
+/// Two real arms can share an integration on the nonlinear plant when only their mass,
+/// length and payload differ (simulateOnArms()).
+bool together(const RobustnessRow& a, const RobustnessRow& b, Plant plant) {
+    return plant == Plant::Nonlinear && a.friction == b.friction && a.delay == b.delay;
+}
+
+/// The rows of the real arms rows[0 ... n) (n <= kArmsTogether, sharing an integration when
+/// n = 2), each controller of the design on each: on the nonlinear plant the real arm itself,
+/// on the linear plant its linearization under the model's gains (simulateOnRealArm()).
+void simulateReal(const DesignInput& in, const Design& design, Plant plant, bool margins,
+                  const RobustnessRow* rows, std::size_t n, std::vector<RobustnessRow>& out,
+                  Workspace& space) {
+    Controller available[2];
+    std::size_t per = 0; // controllers per arm
     for (Controller c : {Controller::Deadbeat, Controller::Lqr}) {
         if (controllerUnavailable(design, c).empty()) {
-            controllers[count++] = c;
+            available[per++] = c;
         }
     }
-    // Both responses integrated together, in two lanes.
-    SimulationResult* results = space.results;
-    SimulationResult* targets[2] = {&results[0], &results[1]};
-    simulateTogether(real, onReal, plant, controllers, targets, count, space.scratch);
-    for (std::size_t i = 0; i < count; ++i) {
-        const Controller c = controllers[i];
-        const ResponseMetrics m = computeMetrics(results[i], real, design.holdingTorque);
-        row.controller = c;
-        // Stable: it did not diverge and came to rest (on target or not: the model's holding
-        // torque does not hold a different arm at theta_r).
-        row.stable =
-            results[i].status == SimulationStatus::Completed && m.steadyStateError.has_value();
-        row.settlingTime = m.settlingTime;
-        row.overshoot = m.overshoot;
-        row.peakTorque = m.peakTorque;
-        row.cost = m.cost;
-        const Eigen::RowVector2d K =
-            c == Controller::Deadbeat ? design.deadbeat.value->K : design.lqr.value->K;
-        const LoopMargins lm = loopMargins(loop, K, sweep);
-        row.gainMargin = lm.gainMargin;
-        row.phaseMargin = lm.phaseMargin;
-        row.delayMargin = lm.delayMargin;
-        out.push_back(row);
+    DesignInput reals[kArmsTogether];
+    LinearModel models[kArmsTogether];
+    DiscreteModel sampled[kArmsTogether];
+    Controller controllers[kSimulationLanes];
+    ArmParameters arms[kSimulationLanes];
+    SimulationResult* targets[kSimulationLanes];
+    for (std::size_t a = 0; a < n; ++a) {
+        reals[a] = realArmAt(in, rows[a]);
+        const ArmParameters arm = realArmParameters(reals[a]);
+        models[a] = linearize(arm, design.operatingPoint);
+        sampled[a] = discretize(models[a], reals[a].period);
+        for (std::size_t c = 0; c < per; ++c) {
+            controllers[a * per + c] = available[c];
+            arms[a * per + c] = arm;
+            targets[a * per + c] = &space.results[a * per + c];
+        }
+    }
+    if (n == 1) {
+        simulateOnRealArm(reals[0], design, models[0], sampled[0], plant, controllers, targets, per,
+                          space.scratch);
+    } else {
+        simulateOnArms(reals[0], design, controllers, arms, targets, n * per, space.scratch);
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        const DelayedPlant loop = delayedPlant(models[a], sampled[a], reals[a].sensor.delay);
+        const LoopSweep sweep = margins ? loopSweep(loop) : LoopSweep{}; // shared by both gains
+        for (std::size_t c = 0; c < per; ++c) {
+            const SimulationResult& result = space.results[a * per + c];
+            const ResponseMetrics m = computeMetrics(result, reals[a], design.holdingTorque);
+            RobustnessRow row = rows[a];
+            row.controller = available[c];
+            // Stable: it did not diverge and came to rest (on target or not: the model's
+            // holding torque does not hold a different arm at theta_r).
+            row.stable =
+                result.status == SimulationStatus::Completed && m.steadyStateError.has_value();
+            row.settlingTime = m.settlingTime;
+            row.overshoot = m.overshoot;
+            row.peakTorque = m.peakTorque;
+            row.cost = m.cost;
+            if (margins) {
+                const Eigen::RowVector2d K = available[c] == Controller::Deadbeat
+                                                 ? design.deadbeat.value->K
+                                                 : design.lqr.value->K;
+                const LoopMargins lm = loopMargins(loop, K, sweep, false); // Ms not reported
+                row.gainMargin = lm.gainMargin;
+                row.phaseMargin = lm.phaseMargin;
+                row.delayMargin = lm.delayMargin;
+            }
+            out.push_back(row);
+        }
     }
 }
 
-/// The input with its real arm at the given ratios of the model (switches turned on).
-DesignInput realArmAt(const DesignInput& in, const RobustnessRow& row) {
-    DesignInput real = in;
-    RealArm& r = real.realArm;
-    r.sameMass = r.sameLength = r.samePayload = false;
-    r.mass = in.arm.mass * row.massRatio;
-    r.length = in.arm.length * row.lengthRatio;
-    r.payload = in.arm.payload * row.payloadRatio;
-    r.friction = row.friction;
-    real.sensor.delay = row.delay;
-    return real;
+/// The rows of real arms[2 j] and arms[2 j + 1] (when there is one), in that order.
+void simulatePair(const DesignInput& in, const Design& design, Plant plant, bool margins,
+                  const std::vector<RobustnessRow>& arms, std::size_t j,
+                  std::vector<RobustnessRow>& out, Workspace& space) {
+    const RobustnessRow* first = arms.data() + 2 * j;
+    const std::size_t n = std::min<std::size_t>(2, arms.size() - 2 * j);
+    if (n == 2 && together(first[0], first[1], plant)) {
+        simulateReal(in, design, plant, margins, first, 2, out, space);
+        return;
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        simulateReal(in, design, plant, margins, first + a, 1, out, space);
+    }
 }
 
 void requireReal(const DesignInput& real, const char* what) {
@@ -91,8 +122,10 @@ void requireReal(const DesignInput& real, const char* what) {
     }
 }
 
-/// Runs work(i, rows, workspace) for i < count on `threads` threads, each into its own rows
-/// with its own workspace, then joins the rows in order.
+/// Runs work(j, rows, workspace) for j < count on `threads` threads, each with its own
+/// workspace, and joins the rows in the order of j. The jobs are handed out one at a time (a
+/// diverging arm stops early, a settling one runs the whole response: equal shares of the
+/// grid would leave one thread idle).
 template <class F>
 std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&& work) {
     if (threads == 0) {
@@ -100,12 +133,12 @@ std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&&
     }
     threads =
         static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, count)));
-    std::vector<std::vector<RobustnessRow>> parts(threads);
+    std::vector<std::vector<RobustnessRow>> parts(count);
     std::vector<Workspace> spaces(threads);
-    const std::size_t chunk = (count + threads - 1) / threads;
+    std::atomic<std::size_t> next{0};
     auto run = [&](unsigned t) {
-        for (std::size_t i = t * chunk; i < std::min(count, (t + 1) * chunk); ++i) {
-            work(i, parts[t], spaces[t]);
+        for (std::size_t j = next++; j < count; j = next++) {
+            work(j, parts[j], spaces[t]);
         }
     };
     std::vector<std::thread> pool;
@@ -169,9 +202,55 @@ MonteCarloSummary summarize(const std::vector<RobustnessRow>& rows, Controller c
 
 } // namespace
 
+DesignInput realArmAt(const DesignInput& in, const RobustnessRow& row) {
+    DesignInput real = in;
+    RealArm& r = real.realArm;
+    r.sameMass = r.sameLength = r.samePayload = false;
+    r.mass = in.arm.mass * row.massRatio;
+    r.length = in.arm.length * row.lengthRatio;
+    r.payload = in.arm.payload * row.payloadRatio;
+    r.friction = row.friction;
+    real.sensor.delay = row.delay;
+    return real;
+}
+
+void simulateOnRealArm(const DesignInput& real, const Design& design, const LinearModel& realModel,
+                       const DiscreteModel& realSampled, Plant plant, const Controller* controllers,
+                       SimulationResult* const* results, std::size_t count,
+                       SimulationScratch& scratch) {
+    if (plant == Plant::Nonlinear) {
+        simulateTogether(real, design, plant, controllers, results, count, scratch);
+        return;
+    }
+    Design linearOnReal = design; // the linear plant: the real arm's linearization
+    linearOnReal.model = realModel;
+    linearOnReal.discrete = realSampled;
+    simulateTogether(real, linearOnReal, plant, controllers, results, count, scratch);
+}
+
+std::vector<RobustnessRow> drawRealArms(const DesignInput& in, int count, double spread,
+                                        std::uint64_t seed) {
+    if (count < 1 || count > 1000000 || !(spread >= 0.0 && spread < 1.0)) {
+        throw std::invalid_argument("robustness: --monte-carlo must be in [1, 1000000] and "
+                                    "--spread in [0, 1)");
+    }
+    // In order, so that the result does not depend on the threads.
+    std::mt19937_64 generator(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+    std::vector<RobustnessRow> arms(static_cast<std::size_t>(count));
+    for (RobustnessRow& a : arms) {
+        a.massRatio = 1.0 + spread * unit(generator);
+        a.lengthRatio = 1.0 + spread * unit(generator);
+        a.payloadRatio = 1.0 + spread * unit(generator);
+        a.friction = in.realArm.friction * fraction(generator);
+        a.delay = in.sensor.delay * fraction(generator);
+    }
+    return arms;
+}
+
 std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& massRatio,
                                        const GridSpec& second, SecondAxis axis, Plant plant,
-                                       unsigned threads) {
+                                       unsigned threads, bool margins) {
     requireValid(in, "robustness");
     const Design design = computeDesign(in);
     const auto nm = static_cast<std::size_t>(massRatio.count);
@@ -190,37 +269,26 @@ std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& ma
                     axis == SecondAxis::Delay ? "robustness (--mass-ratio, --delay-range)"
                                               : "robustness (--mass-ratio, --length-ratio)");
     }
-    return parallelRows(total, threads,
-                        [&](std::size_t i, std::vector<RobustnessRow>& out, Workspace& space) {
-                            const RobustnessRow row = point(i);
-                            simulateReal(realArmAt(in, row), design, plant, out, row, space);
+    std::vector<RobustnessRow> arms(total);
+    for (std::size_t i = 0; i < total; ++i) {
+        arms[i] = point(i);
+    }
+    return parallelRows((total + 1) / 2, threads,
+                        [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
+                            simulatePair(in, design, plant, margins, arms, j, out, space);
                         });
 }
 
 MonteCarloResult monteCarlo(const DesignInput& in, int count, double spread, std::uint64_t seed,
                             Plant plant, unsigned threads) {
     requireValid(in, "robustness");
-    if (count < 1 || count > 1000000 || !(spread >= 0.0 && spread < 1.0)) {
-        throw std::invalid_argument("robustness: --monte-carlo must be in [1, 1000000] and "
-                                    "--spread in [0, 1)");
-    }
+    const std::vector<RobustnessRow> arms = drawRealArms(in, count, spread, seed); // first
     const Design design = computeDesign(in);
-    // The draws first, in order, so that the result does not depend on the threads.
-    std::mt19937_64 generator(seed);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-    std::vector<RobustnessRow> arms(static_cast<std::size_t>(count));
-    for (RobustnessRow& a : arms) {
-        a.massRatio = 1.0 + spread * unit(generator);
-        a.lengthRatio = 1.0 + spread * unit(generator);
-        a.payloadRatio = 1.0 + spread * unit(generator);
-        a.friction = in.realArm.friction * fraction(generator);
-        a.delay = in.sensor.delay * fraction(generator);
-    }
     MonteCarloResult result;
     result.rows =
-        parallelRows(arms.size(), threads,
-                     [&](std::size_t i, std::vector<RobustnessRow>& out, Workspace& space) {
-                         simulateReal(realArmAt(in, arms[i]), design, plant, out, arms[i], space);
+        parallelRows((arms.size() + 1) / 2, threads,
+                     [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
+                         simulatePair(in, design, plant, true, arms, j, out, space);
                      });
     if (design.deadbeat.ok()) {
         result.deadbeat = summarize(result.rows, Controller::Deadbeat);

@@ -40,11 +40,13 @@ struct RobustnessRow {
 enum class SecondAxis { LengthRatio, Delay };
 
 /// Rows for every grid point (mass ratio fastest) and each of the deadbeat and the LQR that
-/// could be designed, on `threads` threads (0 = all cores). Throws std::invalid_argument
-/// naming the axis when a ratio leaves the field's range or a delay leaves [0, 3T].
+/// could be designed, on `threads` threads (0 = all cores); without `margins` the rows' margins
+/// are left empty (the window's map draws none; they are a third of the cost). Throws
+/// std::invalid_argument naming the axis when a ratio leaves the field's range or a delay
+/// leaves [0, 3T].
 std::vector<RobustnessRow> mismatchMap(const DesignInput& input, const GridSpec& massRatio,
                                        const GridSpec& second, SecondAxis axis, Plant plant,
-                                       unsigned threads = 0);
+                                       unsigned threads = 0, bool margins = true);
 
 /// A Monte Carlo study: `count` real arms with mass, length and payload drawn uniformly
 /// within +-spread of the model's (relative), friction uniformly in [0, F] and delay in

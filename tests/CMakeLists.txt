@@ -10,7 +10,7 @@ function(armtune_add_test name)
 endfunction()
 
 foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file
-             report sweep decimation envelope real_arm margins robustness)
+             report sweep decimation envelope real_arm margins robustness robustness_band)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
@@ -47,6 +47,7 @@ armtune_add_test(test_window_fit SOURCES ui/test_window_fit.cpp LIBS armtune_ui)
 # On a 1280 x 720 screen (the offscreen platform's own is 800 x 800).
 set_tests_properties(test_window_fit PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
+armtune_add_test(test_robustness_panel SOURCES ui/test_robustness_panel.cpp LIBS armtune_ui)
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
 # check that it is not blank.
@@ -64,3 +65,5 @@ endif()
 # Benchmarks: built with the tests, run by scripts/bench, never by ctest.
 add_executable(bench_recompute bench/bench_recompute.cpp)
 target_link_libraries(bench_recompute PRIVATE armtune_ui)
+add_executable(bench_robustness bench/bench_robustness.cpp)
+target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)

@@ -95,22 +95,30 @@ void benchMargins() {
 /// arm at the paper's N = 90, on all cores.
 void benchRobustness() {
     const DesignInput in = presetInput(Preset::Paper);
-    std::vector<double> map, mc;
+    std::vector<double> map, mapMargins, mc;
     for (int run = 0; run < 5; ++run) {
         QElapsedTimer t;
         t.start();
         const auto rows = mismatchMap(in, GridSpec{0.5, 1.5, 41}, GridSpec{0.5, 1.5, 41},
-                                      SecondAxis::LengthRatio, Plant::Nonlinear);
+                                      SecondAxis::LengthRatio, Plant::Nonlinear, 0, false);
         map.push_back(t.nsecsElapsed() / 1e6);
+        t.start();
+        const auto withMargins = mismatchMap(in, GridSpec{0.5, 1.5, 41}, GridSpec{0.5, 1.5, 41},
+                                             SecondAxis::LengthRatio, Plant::Nonlinear);
+        mapMargins.push_back(t.nsecsElapsed() / 1e6);
         t.start();
         const MonteCarloResult r = monteCarlo(in, 1000, 0.2, 1, Plant::Nonlinear);
         mc.push_back(t.nsecsElapsed() / 1e6);
-        if (rows.size() != 2u * 41 * 41 || r.rows.size() != 2000u) {
+        if (rows.size() != 2u * 41 * 41 || withMargins.size() != rows.size() ||
+            r.rows.size() != 2000u) {
             std::printf("robustness: wrong row count\n");
         }
     }
-    std::printf("mismatch map 41 x 41, both controllers, nonlinear, N = 90: %.1f ms\n",
+    std::printf("mismatch map 41 x 41, both controllers, nonlinear, N = 90 (the window's, no "
+                "margins): %.1f ms\n",
                 median(map));
+    std::printf("the same map with every cell's margins (armtune-cli robustness): %.1f ms\n",
+                median(mapMargins));
     std::printf("Monte Carlo of 1000 arms, both controllers: %.1f ms\n", median(mc));
 }
 
