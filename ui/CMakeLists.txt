@@ -28,6 +28,7 @@ add_library(armtune_ui STATIC
     response_band.cpp
     response_overlays.cpp
     response_plots.cpp response_plots.h
+    response_view.cpp
     robustness_evaluator.cpp robustness_evaluator.h
     robustness_map.cpp robustness_map.h
     robustness_panel.cpp robustness_panel.h

@@ -7,7 +7,9 @@
 
 #include <qcustomplot.h>
 
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -45,10 +47,19 @@ ResponsePlots::ResponsePlots(QWidget* parent) : QWidget(parent) {
     m_readout->setWordWrap(true); // eight responses' values would widen the window otherwise
     m_readout->setText(tr("Hover over a plot to read the values; drag to pan, wheel to zoom, "
                           "double-click to reset."));
+    m_resetButton = new QPushButton(tr("Reset view"), this);
+    m_resetButton->setObjectName("resetView");
+    m_resetButton->setToolTip(tr("The view was panned or zoomed by hand, so new responses do not "
+                                 "rescale it: fit it to the curves again (or double-click)"));
+    m_resetButton->setVisible(false);
+    connect(m_resetButton, &QPushButton::clicked, this, &ResponsePlots::resetView);
+    auto* below = new QHBoxLayout;
+    below->addWidget(m_readout, 1);
+    below->addWidget(m_resetButton, 0, Qt::AlignTop);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot, 1);
-    layout->addWidget(m_readout);
+    layout->addLayout(below);
     buildPlots();
 }
 
@@ -192,9 +203,7 @@ void ResponsePlots::connectPlot() {
     // polyline path keeps a replot within a frame.
     m_plot->setPlottingHint(QCP::phFastPolylines, true);
     m_plot->setNoAntialiasingOnDrag(true); // panning too
-    connect(m_plot, &QCustomPlot::mousePress, this, [this](QMouseEvent*) { m_userZoomed = true; });
-    connect(m_plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { m_userZoomed = true; });
-    connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+    connectViewInteractions();
     connect(m_plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
         for (int q = 0; q < 3; ++q) {
             if (m_rects[q]->rect().contains(e->pos())) {
@@ -398,14 +407,8 @@ void ResponsePlots::updateVisibility() {
     m_legend->setVisible(m_legend->itemCount() > 0);
 }
 
-void ResponsePlots::resetView() {
-    fitView(false);
-    refreshData();
-    replot();
-}
-
 void ResponsePlots::fitView(bool keepIfClose) {
-    m_userZoomed = false;
+    setManualView(false);
     if (!m_evaluation) {
         return;
     }

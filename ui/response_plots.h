@@ -3,6 +3,7 @@
 #include "evaluation.h"
 #include "robustness_band.h"
 
+#include <QPoint>
 #include <QSize>
 #include <QWidget>
 
@@ -19,6 +20,7 @@ class QCPItemText;
 class QCPLayer;
 class QCPLegend;
 class QLabel;
+class QPushButton;
 
 namespace armtune::ui {
 
@@ -44,6 +46,8 @@ public:
     void setCursorTime(std::optional<double> t);
     /// Fits every axis to the visible data (what a double-click does).
     void resetView();
+    /// True after the user panned or zoomed by hand: new responses keep the view.
+    bool isManualView() const { return m_userZoomed; }
     /// While a slider is dragged the curves are drawn without antialiasing, which halves a
     /// replot of dense curves; the release redraws them smooth.
     void setFastDrawing(bool fast);
@@ -96,6 +100,8 @@ private:
     void refreshBand();
     void addBandToLegend();
     void connectPlot();
+    void connectViewInteractions();
+    void setManualView(bool manual);
     void rebuildMarkers(std::size_t count);
     void updateVisibility();
     void updateMarkers();
@@ -113,6 +119,8 @@ private:
 
     QCustomPlot* m_plot = nullptr;
     QLabel* m_readout = nullptr;
+    QPushButton* m_resetButton = nullptr; ///< shown while the view is manual
+    std::optional<QPoint> m_pressedAt;    ///< where the mouse button went down on the plot
     std::array<QCPAxisRect*, 3> m_rects{};
     QCPLegend* m_legend = nullptr;
     /// [quantity][controller][plant]

@@ -1,6 +1,8 @@
 // The response plots of the design window under the offscreen platform: a long response is
 // decimated to the plot's pixel columns (and resampled for a zoom, an export and a wider
-// window), and a redraw of the curves' layer alone shows what a full replot shows.
+// window), and a redraw of the curves' layer alone shows what a full replot shows; a click
+// that does not pan keeps the axes fitted to new responses, a drag makes the view manual until
+// "Reset view" (issue 11.2).
 
 #include "plot_checks.h"
 
@@ -11,6 +13,7 @@
 
 #include <qcustomplot.h>
 
+#include <QPushButton>
 #include <QTest>
 
 #include <algorithm>
@@ -25,6 +28,7 @@ class TestResponsePlots : public QObject {
 private slots:
     void curvesAreDecimatedToPixels();
     void curvesLayerAloneDrawsTheSame();
+    void aClickKeepsTheViewAutomatic();
 };
 
 void TestResponsePlots::curvesAreDecimatedToPixels() {
@@ -123,6 +127,50 @@ void TestResponsePlots::curvesLayerAloneDrawsTheSame() {
     QTRY_VERIFY(plots->axisRect(Quantity::Angle)->width() > narrow + 200);
     QTRY_VERIFY(g->dataCount() > 2 * narrow + 2);
     QVERIFY(g->dataCount() <= 2 * plots->axisRect(Quantity::Angle)->width() + 2);
+}
+
+void TestResponsePlots::aClickKeepsTheViewAutomatic() {
+    MainWindow w;
+    w.resize(1500, 950);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    ResponsePlots* plots = w.plots();
+    QCustomPlot* plot = plots->plot();
+    auto* reset = plots->findChild<QPushButton*>("resetView");
+    QVERIFY(reset);
+    QVERIFY(!reset->isVisible());
+    const QPoint omega = plots->axisRect(Quantity::Velocity)->rect().center();
+    QTest::mouseClick(plot, Qt::LeftButton, {}, omega); // a click: nothing panned
+    QVERIFY(!plots->isManualView());
+    // T = 0.02: the deadbeat asks for a torque spike of several N m on the nonlinear arm
+    // (3.834), against 0.17 at T = 0.1; the u axis must show it.
+    DesignInput in = presetInput(Preset::Paper);
+    in.period = 0.02;
+    w.setDesign(in);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
+    QCOMPARE(w.evaluator()->evaluation().input, in);
+    const double peak = w.evaluator()
+                            ->evaluation()
+                            .response(Controller::Deadbeat, Plant::Nonlinear)
+                            .metrics.peakTorque;
+    QVERIFY2(peak > 3.0, qPrintable(QString::number(peak)));
+    const QCPRange u = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range();
+    QVERIFY2(u.upper >= peak || -u.lower >= peak,
+             qPrintable(QString("u axis %1 ... %2").arg(u.lower).arg(u.upper)));
+    // A real drag makes the view manual: new responses keep it, and a button resets it.
+    QTest::mousePress(plot, Qt::LeftButton, {}, omega);
+    QTest::mouseMove(plot, omega + QPoint(60, 30));
+    QTest::mouseRelease(plot, Qt::LeftButton, {}, omega + QPoint(60, 30));
+    QVERIFY(plots->isManualView());
+    QVERIFY(reset->isVisible());
+    const QCPRange dragged = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range();
+    w.setDesign(presetInput(Preset::Paper)); // T = 0.1: |u| <= 0.17 N m
+    QCOMPARE(plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range(), dragged);
+    QTest::mouseClick(reset, Qt::LeftButton);
+    QVERIFY(!plots->isManualView());
+    QVERIFY(!reset->isVisible());
+    const QCPRange fitted = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range();
+    QVERIFY2(fitted.upper < 1.0, qPrintable(QString::number(fitted.upper)));
 }
 
 QTEST_MAIN(TestResponsePlots)
