@@ -14,10 +14,11 @@ foreach(unit reference discretization deadbeat lqr simulation metrics validation
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
-armtune_add_test(test_cli SOURCES cli/test_cli.cpp LIBS armtune_core Qt6::Gui)
-target_compile_definitions(test_cli PRIVATE
-    ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
-add_dependencies(test_cli armtune-cli)
+foreach(cli test_cli test_cli_studies)
+    armtune_add_test(${cli} SOURCES cli/${cli}.cpp LIBS armtune_core Qt6::Gui)
+    target_compile_definitions(${cli} PRIVATE ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
+    add_dependencies(${cli} armtune-cli)
+endforeach()
 
 # The C header of `design --format header`, generated at build time and compiled as C.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h

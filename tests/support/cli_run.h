@@ -1,0 +1,36 @@
+#pragma once
+
+#include <QByteArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStringList>
+
+/// @file
+/// armtune-cli run as a process, for the command-line tests: the target defines
+/// ARMTUNE_CLI_PATH, the program's path.
+
+namespace armtune::test {
+
+struct Run {
+    int exitCode = -1; ///< -1: it did not finish within a minute; -2: it crashed
+    QByteArray out, err;
+};
+
+inline Run runCli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(ARMTUNE_CLI_PATH), args);
+    Run r;
+    if (!p.waitForFinished(60000)) {
+        p.kill();
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+inline QJsonObject json(const QByteArray& text) { return QJsonDocument::fromJson(text).object(); }
+
+} // namespace armtune::test
