@@ -12,7 +12,9 @@ namespace armtune::cli {
 
 namespace {
 
-double parseNumber(const std::string& flag, const std::string& text) {
+/// `text` as a finite number; `orWord` names a word the flag takes instead ("same"), for the
+/// message.
+double parseNumber(const std::string& flag, const std::string& text, const char* orWord = "") {
     const char* begin = text.data();
     const char* end = begin + text.size();
     if (begin != end && *begin == '+' && end - begin > 1 && *(begin + 1) != '-' &&
@@ -22,7 +24,8 @@ double parseNumber(const std::string& flag, const std::string& text) {
     double value = 0.0;
     const auto res = std::from_chars(begin, end, value, std::chars_format::general);
     if (text.empty() || res.ec == std::errc::invalid_argument || res.ptr != end) {
-        throw UsageError(flag + ": '" + text + "' is not a number");
+        throw UsageError(flag + ": '" + text + "' is not a number" +
+                         (*orWord ? std::string(" (nor '") + orWord + "')" : std::string()));
     }
     if (res.ec == std::errc::result_out_of_range || !std::isfinite(value)) {
         throw UsageError(flag + ": '" + text + "' is out of the range of finite numbers");
@@ -107,7 +110,7 @@ void setField(const FieldSpec& f, const std::string& flag, const std::string& va
     f.setSwitch(in, true); // first: it may copy the value of the field the switch follows
     switch (f.type) {
     case FieldType::Real:
-        f.set(in, parseNumber(flag, value));
+        f.set(in, parseNumber(flag, value, f.hasSwitch() ? f.offWord : ""));
         break;
     case FieldType::Integer:
         f.set(in, parseInteger(flag, value));

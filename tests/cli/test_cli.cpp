@@ -200,6 +200,8 @@ void TestCli::badInput_data() {
     row("missing value", {"design", "--mass"}, "--mass: missing value");
     row("not a number", {"design", "--mass", "abc"}, "--mass: 'abc' is not a number");
     row("empty", {"design", "--mass", ""}, "--mass: '' is not a number");
+    row("neither a number nor same", {"design", "--true-mass", "sam"},
+        "--true-mass: 'sam' is not a number (nor 'same')");
     row("nan", {"design", "--period", "nan"}, "--period: 'nan' is out of the range");
     row("inf", {"design", "--r", "inf"}, "--r: 'inf' is out of the range");
     row("overflow", {"design", "--q1", "1e999"}, "--q1: '1e999' is out of the range");
