@@ -6,12 +6,10 @@
 #include "validation.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace armtune {
 
@@ -41,12 +39,7 @@ void simulateReal(const DesignInput& in, const Design& design, Plant plant, bool
                   const RobustnessRow* rows, std::size_t n, std::vector<RobustnessRow>& out,
                   Workspace& space) {
     Controller available[2];
-    std::size_t per = 0; // controllers per arm
-    for (Controller c : {Controller::Deadbeat, Controller::Lqr}) {
-        if (controllerUnavailable(design, c).empty()) {
-            available[per++] = c;
-        }
-    }
+    const std::size_t per = studyControllers(design, available); // controllers per arm
     DesignInput reals[kArmsTogether];
     LinearModel models[kArmsTogether];
     DiscreteModel sampled[kArmsTogether];
@@ -122,33 +115,13 @@ void requireReal(const DesignInput& real, const char* what) {
     }
 }
 
-/// Runs work(j, rows, workspace) for j < count on `threads` threads, each with its own
-/// workspace, and joins the rows in the order of j. The jobs are handed out one at a time (a
-/// diverging arm stops early, a settling one runs the whole response: equal shares of the
-/// grid would leave one thread idle).
+/// Runs work(j, rows, workspace) for j < count (runStudy()), each thread with its own
+/// workspace, and joins the rows in the order of j.
 template <class F>
 std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&& work) {
-    if (threads == 0) {
-        threads = std::max(1u, std::thread::hardware_concurrency());
-    }
-    threads =
-        static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, count)));
     std::vector<std::vector<RobustnessRow>> parts(count);
-    std::vector<Workspace> spaces(threads);
-    std::atomic<std::size_t> next{0};
-    auto run = [&](unsigned t) {
-        for (std::size_t j = next++; j < count; j = next++) {
-            work(j, parts[j], spaces[t]);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) {
-        pool.emplace_back(run, t);
-    }
-    run(0);
-    for (std::thread& t : pool) {
-        t.join();
-    }
+    std::vector<Workspace> spaces(studyThreads(count, threads));
+    runStudy(count, threads, [&](unsigned t, std::size_t j) { work(j, parts[j], spaces[t]); });
     std::vector<RobustnessRow> rows;
     for (std::vector<RobustnessRow>& p : parts) {
         rows.insert(rows.end(), p.begin(), p.end());
@@ -201,6 +174,16 @@ MonteCarloSummary summarize(const std::vector<RobustnessRow>& rows, Controller c
 }
 
 } // namespace
+
+std::size_t studyControllers(const Design& design, Controller out[2]) {
+    std::size_t n = 0;
+    for (Controller c : {Controller::Deadbeat, Controller::Lqr}) {
+        if (controllerUnavailable(design, c).empty()) {
+            out[n++] = c;
+        }
+    }
+    return n;
+}
 
 DesignInput realArmAt(const DesignInput& in, const RobustnessRow& row) {
     DesignInput real = in;

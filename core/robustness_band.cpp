@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <thread>
 
 namespace armtune {
 
@@ -103,53 +102,42 @@ ControllerBand bandOf(const Part& p, int lane, Controller c) {
 } // namespace
 
 RobustnessBand monteCarloBand(const DesignInput& in, int count, double spread, std::uint64_t seed,
-                              Plant plant, unsigned threads) {
+                              Plant plant, unsigned requested) {
     requireValid(in, "robustness");
     const std::vector<RobustnessRow> arms = drawRealArms(in, count, spread, seed);
     const Design design = computeDesign(in);
     Controller controllers[2];
+    const std::size_t used = studyControllers(design, controllers);
     int lanes[2]; // the envelope lane of each controller simulated
-    std::size_t used = 0;
-    for (Controller c : {Controller::Deadbeat, Controller::Lqr}) {
-        if (controllerUnavailable(design, c).empty()) {
-            lanes[used] = c == Controller::Deadbeat ? 0 : 1;
-            controllers[used++] = c;
-        }
+    for (std::size_t r = 0; r < used; ++r) {
+        lanes[r] = controllers[r] == Controller::Deadbeat ? 0 : 1;
     }
-    if (threads == 0) {
-        threads = std::max(1u, std::thread::hardware_concurrency());
-    }
-    threads = std::min<unsigned>(threads, static_cast<unsigned>(arms.size()));
+    // Each thread's share of the envelopes; min and max do not depend on the order of the arms.
+    const unsigned threads = studyThreads(arms.size(), requested);
     std::vector<Part> parts(threads);
-    const std::size_t chunk = (arms.size() + threads - 1) / threads;
-    auto run = [&](unsigned t) {
+    struct Space {
         SimulationScratch scratch;
         SimulationResult results[2];
-        SimulationResult* targets[2] = {&results[0], &results[1]};
-        Part& part = parts[t];
-        for (std::size_t i = t * chunk; i < std::min(arms.size(), (t + 1) * chunk); ++i) {
-            const DesignInput real = realArmAt(in, arms[i]);
-            const LinearModel realModel = linearize(realArmParameters(real), design.operatingPoint);
-            const DiscreteModel realSampled = discretize(realModel, real.period);
-            simulateOnRealArm(real, design, realModel, realSampled, plant, controllers, targets,
-                              used, scratch);
-            for (std::size_t r = 0; r < used; ++r) {
-                const int l = lanes[r];
-                part.samples.add(l, results[r].time, results[r].angle);
-                part.fine.add(l, results[r].fineTime, results[r].fineAngle);
-                ++part.arms[l];
-                part.diverged[l] += results[r].status != SimulationStatus::Completed ? 1 : 0;
-            }
-        }
     };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) {
-        pool.emplace_back(run, t);
-    }
-    run(0);
-    for (std::thread& t : pool) {
-        t.join();
-    }
+    std::vector<Space> spaces(threads);
+    runStudy(arms.size(), threads, [&](unsigned t, std::size_t i) {
+        Space& space = spaces[t];
+        SimulationResult* targets[2] = {&space.results[0], &space.results[1]};
+        const DesignInput real = realArmAt(in, arms[i]);
+        const LinearModel realModel = linearize(realArmParameters(real), design.operatingPoint);
+        const DiscreteModel realSampled = discretize(realModel, real.period);
+        simulateOnRealArm(real, design, realModel, realSampled, plant, controllers, targets, used,
+                          space.scratch);
+        Part& part = parts[t];
+        for (std::size_t r = 0; r < used; ++r) {
+            const SimulationResult& result = space.results[r];
+            const int l = lanes[r];
+            part.samples.add(l, result.time, result.angle);
+            part.fine.add(l, result.fineTime, result.fineAngle);
+            ++part.arms[l];
+            part.diverged[l] += result.status != SimulationStatus::Completed ? 1 : 0;
+        }
+    });
     for (unsigned t = 1; t < threads; ++t) {
         parts[0].merge(parts[t]);
     }

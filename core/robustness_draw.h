@@ -4,7 +4,10 @@
 #include "robustness.h"
 #include "simulation.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 /// @file
@@ -34,5 +37,40 @@ void simulateOnRealArm(const DesignInput& real, const Design& design, const Line
                        const DiscreteModel& realSampled, Plant plant, const Controller* controllers,
                        SimulationResult* const* results, std::size_t count,
                        SimulationScratch& scratch);
+
+/// The controllers of `design` a study runs, in the order deadbeat, LQR: those that could be
+/// designed. Returns how many there are in out[0 ... 2).
+std::size_t studyControllers(const Design& design, Controller out[2]);
+
+/// How many threads a study of `count` jobs runs on: `threads`, or all cores for 0, at most
+/// one a job and at least one.
+inline unsigned studyThreads(std::size_t count, unsigned threads) {
+    if (threads == 0) {
+        threads = std::max(1u, std::thread::hardware_concurrency());
+    }
+    return static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, count)));
+}
+
+/// Runs work(t, j) for every job j < count on studyThreads(count, threads) threads, t being
+/// the thread's index (for its own scratch). The jobs are handed out one at a time: a diverging
+/// arm stops early, a settling one runs the whole response, so equal shares would leave a
+/// thread idle.
+template <class F> void runStudy(std::size_t count, unsigned threads, F&& work) {
+    threads = studyThreads(count, threads);
+    std::atomic<std::size_t> next{0};
+    auto run = [&](unsigned t) {
+        for (std::size_t j = next++; j < count; j = next++) {
+            work(t, j);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) {
+        pool.emplace_back(run, t);
+    }
+    run(0);
+    for (std::thread& t : pool) {
+        t.join();
+    }
+}
 
 } // namespace armtune
