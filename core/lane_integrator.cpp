@@ -15,21 +15,24 @@ extern "C" __attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_sin(__m256d);
 
 namespace armtune {
 
-// Each kernel holds the lanes in one AVX register (integrateAvx2) or lists them (ok below).
-static_assert(kSimulationLanes == 4, "the kernels are written for four lanes");
+// The AVX2 kernel holds a group of four lanes in one register; the lanes come in whole groups.
+static_assert(kSimulationLanes % kLaneGroup == 0 && kLaneGroup == 4,
+              "the AVX2 kernel holds four lanes a register");
 
 namespace {
 
 using Kernel = unsigned (*)(double*, double*, const double*, const ArmCoefficients*, double, int,
-                            const LaneTrace*);
+                            const LaneTrace*, std::size_t);
 
-/// sin of 2 kSimulationLanes arguments, lane by lane.
+/// `sines(in, out, n)`: the sines of n arguments, one by one.
 template <class Sin>
 unsigned integrateGeneric(double* theta, double* omega, const double* applied,
                           const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out,
-                          Sin sin8) {
-    constexpr std::size_t L = kSimulationLanes;
-    bool ok[L] = {true, true, true, true};
+                          std::size_t lanes, Sin sines) {
+    constexpr std::size_t Max = kSimulationLanes;
+    const std::size_t L = lanes;
+    bool ok[Max];
+    std::fill(ok, ok + Max, true);
     auto accel = [arms](std::size_t l, double u, double om, double sine) {
         const ArmCoefficients& c = arms[l];
         return c.c2 * (u - c.b * om) - c.a * sine;
@@ -37,12 +40,12 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
     for (int s = 0; s < substeps; ++s) {
         // The sines of a step in two rounds: sin(theta) and sin(theta + h/2 k1t) need only the
         // state; the arguments of stages 3 and 4 need only k1w and k2w.
-        double arg[2 * L], sine[2 * L], k1w[L], k2t[L], k2w[L], k3t[L];
+        double arg[2 * Max] = {}, sine[2 * Max], k1w[Max], k2t[Max], k2w[Max], k3t[Max];
         for (std::size_t l = 0; l < L; ++l) {
             arg[l] = theta[l];
             arg[L + l] = theta[l] + 0.5 * h * omega[l]; // k1t = omega
         }
-        sin8(arg, sine);
+        sines(arg, sine, 2 * L);
         for (std::size_t l = 0; l < L; ++l) {
             k1w[l] = accel(l, applied[l], omega[l], sine[l]);
             k2t[l] = omega[l] + 0.5 * h * k1w[l];
@@ -51,7 +54,7 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
             arg[l] = theta[l] + 0.5 * h * k2t[l];
             arg[L + l] = theta[l] + h * k3t[l];
         }
-        sin8(arg, sine);
+        sines(arg, sine, 2 * L);
         for (std::size_t l = 0; l < L; ++l) {
             const double k3w = accel(l, applied[l], omega[l] + 0.5 * h * k2w[l], sine[l]);
             const double k4t = omega[l] + h * k3w;
@@ -71,28 +74,30 @@ unsigned integrateGeneric(double* theta, double* omega, const double* applied,
 }
 
 unsigned integrateScalar(double* theta, double* omega, const double* applied,
-                         const ArmCoefficients* c, double h, int substeps, const LaneTrace* out) {
-    return integrateGeneric(theta, omega, applied, c, h, substeps, out,
-                            [](const double* in, double* out) {
-                                for (std::size_t i = 0; i < 2 * kSimulationLanes; ++i) {
+                         const ArmCoefficients* c, double h, int substeps, const LaneTrace* out,
+                         std::size_t lanes) {
+    return integrateGeneric(theta, omega, applied, c, h, substeps, out, lanes,
+                            [](const double* in, double* out, std::size_t n) {
+                                for (std::size_t i = 0; i < n; ++i) {
                                     out[i] = std::sin(in[i]);
                                 }
                             });
 }
 
 #ifdef ARMTUNE_LIBMVEC
-__attribute__((target("sse4.1"))) void sin8Sse4(const double* in, double* out) {
-    for (std::size_t i = 0; i < 2 * kSimulationLanes; i += 2) {
+__attribute__((target("sse4.1"))) void sinesSse4(const double* in, double* out, std::size_t n) {
+    for (std::size_t i = 0; i < n; i += 2) { // n is even
         _mm_storeu_pd(out + i, _ZGVbN2v_sin(_mm_loadu_pd(in + i)));
     }
 }
 
 unsigned integrateSse4(double* theta, double* omega, const double* applied,
-                       const ArmCoefficients* c, double h, int substeps, const LaneTrace* out) {
-    return integrateGeneric(theta, omega, applied, c, h, substeps, out, sin8Sse4);
+                       const ArmCoefficients* c, double h, int substeps, const LaneTrace* out,
+                       std::size_t lanes) {
+    return integrateGeneric(theta, omega, applied, c, h, substeps, out, lanes, sinesSse4);
 }
 
-/// The four lanes in one AVX register, with the same RK4 rearranged so that each sine's
+/// A group of four lanes in one AVX register, with the same RK4 rearranged so that each sine's
 /// argument is at most two fused multiply-adds from the sines before it (sin() is a long
 /// latency, and the four sines of a step are a chain). With P = c2 u - c2 b omega,
 /// beta = c2 b, s0 ... s3 the sines of the stage angles:
@@ -104,98 +109,143 @@ unsigned integrateSse4(double* theta, double* omega, const double* applied,
 ///   omega' = omega + h/6 (k1w + 2 k2w + 2 k3w + k4w),
 /// which is classical RK4 with k1t ... k4t = omega, omega + h/2 k1w, omega + h/2 k2w,
 /// omega + h k3w substituted; each line is then expanded in the sines it waits for.
+struct alignas(32) AvxGroup {
+    // Every lane's coefficients, from its own arm (the same expressions as one arm's would be).
+    __m256d beta, bh, a, oneMinusBh, hh2A, hhhA, hhhBhA, bhA, h26A, h6A, twoMinusBfull, s2Omega,
+        s2Arg, s3Arg, u;
+    __m256d th, om, arg2, ok; // the state, the next step's second stage angle, in bounds
+};
+
 /// The four lanes' values of a coefficient, each computed from its lane's arm by `f`.
 template <class F>
 __attribute__((target("avx2,fma"))) __m256d perLane(const ArmCoefficients* arms, F&& f) {
     return _mm256_set_pd(f(arms[3]), f(arms[2]), f(arms[1]), f(arms[0]));
 }
 
-__attribute__((target("avx2,fma"))) unsigned integrateAvx2(double* theta, double* omega,
-                                                           const double* applied,
-                                                           const ArmCoefficients* arms, double h,
-                                                           int substeps, const LaneTrace* out) {
-    // Every lane's coefficients, from its own arm (the same expressions as one arm's would be).
+__attribute__((target("avx2,fma"))) void loadGroup(AvxGroup& g, const double* theta,
+                                                   const double* omega, const double* applied,
+                                                   const ArmCoefficients* arms, double h) {
     const double hh = 0.5 * h, h26 = h * h / 6.0, h6 = h / 6.0;
     auto beta = [](const ArmCoefficients& c) { return c.c2 * c.b; };
     auto bh = [&](const ArmCoefficients& c) { return beta(c) * hh; };
-    const __m256d vHh = _mm256_set1_pd(hh), vH = _mm256_set1_pd(h), vTwo = _mm256_set1_pd(2.0);
-    const __m256d vBeta = perLane(arms, beta), vBh = perLane(arms, bh);
-    const __m256d vA = perLane(arms, [](const ArmCoefficients& c) { return c.a; });
-    const __m256d vOneMinusBh =
-        perLane(arms, [&](const ArmCoefficients& c) { return 1.0 - bh(c); });
-    const __m256d vHh2 = _mm256_set1_pd(hh * hh); // arg3
-    const __m256d vHh2A = perLane(arms, [&](const ArmCoefficients& c) { return hh * hh * c.a; });
-    const __m256d vHhh = _mm256_set1_pd(h * hh); // arg4
-    const __m256d vHhhA = perLane(arms, [&](const ArmCoefficients& c) { return h * hh * c.a; });
-    const __m256d vHhhBhA =
-        perLane(arms, [&](const ArmCoefficients& c) { return h * hh * bh(c) * c.a; }); // arg4
-    const __m256d vBhA = perLane(arms, [&](const ArmCoefficients& c) { return bh(c) * c.a; });
-    const __m256d vH26 = _mm256_set1_pd(h26); // theta'
-    const __m256d vH26A = perLane(arms, [&](const ArmCoefficients& c) { return h26 * c.a; });
-    const __m256d vH6 = _mm256_set1_pd(h6); // omega'
-    const __m256d vH6A = perLane(arms, [&](const ArmCoefficients& c) { return h6 * c.a; });
-    const __m256d vTwoMinusBfull =
-        perLane(arms, [&](const ArmCoefficients& c) { return 2.0 - beta(c) * h; });
-    const __m256d vS2Omega = perLane(arms, [&](const ArmCoefficients& c) {
+    g.beta = perLane(arms, beta);
+    g.bh = perLane(arms, bh);
+    g.a = perLane(arms, [](const ArmCoefficients& c) { return c.a; });
+    g.oneMinusBh = perLane(arms, [&](const ArmCoefficients& c) { return 1.0 - bh(c); });
+    g.hh2A = perLane(arms, [&](const ArmCoefficients& c) { return hh * hh * c.a; }); // arg3
+    g.hhhA = perLane(arms, [&](const ArmCoefficients& c) { return h * hh * c.a; });  // arg4
+    g.hhhBhA = perLane(arms, [&](const ArmCoefficients& c) { return h * hh * bh(c) * c.a; });
+    g.bhA = perLane(arms, [&](const ArmCoefficients& c) { return bh(c) * c.a; });
+    g.h26A = perLane(arms, [&](const ArmCoefficients& c) { return h26 * c.a; }); // theta'
+    g.h6A = perLane(arms, [&](const ArmCoefficients& c) { return h6 * c.a; });   // omega'
+    g.twoMinusBfull = perLane(arms, [&](const ArmCoefficients& c) { return 2.0 - beta(c) * h; });
+    g.s2Omega = perLane(arms, [&](const ArmCoefficients& c) {
         return h6 * c.a * (beta(c) * h - 2.0); // omega' in s2
     });
-    const __m256d vS2Arg = perLane(arms, [&](const ArmCoefficients& c) {
+    g.s2Arg = perLane(arms, [&](const ArmCoefficients& c) {
         return hh * h6 * c.a * (beta(c) * h - 2.0) - h26 * c.a; // next arg2 in s2
     });
-    const __m256d vS3Arg =
-        perLane(arms, [&](const ArmCoefficients& c) { return hh * h6 * c.a; }); // in s3
-    const __m256d u = _mm256_mul_pd(perLane(arms, [](const ArmCoefficients& c) { return c.c2; }),
-                                    _mm256_loadu_pd(applied));
-    __m256d th = _mm256_loadu_pd(theta), om = _mm256_loadu_pd(omega);
-    __m256d arg2 = _mm256_fmadd_pd(vHh, om, th);
+    g.s3Arg = perLane(arms, [&](const ArmCoefficients& c) { return hh * h6 * c.a; }); // in s3
+    g.u = _mm256_mul_pd(perLane(arms, [](const ArmCoefficients& c) { return c.c2; }),
+                        _mm256_loadu_pd(applied));
+    g.th = _mm256_loadu_pd(theta);
+    g.om = _mm256_loadu_pd(omega);
+    g.arg2 = _mm256_fmadd_pd(_mm256_set1_pd(hh), g.om, g.th);
+    g.ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+}
+
+/// `Groups` groups of four lanes stepped side by side: their sines are independent, so the
+/// CPU overlaps their latencies (on the machine of README's figures two groups take 1.13
+/// times as long as one).
+template <std::size_t Groups>
+__attribute__((target("avx2,fma"))) unsigned
+integrateAvx2Groups(double* theta, double* omega, const double* applied,
+                    const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out) {
+    const double hh = 0.5 * h;
+    const __m256d vHh = _mm256_set1_pd(hh), vH = _mm256_set1_pd(h), vTwo = _mm256_set1_pd(2.0);
+    const __m256d vHh2 = _mm256_set1_pd(hh * hh), vHhh = _mm256_set1_pd(h * hh);
+    const __m256d vH26 = _mm256_set1_pd(h * h / 6.0), vH6 = _mm256_set1_pd(h / 6.0);
     const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
     const __m256d angleBound = _mm256_set1_pd(kDivergedAngle);
     const __m256d velocityBound = _mm256_set1_pd(kDivergedVelocity);
-    __m256d ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-    for (int s = 0; s < substeps; ++s) {
-        const __m256d s0 = _ZGVdN4v_sin(th);
-        const __m256d s1 = _ZGVdN4v_sin(arg2);
-        const __m256d p = _mm256_fnmadd_pd(vBeta, om, u);
-        const __m256d thw = _mm256_fmadd_pd(vH, om, th);
-        const __m256d k1w = _mm256_fnmadd_pd(vA, s0, p);
-        const __m256d k2wPart = _mm256_fmadd_pd(vBhA, s0, _mm256_mul_pd(vOneMinusBh, p));
-        const __m256d k2w = _mm256_fnmadd_pd(vA, s1, k2wPart);
-        const __m256d arg3 = _mm256_fnmadd_pd(vHh2A, s0, _mm256_fmadd_pd(vHh2, p, arg2));
-        const __m256d arg4 = _mm256_fnmadd_pd(
-            vHhhA, s1,
-            _mm256_fmadd_pd(vHhhBhA, s0,
-                            _mm256_fmadd_pd(vHhh, _mm256_mul_pd(vOneMinusBh, p), thw)));
-        const __m256d s2 = _ZGVdN4v_sin(arg3);
-        const __m256d s3 = _ZGVdN4v_sin(arg4);
-        const __m256d e = _mm256_fnmadd_pd(vBh, k2w, p);
-        // theta' = thw + h^2/6 (k1w + k2w + E) - h^2/6 a s2
-        const __m256d thRest =
-            _mm256_fmadd_pd(vH26, _mm256_add_pd(_mm256_add_pd(k1w, k2w), e), thw);
-        // omega' = omega + h/6 (k1w + 2 k2w + (2 - beta h) E + P) + h/6 a (beta h - 2) s2
-        //          - h/6 a s3
-        const __m256d omSum =
-            _mm256_add_pd(_mm256_fmadd_pd(vTwo, k2w, k1w), _mm256_fmadd_pd(vTwoMinusBfull, e, p));
-        const __m256d omRest = _mm256_fmadd_pd(vH6, omSum, om);
-        th = _mm256_fnmadd_pd(vH26A, s2, thRest);
-        om = _mm256_fnmadd_pd(vH6A, s3, _mm256_fmadd_pd(vS2Omega, s2, omRest));
-        // The next step's theta + h/2 omega, expanded in s2 and s3 likewise.
-        arg2 = _mm256_fnmadd_pd(vS3Arg, s3,
-                                _mm256_fmadd_pd(vS2Arg, s2, _mm256_fmadd_pd(vHh, omRest, thRest)));
-        // Written while the next sines are computed; NaN compares false (ordered).
-        alignas(32) double angles[kSimulationLanes], velocities[kSimulationLanes];
-        _mm256_store_pd(angles, th);
-        _mm256_store_pd(velocities, om);
-        for (std::size_t l = 0; l < kSimulationLanes; ++l) {
-            out[l].angle[s] = angles[l];
-            out[l].velocity[s] = velocities[l];
-        }
-        ok = _mm256_and_pd(ok, _mm256_cmp_pd(_mm256_and_pd(th, magnitude), angleBound, _CMP_LE_OQ));
-        ok = _mm256_and_pd(ok,
-                           _mm256_cmp_pd(_mm256_and_pd(om, magnitude), velocityBound, _CMP_LE_OQ));
+    AvxGroup g[Groups];
+    for (std::size_t v = 0; v < Groups; ++v) {
+        const std::size_t at = v * kLaneGroup;
+        loadGroup(g[v], theta + at, omega + at, applied + at, arms + at, h);
     }
-    _mm256_storeu_pd(theta, th);
-    _mm256_storeu_pd(omega, om);
-    return static_cast<unsigned>(_mm256_movemask_pd(ok));
+    for (int s = 0; s < substeps; ++s) {
+        __m256d s0[Groups], s1[Groups], s2[Groups], s3[Groups], p[Groups], thw[Groups], k1w[Groups],
+            k2w[Groups], arg3[Groups], arg4[Groups];
+        for (std::size_t v = 0; v < Groups; ++v) {
+            s0[v] = _ZGVdN4v_sin(g[v].th);
+            s1[v] = _ZGVdN4v_sin(g[v].arg2);
+        }
+        for (std::size_t v = 0; v < Groups; ++v) {
+            const AvxGroup& c = g[v];
+            p[v] = _mm256_fnmadd_pd(c.beta, c.om, c.u);
+            thw[v] = _mm256_fmadd_pd(vH, c.om, c.th);
+            k1w[v] = _mm256_fnmadd_pd(c.a, s0[v], p[v]);
+            const __m256d k2wPart =
+                _mm256_fmadd_pd(c.bhA, s0[v], _mm256_mul_pd(c.oneMinusBh, p[v]));
+            k2w[v] = _mm256_fnmadd_pd(c.a, s1[v], k2wPart);
+            arg3[v] = _mm256_fnmadd_pd(c.hh2A, s0[v], _mm256_fmadd_pd(vHh2, p[v], c.arg2));
+            arg4[v] = _mm256_fnmadd_pd(
+                c.hhhA, s1[v],
+                _mm256_fmadd_pd(c.hhhBhA, s0[v],
+                                _mm256_fmadd_pd(vHhh, _mm256_mul_pd(c.oneMinusBh, p[v]), thw[v])));
+        }
+        for (std::size_t v = 0; v < Groups; ++v) {
+            s2[v] = _ZGVdN4v_sin(arg3[v]);
+            s3[v] = _ZGVdN4v_sin(arg4[v]);
+        }
+        for (std::size_t v = 0; v < Groups; ++v) {
+            AvxGroup& c = g[v];
+            const __m256d e = _mm256_fnmadd_pd(c.bh, k2w[v], p[v]);
+            // theta' = thw + h^2/6 (k1w + k2w + E) - h^2/6 a s2
+            const __m256d thRest =
+                _mm256_fmadd_pd(vH26, _mm256_add_pd(_mm256_add_pd(k1w[v], k2w[v]), e), thw[v]);
+            // omega' = omega + h/6 (k1w + 2 k2w + (2 - beta h) E + P) + h/6 a (beta h - 2) s2
+            //          - h/6 a s3
+            const __m256d omSum = _mm256_add_pd(_mm256_fmadd_pd(vTwo, k2w[v], k1w[v]),
+                                                _mm256_fmadd_pd(c.twoMinusBfull, e, p[v]));
+            const __m256d omRest = _mm256_fmadd_pd(vH6, omSum, c.om);
+            c.th = _mm256_fnmadd_pd(c.h26A, s2[v], thRest);
+            c.om = _mm256_fnmadd_pd(c.h6A, s3[v], _mm256_fmadd_pd(c.s2Omega, s2[v], omRest));
+            // The next step's theta + h/2 omega, expanded in s2 and s3 likewise.
+            c.arg2 = _mm256_fnmadd_pd(
+                c.s3Arg, s3[v],
+                _mm256_fmadd_pd(c.s2Arg, s2[v], _mm256_fmadd_pd(vHh, omRest, thRest)));
+            // Written while the next sines are computed; NaN compares false (ordered).
+            alignas(32) double angles[kLaneGroup], velocities[kLaneGroup];
+            _mm256_store_pd(angles, c.th);
+            _mm256_store_pd(velocities, c.om);
+            for (std::size_t l = 0; l < kLaneGroup; ++l) {
+                out[v * kLaneGroup + l].angle[s] = angles[l];
+                out[v * kLaneGroup + l].velocity[s] = velocities[l];
+            }
+            c.ok = _mm256_and_pd(
+                c.ok, _mm256_cmp_pd(_mm256_and_pd(c.th, magnitude), angleBound, _CMP_LE_OQ));
+            c.ok = _mm256_and_pd(
+                c.ok, _mm256_cmp_pd(_mm256_and_pd(c.om, magnitude), velocityBound, _CMP_LE_OQ));
+        }
+    }
+    unsigned mask = 0;
+    for (std::size_t v = 0; v < Groups; ++v) {
+        const std::size_t at = v * kLaneGroup;
+        _mm256_storeu_pd(theta + at, g[v].th);
+        _mm256_storeu_pd(omega + at, g[v].om);
+        mask |= static_cast<unsigned>(_mm256_movemask_pd(g[v].ok)) << at;
+    }
+    return mask;
+}
+
+__attribute__((target("avx2,fma"))) unsigned
+integrateAvx2(double* theta, double* omega, const double* applied, const ArmCoefficients* arms,
+              double h, int substeps, const LaneTrace* out, std::size_t lanes) {
+    static_assert(kSimulationLanes == 2 * kLaneGroup, "one or two groups");
+    return lanes <= kLaneGroup
+               ? integrateAvx2Groups<1>(theta, omega, applied, arms, h, substeps, out)
+               : integrateAvx2Groups<2>(theta, omega, applied, arms, h, substeps, out);
 }
 #endif
 
@@ -246,8 +296,9 @@ bool useLaneKernel(const std::string& prefix) {
 }
 
 unsigned integrateLanes(double* theta, double* omega, const double* applied,
-                        const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out) {
-    return chosen().fn(theta, omega, applied, arms, h, substeps, out);
+                        const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out,
+                        std::size_t lanes) {
+    return chosen().fn(theta, omega, applied, arms, h, substeps, out, lanes);
 }
 
 const char* laneKernel() { return chosen().name; }

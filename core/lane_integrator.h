@@ -27,16 +27,18 @@ struct LaneTrace {
     double* velocity = nullptr;
 };
 
-/// Advances kSimulationLanes arms (arms[l] the coefficients of lane l) by `substeps` classical
-/// RK4 steps of `h` under the constant torques applied[l]: theta and omega (kSimulationLanes each)
-/// hold the start and receive the end; the state after step s (s = 0 ... substeps - 1) of lane l
-/// goes to out[l].angle[s] and out[l].velocity[s]. Returns a mask whose bit l is set when every
-/// state of lane l was withinSimulationBounds(). A lane's result depends on that lane's inputs only
-/// (not on the other lanes), so a response integrated with others equals it integrated alone, bit
-/// for bit. Different CPUs may differ in the last bits: libmvec's sin is within 4 ulp (glibc's
-/// manual) and the AVX2 kernel uses fused multiply-adds.
+/// Advances `lanes` arms (kLaneGroup or kSimulationLanes; arms[l] the coefficients of lane l)
+/// by `substeps` classical RK4 steps of `h` under the constant torques applied[l]: theta and
+/// omega (`lanes` each) hold the start and receive the end; the state after step s (s = 0 ...
+/// substeps - 1) of lane l goes to out[l].angle[s] and out[l].velocity[s]. Returns a mask
+/// whose bit l is set when every state of lane l was withinSimulationBounds(). A lane's result
+/// depends on that lane's inputs only (not on the other lanes, nor on how many there are), so
+/// a response integrated with others equals it integrated alone, bit for bit. Different CPUs
+/// may differ in the last bits: libmvec's sin is within 4 ulp (glibc's manual) and the AVX2
+/// kernel uses fused multiply-adds.
 unsigned integrateLanes(double* theta, double* omega, const double* applied,
-                        const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out);
+                        const ArmCoefficients* arms, double h, int substeps, const LaneTrace* out,
+                        std::size_t lanes);
 
 /// The kernel integrateLanes uses: "avx2+fma (libmvec)", "sse4 (libmvec)" or "scalar (libm)";
 /// the fastest the CPU has unless useLaneKernel() chose another.

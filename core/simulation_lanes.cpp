@@ -52,7 +52,7 @@ SimulationLanes::SimulationLanes(const SimulationPlan& plan, SimulationScratch& 
                                  const Controller* controllers, SimulationResult* const* results,
                                  std::size_t count)
     : m_plan(plan), m_scratch(scratch), m_controllers(controllers), m_count(count),
-      m_running(count) {
+      m_lanes(count <= kLaneGroup ? kLaneGroup : kSimulationLanes), m_running(count) {
     for (std::size_t l = 0; l < count; ++l) {
         SimulationResult& res = *results[l];
         res.plant = plan.plant;
@@ -199,10 +199,11 @@ int SimulationLanes::slipAtStart(std::size_t l, double u) {
 // stepFriction() (stick_slip.h), and a stuck lane stays exactly at rest throughout.
 unsigned SimulationLanes::frictionGroup(const double* applied, double h, int count,
                                         LaneTrace* out) {
-    constexpr std::size_t L = kSimulationLanes;
+    const std::size_t L = m_lanes;
     const double F = m_plan.friction;
-    double effective[L] = {}, startTheta[L], startOmega[L];
-    int slip[L] = {};
+    double effective[kSimulationLanes] = {}, startTheta[kSimulationLanes],
+           startOmega[kSimulationLanes];
+    int slip[kSimulationLanes] = {};
     for (std::size_t l = 0; l < L; ++l) {
         startTheta[l] = m_theta[l];
         startOmega[l] = m_omega[l];
@@ -211,7 +212,7 @@ unsigned SimulationLanes::frictionGroup(const double* applied, double h, int cou
             effective[l] = applied[l] - F * slip[l];
         }
     }
-    unsigned ok = integrateLanes(m_theta, m_omega, effective, m_plan.arms, h, count, out);
+    unsigned ok = integrateLanes(m_theta, m_omega, effective, m_plan.arms, h, count, out, L);
     const auto n = static_cast<std::size_t>(count);
     for (std::size_t l = 0; l < m_count; ++l) {
         if (!m_active[l]) {
@@ -274,7 +275,7 @@ void SimulationLanes::advanceNonlinear(double t, double next) {
         const double* applied = group.before ? m_appliedBefore : m_applied;
         ok &= m_plan.friction > 0.0 ? frictionGroup(applied, group.h, group.count, out)
                                     : integrateLanes(m_theta, m_omega, applied, m_plan.arms,
-                                                     group.h, group.count, out);
+                                                     group.h, group.count, out, m_lanes);
         for (LaneTrace& o : out) {
             o.angle += group.count;
             o.velocity += group.count;

@@ -122,6 +122,7 @@ private:
     SimulationScratch& m_scratch;
     const Controller* m_controllers;
     std::size_t m_count;
+    std::size_t m_lanes; ///< integrated: one group of lanes when the responses fit in one
     std::size_t m_running;
     ResultWriter m_writers[kSimulationLanes];
     double m_theta[kSimulationLanes] = {};

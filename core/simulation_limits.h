@@ -10,8 +10,11 @@
 
 namespace armtune {
 
-/// How many responses simulateTogether() integrates at once: the lanes of integrateLanes().
-inline constexpr std::size_t kSimulationLanes = 4;
+/// How many responses simulateTogether() integrates at once: the lanes of integrateLanes(),
+/// two groups of kLaneGroup. The sine's latency, not its work, bounds one group (four lanes
+/// in an AVX register): a second group side by side costs little (lane_integrator.cpp).
+inline constexpr std::size_t kLaneGroup = 4;
+inline constexpr std::size_t kSimulationLanes = 2 * kLaneGroup;
 
 inline constexpr double kDivergedAngle = 1e4;    ///< |theta| beyond which a response diverged, rad
 inline constexpr double kDivergedVelocity = 1e6; ///< |omega| beyond which it diverged, rad/s

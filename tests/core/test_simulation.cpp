@@ -288,7 +288,9 @@ void TestSimulation::togetherEqualsAlone() {
     QVERIFY(useLaneKernel(kernel.toStdString()));
     // The four controllers integrated together in lanes give, bit for bit, what each gives
     // alone, also when one lane stops early: above horizontal the uncontrolled linear model
-    // diverges while the controllers hold.
+    // diverges while the controllers hold. So do eight responses, whose second group of four
+    // lanes is integrated side by side with the first (kSimulationLanes).
+    static_assert(kSimulationLanes == 8, "the eight lanes below");
     for (bool above : {false, true}) {
         DesignInput in = presetInput(Preset::Paper);
         if (above) {
@@ -297,14 +299,19 @@ void TestSimulation::togetherEqualsAlone() {
             in.simulation.duration = 40.0;
         }
         const Design d = computeDesign(in);
-        const Controller cs[] = {Controller::None, Controller::Deadbeat, Controller::Lqr,
-                                 Controller::LqrFinite};
-        for (Plant p : {Plant::Linear, Plant::Nonlinear}) {
-            SimulationResult r[4];
-            SimulationResult* out[] = {&r[0], &r[1], &r[2], &r[3]};
+        const Controller cs[] = {Controller::None,      Controller::Deadbeat, Controller::Lqr,
+                                 Controller::LqrFinite, Controller::Lqr,      Controller::None,
+                                 Controller::Deadbeat,  Controller::LqrFinite};
+        for (const auto& [p, count] : {std::pair{Plant::Linear, 4}, std::pair{Plant::Nonlinear, 4},
+                                       std::pair{Plant::Nonlinear, 8}}) {
+            SimulationResult r[8];
+            SimulationResult* out[8];
+            for (int i = 0; i < 8; ++i) {
+                out[i] = &r[i];
+            }
             SimulationScratch scratch;
-            simulateTogether(in, d, p, cs, out, 4, scratch);
-            for (int i = 0; i < 4; ++i) {
+            simulateTogether(in, d, p, cs, out, static_cast<std::size_t>(count), scratch);
+            for (int i = 0; i < count; ++i) {
                 const SimulationResult alone = simulate(in, d, p, cs[i]);
                 QCOMPARE(r[i].angle, alone.angle);
                 QCOMPARE(r[i].fineAngle, alone.fineAngle);
