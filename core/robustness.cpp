@@ -1,5 +1,6 @@
 #include "robustness.h"
 
+#include "band_envelope.h"
 #include "fields.h"
 #include "metrics.h"
 #include "robustness_draw.h"
@@ -20,20 +21,21 @@ namespace {
 struct Workspace {
     SimulationScratch scratch;
     SimulationResult results[kSimulationLanes];
+    BandCollector* band = nullptr; ///< takes every response, when a band is wanted
 };
 
-/// The real arms of a job: at most two, whose responses (two controllers each) fill the four
+/// The real arms of a job: at most four, whose responses (two controllers each) fill the
 /// lanes of one integration.
 constexpr std::size_t kArmsTogether = kSimulationLanes / 2;
 
-/// Two real arms can share an integration on the nonlinear plant when only their mass,
-/// length and payload differ (simulateOnArms()).
+/// Real arms can share an integration on the nonlinear plant when only their mass, length
+/// and payload differ (simulateOnArms()).
 bool together(const RobustnessRow& a, const RobustnessRow& b, Plant plant) {
     return plant == Plant::Nonlinear && a.friction == b.friction && a.delay == b.delay;
 }
 
 /// The rows of the real arms rows[0 ... n) (n <= kArmsTogether, sharing an integration when
-/// n = 2), each controller of the design on each: on the nonlinear plant the real arm itself,
+/// n > 1), each controller of the design on each: on the nonlinear plant the real arm itself,
 /// on the linear plant its linearization under the model's gains (simulateOnRealArm()).
 void simulateReal(const DesignInput& in, const Design& design, Plant plant, bool margins,
                   const RobustnessRow* rows, std::size_t n, std::vector<RobustnessRow>& out,
@@ -75,6 +77,9 @@ void simulateReal(const DesignInput& in, const Design& design, Plant plant, bool
             // holding torque does not hold a different arm at theta_r).
             row.stable =
                 result.status == SimulationStatus::Completed && m.steadyStateError.has_value();
+            if (space.band) {
+                space.band->add(result, row.stable);
+            }
             row.settlingTime = m.settlingTime;
             row.overshoot = m.overshoot;
             row.peakTorque = m.peakTorque;
@@ -93,18 +98,23 @@ void simulateReal(const DesignInput& in, const Design& design, Plant plant, bool
     }
 }
 
-/// The rows of real arms[2 j] and arms[2 j + 1] (when there is one), in that order.
-void simulatePair(const DesignInput& in, const Design& design, Plant plant, bool margins,
-                  const std::vector<RobustnessRow>& arms, std::size_t j,
-                  std::vector<RobustnessRow>& out, Workspace& space) {
-    const RobustnessRow* first = arms.data() + 2 * j;
-    const std::size_t n = std::min<std::size_t>(2, arms.size() - 2 * j);
-    if (n == 2 && together(first[0], first[1], plant)) {
-        simulateReal(in, design, plant, margins, first, 2, out, space);
-        return;
-    }
-    for (std::size_t a = 0; a < n; ++a) {
-        simulateReal(in, design, plant, margins, first + a, 1, out, space);
+/// How many jobs of kArmsTogether arms `arms` real arms make.
+std::size_t jobsFor(std::size_t arms) { return (arms + kArmsTogether - 1) / kArmsTogether; }
+
+/// The rows of job j's real arms, arms[kArmsTogether j ...] (fewer in the last job), in that
+/// order: consecutive arms that can share an integration share one.
+void simulateJob(const DesignInput& in, const Design& design, Plant plant, bool margins,
+                 const std::vector<RobustnessRow>& arms, std::size_t j,
+                 std::vector<RobustnessRow>& out, Workspace& space) {
+    const std::size_t begin = kArmsTogether * j;
+    const std::size_t end = std::min(arms.size(), begin + kArmsTogether);
+    for (std::size_t a = begin; a < end;) {
+        std::size_t b = a + 1;
+        while (b < end && together(arms[a], arms[b], plant)) {
+            ++b;
+        }
+        simulateReal(in, design, plant, margins, arms.data() + a, b - a, out, space);
+        a = b;
     }
 }
 
@@ -116,11 +126,20 @@ void requireReal(const DesignInput& real, const char* what) {
 }
 
 /// Runs work(j, rows, workspace) for j < count (runStudy()), each thread with its own
-/// workspace, and joins the rows in the order of j.
+/// workspace, and joins the rows in the order of j. With `bands` (resized to the threads),
+/// thread t's workspace collects into bands[t].
 template <class F>
-std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&& work) {
+std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&& work,
+                                        std::vector<BandCollector>* bands = nullptr) {
     std::vector<std::vector<RobustnessRow>> parts(count);
     std::vector<Workspace> spaces(studyThreads(count, threads));
+    if (bands) {
+        bands->clear();
+        bands->resize(spaces.size());
+        for (std::size_t t = 0; t < spaces.size(); ++t) {
+            spaces[t].band = &(*bands)[t];
+        }
+    }
     runStudy(count, threads, [&](unsigned t, std::size_t j) { work(j, parts[j], spaces[t]); });
     std::vector<RobustnessRow> rows;
     for (std::vector<RobustnessRow>& p : parts) {
@@ -256,23 +275,33 @@ std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& ma
     for (std::size_t i = 0; i < total; ++i) {
         arms[i] = point(i);
     }
-    return parallelRows((total + 1) / 2, threads,
+    return parallelRows(jobsFor(total), threads,
                         [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
-                            simulatePair(in, design, plant, margins, arms, j, out, space);
+                            simulateJob(in, design, plant, margins, arms, j, out, space);
                         });
 }
 
 MonteCarloResult monteCarlo(const DesignInput& in, int count, double spread, std::uint64_t seed,
-                            Plant plant, unsigned threads) {
+                            Plant plant, unsigned threads, RobustnessBand* band) {
     requireValid(in, "robustness");
     const std::vector<RobustnessRow> arms = drawRealArms(in, count, spread, seed); // first
     const Design design = computeDesign(in);
     MonteCarloResult result;
-    result.rows =
-        parallelRows((arms.size() + 1) / 2, threads,
-                     [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
-                         simulatePair(in, design, plant, true, arms, j, out, space);
-                     });
+    std::vector<BandCollector> bands;
+    result.rows = parallelRows(
+        jobsFor(arms.size()), threads,
+        [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
+            simulateJob(in, design, plant, true, arms, j, out, space);
+        },
+        band ? &bands : nullptr);
+    if (band) {
+        for (std::size_t t = 1; t < bands.size(); ++t) {
+            bands[0].merge(bands[t]);
+        }
+        Controller controllers[2];
+        const std::size_t used = studyControllers(design, controllers);
+        *band = bands[0].band(count, spread, seed, plant, controllers, used);
+    }
     if (design.deadbeat.ok()) {
         result.deadbeat = summarize(result.rows, Controller::Deadbeat);
     }
