@@ -30,7 +30,7 @@ add_library(armtune_numerics STATIC
     stick_slip.cpp stick_slip.h
     margins.cpp margins.h
     robustness.cpp robustness.h
-    robustness_band.cpp robustness_band.h
+    robustness_band.cpp robustness_band.h band_envelope.h
     robustness_draw.h
     simulation_limits.h
     sweep.cpp sweep.h

@@ -36,7 +36,7 @@ std::string bandCsv(const RobustnessBand& band) {
     for (std::size_t k = 0; k < band.time.size(); ++k) {
         out << formatExact(band.time[k]);
         for (const ControllerBand* b : bs) {
-            if (k < b->angleMin.size()) { // else every arm of it diverged before t_k
+            if (k < b->angleMin.size()) { // else every arm of it was unstable
                 out << ',' << formatExact(b->angleMin[k]) << ',' << formatExact(b->angleMax[k]);
             } else {
                 out << ",,";
@@ -56,7 +56,7 @@ std::string bandJson(const RobustnessBand& band) {
     j["time"] = band.time;
     for (const ControllerBand* b : bands(band)) {
         j[toString(b->controller)] = {{"arms", b->arms},
-                                      {"diverged", b->diverged},
+                                      {"unstable", b->unstable},
                                       {"thetaMin", b->angleMin},
                                       {"thetaMax", b->angleMax}};
     }

@@ -65,7 +65,11 @@ struct MonteCarloResult {
     std::optional<MonteCarloSummary> deadbeat, lqr;
 };
 
+struct RobustnessBand;
+
+/// When `band` is given it receives the envelope of theta over the same responses
+/// (robustness_band.h): the arms are simulated once for both.
 MonteCarloResult monteCarlo(const DesignInput& input, int count, double spread, std::uint64_t seed,
-                            Plant plant, unsigned threads = 0);
+                            Plant plant, unsigned threads = 0, RobustnessBand* band = nullptr);
 
 } // namespace armtune

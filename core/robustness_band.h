@@ -13,13 +13,16 @@
 namespace armtune {
 
 /// One controller's envelope: at every time, the least and the greatest theta over the arms
-/// whose response reached that time (a response that diverged stops where it left the bounds).
+/// whose response held (RobustnessRow::stable: it did not diverge and came to rest). An
+/// unstable response (under a sampled law it often swings from sample to sample with a
+/// growing amplitude, and its envelope would stripe the whole plot) is counted and left out;
+/// when every arm was unstable the envelope is empty.
 struct ControllerBand {
     Controller controller = Controller::Deadbeat;
     std::vector<double> angleMin, angleMax; ///< at RobustnessBand::time, rad
     std::vector<double> fineMin, fineMax;   ///< at RobustnessBand::fineTime, rad
-    int arms = 0;                           ///< responses in the band
-    int diverged = 0;                       ///< of them, stopped early
+    int arms = 0;                           ///< responses drawn
+    int unstable = 0;                       ///< of them, unstable: not in the envelope
 };
 
 /// The band of one draw. `time` is t_k = k T (k = 0 ... n, n = round(duration / T)); `fineTime`

@@ -1,11 +1,14 @@
-// The Monte Carlo band of ResponsePlots: the envelope of theta over the drawn arms, filled
-// light behind each controller's theta curve.
+// The Monte Carlo band of ResponsePlots: the envelope of theta over the drawn arms whose
+// response held, filled light behind each controller's theta curve; the legend counts the
+// unstable ones.
 
 #include "response_plots.h"
 
 #include "colors.h"
 
 #include <qcustomplot.h>
+
+#include <QStringList>
 
 #include <algorithm>
 
@@ -91,10 +94,21 @@ void ResponsePlots::addBandToLegend() {
     for (int c = 0; c < 2; ++c) {
         const Controller ctrl = kBandControllers[c];
         if (m_bandData->of(ctrl) && m_visible[static_cast<int>(ctrl)]) {
-            m_band[c][1]->setName(tr("band of %1 arms ±%2 % (%3)")
-                                      .arg(m_bandData->arms)
-                                      .arg(100.0 * m_bandData->spread, 0, 'g', 3)
-                                      .arg(plantName(m_bandData->plant)));
+            QString name = tr("band of %1 arms ±%2 % (%3)")
+                               .arg(m_bandData->arms)
+                               .arg(100.0 * m_bandData->spread, 0, 'g', 3)
+                               .arg(plantName(m_bandData->plant));
+            QStringList left; // the unstable arms, left out of the band
+            for (const Controller k : kBandControllers) {
+                const std::optional<ControllerBand>& b = m_bandData->of(k);
+                if (b && b->unstable > 0 && m_visible[static_cast<int>(k)]) {
+                    left << tr("%1 %2").arg(b->unstable).arg(controllerShortName(k));
+                }
+            }
+            if (!left.isEmpty()) {
+                name += tr("; unstable, not drawn: %1").arg(left.join(tr(", ")));
+            }
+            m_band[c][1]->setName(name);
             m_band[c][1]->addToLegend(m_legend);
             return; // one entry says it for both
         }

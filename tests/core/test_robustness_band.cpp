@@ -1,13 +1,16 @@
 // The Monte Carlo band (docs/method.md section 9): with spread 0 (no friction, no delay)
 // every drawn arm is the model, so the band collapses onto the design's own response bit for
 // bit; with a spread it holds the nominal response, it grows with the arms drawn (the draws
-// of N arms begin with those of fewer), and it does not depend on the threads.
+// of N arms begin with those of fewer), it does not depend on the threads, and it is the
+// envelope of the single responses of the drawn arms that did not diverge.
 
 #include "compare.h"
 
 #include "evaluation.h"
+#include "metrics.h"
 #include "report.h"
 #include "robustness_band.h"
+#include "robustness_draw.h"
 
 #include <QTest>
 
@@ -20,6 +23,7 @@ private slots:
     void spreadZeroIsTheNominalResponse();
     void holdsTheNominalResponse();
     void growsWithTheArmsAndIgnoresThreads();
+    void isTheEnvelopeOfTheArmsThatHeld();
     void delayedArmsKeepTheSamples();
     void reports();
     void refusesBadDraws();
@@ -41,7 +45,7 @@ void TestRobustnessBand::spreadZeroIsTheNominalResponse() {
         const SimulationResult& s = *e.response(c, plant).result.value;
         const ControllerBand& b = *band.of(c);
         QCOMPARE(b.arms, 7);
-        QCOMPARE(b.diverged, 0);
+        QCOMPARE(b.unstable, 0);
         QCOMPARE(band.time, s.time);
         QCOMPARE(b.angleMin, s.angle); // exact: operator== of the vectors
         QCOMPARE(b.angleMax, s.angle);
@@ -91,7 +95,45 @@ void TestRobustnessBand::growsWithTheArmsAndIgnoresThreads() {
         QCOMPARE(threaded.of(c)->angleMin, m.angleMin);
         QCOMPARE(threaded.of(c)->angleMax, m.angleMax);
         QCOMPARE(threaded.of(c)->fineMax, m.fineMax);
-        QCOMPARE(threaded.of(c)->diverged, m.diverged);
+        QCOMPARE(threaded.of(c)->unstable, m.unstable);
+    }
+}
+
+void TestRobustnessBand::isTheEnvelopeOfTheArmsThatHeld() {
+    // The paper's example, 40 arms within +-30 %: some of each controller's responses
+    // diverge or never come to rest. The band is the least and greatest theta of the others,
+    // each simulated alone on its real arm; the unstable ones are counted.
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design design = computeDesign(in);
+    const RobustnessBand band = monteCarloBand(in, 40, 0.3, 2, Plant::Nonlinear, 2);
+    const std::vector<RobustnessRow> arms = drawRealArms(in, 40, 0.3, 2);
+    for (Controller c : {Controller::Deadbeat, Controller::Lqr}) {
+        std::vector<double> lo, hi;
+        int unstable = 0, diverged = 0;
+        for (const RobustnessRow& arm : arms) {
+            const DesignInput real = realArmAt(in, arm);
+            const SimulationResult r = simulate(real, design, Plant::Nonlinear, c);
+            const bool completed = r.status == SimulationStatus::Completed;
+            diverged += completed ? 0 : 1;
+            if (!completed ||
+                !computeMetrics(r, real, design.holdingTorque).steadyStateError.has_value()) {
+                ++unstable;
+                continue;
+            }
+            if (lo.empty()) {
+                lo = hi = r.angle;
+            }
+            for (std::size_t k = 0; k < r.angle.size(); ++k) {
+                lo[k] = std::min(lo[k], r.angle[k]);
+                hi[k] = std::max(hi[k], r.angle[k]);
+            }
+        }
+        const ControllerBand& b = *band.of(c);
+        QVERIFY2(diverged > 0 && unstable > diverged, "arms that diverge, and that never rest");
+        QCOMPARE(b.arms, 40);
+        QCOMPARE(b.unstable, unstable);
+        QCOMPARE(b.angleMin, lo);
+        QCOMPARE(b.angleMax, hi);
     }
 }
 
