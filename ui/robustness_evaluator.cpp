@@ -2,8 +2,15 @@
 
 #include <QThread>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 namespace armtune::ui {
 
@@ -16,6 +23,21 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 } // namespace
+
+int lowerStudyThread() {
+#ifdef __linux__
+    // Linux keeps a nice value per thread, and the threads a study starts inherit it. A
+    // process started below kStudyNice already (nice -n 19) stays there: raising a
+    // priority needs privileges.
+    const auto self = static_cast<id_t>(gettid());
+    if (getpriority(PRIO_PROCESS, self) < kStudyNice) {
+        setpriority(PRIO_PROCESS, self, kStudyNice);
+    }
+    return getpriority(PRIO_PROCESS, self);
+#else
+    return 0;
+#endif
+}
 
 bool RobustnessRequest::sameMap(const RobustnessRequest& o) const {
     return input == o.input && sameGrid(massRatio, o.massRatio) && sameGrid(second, o.second) &&
@@ -40,11 +62,33 @@ DesignInput robustnessInput(const DesignInput& input) {
     return in;
 }
 
+std::optional<RobustnessRequest> previewOf(const RobustnessRequest& request) {
+    const double samples =
+        std::max(1.0, std::round(request.input.simulation.duration / request.input.period));
+    const double cells = static_cast<double>(request.massRatio.count) * request.second.count;
+    const double arms = request.monteCarlo ? request.arms : 0.0;
+    if ((cells + arms) * samples <= kPreviewAbove) {
+        return std::nullopt;
+    }
+    RobustnessRequest q = request;
+    const double share = request.monteCarlo ? 0.5 * kPreviewCost : kPreviewCost;
+    const int side = std::max(3, static_cast<int>(std::sqrt(share / samples)));
+    q.massRatio.count = std::min(q.massRatio.count, side);
+    q.second.count = std::min(q.second.count, side);
+    if (request.monteCarlo) {
+        q.arms = std::min(q.arms, std::max(10, static_cast<int>(share / samples)));
+    }
+    if (q == request) {
+        return std::nullopt; // nothing to thin: the whole is as quick
+    }
+    return q;
+}
+
 std::shared_ptr<const RobustnessResult>
 computeRobustness(const RobustnessRequest& request,
                   const std::shared_ptr<const RobustnessResult>& previous, unsigned threads) {
     auto result = std::make_shared<RobustnessResult>();
-    result->request = request;
+    result->request = result->asked = request;
     if (previous && previous->request.sameMap(request)) {
         result->map = previous->map;
         result->mapError = previous->mapError;
@@ -70,10 +114,10 @@ computeRobustness(const RobustnessRequest& request,
     }
     const auto start = std::chrono::steady_clock::now();
     try {
+        RobustnessBand band; // from the same responses as the rows
         result->monteCarlo = monteCarlo(request.input, request.arms, request.spread, request.seed,
-                                        request.plant, threads);
-        result->band = monteCarloBand(request.input, request.arms, request.spread, request.seed,
-                                      request.plant, threads);
+                                        request.plant, threads, &band);
+        result->band = std::move(band);
     } catch (const std::exception& e) {
         result->monteCarlo.reset();
         result->monteCarloError = QString::fromUtf8(e.what());
@@ -84,7 +128,7 @@ computeRobustness(const RobustnessRequest& request,
 
 RobustnessEvaluator::RobustnessEvaluator(QObject* parent) : QObject(parent) {
     m_pool.setMaxThreadCount(1); // one study at a time
-    m_threads = static_cast<unsigned>(std::max(1, QThread::idealThreadCount() - 1));
+    m_threads = static_cast<unsigned>(std::max(1, QThread::idealThreadCount()));
 }
 
 RobustnessEvaluator::~RobustnessEvaluator() { m_pool.waitForDone(); }
@@ -97,6 +141,7 @@ void RobustnessEvaluator::setRequest(const RobustnessRequest& request) {
         if (*m_running != request) {
             m_pending = request;
         }
+        m_superseded = m_pending.has_value();
         return;
     }
     if (m_result && m_result->request == request) {
@@ -111,7 +156,21 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
     }
     m_running = request;
     ++m_computations;
+    m_superseded = false;
     m_pool.start([this, request, previous = m_result, threads = m_threads] {
+        m_workerNice = lowerStudyThread(); // each time: the pool may have made a new thread
+        if (const std::optional<RobustnessRequest> coarse = previewOf(request)) {
+            auto preview =
+                std::make_shared<RobustnessResult>(*computeRobustness(*coarse, previous, threads));
+            preview->asked = request;
+            if (m_superseded) { // a newer request waits: it gets the worker now
+                QMetaObject::invokeMethod(
+                    this, [this, preview] { finished(preview); }, Qt::QueuedConnection);
+                return;
+            }
+            QMetaObject::invokeMethod(
+                this, [this, preview] { previewed(preview); }, Qt::QueuedConnection);
+        }
         std::shared_ptr<const RobustnessResult> result =
             computeRobustness(request, previous, threads);
         QMetaObject::invokeMethod(
@@ -119,12 +178,21 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
     });
 }
 
+void RobustnessEvaluator::previewed(std::shared_ptr<const RobustnessResult> result) {
+    if (!m_pending) { // still the newest request
+        emit computed(std::move(result));
+    }
+}
+
 void RobustnessEvaluator::finished(std::shared_ptr<const RobustnessResult> result) {
     m_result = std::move(result); // kept to reuse its parts, published only if newest
+    if (m_result->preview() && !m_pending) {
+        m_pending = m_result->asked; // it ended early for a request that was taken back
+    }
     if (m_pending) {
         const RobustnessRequest next = *m_pending;
         m_pending.reset();
-        if (next != m_result->request) {
+        if (next != m_result->request || m_result->preview()) {
             start(next);
             return;
         }

@@ -41,6 +41,8 @@ public:
     void setRealArm(double massRatio, double second);
 
     QCustomPlot* plot() const { return m_plot; }
+    /// The result shown, or nullptr.
+    const std::shared_ptr<const RobustnessResult>& result() const { return m_result; }
     /// The settling-time map of a controller (the deadbeat or the LQR).
     QCPColorMap* timeMap(Controller c) const { return m_time[index(c)]; }
     /// The map under it that shows the cells that are stable but never settle (value 0).

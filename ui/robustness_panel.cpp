@@ -301,13 +301,20 @@ void RobustnessPanel::updateCross() {
 }
 
 void RobustnessPanel::showResult(const std::shared_ptr<const RobustnessResult>& result) {
-    if (!result || result->request != request()) {
+    if (!result || result->asked != request()) {
         return; // a newer request is on its way
     }
     m_map->setResult(result);
     updateCross();
     if (!result->mapError.isEmpty()) {
         setStatus(tr("Map not computed: %1").arg(result->mapError), true);
+    } else if (result->preview()) {
+        setStatus(tr("Preview: %1 × %2 real arms on the %3; the %4 × %5 map follows.")
+                      .arg(result->request.massRatio.count)
+                      .arg(result->request.second.count)
+                      .arg(plantName(result->request.plant))
+                      .arg(result->asked.massRatio.count)
+                      .arg(result->asked.second.count));
     } else {
         setStatus(tr("%1 × %2 real arms on the %3, both controllers designed on the model.")
                       .arg(result->request.massRatio.count)

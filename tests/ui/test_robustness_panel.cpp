@@ -2,7 +2,8 @@
 // unstable cell is hatched (the paper's deadbeat on a rod 40 % lighter), a click on a cell
 // sets the real arm there in one undo step, a drag storm ends with the last input's map after
 // few computations, a hidden tab computes nothing, and the Monte Carlo band reaches the
-// response plots with its summary in the table.
+// response plots with its summary in the table. The studies run on every core, at a lower
+// priority than the window's thread.
 
 #include "compare.h"
 
@@ -25,7 +26,16 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <QThread>
+
+#include <algorithm>
 #include <cmath>
+#include <thread>
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -70,6 +80,9 @@ private slots:
     void dragStormEndsWithTheLastInput();
     void hiddenTabComputesNothing();
     void monteCarloBandReachesThePlots();
+    void studiesRunBelowTheWindow();
+    void previewSizes();
+    void longResponsesShowAPreviewFirst();
 };
 
 void TestRobustnessPanel::mapHoldsTheCoreCells() {
@@ -264,3 +277,89 @@ void TestRobustnessPanel::monteCarloBandReachesThePlots() {
 
 QTEST_MAIN(TestRobustnessPanel)
 #include "test_robustness_panel.moc"
+
+void TestRobustnessPanel::studiesRunBelowTheWindow() {
+#ifndef __linux__
+    QSKIP("the nice value of a thread is Linux's");
+#else
+    // The premise: a thread lowered by lowerStudyThread() starts its threads (core's study
+    // threads are std::thread) at the same nice value, while the caller's stays where it was.
+    const int window = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+    int lowered = -100, child = -100;
+    std::thread([&] {
+        lowered = lowerStudyThread();
+        std::thread([&] { child = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid())); }).join();
+    }).join();
+    QCOMPARE(lowered, std::max(window, kStudyNice));
+    QCOMPARE(child, lowered);
+    QCOMPARE(getpriority(PRIO_PROCESS, static_cast<id_t>(gettid())), window);
+
+    RobustnessPanel panel;
+    panel.resize(700, 600);
+    panel.show();
+    setGrid(panel, 0.8, 1.2, 3);
+    panel.setInput(presetInput(Preset::Paper));
+    panel.setShown(true);
+    QVERIFY(settled(panel));
+    QCOMPARE(panel.evaluator()->threads(),
+             static_cast<unsigned>(std::max(1, QThread::idealThreadCount())));
+    QCOMPARE(panel.evaluator()->workerNice(), std::max(window, kStudyNice));
+#endif
+}
+
+void TestRobustnessPanel::previewSizes() {
+    RobustnessRequest q;
+    q.input = robustnessInput(presetInput(Preset::Paper)); // N = 90
+    q.massRatio.count = q.second.count = 41;
+    QVERIFY(!previewOf(q)); // 41 * 41 * 90 = 151,290: the whole at once
+    q.input.simulation.duration = 1000 * q.input.period;
+    const std::optional<RobustnessRequest> p = previewOf(q);
+    QVERIFY(p);
+    QCOMPARE(p->massRatio.count, 5); // floor(sqrt(25000 / 1000))
+    QCOMPARE(p->second.count, 5);
+    QCOMPARE(p->massRatio.from, q.massRatio.from);
+    QCOMPARE(p->second.to, q.second.to);
+    q.monteCarlo = true;
+    q.arms = 1000;
+    const std::optional<RobustnessRequest> both = previewOf(q);
+    QVERIFY(both);
+    QCOMPARE(both->massRatio.count, 3); // half the cost each: sqrt(12.5), 12 arms
+    QCOMPARE(both->arms, 12);
+    QCOMPARE(both->seed, q.seed);
+}
+
+void TestRobustnessPanel::longResponsesShowAPreviewFirst() {
+    // N = 2000 and a 9 x 9 map: 162,000 arm-samples, beyond kPreviewAbove. The panel shows
+    // the 3 x 3 preview (floor(sqrt(25000 / 2000)) = 3), then the whole map, which is core's.
+    RobustnessPanel panel;
+    panel.resize(700, 600);
+    panel.show();
+    setGrid(panel, 0.7, 1.3, 9);
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 2000 * in.period;
+    std::vector<std::shared_ptr<const RobustnessResult>> published;
+    connect(panel.evaluator(), &RobustnessEvaluator::computed, this,
+            [&published](std::shared_ptr<const RobustnessResult> r) { published.push_back(r); });
+    panel.setInput(in);
+    panel.setShown(true);
+    QVERIFY(settled(panel));
+    QCOMPARE(published.size(), std::size_t{2});
+    const auto first = published.front();
+    const auto last = published.back();
+    QVERIFY(first->preview());
+    QCOMPARE(first->request.massRatio.count, 3);
+    QCOMPARE(first->map.size(), std::size_t{3 * 3 * 2});
+    QVERIFY(first->asked == panel.request());
+    QVERIFY(!last->preview());
+    QCOMPARE(last->map.size(), std::size_t{9 * 9 * 2});
+    QVERIFY(panel.statusText().startsWith(QStringLiteral("9 × 9 real arms")));
+    const std::vector<RobustnessRow> direct =
+        mismatchMap(robustnessInput(in), GridSpec{0.7, 1.3, 9}, GridSpec{0.7, 1.3, 9},
+                    SecondAxis::LengthRatio, Plant::Nonlinear, 1, false);
+    const RobustnessRow* shown = panel.map()->row(Controller::Deadbeat, {8, 0});
+    QCOMPARE(shown->cost, direct[2 * 8].cost);
+    QCOMPARE(shown->settlingTime, direct[2 * 8].settlingTime);
+    // The preview's corner is the same real arm (both grids end at 0.7 and 1.3).
+    QCOMPARE(first->map[2 * 2].massRatio, 1.3);
+    QCOMPARE(first->map[2 * 2].cost, direct[2 * 8].cost);
+}
