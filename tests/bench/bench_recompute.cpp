@@ -10,13 +10,17 @@
 #include "parameter_panel.h"
 #include "response_plots.h"
 #include "robustness.h"
+#include "robustness_map.h"
+#include "robustness_panel.h"
 #include "sweep.h"
 
 #include <qcustomplot.h>
 
 #include "resident_memory.h"
 #include <QApplication>
+#include <QDockWidget>
 #include <QElapsedTimer>
+#include <QSpinBox>
 
 #include "evaluator.h"
 #include <QFile>
@@ -221,6 +225,67 @@ public:
         std::printf("slider change to whole window repainted N=%d: %.2f ms\n", n_, window / 1e3);
     }
 
+    /// "slider change until the responses, the loop and the robustness map have repainted
+    /// N=...": the Loop tab in front and the Robustness panel docked below the plots, both shown;
+    /// timed to the map's first repaint for the new design (a preview when the map is beyond
+    /// kPreviewAbove) and to its whole map.
+    void withStudies() {
+        ui::RobustnessPanel* panel = w_.robustness();
+        auto* loop = w_.findChild<QDockWidget*>("loopDock");
+        auto* robust = w_.findChild<QDockWidget*>("robustnessDock");
+        loop->raise();
+        w_.addDockWidget(Qt::BottomDockWidgetArea, robust); // out of the tabs, below the plots
+        robust->show();
+        QCoreApplication::processEvents();
+        for (int a = 0; a < 2; ++a) {
+            panel->count(a)->setValue(41);
+        }
+        bool first = false, whole = false;
+        QObject::connect(panel->map()->plot(), &QCustomPlot::afterReplot, [&] {
+            const auto& r = panel->map()->result();
+            if (r && r->asked == panel->request()) {
+                first = true;
+                whole = whole || !r->preview();
+            }
+        });
+        auto settle = [&] {
+            while (!first || !replotted_ || w_.evaluator()->isBusy()) {
+                QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+            }
+            idle();
+        };
+        replotted_ = first = whole = false;
+        q1_->setValue(4.25);
+        settle(); // the panels' first showing
+        std::vector<double> toFirst, toWhole;
+        for (int i = 0; i < (n_ >= 10000 ? 5 : 11); ++i) {
+            while (panel->evaluator()->isBusy() || !whole) { // the last map, wholly
+                QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+            }
+            idle();
+            replotted_ = first = whole = false;
+            QElapsedTimer t;
+            t.start();
+            q1_->setValue(i % 2 ? 4.0 : 4.5);
+            settle();
+            toFirst.push_back(t.nsecsElapsed() / 1e6);
+            while (panel->evaluator()->isBusy() || !whole) {
+                QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+            }
+            toWhole.push_back(t.nsecsElapsed() / 1e6);
+        }
+        const auto& shown = panel->map()->result();
+        const std::optional<ui::RobustnessRequest> preview = ui::previewOf(shown->asked);
+        std::printf(
+            "slider change until the responses, loop and robustness map have repainted "
+            "N=%d: %.1f ms (%s)\n",
+            n_, median(toFirst),
+            preview ? qPrintable(QStringLiteral("a %1 x %1 preview").arg(preview->massRatio.count))
+                    : "the whole 41 x 41 map");
+        std::printf("the same until the whole 41 x 41 map N=%d: %.1f ms (%u threads)\n", n_,
+                    median(toWhole), panel->evaluator()->threads());
+    }
+
 private:
     const int n_;
     ui::MainWindow w_;
@@ -258,6 +323,9 @@ void benchWindow(int n) {
     bench.sliderChange();
     bench.sliderDrag();
     bench.wholeWindow();
+    if (n == 1000) {
+        bench.withStudies();
+    }
     if (n == 10000) {
         std::printf("resident memory with the window at N=10000: %.0f MB\n",
                     armtune::ui::residentMegabytes());
@@ -270,6 +338,11 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     if (argc > 1 && std::string(argv[1]) == "loop") { // the Loop panel's figures alone
         benchLoopPanel();
+        return 0;
+    }
+    if (argc > 1 && std::string(argv[1]) == "studies") { // the window with the studies alone
+        WindowBench(1000).withStudies();
+        WindowBench(90).withStudies();
         return 0;
     }
     std::printf("lane kernel: %s\n", laneKernel());
@@ -288,5 +361,6 @@ int main(int argc, char** argv) {
     for (int n : {1000, 10000}) {
         benchWindow(n);
     }
+    WindowBench(90).withStudies(); // the paper's own N: the whole map at once
     return 0;
 }

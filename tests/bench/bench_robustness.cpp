@@ -1,7 +1,8 @@
 // Benchmarks of the Robustness tab (reported, never asserted): a 41 x 41 mismatch map of both
 // controllers from a design change to the drawn map (the worker's compute, then the draw on
-// the GUI thread), and the Monte Carlo study of 1000 arms with its band (core's monteCarlo()
-// and monteCarloBand(), and the band drawn on the response plots). Prints "name: median unit".
+// the GUI thread), and the Monte Carlo study of 1000 arms with its band (core's monteCarlo(),
+// without and with the band, and the band drawn on the response plots). Prints "name: median
+// unit".
 
 #include "response_plots.h"
 #include "robustness_band.h"
@@ -76,18 +77,22 @@ void benchMonteCarlo(int runs, unsigned threads) {
         const MonteCarloResult r = monteCarlo(in, 1000, 0.2, 1 + i, Plant::Nonlinear, threads);
         study.push_back(t.nsecsElapsed() / 1e6);
         t.start();
-        auto b = std::make_shared<const RobustnessBand>(
-            monteCarloBand(in, 1000, 0.2, 1 + i, Plant::Nonlinear, threads));
+        RobustnessBand collected; // the window's study: the rows and the band in one pass
+        const MonteCarloResult both =
+            monteCarlo(in, 1000, 0.2, 1 + i, Plant::Nonlinear, threads, &collected);
         band.push_back(t.nsecsElapsed() / 1e6);
+        auto b = std::make_shared<const RobustnessBand>(std::move(collected));
         t.start();
         plots.setBand(b);
-        plots.plot()->replot();
+        plots.plot()->replot(); // what the queued replot does, timed
         draw.push_back(t.nsecsElapsed() / 1e6);
         (void)r;
+        (void)both;
     }
     std::printf("monte carlo 1000 arms, rows and summary (%u threads): %.0f ms\n", threads,
                 median(study));
-    std::printf("monte carlo band 1000 arms (%u threads): %.0f ms\n", threads, median(band));
+    std::printf("monte carlo 1000 arms with the band, one pass (%u threads): %.0f ms\n", threads,
+                median(band));
     std::printf("monte carlo band draw on the response plots: %.1f ms\n", median(draw));
 }
 } // namespace
