@@ -34,6 +34,9 @@ void ResponsePlots::buildBand() {
             m_band[c][edge] = g;
         }
         m_band[c][1]->setBrush(fill);
+        // Without antialiasing: the raster engine's antialiased fill of the band's polygon (a
+        // few thousand vertices) took 45 ms a replot, 8 times the rest of the plots together.
+        m_band[c][1]->setAntialiasedFill(false);
         m_band[c][1]->setChannelFillGraph(m_band[c][0]);
     }
 }

@@ -46,9 +46,8 @@ void benchMap(int runs) {
         t.start();
         panel.setInput(in);
         panel.setShown(true);
-        if (!QTest::qWaitFor([&] { return !panel.evaluator()->isBusy(); }, 600000)) {
-            std::printf("robustness map 41x41: not finished in 10 min\n");
-            return;
+        while (panel.evaluator()->isBusy()) { // woken by the worker's queued result (qWaitFor
+            QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents); // polls in 10 ms)
         }
         const double computed = t.nsecsElapsed() / 1e6;
         QElapsedTimer d;
@@ -99,7 +98,7 @@ void benchMonteCarlo(int runs, unsigned threads) {
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
-    benchMap(3);
+    benchMap(11); // the first few runs warm up (allocations, the CPU's clock)
     benchMonteCarlo(3, 1);
     return 0;
 }
