@@ -127,10 +127,11 @@ void requireReal(const DesignInput& real, const char* what) {
 
 /// Runs work(j, rows, workspace) for j < count (runStudy()), each thread with its own
 /// workspace, and joins the rows in the order of j. With `bands` (resized to the threads),
-/// thread t's workspace collects into bands[t].
+/// thread t's workspace collects into bands[t]. Throws StudyStopped when `stop` was raised.
 template <class F>
 std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&& work,
-                                        std::vector<BandCollector>* bands = nullptr) {
+                                        std::vector<BandCollector>* bands,
+                                        const std::atomic<bool>* stop) {
     std::vector<std::vector<RobustnessRow>> parts(count);
     std::vector<Workspace> spaces(studyThreads(count, threads));
     if (bands) {
@@ -140,7 +141,11 @@ std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&&
             spaces[t].band = &(*bands)[t];
         }
     }
-    runStudy(count, threads, [&](unsigned t, std::size_t j) { work(j, parts[j], spaces[t]); });
+    runStudy(
+        count, threads, [&](unsigned t, std::size_t j) { work(j, parts[j], spaces[t]); }, stop);
+    if (stop && stop->load()) {
+        throw StudyStopped();
+    }
     std::vector<RobustnessRow> rows;
     for (std::vector<RobustnessRow>& p : parts) {
         rows.insert(rows.end(), p.begin(), p.end());
@@ -252,7 +257,8 @@ std::vector<RobustnessRow> drawRealArms(const DesignInput& in, int count, double
 
 std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& massRatio,
                                        const GridSpec& second, SecondAxis axis, Plant plant,
-                                       unsigned threads, bool margins) {
+                                       unsigned threads, bool margins,
+                                       const std::atomic<bool>* stop) {
     requireValid(in, "robustness");
     const Design design = computeDesign(in);
     const auto nm = static_cast<std::size_t>(massRatio.count);
@@ -275,14 +281,17 @@ std::vector<RobustnessRow> mismatchMap(const DesignInput& in, const GridSpec& ma
     for (std::size_t i = 0; i < total; ++i) {
         arms[i] = point(i);
     }
-    return parallelRows(jobsFor(total), threads,
-                        [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
-                            simulateJob(in, design, plant, margins, arms, j, out, space);
-                        });
+    return parallelRows(
+        jobsFor(total), threads,
+        [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
+            simulateJob(in, design, plant, margins, arms, j, out, space);
+        },
+        nullptr, stop);
 }
 
 MonteCarloResult monteCarlo(const DesignInput& in, int count, double spread, std::uint64_t seed,
-                            Plant plant, unsigned threads, RobustnessBand* band) {
+                            Plant plant, unsigned threads, RobustnessBand* band,
+                            const std::atomic<bool>* stop) {
     requireValid(in, "robustness");
     const std::vector<RobustnessRow> arms = drawRealArms(in, count, spread, seed); // first
     const Design design = computeDesign(in);
@@ -293,7 +302,7 @@ MonteCarloResult monteCarlo(const DesignInput& in, int count, double spread, std
         [&](std::size_t j, std::vector<RobustnessRow>& out, Workspace& space) {
             simulateJob(in, design, plant, true, arms, j, out, space);
         },
-        band ? &bands : nullptr);
+        band ? &bands : nullptr, stop);
     if (band) {
         for (std::size_t t = 1; t < bands.size(); ++t) {
             bands[0].merge(bands[t]);

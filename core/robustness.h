@@ -5,8 +5,10 @@
 #include "simulation.h"
 #include "sweep.h"
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 /// @file
@@ -36,6 +38,12 @@ struct RobustnessRow {
     std::optional<double> gainMargin, phaseMargin, delayMargin;
 };
 
+/// What a study throws when its `stop` flag was raised before it ended (the window's newer
+/// request): nothing of it is returned.
+struct StudyStopped : std::runtime_error {
+    StudyStopped() : std::runtime_error("robustness: the study was stopped") {}
+};
+
 /// The second axis of a mismatch map.
 enum class SecondAxis { LengthRatio, Delay };
 
@@ -43,10 +51,11 @@ enum class SecondAxis { LengthRatio, Delay };
 /// could be designed, on `threads` threads (0 = all cores); without `margins` the rows' margins
 /// are left empty (the window's map draws none; they are a third of the cost). Throws
 /// std::invalid_argument naming the axis when a ratio leaves the field's range or a delay
-/// leaves [0, 3T].
+/// leaves [0, 3T]; StudyStopped when `stop` became true on the way.
 std::vector<RobustnessRow> mismatchMap(const DesignInput& input, const GridSpec& massRatio,
                                        const GridSpec& second, SecondAxis axis, Plant plant,
-                                       unsigned threads = 0, bool margins = true);
+                                       unsigned threads = 0, bool margins = true,
+                                       const std::atomic<bool>* stop = nullptr);
 
 /// A Monte Carlo study: `count` real arms with mass, length and payload drawn uniformly
 /// within +-spread of the model's (relative), friction uniformly in [0, F] and delay in
@@ -68,8 +77,9 @@ struct MonteCarloResult {
 struct RobustnessBand;
 
 /// When `band` is given it receives the envelope of theta over the same responses
-/// (robustness_band.h): the arms are simulated once for both.
+/// (robustness_band.h): the arms are simulated once for both. StudyStopped as mismatchMap().
 MonteCarloResult monteCarlo(const DesignInput& input, int count, double spread, std::uint64_t seed,
-                            Plant plant, unsigned threads = 0, RobustnessBand* band = nullptr);
+                            Plant plant, unsigned threads = 0, RobustnessBand* band = nullptr,
+                            const std::atomic<bool>* stop = nullptr);
 
 } // namespace armtune

@@ -54,12 +54,18 @@ inline unsigned studyThreads(std::size_t count, unsigned threads) {
 /// Runs work(t, j) for every job j < count on studyThreads(count, threads) threads, t being
 /// the thread's index (for its own scratch). The jobs are handed out one at a time: a diverging
 /// arm stops early, a settling one runs the whole response, so equal shares would leave a
-/// thread idle.
-template <class F> void runStudy(std::size_t count, unsigned threads, F&& work) {
+/// thread idle. When `stop` is given and becomes true, no further job starts; the caller
+/// throws StudyStopped.
+template <class F>
+void runStudy(std::size_t count, unsigned threads, F&& work,
+              const std::atomic<bool>* stop = nullptr) {
     threads = studyThreads(count, threads);
     std::atomic<std::size_t> next{0};
     auto run = [&](unsigned t) {
         for (std::size_t j = next++; j < count; j = next++) {
+            if (stop && stop->load(std::memory_order_relaxed)) {
+                return;
+            }
             work(t, j);
         }
     };

@@ -86,7 +86,8 @@ std::optional<RobustnessRequest> previewOf(const RobustnessRequest& request) {
 
 std::shared_ptr<const RobustnessResult>
 computeRobustness(const RobustnessRequest& request,
-                  const std::shared_ptr<const RobustnessResult>& previous, unsigned threads) {
+                  const std::shared_ptr<const RobustnessResult>& previous, unsigned threads,
+                  const std::atomic<bool>* stop) {
     auto result = std::make_shared<RobustnessResult>();
     result->request = result->asked = request;
     if (previous && previous->request.sameMap(request)) {
@@ -97,7 +98,9 @@ computeRobustness(const RobustnessRequest& request,
         try {
             result->map =
                 mismatchMap(request.input, request.massRatio, request.second, request.axis,
-                            request.plant, threads, false); // no margins drawn
+                            request.plant, threads, false, stop); // no margins drawn
+        } catch (const StudyStopped&) {
+            return nullptr;
         } catch (const std::exception& e) {
             result->mapError = QString::fromUtf8(e.what());
         }
@@ -116,8 +119,10 @@ computeRobustness(const RobustnessRequest& request,
     try {
         RobustnessBand band; // from the same responses as the rows
         result->monteCarlo = monteCarlo(request.input, request.arms, request.spread, request.seed,
-                                        request.plant, threads, &band);
+                                        request.plant, threads, &band, stop);
         result->band = std::move(band);
+    } catch (const StudyStopped&) {
+        return nullptr;
     } catch (const std::exception& e) {
         result->monteCarlo.reset();
         result->monteCarloError = QString::fromUtf8(e.what());
@@ -160,8 +165,11 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
     m_pool.start([this, request, previous = m_result, threads = m_threads] {
         m_workerNice = lowerStudyThread(); // each time: the pool may have made a new thread
         if (const std::optional<RobustnessRequest> coarse = previewOf(request)) {
-            auto preview =
-                std::make_shared<RobustnessResult>(*computeRobustness(*coarse, previous, threads));
+            // The preview leaves the window's thread a core of its own (it is short, and runs
+            // while the window redraws the responses: on both cores it made the first repaint
+            // 18-19 ms instead of 13-14 ms at N = 1000).
+            auto preview = std::make_shared<RobustnessResult>(
+                *computeRobustness(*coarse, previous, std::max(1u, threads - 1)));
             preview->asked = request;
             if (m_superseded) { // a newer request waits: it gets the worker now
                 QMetaObject::invokeMethod(
@@ -172,7 +180,7 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
                 this, [this, preview] { previewed(preview); }, Qt::QueuedConnection);
         }
         std::shared_ptr<const RobustnessResult> result =
-            computeRobustness(request, previous, threads);
+            computeRobustness(request, previous, threads, &m_superseded); // nullptr: stopped
         QMetaObject::invokeMethod(
             this, [this, result] { finished(result); }, Qt::QueuedConnection);
     });
@@ -185,6 +193,13 @@ void RobustnessEvaluator::previewed(std::shared_ptr<const RobustnessResult> resu
 }
 
 void RobustnessEvaluator::finished(std::shared_ptr<const RobustnessResult> result) {
+    if (!result) { // stopped for a newer request, or for one that was taken back since
+        ++m_stopped;
+        const RobustnessRequest next = m_pending ? *m_pending : *m_running;
+        m_pending.reset();
+        start(next);
+        return;
+    }
     m_result = std::move(result); // kept to reuse its parts, published only if newest
     if (m_result->preview() && !m_pending) {
         m_pending = m_result->asked; // it ended early for a request that was taken back

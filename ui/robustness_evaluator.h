@@ -76,17 +76,19 @@ inline constexpr int kStudyNice = 10;
 int lowerStudyThread();
 
 /// Computes `request` on `threads` threads, taking from `previous` the parts it already has.
-/// Turns core's exceptions into the result's messages.
+/// Turns core's exceptions into the result's messages; returns nullptr when `stop` was raised
+/// before it ended.
 std::shared_ptr<const RobustnessResult>
 computeRobustness(const RobustnessRequest& request,
-                  const std::shared_ptr<const RobustnessResult>& previous, unsigned threads);
+                  const std::shared_ptr<const RobustnessResult>& previous, unsigned threads,
+                  const std::atomic<bool>* stop = nullptr);
 
 /// The Robustness tab's presenter: computes each request on a worker thread, one at a time;
 /// a request made while one runs replaces the one waiting (the newest wins, nothing queues up),
 /// and a result is published only when it is that of the newest request. A request beyond the
 /// preview budget is published twice: its preview first, then the whole, unless a newer
-/// request came in the meantime (a slider drag on a long response shows previews that follow
-/// it, and the whole map when it stops).
+/// request came in the meantime, which also stops the whole on the way (a slider drag on a
+/// long response shows previews that follow it, and the whole map when it stops).
 class RobustnessEvaluator : public QObject {
     Q_OBJECT
 public:
@@ -100,6 +102,8 @@ public:
     bool isBusy() const { return m_running.has_value(); }
     /// How many requests were computed (for the drag-storm test and the benchmark).
     int computations() const { return m_computations; }
+    /// How many of them a newer request stopped on the way.
+    int stopped() const { return m_stopped; }
     /// The threads core uses: all cores, at nice kStudyNice (lowerStudyThread()), so that
     /// the window's own thread, at the normal priority, keeps its core while a study runs.
     unsigned threads() const { return m_threads; }
@@ -122,6 +126,7 @@ private:
     std::optional<RobustnessRequest> m_pending; ///< the newest request, waiting
     unsigned m_threads = 1;
     int m_computations = 0;
+    int m_stopped = 0;
     std::atomic<int> m_workerNice{0};
     std::atomic<bool> m_superseded{false}; ///< a request waits: the running one ends early
 };

@@ -20,6 +20,7 @@ private slots:
     void delayAxis();
     void monteCarloIsReproducible();
     void refusesRatiosOutOfRange();
+    void aRaisedStopEndsTheStudy();
 };
 
 void TestRobustness::modelPointIsTheDesign() {
@@ -116,4 +117,18 @@ void TestRobustness::refusesRatiosOutOfRange() {
 }
 
 QTEST_APPLESS_MAIN(TestRobustness)
+void TestRobustness::aRaisedStopEndsTheStudy() {
+    const DesignInput in = presetInput(Preset::Paper);
+    const GridSpec g{0.8, 1.2, 5};
+    std::atomic<bool> stop{false};
+    QCOMPARE(
+        mismatchMap(in, g, g, SecondAxis::LengthRatio, Plant::Nonlinear, 2, false, &stop).size(),
+        std::size_t{50}); // lowered: the whole study
+    stop = true;
+    QVERIFY_THROWS_EXCEPTION(StudyStopped, mismatchMap(in, g, g, SecondAxis::LengthRatio,
+                                                       Plant::Nonlinear, 2, false, &stop));
+    QVERIFY_THROWS_EXCEPTION(StudyStopped,
+                             monteCarlo(in, 20, 0.2, 1, Plant::Nonlinear, 2, nullptr, &stop));
+}
+
 #include "test_robustness.moc"

@@ -83,6 +83,7 @@ private slots:
     void studiesRunBelowTheWindow();
     void previewSizes();
     void longResponsesShowAPreviewFirst();
+    void aNewerDesignStopsTheWholeMap();
 };
 
 void TestRobustnessPanel::mapHoldsTheCoreCells() {
@@ -362,4 +363,37 @@ void TestRobustnessPanel::longResponsesShowAPreviewFirst() {
     // The preview's corner is the same real arm (both grids end at 0.7 and 1.3).
     QCOMPARE(first->map[2 * 2].massRatio, 1.3);
     QCOMPARE(first->map[2 * 2].cost, direct[2 * 8].cost);
+}
+
+void TestRobustnessPanel::aNewerDesignStopsTheWholeMap() {
+    // A drag on a long response: the next design comes as soon as the preview of the first is
+    // on screen, while its whole map (9 x 9 at N = 2000) is computed. That map is stopped on
+    // the way and never published; the last design's preview and whole map are.
+    RobustnessPanel panel;
+    setGrid(panel, 0.7, 1.3, 9);
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 2000 * in.period;
+    std::vector<std::shared_ptr<const RobustnessResult>> published;
+    bool moved = false;
+    DesignInput next = in;
+    next.setpoint = 0.45;
+    connect(panel.evaluator(), &RobustnessEvaluator::computed, this,
+            [&](std::shared_ptr<const RobustnessResult> r) {
+                published.push_back(r);
+                if (!moved) { // the first preview is drawn: the slider moves on
+                    moved = true;
+                    panel.setInput(next);
+                }
+            });
+    panel.setInput(in);
+    panel.setShown(true);
+    QTRY_VERIFY_WITH_TIMEOUT(moved, kTimeout);
+    QVERIFY(settled(panel));
+    QCOMPARE(panel.evaluator()->stopped(), 1);
+    QCOMPARE(panel.evaluator()->computations(), 2);
+    QCOMPARE(published.size(), std::size_t{3}); // the first's preview, the last's two
+    QVERIFY(published[0]->preview() && published[0]->asked.input.setpoint == in.setpoint);
+    QVERIFY(published[1]->preview() && published[1]->asked.input.setpoint == 0.45);
+    QVERIFY(!published[2]->preview() && published[2]->request.input.setpoint == 0.45);
+    QCOMPARE(published[2]->map.size(), std::size_t{9 * 9 * 2});
 }
