@@ -167,8 +167,10 @@ void MainWindow::buildDocks() {
     connect(robust, &QDockWidget::visibilityChanged, m_robustness, &RobustnessPanel::setShown);
     gains->raise();
     resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
-    // The gains table (17 rows) and the Loop panel's plots above, the z-plane and the arm below.
-    resizeDocks({gains, poles}, {480, 400}, Qt::Vertical);
+    // The gains table (17 rows), the Loop panel's plots and the robustness maps above, the
+    // z-plane and the arm below: two thirds above (at 1280 x 720 the maps were 70 px tall with
+    // 480 : 400, 120 px now).
+    resizeDocks({gains, poles}, {620, 300}, Qt::Vertical);
 }
 
 void MainWindow::buildToolBar() {

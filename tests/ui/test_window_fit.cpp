@@ -5,6 +5,10 @@
 // window.
 
 #include "main_window.h"
+#include "robustness_map.h"
+#include "robustness_panel.h"
+
+#include <qcustomplot.h>
 
 #include <QDockWidget>
 #include <QLayout>
@@ -44,6 +48,7 @@ private slots:
     void screenIsSmall();
     void firstStartFitsTheScreen();
     void restoredGeometryIsBroughtOntoTheScreen();
+    void robustnessMapsAreReadable();
 };
 
 void TestWindowFit::screenIsSmall() {
@@ -96,4 +101,16 @@ void TestWindowFit::restoredGeometryIsBroughtOntoTheScreen() {
 }
 
 QTEST_MAIN(TestWindowFit)
+void TestWindowFit::robustnessMapsAreReadable() {
+    // At 1280 x 720 the tabbed docks above the z-plane get two thirds of the height: the
+    // robustness maps were 70 px tall with the earlier split, a strip of colour.
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.findChild<QDockWidget*>("robustnessDock")->raise();
+    QTRY_VERIFY(w.robustness()->isVisible());
+    const QRect maps = w.robustness()->map()->plot()->axisRects().front()->rect();
+    QVERIFY2(maps.height() >= 110, qPrintable(describe(maps)));
+}
+
 #include "test_window_fit.moc"
