@@ -8,8 +8,6 @@
 
 #include <qcustomplot.h>
 
-#include <QStringList>
-
 #include <algorithm>
 
 namespace armtune::ui {
@@ -97,20 +95,13 @@ void ResponsePlots::addBandToLegend() {
     for (int c = 0; c < 2; ++c) {
         const Controller ctrl = kBandControllers[c];
         if (m_bandData->of(ctrl) && m_visible[static_cast<int>(ctrl)]) {
-            QString name = tr("band of %1 arms ±%2 % (%3)")
-                               .arg(m_bandData->arms)
-                               .arg(100.0 * m_bandData->spread, 0, 'g', 3)
-                               .arg(plantName(m_bandData->plant));
-            QStringList left; // the unstable arms, left out of the band
-            for (const Controller k : kBandControllers) {
-                const std::optional<ControllerBand>& b = m_bandData->of(k);
-                if (b && b->unstable > 0 && m_visible[static_cast<int>(k)]) {
-                    left << tr("%1 %2").arg(b->unstable).arg(controllerShortName(k));
-                }
-            }
-            if (!left.isEmpty()) {
-                name += tr("; unstable, not drawn: %1").arg(left.join(tr(", ")));
-            }
+            // The unstable arms are left out (robustness_band.h); the Robustness tab's summary
+            // gives the fraction stable. The counts made the entry too wide for the plot at
+            // 1280 x 720.
+            const QString name = tr("stable arms of %1, ±%2 % (%3)")
+                                     .arg(m_bandData->arms)
+                                     .arg(100.0 * m_bandData->spread, 0, 'g', 3)
+                                     .arg(plantName(m_bandData->plant));
             m_band[c][1]->setName(name);
             m_band[c][1]->addToLegend(m_legend);
             return; // one entry says it for both
