@@ -141,9 +141,9 @@ std::vector<RobustnessRow> parallelRows(std::size_t count, unsigned threads, F&&
             spaces[t].band = &(*bands)[t];
         }
     }
-    runStudy(
-        count, threads, [&](unsigned t, std::size_t j) { work(j, parts[j], spaces[t]); }, stop);
-    if (stop && stop->load()) {
+    if (!runStudy(
+            count, threads, [&](unsigned t, std::size_t j) { work(j, parts[j], spaces[t]); },
+            stop)) {
         throw StudyStopped();
     }
     std::vector<RobustnessRow> rows;

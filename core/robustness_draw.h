@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <exception>
 #include <thread>
 #include <vector>
 
@@ -54,29 +55,50 @@ inline unsigned studyThreads(std::size_t count, unsigned threads) {
 /// Runs work(t, j) for every job j < count on studyThreads(count, threads) threads, t being
 /// the thread's index (for its own scratch). The jobs are handed out one at a time: a diverging
 /// arm stops early, a settling one runs the whole response, so equal shares would leave a
-/// thread idle. When `stop` is given and becomes true, no further job starts; the caller
-/// throws StudyStopped.
+/// thread idle. When `stop` is given and becomes true, no further job starts. Returns false
+/// when a job was skipped so (what happened, not the flag: a flag lowered again after a
+/// thread saw it leaves jobs undone all the same); the caller throws StudyStopped. A job that
+/// throws stops the others likewise, and its exception is rethrown here once every thread
+/// has ended.
 template <class F>
-void runStudy(std::size_t count, unsigned threads, F&& work,
+bool runStudy(std::size_t count, unsigned threads, F&& work,
               const std::atomic<bool>* stop = nullptr) {
     threads = studyThreads(count, threads);
     std::atomic<std::size_t> next{0};
+    std::atomic<bool> skipped{false}, failed{false};
+    std::exception_ptr error;
     auto run = [&](unsigned t) {
         for (std::size_t j = next++; j < count; j = next++) {
-            if (stop && stop->load(std::memory_order_relaxed)) {
+            if (failed.load(std::memory_order_relaxed) ||
+                (stop && stop->load(std::memory_order_relaxed))) {
+                skipped = true;
                 return;
             }
-            work(t, j);
+            try {
+                work(t, j);
+            } catch (...) {
+                if (!failed.exchange(true)) {
+                    error = std::current_exception(); // the first failure only
+                }
+                return;
+            }
         }
     };
     std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) {
-        pool.emplace_back(run, t);
+    try {
+        for (unsigned t = 1; t < threads; ++t) {
+            pool.emplace_back(run, t);
+        }
+    } catch (...) { // no thread to be had: the ones started and this one do the work
     }
     run(0);
     for (std::thread& t : pool) {
         t.join();
     }
+    if (error) {
+        std::rethrow_exception(error);
+    }
+    return !skipped;
 }
 
 } // namespace armtune

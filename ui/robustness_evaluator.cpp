@@ -9,6 +9,7 @@
 
 #ifdef __linux__
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 #endif
 
@@ -29,7 +30,7 @@ int lowerStudyThread() {
     // Linux keeps a nice value per thread, and the threads a study starts inherit it. A
     // process started below kStudyNice already (nice -n 19) stays there: raising a
     // priority needs privileges.
-    const auto self = static_cast<id_t>(gettid());
+    const auto self = static_cast<id_t>(syscall(SYS_gettid)); // gettid() needs glibc 2.30
     if (getpriority(PRIO_PROCESS, self) < kStudyNice) {
         setpriority(PRIO_PROCESS, self, kStudyNice);
     }
@@ -136,7 +137,10 @@ RobustnessEvaluator::RobustnessEvaluator(QObject* parent) : QObject(parent) {
     m_threads = static_cast<unsigned>(std::max(1, QThread::idealThreadCount()));
 }
 
-RobustnessEvaluator::~RobustnessEvaluator() { m_pool.waitForDone(); }
+RobustnessEvaluator::~RobustnessEvaluator() {
+    m_superseded = true; // a study under way stops at its next job
+    m_pool.waitForDone();
+}
 
 void RobustnessEvaluator::setRequest(const RobustnessRequest& request) {
     if (m_running) {
@@ -164,12 +168,21 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
     m_superseded = false;
     m_pool.start([this, request, previous = m_result, threads = m_threads] {
         m_workerNice = lowerStudyThread(); // each time: the pool may have made a new thread
-        if (const std::optional<RobustnessRequest> coarse = previewOf(request)) {
+        std::optional<RobustnessRequest> coarse = previewOf(request);
+        if (coarse && previous && previous->request.sameMap(request)) {
+            // The whole map is at hand: only the Monte Carlo is previewed, or nothing.
+            coarse->massRatio = request.massRatio;
+            coarse->second = request.second;
+            if (previous->request.sameMonteCarlo(request) || *coarse == request) {
+                coarse.reset();
+            }
+        }
+        if (coarse) {
             // The preview leaves the window's thread a core of its own (it is short, and runs
             // while the window redraws the responses: on both cores it made the first repaint
             // 18-19 ms instead of 13-14 ms at N = 1000).
             auto preview = std::make_shared<RobustnessResult>(
-                *computeRobustness(*coarse, previous, std::max(1u, threads - 1)));
+                *computeRobustness(*coarse, previous, threads > 1 ? threads - 1 : 1));
             preview->asked = request;
             if (m_superseded) { // a newer request waits: it gets the worker now
                 QMetaObject::invokeMethod(

@@ -7,6 +7,7 @@
 
 #include "evaluation.h"
 #include "robustness.h"
+#include "robustness_draw.h"
 
 #include <QTest>
 
@@ -21,6 +22,7 @@ private slots:
     void monteCarloIsReproducible();
     void refusesRatiosOutOfRange();
     void aRaisedStopEndsTheStudy();
+    void runStudySaysWhatHappened();
 };
 
 void TestRobustness::modelPointIsTheDesign() {
@@ -129,6 +131,32 @@ void TestRobustness::aRaisedStopEndsTheStudy() {
                                                        Plant::Nonlinear, 2, false, &stop));
     QVERIFY_THROWS_EXCEPTION(StudyStopped,
                              monteCarlo(in, 20, 0.2, 1, Plant::Nonlinear, 2, nullptr, &stop));
+}
+
+void TestRobustness::runStudySaysWhatHappened() {
+    std::atomic<int> done{0};
+    QVERIFY(runStudy(100, 2, [&](unsigned, std::size_t) { ++done; }));
+    QCOMPARE(done.load(), 100);
+    // Job 10 raises the stop: the rest are skipped, and runStudy says so though the flag is
+    // lowered again before anyone looks at it.
+    std::atomic<bool> stop{false};
+    done = 0;
+    const bool whole = runStudy(
+        100, 1,
+        [&](unsigned, std::size_t j) {
+            ++done;
+            stop = stop || j == 10;
+        },
+        &stop);
+    stop = false;
+    QVERIFY(!whole);
+    QCOMPARE(done.load(), 11);
+    // A job that throws: the exception reaches the caller after every thread has ended.
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, runStudy(100, 2, [](unsigned, std::size_t j) {
+                                 if (j == 7) {
+                                     throw std::runtime_error("job 7");
+                                 }
+                             }));
 }
 
 #include "test_robustness.moc"

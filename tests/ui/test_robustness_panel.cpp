@@ -367,16 +367,18 @@ void TestRobustnessPanel::longResponsesShowAPreviewFirst() {
 
 void TestRobustnessPanel::aNewerDesignStopsTheWholeMap() {
     // A drag on a long response: the next design comes as soon as the preview of the first is
-    // on screen, while its whole map (9 x 9 at N = 2000) is computed. That map is stopped on
-    // the way and never published; the last design's preview and whole map are.
+    // on screen, while its whole map (21 x 21 at N = 2000, on one thread: well over 100 ms,
+    // against the 10 ms the test's event loop may take to pass the preview on) is computed.
+    // That map is stopped on the way and never published; the next design's (N = 90, no
+    // preview) is.
     RobustnessPanel panel;
-    setGrid(panel, 0.7, 1.3, 9);
+    panel.evaluator()->setThreads(1);
+    setGrid(panel, 0.7, 1.3, 21);
     DesignInput in = presetInput(Preset::Paper);
     in.simulation.duration = 2000 * in.period;
     std::vector<std::shared_ptr<const RobustnessResult>> published;
     bool moved = false;
-    DesignInput next = in;
-    next.setpoint = 0.45;
+    const DesignInput next = presetInput(Preset::Paper);
     connect(panel.evaluator(), &RobustnessEvaluator::computed, this,
             [&](std::shared_ptr<const RobustnessResult> r) {
                 published.push_back(r);
@@ -391,9 +393,10 @@ void TestRobustnessPanel::aNewerDesignStopsTheWholeMap() {
     QVERIFY(settled(panel));
     QCOMPARE(panel.evaluator()->stopped(), 1);
     QCOMPARE(panel.evaluator()->computations(), 2);
-    QCOMPARE(published.size(), std::size_t{3}); // the first's preview, the last's two
-    QVERIFY(published[0]->preview() && published[0]->asked.input.setpoint == in.setpoint);
-    QVERIFY(published[1]->preview() && published[1]->asked.input.setpoint == 0.45);
-    QVERIFY(!published[2]->preview() && published[2]->request.input.setpoint == 0.45);
-    QCOMPARE(published[2]->map.size(), std::size_t{9 * 9 * 2});
+    QCOMPARE(published.size(), std::size_t{2}); // the first's preview, the next's whole map
+    QVERIFY(published[0]->preview());
+    QCOMPARE(published[0]->asked.input.simulation.duration, in.simulation.duration);
+    QVERIFY(!published[1]->preview());
+    QCOMPARE(published[1]->request.input.simulation.duration, next.simulation.duration);
+    QCOMPARE(published[1]->map.size(), std::size_t{21 * 21 * 2});
 }
