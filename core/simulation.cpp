@@ -62,7 +62,7 @@ SimulationPlan simulationPlan(const DesignInput& in, const Design& design, Plant
     SimulationPlan plan;
     plan.plant = plant;
     plan.period = in.period;
-    plan.samples = static_cast<std::size_t>(std::llround(in.simulation.duration / in.period));
+    plan.samples = responseSamples(in);
     plan.substeps = in.simulation.substeps;
     plan.substep = in.period / plan.substeps;
     plan.limitTorque = in.simulation.limitTorque;

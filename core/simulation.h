@@ -6,6 +6,7 @@
 #include "linear_substeps.h"
 #include "simulation_limits.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,11 @@ struct SimulationScratch {
     std::vector<double> noise;   ///< the angle noise at each sample
     std::vector<double> discard; ///< where the nonlinear lanes without a response write
 };
+
+/// The samples after t = 0 of a response of `input`: round(duration / T).
+inline std::size_t responseSamples(const DesignInput& input) {
+    return static_cast<std::size_t>(std::llround(input.simulation.duration / input.period));
+}
 
 /// Simulates `controller` on `plant` for `input` with the controllers of `design`
 /// (computeDesign(input)). Throws std::invalid_argument when the chosen controller could not be

@@ -64,8 +64,7 @@ DesignInput robustnessInput(const DesignInput& input) {
 }
 
 std::optional<RobustnessRequest> previewOf(const RobustnessRequest& request) {
-    const double samples =
-        std::max(1.0, std::round(request.input.simulation.duration / request.input.period));
+    const double samples = std::max(1.0, static_cast<double>(responseSamples(request.input)));
     const double cells = static_cast<double>(request.massRatio.count) * request.second.count;
     const double arms = request.monteCarlo ? request.arms : 0.0;
     if ((cells + arms) * samples <= kPreviewAbove) {
@@ -85,7 +84,7 @@ std::optional<RobustnessRequest> previewOf(const RobustnessRequest& request) {
     return q;
 }
 
-std::shared_ptr<const RobustnessResult>
+std::shared_ptr<RobustnessResult>
 computeRobustness(const RobustnessRequest& request,
                   const std::shared_ptr<const RobustnessResult>& previous, unsigned threads,
                   const std::atomic<bool>* stop) {
@@ -177,23 +176,22 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
                 coarse.reset();
             }
         }
+        std::shared_ptr<const RobustnessResult> result; // nullptr: stopped
         if (coarse) {
             // The preview leaves the window's thread a core of its own (it is short, and runs
             // while the window redraws the responses: on both cores it made the first repaint
             // 18-19 ms instead of 13-14 ms at N = 1000).
-            auto preview = std::make_shared<RobustnessResult>(
-                *computeRobustness(*coarse, previous, threads > 1 ? threads - 1 : 1));
-            preview->asked = request;
-            if (m_superseded) { // a newer request waits: it gets the worker now
+            const std::shared_ptr<RobustnessResult> preview =
+                computeRobustness(*coarse, previous, threads > 1 ? threads - 1 : 1, &m_superseded);
+            if (preview) {
+                preview->asked = request;
                 QMetaObject::invokeMethod(
-                    this, [this, preview] { finished(preview); }, Qt::QueuedConnection);
-                return;
+                    this, [this, preview] { previewed(preview); }, Qt::QueuedConnection);
             }
-            QMetaObject::invokeMethod(
-                this, [this, preview] { previewed(preview); }, Qt::QueuedConnection);
         }
-        std::shared_ptr<const RobustnessResult> result =
-            computeRobustness(request, previous, threads, &m_superseded); // nullptr: stopped
+        if (!coarse || !m_superseded) { // a newer request waits: it gets the worker now
+            result = computeRobustness(request, previous, threads, &m_superseded);
+        }
         QMetaObject::invokeMethod(
             this, [this, result] { finished(result); }, Qt::QueuedConnection);
     });
@@ -214,13 +212,10 @@ void RobustnessEvaluator::finished(std::shared_ptr<const RobustnessResult> resul
         return;
     }
     m_result = std::move(result); // kept to reuse its parts, published only if newest
-    if (m_result->preview() && !m_pending) {
-        m_pending = m_result->asked; // it ended early for a request that was taken back
-    }
     if (m_pending) {
         const RobustnessRequest next = *m_pending;
         m_pending.reset();
-        if (next != m_result->request || m_result->preview()) {
+        if (next != m_result->request) {
             start(next);
             return;
         }

@@ -78,7 +78,7 @@ int lowerStudyThread();
 /// Computes `request` on `threads` threads, taking from `previous` the parts it already has.
 /// Turns core's exceptions into the result's messages; returns nullptr when `stop` was raised
 /// before it ended.
-std::shared_ptr<const RobustnessResult>
+std::shared_ptr<RobustnessResult>
 computeRobustness(const RobustnessRequest& request,
                   const std::shared_ptr<const RobustnessResult>& previous, unsigned threads,
                   const std::atomic<bool>* stop = nullptr);
