@@ -72,6 +72,9 @@ RobustnessMap::RobustnessMap(QWidget* parent) : QWidget(parent) {
     m_readout->setWordWrap(true);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_readout->setText(tr("Hover over a cell to read it; click one to make it the real arm."));
+    // Two lines kept for it: a cell's description wraps, and a read-out that grew under the
+    // pointer shrank the maps, so that a click pressed one cell and released on another.
+    m_readout->setMinimumHeight(2 * m_readout->fontMetrics().lineSpacing());
     auto* legend = new QHBoxLayout;
     legend->setSpacing(4);
     legend->addWidget(swatch(unstableBrush()));

@@ -84,6 +84,7 @@ private slots:
     void previewSizes();
     void longResponsesShowAPreviewFirst();
     void aNewerDesignStopsTheWholeMap();
+    void hoverDoesNotMoveTheMap();
 };
 
 void TestRobustnessPanel::mapHoldsTheCoreCells() {
@@ -399,4 +400,30 @@ void TestRobustnessPanel::aNewerDesignStopsTheWholeMap() {
     QVERIFY(!published[1]->preview());
     QCOMPARE(published[1]->request.input.simulation.duration, next.simulation.duration);
     QCOMPARE(published[1]->map.size(), std::size_t{21 * 21 * 2});
+}
+
+void TestRobustnessPanel::hoverDoesNotMoveTheMap() {
+    // The read-out under the maps grew from one line to two when a cell's description
+    // wrapped, and the maps shrank under the pointer: a click then pressed one cell and
+    // released on another, and set no real arm (seen under Xvfb at 1280 x 720). The dock's
+    // size there is about 505 x 380.
+    RobustnessPanel panel;
+    panel.resize(505, 380);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    setGrid(panel, 0.6, 1.4, 5);
+    panel.setInput(presetInput(Preset::Paper));
+    panel.setShown(true);
+    QVERIFY(settled(panel));
+    QCoreApplication::processEvents();
+    QCustomPlot* plot = panel.map()->plot();
+    const QSize before = plot->size();
+    const QString hint = panel.map()->readout();
+    const QPoint at = panel.map()->cellCenter(Controller::Deadbeat, {4, 0}).toPoint();
+    QTest::mouseMove(plot, at);
+    QTRY_VERIFY(panel.map()->readout() != hint);
+    QVERIFY2(panel.map()->readout().size() > 80, qPrintable(panel.map()->readout())); // wraps
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
+    QCOMPARE(plot->size(), before);
 }

@@ -103,14 +103,15 @@ void TestWindowFit::restoredGeometryIsBroughtOntoTheScreen() {
 QTEST_MAIN(TestWindowFit)
 void TestWindowFit::robustnessMapsAreReadable() {
     // At 1280 x 720 the tabbed docks above the z-plane get two thirds of the height: the
-    // robustness maps were 70 px tall with the earlier split, a strip of colour.
+    // robustness maps were 73 px tall with the earlier split, a strip of colour; 105 px now
+    // that the read-out below them keeps two lines (test_robustness_panel).
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.findChild<QDockWidget*>("robustnessDock")->raise();
     QTRY_VERIFY(w.robustness()->isVisible());
     const QRect maps = w.robustness()->map()->plot()->axisRects().front()->rect();
-    QVERIFY2(maps.height() >= 110, qPrintable(describe(maps)));
+    QVERIFY2(maps.height() >= 100, qPrintable(describe(maps)));
 }
 
 #include "test_window_fit.moc"
