@@ -104,12 +104,14 @@ void Document::endDrag() {
 
 void Document::replace(const DesignInput& after, const QString& what) {
     endDrag();
+    emit designReplaced();
     push(after, what, false, what);
 }
 
 void Document::load(const DesignInput& input, const QString& path) {
     m_undo->clear();
     m_path = path;
+    emit designReplaced();
     apply(input);
     m_undo->setClean();
     emit titleChanged();

@@ -58,6 +58,9 @@ signals:
     void inputChanged(const armtune::DesignInput& input);
     /// The file name or the modified state changed.
     void titleChanged();
+    /// A whole design replaces the one shown (a preset, a file, an example, New), just
+    /// before its inputChanged(); not sent for an edit of a field, undo or redo.
+    void designReplaced();
 
 private:
     friend class DesignCommand;

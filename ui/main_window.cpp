@@ -239,6 +239,8 @@ void MainWindow::connectPanels() {
         m_plots->setPlantMode(static_cast<PlantMode>(i));
         m_gains->setEvaluation(*m_shown, metricsPlant());
     });
+    // A new design gets a fitted view (issue 11.4): the old zoom means nothing for it.
+    connect(m_document, &Document::designReplaced, m_plots, &ResponsePlots::resetView);
     connect(m_arm, &ArmPanel::timeChanged, this, [this](double t) { m_plots->setCursorTime(t); });
     connect(m_paper, &PaperPanel::loadPaperExample, this,
             [this] { setDesign(presetInput(Preset::Paper)); });
@@ -437,12 +439,11 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_shown = std::move(shown);
     const Evaluation& e = *m_shown;
     m_status->setStyleSheet(QString());
-    m_status->setText(
-        tr("θ0 = %1 rad, C1 = %2 1/s², T = %3 s: %4 samples per response.")
-            .arg(QLocale::c().toString(e.design.operatingPoint, 'g', 6),
-                 QLocale::c().toString(e.design.model.C1, 'g', 6),
-                 QLocale::c().toString(e.input.period, 'g', 6))
-            .arg(e.response(Controller::None, Plant::Linear).result.value->time.size()));
+    m_status->setText(tr("θ0 = %1 rad, C1 = %2 1/s², T = %3 s: %4 samples per response.")
+                          .arg(QLocale::c().toString(e.design.operatingPoint, 'g', 6),
+                               QLocale::c().toString(e.design.model.C1, 'g', 6),
+                               QLocale::c().toString(e.input.period, 'g', 6))
+                          .arg(responseSamples(e.input) + 1)); // a diverged response stops early
     m_plots->setEvaluation(m_shown);
     m_gains->setEvaluation(e, metricsPlant());
     m_loop->setEvaluation(e);

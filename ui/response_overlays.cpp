@@ -16,7 +16,7 @@ namespace armtune::ui {
 
 namespace {
 
-const char* kQuantityNames[3] = {"θ", "ω", "u"};
+const char* kAxisNames[3] = {"θ (rad)", "ω (rad/s)", "u (N m)"};
 
 /// "+10 %", "−0.05 rad", "+0.02 N m step", "+0.02 N m, 0.3 s".
 QString markerLabel(const Disturbance& d) {
@@ -145,20 +145,24 @@ void ResponsePlots::setCursorTime(std::optional<double> t) {
 }
 
 void ResponsePlots::hoverAt(Quantity q, double t) {
+    m_hover = {q, t};
     if (!m_evaluation) {
         return;
     }
+    // Compact, one entry a controller with its plants' values side by side, its name in its
+    // colour: the values of all eight responses fit the three lines kept for them.
     const DesignInput& in = m_evaluation->input;
-    QStringList parts;
-    parts << QStringLiteral("t = %1 s").arg(formatValue(t, 4));
+    const bool both = m_mode == PlantMode::Both;
+    QStringList plain, rich;
     for (Controller c : kControllers) {
+        QStringList values;
         for (Plant p : kPlants) {
-            const QCPGraph* g = graph(q, c, p);
-            if (!g->visible()) {
+            if (!graph(q, c, p)->visible()) {
                 continue;
             }
             const SimulationResult& s = *m_evaluation->response(c, p).result.value;
-            if (s.time.empty()) {
+            if (t > s.time.back() + in.period && s.status == SimulationStatus::Diverged) {
+                values << tr("diverged at %1 s").arg(formatValue(s.time.back(), 3));
                 continue;
             }
             const auto k = static_cast<std::size_t>(std::clamp(
@@ -166,20 +170,54 @@ void ResponsePlots::hoverAt(Quantity q, double t) {
             const double v = q == Quantity::Angle      ? s.angle[k]
                              : q == Quantity::Velocity ? s.velocity[k]
                                                        : s.torque[k];
-            QString part =
-                QStringLiteral("%1%2: %3 = %4")
-                    .arg(controllerName(c),
-                         m_mode == PlantMode::Both ? " (" + plantName(p) + ")" : QString(),
-                         QString::fromUtf8(kQuantityNames[static_cast<int>(q)]), formatValue(v, 5));
+            QString value = formatValue(v, 5);
             if (q == Quantity::Angle && k < s.measuredAngle.size()) {
-                part += QStringLiteral(", θm = %1").arg(formatValue(s.measuredAngle[k], 5));
+                value += QStringLiteral(" (θm %1)").arg(formatValue(s.measuredAngle[k], 5));
             }
-            parts << part;
+            values << value;
+        }
+        if (!values.isEmpty()) {
+            const QString name = controllerShortName(c);
+            const QString joined = values.join(QStringLiteral(" | "));
+            plain << name + QLatin1Char(' ') + joined;
+            rich << QStringLiteral("<span style=\"color:%1\">%2</span>&nbsp;%3")
+                        .arg(controllerColor(c).name(), name.toHtmlEscaped(),
+                             joined.toHtmlEscaped());
         }
     }
-    m_readout->setText(parts.join(QStringLiteral("   ")));
+    const QString head =
+        QStringLiteral("t = %1 s, %2%3: ")
+            .arg(formatValue(t, 4), QString::fromUtf8(kAxisNames[static_cast<int>(q)]),
+                 both ? tr(", linear | nonlinear") : QString());
+    m_hoverText = head + plain.join(QStringLiteral(" · "));
+    m_readout->setText(head.toHtmlEscaped() + rich.join(QStringLiteral(" · ")));
 }
 
-QString ResponsePlots::hoverText() const { return m_readout->text(); }
+QString ResponsePlots::hoverText() const { return m_hoverText; }
+
+QString ResponsePlots::responseName(Controller c, Plant p) const {
+    return m_mode == PlantMode::Both ? controllerName(c) + " (" + plantName(p) + ")"
+                                     : controllerName(c);
+}
+
+void ResponsePlots::clearHover() {
+    m_hover.reset();
+    m_hoverText = tr("Hover over a plot to read the values; drag to pan, wheel to zoom, "
+                     "double-click to reset.");
+    m_readout->setText(m_hoverText);
+}
+
+void ResponsePlots::refreshHover() {
+    if (m_hover) {
+        hoverAt(m_hover->first, m_hover->second);
+    }
+}
+
+bool ResponsePlots::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == m_plot && event->type() == QEvent::Leave) {
+        clearHover();
+    }
+    return QWidget::eventFilter(watched, event);
+}
 
 } // namespace armtune::ui

@@ -40,13 +40,17 @@ std::pair<const std::vector<double>&, const std::vector<double>&> curve(Quantity
 ResponsePlots::ResponsePlots(QWidget* parent) : QWidget(parent) {
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("responsePlot");
+    m_plot->installEventFilter(this); // the pointer leaving clears the read-out
     m_plot->setMinimumSize(460, 420); // with the docks, the window fits 1280 px
     m_readout = new QLabel(this);
     m_readout->setObjectName("hoverReadout");
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_readout->setWordWrap(true); // eight responses' values would widen the window otherwise
-    m_readout->setText(tr("Hover over a plot to read the values; drag to pan, wheel to zoom, "
-                          "double-click to reset."));
+    // Three lines reserved: the read-out of every response shown appears without moving the
+    // plots or the docks beside them (issue 11.6).
+    m_readout->setMinimumHeight(3 * m_readout->fontMetrics().lineSpacing());
+    m_readout->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    clearHover();
     m_resetButton = new QPushButton(tr("Reset view"), this);
     m_resetButton->setObjectName("resetView");
     m_resetButton->setToolTip(tr("The view was panned or zoomed by hand, so new responses do not "
@@ -212,6 +216,7 @@ void ResponsePlots::connectPlot() {
                 return;
             }
         }
+        clearHover(); // between the plots, on an axis
     });
 }
 
@@ -226,8 +231,12 @@ void ResponsePlots::setEvaluation(std::shared_ptr<const Evaluation> shared) {
     m_setpoint->point2->setCoords(1.0, e.input.setpoint);
     updateMarkers();
     updateVisibility();
+    refreshHover(); // the values of the new responses where the pointer is
     if (!m_userZoomed) {
         fitView(true);
+    } else { // a shorter span may have left the view beyond its end
+        QCPAxis* time = m_rects[0]->axis(QCPAxis::atBottom);
+        time->setRange(withinSpan(time->range()));
     }
     refreshData();
     // Drawn now rather than queued: the window's next flush then shows the new curves with
@@ -343,6 +352,7 @@ void ResponsePlots::refreshData() {
 void ResponsePlots::setPlantMode(PlantMode mode) {
     m_mode = mode;
     updateVisibility();
+    refreshHover();
     refreshData();
     replot();
 }
@@ -350,6 +360,7 @@ void ResponsePlots::setPlantMode(PlantMode mode) {
 void ResponsePlots::setControllerVisible(Controller c, bool visible) {
     m_visible[static_cast<int>(c)] = visible;
     updateVisibility();
+    refreshHover();
     refreshData();
     replot();
 }
@@ -364,12 +375,19 @@ void ResponsePlots::updateVisibility() {
         if (!plantShown || !m_visible[static_cast<int>(c)] || !r || !r->result.ok()) {
             return '0';
         }
+        if (r->result.value->status == SimulationStatus::Diverged) {
+            return 'd';
+        }
         return r->result.value->measuredAngle.empty() ? '1' : '2';
     };
     QString key = QString::number(static_cast<int>(m_mode));
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
-            key += QLatin1Char(shownAs(c, p));
+            const char as = shownAs(c, p);
+            key += QLatin1Char(as);
+            if (as == 'd') { // the legend says when
+                key += QString::number(m_evaluation->response(c, p).result.value->time.back());
+            }
         }
     }
     key += m_bandData ? QLatin1Char('B') : QLatin1Char('b');
@@ -390,9 +408,12 @@ void ResponsePlots::updateVisibility() {
                 g->setPen(pen);
                 g->setVisible(as != '0');
                 if (q == 0 && as != '0') {
-                    g->setName(m_mode == PlantMode::Both
-                                   ? controllerName(c) + " (" + plantName(p) + ")"
-                                   : controllerName(c));
+                    QString name = responseName(c, p);
+                    const SimulationResult& s = *m_evaluation->response(c, p).result.value;
+                    if (s.status == SimulationStatus::Diverged) {
+                        name += tr(", diverged at %1 s").arg(formatValue(s.time.back(), 3));
+                    }
+                    g->setName(name);
                     g->addToLegend(m_legend);
                 }
             }
@@ -412,27 +433,36 @@ void ResponsePlots::fitView(bool keepIfClose) {
     if (!m_evaluation) {
         return;
     }
-    const double duration =
-        m_evaluation->response(Controller::None, Plant::Linear).result.value->time.back();
+    // The simulated span, not the time a response reached: one that diverged stops early.
     {
         const QSignalBlocker noResample(m_rects[0]->axis(QCPAxis::atBottom));
+        const QCPRange whole = withinSpan(QCPRange(0.0, INFINITY));
         for (int q = 0; q < 3; ++q) {
-            m_rects[q]->axis(QCPAxis::atBottom)->setRange(0.0, std::max(duration, 1e-9));
+            m_rects[q]->axis(QCPAxis::atBottom)->setRange(whole);
         }
     }
     // The value ranges from the full traces (the drawn points are thinned to the pixels).
     for (int q = 0; q < 3; ++q) {
         double lo = INFINITY, hi = -INFINITY;
         auto widen = [&lo, &hi](const std::vector<double>& y) {
-            if (!y.empty()) {
-                const auto [min, max] = std::minmax_element(y.begin(), y.end());
-                lo = std::min(lo, *min);
-                hi = std::max(hi, *max);
+            for (const double v : y) {
+                if (std::isfinite(v)) {
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
             }
         };
+        // A diverged response (drawn up to where it stopped) ranges the axes only when no
+        // shown response completed: its last values would flatten every other curve.
+        const bool anyCompleted =
+            std::any_of(kControllers.begin(), kControllers.end(), [this](Controller c) {
+                return std::any_of(kPlants.begin(), kPlants.end(),
+                                   [&](Plant p) { return shownCompleted(c, p); });
+            });
         for (Controller c : kControllers) {
             for (Plant p : kPlants) {
-                if (!graph(static_cast<Quantity>(q), c, p)->visible()) {
+                if (!graph(static_cast<Quantity>(q), c, p)->visible() ||
+                    (anyCompleted && !shownCompleted(c, p))) {
                     continue;
                 }
                 const SimulationResult& s = *m_evaluation->response(c, p).result.value;
@@ -462,6 +492,12 @@ void ResponsePlots::fitView(bool keepIfClose) {
         const QSignalBlocker noResample(axis);
         axis->setRange(lo - pad, hi + pad);
     }
+}
+
+bool ResponsePlots::shownCompleted(Controller c, Plant p) const {
+    const Response& r = m_evaluation->response(c, p);
+    return graph(Quantity::Angle, c, p)->visible() && r.result.ok() &&
+           r.result.value->status == SimulationStatus::Completed;
 }
 
 void ResponsePlots::setFastDrawing(bool fast) {

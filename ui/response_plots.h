@@ -14,6 +14,7 @@
 
 class QCustomPlot;
 class QCPAxisRect;
+class QCPRange;
 class QCPGraph;
 class QCPItemStraightLine;
 class QCPItemText;
@@ -77,7 +78,8 @@ public:
     /// The times of the disturbance markers, in order, and their labels.
     QVector<double> markerTimes() const;
     QStringList markerLabels() const;
-    /// The hover read-out (also shown under the plots).
+    /// The hover read-out as plain text ("t = 1 s, θ (rad): Deadbeat 0.5 · LQR 0.49"; with
+    /// both plants, "Deadbeat 0.5 | 0.49", linear first), shown under the plots.
     QString hoverText() const;
 
 signals:
@@ -85,11 +87,20 @@ signals:
     void drawn();
 
 public:
-    /// Shows the read-out for time t on quantity q, as hovering there does.
+    /// Shows the read-out for time t on quantity q, as hovering there does; it follows every
+    /// new evaluation until the pointer leaves the plots (clearHover()).
     void hoverAt(Quantity q, double t);
+    /// Back to the hint, as when the pointer leaves the plots.
+    void clearHover();
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     void buildPlots();
+    void refreshHover();
+    /// "LQR (Pontryagin)", with the plant when both are shown.
+    QString responseName(Controller c, Plant p) const;
     void buildAxes();
     void buildLayers();
     void buildGraphs(int quantity);
@@ -102,6 +113,9 @@ private:
     void connectPlot();
     void connectViewInteractions();
     void setManualView(bool manual);
+    /// `range` of the time axis moved (not resized, unless it is wider) into [0, the
+    /// simulated span].
+    QCPRange withinSpan(const QCPRange& range) const;
     void rebuildMarkers(std::size_t count);
     void updateVisibility();
     void updateMarkers();
@@ -110,6 +124,8 @@ private:
     /// `keepIfClose` keeps a value range that still holds the curves and is at most 1.5 times
     /// the fitted one.
     void fitView(bool keepIfClose);
+    /// The response is shown and ran the whole span (it did not diverge).
+    bool shownCompleted(Controller c, Plant p) const;
     /// What a replot draws besides the curves; equal keys: only the curves layer changed.
     std::vector<double> sceneKey() const;
     /// Fills the shown graphs from the evaluation, decimated to columns() over the visible
@@ -121,6 +137,8 @@ private:
     QLabel* m_readout = nullptr;
     QPushButton* m_resetButton = nullptr; ///< shown while the view is manual
     std::optional<QPoint> m_pressedAt;    ///< where the mouse button went down on the plot
+    std::optional<std::pair<Quantity, double>> m_hover; ///< where the read-out is, if anywhere
+    QString m_hoverText; ///< the read-out as plain text (it is shown with coloured names)
     std::array<QCPAxisRect*, 3> m_rects{};
     QCPLegend* m_legend = nullptr;
     /// [quantity][controller][plant]

@@ -32,6 +32,33 @@ void ResponsePlots::connectViewInteractions() {
     });
     connect(m_plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { setManualView(true); });
     connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { resetView(); });
+    // Pans and zooms stay within the simulated span (issue 11.5): there is nothing before 0.
+    QCPAxis* time = m_rects[0]->axis(QCPAxis::atBottom);
+    connect(time, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+            [this, time](const QCPRange& range) {
+                const QCPRange clamped = withinSpan(range);
+                if (clamped != range) {
+                    time->setRange(clamped); // the other plots follow
+                }
+            });
+}
+
+QCPRange ResponsePlots::withinSpan(const QCPRange& range) const {
+    if (!m_evaluation) {
+        return range;
+    }
+    const double span =
+        static_cast<double>(responseSamples(m_evaluation->input)) * m_evaluation->input.period;
+    if (!(span > 0.0) || range.size() >= span) {
+        return QCPRange(0.0, std::max(span, 1e-9));
+    }
+    if (range.lower < 0.0) {
+        return QCPRange(0.0, range.size());
+    }
+    if (range.upper > span) {
+        return QCPRange(span - range.size(), span);
+    }
+    return range;
 }
 
 void ResponsePlots::setManualView(bool manual) {

@@ -273,9 +273,10 @@ void TestMainWindow::hoverShowsValues() {
     w.plots()->hoverAt(Quantity::Angle, 0.2);
     const QString text = w.plots()->hoverText();
     QVERIFY2(text.contains("t = 0.2 s"), qPrintable(text));
-    QVERIFY2(text.contains("Time-optimal (deadbeat): θ = 0.5"), qPrintable(text));
+    QVERIFY2(text.contains("Deadbeat 0.5 ·"), qPrintable(text));
     w.plots()->hoverAt(Quantity::Torque, 0.05);
-    QVERIFY2(w.plots()->hoverText().contains("u = 0.16461"), qPrintable(w.plots()->hoverText()));
+    QVERIFY2(w.plots()->hoverText().contains("Deadbeat 0.16461 ·"),
+             qPrintable(w.plots()->hoverText()));
 }
 
 void TestMainWindow::armScrubberMovesCursor() {

@@ -225,7 +225,7 @@ void TestRealArmTab::measuredAngleIsDrawnHeld() {
     QVERIFY(!plots.measuredGraph(Controller::Deadbeat, Plant::Nonlinear)->visible());
     QVERIFY(!plots.measuredGraph(Controller::Lqr, Plant::Linear)->visible()); // plant not shown
     plots.hoverAt(Quantity::Angle, 1.0);
-    QVERIFY2(plots.hoverText().contains("θm = "), qPrintable(plots.hoverText()));
+    QVERIFY2(plots.hoverText().contains("(θm "), qPrintable(plots.hoverText()));
     // Hidden with its response, legend entry and all.
     plots.setControllerVisible(Controller::Lqr, false);
     QVERIFY(!g->visible());
@@ -258,9 +258,13 @@ void TestRealArmTab::measuredAngleOfAnEncoder() {
     w.plantChoice()->setCurrentIndex(static_cast<int>(PlantMode::Both));
     w.controllerToggle(Controller::LqrFinite)->setChecked(true);
     const int width = plots->minimumSizeHint().width();
+    QApplication::processEvents();
+    const int height = plots->plot()->height();
     plots->hoverAt(Quantity::Angle, 1.0);
-    QCOMPARE(plots->hoverText().count(QStringLiteral("θm = ")), 8);
+    QCOMPARE(plots->hoverText().count(QStringLiteral("(θm ")), 8);
     QCOMPARE(plots->minimumSizeHint().width(), width);
+    QApplication::processEvents();
+    QCOMPARE(plots->plot()->height(), height);
     w.plantChoice()->setCurrentIndex(static_cast<int>(PlantMode::Nonlinear));
     w.controllerToggle(Controller::LqrFinite)->setChecked(false);
     // At an export's width too.

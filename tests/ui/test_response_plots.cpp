@@ -6,6 +6,9 @@
 
 #include "plot_checks.h"
 
+#include "colors.h"
+
+#include "document.h"
 #include "evaluator.h"
 #include "main_window.h"
 #include "parameter_panel.h"
@@ -23,12 +26,34 @@ using namespace armtune;
 using namespace armtune::ui;
 using armtune::test::allFinite;
 
+namespace {
+
+/// Shows `w` at `size` and waits until it is on screen.
+bool shown(MainWindow& w, QSize size) {
+    w.resize(size);
+    w.show();
+    return QTest::qWaitForWindowExposed(&w);
+}
+
+/// Sets the design and waits until the window shows its evaluation.
+bool evaluated(MainWindow& w, const DesignInput& in) {
+    w.setDesign(in);
+    return QTest::qWaitFor(
+        [&] { return !w.evaluator()->isBusy() && w.evaluator()->evaluation().input == in; });
+}
+
+} // namespace
+
 class TestResponsePlots : public QObject {
     Q_OBJECT
 private slots:
     void curvesAreDecimatedToPixels();
     void curvesLayerAloneDrawsTheSame();
     void aClickKeepsTheViewAutomatic();
+    void aDivergedResponseKeepsTheOthersInView();
+    void aNewDesignGetsAFittedView();
+    void theViewStaysInTheSimulatedSpan();
+    void theReadoutFollowsTheDesign();
 };
 
 void TestResponsePlots::curvesAreDecimatedToPixels() {
@@ -40,9 +65,7 @@ void TestResponsePlots::curvesAreDecimatedToPixels() {
     w.show();
     DesignInput in = presetInput(Preset::Paper);
     in.simulation.duration = 10000 * in.period;
-    w.setDesign(in);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
-    QCOMPARE(w.evaluator()->evaluation().input, in);
+    QVERIFY(evaluated(w, in));
     ResponsePlots* plots = w.plots();
     const QCPGraph* g = plots->graph(Quantity::Velocity, Controller::None, Plant::Nonlinear);
     const SimulationResult& s =
@@ -76,9 +99,7 @@ void TestResponsePlots::curvesLayerAloneDrawsTheSame() {
     // A small weight change leaves the axes, markers and legend as they were: only the curves'
     // layer is redrawn. What the widget shows must be what a full replot shows.
     MainWindow w;
-    w.resize(1300, 900);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(shown(w, QSize(1300, 900)));
     ResponsePlots* plots = w.plots();
     QCustomPlot* plot = plots->plot();
     int full = 0, any = 0;
@@ -131,9 +152,7 @@ void TestResponsePlots::curvesLayerAloneDrawsTheSame() {
 
 void TestResponsePlots::aClickKeepsTheViewAutomatic() {
     MainWindow w;
-    w.resize(1500, 950);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(shown(w, QSize(1500, 950)));
     ResponsePlots* plots = w.plots();
     QCustomPlot* plot = plots->plot();
     auto* reset = plots->findChild<QPushButton*>("resetView");
@@ -146,9 +165,7 @@ void TestResponsePlots::aClickKeepsTheViewAutomatic() {
     // (3.834), against 0.17 at T = 0.1; the u axis must show it.
     DesignInput in = presetInput(Preset::Paper);
     in.period = 0.02;
-    w.setDesign(in);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
-    QCOMPARE(w.evaluator()->evaluation().input, in);
+    QVERIFY(evaluated(w, in));
     const double peak = w.evaluator()
                             ->evaluation()
                             .response(Controller::Deadbeat, Plant::Nonlinear)
@@ -164,13 +181,171 @@ void TestResponsePlots::aClickKeepsTheViewAutomatic() {
     QVERIFY(plots->isManualView());
     QVERIFY(reset->isVisible());
     const QCPRange dragged = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range();
-    w.setDesign(presetInput(Preset::Paper)); // T = 0.1: |u| <= 0.17 N m
+    w.document()->setField("period", 0.1, false); // an edit, |u| <= 0.17 N m
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
+    QCOMPARE(w.evaluator()->evaluation().input, presetInput(Preset::Paper));
     QCOMPARE(plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range(), dragged);
     QTest::mouseClick(reset, Qt::LeftButton);
     QVERIFY(!plots->isManualView());
     QVERIFY(!reset->isVisible());
     const QCPRange fitted = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range();
     QVERIFY2(fitted.upper < 1.0, qPrintable(QString::number(fitted.upper)));
+}
+
+void TestResponsePlots::aDivergedResponseKeepsTheOthersInView() {
+    // Issue 11.3: at a setpoint of 180 deg the (hidden) uncontrolled linear response diverges
+    // at 1.26 s; the plots keep the whole 9 s, and no diverged curve ranges the axes.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    ResponsePlots* plots = w.plots();
+    for (const double degrees : {180.0, 133.6}) {
+        DesignInput in = presetInput(Preset::Paper);
+        in.setpoint = degrees * M_PI / 180.0;
+        QVERIFY(evaluated(w, in));
+        const Evaluation& e = w.evaluator()->evaluation();
+        QCOMPARE(e.response(Controller::None, Plant::Linear).result.value->status,
+                 SimulationStatus::Diverged);
+        const QCPRange t = plots->axisRect(Quantity::Angle)->axis(QCPAxis::atBottom)->range();
+        QCOMPARE(t.lower, 0.0);
+        QCOMPARE(t.upper, in.simulation.duration);
+        QVERIFY2(w.statusText().contains("91 samples"), qPrintable(w.statusText()));
+        // The theta axis spans the shown responses that completed, and no more (at 133.6 deg
+        // the uncontrolled arm, held by the linear model's torque, swings over the top and
+        // turns on to 625 rad: a real curve, ranged; the diverged one stays out).
+        const QCPRange theta = plots->axisRect(Quantity::Angle)->axis(QCPAxis::atLeft)->range();
+        double lo = in.setpoint, hi = in.setpoint;
+        for (Controller c : kControllers) {
+            const SimulationResult& s = *e.response(c, Plant::Nonlinear).result.value;
+            if (plots->graph(Quantity::Angle, c, Plant::Nonlinear)->visible()) {
+                QCOMPARE(s.status, SimulationStatus::Completed);
+                const auto [min, max] = std::minmax_element(s.fineAngle.begin(), s.fineAngle.end());
+                lo = std::min(lo, *min);
+                hi = std::max(hi, *max);
+            }
+        }
+        QVERIFY2(theta.lower <= lo && theta.upper >= hi && theta.size() <= 1.2 * (hi - lo),
+                 qPrintable(QString("%1 deg: theta axis %2 ... %3, curves %4 ... %5")
+                                .arg(degrees)
+                                .arg(theta.lower)
+                                .arg(theta.upper)
+                                .arg(lo)
+                                .arg(hi)));
+    }
+    // Shown, the diverged response is drawn up to where it stopped and marked in the legend.
+    plots->setPlantMode(PlantMode::Both);
+    const SimulationResult& diverged =
+        *w.evaluator()->evaluation().response(Controller::None, Plant::Linear).result.value;
+    const QCPGraph* g = plots->graph(Quantity::Angle, Controller::None, Plant::Linear);
+    QVERIFY(g->visible());
+    QVERIFY(g->dataCount() > 0);
+    QCOMPARE(g->data()->at(g->dataCount() - 1)->key, diverged.fineTime.back());
+    QVERIFY2(g->name().contains("diverged at"), qPrintable(g->name()));
+    QCOMPARE(plots->axisRect(Quantity::Angle)->axis(QCPAxis::atBottom)->range().upper,
+             w.evaluator()->evaluation().input.simulation.duration);
+}
+
+void TestResponsePlots::aNewDesignGetsAFittedView() {
+    // Issue 11.4: a preset, an example or a file replaces the design: the view fits it again,
+    // while an edit of a field keeps the user's zoom.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    ResponsePlots* plots = w.plots();
+    QCPAxis* time = plots->axisRect(Quantity::Angle)->axis(QCPAxis::atBottom);
+    auto zoomIn = [&] {
+        const QPoint at = plots->axisRect(Quantity::Angle)->rect().center();
+        QWheelEvent wheel(at, plots->plot()->mapToGlobal(at), QPoint(), QPoint(0, 480),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(plots->plot(), &wheel);
+        QVERIFY(plots->isManualView());
+        QVERIFY(time->range().size() < 8.0);
+    };
+    zoomIn();
+    w.findChild<QAction*>("paperExample")->trigger();
+    QVERIFY(!plots->isManualView());
+    QCOMPARE(time->range().upper, 9.0);
+    zoomIn();
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 12.0;
+    QVERIFY(evaluated(w, in));
+    QVERIFY(!plots->isManualView());
+    QCOMPARE(time->range().upper, 12.0);
+    zoomIn();
+    const QCPRange zoomed = time->range();
+    w.document()->setField("arm.mass", 0.2, false);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
+    QVERIFY(plots->isManualView());
+    QCOMPARE(time->range(), zoomed);
+}
+
+void TestResponsePlots::theViewStaysInTheSimulatedSpan() {
+    // Issue 11.5: neither a wheel zoom nor a drag shows time before 0 or after the span.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    ResponsePlots* plots = w.plots();
+    QCustomPlot* plot = plots->plot();
+    QCPAxis* time = plots->axisRect(Quantity::Velocity)->axis(QCPAxis::atBottom);
+    const QPoint at = plots->axisRect(Quantity::Velocity)->rect().center();
+    auto wheel = [&](int delta, QPoint where) {
+        QWheelEvent e(where, plot->mapToGlobal(where), QPoint(), QPoint(0, delta), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(plot, &e);
+    };
+    wheel(-1200, at); // zoom out
+    QVERIFY(plots->isManualView());
+    QCOMPARE(time->range().lower, 0.0);
+    QCOMPARE(time->range().upper, 9.0);
+    wheel(480, at - QPoint(250, 0)); // zoom in
+    const double size = time->range().size();
+    QVERIFY2(size < 8.0, qPrintable(QString::number(size)));
+    QVERIFY(time->range().lower >= 0.0);
+    // Dragged to the right: the view stops at t = 0, with its zoom.
+    QTest::mousePress(plot, Qt::LeftButton, {}, at);
+    QTest::mouseMove(plot, at + QPoint(400, 0));
+    QTest::mouseRelease(plot, Qt::LeftButton, {}, at + QPoint(400, 0));
+    QCOMPARE(time->range().lower, 0.0);
+    QCOMPARE(time->range().size(), size);
+    QTest::mousePress(plot, Qt::LeftButton, {}, at);
+    QTest::mouseMove(plot, at - QPoint(600, 0));
+    QTest::mouseRelease(plot, Qt::LeftButton, {}, at - QPoint(600, 0));
+    QCOMPARE(time->range().upper, 9.0);
+    // Every plot shows the same time.
+    QCOMPARE(plots->axisRect(Quantity::Angle)->axis(QCPAxis::atBottom)->range(), time->range());
+}
+
+void TestResponsePlots::theReadoutFollowsTheDesign() {
+    // Issue 11.6: the hover read-out follows every new design and visibility, goes back to the
+    // hint when the pointer leaves, and its space is reserved: all eight responses' values
+    // move neither the plots nor the docks.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1280, 720)));
+    ResponsePlots* plots = w.plots();
+    const QString hint = plots->hoverText();
+    QVERIFY(hint.startsWith("Hover over a plot"));
+    plots->setControllerVisible(Controller::LqrFinite, true);
+    plots->setPlantMode(PlantMode::Both);
+    QApplication::processEvents();
+    const QSize plotSize = plots->plot()->size();
+    plots->hoverAt(Quantity::Angle, 1.0);
+    const QString before = plots->hoverText();
+    QVERIFY2(before.startsWith("t = 1 s, θ (rad), linear | nonlinear: ") &&
+                 before.count(" | ") == 5, // four controllers, and the head
+             qPrintable(before));
+    QApplication::processEvents();
+    QCOMPARE(plots->plot()->size(), plotSize);
+    w.document()->setField("arm.mass", 0.2, false);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
+    QCOMPARE(w.evaluator()->evaluation().input.arm.mass, 0.2);
+    const QString after = plots->hoverText();
+    QVERIFY2(after.startsWith("t = 1 s") && after != before, qPrintable(after));
+    plots->setControllerVisible(Controller::Deadbeat, false);
+    QVERIFY2(!plots->hoverText().contains("Deadbeat"), qPrintable(plots->hoverText()));
+    QVERIFY(plots->hoverText().contains(" · LQR "));
+    QEvent leave(QEvent::Leave);
+    QApplication::sendEvent(plots->plot(), &leave);
+    QCOMPARE(plots->hoverText(), hint);
+    w.document()->setField("arm.mass", 0.3, false);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
+    QCOMPARE(plots->hoverText(), hint);
 }
 
 QTEST_MAIN(TestResponsePlots)
