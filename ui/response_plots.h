@@ -28,6 +28,11 @@ namespace armtune::ui {
 enum class PlantMode { Linear, Nonlinear, Both };
 enum class Quantity { Angle, Velocity, Torque };
 
+/// The trace a graph of quantity q draws: the fine (substep) trace of angle and velocity
+/// when there is one, the torque as held over each sample.
+std::pair<const std::vector<double>&, const std::vector<double>&>
+responseCurve(Quantity q, const SimulationResult& s);
+
 /// Three stacked plots with a shared time axis: theta(t) with the setpoint, omega(t), and u(t)
 /// drawn as zero-order-hold steps, for every response; beside theta(t), thin and dotted in
 /// the response's colour, the angle its controller measured (held over each sample) wherever

@@ -9,6 +9,9 @@
 #include <QApplication>
 #include <QPushButton>
 
+#include <algorithm>
+#include <cmath>
+
 namespace armtune::ui {
 
 void ResponsePlots::connectViewInteractions() {
@@ -70,6 +73,78 @@ void ResponsePlots::resetView() {
     fitView(false);
     refreshData();
     replot();
+}
+
+void ResponsePlots::fitView(bool keepIfClose) {
+    setManualView(false);
+    if (!m_evaluation) {
+        return;
+    }
+    // The simulated span, not the time a response reached: one that diverged stops early.
+    {
+        const QSignalBlocker noResample(m_rects[0]->axis(QCPAxis::atBottom));
+        const QCPRange whole = withinSpan(QCPRange(0.0, INFINITY));
+        for (int q = 0; q < 3; ++q) {
+            m_rects[q]->axis(QCPAxis::atBottom)->setRange(whole);
+        }
+    }
+    // The value ranges from the full traces (the drawn points are thinned to the pixels).
+    for (int q = 0; q < 3; ++q) {
+        double lo = INFINITY, hi = -INFINITY;
+        auto widen = [&lo, &hi](const std::vector<double>& y) {
+            for (const double v : y) {
+                if (std::isfinite(v)) {
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
+            }
+        };
+        // A diverged response (drawn up to where it stopped) ranges the axes only when no
+        // shown response completed: its last values would flatten every other curve.
+        const bool anyCompleted =
+            std::any_of(kControllers.begin(), kControllers.end(), [this](Controller c) {
+                return std::any_of(kPlants.begin(), kPlants.end(),
+                                   [&](Plant p) { return shownCompleted(c, p); });
+            });
+        for (Controller c : kControllers) {
+            for (Plant p : kPlants) {
+                if (!graph(static_cast<Quantity>(q), c, p)->visible() ||
+                    (anyCompleted && !shownCompleted(c, p))) {
+                    continue;
+                }
+                const SimulationResult& s = *m_evaluation->response(c, p).result.value;
+                widen(responseCurve(static_cast<Quantity>(q), s).second);
+                if (q == 0) {
+                    widen(s.measuredAngle); // empty for an ideal sensor
+                }
+            }
+        }
+        if (q == 0) {
+            lo = std::min(lo, m_evaluation->input.setpoint);
+            hi = std::max(hi, m_evaluation->input.setpoint);
+        }
+        if (!std::isfinite(lo) || !std::isfinite(hi)) {
+            lo = -1.0;
+            hi = 1.0;
+        }
+        const double pad = std::max(0.06 * (hi - lo), 1e-9);
+        QCPAxis* axis = m_rects[q]->axis(QCPAxis::atLeft);
+        // A range that still holds the curves, and not much more, is kept: a drag then
+        // neither jitters the axes nor redraws them.
+        const QCPRange now = axis->range();
+        if (keepIfClose && now.lower <= lo && now.upper >= hi &&
+            now.size() <= 1.5 * (hi - lo + 2.0 * pad)) {
+            continue;
+        }
+        const QSignalBlocker noResample(axis);
+        axis->setRange(lo - pad, hi + pad);
+    }
+}
+
+bool ResponsePlots::shownCompleted(Controller c, Plant p) const {
+    const Response& r = m_evaluation->response(c, p);
+    return graph(Quantity::Angle, c, p)->visible() && r.result.ok() &&
+           r.result.value->status == SimulationStatus::Completed;
 }
 
 } // namespace armtune::ui
