@@ -16,6 +16,10 @@ struct DisturbanceGrid {
     std::vector<double> jump;         ///< output jump at t_k, rad
     std::vector<double> torque;       ///< torque added over [t_k, t_{k+1}), N m; empty when none
     std::vector<std::size_t> samples; ///< where each disturbance acts (may be past n), in order
+    /// The first sample each one no longer acts at, in order: samples[i] + 1 for a jump,
+    /// n + 1 for a torque step, the first sample at or after time + width for a pulse (at
+    /// least samples[i] + 1, at most n + 1).
+    std::vector<std::size_t> ends;
 };
 
 /// Fills `grid` with the disturbances of `in` over the samples k = 0 ... n, reusing its arrays.

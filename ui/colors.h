@@ -12,11 +12,13 @@ inline QColor reference() { return Qt::black; } ///< setpoint and zero lines
 inline QColor guide() { return Qt::gray; }      ///< the unit circle, unknown states
 inline QColor legendBackground() { return QColor(255, 255, 255, 220); }
 inline QColor labelBackground() { return QColor(255, 255, 255, 200); }
-inline QColor cursor() { return QColor(200, 0, 0); }         ///< the time cursor
-inline QColor disturbance() { return QColor(150, 0, 150); }  ///< disturbance markers
-inline QColor erratum() { return QColor(255, 236, 200); }    ///< the paper's wrong numbers
-inline QColor error() { return QColor(0xb0, 0x00, 0x20); }   ///< error texts
-inline QColor warning() { return QColor(0x8a, 0x4b, 0x00); } ///< warning texts
+inline QColor cursor() { return QColor(200, 0, 0); }                ///< the time cursor
+inline QColor disturbance() { return QColor(150, 0, 150); }         ///< disturbance markers
+inline QColor disturbanceSpan() { return QColor(150, 0, 150, 28); } ///< a pulse's width
+inline QColor torqueLimit() { return QColor(200, 60, 0); }          ///< the +-u_max lines
+inline QColor erratum() { return QColor(255, 236, 200); }           ///< the paper's wrong numbers
+inline QColor error() { return QColor(0xb0, 0x00, 0x20); }          ///< error texts
+inline QColor warning() { return QColor(0x8a, 0x4b, 0x00); }        ///< warning texts
 /// "color: #rrggbb;" for a label's style sheet.
 inline QString textStyle(const QColor& c) { return QStringLiteral("color: %1;").arg(c.name()); }
 } // namespace colors

@@ -121,7 +121,8 @@ namespace {
 
 /// The angle the controller measured, held over each sample (thin, dotted), with an entry in
 /// the panel's legend (made with the first one).
-QCPGraph* addMeasured(QCPAxisRect* rect, const SimulationResult& s, Controller controller) {
+QCPGraph* addMeasured(QCPAxisRect* rect, QCPLayoutGrid* head, const SimulationResult& s,
+                      Controller controller) {
     QCustomPlot* plot = rect->parentPlot();
     QCPGraph* g = plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     g->setData(QVector<double>(s.time.begin(), s.time.end()),
@@ -130,21 +131,26 @@ QCPGraph* addMeasured(QCPAxisRect* rect, const SimulationResult& s, Controller c
     g->setPen(QPen(controllerColor(controller), 1.0, Qt::DotLine));
     g->setName(QStringLiteral("measured θ (held)"));
     g->removeFromLegend();
-    if (rect->insetLayout()->elementCount() == 0) {
+    if (head->elementCount() == 1) { // the title alone: the legend goes beside it
         auto* legend = new QCPLegend;
-        rect->insetLayout()->addElement(legend, Qt::AlignRight | Qt::AlignTop);
+        head->addElement(0, 1, legend);
         legend->setLayer(QStringLiteral("legend"));
-        legend->setBrush(colors::legendBackground());
+        legend->setBorderPen(Qt::NoPen);
         legend->setFont(QFont(plot->font().family(), 8));
         g->addToLegend(legend);
     }
     return g;
 }
 
-/// One panel of the paper's figure: the angle of `controller` on the plants `plant` shows,
-/// the setpoint, and the panel's title.
-void addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, const Evaluation& e, Controller controller,
-                   const char* title, PlantMode plant) {
+/// One panel of the paper's figure: the angle of `controller` on the plants `plant` shows and
+/// the setpoint in `rect`; the panel's title (and a measured angle's legend) in `head`, a row
+/// above it, where they hide no curve (issue 11.7).
+void addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, QCPLayoutGrid* head, const Evaluation& e,
+                   Controller controller, const char* title, PlantMode plant) {
+    auto* label = new QCPTextElement(plot, QString::fromUtf8(title),
+                                     QFont(plot->font().family(), 9, QFont::Bold));
+    label->setTextFlags(Qt::AlignLeft | Qt::AlignVCenter);
+    head->addElement(0, 0, label);
     QCPAxis* x = rect->axis(QCPAxis::atBottom);
     QCPAxis* y = rect->axis(QCPAxis::atLeft);
     x->setLabel(QStringLiteral("t (s)"));
@@ -167,7 +173,8 @@ void addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, const Evaluation& e, Co
             pen.setStyle(Qt::DashLine);
         }
         g->setPen(pen);
-        QCPGraph* measured = s.measuredAngle.empty() ? nullptr : addMeasured(rect, s, controller);
+        QCPGraph* measured =
+            s.measuredAngle.empty() ? nullptr : addMeasured(rect, head, s, controller);
         for (const QCPGraph* shown : {g, measured}) {
             bool found = false;
             const QCPRange range = shown ? shown->getValueRange(found) : QCPRange();
@@ -195,15 +202,6 @@ void addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, const Evaluation& e, Co
     sp->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
     const double pad = std::max(0.06 * (hi - lo), 1e-6);
     y->setRange(lo - pad, hi + pad);
-    auto* label = new QCPItemText(plot);
-    label->setClipAxisRect(rect);
-    label->position->setAxisRect(rect);
-    label->position->setType(QCPItemPosition::ptAxisRectRatio);
-    label->position->setCoords(0.98, 0.96);
-    label->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
-    label->setText(QString::fromUtf8(title));
-    label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
-    label->setBrush(colors::labelBackground());
 }
 
 } // namespace
@@ -233,12 +231,17 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
     for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 2; ++c) {
             const Evaluation& e = *columns[c];
+            auto* head = new QCPLayoutGrid;
+            grid->addElement(1 + 2 * r, c, head);
+            head->setMargins(QMargins(60, 0, 0, 0)); // the title above the plot, not its axis
             auto* rect = new QCPAxisRect(plot.get());
-            grid->addElement(1 + r, c, rect);
+            grid->addElement(2 + 2 * r, c, rect);
             rect->setMarginGroup(QCP::msLeft, group);
-            addPaperPanel(plot.get(), rect, e, rows[r].controller, rows[r].title, plant);
+            addPaperPanel(plot.get(), rect, head, e, rows[r].controller, rows[r].title, plant);
         }
+        grid->setRowStretchFactor(1 + 2 * r, 0.001);
     }
+    grid->setRowStretchFactor(0, 0.001);
     return plot;
 }
 

@@ -39,8 +39,13 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
         line->setPen(QPen(colors::reference(), 1.0, Qt::DashLine));
         m_current[g] = line;
     }
+    // The legend in a row above the plots, where it covers no gain (issue 11.7).
     auto* legend = new QCPLegend;
-    m_plot->axisRect(0)->insetLayout()->addElement(legend, Qt::AlignLeft | Qt::AlignTop);
+    m_plot->plotLayout()->insertRow(0);
+    m_plot->plotLayout()->addElement(0, 0, legend);
+    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
+    legend->setFillOrder(QCPLegend::foColumnsFirst);
+    legend->setBorderPen(Qt::NoPen);
     legend->setLayer("legend");
     legend->setFont(QFont(font().family(), 8));
     for (int c = 0; c < 2; ++c) {

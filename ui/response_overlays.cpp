@@ -48,16 +48,23 @@ void ResponsePlots::updateMarkers() {
         return;
     }
     const DesignInput& in = m_evaluation->input;
-    const SimulationResult& none =
-        *m_evaluation->response(Controller::None, Plant::Linear).result.value;
-    const double end = none.time.back();
+    // Where the simulation applies them (the same grid): a response that diverged before
+    // an event hides neither its marker nor the others' (issue 11.3).
+    const std::size_t n = responseSamples(in);
+    fillDisturbanceGrid(in, n, m_grid);
     for (std::size_t i = 0; i < count; ++i) {
-        const double t = static_cast<double>(none.disturbanceSamples[i]) * in.period;
-        const bool reached = t <= end + 1e-12;
+        const double t = static_cast<double>(m_grid.samples[i]) * in.period;
+        const bool reached = m_grid.samples[i] <= n;
         for (QCPItemStraightLine* l : m_markers[i]) {
             l->point1->setCoords(t, 0.0);
             l->point2->setCoords(t, 1.0);
             l->setVisible(reached);
+        }
+        const bool pulse = reached && in.disturbances[i].kind == DisturbanceKind::TorquePulse;
+        for (QCPItemRect* r : m_markerSpans[i]) {
+            r->topLeft->setCoords(t, 1.0);
+            r->bottomRight->setCoords(static_cast<double>(m_grid.ends[i]) * in.period, 0.0);
+            r->setVisible(pulse);
         }
         const QString size = markerLabel(in.disturbances[i]);
         for (QCPItemText* text : m_markerText[i]) {
@@ -80,8 +87,14 @@ void ResponsePlots::rebuildMarkers(std::size_t count) {
                 m_plot->removeItem(t);
             }
         }
+        for (const auto& spans : m_markerSpans) {
+            for (QCPItemRect* r : spans) {
+                m_plot->removeItem(r);
+            }
+        }
         m_markers.clear();
         m_markerText.clear();
+        m_markerSpans.clear();
         for (std::size_t i = 0; i < count; ++i) {
             std::array<QCPItemStraightLine*, 3> lines{};
             for (int q = 0; q < 3; ++q) {
@@ -94,6 +107,23 @@ void ResponsePlots::rebuildMarkers(std::size_t count) {
                 lines[static_cast<std::size_t>(q)] = l;
             }
             m_markers.push_back(lines);
+            std::array<QCPItemRect*, 3> spans{};
+            for (int q = 0; q < 3; ++q) {
+                QCPAxisRect* rect = m_rects[q];
+                auto* r = new QCPItemRect(m_plot);
+                r->setClipAxisRect(rect);
+                for (QCPItemPosition* corner : {r->topLeft, r->bottomRight}) {
+                    corner->setAxisRect(rect);
+                    corner->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                    corner->setTypeX(QCPItemPosition::ptPlotCoords);
+                    corner->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                }
+                r->setPen(Qt::NoPen);
+                r->setBrush(colors::disturbanceSpan());
+                r->setVisible(false);
+                spans[static_cast<std::size_t>(q)] = r;
+            }
+            m_markerSpans.push_back(spans);
             std::array<QCPItemText*, 3> texts{};
             for (int q = 0; q < 3; ++q) {
                 QCPAxisRect* rect = m_rects[q];
@@ -111,6 +141,71 @@ void ResponsePlots::rebuildMarkers(std::size_t count) {
             m_markerText.push_back(texts);
         }
     }
+}
+
+void ResponsePlots::buildTorqueOverlays() {
+    QCPAxisRect* rect = m_rects[static_cast<int>(Quantity::Torque)];
+    for (auto*& line : m_limitLines) {
+        line = new QCPItemStraightLine(m_plot);
+        line->setClipAxisRect(rect);
+        line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        line->setPen(QPen(colors::torqueLimit(), 1.0, Qt::DotLine));
+        line->setVisible(false);
+    }
+    m_limitText = new QCPItemText(m_plot);
+    m_limitText->setClipAxisRect(rect);
+    m_limitText->position->setAxisRect(rect);
+    m_limitText->position->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    m_limitText->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
+    m_limitText->position->setTypeY(QCPItemPosition::ptPlotCoords);
+    m_limitText->setPositionAlignment(Qt::AlignRight | Qt::AlignTop); // under the +u_max line
+    m_limitText->setColor(colors::torqueLimit());
+    m_limitText->setVisible(false);
+    m_disturbanceTorque =
+        m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    m_disturbanceTorque->setPen(QPen(colors::disturbance(), 1.0, Qt::DashDotLine));
+    m_disturbanceTorque->setLineStyle(QCPGraph::lsStepLeft);
+    m_disturbanceTorque->setName(tr("disturbance torque (u plot)"));
+    m_disturbanceTorque->removeFromLegend();
+    m_disturbanceTorque->setVisible(false);
+}
+
+void ResponsePlots::updateTorqueOverlays() {
+    const DesignInput& in = m_evaluation->input;
+    const bool limited = in.simulation.limitTorque;
+    const double uMax = in.simulation.maxTorque;
+    for (std::size_t i = 0; i < 2; ++i) {
+        const double u = i == 0 ? uMax : -uMax;
+        m_limitLines[i]->point1->setCoords(0.0, u);
+        m_limitLines[i]->point2->setCoords(1.0, u);
+        m_limitLines[i]->setVisible(limited);
+    }
+    m_limitText->setText(QStringLiteral("±u_max = %1 N m").arg(formatValue(uMax, 4)));
+    m_limitText->position->setCoords(0.99, uMax);
+    m_limitText->setVisible(limited);
+    // The grid updateMarkers() filled: the torque each sample period adds, held.
+    QVector<QCPGraphData> points;
+    if (!m_grid.torque.empty()) {
+        points.reserve(static_cast<int>(m_grid.torque.size()));
+        for (std::size_t k = 0; k < m_grid.torque.size(); ++k) {
+            if (k == 0 || k + 1 == m_grid.torque.size() ||
+                m_grid.torque[k] != m_grid.torque[k - 1]) {
+                points.push_back(
+                    QCPGraphData(static_cast<double>(k) * in.period, m_grid.torque[k]));
+            }
+        }
+    }
+    m_disturbanceTorque->data()->set(points, true);
+    m_disturbanceTorque->setVisible(!points.isEmpty());
+}
+
+std::optional<std::pair<double, double>> ResponsePlots::markerSpan(std::size_t i) const {
+    if (i >= m_markerSpans.size() || !m_markerSpans[i][0]->visible()) {
+        return std::nullopt;
+    }
+    const QCPItemRect* r = m_markerSpans[i][0];
+    return std::pair{r->topLeft->coords().x(), r->bottomRight->coords().x()};
 }
 
 QVector<double> ResponsePlots::markerTimes() const {

@@ -74,6 +74,7 @@ void ResponsePlots::buildPlots() {
     buildMeasuredGraphs();
     buildBand();
     buildSetpoint();
+    buildTorqueOverlays();
     connectPlot();
 }
 
@@ -105,11 +106,17 @@ void ResponsePlots::buildAxes() {
             }
         }
     }
+    // The legend in a row of its own above the plots: inside an axis rect it hid curves
+    // (issue 11.7), and no corner is empty for every design.
     m_legend = new QCPLegend;
-    m_rects[0]->insetLayout()->addElement(m_legend, Qt::AlignRight | Qt::AlignBottom);
+    m_plot->plotLayout()->insertRow(0);
+    m_plot->plotLayout()->addElement(0, 0, m_legend);
+    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
     m_legend->setLayer("legend");
-    m_legend->setBrush(colors::legendBackground());
+    m_legend->setFillOrder(QCPLegend::foColumnsFirst);
+    m_legend->setBorderPen(Qt::NoPen);
     m_legend->setFont(QFont(font().family(), 8));
+    m_legend->setMargins(QMargins(4, 2, 4, 0));
 }
 
 void ResponsePlots::buildLayers() {
@@ -228,6 +235,7 @@ void ResponsePlots::setEvaluation(std::shared_ptr<const Evaluation> shared) {
     m_setpoint->point1->setCoords(0.0, e.input.setpoint);
     m_setpoint->point2->setCoords(1.0, e.input.setpoint);
     updateMarkers();
+    updateTorqueOverlays();
     updateVisibility();
     refreshHover(); // the values of the new responses where the pointer is
     if (!m_userZoomed) {
@@ -258,6 +266,7 @@ std::vector<double> ResponsePlots::sceneKey() const {
         }
     }
     key.push_back(m_setpoint->point1->coords().y());
+    key.push_back(m_limitLines[0]->visible() ? m_limitLines[0]->point1->coords().y() : -1e300);
     for (const QCPItemStraightLine* c : m_cursor) {
         key.push_back(c->visible() ? c->point1->coords().x() : -1e300);
     }
@@ -389,6 +398,7 @@ void ResponsePlots::updateVisibility() {
         }
     }
     key += m_bandData ? QLatin1Char('B') : QLatin1Char('b');
+    key += m_disturbanceTorque->visible() ? QLatin1Char('D') : QLatin1Char('d');
     if (key == m_shownKey) {
         return;
     }
@@ -423,6 +433,11 @@ void ResponsePlots::updateVisibility() {
         m_measuredEntry->addToLegend(m_legend);
     }
     addBandToLegend();
+    if (m_disturbanceTorque->visible()) {
+        m_disturbanceTorque->addToLegend(m_legend);
+    }
+    // Three entries a row, two with the plants' longer names.
+    m_legend->setWrap(m_mode == PlantMode::Both ? 2 : 3);
     m_legend->setVisible(m_legend->itemCount() > 0);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "disturbance_grid.h"
 #include "evaluation.h"
 #include "robustness_band.h"
 
@@ -17,6 +18,7 @@ class QCPAxisRect;
 class QCPRange;
 class QCPGraph;
 class QCPItemStraightLine;
+class QCPItemRect;
 class QCPItemText;
 class QCPLayer;
 class QCPLegend;
@@ -83,6 +85,14 @@ public:
     /// The times of the disturbance markers, in order, and their labels.
     QVector<double> markerTimes() const;
     QStringList markerLabels() const;
+    /// The +u_max and -u_max lines on the u plot (visible while the torque is limited).
+    std::array<QCPItemStraightLine*, 2> torqueLimitLines() const { return m_limitLines; }
+    /// The disturbance torque applied at the joint (the sum of the torque steps and pulses,
+    /// held over each sample as the simulation applies it), on the u plot; hidden when none.
+    QCPGraph* disturbanceTorqueGraph() const { return m_disturbanceTorque; }
+    /// The time a disturbance acts over, [start, end), as shaded on every plot: a pulse's
+    /// width; nullopt for a jump, a step or one not reached.
+    std::optional<std::pair<double, double>> markerSpan(std::size_t i) const;
     /// The hover read-out as plain text ("t = 1 s, θ (rad): Deadbeat 0.5 · LQR 0.49"; with
     /// both plants, "Deadbeat 0.5 | 0.49", linear first), shown under the plots.
     QString hoverText() const;
@@ -111,6 +121,9 @@ private:
     void buildGraphs(int quantity);
     void buildMeasuredGraphs();
     void buildSetpoint();
+    void buildTorqueOverlays();
+    /// The +-u_max lines and the disturbance torque, from the evaluation.
+    void updateTorqueOverlays();
     void buildBand();
     /// Fills the band's graphs (visible with their controller and plant).
     void refreshBand();
@@ -153,7 +166,12 @@ private:
     QCPItemStraightLine* m_setpoint = nullptr;
     std::array<QCPItemStraightLine*, 3> m_cursor{};
     std::vector<std::array<QCPItemStraightLine*, 3>> m_markers;
-    std::vector<std::array<QCPItemText*, 3>> m_markerText; ///< a label on every plot
+    std::vector<std::array<QCPItemText*, 3>> m_markerText;  ///< a label on every plot
+    std::vector<std::array<QCPItemRect*, 3>> m_markerSpans; ///< a pulse's width on every plot
+    std::array<QCPItemStraightLine*, 2> m_limitLines{};
+    QCPItemText* m_limitText = nullptr;
+    QCPGraph* m_disturbanceTorque = nullptr;
+    DisturbanceGrid m_grid; ///< the disturbances on the samples, kept between evaluations
     std::shared_ptr<const Evaluation> m_evaluation;
     PlantMode m_mode = PlantMode::Nonlinear;
     std::array<bool, 4> m_visible{true, true, true, false};

@@ -123,6 +123,19 @@ void ResponsePlots::fitView(bool keepIfClose) {
             lo = std::min(lo, m_evaluation->input.setpoint);
             hi = std::max(hi, m_evaluation->input.setpoint);
         }
+        if (q == static_cast<int>(Quantity::Torque)) {
+            for (const double u : m_grid.torque) { // the disturbance torque
+                lo = std::min(lo, u);
+                hi = std::max(hi, u);
+            }
+            // The +-u_max lines, when a shown torque comes within half of the limit.
+            const double uMax = m_evaluation->input.simulation.maxTorque;
+            if (m_limitLines[0]->visible() && std::isfinite(lo) &&
+                std::max(hi, -lo) >= 0.5 * uMax) {
+                lo = std::min(lo, -uMax);
+                hi = std::max(hi, uMax);
+            }
+        }
         if (!std::isfinite(lo) || !std::isfinite(hi)) {
             lo = -1.0;
             hi = 1.0;

@@ -34,19 +34,9 @@
 using namespace armtune;
 using namespace armtune::ui;
 using armtune::test::allFinite;
+using armtune::test::legendHas;
 
 namespace {
-
-/// True when an entry of `legend` names a graph with `text` in its name.
-bool legendHas(QCPLegend* legend, const QString& text) {
-    for (int i = 0; i < legend->itemCount(); ++i) {
-        auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i));
-        if (item && item->plottable()->name().contains(text)) {
-            return true;
-        }
-    }
-    return false;
-}
 
 /// The measured angle as a 64-count encoder reads it (rounded down to a count), written into
 /// one response of a copy of `e`: a measured angle that does not depend on core's sensor.
@@ -283,13 +273,11 @@ void TestRealArmTab::measuredAngleOfAnEncoder() {
     auto paper = buildPaperFigure(e, e, PlantMode::Nonlinear);
     QVERIFY(countMeasured(*paper) >= 4); // time-optimal and LQR, in both columns
     int entries = 0;                     // one per panel, and nothing else
-    for (QCPAxisRect* rect : paper->axisRects()) {
-        for (int i = 0; i < rect->insetLayout()->elementCount(); ++i) {
-            if (auto* legend = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(i))) {
-                QCOMPARE(legend->itemCount(), 1);
-                QVERIFY(legendHas(legend, "measured θ"));
-                ++entries;
-            }
+    for (QCPLayoutElement* element : paper->plotLayout()->elements(true)) {
+        if (auto* legend = qobject_cast<QCPLegend*>(element)) {
+            QCOMPARE(legend->itemCount(), 1);
+            QVERIFY(legendHas(legend, "measured θ"));
+            ++entries;
         }
     }
     QVERIFY(entries >= 4);

@@ -10,6 +10,7 @@
 
 #include "document.h"
 #include "evaluator.h"
+#include "figure_export.h"
 #include "main_window.h"
 #include "parameter_panel.h"
 #include "response_plots.h"
@@ -25,6 +26,8 @@
 using namespace armtune;
 using namespace armtune::ui;
 using armtune::test::allFinite;
+using armtune::test::legendHas;
+using armtune::test::legendsOverAxes;
 
 namespace {
 
@@ -54,6 +57,8 @@ private slots:
     void aNewDesignGetsAFittedView();
     void theViewStaysInTheSimulatedSpan();
     void theReadoutFollowsTheDesign();
+    void torqueLimitAndDisturbanceTorqueAreDrawn();
+    void legendsHideNoCurve();
 };
 
 void TestResponsePlots::curvesAreDecimatedToPixels() {
@@ -346,6 +351,81 @@ void TestResponsePlots::theReadoutFollowsTheDesign() {
     w.document()->setField("arm.mass", 0.3, false);
     QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 10000);
     QCOMPARE(plots->hoverText(), hint);
+}
+
+void TestResponsePlots::torqueLimitAndDisturbanceTorqueAreDrawn() {
+    // Issue 11.8: a torque limit draws +-u_max on the u plot, a torque pulse is shaded over
+    // its width on every plot, and the applied disturbance torque is drawn on the u plot.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    ResponsePlots* plots = w.plots();
+    QVERIFY(!plots->torqueLimitLines()[0]->visible());
+    QVERIFY(!plots->disturbanceTorqueGraph()->visible());
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.limitTorque = true;
+    in.simulation.maxTorque = 0.15; // the deadbeat's first torque is 0.165 N m
+    Disturbance pulse;
+    pulse.kind = DisturbanceKind::TorquePulse;
+    pulse.unit = DisturbanceUnit::NewtonMetres;
+    pulse.time = 4.0;
+    pulse.size = -0.05;
+    pulse.width = 0.35; // acts over the samples at 4.0 ... 4.3 s
+    in.disturbances.push_back(pulse);
+    QVERIFY(evaluated(w, in));
+    for (std::size_t i = 0; i < 2; ++i) {
+        const QCPItemStraightLine* line = plots->torqueLimitLines()[i];
+        QVERIFY(line->visible());
+        QCOMPARE(line->point1->coords().y(), i == 0 ? 0.15 : -0.15);
+        QCOMPARE(line->point2->coords().y(), line->point1->coords().y());
+    }
+    const QCPRange u = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range();
+    QVERIFY2(u.lower < -0.15 && u.upper > 0.15,
+             qPrintable(QString("%1 %2").arg(u.lower).arg(u.upper)));
+    QVERIFY(!plots->markerSpan(0)); // the paper's output jumps have no width
+    QVERIFY(!plots->markerSpan(1));
+    const auto span = plots->markerSpan(2);
+    QVERIFY(span);
+    QCOMPARE(span->first, 4.0);
+    QCOMPARE(span->second, 4.4);
+    const QCPGraph* d = plots->disturbanceTorqueGraph();
+    QVERIFY(d->visible());
+    QVERIFY(legendHas(plots->legend(), "disturbance torque"));
+    auto at = [d](double t) { // the held value at t
+        double v = NAN;
+        for (auto it = d->data()->constBegin(); it != d->data()->constEnd() && it->key <= t; ++it) {
+            v = it->value;
+        }
+        return v;
+    };
+    QCOMPARE(at(3.95), 0.0);
+    QCOMPARE(at(4.0), -0.05);
+    QCOMPARE(at(4.35), -0.05);
+    QCOMPARE(at(4.45), 0.0);
+    QCOMPARE(at(8.95), 0.0);
+    // Without the limit and the pulse, all of it goes.
+    QVERIFY(evaluated(w, presetInput(Preset::Paper)));
+    QVERIFY(!plots->torqueLimitLines()[1]->visible());
+    QVERIFY(!plots->disturbanceTorqueGraph()->visible());
+    QVERIFY(!legendHas(plots->legend(), "disturbance torque"));
+}
+
+void TestResponsePlots::legendsHideNoCurve() {
+    // Issue 11.7: the legends of the response plots, the gain schedule and the paper's figure
+    // sit beside the axes, in the window and in every export (they are the same plots).
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    QCustomPlot* responses = w.plots()->plot();
+    QCOMPARE(legendsOverAxes(*responses, responses->size()), 0);
+    QVERIFY(w.plots()->legend()->itemCount() >= 3);
+    w.plots()->setControllerVisible(Controller::LqrFinite, true);
+    w.plots()->setPlantMode(PlantMode::Both); // eight entries, two a row
+    QCOMPARE(legendsOverAxes(*responses, QSize(800, 600)), 0);
+    auto* schedule = w.findChild<QCustomPlot*>("gainSchedulePlot");
+    QVERIFY(schedule);
+    QCOMPARE(legendsOverAxes(*schedule, QSize(400, 300)), 0);
+    const auto paper = buildPaperFigure(w.evaluator()->disturbed(), w.evaluator()->undisturbed(),
+                                        PlantMode::Nonlinear);
+    QCOMPARE(legendsOverAxes(*paper, QSize(1200, 900)), 0);
 }
 
 QTEST_MAIN(TestResponsePlots)

@@ -328,6 +328,8 @@ void TestWorkflow::exportImages() {
     h.window.resize(1400, 900);
     QCustomPlot* plot = h.window.plots()->plot();
     const DesignInput& in = h.window.document()->input();
+    const int rows = plot->plotLayout()->rowCount(); // the legend and the three plots
+    QCOMPARE(rows, 4);
     QVERIFY(exportImage(plot, in, dir.filePath("p.png"), {800, 600, 2.0}).isEmpty());
     const QImage png(dir.filePath("p.png"));
     QCOMPARE(png.size(), QSize(1600, 1200)); // 800 x 600 at scale 2
@@ -353,7 +355,7 @@ void TestWorkflow::exportImages() {
              1);
     QVERIFY(pdf.contains("/MediaBox [0 0 800.000000 600.000000]")); // points: the layout size
     // The live plot's layout is as before (the caption row is removed again).
-    QCOMPARE(plot->plotLayout()->rowCount(), 3);
+    QCOMPARE(plot->plotLayout()->rowCount(), rows);
 }
 
 void TestWorkflow::exportPaperFigureAndSeries() {
