@@ -42,7 +42,7 @@ DeadbeatDesign designDeadbeat(const LinearModel& model, const DiscreteModel& dis
     DeadbeatDesign d;
     d.controllability = std::abs(ctrb.determinant()) / (model.C2 * model.C2 * T * T * T);
     if (!(d.controllability >= kDeadbeatSingularTolerance)) {
-        std::string msg = "designDeadbeat: sampling period T = " + formatNumber(T) +
+        std::string msg = "the sampling period T = " + formatNumber(T) +
                           " s is singular: the sampled arm is not controllable there "
                           "(controllability " +
                           formatNumber(d.controllability, 3) + " < " +
@@ -66,8 +66,7 @@ DeadbeatDesign designDeadbeat(const LinearModel& model, const DiscreteModel& dis
         d.K = Eigen::RowVector2d(0.0, 1.0) * ctrb.inverse() * G * G;
     }
     if (!d.K.allFinite()) {
-        throw std::runtime_error("designDeadbeat: gains are not finite at T = " + formatNumber(T) +
-                                 " s");
+        throw std::runtime_error("the gains are not finite at T = " + formatNumber(T) + " s");
     }
     d.holdingTorque = uss;
     d.feedForward = uss + d.K(0) * setpoint;

@@ -162,7 +162,7 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const
     }
     if (!found) {
         throw std::runtime_error(
-            "solveDare: no stabilizing solution: (G, H) is not stabilizable (the sampled arm "
+            "no stabilizing solution: (G, H) is not stabilizable (the sampled arm "
             "cannot be steered)");
     }
     sol.residual = dareResidual(A, B, Q, R, sol.P);
@@ -198,7 +198,7 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const
     }
     if (!(sol.residual <= kDareResidualBound)) {
         throw std::runtime_error(
-            "solveDare: the Riccati equation is too ill-conditioned here: the best solution "
+            "the Riccati equation is too ill-conditioned here: the best solution "
             "found leaves a relative residual of " +
             formatNumber(sol.residual, 3) + ", above the bound " +
             formatNumber(kDareResidualBound) + " (try a larger R or smaller weights q1, q2)");
@@ -206,7 +206,7 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const
     const double rho = spectralRadius2(A - B * gainOf(A, B, R, sol.P));
     if (!(rho < 1.0 - 1e-12)) {
         throw std::runtime_error(
-            "solveDare: no stabilizing solution (closed-loop spectral radius " + formatNumber(rho) +
+            "no stabilizing solution (closed-loop spectral radius " + formatNumber(rho) +
             " >= 1): (G, H) is not stabilizable or (G, Q) has "
             "unobservable modes on the unit circle (e.g. q1 = 0 with an undamped arm)");
     }
@@ -260,7 +260,7 @@ FiniteHorizonLqr designFiniteHorizonLqr(const DiscreteModel& discrete, double q1
         F = next;
     }
     if (!F.allFinite()) {
-        throw std::runtime_error("designFiniteHorizonLqr: the Riccati recursion overflowed");
+        throw std::runtime_error("the Riccati recursion of the finite horizon overflowed");
     }
     d.F0 = F;
     return d;

@@ -21,7 +21,7 @@ namespace armtune {
 
 GridSpec parseGrid(const std::string& text) {
     auto bad = [&text]() {
-        return std::invalid_argument("parseGrid: '" + text +
+        return std::invalid_argument("'" + text +
                                      "' must be FROM:TO:COUNT with numbers and COUNT >= 1");
     };
     const auto a = text.find(':');
@@ -101,28 +101,28 @@ GainRow designGains(const DesignInput& in) {
 std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
                                 const GridSpec& period, unsigned threads) {
     if (theta0.count < 1 || period.count < 1) {
-        throw std::invalid_argument("sweepGains: every grid needs at least one point");
+        throw std::invalid_argument("every grid needs at least one point");
     }
     const double points = static_cast<double>(theta0.count) * period.count;
     if (points > kMaxSweepPoints) {
-        throw std::invalid_argument("sweepGains: " + formatNumber(points) +
-                                    " grid points; at most " + formatNumber(kMaxSweepPoints));
+        throw std::invalid_argument(formatNumber(points) + " grid points; at most " +
+                                    formatNumber(kMaxSweepPoints));
     }
     for (double x : {theta0.from, theta0.to}) {
         if (const FieldRange& r = findField("theta0")->range; !r.contains(x)) {
-            throw std::invalid_argument("sweepGains: theta0 " + rangeMessage(r, x));
+            throw std::invalid_argument("--theta0 " + rangeMessage(r, x));
         }
     }
     for (double x : {period.from, period.to}) {
         if (const FieldRange& r = findField("period")->range; !r.contains(x)) {
-            throw std::invalid_argument("sweepGains: period " + rangeMessage(r, x));
+            throw std::invalid_argument("--period " + rangeMessage(r, x));
         }
     }
     DesignInput probe = base;
     probe.linearization = Linearization::AtTheta0;
     const std::vector<ValidationIssue> issues = validate(probe);
     if (!issues.empty()) {
-        throw std::invalid_argument("sweepGains: " + describe(issues));
+        throw std::invalid_argument(describe(issues));
     }
 
     const auto total = static_cast<std::size_t>(points);

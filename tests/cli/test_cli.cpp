@@ -148,7 +148,11 @@ void TestCli::singularPeriodKeepsLqr() {
     QVERIFY(j["conditioning"].toObject()["lqr"].toObject()["stabilityMargin"].toDouble() < 1e-9);
     const Run s = runCli({"simulate", "--period", "0.4788355371", "--controller", "deadbeat"});
     QCOMPARE(s.exitCode, 2);
-    QVERIFY(s.err.contains("singular"));
+    // In the user's words, without core's function names (issue 11.19).
+    QVERIFY2(s.err.contains("controller 'deadbeat' is not available: the sampling period T = "
+                            "0.4788355371 s is singular"),
+             s.err.constData());
+    QVERIFY(!s.err.contains("design"));
     QCOMPARE(s.err.count('\n'), 1);
 }
 

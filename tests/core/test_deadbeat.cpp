@@ -138,7 +138,7 @@ void TestDeadbeat::singularSampling() {
         const QString msg = QString::fromStdString(e.what());
         QVERIFY2(msg.contains("singular"), qPrintable(msg));
         QVERIFY2(msg.contains(nearest), qPrintable(msg));
-        QVERIFY2(msg.startsWith("designDeadbeat:"), qPrintable(msg));
+        QVERIFY2(msg.startsWith("the sampling period T = "), qPrintable(msg));
     }
     // A period 1 % away is regular again.
     QVERIFY(designDeadbeat(m, discretize(m, period * 1.01), in.setpoint, 0.0).K.allFinite());

@@ -77,7 +77,7 @@ void TestSweep::reportsFailuresPerRow() {
     QVERIFY(QString::fromStdString(rows[1].deadbeatError).contains("singular"));
     QVERIFY(rows[1].lqrOk);
     const std::string csv = sweepReport(rows, ReportFormat::Csv);
-    QVERIFY(csv.find("\"deadbeat: designDeadbeat: sampling period") != std::string::npos);
+    QVERIFY(csv.find("\"deadbeat: the sampling period") != std::string::npos);
 }
 
 void TestSweep::parsesGrids() {

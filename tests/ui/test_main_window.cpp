@@ -32,6 +32,7 @@
 #include <QTableView>
 #include <QTableWidget>
 #include <QTest>
+#include <QUndoStack>
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -194,6 +195,9 @@ void TestMainWindow::singularPeriodKeepsLqr() {
     const QString err = w.gains()->error(Controller::Deadbeat);
     QVERIFY2(err.contains("singular"), qPrintable(err));
     QVERIFY2(err.contains("0.4788355371 s"), qPrintable(err));
+    QVERIFY2(!err.contains("designDeadbeat"), qPrintable(err)); // issue 11.19
+    // The undo step says what the panel calls the field.
+    QCOMPARE(w.document()->undoStack()->undoText(), QStringLiteral("Change Sampling period T"));
     QCOMPARE(w.gains()->cell("K1", Controller::Deadbeat), QStringLiteral("–"));
     auto* errors = w.gains()->findChild<QLabel*>("controllerErrors");
     QVERIFY(errors && !errors->isHidden());
