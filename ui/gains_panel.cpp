@@ -3,12 +3,14 @@
 #include "colors.h"
 
 #include <QHeaderView>
+#include <QItemSelectionModel>
 #include <QLabel>
 #include <QStyle>
 #include <QTableView>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <set>
 
 namespace armtune::ui {
 
@@ -48,6 +50,47 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(m_table, 1);
     layout->addWidget(m_errors);
     layout->addWidget(m_warnings);
+}
+
+QString GainsPanel::tableText() const {
+    // The selection's rows and columns, or every shown one; a header row and the row labels.
+    std::set<int> rows, columns;
+    for (const QModelIndex& index : m_table->selectionModel()->selectedIndexes()) {
+        rows.insert(index.row());
+        columns.insert(index.column());
+    }
+    if (rows.empty()) {
+        for (int r = 0; r < m_model->rowCount(); ++r) {
+            rows.insert(r);
+        }
+        for (int c = 0; c < m_model->columnCount(); ++c) {
+            columns.insert(c);
+        }
+    }
+    auto clean = [](QString text) { // a cell on one line, without a tab of its own
+        return text.replace(QLatin1Char('\t'), QLatin1Char(' '))
+            .replace(QLatin1Char('\n'), QLatin1Char(' '));
+    };
+    QString text;
+    for (const int c : columns) {
+        if (!m_table->isColumnHidden(c)) {
+            text += QLatin1Char('\t') + clean(m_model->headerData(c, Qt::Horizontal).toString());
+        }
+    }
+    text += QLatin1Char('\n');
+    for (const int r : rows) {
+        if (m_table->isRowHidden(r)) {
+            continue;
+        }
+        text += clean(m_model->headerData(r, Qt::Vertical).toString());
+        for (const int c : columns) {
+            if (!m_table->isColumnHidden(c)) {
+                text += QLatin1Char('\t') + clean(m_model->index(r, c).data().toString());
+            }
+        }
+        text += QLatin1Char('\n');
+    }
+    return text;
 }
 
 void GainsPanel::setEvaluation(const Evaluation& e, Plant metricsPlant) {

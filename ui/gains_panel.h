@@ -38,6 +38,10 @@ public:
     QTableView* table() const { return m_table; }
     /// The model the table shows.
     GainsModel* model() const { return m_model; }
+    /// The table as shown, tab-separated with a header row and the row labels, one row a line
+    /// (Edit > Copy the gain table): only the selected cells' rows and columns when some are
+    /// selected. It pastes into a spreadsheet.
+    QString tableText() const;
     /// The warnings shown under the table (Evaluation::warnings()), one a line.
     QStringList warnings() const;
 

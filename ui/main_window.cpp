@@ -76,6 +76,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     buildEditMenu();
     buildDesignMenu();
     buildViewMenu();
+    buildHelpMenu();
     rebuildRecentMenu();
     connectPanels();
     for (QAction* action : findChildren<QAction*>()) { // once: a spin box's every key asks
@@ -131,40 +132,50 @@ void MainWindow::setDefaultDialogs() {
 }
 
 void MainWindow::buildDocks() {
-    auto dock = [this](const QString& title, const char* name, QWidget* w,
-                       Qt::DockWidgetArea area) {
-        auto* d = new QDockWidget(title, this);
-        d->setObjectName(name);
-        d->setWidget(w);
-        addDockWidget(area, d);
-        return d;
-    };
-    QDockWidget* params =
-        dock(tr("Parameters"), "parametersDock", m_parameters, Qt::LeftDockWidgetArea);
-    QDockWidget* events =
-        dock(tr("Disturbances"), "disturbancesDock", m_disturbances, Qt::LeftDockWidgetArea);
-    QDockWidget* gains =
-        dock(tr("Gains and metrics"), "gainsDock", m_gains, Qt::RightDockWidgetArea);
-    QDockWidget* poles =
-        dock(tr("Closed-loop poles (z-plane)"), "polesDock", m_poles, Qt::RightDockWidgetArea);
-    QDockWidget* arm = dock(tr("Arm"), "armDock", m_arm, Qt::RightDockWidgetArea);
-    QDockWidget* paper =
-        dock(tr("The paper's values"), "paperDock", m_paper, Qt::RightDockWidgetArea);
-    QDockWidget* schedule =
-        dock(tr("Gain schedule"), "scheduleDock", m_schedule, Qt::RightDockWidgetArea);
-    QDockWidget* loop = dock(tr("Loop"), "loopDock", m_loop, Qt::RightDockWidgetArea);
-    QDockWidget* robust =
-        dock(tr("Robustness"), "robustnessDock", m_robustness, Qt::RightDockWidgetArea);
-    tabifyDockWidget(params, events);
+    const struct {
+        const char* title;
+        const char* name;
+        QWidget* widget;
+    } docks[] = {{QT_TR_NOOP("Parameters"), "parametersDock", m_parameters},
+                 {QT_TR_NOOP("Disturbances"), "disturbancesDock", m_disturbances},
+                 {QT_TR_NOOP("Gains and metrics"), "gainsDock", m_gains},
+                 {QT_TR_NOOP("Closed-loop poles (z-plane)"), "polesDock", m_poles},
+                 {QT_TR_NOOP("Arm"), "armDock", m_arm},
+                 {QT_TR_NOOP("The paper's values"), "paperDock", m_paper},
+                 {QT_TR_NOOP("Gain schedule"), "scheduleDock", m_schedule},
+                 {QT_TR_NOOP("Loop"), "loopDock", m_loop},
+                 {QT_TR_NOOP("Robustness"), "robustnessDock", m_robustness}};
+    for (const auto& d : docks) {
+        auto* dock = new QDockWidget(tr(d.title), this);
+        dock->setObjectName(d.name);
+        dock->setWidget(d.widget);
+    }
+    connect(findChild<QDockWidget*>("scheduleDock"), &QDockWidget::visibilityChanged, m_schedule,
+            &GainSchedulePanel::setShown);
+    connect(findChild<QDockWidget*>("robustnessDock"), &QDockWidget::visibilityChanged,
+            m_robustness, &RobustnessPanel::setShown);
+    placeDocks();
+}
+
+void MainWindow::placeDocks() {
+    auto find = [this](const char* name) { return findChild<QDockWidget*>(name); };
+    QDockWidget* params = find("parametersDock");
+    QDockWidget* gains = find("gainsDock");
+    QDockWidget* poles = find("polesDock");
+    addDockWidget(Qt::LeftDockWidgetArea, params);
+    addDockWidget(Qt::LeftDockWidgetArea, find("disturbancesDock"));
+    for (const char* name : {"gainsDock", "polesDock", "armDock", "paperDock", "scheduleDock",
+                             "loopDock", "robustnessDock"}) {
+        addDockWidget(Qt::RightDockWidgetArea, find(name));
+    }
+    tabifyDockWidget(params, find("disturbancesDock"));
     params->raise();
     splitDockWidget(gains, poles, Qt::Vertical);
-    splitDockWidget(poles, arm, Qt::Horizontal);
-    tabifyDockWidget(gains, paper);
-    tabifyDockWidget(paper, schedule);
-    tabifyDockWidget(schedule, loop);
-    tabifyDockWidget(loop, robust);
-    connect(schedule, &QDockWidget::visibilityChanged, m_schedule, &GainSchedulePanel::setShown);
-    connect(robust, &QDockWidget::visibilityChanged, m_robustness, &RobustnessPanel::setShown);
+    splitDockWidget(poles, find("armDock"), Qt::Horizontal);
+    tabifyDockWidget(gains, find("paperDock"));
+    tabifyDockWidget(find("paperDock"), find("scheduleDock"));
+    tabifyDockWidget(find("scheduleDock"), find("loopDock"));
+    tabifyDockWidget(find("loopDock"), find("robustnessDock"));
     gains->raise();
     resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
     // The gains table (17 rows), the Loop panel's plots and the robustness maps above, the

@@ -55,6 +55,10 @@ public:
     QComboBox* plantChoice() const { return m_plantChoice; }
     QCheckBox* controllerToggle(Controller c) const { return m_toggles[static_cast<int>(c)]; }
     QString statusText() const;
+    /// Help > About: the version, the paper's citation and the licence (rich text).
+    QString aboutText() const;
+    /// Help > Keyboard shortcuts: every action with a key, from the actions (rich text).
+    QString shortcutsText() const;
     QStringList recentFiles() const { return m_recent; }
 
     /// Replaces the whole design as one undoable step (presets, examples).
@@ -92,6 +96,11 @@ private:
     void buildEditMenu();
     void buildDesignMenu();
     void buildViewMenu();
+    void buildHelpMenu();
+    /// Puts every dock where the first start has it (buildDocks(), Help > Reset layout).
+    void placeDocks();
+    void resetLayout();
+    void showInformation(const QString& title, const QString& text);
     void connectPanels();
     void showEvaluation(std::shared_ptr<const Evaluation> evaluation);
     void updateTitle();

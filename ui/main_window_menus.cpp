@@ -15,10 +15,12 @@
 #include "parameter_panel.h"
 #include "pole_plot.h"
 #include "response_plots.h"
+#include "version.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDialog>
@@ -30,6 +32,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -180,6 +183,16 @@ void MainWindow::buildEditMenu() {
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
+    QAction* copy =
+        edit->addAction(tr("&Copy the gain table"), QKeySequence(tr("Ctrl+Shift+C")), this, [this] {
+            QApplication::clipboard()->setText(m_gains->tableText());
+            m_status->setText(tr("The gain table is on the clipboard "
+                                 "(tab-separated)."));
+        });
+    copy->setObjectName("copyGainTable");
+    copy->setToolTip(tr("The gain table as shown, tab-separated, to paste into a spreadsheet "
+                        "(only the selected cells when some are selected)"));
+    edit->addSeparator();
     QAction* reset = edit->addAction(tr("Reset to the &paper example"), this,
                                      [this] { setDesign(presetInput(Preset::Paper)); });
     reset->setObjectName("resetToPaper");
@@ -204,6 +217,72 @@ void MainWindow::buildViewMenu() {
     for (QDockWidget* d : findChildren<QDockWidget*>()) {
         view->addAction(d->toggleViewAction());
     }
+}
+
+void MainWindow::buildHelpMenu() {
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+        showInformation(tr("Keyboard shortcuts"), shortcutsText());
+    });
+    keys->setObjectName("shortcuts");
+    QAction* reset = help->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+    reset->setObjectName("resetLayout");
+    reset->setToolTip(tr("Every panel back where it was at the first start"));
+    help->addSeparator();
+    QAction* about = help->addAction(tr("&About ArmTune"), this,
+                                     [this] { showInformation(tr("About ArmTune"), aboutText()); });
+    about->setObjectName("about");
+}
+
+void MainWindow::showInformation(const QString& title, const QString& text) {
+    auto* box = new QMessageBox(QMessageBox::Information, title, text, QMessageBox::Close, this);
+    box->setObjectName("information");
+    box->setTextFormat(Qt::RichText);
+    box->setTextInteractionFlags(Qt::TextBrowserInteraction);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open(); // not exec(): the window goes on drawing, and a test can read and close it
+}
+
+QString MainWindow::aboutText() const {
+    return tr("<h3>ArmTune %1</h3>"
+              "<p>Optimal position control of a one-link robot arm: the time-optimal (deadbeat) "
+              "law and the LQR, designed on the linearized, exactly sampled arm and tried on the "
+              "nonlinear one.</p>"
+              "<p>It implements K. M. Soliman and A. A. Zaher, <i>Optimal Position Control for "
+              "Linearized Robot Arm</i>, Mansoura University; where the paper's printed formulas "
+              "and numbers are wrong, ArmTune follows the corrected ones and says so (Design &gt; "
+              "Paper example, the paper's values panel, docs/method.md).</p>"
+              "<p>Licence: GNU General Public License, version 3 or later (the file LICENSE), as "
+              "QCustomPlot's GPL requires of a program built with it. Built with Qt %2, "
+              "QCustomPlot, Eigen and nlohmann/json.</p>")
+        .arg(QStringLiteral(ARMTUNE_VERSION), QString::fromLatin1(qVersion()));
+}
+
+QString MainWindow::shortcutsText() const {
+    // From the actions themselves, so the list cannot drift from what the keys do.
+    QString rows;
+    for (const QAction* action : m_shortcutActions) {
+        QStringList keys;
+        for (const QKeySequence& key : action->shortcuts()) {
+            keys << key.toString(QKeySequence::NativeText).toHtmlEscaped();
+        }
+        QString name = action->text();
+        name.remove(QLatin1Char('&'));
+        rows += QStringLiteral("<tr><td>%1</td><td>&nbsp;&nbsp;%2</td></tr>")
+                    .arg(name.toHtmlEscaped(), keys.join(QStringLiteral(", ")));
+    }
+    return tr("<table>%1</table><p>In a plot: drag to pan, wheel to zoom, double-click (or Reset "
+              "view) to fit it again. In a number box: Enter applies the value, the arrow keys "
+              "step it.</p>")
+        .arg(rows);
+}
+
+void MainWindow::resetLayout() {
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+        d->setFloating(false);
+        d->show();
+    }
+    placeDocks();
 }
 
 void MainWindow::setDesign(const DesignInput& input) { m_document->replace(input, tr("design")); }

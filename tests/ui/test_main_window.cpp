@@ -18,13 +18,18 @@
 #include "pole_plot.h"
 #include "response_plots.h"
 #include "validation.h"
+#include "version.h"
 
 #include <qcustomplot.h>
 
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
 #include <QCheckBox>
+#include <QClipboard>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QItemSelectionModel>
+#include <QMessageBox>
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -49,6 +54,7 @@ class TestMainWindow : public QObject {
     Q_OBJECT
 private slots:
     void opensOnPaperExample();
+    void helpMenuAndCopy();
     void periodSliderRecomputes();
     void gainsTableKeepsSelection();
     void plantSwitchChangesCurves();
@@ -400,6 +406,52 @@ void TestMainWindow::everyControlHasATooltip() {
         }
     }
     QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
+}
+
+void TestMainWindow::helpMenuAndCopy() {
+    // Issue 11.11: Help has About (version, paper, licence), the keyboard shortcuts and Reset
+    // layout; Edit > Copy the gain table puts the table on the clipboard, tab-separated.
+    MainWindow w;
+    w.resize(1500, 950);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.evaluator()->evaluation().input == presetInput(Preset::Paper));
+    auto* about = w.findChild<QAction*>("about");
+    QVERIFY(about && w.findChild<QAction*>("shortcuts") && w.findChild<QAction*>("resetLayout"));
+    about->trigger();
+    auto* box = w.findChild<QMessageBox*>("information");
+    QVERIFY(box && box->isVisible());
+    QVERIFY(box->text().contains(ARMTUNE_VERSION));
+    QVERIFY(box->text().contains("Soliman"));
+    QVERIFY(box->text().contains("General Public License"));
+    box->close();
+    const QString keys = w.shortcutsText();
+    QVERIFY2(keys.contains("Save As") && keys.contains("Ctrl+Shift+S"), qPrintable(keys));
+    QVERIFY(keys.contains("Copy the gain table") && keys.contains("Ctrl+Shift+C"));
+    // Reset layout: a floated dock comes back, a closed one opens again.
+    auto* gains = w.findChild<QDockWidget*>("gainsDock");
+    auto* poles = w.findChild<QDockWidget*>("polesDock");
+    gains->setFloating(true);
+    poles->close();
+    w.findChild<QAction*>("resetLayout")->trigger();
+    QVERIFY(!gains->isFloating());
+    QVERIFY(poles->isVisible());
+    QCOMPARE(w.dockWidgetArea(gains), Qt::RightDockWidgetArea);
+    QCOMPARE(w.dockWidgetArea(w.findChild<QDockWidget*>("parametersDock")), Qt::LeftDockWidgetArea);
+    // Copy: a header row and a row a line, each cell as shown.
+    w.findChild<QAction*>("copyGainTable")->trigger();
+    const QStringList lines = QApplication::clipboard()->text().split('\n', Qt::SkipEmptyParts);
+    QVERIFY(lines.size() > 10);
+    QVERIFY2(lines[0].startsWith("\tTime-optimal"), qPrintable(lines[0]));
+    QVERIFY2(lines[1].startsWith("K1") && lines[1].contains("\t0.1853829893\t-0.07196384809"),
+             qPrintable(lines[1]));
+    for (const QString& line : lines) {
+        QCOMPARE(line.count('\t'), lines[0].count('\t'));
+    }
+    // Only what is selected, when something is.
+    QTableView* table = w.gains()->table();
+    table->selectionModel()->select(table->model()->index(0, 1), QItemSelectionModel::Select);
+    QCOMPARE(w.gains()->tableText().split('\n', Qt::SkipEmptyParts).size(), 2);
 }
 
 QTEST_MAIN(TestMainWindow)
