@@ -1,6 +1,7 @@
 #include "evaluation.h"
 
 #include "fields.h"
+#include "number_format.h"
 #include "validation.h"
 
 #include <stdexcept>
@@ -69,11 +70,54 @@ void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluat
     }
 }
 
+namespace {
+
+/// True when the finite-horizon response `r` is still moving when its horizon of `end`
+/// seconds runs out: it has not settled by then, or an event from then on finds no way back.
+bool outlivesHorizon(const Response& r, const DesignInput& in, double end) {
+    if (!r.result.ok() || r.result.value->status != SimulationStatus::Completed) {
+        return false; // said already, or not designed
+    }
+    const ResponseMetrics& m = r.metrics;
+    if (!m.settlingTime || *m.settlingTime > end) {
+        return true;
+    }
+    for (std::size_t i = 0; i < in.disturbances.size() && i < m.recoveryTimes.size(); ++i) {
+        const double t = in.disturbances[i].time;
+        if (t + (m.recoveryTimes[i] ? *m.recoveryTimes[i] : INFINITY) > end &&
+            t < in.simulation.duration) {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
 std::vector<std::string> Evaluation::warnings() const {
     std::vector<std::string> all = diagnostics.warnings;
     for (const Response& r : responses) {
         if (r.result.ok() && r.result.value->status != SimulationStatus::Completed) {
             all.push_back(r.result.value->message);
+        }
+    }
+    // The finite horizon's gains end at N T, F(N) = 0: from there the arm runs open loop
+    // (issue 11.21). Said when that happens before the response is done.
+    const double end = input.horizon * input.period;
+    if (end < static_cast<double>(responseSamples(input)) * input.period) {
+        std::string plants;
+        for (Plant p : kPlants) {
+            if (outlivesHorizon(response(Controller::LqrFinite, p), input, end)) {
+                plants += std::string(plants.empty() ? "" : " and ") +
+                          (p == Plant::Linear ? "the linear model" : "the nonlinear arm");
+            }
+        }
+        if (!plants.empty()) {
+            all.push_back(
+                "LQR, finite horizon: its N = " + std::to_string(input.horizon) +
+                " samples end at " + formatNumber(end, 4) + " s, before the response on " + plants +
+                " has settled; from then on the arm runs open loop: raise N (up to " +
+                formatNumber(findField("horizon")->range.max) + ") or use the steady-state LQR");
         }
     }
     return all;

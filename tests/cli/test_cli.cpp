@@ -27,6 +27,7 @@ private slots:
     void designFormats();
     void designFromFile();
     void singularPeriodKeepsLqr();
+    void finiteHorizonThatEndsTooSoonIsSaid();
     void simulateCsv();
     void simulateNonlinearFine();
     void helpAndVersion();
@@ -154,6 +155,24 @@ void TestCli::singularPeriodKeepsLqr() {
              s.err.constData());
     QVERIFY(!s.err.contains("design"));
     QCOMPARE(s.err.count('\n'), 1);
+}
+
+void TestCli::finiteHorizonThatEndsTooSoonIsSaid() {
+    // Issue 11.21: at T = 0.01 the N = 100 samples of the finite horizon end at 1 s, long
+    // before the response settles (it overshoots and never does): a warning says so. At the
+    // paper's T = 0.1 they reach past the 9 s, and at N = 900 they reach the end: none.
+    const Run shortHorizon = runCli({"design", "--period", "0.01", "--format", "json"});
+    QCOMPARE(shortHorizon.exitCode, 0);
+    QVERIFY2(shortHorizon.err.contains("warning: LQR, finite horizon: its N = 100 samples end at "
+                                       "1 s, before the response on the linear model and the "
+                                       "nonlinear arm has settled"),
+             shortHorizon.err.constData());
+    for (const QStringList& args :
+         {QStringList{"design"}, QStringList{"design", "--period", "0.01", "--horizon", "900"}}) {
+        const Run r = runCli(args);
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(!r.err.contains("finite horizon"), r.err.constData());
+    }
 }
 
 void TestCli::simulateCsv() {
