@@ -2,9 +2,11 @@
 #include "arm_model.h"
 
 #include "colors.h"
+#include "format.h"
 
 #include <qcustomplot.h>
 
+#include <QToolTip>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -15,9 +17,15 @@ PolePlot::PolePlot(QWidget* parent) : QWidget(parent) {
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("polePlot");
     m_plot->setMinimumSize(220, 220);
+    m_plot->installEventFilter(this); // the pointer leaving clears the read-out
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot);
+    // A tool tip at the pointer: the dock is small, and a read-out line would cost it height.
+    connect(m_plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+        m_hover = e->pos();
+        showReadout();
+    });
 
     auto* circle = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
     QVector<QCPCurveData> pts;
@@ -71,6 +79,17 @@ void PolePlot::setEvaluation(const Evaluation& e) {
     };
     fill(m_deadbeat, e.design.deadbeat.ok() ? &e.design.deadbeat.value->poles : nullptr);
     fill(m_lqr, e.design.lqr.ok() ? &e.design.lqr.value->poles : nullptr);
+    m_shown.clear();
+    for (const Controller c : {Controller::Deadbeat, Controller::Lqr}) {
+        const auto* poles =
+            c == Controller::Deadbeat
+                ? (e.design.deadbeat.ok() ? &e.design.deadbeat.value->poles : nullptr)
+                : (e.design.lqr.ok() ? &e.design.lqr.value->poles : nullptr);
+        for (int i = 0; poles && i < 2; ++i) {
+            m_shown.push_back({c, i + 1, (*poles)[static_cast<std::size_t>(i)]});
+        }
+    }
+    showReadout(); // the new values where the pointer is
     keepAspect();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -82,6 +101,41 @@ QVector<QPointF> PolePlot::poles(Controller c) const {
         out << QPointF(it->key, it->value);
     }
     return out;
+}
+
+QString PolePlot::polesNear(QPoint pixel) const {
+    const double reach = 8.0; // px: a marker is 11 px across
+    QStringList parts;
+    for (const ShownPole& p : m_shown) {
+        const double dx = m_plot->xAxis->coordToPixel(p.z.real()) - pixel.x();
+        const double dy = m_plot->yAxis->coordToPixel(p.z.imag()) - pixel.y();
+        if (std::hypot(dx, dy) <= reach) {
+            parts << tr("%1 pole %2: %3")
+                         .arg(controllerShortName(p.controller))
+                         .arg(p.index)
+                         .arg(formatComplex(p.z, 6));
+        }
+    }
+    return parts.join(QStringLiteral(" · "));
+}
+
+QString PolePlot::readout() const { return m_readout; }
+
+void PolePlot::showReadout() {
+    m_readout = m_hover ? polesNear(*m_hover) : QString();
+    if (m_readout.isEmpty()) {
+        QToolTip::hideText();
+    } else if (m_hover) {
+        QToolTip::showText(m_plot->mapToGlobal(*m_hover), m_readout, m_plot);
+    }
+}
+
+bool PolePlot::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == m_plot && event->type() == QEvent::Leave) {
+        m_hover.reset();
+        showReadout();
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 void PolePlot::resizeEvent(QResizeEvent* event) {

@@ -4,6 +4,10 @@
 
 #include <QWidget>
 
+#include <complex>
+#include <optional>
+#include <vector>
+
 class QCustomPlot;
 class QCPGraph;
 
@@ -18,13 +22,29 @@ public:
     QCustomPlot* plot() const { return m_plot; }
     /// The poles drawn for a controller (empty when it has none).
     QVector<QPointF> poles(Controller c) const;
+    /// The read-out of the poles within a few pixels of `pixel` (a position on the plot), as
+    /// hovering there shows it: every controller's pole there, so poles on top
+    /// of each other are told apart (issue 11.23); empty when none is near.
+    QString polesNear(QPoint pixel) const;
+    /// The read-out shown as a tool tip at the pointer (empty when no pole is near it).
+    QString readout() const;
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    struct ShownPole {
+        Controller controller;
+        int index; ///< 1 or 2
+        std::complex<double> z;
+    };
     void keepAspect();
+    void showReadout();
     QCustomPlot* m_plot = nullptr;
+    QString m_readout;
+    std::vector<ShownPole> m_shown;
+    std::optional<QPoint> m_hover; ///< the pointer on the plot, if it is there
     QCPGraph* m_deadbeat = nullptr;
     QCPGraph* m_lqr = nullptr;
 };

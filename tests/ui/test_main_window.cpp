@@ -55,6 +55,7 @@ class TestMainWindow : public QObject {
 private slots:
     void opensOnPaperExample();
     void helpMenuAndCopy();
+    void poleHoverTellsStackedPolesApart();
     void periodSliderRecomputes();
     void gainsTableKeepsSelection();
     void plantSwitchChangesCurves();
@@ -452,6 +453,31 @@ void TestMainWindow::helpMenuAndCopy() {
     QTableView* table = w.gains()->table();
     table->selectionModel()->select(table->model()->index(0, 1), QItemSelectionModel::Select);
     QCOMPARE(w.gains()->tableText().split('\n', Qt::SkipEmptyParts).size(), 2);
+}
+
+void TestMainWindow::poleHoverTellsStackedPolesApart() {
+    // Issue 11.23: the deadbeat's double pole at 0 and the LQR's pole at 0.0011 are drawn on
+    // top of each other; hovering there names each with its value.
+    MainWindow w;
+    w.resize(1500, 950);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    PolePlot* poles = w.findChild<PolePlot*>();
+    QVERIFY(poles);
+    QCustomPlot* plot = poles->plot();
+    const QPoint origin(static_cast<int>(std::lround(plot->xAxis->coordToPixel(0.0))),
+                        static_cast<int>(std::lround(plot->yAxis->coordToPixel(0.0))));
+    QTest::mouseMove(plot, origin);
+    const QString text = poles->readout();
+    QVERIFY2(text.contains("Deadbeat pole 1: ") && text.contains("Deadbeat pole 2: ") &&
+                 text.contains("LQR pole 2: 0.00109221") && !text.contains("LQR pole 1"),
+             qPrintable(text));
+    const QPoint lqr(static_cast<int>(std::lround(plot->xAxis->coordToPixel(0.8115616905))),
+                     origin.y());
+    QCOMPARE(poles->polesNear(lqr), QStringLiteral("LQR pole 1: 0.811562"));
+    QEvent leave(QEvent::Leave);
+    QApplication::sendEvent(plot, &leave);
+    QVERIFY2(poles->readout().isEmpty(), qPrintable(poles->readout()));
 }
 
 QTEST_MAIN(TestMainWindow)
