@@ -215,8 +215,7 @@ std::string controllerUnavailable(const Design& design, Controller controller) {
     if (!error || error->empty()) {
         return {};
     }
-    return std::string("simulate: controller '") + toString(controller) +
-           "' is not available: " + *error;
+    return std::string("controller '") + toString(controller) + "' is not available: " + *error;
 }
 
 SimulationResult simulate(const DesignInput& in, const Design& design, Plant plant,

@@ -1,6 +1,7 @@
 #include "parameter_control.h"
 #include "arm_model.h"
 
+#include "colors.h"
 #include "format.h"
 
 #include <QGridLayout>
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace armtune::ui {
 
@@ -58,7 +60,12 @@ QValidator::State NumberSpinBox::validate(QString& text, int&) const {
     return v >= minimum() && v <= maximum() ? QValidator::Acceptable : QValidator::Intermediate;
 }
 
-void NumberSpinBox::fixup(QString& text) const { text = textFromValue(value()); }
+void NumberSpinBox::fixup(QString& text) const {
+    m_rejected = text;
+    text = textFromValue(value());
+}
+
+QString NumberSpinBox::takeRejected() const { return std::exchange(m_rejected, QString()); }
 
 ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
     : QWidget(parent), m_spec(spec), m_min(spec.min), m_max(spec.max) {
@@ -114,11 +121,52 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
         setValue(v);
     });
     connect(m_slider, &QSlider::sliderReleased, this, &ParameterControl::editFinished);
+    m_message = new QLabel(this);
+    m_message->setObjectName("entryMessage");
+    m_message->setWordWrap(true);
+    m_message->setStyleSheet(colors::textStyle(colors::error()));
+    m_message->hide();
+    grid->addWidget(m_message, 3, 0, 1, 3);
+    connect(m_spin, &QAbstractSpinBox::editingFinished, this, &ParameterControl::checkEntry);
     connect(m_spin, &QDoubleSpinBox::valueChanged, this, [this](double shown) {
         setValue(fromDisplay(shown));
         emit editFinished();
     });
     assign(spec.min);
+}
+
+void ParameterControl::checkEntry() {
+    const QString rejected = m_spin->takeRejected().trimmed();
+    bool ok = false;
+    const double typed = QLocale::c().toDouble(rejected, &ok);
+    const QString unit = m_spec.display == DisplayUnit::Degrees ? QStringLiteral("°") : m_spec.unit;
+    const QString range = QStringLiteral("%1 … %2 %3")
+                              .arg(m_spin->textFromValue(m_spin->minimum()),
+                                   m_spin->textFromValue(m_spin->maximum()), unit)
+                              .trimmed();
+    if (rejected.isEmpty()) {
+        return; // taken as typed (a new value clears a message), or a focus-out after Enter
+    }
+    QString message;
+    if (ok && typed > m_spin->maximum()) {
+        // Above the range: the largest valid value, which is what such an entry asks for.
+        m_spin->setValue(m_spin->maximum());
+        message =
+            tr("%1 is above the valid range %2: set to the largest value.").arg(rejected, range);
+    } else {
+        message = tr("%1 is not valid here (%2): kept %3.")
+                      .arg(rejected, range, m_spin->textFromValue(m_spin->value()));
+    }
+    m_message->setText(message);
+    m_message->setVisible(!message.isEmpty());
+    m_spin->setStyleSheet(message.isEmpty()
+                              ? QString()
+                              : QStringLiteral("QAbstractSpinBox { border: 1px solid %1; }")
+                                    .arg(colors::error().name()));
+}
+
+QString ParameterControl::entryMessage() const {
+    return m_message->isHidden() ? QString() : m_message->text();
 }
 
 bool ParameterControl::setRange(double min, double max) {
@@ -169,6 +217,10 @@ void ParameterControl::setValue(double value) {
 void ParameterControl::setValueSilently(double value) {
     if (value != m_value) { // the value it shows already (the control that made the edit)
         assign(value);
+        if (!m_message->isHidden()) { // a new value: the last entry's message is past
+            m_message->hide();
+            m_spin->setStyleSheet(QString());
+        }
     }
 }
 

@@ -37,6 +37,12 @@ public:
     double valueFromText(const QString& text) const override;
     QValidator::State validate(QString& text, int& pos) const override;
     void fixup(QString& text) const override;
+    /// The text the last fixup() replaced (an entry out of range or incomplete), once: empty
+    /// when the last entry was valid.
+    QString takeRejected() const;
+
+private:
+    mutable QString m_rejected;
 };
 
 /// A slider paired with a spin box and a unit label. The value is held exactly (in SI units):
@@ -74,6 +80,9 @@ public:
 
     /// True while the user holds the slider: a whole drag is one edit (for undo).
     bool isSliderDown() const;
+    /// Why the last typed entry was not taken as it was (in red under the control, with the
+    /// valid range), or empty (issue 11.20).
+    QString entryMessage() const;
 
 signals:
     void valueChanged(double value);
@@ -88,6 +97,8 @@ private:
     void assign(double value);
     void show();
     void updateSecondary();
+    /// After an entry: says in place why one out of range was clamped or not taken.
+    void checkEntry();
 
     ParameterSpec m_spec;
     double m_min = 0.0, m_max = 0.0; ///< the current valid range (may be narrower than the spec's)
@@ -97,6 +108,7 @@ private:
     NumberSpinBox* m_spin = nullptr;
     QLabel* m_unit = nullptr;
     QLabel* m_secondary = nullptr; ///< rad beside degrees
+    QLabel* m_message = nullptr;   ///< why the last entry was not taken, in red
 };
 
 } // namespace armtune::ui

@@ -14,6 +14,7 @@
 #include "gains_panel.h"
 #include "main_window.h"
 #include "paper_panel.h"
+#include "parameter_control.h"
 #include "parameter_panel.h"
 #include "pole_plot.h"
 #include "response_plots.h"
@@ -29,6 +30,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QItemSelectionModel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -56,6 +58,7 @@ private slots:
     void opensOnPaperExample();
     void helpMenuAndCopy();
     void poleHoverTellsStackedPolesApart();
+    void badEntriesSayWhy();
     void periodSliderRecomputes();
     void gainsTableKeepsSelection();
     void plantSwitchChangesCurves();
@@ -478,6 +481,51 @@ void TestMainWindow::poleHoverTellsStackedPolesApart() {
     QEvent leave(QEvent::Leave);
     QApplication::sendEvent(plot, &leave);
     QVERIFY2(poles->readout().isEmpty(), qPrintable(poles->readout()));
+}
+
+void TestMainWindow::badEntriesSayWhy() {
+    // Issue 11.20: -5 kg and T = 0 are refused in place, with the valid range, and the last
+    // valid value is kept; 1e9 kg is clamped to the largest mass (1000 kg), with a message.
+    MainWindow w;
+    w.resize(1500, 950);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto type = [](ParameterControl* c, const QString& text) {
+        QLineEdit* edit = c->spinBox()->findChild<QLineEdit*>();
+        c->spinBox()->setFocus();
+        edit->selectAll();
+        QTest::keyClicks(edit, text);
+        QTest::keyClick(edit, Qt::Key_Return);
+    };
+    ParameterControl* mass = w.parameters()->control("arm.mass");
+    type(mass, "-5");
+    QCOMPARE(mass->value(), 0.1019367992);
+    QCOMPARE(w.document()->input().arm.mass, 0.1019367992);
+    QVERIFY2(
+        mass->entryMessage().contains("-5 is not valid here (0.001 … 1000 kg): kept 0.1019367992"),
+        qPrintable(mass->entryMessage()));
+    QVERIFY(mass->findChild<QLabel*>("entryMessage")->isVisible());
+    // Focus moving on (a second editingFinished) leaves the message where it is.
+    w.parameters()->control("arm.length")->spinBox()->setFocus();
+    QApplication::processEvents();
+    QVERIFY(!mass->entryMessage().isEmpty());
+    type(mass, "1e9");
+    QCOMPARE(mass->value(), 1000.0);
+    QCOMPARE(w.document()->input().arm.mass, 1000.0);
+    QVERIFY2(mass->entryMessage().contains("1e9 is above the valid range 0.001 … 1000 kg"),
+             qPrintable(mass->entryMessage()));
+    type(mass, "0.2");
+    QCOMPARE(w.document()->input().arm.mass, 0.2);
+    QVERIFY(mass->entryMessage().isEmpty());
+    QVERIFY(!mass->findChild<QLabel*>("entryMessage")->isVisible());
+    ParameterControl* period = w.parameters()->control("period");
+    type(period, "0");
+    QCOMPARE(w.document()->input().period, 0.1);
+    QVERIFY2(period->entryMessage().contains("0 is not valid here (0.0001 … 2 s): kept 0.1"),
+             qPrintable(period->entryMessage()));
+    // A slider move is a new value: the message goes.
+    period->slider()->setValue(period->slider()->value() + 10);
+    QVERIFY(period->entryMessage().isEmpty());
 }
 
 QTEST_MAIN(TestMainWindow)
