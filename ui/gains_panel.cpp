@@ -52,6 +52,10 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(m_warnings);
 }
 
+void GainsPanel::setControllerVisible(Controller c, bool visible) {
+    m_table->setColumnHidden(GainsModel::column(c), !visible);
+}
+
 QString GainsPanel::tableText() const {
     // The selection's rows and columns, or every shown one; a header row and the row labels.
     std::set<int> rows, columns;

@@ -32,6 +32,9 @@ public:
     /// The text of a cell; row keys: see GainsModel::row() ("K1", "gain margin", "Ms",
     /// "settling", "diagnostic", ...).
     QString cell(const QString& row, Controller c) const;
+    /// Shows or hides a controller's column, as its toolbar toggle does (issue 11.18: the
+    /// finite horizon's column stayed with its toggle off).
+    void setControllerVisible(Controller c, bool visible);
     /// The error shown for a controller (empty when it was designed).
     QString error(Controller c) const;
     /// The view of the table ("gainsTable").

@@ -207,9 +207,11 @@ void MainWindow::buildToolBar() {
         bar->addWidget(box);
         m_toggles[static_cast<int>(c)] = box;
         m_loop->setControllerVisible(c, box->isChecked());
+        m_gains->setControllerVisible(c, box->isChecked());
         connect(box, &QCheckBox::toggled, this, [this, c](bool on) {
             m_plots->setControllerVisible(c, on);
             m_loop->setControllerVisible(c, on);
+            m_gains->setControllerVisible(c, on);
         });
     }
 }

@@ -150,7 +150,11 @@ void TestMainWindow::gainsTableKeepsSelection() {
     QTableView reference;
     reference.setModel(table->model());
     reference.resizeColumnsToContents();
+    QVERIFY(table->isColumnHidden(2)); // the finite horizon, with its toggle off
     for (int c = 0; c < 4; ++c) {
+        if (table->isColumnHidden(c)) {
+            continue;
+        }
         QVERIFY(c == 3 ? table->columnWidth(c) >= reference.columnWidth(c)
                        : table->columnWidth(c) == reference.columnWidth(c));
     }
@@ -443,6 +447,7 @@ void TestMainWindow::helpMenuAndCopy() {
     QCOMPARE(w.dockWidgetArea(gains), Qt::RightDockWidgetArea);
     QCOMPARE(w.dockWidgetArea(w.findChild<QDockWidget*>("parametersDock")), Qt::LeftDockWidgetArea);
     // Copy: a header row and a row a line, each cell as shown.
+    QTableView* table = w.gains()->table();
     w.findChild<QAction*>("copyGainTable")->trigger();
     const QStringList lines = QApplication::clipboard()->text().split('\n', Qt::SkipEmptyParts);
     QVERIFY(lines.size() > 10);
@@ -452,8 +457,14 @@ void TestMainWindow::helpMenuAndCopy() {
     for (const QString& line : lines) {
         QCOMPARE(line.count('\t'), lines[0].count('\t'));
     }
+    // The finite horizon's column follows its toggle (off by default), in the copy too.
+    QVERIFY(table->isColumnHidden(GainsModel::column(Controller::LqrFinite)));
+    QVERIFY(!lines[0].contains("N steps"));
+    w.controllerToggle(Controller::LqrFinite)->setChecked(true);
+    QVERIFY(!table->isColumnHidden(GainsModel::column(Controller::LqrFinite)));
+    QVERIFY(w.gains()->tableText().section('\n', 0, 0).contains("N steps"));
+    w.controllerToggle(Controller::LqrFinite)->setChecked(false);
     // Only what is selected, when something is.
-    QTableView* table = w.gains()->table();
     table->selectionModel()->select(table->model()->index(0, 1), QItemSelectionModel::Select);
     QCOMPARE(w.gains()->tableText().split('\n', Qt::SkipEmptyParts).size(), 2);
 }
