@@ -24,6 +24,10 @@ PaperPanel::PaperPanel(QWidget* parent) : QWidget(parent) {
     m_table->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     m_table->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
     m_table->verticalHeader()->hide();
+    // A note wraps onto as many lines as it needs: "…" hid the errata (issue 11.15).
+    m_table->setWordWrap(true);
+    m_table->setTextElideMode(Qt::ElideNone);
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     auto* load = new QPushButton(tr("Load the paper's example"), this);
     load->setObjectName("loadPaperExample");
     load->setToolTip(tr("m = 1/g, l = 0.3 m, T = 0.1 s, θr = θ0 = 0.5 rad, Q = diag(4, 1), R = 1"));

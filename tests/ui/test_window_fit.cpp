@@ -5,6 +5,7 @@
 // window.
 
 #include "main_window.h"
+#include "paper_panel.h"
 #include "robustness_map.h"
 #include "robustness_panel.h"
 
@@ -14,6 +15,8 @@
 #include <QLayout>
 #include <QScreen>
 #include <QSettings>
+#include <QStyle>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -48,6 +51,7 @@ private slots:
     void screenIsSmall();
     void firstStartFitsTheScreen();
     void restoredGeometryIsBroughtOntoTheScreen();
+    void paperNotesAreWhole();
     void robustnessMapsAreReadable();
 };
 
@@ -112,6 +116,32 @@ void TestWindowFit::robustnessMapsAreReadable() {
     QTRY_VERIFY(w.robustness()->isVisible());
     const QRect maps = w.robustness()->map()->plot()->axisRects().front()->rect();
     QVERIFY2(maps.height() >= 100, qPrintable(describe(maps)));
+}
+
+void TestWindowFit::paperNotesAreWhole() {
+    // Issue 11.15: at 1280 x 720 the paper panel's notes were cut with "…"; each row is now as
+    // tall as its wrapped note.
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.findChild<QDockWidget*>("paperDock")->raise();
+    QTableWidget* table = w.paper()->table();
+    QTRY_VERIFY(table->isVisible());
+    QVERIFY(table->rowCount() >= 7);
+    const int width =
+        table->columnWidth(3) - 2 * table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin) - 4;
+    for (int r = 0; r < table->rowCount(); ++r) {
+        const QString note = table->item(r, 3)->text();
+        const int needed = table->fontMetrics()
+                               .boundingRect(QRect(0, 0, width, 10000), Qt::TextWordWrap, note)
+                               .height();
+        QVERIFY2(table->rowHeight(r) >= needed,
+                 qPrintable(QString("row %1: %2 px for %3 px of '%4'")
+                                .arg(r)
+                                .arg(table->rowHeight(r))
+                                .arg(needed)
+                                .arg(note)));
+    }
 }
 
 #include "test_window_fit.moc"
