@@ -49,29 +49,49 @@ LqrConditioning lqrConditioning(const Design& d) {
     return c;
 }
 
+/// "deadbeat: cond([H GH]) = ...: the gains keep only about 7.8 of 16 digits (...)", or "keep
+/// no correct digits" where cond >= 1e15 leaves less than one.
+std::string deadbeatWarning(const DeadbeatConditioning& c) {
+    const double kept = 16.0 - digitsLost(c.condition);
+    const std::string digits = kept >= 1.0 ? "only about " + formatNumber(kept, 2) + " of 16 digits"
+                                           : std::string("no correct digits");
+    const std::string cond = std::isfinite(c.condition)
+                                 ? "cond([H GH]) = " + formatNumber(c.condition, 3)
+                                 : "cond([H GH]) is " + formatCondition(c.condition, 3);
+    return "deadbeat: " + cond + " (scaled state): the gains keep " + digits +
+           " (two-step residual " + formatNumber(c.twoStepResidual, 2) +
+           "); the sampling period is close to a singular one or very short";
+}
+
+/// "LQR: the Riccati solution P is accurate to about 2.3e-07 relative (...)", or "may have no
+/// correct digits" where the estimate reaches 1 or the condition could not be estimated.
+std::string lqrAccuracyWarning(const LqrConditioning& c) {
+    const std::string residual = "residual " + formatNumber(c.residual, 2);
+    const std::string why =
+        std::isfinite(c.condition)
+            ? residual + " x condition " + formatNumber(c.condition, 3)
+            : residual + "; the condition number is " + formatCondition(c.condition, 3);
+    const std::string accuracy =
+        c.errorEstimate < 1.0
+            ? "is accurate to about " + formatNumber(c.errorEstimate, 2) + " relative"
+            : std::string("may have no correct digits");
+    return "LQR: the Riccati solution P " + accuracy + " (" + why + ")";
+}
+
 } // namespace
 
 Diagnostics diagnose(const DesignInput& in, const Design& d) {
     Diagnostics out;
     if (d.deadbeat.ok()) {
         out.deadbeat = deadbeatConditioning(d);
-        const double lost = digitsLost(out.deadbeat->condition);
-        if (lost > kWarnDigitsLost) {
-            out.warnings.push_back(
-                "deadbeat: cond([H GH]) = " + formatNumber(out.deadbeat->condition, 3) +
-                " (scaled state): the gains keep only about " + formatNumber(16.0 - lost, 2) +
-                " of 16 digits (two-step residual " +
-                formatNumber(out.deadbeat->twoStepResidual, 2) +
-                "); the sampling period is close to a singular one or very short");
+        if (digitsLost(out.deadbeat->condition) > kWarnDigitsLost) {
+            out.warnings.push_back(deadbeatWarning(*out.deadbeat));
         }
     }
     if (d.lqr.ok()) {
         out.lqr = lqrConditioning(d);
-        if (out.lqr->errorEstimate > std::pow(10.0, kWarnDigitsLost - 16.0)) {
-            out.warnings.push_back("LQR: the Riccati solution P is accurate to about " +
-                                   formatNumber(out.lqr->errorEstimate, 2) +
-                                   " relative (residual " + formatNumber(out.lqr->residual, 2) +
-                                   " x condition " + formatNumber(out.lqr->condition, 3) + ")");
+        if (!(out.lqr->errorEstimate <= std::pow(10.0, kWarnDigitsLost - 16.0))) {
+            out.warnings.push_back(lqrAccuracyWarning(*out.lqr));
         }
         if (out.lqr->stabilityMargin < kWarnStabilityMargin) {
             out.warnings.push_back(

@@ -29,4 +29,9 @@ std::string formatNumber(double x, int significantDigits) {
     return std::string(buf.data(), res.ptr);
 }
 
+std::string formatCondition(double condition, int significantDigits) {
+    return std::isfinite(condition) ? formatNumber(condition, significantDigits)
+                                    : std::string("too large to estimate");
+}
+
 } // namespace armtune

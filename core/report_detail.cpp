@@ -3,6 +3,8 @@
 #include "fields.h"
 #include "number_format.h"
 
+#include <cmath>
+
 namespace armtune::report_detail {
 
 namespace {
@@ -44,7 +46,7 @@ std::vector<Row> designInputRows(const DesignInput& in, const Design& d) {
         add("deadbeat", "pole 1", complexText(db.poles[0]), "");
         add("deadbeat", "pole 2", complexText(db.poles[1]), "");
         add("deadbeat", "controllability |det[H GH]|/(C2^2 T^3)", num(db.controllability), "");
-        add("deadbeat", "cond([H GH])", num(db.conditionNumber), "");
+        add("deadbeat", "cond([H GH])", formatCondition(db.conditionNumber), "");
     } else {
         add("deadbeat", "error", d.deadbeat.error, "");
     }
@@ -86,7 +88,7 @@ std::string recoveryText(const ResponseMetrics& m) {
 
 } // namespace
 
-std::string num(double x) { return formatNumber(x, 10); }
+std::string num(double x) { return std::isfinite(x) ? formatNumber(x, 10) : std::string("-"); }
 std::string opt(const std::optional<double>& x) { return x ? num(*x) : "-"; }
 std::string complexText(const std::complex<double>& z) {
     if (z.imag() == 0.0) {
@@ -99,14 +101,15 @@ std::vector<Row> designRows(const Evaluation& e) {
     std::vector<Row> rows = designInputRows(e.input, e.design);
     addMarginRows(e.margins, rows);
     if (const auto& c = e.diagnostics.deadbeat) {
-        rows.push_back(
-            {"conditioning", "deadbeat cond([H GH]), scaled state", num(c->condition), ""});
+        rows.push_back({"conditioning", "deadbeat cond([H GH]), scaled state",
+                        formatCondition(c->condition), ""});
         rows.push_back({"conditioning", "deadbeat two-step residual", num(c->twoStepResidual), ""});
     }
     if (const auto& c = e.diagnostics.lqr) {
-        rows.push_back({"conditioning", "LQR DARE condition", num(c->condition), ""});
-        rows.push_back(
-            {"conditioning", "LQR relative error estimate of P", num(c->errorEstimate), ""});
+        // The error estimate is condition x residual: infinite exactly where the condition is.
+        rows.push_back({"conditioning", "LQR DARE condition", formatCondition(c->condition), ""});
+        rows.push_back({"conditioning", "LQR relative error estimate of P",
+                        formatCondition(c->errorEstimate), ""});
         rows.push_back(
             {"conditioning", "LQR stability margin 1 - rho", num(c->stabilityMargin), ""});
     }

@@ -14,7 +14,8 @@
 
 namespace armtune::report_detail {
 
-/// x with 10 significant digits; "-" for a missing optional.
+/// x with 10 significant digits ("-" if not finite: no report prints nan or inf); "-" for a
+/// missing optional.
 std::string num(double x);
 std::string opt(const std::optional<double>& x);
 /// "0.79 + 0.61i".

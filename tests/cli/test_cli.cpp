@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -27,6 +28,7 @@ private slots:
     void designFormats();
     void designFromFile();
     void singularPeriodKeepsLqr();
+    void warningsSayWhatIsNotFinite();
     void simulateCsv();
     void simulateNonlinearFine();
     void helpAndVersion();
@@ -150,6 +152,48 @@ void TestCli::singularPeriodKeepsLqr() {
     QCOMPARE(s.exitCode, 2);
     QVERIFY(s.err.contains("singular"));
     QCOMPARE(s.err.count('\n'), 1);
+}
+
+void TestCli::warningsSayWhatIsNotFinite() {
+    // Issue 11, point 24: a heavy free mass (theta_0 = pi/2) with cheap weights puts the LQR's
+    // two poles near 1, where the DARE's Stein operator is singular to working precision; a
+    // tiny arm above horizontal with T = 2 s makes cond([H GH]) 1.6e51. Neither may print
+    // "inf" or "-35 of 16 digits", on stderr, in the JSON warnings or in the report rows.
+    const QRegularExpression notFinite(QStringLiteral("\\b(nan|inf)\\b"),
+                                       QRegularExpression::CaseInsensitiveOption);
+    const Run lqr = runCli({"design", "--format", "json", "--mass", "1000", "--length", "10",
+                            "--period", "2", "--q1", "1e-6", "--q2", "1e-6", "--r", "1e6",
+                            "--theta0", "1.5707963267948966", "--setpoint", "1.5707963267948966"});
+    QCOMPARE(lqr.exitCode, 0);
+    QVERIFY2(lqr.err.contains("armtune-cli: warning: LQR: the Riccati solution P may have no "
+                              "correct digits (residual 1.1e-16; the condition number is too "
+                              "large to estimate)"),
+             lqr.err.constData());
+    QVERIFY2(!QString::fromUtf8(lqr.err).contains(notFinite), lqr.err.constData());
+    const QJsonObject j = json(lqr.out);
+    const QJsonObject cond = j["conditioning"].toObject()["lqr"].toObject();
+    QVERIFY(cond["condition"].isNull() && cond["errorEstimate"].isNull()); // README: null
+    QVERIFY(cond["stabilityMargin"].toDouble() > 0.0);
+    for (const QJsonValue& w : j["warnings"].toArray()) {
+        QVERIFY2(!w.toString().contains(notFinite), qPrintable(w.toString()));
+    }
+    const QStringList args = {"design", "--mass",   "0.001",   "--length",   "0.01",   "--period",
+                              "2",      "--q1",     "1e6",     "--q2",       "1e6",    "--r",
+                              "1e6",    "--theta0", "3.14159", "--setpoint", "3.14159"};
+    const Run db = runCli(args);
+    QCOMPARE(db.exitCode, 0);
+    QVERIFY2(db.err.contains("armtune-cli: warning: deadbeat: cond([H GH]) = 1.56e+51 (scaled "
+                             "state): the gains keep no correct digits"),
+             db.err.constData());
+    QVERIFY2(!db.err.contains(" of 16 digits") && !QString::fromUtf8(db.err).contains(notFinite),
+             db.err.constData());
+    QVERIFY2(db.out.contains("| LQR DARE condition | too large to estimate |  |\n"),
+             db.out.constData());
+    QVERIFY2(!QString::fromUtf8(db.out).contains(notFinite), db.out.constData());
+    const Run header = runCli(QStringList(args) << "--format"
+                                                << "header");
+    QCOMPARE(header.exitCode, 0);
+    QVERIFY2(!QString::fromUtf8(header.out).contains(notFinite), header.out.constData());
 }
 
 void TestCli::simulateCsv() {

@@ -8,7 +8,11 @@
 //   loop strictly inside the unit circle, finite diagnostics, or an error;
 // * finite horizon: finite gains and F(0), or an error;
 // * the responses: every stored value finite, each either completed or stopped with a message;
-// * reports (JSON, CSV, Markdown): no "nan" or "inf".
+// * every text a user reads (issue 11, point 24): the warnings, the design report in every
+//   format (JSON, CSV, Markdown, LaTeX, the C header) and the margins report (CSV, Markdown)
+//   hold no "nan" or "inf" as a word and no negative count ("-35 of 16 digits"). A value that
+//   is not finite is null in JSON and said in words elsewhere ("too large to estimate", "no
+//   correct digits").
 
 #include "compare.h"
 
@@ -20,6 +24,8 @@
 
 #include <QTest>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -32,6 +38,7 @@ using namespace armtune;
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr int kHeaderScanHorizon = 1000;
 
 /// log-uniform in [lo, hi].
 double logUniform(std::mt19937_64& rng, double lo, double hi) {
@@ -40,7 +47,9 @@ double logUniform(std::mt19937_64& rng, double lo, double hi) {
 }
 
 /// The envelope: the corners of mass, length, T, the weights and theta_0, then random designs
-/// over all of it (fixed seed, so a failure names a reproducible row).
+/// over all of it (fixed seed, so a failure names a reproducible row). theta_0 = pi/2 is the
+/// free mass (C1 = 0 to rounding): with cheap weights on a heavy arm its LQR loop is a near
+/// double pole at 1, where the DARE's condition is too large to estimate.
 std::vector<DesignInput> envelope() {
     std::vector<DesignInput> designs;
     DesignInput base = presetInput(Preset::Paper);
@@ -51,7 +60,7 @@ std::vector<DesignInput> envelope() {
             for (double T : {1e-4, 2.0}) {
                 for (double q : {1e-6, 1e6}) {
                     for (double r : {1e-6, 1e6}) {
-                        for (double th : {0.0, 1.7, kPi}) {
+                        for (double th : {0.0, 0.5 * kPi, 1.7, kPi}) {
                             DesignInput in = base;
                             in.arm.mass = m;
                             in.arm.length = l;
@@ -174,9 +183,9 @@ void checkLqr(const Evaluation& e, const std::string& row, std::vector<std::stri
         CHECK(std::max(std::abs(l.poles[0]), std::abs(l.poles[1])) < 1.0, row.c_str());
         QVERIFY2(e.diagnostics.lqr, row.c_str()); // fatal: dereferenced next
         const LqrConditioning& c = *e.diagnostics.lqr;
-        CHECK(std::isfinite(c.condition) && std::isfinite(c.errorEstimate) &&
-                  c.stabilityMargin > 0.0,
-              row.c_str());
+        // The condition is +infinity where the Stein operator is singular to working precision
+        // (docs/method.md section 6.4); never NaN.
+        CHECK(c.condition > 0.0 && c.errorEstimate > 0.0 && c.stabilityMargin > 0.0, row.c_str());
     } else {
         CHECK(!d.lqr.error.empty(), row.c_str());
         ++counts.errorKinds[kindOf(d.lqr.error)];
@@ -222,12 +231,66 @@ void checkResponses(const Evaluation& e, const std::string& row, std::vector<std
     }
 }
 
-/// The reports of `e` (JSON, CSV, Markdown): no "nan" or "inf".
-void checkReports(const Evaluation& e, const std::string& row, std::vector<std::string>& failures) {
-    static const std::regex notFinite("(^|[^A-Za-z])(nan|inf)([^A-Za-z]|$)", std::regex::icase);
-    for (ReportFormat f : {ReportFormat::Json, ReportFormat::Csv, ReportFormat::Markdown}) {
-        const std::string report = designReport(e, f);
-        CHECK(!std::regex_search(report, notFinite), (row + ": a report has nan or inf").c_str());
+/// Where `text` holds "nan" or "inf" as a word (case-insensitive; "infinite" and
+/// "information" are other words) or a negative count ("-35 of 16"); npos if nowhere. A plain
+/// scan: std::regex takes seconds on a header with 10^5 finite-horizon gains.
+std::size_t badWordAt(const std::string& text) {
+    auto letter = [&](std::size_t i) {
+        return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])) != 0;
+    };
+    auto digit = [&](std::size_t i) {
+        return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) != 0;
+    };
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto lower = [&](std::size_t k) {
+            return static_cast<char>(std::tolower(static_cast<unsigned char>(text[k])));
+        };
+        if (letter(i) && i + 3 <= text.size() && !(i > 0 && letter(i - 1)) && !letter(i + 3)) {
+            const char a = lower(i), b = lower(i + 1), c = lower(i + 2);
+            if ((a == 'n' && b == 'a' && c == 'n') || (a == 'i' && b == 'n' && c == 'f')) {
+                return i;
+            }
+        }
+        if (text[i] == '-' && digit(i + 1) && !(i > 0 && (letter(i - 1) || digit(i - 1)))) {
+            std::size_t j = i + 1;
+            while (digit(j) || (j < text.size() && text[j] == '.')) {
+                ++j;
+            }
+            if (text.compare(j, 4, " of ") == 0 && digit(j + 4)) {
+                return i;
+            }
+        }
+    }
+    return std::string::npos;
+}
+
+/// Every text of `e` a user reads: the warnings, the design report in each format and the
+/// margins report; none may have a bad word (badWordAt()).
+void checkTexts(const Evaluation& e, const std::string& row, std::vector<std::string>& failures) {
+    std::vector<std::pair<std::string, std::string>> texts;
+    for (const std::string& w : e.warnings()) {
+        texts.emplace_back("warning", w);
+    }
+    for (ReportFormat f : {ReportFormat::Json, ReportFormat::Csv, ReportFormat::Markdown,
+                           ReportFormat::Latex, ReportFormat::Header}) {
+        // The header's finite-horizon arrays (the gains checked finite above) hold every K(k):
+        // 2 MB at N = 10^5, 80 % of the whole test's time. Its other lines do not depend on N,
+        // so the header is scanned where N <= 1000: the 128 corners (N = 100, every extreme
+        // of the other fields) and about 1000 of the drawn designs.
+        if (f == ReportFormat::Header && e.input.horizon > kHeaderScanHorizon) {
+            continue;
+        }
+        texts.emplace_back(std::string("design report ") + enumName(f), designReport(e, f));
+    }
+    for (ReportFormat f : {ReportFormat::Csv, ReportFormat::Markdown}) {
+        texts.emplace_back(std::string("margins report ") + enumName(f),
+                           marginsReport(e.margins, f));
+    }
+    for (const auto& [what, text] : texts) {
+        if (const std::size_t at = badWordAt(text); at != std::string::npos) {
+            failures.push_back(row + ": " + what + ": \"..." +
+                               text.substr(at < 60 ? 0 : at - 60, 100) + "...\"");
+        }
     }
 }
 
@@ -256,7 +319,7 @@ void checkDesign(std::size_t i, const DesignInput& in, std::vector<std::string>&
     }
     checkFiniteHorizon(e, row, failures, counts);
     checkResponses(e, row, failures, counts);
-    checkReports(e, row, failures);
+    checkTexts(e, row, failures);
 }
 
 #undef CHECK
@@ -289,9 +352,14 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
     for (std::size_t i = 0; i < failures.size() && i < 25; ++i) {
         qWarning("%s", failures[i].c_str());
     }
+    const auto headersScanned = std::count_if(designs.begin(), designs.end(), [](const auto& in) {
+        return in.horizon <= kHeaderScanHorizon;
+    });
+    qInfo("C headers scanned for %td designs (N <= %d)", headersScanned, kHeaderScanHorizon);
     QVERIFY2(failures.empty(), (std::to_string(failures.size()) + " broken promises").c_str());
     // Most of the envelope is designable: these are not vacuous.
     QVERIFY(deadbeatOk > 1000 && lqrOk > 1000 && finiteOk > 1000 && diverged > 0);
+    QVERIFY(headersScanned > 1000);
 }
 
 QTEST_APPLESS_MAIN(TestEnvelope)
