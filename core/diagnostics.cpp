@@ -1,5 +1,6 @@
 #include "diagnostics.h"
 
+#include "accuracy.h"
 #include "arm_model.h"
 #include "matrix2.h"
 #include "number_format.h"
@@ -34,6 +35,8 @@ DeadbeatConditioning deadbeatConditioning(const Design& d) {
     const Eigen::Matrix2d closed = G - HK;
     const double scale = G.norm() + HK.norm();
     c.twoStepResidual = scale > 0.0 ? (closed * closed).norm() / (scale * scale) : 0.0;
+    c.poleAccuracy = closedLoopPoleAccuracy(d.discrete, d.deadbeat.value->K,
+                                            kDeadbeatGainUlps * kEps * c.condition);
     return c;
 }
 
@@ -46,6 +49,7 @@ LqrConditioning lqrConditioning(const Design& d) {
     c.condition = lu.isInvertible() ? lu.inverse().norm() : std::numeric_limits<double>::infinity();
     c.errorEstimate = c.condition * std::max(c.residual, kEps);
     c.stabilityMargin = 1.0 - spectralRadius2(Ac);
+    c.poleAccuracy = closedLoopPoleAccuracy(d.discrete, l.K, 0.0);
     return c;
 }
 

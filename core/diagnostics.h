@@ -25,6 +25,9 @@ struct DeadbeatConditioning {
     /// ||(G - HK)^2||_F / (||G||_F + ||HK||_F)^2 in the scaled state: exactly 0 for a perfect
     /// deadbeat law (both poles at 0); the README's bound is 100 eps condition.
     double twoStepResidual = 0.0;
+    /// How far the computed poles may be from the exact ones, both 0 (absolute, in z):
+    /// closedLoopPoleAccuracy() with the gains' relative error kDeadbeatGainUlps eps condition.
+    double poleAccuracy = 0.0;
 };
 
 struct LqrConditioning {
@@ -34,6 +37,9 @@ struct LqrConditioning {
     double condition = 0.0;
     double errorEstimate = 0.0;   ///< condition x residual: the relative error to expect in P
     double stabilityMargin = 0.0; ///< 1 - spectral radius of G - HK
+    /// The absolute accuracy of the computed poles of G - HK with the gains as they are
+    /// (closedLoopPoleAccuracy(), rounding only).
+    double poleAccuracy = 0.0;
 };
 
 struct Diagnostics {

@@ -1,5 +1,7 @@
 #include "metrics.h"
 
+#include "accuracy.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -74,6 +76,7 @@ ResponseMetrics computeMetrics(const SimulationResult& r, const DesignInput& in,
             peak = std::max(peak, sign * (r.angle[k] - target));
         }
         m.overshoot = 100.0 * peak / std::abs(step);
+        m.overshootAccuracy = 100.0 * restAccuracy(target, target + sign * peak) / std::abs(step);
     }
     const std::size_t settled = settledFrom(r.angle, 0, firstEnd, target, band);
     if (settled < firstEnd) {
@@ -104,6 +107,7 @@ ResponseMetrics computeMetrics(const SimulationResult& r, const DesignInput& in,
             std::minmax_element(r.angle.end() - static_cast<long>(tail), r.angle.end());
         if (*hi - *lo <= band) {
             m.steadyStateError = r.angle.back() - target;
+            m.steadyStateErrorAccuracy = restAccuracy(target, r.angle.back());
         }
     }
 

@@ -28,6 +28,11 @@ struct ResponseMetrics {
     /// theta(end) - theta_r in rad, given when the last 20 % of the response (after the last
     /// disturbance) varies by less than the band, i.e. it has come to rest.
     std::optional<double> steadyStateError;
+    /// The absolute accuracy of the overshoot (%) and of the steady-state error (rad): a
+    /// response at rest is computed to restAccuracy() (accuracy.h), so an overshoot or an
+    /// error below these is rounding noise. 0 where the metric is not given.
+    double overshootAccuracy = 0.0;
+    double steadyStateErrorAccuracy = 0.0;
     /// max |u(k)| over the applied torques, N m.
     double peakTorque = 0.0;
     /// J of eq. (17): 1/2 sum_{k=0}^{n-1} E'QE + R (u_ss - u(k))^2, E = X_f - X(k).

@@ -9,7 +9,9 @@ namespace armtune::report_detail {
 
 namespace {
 
-std::vector<Row> designInputRows(const DesignInput& in, const Design& d) {
+std::vector<Row> designInputRows(const Evaluation& e) {
+    const DesignInput& in = e.input;
+    const Design& d = e.design;
     std::vector<Row> rows;
     auto add = [&rows](const std::string& s, const std::string& q, const std::string& v,
                        const std::string& u) {
@@ -43,8 +45,10 @@ std::vector<Row> designInputRows(const DesignInput& in, const Design& d) {
         add("deadbeat", "K1", num(db.K(0)), "N m/rad");
         add("deadbeat", "K2", num(db.K(1)), "N m s/rad");
         add("deadbeat", "R (feed-forward)", num(db.feedForward), "N m");
-        add("deadbeat", "pole 1", complexText(db.poles[0]), "");
-        add("deadbeat", "pole 2", complexText(db.poles[1]), "");
+        const auto& c = e.diagnostics.deadbeat;
+        const auto poles = formatPolePair(db.poles, c ? c->poleAccuracy : 0.0);
+        add("deadbeat", "pole 1", poles[0], "");
+        add("deadbeat", "pole 2", poles[1], "");
         add("deadbeat", "controllability |det[H GH]|/(C2^2 T^3)", num(db.controllability), "");
         add("deadbeat", "cond([H GH])", formatCondition(db.conditionNumber), "");
     } else {
@@ -58,8 +62,10 @@ std::vector<Row> designInputRows(const DesignInput& in, const Design& d) {
         add("lqr", "P11", num(l.P(0, 0)), "");
         add("lqr", "P12", num(l.P(0, 1)), "");
         add("lqr", "P22", num(l.P(1, 1)), "");
-        add("lqr", "pole 1", complexText(l.poles[0]), "");
-        add("lqr", "pole 2", complexText(l.poles[1]), "");
+        const auto& c = e.diagnostics.lqr;
+        const auto poles = formatPolePair(l.poles, c ? c->poleAccuracy : 0.0);
+        add("lqr", "pole 1", poles[0], "");
+        add("lqr", "pole 2", poles[1], "");
         add("lqr", "DARE relative residual", num(l.residual), "");
     } else {
         add("lqr", "error", d.lqr.error, "");
@@ -68,9 +74,12 @@ std::vector<Row> designInputRows(const DesignInput& in, const Design& d) {
         const FiniteHorizonLqr& f = *d.finiteLqr.value;
         add("lqr-finite", "K1(0)", num(f.gains.front()(0)), "N m/rad");
         add("lqr-finite", "K2(0)", num(f.gains.front()(1)), "N m s/rad");
-        if (d.lqr.ok()) {
+        if (d.lqr.ok() && e.diagnostics.lqr) {
+            // F(0) and P each carry about P's error estimate: a distance below it is noise.
             add("lqr-finite", "|F(0) - P| / |P|",
-                num((f.F0 - d.lqr.value->P).norm() / d.lqr.value->P.norm()), "");
+                formatToAccuracy((f.F0 - d.lqr.value->P).norm() / d.lqr.value->P.norm(),
+                                 2.0 * e.diagnostics.lqr->errorEstimate),
+                "");
         }
     } else {
         add("lqr-finite", "error", d.finiteLqr.error, "");
@@ -90,15 +99,8 @@ std::string recoveryText(const ResponseMetrics& m) {
 
 std::string num(double x) { return std::isfinite(x) ? formatNumber(x, 10) : std::string("-"); }
 std::string opt(const std::optional<double>& x) { return x ? num(*x) : "-"; }
-std::string complexText(const std::complex<double>& z) {
-    if (z.imag() == 0.0) {
-        return num(z.real());
-    }
-    return num(z.real()) + (z.imag() < 0 ? " - " : " + ") + num(std::abs(z.imag())) + "i";
-}
-
 std::vector<Row> designRows(const Evaluation& e) {
-    std::vector<Row> rows = designInputRows(e.input, e.design);
+    std::vector<Row> rows = designInputRows(e);
     addMarginRows(e.margins, rows);
     if (const auto& c = e.diagnostics.deadbeat) {
         rows.push_back({"conditioning", "deadbeat cond([H GH]), scaled state",
@@ -168,9 +170,18 @@ std::vector<std::string> metricsCells(const Response& s) {
         return {toString(s.controller), toString(s.plant), "-", "-", "-", "-", "-", "-", "-"};
     }
     const ResponseMetrics& m = s.metrics;
-    return {toString(s.controller), toString(s.plant), opt(m.riseTime),
-            opt(m.settlingTime),    opt(m.overshoot),  opt(m.steadyStateError),
-            num(m.peakTorque),      num(m.cost),       recoveryText(m)};
+    auto toAccuracy = [](const std::optional<double>& x, double accuracy) {
+        return x ? formatToAccuracy(*x, accuracy) : std::string("-");
+    };
+    return {toString(s.controller),
+            toString(s.plant),
+            opt(m.riseTime),
+            opt(m.settlingTime),
+            toAccuracy(m.overshoot, m.overshootAccuracy),
+            toAccuracy(m.steadyStateError, m.steadyStateErrorAccuracy),
+            num(m.peakTorque),
+            num(m.cost),
+            recoveryText(m)};
 }
 
 std::string markdownRow(const std::vector<std::string>& cells) {

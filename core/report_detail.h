@@ -3,7 +3,6 @@
 #include "evaluation.h"
 #include "report.h"
 
-#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,9 +17,6 @@ namespace armtune::report_detail {
 /// missing optional.
 std::string num(double x);
 std::string opt(const std::optional<double>& x);
-/// "0.79 + 0.61i".
-std::string complexText(const std::complex<double>& z);
-
 /// One row (section, quantity, value, unit) of the CSV, Markdown and LaTeX design reports.
 struct Row {
     std::string section, quantity, value, unit;

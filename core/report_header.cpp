@@ -88,9 +88,11 @@ std::string gainsHeader(const Evaluation& e) {
     }
     if (d.lqr.ok()) {
         const LqrDesign& l = *d.lqr.value;
+        const auto& c = e.diagnostics.lqr;
+        const auto poles = formatPolePair(l.poles, c ? c->poleAccuracy : 0.0);
         out << "/* Steady-state LQR, Q = diag(" << num(e.input.q1) << ", " << num(e.input.q2)
-            << "), R = " << num(e.input.r) << "; closed-loop poles " << complexText(l.poles[0])
-            << ", " << complexText(l.poles[1]) << ". */\n"
+            << "), R = " << num(e.input.r) << "; closed-loop poles " << poles[0] << ", " << poles[1]
+            << ". */\n"
             << "#define ARMTUNE_LQR_K1 " << cNumber(l.K(0)) << " /* N m/rad */\n"
             << "#define ARMTUNE_LQR_K2 " << cNumber(l.K(1)) << " /* N m s/rad */\n"
             << "#define ARMTUNE_LQR_UFF " << cNumber(l.feedForward) << " /* N m */\n";

@@ -109,13 +109,15 @@ ordered_json conditioningJson(const Diagnostics& diagnostics) {
     ordered_json cond = ordered_json::object();
     if (diagnostics.deadbeat) {
         cond["deadbeat"] = {{"condition", diagnostics.deadbeat->condition},
-                            {"twoStepResidual", diagnostics.deadbeat->twoStepResidual}};
+                            {"twoStepResidual", diagnostics.deadbeat->twoStepResidual},
+                            {"poleAccuracy", diagnostics.deadbeat->poleAccuracy}};
     }
     if (diagnostics.lqr) {
         cond["lqr"] = {{"residual", diagnostics.lqr->residual},
                        {"condition", diagnostics.lqr->condition},
                        {"errorEstimate", diagnostics.lqr->errorEstimate},
-                       {"stabilityMargin", diagnostics.lqr->stabilityMargin}};
+                       {"stabilityMargin", diagnostics.lqr->stabilityMargin},
+                       {"poleAccuracy", diagnostics.lqr->poleAccuracy}};
     }
     return cond;
 }

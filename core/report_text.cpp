@@ -1,5 +1,6 @@
 #include "report_detail.h"
 
+#include "accuracy.h"
 #include "number_format.h"
 #include "paper_reference.h"
 
@@ -124,6 +125,17 @@ std::string simulationText(const SimulationResult& r, ReportFormat format) {
     std::ostringstream out;
     const std::size_t n = r.time.size();
     const bool measured = !r.measuredAngle.empty(); // the sensor is not ideal
+    // The tables for people show each sample to its column's accuracy (omega at rest is
+    // rounding noise, 1e-15 rad/s); the CSV keeps the doubles.
+    const double thetaAccuracy = sampleAccuracy(r.angle),
+                 omegaAccuracy = sampleAccuracy(r.velocity), uAccuracy = sampleAccuracy(r.torque),
+                 measuredAccuracy = sampleAccuracy(r.measuredAngle);
+    auto theta = [&](std::size_t k) { return formatToAccuracy(r.angle[k], thetaAccuracy); };
+    auto omega = [&](std::size_t k) { return formatToAccuracy(r.velocity[k], omegaAccuracy); };
+    auto u = [&](std::size_t k) { return formatToAccuracy(r.torque[k], uAccuracy); };
+    auto thetaM = [&](std::size_t k) {
+        return formatToAccuracy(r.measuredAngle[k], measuredAccuracy);
+    };
     auto forEach = [&](const std::function<void(std::size_t)>& f) {
         for (std::size_t k = 0; k < n; ++k) {
             f(k);
@@ -149,10 +161,10 @@ std::string simulationText(const SimulationResult& r, ReportFormat format) {
             << (measured ? " measured theta (rad) |\n|---|---|---|---|---|\n"
                          : "\n|---|---|---|---|\n");
         forEach([&](std::size_t k) {
-            out << "| " << num(r.time[k]) << " | " << num(r.angle[k]) << " | " << num(r.velocity[k])
-                << " | " << num(r.torque[k]) << " |";
+            out << "| " << num(r.time[k]) << " | " << theta(k) << " | " << omega(k) << " | " << u(k)
+                << " |";
             if (measured) {
-                out << ' ' << num(r.measuredAngle[k]) << " |";
+                out << ' ' << thetaM(k) << " |";
             }
             out << '\n';
         });
@@ -163,10 +175,9 @@ std::string simulationText(const SimulationResult& r, ReportFormat format) {
                "$t$ (s) & $\\theta$ (rad) & $\\omega$ (rad/s) & $u$ (N m)"
             << (measured ? " & $\\theta_m$ (rad)" : "") << " \\\\\n\\midrule\n";
         forEach([&](std::size_t k) {
-            out << num(r.time[k]) << " & " << num(r.angle[k]) << " & " << num(r.velocity[k])
-                << " & " << num(r.torque[k]);
+            out << num(r.time[k]) << " & " << theta(k) << " & " << omega(k) << " & " << u(k);
             if (measured) {
-                out << " & " << num(r.measuredAngle[k]);
+                out << " & " << thetaM(k);
             }
             out << " \\\\\n";
         });

@@ -9,7 +9,7 @@ function(armtune_add_test name)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endfunction()
 
-foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file
+foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file accuracy
              report sweep decimation envelope real_arm margins robustness robustness_band)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()

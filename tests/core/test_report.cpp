@@ -10,9 +10,34 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include <cmath>
+#include <limits>
+
 using namespace armtune;
 
 namespace {
+/// The text between `from` and the next `to` in `text` (empty if `from` is missing).
+std::string section(const std::string& text, const std::string& from, const std::string& to) {
+    const std::size_t a = text.find(from);
+    if (a == std::string::npos) {
+        return {};
+    }
+    return text.substr(a, text.find(to, a + from.size()) - a);
+}
+
+/// The cells of the Markdown row that starts with `start` ("| deadbeat | nonlinear |").
+QStringList markdownCells(const std::string& md, const std::string& start) {
+    const std::size_t a = md.find(start);
+    if (a == std::string::npos) {
+        return {};
+    }
+    const QString line = QString::fromStdString(md.substr(a, md.find('\n', a) - a));
+    QStringList cells = line.split(QStringLiteral(" | "));
+    cells.front().remove(0, 2); // "| "
+    cells.back().chop(2);       // " |"
+    return cells;
+}
+
 QJsonObject parseJson(const std::string& text) {
     QJsonParseError err{};
     const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(text), &err);
@@ -29,6 +54,9 @@ private slots:
     void designJsonKeys();
     void designJsonWithSingularDeadbeat();
     void designTextFormats();
+    void noiseReadsAsZero_data();
+    void noiseReadsAsZero();
+    void simulationTablesShowRestAsZero();
     void simulationCsv();
     void simulationJsonAndTables();
     void parsesFormat();
@@ -86,6 +114,90 @@ void TestReport::designTextFormats() {
     QVERIFY(tex.find("\\bottomrule") != std::string::npos);
     QVERIFY(tex.find("theta\\_0") != std::string::npos); // escaped
     QVERIFY(md.find("nan") == std::string::npos && csv.find("nan") == std::string::npos);
+}
+
+void TestReport::noiseReadsAsZero_data() {
+    // docs/method.md section 4 (the LQR poles of the paper's example) and section 6.4 (values
+    // below their accuracy), which holds the T = 0.01 s rows.
+    QTest::addColumn<double>("period");
+    QTest::addColumn<QString>("lqrPole1");
+    QTest::addColumn<QString>("finiteHorizonDistance");
+    QTest::newRow("paper example, T = 0.1 s") << 0.1 << "0.8115616905"
+                                              << "0";
+    QTest::newRow("T = 0.01 s") << 0.01 << "0.9801402565"
+                                << "0.03632226029";
+}
+
+void TestReport::noiseReadsAsZero() {
+    // Issue 11, point 18: the deadbeat's double pole at 0 is computed as 1.7e-8 and -1.8e-8
+    // (T = 0.01 s) or 0 +- 1.4e-8i (T = 0.1 s), a steady-state error at rest as a few ulps of
+    // 0.5 rad; the text reports show them as 0, and real values as they are.
+    QFETCH(double, period);
+    QFETCH(QString, lqrPole1);
+    QFETCH(QString, finiteHorizonDistance);
+    DesignInput in = presetInput(Preset::Paper);
+    in.period = period;
+    const Evaluation e = evaluate(in);
+    const auto& db = *e.design.deadbeat.value;
+    QVERIFY(std::abs(db.poles[0]) > 1e-9 && std::abs(db.poles[1]) > 1e-9); // noise, not 0
+    const std::string md = designReport(e, ReportFormat::Markdown);
+    const std::string csv = designReport(e, ReportFormat::Csv);
+    const std::string tex = designReport(e, ReportFormat::Latex);
+    const std::string mdDeadbeat = section(md, "\n## deadbeat\n", "\n## ");
+    QVERIFY2(mdDeadbeat.find("| pole 1 | 0 (double) |  |\n| pole 2 | 0 (double) |  |\n") !=
+                 std::string::npos,
+             mdDeadbeat.c_str());
+    QVERIFY2(csv.find("deadbeat,pole 1,0 (double),\ndeadbeat,pole 2,0 (double),\n") !=
+                 std::string::npos,
+             csv.c_str());
+    QVERIFY2(tex.find("deadbeat & pole 1 & 0 (double) &  \\\\\n") != std::string::npos,
+             tex.c_str());
+    // A real pole keeps its ten digits.
+    const std::string pole = lqrPole1.toStdString();
+    QVERIFY2(csv.find("lqr,pole 1," + pole + ",\n") != std::string::npos, csv.c_str());
+    QVERIFY(section(md, "\n## lqr\n", "\n## ").find("| pole 1 | " + pole + " |  |") !=
+            std::string::npos);
+    // F(0) equals P to the accuracy of P at T = 0.1 s (1.5e-16 computed); at T = 0.01 s the
+    // horizon of 100 samples is 1 s, too short to reach the DARE.
+    QVERIFY2(md.find("| \\|F(0) - P\\| / \\|P\\| | " + finiteHorizonDistance.toStdString() +
+                     " |  |\n") != std::string::npos,
+             md.c_str());
+    // The deadbeat on the nonlinear arm comes to rest a few ulps from 0.5 rad.
+    const ResponseMetrics& m =
+        e.responses[Evaluation::index(Controller::Deadbeat, Plant::Nonlinear)].metrics;
+    QVERIFY(m.steadyStateError && *m.steadyStateError != 0.0 &&
+            std::abs(*m.steadyStateError) < 8 * 0.5 * std::numeric_limits<double>::epsilon());
+    const QStringList cells = markdownCells(md, "| deadbeat | nonlinear |");
+    QCOMPARE(cells.size(), 9);
+    QCOMPARE(cells[5], QStringLiteral("0")); // steady-state error (rad)
+    QVERIFY2(csv.find("response deadbeat nonlinear,steady-state error (rad),0,\n") !=
+                 std::string::npos,
+             csv.c_str());
+    // The linear model's deadbeat overshoots by rounding only (2.2e-14 % at T = 0.1 s).
+    QCOMPARE(markdownCells(md, "| deadbeat | linear |")[4], QStringLiteral("0"));
+    // The LQR's steady-state error is real: 10 digits.
+    const ResponseMetrics& l =
+        e.responses[Evaluation::index(Controller::Lqr, Plant::Linear)].metrics;
+    QCOMPARE(markdownCells(md, "| lqr | linear |")[5],
+             QString::number(*l.steadyStateError, 'g', 10));
+}
+
+void TestReport::simulationTablesShowRestAsZero() {
+    // At rest after 2T the deadbeat's velocity is rounding noise (8.9e-16 rad/s at t = 0.2 s);
+    // the Markdown and LaTeX tables show 0, the CSV and JSON keep the doubles.
+    const DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    const SimulationResult r = simulate(in, d, Plant::Linear, Controller::Deadbeat);
+    QVERIFY(r.velocity[2] != 0.0 && std::abs(r.velocity[2]) < 1e-14);
+    const std::string md = simulationReport(r, ReportFormat::Markdown);
+    QVERIFY2(md.find("| 0.1 | 0.25 | 4.819343991 | -0.08659635601 |\n| 0.2 | 0.5 | 0 | "
+                     "0.07191383079 |\n") != std::string::npos,
+             md.c_str());
+    const std::string tex = simulationReport(r, ReportFormat::Latex);
+    QVERIFY2(tex.find("0.2 & 0.5 & 0 & 0.07191383079 \\\\\n") != std::string::npos, tex.c_str());
+    const QStringList csv =
+        QString::fromStdString(simulationReport(r, ReportFormat::Csv)).split('\n');
+    QCOMPARE(csv[3].split(',')[2].toDouble(), r.velocity[2]);
 }
 
 void TestReport::simulationCsv() {
