@@ -26,6 +26,10 @@ inline double determinant2(double a, double b, double c, double d) {
 /// m = tr/2, s^2 = ((a - d)/2)^2 + b c (no tr^2 - 4 det cancellation), the smaller from
 /// det / larger; a complex pair m +- i s is scaled to modulus sqrt(det), which the
 /// determinant gives to full relative accuracy even when the eigenvalues are small.
+/// det / larger only where larger^2 >= |det|, as it must be: near a double eigenvalue at 0 (a
+/// deadbeat loop) s^2 is rounding noise of ||M||^2 eps, the larger can come out 1e-16 while
+/// det is 1e-19, and det / larger gave a second eigenvalue of 1e-3 or even 1.4 (found by
+/// test_envelope); there m - s is as good as anything (both are within sqrt(eps) ||M|| of 0).
 inline std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& M) {
     const double m = 0.5 * (M(0, 0) + M(1, 1));
     const double half = 0.5 * (M(0, 0) - M(1, 1));
@@ -34,7 +38,8 @@ inline std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& M
     if (disc >= 0.0) {
         const double s = std::sqrt(disc);
         const double big = m + std::copysign(s, m);
-        const double small = big != 0.0 ? det / big : m - s;
+        const double small =
+            big * big >= std::abs(det) && big != 0.0 ? det / big : m - std::copysign(s, m);
         return {std::complex<double>(big), std::complex<double>(small)};
     }
     const double s = std::sqrt(-disc);

@@ -7,6 +7,7 @@
 #include "accuracy.h"
 #include "deadbeat.h"
 #include "evaluation.h"
+#include "matrix2.h"
 #include "number_format.h"
 
 #include <QTest>
@@ -53,6 +54,7 @@ class TestAccuracy : public QObject {
 private slots:
     void eigenvalueBoundHolds_data();
     void eigenvalueBoundHolds();
+    void eigenvaluesNearDoubleZero();
     void deadbeatPolesWithinTheirAccuracy();
     void restAndSampleAccuracy();
     void formatsToAccuracy();
@@ -110,6 +112,27 @@ void TestAccuracy::eigenvalueBoundHolds() {
                 QStringLiteral("delta %1: bound %2, worst %3").arg(delta).arg(bound).arg(worst)));
     }
     QCOMPARE(eigenvalueAccuracy2(A, 0.0), 0.0);
+}
+
+void TestAccuracy::eigenvaluesNearDoubleZero() {
+    // The deadbeat loop of test_envelope's corner m = 1e-3, l = 0.01, T = 1e-4 (theta_0 = 0) in
+    // the scaled state, formed as closedLoopPoleAccuracy() forms it: a double eigenvalue at 0.
+    // eigenvalues2() gave 1.1e-16 and 9.4e-4 (the smaller as det / larger, with the larger
+    // rounding noise); both are within sqrt(eps) ||A|| of 0.
+    DiscreteModel m;
+    m.G << 1.000007357509022, 0.00010000024525018045, 0.14715036088564054, 1.000007357509022;
+    m.H << 0.15000018393759021, 3000.007357505413;
+    m.period = 1e-4;
+    const Eigen::RowVector2d K(3.3333782958363405, 0.00050000122624909782);
+    const Eigen::Matrix2d S = Eigen::Vector2d(1.0, 1e-4).asDiagonal();
+    const Eigen::Matrix2d Si = Eigen::Vector2d(1.0, 1e4).asDiagonal();
+    const Eigen::Matrix2d A = S * m.G * Si - (S * m.H) * (K * Si);
+    const auto l = eigenvalues2(A);
+    const double noise = std::sqrt(kEps) * A.norm();
+    QVERIFY2(std::abs(l[0]) <= noise && std::abs(l[1]) <= noise,
+             qPrintable(QStringLiteral("%1, %2").arg(std::abs(l[0])).arg(std::abs(l[1]))));
+    QVERIFY(std::abs(l[0]) >= std::abs(l[1]));
+    QVERIFY(closedLoopPoleAccuracy(m, K, 0.0) >= std::max(std::abs(l[0]), std::abs(l[1])));
 }
 
 void TestAccuracy::deadbeatPolesWithinTheirAccuracy() {

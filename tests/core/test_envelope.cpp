@@ -2,8 +2,9 @@
 // allow, and its corners. Every design either has the properties it promises or a clear
 // error, and nothing that is not finite reaches a result or a report:
 // * deadbeat: finite gains, and the two-step residual ||(G - HK)^2|| / (|G| + |HK|)^2 in the
-//   scaled state below 100 eps cond([H GH]) (the bound README.md states), or an error naming
-//   the singular sampling;
+//   scaled state below 100 eps cond([H GH]) (the bound README.md states), both poles within
+//   their accuracy of 0 (docs/method.md section 6.4: the reports' "0 (double)"), or an error
+//   naming the singular sampling;
 // * LQR: relative DARE residual below 1e-12, P symmetric positive semi-definite, the closed
 //   loop strictly inside the unit circle, finite diagnostics, or an error;
 // * finite horizon: finite gains and F(0), or an error;
@@ -129,6 +130,7 @@ std::string kindOf(const std::string& message) {
 struct Counts {
     int deadbeatOk = 0, lqrOk = 0, finiteOk = 0, diverged = 0;
     double worstTwoStep = 0.0;
+    double worstDeadbeatPole = 0.0; ///< max |pole| / its accuracy
     std::map<std::string, int> errorKinds;
 };
 
@@ -160,6 +162,16 @@ void checkDeadbeat(const Evaluation& e, const std::string& row, std::vector<std:
                   .c_str());
         counts.worstTwoStep =
             std::max(counts.worstTwoStep, c.twoStepResidual / (kEps * c.condition));
+        // Both poles are 0 to their accuracy (the reports' "0 (double)", docs/method.md 6.4).
+        CHECK(std::isfinite(c.poleAccuracy) && std::abs(db.poles[0]) <= c.poleAccuracy &&
+                  std::abs(db.poles[1]) <= c.poleAccuracy,
+              (row + ": deadbeat poles " + std::to_string(std::abs(db.poles[0])) + ", " +
+               std::to_string(std::abs(db.poles[1])) + " beyond their accuracy " +
+               std::to_string(c.poleAccuracy))
+                  .c_str());
+        counts.worstDeadbeatPole =
+            std::max(counts.worstDeadbeatPole,
+                     std::max(std::abs(db.poles[0]), std::abs(db.poles[1])) / c.poleAccuracy);
     } else {
         CHECK(!d.deadbeat.error.empty(), row.c_str());
         ++counts.errorKinds[kindOf(d.deadbeat.error)];
@@ -342,10 +354,12 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
             return; // a failed QVERIFY2 in the checks ends the test
         }
     }
-    const auto& [deadbeatOk, lqrOk, finiteOk, diverged, worstTwoStep, errorKinds] = counts;
+    const auto& [deadbeatOk, lqrOk, finiteOk, diverged, worstTwoStep, worstDeadbeatPole,
+                 errorKinds] = counts;
     qInfo("%zu designs: deadbeat %d, LQR %d, finite horizon %d; %d responses stopped; "
-          "worst deadbeat two-step residual %.3g eps cond",
-          designs.size(), deadbeatOk, lqrOk, finiteOk, diverged, worstTwoStep);
+          "worst deadbeat two-step residual %.3g eps cond; worst deadbeat pole %.3g of its "
+          "accuracy",
+          designs.size(), deadbeatOk, lqrOk, finiteOk, diverged, worstTwoStep, worstDeadbeatPole);
     for (const auto& [kind, count] : errorKinds) {
         qInfo("%d x %s", count, kind.c_str());
     }
