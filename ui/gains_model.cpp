@@ -3,6 +3,8 @@
 #include "colors.h"
 #include "format.h"
 
+#include "number_format.h"
+
 #include <QBrush>
 
 namespace armtune::ui {
@@ -103,7 +105,20 @@ private:
     GainsModel::Cells& m_cells;
 };
 
-void writeDeadbeat(CellWriter& w, const Design& d) {
+/// The pair of poles to their accuracy (core's formatPolePair: "0 (double)" for the deadbeat's,
+/// not the 1.4e-08i of rounding; issue 11.18), with the "−" of the window's other numbers.
+std::array<QString, 2> poleTexts(const std::array<std::complex<double>, 2>& poles,
+                                 double accuracy) {
+    const auto texts = formatPolePair(poles, accuracy);
+    std::array<QString, 2> out;
+    for (std::size_t i = 0; i < 2; ++i) {
+        out[i] =
+            QString::fromStdString(texts[i]).replace(QStringLiteral(" - "), QStringLiteral(" − "));
+    }
+    return out;
+}
+
+void writeDeadbeat(CellWriter& w, const Design& d, double poleAccuracy) {
     const Controller c = Controller::Deadbeat;
     if (!d.deadbeat.ok()) {
         w.setGainsUnavailable(c);
@@ -115,8 +130,9 @@ void writeDeadbeat(CellWriter& w, const Design& d) {
     w.set(kK1, c, formatValue(db.K(0)));
     w.set(kK2, c, formatValue(db.K(1)));
     w.set(kFeedForward, c, formatValue(db.feedForward), GainsModel::tr("R = u_ss + K1 θr"));
-    w.set(kPole1, c, formatComplex(db.poles[0], 3));
-    w.set(kPole2, c, formatComplex(db.poles[1], 3));
+    const auto poles = poleTexts(db.poles, poleAccuracy);
+    w.set(kPole1, c, poles[0]);
+    w.set(kPole2, c, poles[1]);
     w.set(kDiagnostic, c,
           GainsModel::tr("controllability %1").arg(formatValue(db.controllability, 3)),
           GainsModel::tr("|det[H GH]| / (C2² T³): 1 for a free mass, 0 at singular sampling; "
@@ -124,7 +140,7 @@ void writeDeadbeat(CellWriter& w, const Design& d) {
               .arg(formatValue(db.conditionNumber, 3)));
 }
 
-void writeLqr(CellWriter& w, const Design& d) {
+void writeLqr(CellWriter& w, const Design& d, double poleAccuracy) {
     const Controller c = Controller::Lqr;
     if (!d.lqr.ok()) {
         w.setGainsUnavailable(c);
@@ -135,8 +151,9 @@ void writeLqr(CellWriter& w, const Design& d) {
     w.set(kK1, c, formatValue(l.K(0)));
     w.set(kK2, c, formatValue(l.K(1)));
     w.set(kFeedForward, c, formatValue(l.feedForward), GainsModel::tr("u_ff = u_ss + K1 θr"));
-    w.set(kPole1, c, formatComplex(l.poles[0]));
-    w.set(kPole2, c, formatComplex(l.poles[1]));
+    const auto poles = poleTexts(l.poles, poleAccuracy);
+    w.set(kPole1, c, poles[0]);
+    w.set(kPole2, c, poles[1]);
     w.set(kDiagnostic, c, GainsModel::tr("DARE residual %1").arg(formatValue(l.residual, 2)),
           GainsModel::tr("Relative residual of the discrete algebraic Riccati equation"));
 }
@@ -261,8 +278,12 @@ void writeMetrics(CellWriter& w, const Evaluation& e, Plant plant) {
         const ResponseMetrics& m = r.metrics;
         w.set(kSettling, c, formatOptional(m.settlingTime, 4));
         w.set(kRise, c, formatOptional(m.riseTime, 4));
-        w.set(kOvershoot, c, formatOptional(m.overshoot, 3));
-        w.set(kSteadyStateError, c, formatOptional(m.steadyStateError, 3));
+        // Below their accuracy they are rounding, and read 0 (not -2.22e-16; issue 11.18).
+        auto toAccuracy = [](const std::optional<double>& x, double accuracy) {
+            return x ? QString::fromStdString(formatToAccuracy(*x, accuracy, 3)) : dash();
+        };
+        w.set(kOvershoot, c, toAccuracy(m.overshoot, m.overshootAccuracy));
+        w.set(kSteadyStateError, c, toAccuracy(m.steadyStateError, m.steadyStateErrorAccuracy));
         w.set(kPeakTorque, c, formatValue(m.peakTorque, 5) + limit);
         w.set(kCost, c, formatValue(m.cost, 5));
         QStringList recovery;
@@ -284,8 +305,8 @@ GainsModel::GainsModel(QObject* parent) : QAbstractTableModel(parent) {}
 void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     Cells cells;
     CellWriter w(cells);
-    writeDeadbeat(w, e.design);
-    writeLqr(w, e.design);
+    writeDeadbeat(w, e.design, e.diagnostics.deadbeat ? e.diagnostics.deadbeat->poleAccuracy : 0.0);
+    writeLqr(w, e.design, e.diagnostics.lqr ? e.diagnostics.lqr->poleAccuracy : 0.0);
     writeFiniteLqr(w, e.design);
     writeUncontrolled(w, e.design);
     writeMargins(w, e);

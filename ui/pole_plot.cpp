@@ -4,6 +4,8 @@
 #include "colors.h"
 #include "format.h"
 
+#include "number_format.h"
+
 #include <qcustomplot.h>
 
 #include <QToolTip>
@@ -85,8 +87,15 @@ void PolePlot::setEvaluation(const Evaluation& e) {
             c == Controller::Deadbeat
                 ? (e.design.deadbeat.ok() ? &e.design.deadbeat.value->poles : nullptr)
                 : (e.design.lqr.ok() ? &e.design.lqr.value->poles : nullptr);
+        const double accuracy =
+            c == Controller::Deadbeat
+                ? (e.diagnostics.deadbeat ? e.diagnostics.deadbeat->poleAccuracy : 0.0)
+                : (e.diagnostics.lqr ? e.diagnostics.lqr->poleAccuracy : 0.0);
+        const auto texts =
+            poles ? formatPolePair(*poles, accuracy, 6) : std::array<std::string, 2>{};
         for (int i = 0; poles && i < 2; ++i) {
-            m_shown.push_back({c, i + 1, (*poles)[static_cast<std::size_t>(i)]});
+            const auto k = static_cast<std::size_t>(i);
+            m_shown.push_back(ShownPole{c, i + 1, (*poles)[k], QString::fromStdString(texts[k])});
         }
     }
     showReadout(); // the new values where the pointer is
@@ -113,7 +122,7 @@ QString PolePlot::polesNear(QPoint pixel) const {
             parts << tr("%1 pole %2: %3")
                          .arg(controllerShortName(p.controller))
                          .arg(p.index)
-                         .arg(formatComplex(p.z, 6));
+                         .arg(p.text);
         }
     }
     return parts.join(QStringLiteral(" · "));

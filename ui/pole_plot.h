@@ -38,6 +38,7 @@ private:
         Controller controller;
         int index; ///< 1 or 2
         std::complex<double> z;
+        QString text; ///< to its accuracy: "0 (double)" for the deadbeat's
     };
     void keepAspect();
     void showReadout();

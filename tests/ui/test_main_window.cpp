@@ -86,6 +86,12 @@ void TestMainWindow::opensOnPaperExample() {
     QCOMPARE(w.gains()->cell("feed-forward", Controller::Lqr), QStringLiteral("0.03593190675"));
     QCOMPARE(w.gains()->cell("pole 1", Controller::Lqr), QStringLiteral("0.8115616905"));
     QCOMPARE(w.gains()->cell("pole 2", Controller::Lqr), QStringLiteral("0.001092206296"));
+    // Issue 11.18: rounding noise reads 0, the deadbeat's double pole "0 (double)" (it was
+    // "0 + 1.43e-08i"), and its steady-state error of -2.22e-16 on the nonlinear arm 0.
+    QCOMPARE(w.gains()->cell("pole 1", Controller::Deadbeat), QStringLiteral("0 (double)"));
+    QCOMPARE(w.gains()->cell("pole 2", Controller::Deadbeat), QStringLiteral("0 (double)"));
+    QCOMPARE(w.gains()->cell("steady-state error", Controller::Deadbeat), QStringLiteral("0"));
+    QCOMPARE(w.gains()->cell("steady-state error", Controller::Lqr), QStringLiteral("0.000231"));
 }
 
 void TestMainWindow::periodSliderRecomputes() {
@@ -483,7 +489,8 @@ void TestMainWindow::poleHoverTellsStackedPolesApart() {
                         static_cast<int>(std::lround(plot->yAxis->coordToPixel(0.0))));
     QTest::mouseMove(plot, origin);
     const QString text = poles->readout();
-    QVERIFY2(text.contains("Deadbeat pole 1: ") && text.contains("Deadbeat pole 2: ") &&
+    QVERIFY2(text.contains("Deadbeat pole 1: 0 (double)") &&
+                 text.contains("Deadbeat pole 2: 0 (double)") &&
                  text.contains("LQR pole 2: 0.00109221") && !text.contains("LQR pole 1"),
              qPrintable(text));
     const QPoint lqr(static_cast<int>(std::lround(plot->xAxis->coordToPixel(0.8115616905))),
