@@ -104,7 +104,7 @@ std::vector<std::string> Evaluation::warnings() const {
     // The finite horizon's gains end at N T, F(N) = 0: from there the arm runs open loop
     // (issue 11.21). Said when that happens before the response is done.
     const double end = input.horizon * input.period;
-    if (end < static_cast<double>(responseSamples(input)) * input.period) {
+    if (end < simulatedSpan(input)) {
         std::string plants;
         for (Plant p : kPlants) {
             if (outlivesHorizon(response(Controller::LqrFinite, p), input, end)) {

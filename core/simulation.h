@@ -91,6 +91,12 @@ inline std::size_t responseSamples(const DesignInput& input) {
     return static_cast<std::size_t>(std::llround(input.simulation.duration / input.period));
 }
 
+/// The simulated span n T in s, where n = responseSamples(input): what a complete response
+/// covers (one that diverged stops earlier).
+inline double simulatedSpan(const DesignInput& input) {
+    return static_cast<double>(responseSamples(input)) * input.period;
+}
+
 /// Simulates `controller` on `plant` for `input` with the controllers of `design`
 /// (computeDesign(input)). Throws std::invalid_argument when the chosen controller could not be
 /// designed (its message is included). A diverging response stops early with status Diverged.

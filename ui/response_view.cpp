@@ -50,8 +50,7 @@ QCPRange ResponsePlots::withinSpan(const QCPRange& range) const {
     if (!m_evaluation) {
         return range;
     }
-    const double span =
-        static_cast<double>(responseSamples(m_evaluation->input)) * m_evaluation->input.period;
+    const double span = simulatedSpan(m_evaluation->input);
     if (!(span > 0.0) || range.size() >= span) {
         return QCPRange(0.0, std::max(span, 1e-9));
     }
@@ -89,6 +88,14 @@ void ResponsePlots::fitView(bool keepIfClose) {
         }
     }
     // The value ranges from the full traces (the drawn points are thinned to the pixels).
+    // A diverged response (drawn up to where it stopped) ranges the axes only when no shown
+    // response completed: its last values would flatten every other curve.
+    bool anyCompleted = false;
+    for (Controller c : kControllers) {
+        for (Plant p : kPlants) {
+            anyCompleted = anyCompleted || shownCompleted(c, p);
+        }
+    }
     for (int q = 0; q < 3; ++q) {
         double lo = INFINITY, hi = -INFINITY;
         auto widen = [&lo, &hi](const std::vector<double>& y) {
@@ -99,13 +106,6 @@ void ResponsePlots::fitView(bool keepIfClose) {
                 }
             }
         };
-        // A diverged response (drawn up to where it stopped) ranges the axes only when no
-        // shown response completed: its last values would flatten every other curve.
-        const bool anyCompleted =
-            std::any_of(kControllers.begin(), kControllers.end(), [this](Controller c) {
-                return std::any_of(kPlants.begin(), kPlants.end(),
-                                   [&](Plant p) { return shownCompleted(c, p); });
-            });
         for (Controller c : kControllers) {
             for (Plant p : kPlants) {
                 if (!graph(static_cast<Quantity>(q), c, p)->visible() ||
