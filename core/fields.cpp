@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <deque>
+#include <iterator>
 
 namespace armtune {
 
@@ -39,7 +41,7 @@ using limits::kMaxSamples;
 
 // Groups of the parameter panel, in their on-screen order.
 constexpr const char* kArm = "Arm";
-constexpr const char* kOperating = "Operating point and sampling";
+constexpr const char* kOperating = "Setpoint, sampling";
 constexpr const char* kWeights = "LQR weights";
 constexpr const char* kSimulation = "Simulation";
 constexpr const char* kRealArm = "Real arm";
@@ -404,6 +406,22 @@ void addSensorFields(FieldList& f) {
     }
 }
 
+/// The fields behind their group's "More" in the window (issue 11.17): the paper's example
+/// leaves them at their defaults, and most designs do.
+constexpr const char* kMoreFields[] = {"arm.gravity",
+                                       "arm.damping",
+                                       "arm.payload",
+                                       "linearization",
+                                       "theta0",
+                                       "holdingTorque",
+                                       "horizon",
+                                       "simulation.duration",
+                                       "simulation.substeps",
+                                       "realArm.damping",
+                                       "realArm.gravity",
+                                       "sensor.seed",
+                                       "sensor.velocity"};
+
 std::vector<FieldSpec> makeFields() {
     FieldList f;
     addArmFields(f);
@@ -412,7 +430,13 @@ std::vector<FieldSpec> makeFields() {
     addSimulationFields(f);
     addRealArmFields(f);
     addSensorFields(f);
-    return f.take();
+    std::vector<FieldSpec> fields = f.take();
+    for (FieldSpec& field : fields) {
+        field.more =
+            std::any_of(std::begin(kMoreFields), std::end(kMoreFields),
+                        [&field](const char* key) { return std::strcmp(key, field.key) == 0; });
+    }
+    return fields;
 }
 
 #undef ARMTUNE_ACCESS

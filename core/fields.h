@@ -69,7 +69,10 @@ struct FieldSpec {
     FieldScale scale = FieldScale::Linear;
     FieldDisplay display = FieldDisplay::Native;
     const char* group = ""; ///< the panel's group; "" for a field with no control
-    const char* help = "";  ///< one sentence: what it is
+    /// Rarely changed: shown when its group's "More" is open, so that the common fields of a
+    /// page fit a 1280 x 720 screen (issue 11.17).
+    bool more = false;
+    const char* help = ""; ///< one sentence: what it is
     /// Choice: one UI label per option, in enum order (the names are EnumNames<E>).
     std::vector<const char*> optionLabels;
     std::vector<const char*> optionNames; ///< Choice: EnumNames<E>::names

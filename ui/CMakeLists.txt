@@ -22,6 +22,7 @@ add_library(armtune_ui STATIC
     paper_panel.cpp paper_panel.h
     parameter_control.cpp parameter_control.h
     parameter_panel.cpp parameter_panel.h
+    parameter_section.cpp parameter_section.h
     pole_plot.cpp pole_plot.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h

@@ -26,7 +26,7 @@ constexpr int kScrubSteps = 1000;
 
 ArmDrawing::ArmDrawing(QWidget* parent) : QWidget(parent) {
     setObjectName("armDrawing");
-    setMinimumSize(160, 160);
+    setMinimumSize(120, 120); // under the gains at 1280 x 720
     setToolTip(tr("The arm at the scrubber's time; θ is measured from the downward vertical"));
 }
 

@@ -4,7 +4,7 @@
 #include "validation.h"
 
 #include <QComboBox>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -46,11 +46,11 @@ DisturbanceEditor::DisturbanceEditor(QWidget* parent) : QWidget(parent) {
     connect(add, &QPushButton::clicked, this, &DisturbanceEditor::addEvent);
     connect(remove, &QPushButton::clicked, this, &DisturbanceEditor::removeSelected);
     connect(paper, &QPushButton::clicked, this, &DisturbanceEditor::restorePaperEvents);
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(add);
-    buttons->addWidget(remove);
-    buttons->addStretch(1);
-    buttons->addWidget(paper);
+    // Two rows: the panel fits a 240 px column (issue 11.12).
+    auto* buttons = new QGridLayout;
+    buttons->addWidget(add, 0, 0);
+    buttons->addWidget(remove, 0, 1);
+    buttons->addWidget(paper, 1, 0, 1, 2);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(m_table, 1);

@@ -32,30 +32,37 @@ enum Row : int {
     kDiagnostic,
 };
 
-/// A row's key (GainsModel::row()) and its header.
+/// A row's key (GainsModel::row()), its header (short: the table fits a column of 400 px at
+/// 1280 x 720, issue 11.15) and the header's tool tip.
 struct RowName {
     const char* key;
     const char* label;
+    const char* tip;
 };
 
 const RowName kRows[] = {
-    {"K1", "K1 (N m/rad)"},
-    {"K2", "K2 (N m s/rad)"},
-    {"feed-forward", "Feed-forward (N m)"},
-    {"pole 1", "Closed-loop pole 1"},
-    {"pole 2", "Closed-loop pole 2"},
-    {"gain margin", "Gain margin (at ω)"},
-    {"phase margin", "Phase margin (at ω)"},
-    {"delay margin", "Delay margin"},
-    {"Ms", "Peak sensitivity Ms"},
-    {"settling", "Settling time, 2 % (s)"},
-    {"rise", "Rise time 10–90 % (s)"},
-    {"overshoot", "Overshoot (%)"},
-    {"steady-state error", "Steady-state error (rad)"},
-    {"peak |u|", "Peak |u| (N m)"},
-    {"cost J", "Cost J, eq. (17)"},
-    {"recovery", "Recovery after disturbances (s)"},
-    {"diagnostic", "Diagnostic"},
+    {"K1", "K1 (N m/rad)", "Gain on the angle in u = u_ff − K1 θ − K2 ω"},
+    {"K2", "K2 (N m s/rad)", "Gain on the angular velocity in u = u_ff − K1 θ − K2 ω"},
+    {"feed-forward", "Feed-forward\n(N m)", "The constant torque u_ff of the law"},
+    {"pole 1", "Pole 1", "First closed-loop pole in the z-plane"},
+    {"pole 2", "Pole 2", "Second closed-loop pole in the z-plane"},
+    {"gain margin", "Gain margin", "Gain margin of the loop, at the phase crossover frequency"},
+    {"phase margin", "Phase margin", "Phase margin of the loop, at the gain crossover frequency"},
+    {"delay margin", "Delay margin", "The extra delay the loop tolerates, in samples and ms"},
+    {"Ms", "Sensitivity Ms", "The peak of |1 / (1 + L)| over frequency"},
+    {"settling", "Settling 2 % (s)",
+     "Settling time: from then on the angle stays within 2 % of the step of the setpoint"},
+    {"rise", "Rise 10–90 % (s)", "Rise time from 10 % to 90 % of the step"},
+    {"overshoot", "Overshoot (%)", "Largest excursion past the setpoint, in % of the step"},
+    {"steady-state error", "Steady-state\nerror (rad)",
+     "Steady-state error: the final angle minus the setpoint, once the arm is at rest"},
+    {"peak |u|", "Peak |u| (N m)", "The largest applied torque |u|"},
+    {"cost J", "Cost J, eq. (17)", "The quadratic cost of the response, eq. (17)"},
+    {"recovery", "Recovery (s)",
+     "For each disturbance: the time until the angle is back within 2 % of the step for "
+     "good"},
+    {"diagnostic", "Diagnostic",
+     "The deadbeat's controllability, the DARE's residual, or why a response failed"},
 };
 static_assert(std::size(kRows) == GainsModel::kRowCount);
 
@@ -67,7 +74,7 @@ const char* const kColumnLabels[] = {
     QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Time-optimal"),
     QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQR"),
     QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQR, N steps"),
-    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Uncontrolled"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Open loop"), // "Uncontrolled": too wide
 };
 
 const Row kGainRows[] = {kK1, kK2, kFeedForward, kPole1, kPole2};
@@ -400,8 +407,11 @@ void GainsModel::multiData(const QModelIndex& index, QModelRoleDataSpan roleData
 
 QVariant GainsModel::headerData(int section, Qt::Orientation orientation, int role) const {
     if (orientation == Qt::Vertical) {
-        if (role == Qt::DisplayRole && section >= 0 && section < kRowCount) {
-            return QString::fromUtf8(kRows[section].label);
+        if (section >= 0 && section < kRowCount && role == Qt::DisplayRole) {
+            return tr(kRows[section].label);
+        }
+        if (section >= 0 && section < kRowCount && role == Qt::ToolTipRole) {
+            return tr(kRows[section].tip);
         }
         return QAbstractTableModel::headerData(section, orientation, role);
     }

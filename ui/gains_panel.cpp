@@ -2,19 +2,110 @@
 
 #include "colors.h"
 
+#include <QEvent>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QLocale>
+#include <QScrollBar>
 #include <QStyle>
+#include <QStyledItemDelegate>
 #include <QTableView>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <array>
+#include <numeric>
 #include <set>
+#include <vector>
 
 namespace armtune::ui {
 
 namespace {
+/// What a cell adds to its text's width: QStyledItemDelegate's margin on each side.
+int cellPadding(const QWidget* view) {
+    return 2 * (view->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, view) + 1);
+}
+
+/// The number `text` with `digits` significant digits, or a null string when it is not one.
+QString withDigits(const QString& text, int digits) {
+    bool ok = false;
+    const double v = QLocale::c().toDouble(text, &ok);
+    return ok ? QLocale::c().toString(v, 'g', digits) : QString();
+}
+
+/// The fewest digits a number is cut to when its column is narrow.
+constexpr int kLeastDigits = 5;
+/// Pixels a text laid out takes beyond its advance (rounding): a measured width's margin.
+constexpr int kSlack = 2;
+
+/// `text` when it fits `width` pixels; a number that does not, with fewer digits (down to
+/// kLeastDigits).
+QString fitNumber(const QString& text, const QFontMetrics& metrics, int width) {
+    if (metrics.horizontalAdvance(text) <= width || withDigits(text, 10).isNull()) {
+        return text;
+    }
+    for (int digits = 9; digits > kLeastDigits; --digits) {
+        const QString shorter = withDigits(text, digits);
+        if (metrics.horizontalAdvance(shorter) <= width) {
+            return shorter;
+        }
+    }
+    return withDigits(text, kLeastDigits);
+}
+
+/// Widths for columns of `levels` (each column's least, numbers whole, nothing wrapped) in
+/// `room`: level by level, every column raised towards the next level in proportion to what
+/// it lacks, and what is left after the last shared evenly.
+void distribute(const std::vector<std::array<int, 3>>& levels, int room, std::vector<int>& widths) {
+    const auto n = static_cast<int>(levels.size());
+    for (int i = 0; i < n; ++i) {
+        widths[static_cast<std::size_t>(i)] = levels[static_cast<std::size_t>(i)][0];
+    }
+    int left = room - std::accumulate(widths.begin(), widths.end(), 0);
+    for (std::size_t level = 1; level < 3 && left > 0; ++level) {
+        int lack = 0;
+        for (std::size_t i = 0; i < levels.size(); ++i) {
+            lack += std::max(0, levels[i][level] - widths[i]);
+        }
+        if (lack == 0) {
+            continue;
+        }
+        const int given = std::min(left, lack);
+        int spent = 0;
+        for (std::size_t i = 0; i < levels.size(); ++i) {
+            const int want = std::max(0, levels[i][level] - widths[i]);
+            const int add = static_cast<int>(static_cast<long long>(given) * want / lack);
+            widths[i] += add;
+            spent += add;
+        }
+        left -= spent;
+    }
+    for (int i = 0; i < n && left > 0; ++i) { // the rest, evenly
+        const int add = left / (n - i);
+        widths[static_cast<std::size_t>(i)] += add;
+        left -= add;
+    }
+}
+
+/// Shows a number that does not fit its cell with fewer digits, never elided ("0.18538…").
+class FittingDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+protected:
+    void initStyleOption(QStyleOptionViewItem* option, const QModelIndex& index) const override {
+        QStyledItemDelegate::initStyleOption(option, index);
+        if (option->rect.width() > 0 && !withDigits(option->text, 10).isNull()) {
+            // Painting a number (a size hint has no width yet): on one line, never broken at
+            // its point.
+            option->features &= ~QStyleOptionViewItem::WrapText;
+            option->text = fitNumber(option->text, option->fontMetrics,
+                                     option->rect.width() - cellPadding(option->widget) - kSlack);
+        }
+    }
+};
+
 QLabel* messageLabel(const char* name, const QColor& color, QWidget* parent) {
     auto* label = new QLabel(parent);
     label->setObjectName(QString::fromLatin1(name));
@@ -32,15 +123,20 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     m_table->setObjectName("gainsTable");
     m_table->setModel(m_model);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    // Sized to the contents once per evaluation, by resizeColumns() (ResizeToContents would
-    // re-measure on every cell change).
-    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->setItemDelegate(new FittingDelegate(m_table));
+    // Sized to the width and the contents by resizeColumns(), once per evaluation and per
+    // resize (ResizeToContents would re-measure every cell on every cell change).
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    m_table->horizontalHeader()->setStretchLastSection(false);
     m_table->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     m_table->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
-    m_table->setWordWrap(false);
+    m_table->setWordWrap(true);
+    m_table->setTextElideMode(Qt::ElideNone);
+    m_table->installEventFilter(this);
     m_table->setToolTip(tr("Gains of u = u_ff − K1 θ − K2 ω and the metrics of each response"));
 
     m_plantLabel = new QLabel(this);
+    m_plantLabel->setWordWrap(true);
     m_errors = messageLabel("controllerErrors", colors::error(), this);
     m_warnings = messageLabel("designWarnings", colors::warning(), this);
 
@@ -54,6 +150,14 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
 
 void GainsPanel::setControllerVisible(Controller c, bool visible) {
     m_table->setColumnHidden(GainsModel::column(c), !visible);
+    resizeColumns(); // the others share its room
+}
+
+bool GainsPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == m_table && event->type() == QEvent::Resize) {
+        resizeColumns();
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 QString GainsPanel::tableText() const {
@@ -104,30 +208,103 @@ void GainsPanel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     showMessages(e);
 }
 
-void GainsPanel::resizeColumns() {
-    // What QTableView::resizeColumnToContents() does, but that measures every cell of the
-    // column (a text layout each, most of the time of an update); here only the cells whose
-    // text changed are measured again.
+void GainsPanel::measure() {
+    // Only the cells whose text changed are measured again: a text layout each was most of the
+    // time of an update when every cell was.
     m_table->ensurePolished();
     if (m_table->font() != m_measuredFont || m_table->style() != m_measuredStyle) {
         m_measuredFont = m_table->font();
         m_measuredStyle = m_table->style();
         m_measured = {};
     }
-    QHeaderView* header = m_table->horizontalHeader();
-    const int grid = m_table->showGrid() ? 1 : 0; // as QTableView::sizeHintForColumn()
-    for (int c = 0; c < GainsModel::kColumnCount; ++c) {
-        int content = 0;
-        for (int r = 0; r < GainsModel::kRowCount; ++r) {
+    const QFontMetrics metrics(m_table->font());
+    const int padding = cellPadding(m_table);
+    for (int r = 0; r < GainsModel::kRowCount; ++r) {
+        for (int c = 0; c < GainsModel::kColumnCount; ++c) {
             MeasuredCell& measured = m_measured[r * GainsModel::kColumnCount + c];
             const QString& text = m_model->cell(r, c).text;
-            if (measured.width < 0 || measured.text != text) {
-                measured.text = text;
-                measured.width = m_table->sizeHintForIndex(m_model->index(r, c)).width();
+            if (measured.width >= 0 && measured.text == text) {
+                continue;
             }
-            content = std::max(content, measured.width);
+            measured.text = text;
+            measured.width = metrics.horizontalAdvance(text) + padding + kSlack;
+            const QString shortest = withDigits(text, kLeastDigits);
+            measured.number = !shortest.isNull();
+            if (measured.number) {
+                measured.least = std::min(measured.width,
+                                          metrics.horizontalAdvance(shortest) + padding + kSlack);
+                continue;
+            }
+            int word = 0;
+            for (const QString& w : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+                word = std::max(word, metrics.horizontalAdvance(w));
+            }
+            measured.least = word + padding + kSlack;
         }
-        header->resizeSection(c, std::max(content + grid, header->sectionSizeHint(c)));
+    }
+}
+
+void GainsPanel::resizeColumns() {
+    measure();
+    QHeaderView* header = m_table->horizontalHeader();
+    QHeaderView* rows = m_table->verticalHeader();
+    const int grid = m_table->showGrid() ? 1 : 0; // as QTableView::sizeHintForColumn()
+    // Three widths a column: the least (its header, its longest word, its numbers to
+    // kLeastDigits), with its numbers whole, and with no text wrapped.
+    std::vector<int> shown;
+    std::vector<std::array<int, 3>> levels;
+    for (int c = 0; c < GainsModel::kColumnCount; ++c) {
+        if (m_table->isColumnHidden(c)) {
+            continue;
+        }
+        const int head = header->sectionSizeHint(c);
+        std::array<int, 3> w = {head, head, head};
+        for (int r = 0; r < GainsModel::kRowCount; ++r) {
+            const MeasuredCell& m = m_measured[r * GainsModel::kColumnCount + c];
+            w[0] = std::max(w[0], m.least);
+            w[1] = std::max(w[1], m.number ? m.width : m.least);
+            w[2] = std::max(w[2], m.width);
+        }
+        shown.push_back(c);
+        levels.push_back({w[0] + grid, w[1] + grid, w[2] + grid});
+    }
+    if (shown.empty()) {
+        return;
+    }
+    // The wrapped rows' heights, as the delegate will lay them out.
+    QStyleOptionViewItem option;
+    option.initFrom(m_table);
+    option.font = m_table->font();
+    option.fontMetrics = QFontMetrics(option.font);
+    option.features = QStyleOptionViewItem::WrapText;
+    option.widget = m_table;
+    const int lineHeight = rows->defaultSectionSize();
+    std::vector<int> widths(shown.size());
+    int room = m_table->maximumViewportSize().width(); // without the row labels' column
+    for (int pass = 0; pass < 2; ++pass) {
+        distribute(levels, room, widths);
+        for (std::size_t i = 0; i < shown.size(); ++i) {
+            header->resizeSection(shown[i], widths[i]);
+        }
+        int height = 0; // of the rows (the viewport is below the header)
+        for (int r = 0; r < GainsModel::kRowCount; ++r) {
+            int h = std::max(lineHeight, rows->sectionSizeHint(r));
+            for (std::size_t i = 0; i < shown.size(); ++i) {
+                const MeasuredCell& m = m_measured[r * GainsModel::kColumnCount + shown[i]];
+                if (!m.number && m.width > widths[i]) { // wrapped
+                    option.rect = QRect(0, 0, widths[i] - grid, lineHeight);
+                    const QModelIndex index = m_model->index(r, shown[i]);
+                    h = std::max(h, m_table->itemDelegate()->sizeHint(option, index).height() +
+                                        lineHeight - option.fontMetrics.height());
+                }
+            }
+            rows->resizeSection(r, h);
+            height += h;
+        }
+        if (height <= m_table->maximumViewportSize().height()) {
+            break; // no vertical scroll bar
+        }
+        room -= m_table->verticalScrollBar()->sizeHint().width();
     }
 }
 

@@ -48,14 +48,24 @@ public:
     /// The warnings shown under the table (Evaluation::warnings()), one a line.
     QStringList warnings() const;
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
-    /// A cell's width as last measured, and the text it was measured for.
+    /// A cell's widths as last measured, and the text they were measured for.
     struct MeasuredCell {
         QString text;
-        int width = -1; ///< not measured
+        int width = -1; ///< on one line; -1: not measured
+        int least = 0;  ///< the least it can be shown in: its longest word, a number shortened
+        bool number = false;
     };
 
+    /// Sizes the columns to the table's width and the rows to their wrapped text (issue
+    /// 11.15): every column as wide as its longest word and its header; what is left goes to
+    /// the columns whose text would wrap, and numbers that still do not fit are shown with
+    /// fewer digits (all of them in the tool tip and in Copy).
     void resizeColumns();
+    void measure();
     void showMessages(const Evaluation& evaluation);
 
     GainsModel* m_model = nullptr;

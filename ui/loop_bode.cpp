@@ -54,7 +54,7 @@ template <class Item> Item* itemOn(QCustomPlot* plot, QCPAxisRect* rect) {
 LoopBode::LoopBode(QWidget* parent) {
     m_plot = new QCustomPlot(parent);
     m_plot->setObjectName("bodePlot");
-    m_plot->setMinimumSize(240, 180);
+    m_plot->setMinimumSize(200, 160); // beside the Nyquist plot in a 360 px column
     // Wide antialiased pens through Qt's stroker are slow (ResponsePlots does the same).
     m_plot->setPlottingHint(QCP::phFastPolylines, true);
     buildAxes();

@@ -95,7 +95,7 @@ void clipPolyline(const QVector<QPointF>& points, bool mirror, const QRectF& r,
 LoopNyquist::LoopNyquist(QWidget* parent) {
     m_plot = new QCustomPlot(parent);
     m_plot->setObjectName("nyquistPlot");
-    m_plot->setMinimumSize(170, 170);
+    m_plot->setMinimumSize(140, 140);
     const QFont font(m_plot->font().family(), 8);
     for (QCPAxis* a : {m_plot->xAxis, m_plot->yAxis}) {
         a->setTickLabelFont(font);

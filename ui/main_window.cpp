@@ -37,6 +37,7 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -95,6 +96,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     resize(1560, 960);
     restoreSession();
     fitToScreen();
+    if (!m_layoutRestored) {
+        placeDocks(); // for the size it has now, which the screen may have cut
+    }
     updateTitle();
 }
 
@@ -132,23 +136,30 @@ void MainWindow::setDefaultDialogs() {
 }
 
 void MainWindow::buildDocks() {
+    // A tab's title is short, so that the five tabs of the right column fit 400 px (issue
+    // 11.12); the View menu says what it is.
     const struct {
         const char* title;
         const char* name;
         QWidget* widget;
-    } docks[] = {{QT_TR_NOOP("Parameters"), "parametersDock", m_parameters},
-                 {QT_TR_NOOP("Disturbances"), "disturbancesDock", m_disturbances},
-                 {QT_TR_NOOP("Gains and metrics"), "gainsDock", m_gains},
-                 {QT_TR_NOOP("Closed-loop poles (z-plane)"), "polesDock", m_poles},
-                 {QT_TR_NOOP("Arm"), "armDock", m_arm},
-                 {QT_TR_NOOP("The paper's values"), "paperDock", m_paper},
-                 {QT_TR_NOOP("Gain schedule"), "scheduleDock", m_schedule},
-                 {QT_TR_NOOP("Loop"), "loopDock", m_loop},
-                 {QT_TR_NOOP("Robustness"), "robustnessDock", m_robustness}};
+        const char* menuText;
+    } docks[] = {{QT_TR_NOOP("Parameters"), "parametersDock", m_parameters, nullptr},
+                 {QT_TR_NOOP("Disturbances"), "disturbancesDock", m_disturbances, nullptr},
+                 {QT_TR_NOOP("Gains"), "gainsDock", m_gains, QT_TR_NOOP("Gains and metrics")},
+                 {QT_TR_NOOP("Poles (z-plane)"), "polesDock", m_poles,
+                  QT_TR_NOOP("Closed-loop poles (z-plane)")},
+                 {QT_TR_NOOP("Arm"), "armDock", m_arm, nullptr},
+                 {QT_TR_NOOP("Paper"), "paperDock", m_paper, QT_TR_NOOP("The paper's values")},
+                 {QT_TR_NOOP("Gain schedule"), "scheduleDock", m_schedule, nullptr},
+                 {QT_TR_NOOP("Loop"), "loopDock", m_loop, nullptr},
+                 {QT_TR_NOOP("Robustness"), "robustnessDock", m_robustness, nullptr}};
     for (const auto& d : docks) {
         auto* dock = new QDockWidget(tr(d.title), this);
         dock->setObjectName(d.name);
         dock->setWidget(d.widget);
+        if (d.menuText) {
+            dock->toggleViewAction()->setText(tr(d.menuText));
+        }
     }
     connect(findChild<QDockWidget*>("scheduleDock"), &QDockWidget::visibilityChanged, m_schedule,
             &GainSchedulePanel::setShown);
@@ -157,11 +168,18 @@ void MainWindow::buildDocks() {
     placeDocks();
 }
 
+namespace {
+/// Below this width the right column is too narrow for the z-plane and the arm side by side.
+constexpr int kWideWindow = 1500;
+} // namespace
+
 void MainWindow::placeDocks() {
+    const QSize size = this->size();
     auto find = [this](const char* name) { return findChild<QDockWidget*>(name); };
     QDockWidget* params = find("parametersDock");
     QDockWidget* gains = find("gainsDock");
     QDockWidget* poles = find("polesDock");
+    QDockWidget* arm = find("armDock");
     addDockWidget(Qt::LeftDockWidgetArea, params);
     addDockWidget(Qt::LeftDockWidgetArea, find("disturbancesDock"));
     for (const char* name : {"gainsDock", "polesDock", "armDock", "paperDock", "scheduleDock",
@@ -171,17 +189,37 @@ void MainWindow::placeDocks() {
     tabifyDockWidget(params, find("disturbancesDock"));
     params->raise();
     splitDockWidget(gains, poles, Qt::Vertical);
-    splitDockWidget(poles, find("armDock"), Qt::Horizontal);
+    if (width() >= kWideWindow) {
+        splitDockWidget(poles, arm, Qt::Horizontal);
+    } else {
+        tabifyDockWidget(poles, arm);
+        poles->raise();
+    }
     tabifyDockWidget(gains, find("paperDock"));
     tabifyDockWidget(find("paperDock"), find("scheduleDock"));
     tabifyDockWidget(find("scheduleDock"), find("loopDock"));
     tabifyDockWidget(find("loopDock"), find("robustnessDock"));
     gains->raise();
-    resizeDocks({gains, params}, {600, 300}, Qt::Horizontal);
+    // While the docks were moved one by one they stood side by side, and the layout's minimum
+    // (which a hidden window is held to) grew to 1280 x 1718: let it compute today's.
+    layout()->activate();
+    resize(size);
+    sizeDocks();
+}
+
+void MainWindow::sizeDocks() {
+    auto find = [this](const char* name) { return findChild<QDockWidget*>(name); };
+    QDockWidget* params = find("parametersDock");
+    QDockWidget* gains = find("gainsDock");
+    const int separator = style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent, nullptr, this);
+    const int left = std::clamp(width() * 3 / 16, 240, 420);
+    const int right = std::clamp(width() / 2 - left - 2 * separator - 4, 360, 760);
+    resizeDocks({params, gains}, {left, right}, Qt::Horizontal);
     // The gains table (17 rows), the Loop panel's plots and the robustness maps above, the
-    // z-plane and the arm below: two thirds above (at 1280 x 720 the maps were 70 px tall with
-    // 480 : 400, 120 px now).
-    resizeDocks({gains, poles}, {620, 300}, Qt::Vertical);
+    // z-plane and the arm below: three quarters above (at 1280 x 720 the maps were 70 px tall
+    // with 480 : 400, 81 px with 2 : 1 once the panel fitted 360 px in five rows).
+    const int room = height() - menuBar()->sizeHint().height() - statusBar()->sizeHint().height();
+    resizeDocks({gains, find("polesDock")}, {room * 3 / 4, room / 4}, Qt::Vertical);
 }
 
 void MainWindow::buildToolBar() {
@@ -387,7 +425,8 @@ void MainWindow::restoreSession() {
         m_recent = m_settings->value("files/recent").toStringList();
         rebuildRecentMenu();
         restoreGeometry(m_settings->value("window/geometry").toByteArray());
-        restoreState(m_settings->value("window/state").toByteArray());
+        m_layoutRestored = restoreState(m_settings->value("window/state").toByteArray());
+        m_parameters->setExpandedSections(m_settings->value("panel/expanded").toStringList());
         // A design with a file is reopened from the file, by its absolute path: what the
         // user kept is what is on disk, and Save writes there again.
         const QString file = m_settings->value("design/file").toString();
@@ -426,6 +465,7 @@ void MainWindow::saveSession() {
     }
     m_settings->setValue("window/geometry", saveGeometry());
     m_settings->setValue("window/state", saveState());
+    m_settings->setValue("panel/expanded", m_parameters->expandedSections());
     // After Save / Discard / Cancel was answered, unsaved changes still there were discarded:
     // keep what the user kept, the file's content (reopened from it) or, untitled, nothing.
     const bool discarded = m_document->isModified();

@@ -97,8 +97,14 @@ private:
     void buildDesignMenu();
     void buildViewMenu();
     void buildHelpMenu();
-    /// Puts every dock where the first start has it (buildDocks(), Help > Reset layout).
+    /// Puts every dock where the first start has it (buildDocks(), Help > Reset layout), for
+    /// the window's width: the z-plane beside the arm when the right column has room for both,
+    /// tabbed with it when not; then sizeDocks().
     void placeDocks();
+    /// The docks' widths for the window's: the plots keep at least half of it down to 1280 px
+    /// (issue 11.12), and the docks stop growing at 420 and 760 px, so that on a 4K screen the
+    /// extra room goes to the plots.
+    void sizeDocks();
     void resetLayout();
     void showInformation(const QString& title, const QString& text);
     void connectPanels();
@@ -117,6 +123,7 @@ private:
     Plant metricsPlant() const;
 
     QSettings* m_settings;
+    bool m_layoutRestored = false; ///< the docks as the last session left them
     Evaluator* m_evaluator = nullptr;
     /// The evaluation the panels show (the last one the evaluator published).
     std::shared_ptr<const Evaluation> m_shown;

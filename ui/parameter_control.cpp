@@ -10,6 +10,8 @@
 #include <QLocale>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSpinBox>
 
 #include <algorithm>
 #include <cmath>
@@ -37,8 +39,25 @@ NumberSpinBox::NumberSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
 }
 
 QString NumberSpinBox::textFromValue(double value) const {
-    return QLocale::c().toString(value, 'g', 10);
+    return QLocale::c().toString(value, 'g', kDigits);
 }
+
+QSize NumberSpinBox::sizeHint() const {
+    // As QAbstractSpinBox::sizeHint(), for the widest text of ten digits below 1 instead of
+    // the range's ends.
+    ensurePolished();
+    QString widest = QStringLiteral("0.") + QString(kDigits, QLatin1Char('8'));
+    if (minimum() < 0.0) {
+        widest.prepend(QLatin1Char('-'));
+    }
+    const int w = fontMetrics().horizontalAdvance(widest + QLatin1Char(' ')) + 2; // + the cursor
+    const int h = lineEdit()->sizeHint().height();
+    QStyleOptionSpinBox option;
+    initStyleOption(&option);
+    return style()->sizeFromContents(QStyle::CT_SpinBox, &option, QSize(w, h), this);
+}
+
+QSize NumberSpinBox::minimumSizeHint() const { return sizeHint(); }
 
 double NumberSpinBox::valueFromText(const QString& text) const {
     bool ok = false;
@@ -72,6 +91,7 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
     setObjectName(spec.name);
     m_label = new QLabel(spec.label, this);
     m_slider = new QSlider(Qt::Horizontal, this);
+    m_slider->setMinimumWidth(60); // its own hint is 84 px: the panel fits 240 px
     m_slider->setRange(0, spec.integer && spec.scale == SliderScale::Linear
                               ? static_cast<int>(spec.sliderMax - spec.sliderMin)
                               : kSliderSteps);
@@ -81,10 +101,12 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
         m_spin->setRange(std::min(toDisplay(spec.min), toDisplay(spec.max)),
                          std::max(toDisplay(spec.min), toDisplay(spec.max)));
     }
-    m_spin->setMinimumWidth(95);
-    m_unit =
-        new QLabel(spec.display == DisplayUnit::Degrees ? QStringLiteral("°") : spec.unit, this);
-    m_unit->setMinimumWidth(28);
+    // The unit in the label, so that the spin box and the slider share the row.
+    const QString unit = spec.display == DisplayUnit::Degrees ? QStringLiteral("°") : spec.unit;
+    if (!unit.isEmpty()) {
+        m_label->setText(QStringLiteral("%1 (%2)").arg(spec.label, unit));
+    }
+    m_label->setWordWrap(true); // a long one wraps rather than widen the panel
 
     const QString range = QStringLiteral("%1 … %2 %3")
                               .arg(formatValue(spec.min, 6), formatValue(spec.max, 6), spec.unit);
@@ -94,24 +116,24 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
                  spec.scale == SliderScale::Logarithmic ? QStringLiteral(" (logarithmic slider)")
                                                         : QString());
     for (QWidget* w : {static_cast<QWidget*>(m_label), static_cast<QWidget*>(m_slider),
-                       static_cast<QWidget*>(m_spin), static_cast<QWidget*>(m_unit)}) {
+                       static_cast<QWidget*>(m_spin)}) {
         w->setToolTip(tip);
     }
 
     auto* grid = new QGridLayout(this);
-    grid->setContentsMargins(0, 2, 0, 2);
+    grid->setContentsMargins(0, 1, 0, 1);
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(0);
     // Row 1 is empty (no height) unless setAccessory() fills it.
-    grid->addWidget(m_label, 0, 0, 1, 3);
+    grid->addWidget(m_label, 0, 0, 1, 2);
     grid->addWidget(m_slider, 2, 0);
     grid->addWidget(m_spin, 2, 1);
-    grid->addWidget(m_unit, 2, 2);
     if (spec.display == DisplayUnit::Degrees) {
         m_secondary = new QLabel(this);
         m_secondary->setToolTip(tip);
         m_secondary->setStyleSheet(QStringLiteral("color: palette(mid);"));
-        grid->addWidget(m_secondary, 0, 1, 1, 2, Qt::AlignRight);
+        grid->addWidget(m_label, 0, 0);
+        grid->addWidget(m_secondary, 0, 1, Qt::AlignRight);
     }
     grid->setColumnStretch(0, 1);
 
@@ -126,7 +148,7 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
     m_message->setWordWrap(true);
     m_message->setStyleSheet(colors::textStyle(colors::error()));
     m_message->hide();
-    grid->addWidget(m_message, 3, 0, 1, 3);
+    grid->addWidget(m_message, 3, 0, 1, 2);
     connect(m_spin, &QAbstractSpinBox::editingFinished, this, &ParameterControl::checkEntry);
     connect(m_spin, &QDoubleSpinBox::valueChanged, this, [this](double shown) {
         setValue(fromDisplay(shown));
@@ -184,17 +206,14 @@ bool ParameterControl::setRange(double min, double max) {
 }
 
 void ParameterControl::setAccessory(QWidget* widget) {
-    static_cast<QGridLayout*>(layout())->addWidget(widget, 1, 0, 1, 3);
+    static_cast<QGridLayout*>(layout())->addWidget(widget, 1, 0, 1, 2);
 }
 
-void ParameterControl::setColumnWidths(int spin, int unit) {
-    m_spin->setMinimumWidth(spin);
-    m_unit->setMinimumWidth(unit);
-}
+void ParameterControl::setSpinWidth(int width) { m_spin->setMinimumWidth(width); }
 
 void ParameterControl::setEditable(bool editable) {
     for (QWidget* w : {static_cast<QWidget*>(m_label), static_cast<QWidget*>(m_slider),
-                       static_cast<QWidget*>(m_spin), static_cast<QWidget*>(m_unit)}) {
+                       static_cast<QWidget*>(m_spin)}) {
         w->setEnabled(editable);
     }
     if (m_secondary) {

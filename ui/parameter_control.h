@@ -27,13 +27,20 @@ struct ParameterSpec {
     QString help; ///< what it is; the tooltip adds the unit and the range
 };
 
-/// A spin box that shows up to `significant` digits in the shortest form ("0.1", "1e-06") and
-/// accepts scientific notation. It never rounds the value it holds.
+/// A spin box that shows up to 10 significant digits in the shortest form ("0.1", "1e-06",
+/// "0.1019367992") and accepts scientific notation. It never rounds the value it holds, and it
+/// is wide enough for ten digits (issue 11.14: "0.10193679" was all that showed).
 class NumberSpinBox : public QDoubleSpinBox {
     Q_OBJECT
 public:
+    static constexpr int kDigits = 10;
+
     explicit NumberSpinBox(QWidget* parent = nullptr);
     QString textFromValue(double value) const override;
+    /// Room for "0.1234567891" (and a sign when the range has negative values); the
+    /// QDoubleSpinBox's own hint measures the range's ends, "10" or "1e+06".
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
     double valueFromText(const QString& text) const override;
     QValidator::State validate(QString& text, int& pos) const override;
     void fixup(QString& text) const override;
@@ -45,8 +52,8 @@ private:
     mutable QString m_rejected;
 };
 
-/// A slider paired with a spin box and a unit label. The value is held exactly (in SI units):
-/// setValue(0.1) keeps 0.1, and the slider and spin box only show it.
+/// A label with the unit ("Mass m (kg)") above a slider and a spin box. The value is held
+/// exactly (in SI units): setValue(0.1) keeps 0.1, and the slider and spin box only show it.
 class ParameterControl : public QWidget {
     Q_OBJECT
 public:
@@ -57,15 +64,14 @@ public:
     QSlider* slider() const { return m_slider; }
     NumberSpinBox* spinBox() const { return m_spin; }
     QLabel* label() const { return m_label; }
-    QLabel* unitLabel() const { return m_unit; }
 
     /// Puts `widget` (a check box that switches the value, say) in a row between the label and
     /// the slider; the control takes it over. setEditable() leaves it enabled.
     void setAccessory(QWidget* widget);
-    /// Gives the spin box and the unit these widths (at least), so that the controls of a
-    /// column line up.
-    void setColumnWidths(int spin, int unit);
-    /// Enables or greys the value's label, slider, spin box and unit (not the accessory).
+    /// Gives the spin box this width (at least), so that the sliders of a column are of one
+    /// width (issue 11.16).
+    void setSpinWidth(int width);
+    /// Enables or greys the value's label, slider and spin box (not the accessory).
     void setEditable(bool editable);
     bool isEditable() const;
 
@@ -106,7 +112,6 @@ private:
     QLabel* m_label = nullptr;
     QSlider* m_slider = nullptr;
     NumberSpinBox* m_spin = nullptr;
-    QLabel* m_unit = nullptr;
     QLabel* m_secondary = nullptr; ///< rad beside degrees
     QLabel* m_message = nullptr;   ///< why the last entry was not taken, in red
 };

@@ -1,12 +1,14 @@
 #include "parameter_panel.h"
 
+#include "arm_model.h"
 #include "document.h"
+#include "parameter_section.h"
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QTabWidget>
@@ -33,25 +35,53 @@ QString pageNote(FieldSpec::Page page) {
                : QString();
 }
 
-/// The spin boxes and units of a page in one column: every control's as wide as the widest,
-/// so the sliders are of one width.
+/// The spin boxes of a page in one column: every control's as wide as the widest, so the
+/// sliders are of one width (issue 11.16).
 void alignColumns(const std::vector<ParameterControl*>& controls) {
-    int spin = 0, unit = 0;
+    int spin = 0;
     for (const ParameterControl* c : controls) {
-        for (const QWidget* w : {static_cast<const QWidget*>(c->spinBox()),
-                                 static_cast<const QWidget*>(c->unitLabel())}) {
-            int& width = w == c->spinBox() ? spin : unit;
-            width = std::max({width, w->sizeHint().width(), w->minimumWidth()});
-        }
+        spin = std::max({spin, c->spinBox()->sizeHint().width(), c->spinBox()->minimumWidth()});
     }
     for (ParameterControl* c : controls) {
-        c->setColumnWidths(spin, unit);
+        c->setSpinWidth(spin);
     }
 }
 
 /// "m/s^2" -> "m/s²" for the window.
 QString unitText(const char* unit) {
     return QString::fromUtf8(unit).replace(QStringLiteral("^2"), QStringLiteral("²"));
+}
+
+/// A field as the "More" button's tool tip lists it: "Gravity g 9.81 m/s²", "Real damping
+/// b_true: same as the model", "Linearize at the setpoint (θ0 = θr): on".
+QString fieldSummary(const FieldSpec& f, const DesignInput& in) {
+    const QString label = QString::fromStdString(f.label());
+    if (f.follows[0] != '\0' && !f.appliesTo(in)) {
+        return QObject::tr("%1: same as the model").arg(label);
+    }
+    const double v = f.get(in);
+    switch (f.type) {
+    case FieldType::Boolean:
+        return QStringLiteral("%1: %2").arg(QObject::tr(f.checkLabel),
+                                            v != 0.0 ? QObject::tr("on") : QObject::tr("off"));
+    case FieldType::Choice: {
+        const auto i = static_cast<std::size_t>(v);
+        return i < f.optionLabels.size() ? QObject::tr(f.optionLabels[i]) : label;
+    }
+    default:
+        break;
+    }
+    const bool degrees = f.display == FieldDisplay::Angle;
+    const QString unit =
+        degrees ? QStringLiteral("°") : unitText(f.typical.unit[0] ? f.typical.unit : f.range.unit);
+    const QString shown = QLocale::c().toString(degrees ? v * 180.0 / kPi : v, 'g', 6);
+    return f.appliesTo(in) ? QStringLiteral("%1 %2 %3").arg(label, shown, unit).trimmed()
+                           : QObject::tr("%1: not used").arg(label);
+}
+
+/// True when the field is in use and differs from the paper's example.
+bool isChanged(const FieldSpec& f, const DesignInput& in) {
+    return (f.appliesTo(in) || !f.hasSwitch()) && f.get(in) != defaultValue(f);
 }
 
 } // namespace
@@ -99,7 +129,9 @@ QWidget* ParameterPanel::buildPage(FieldSpec::Page page, const QMap<QString, QWi
         label->setWordWrap(true);
         column->addWidget(label);
     }
-    QMap<QString, QVBoxLayout*> groups;
+    column->setContentsMargins(6, 4, 6, 4);
+    column->setSpacing(4);
+    QMap<QString, ParameterSection*> sections;
     std::vector<ParameterControl*> controls;
     for (const FieldSpec& f : designFields()) {
         const QString key = QString::fromLatin1(f.key);
@@ -107,13 +139,15 @@ QWidget* ParameterPanel::buildPage(FieldSpec::Page page, const QMap<QString, QWi
         if (f.group[0] == '\0' || f.page != page || (follower && follower->group[0] != '\0')) {
             continue; // a follower's switch is drawn in the follower's control
         }
-        const QString title = QString::fromUtf8(f.group);
-        if (!groups.contains(title)) {
-            auto* box = new QGroupBox(tr(f.group));
-            auto* layout = new QVBoxLayout(box);
-            layout->setSpacing(2);
-            column->addWidget(box);
-            groups.insert(title, layout);
+        const QString title = tr(f.group);
+        ParameterSection* section = sections.value(title);
+        if (!section) {
+            section = new ParameterSection(title);
+            column->addWidget(section);
+            sections.insert(title, section);
+            m_sections.push_back({section, {}});
+            connect(section, &ParameterSection::expandedChanged, this,
+                    &ParameterPanel::sectionsChanged);
         }
         if (ParameterControl* c = m_controls.value(key)) {
             if (f.follows[0] != '\0' && f.hasSwitch()) {
@@ -121,7 +155,12 @@ QWidget* ParameterPanel::buildPage(FieldSpec::Page page, const QMap<QString, QWi
             }
             controls.push_back(c);
         }
-        groups.value(title)->addWidget(widgets.value(key));
+        section->addField(widgets.value(key), f.more);
+        if (f.more) {
+            auto found = std::find_if(m_sections.begin(), m_sections.end(),
+                                      [section](const Section& s) { return s.widget == section; });
+            found->more.push_back(&f);
+        }
     }
     column->addStretch(1);
     alignColumns(controls);
@@ -135,6 +174,43 @@ QWidget* ParameterPanel::buildPage(FieldSpec::Page page, const QMap<QString, QWi
 
 void ParameterPanel::showPage(FieldSpec::Page page) {
     m_pages->setCurrentIndex(static_cast<int>(page));
+}
+
+ParameterSection* ParameterPanel::section(const QString& title) const {
+    for (const Section& s : m_sections) {
+        if (s.widget->title() == title) {
+            return s.widget;
+        }
+    }
+    return nullptr;
+}
+
+QStringList ParameterPanel::expandedSections() const {
+    QStringList titles;
+    for (const Section& s : m_sections) {
+        if (s.widget->isExpanded()) {
+            titles << s.widget->title();
+        }
+    }
+    return titles;
+}
+
+void ParameterPanel::setExpandedSections(const QStringList& titles) {
+    for (const Section& s : m_sections) {
+        s.widget->setExpanded(titles.contains(s.widget->title()));
+    }
+}
+
+void ParameterPanel::summarizeSections(const DesignInput& in) {
+    for (const Section& s : m_sections) {
+        int changed = 0;
+        QStringList values;
+        for (const FieldSpec* f : s.more) {
+            values << fieldSummary(*f, in);
+            changed += isChanged(*f, in);
+        }
+        s.widget->setSummary(changed, values.join(QStringLiteral("; ")));
+    }
 }
 
 QWidget* ParameterPanel::makeControl(const FieldSpec& f) {
@@ -209,6 +285,7 @@ void ParameterPanel::showInput(const DesignInput& in) {
             combo->setCurrentIndex(static_cast<int>(v));
         }
     }
+    summarizeSections(in);
 }
 
 void connectPanel(ParameterPanel* panel, Document* document) {

@@ -7,6 +7,8 @@
 #include <QMap>
 #include <QWidget>
 
+#include <vector>
+
 class QCheckBox;
 class QComboBox;
 class QTabWidget;
@@ -14,14 +16,16 @@ class QTabWidget;
 namespace armtune::ui {
 
 class Document;
+class ParameterSection;
 
 /// A control's spec from a field of core's table (slider span, scale, range, label, help).
 ParameterSpec parameterSpec(const FieldSpec& field);
 
 /// A control for every field of core's table that has a panel group: sliders with spin boxes
 /// for numbers, check boxes and combo boxes for switches and choices, on one tab per
-/// FieldSpec::Page ("Parameters", "Real arm"), in boxes by group; the spin boxes and units of a
-/// page line up. A value that follows a model field has its switch ("same as the model") under
+/// FieldSpec::Page ("Parameters", "Real arm"), in sections by group, the rarely changed fields
+/// of a group behind its "More" button; the spin boxes of a page are of one width, and so are
+/// its sliders. A value that follows a model field has its switch ("same as the model") under
 /// its label, and shows the model's value while it does not apply. It keeps no design of its own:
 /// it shows the input it is given and reports each edit as (field key, value).
 class ParameterPanel : public QWidget {
@@ -44,6 +48,11 @@ public:
     QTabWidget* pages() const { return m_pages; }
     /// Shows the tab of `page`.
     void showPage(FieldSpec::Page page);
+    /// The section of a group ("Arm", "Real arm"), or nullptr.
+    ParameterSection* section(const QString& title) const;
+    /// The titles of the sections whose "More" is open (kept in the settings).
+    QStringList expandedSections() const;
+    void setExpandedSections(const QStringList& titles);
 
 signals:
     /// The user set field `key` to `value` (the table's double form); `dragging` is true
@@ -51,13 +60,23 @@ signals:
     void fieldEdited(const QString& key, double value, bool dragging);
     /// A slider was released or a value typed: the edit is complete.
     void editFinished();
+    /// A section's "More" was opened or closed.
+    void sectionsChanged();
 
 private:
     QWidget* makeControl(const FieldSpec& field);
     /// The scrolled column of `page`'s groups, from the controls made for every field.
     QWidget* buildPage(FieldSpec::Page page, const QMap<QString, QWidget*>& widgets);
 
+    /// Updates the closed "More" buttons: how many of their fields differ from the default.
+    void summarizeSections(const DesignInput& input);
+
     QTabWidget* m_pages = nullptr;
+    struct Section {
+        ParameterSection* widget = nullptr;
+        std::vector<const FieldSpec*> more; ///< the fields behind its "More"
+    };
+    std::vector<Section> m_sections;
 
     QMap<QString, ParameterControl*> m_controls;
     QMap<QString, QCheckBox*> m_checks;

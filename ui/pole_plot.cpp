@@ -18,7 +18,7 @@ namespace armtune::ui {
 PolePlot::PolePlot(QWidget* parent) : QWidget(parent) {
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("polePlot");
-    m_plot->setMinimumSize(220, 220);
+    m_plot->setMinimumSize(160, 160); // under the gains at 1280 x 720
     m_plot->installEventFilter(this); // the pointer leaving clears the read-out
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -62,9 +62,15 @@ PolePlot::PolePlot(QWidget* parent) : QWidget(parent) {
     // Equal scales need the final axis-rect size, known only once the layout is done.
     connect(m_plot, &QCustomPlot::afterLayout, this, &PolePlot::keepAspect);
     connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) {
-        m_plot->xAxis->setRange(-1.3, 1.3);
+        m_fitted = true;
         keepAspect();
         m_plot->replot(QCustomPlot::rpQueuedReplot);
+    });
+    connect(m_plot, &QCustomPlot::mouseWheel, this, [this](QWheelEvent*) { m_fitted = false; });
+    connect(m_plot, &QCustomPlot::mouseMove, this, [this](QMouseEvent* event) {
+        if (event->buttons() != Qt::NoButton) {
+            m_fitted = false; // a drag pans
+        }
     });
 }
 
@@ -152,6 +158,21 @@ void PolePlot::resizeEvent(QResizeEvent* event) {
     keepAspect();
 }
 
-void PolePlot::keepAspect() { m_plot->yAxis->setScaleRatio(m_plot->xAxis, 1.0); }
+void PolePlot::keepAspect() {
+    const QCPAxisRect* rect = m_plot->axisRect();
+    if (m_fitted && rect->width() > 0 && rect->height() > 0) {
+        // The unit circle whole at equal scales: the tighter direction decides, the other one
+        // widens (in a wide plot the circle was cut at Im z = ±0.45).
+        m_plot->xAxis->setRange(-1.3, 1.3);
+        m_plot->yAxis->setRange(-1.3, 1.3);
+        if (rect->width() >= rect->height()) {
+            m_plot->xAxis->setScaleRatio(m_plot->yAxis, 1.0);
+        } else {
+            m_plot->yAxis->setScaleRatio(m_plot->xAxis, 1.0);
+        }
+    } else { // panned or zoomed: the scales stay equal
+        m_plot->yAxis->setScaleRatio(m_plot->xAxis, 1.0);
+    }
+}
 
 } // namespace armtune::ui

@@ -40,9 +40,11 @@ private:
         std::complex<double> z;
         QString text; ///< to its accuracy: "0 (double)" for the deadbeat's
     };
+    /// Equal scales on both axes; while not panned or zoomed, with the unit circle whole.
     void keepAspect();
     void showReadout();
     QCustomPlot* m_plot = nullptr;
+    bool m_fitted = true; ///< not panned or zoomed since the start or a double-click
     QString m_readout;
     std::vector<ShownPole> m_shown;
     std::optional<QPoint> m_hover; ///< the pointer on the plot, if it is there

@@ -65,7 +65,7 @@ QString ms(const std::optional<double>& seconds) {
 RobustnessMap::RobustnessMap(QWidget* parent) : QWidget(parent) {
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("robustnessMapPlot");
-    m_plot->setMinimumSize(320, 150); // the window still fits 1280 x 720
+    m_plot->setMinimumSize(300, 120); // the window still fits 1280 x 720
     m_plot->setMouseTracking(true);   // hovering reads a cell out
     m_readout = new QLabel(this);
     m_readout->setObjectName("robustnessReadout");
@@ -81,11 +81,12 @@ RobustnessMap::RobustnessMap(QWidget* parent) : QWidget(parent) {
     legend->addWidget(new QLabel(tr("unstable")));
     legend->addSpacing(8);
     legend->addWidget(swatch(QBrush(unsettledColor())));
-    legend->addWidget(new QLabel(tr("stable, never settles in the ±2 % band")));
+    auto* unsettled = new QLabel(tr("stable, never settles in the ±2 % band"));
+    unsettled->setWordWrap(true); // the panel fits a 360 px column
+    legend->addWidget(unsettled, 1);
     legend->addSpacing(8);
     legend->addWidget(swatch(QBrush(), true));
     legend->addWidget(new QLabel(tr("real arm")));
-    legend->addStretch(1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);

@@ -11,6 +11,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSpinBox>
@@ -141,7 +142,7 @@ QWidget* RobustnessPanel::buildRanges() {
     grid->setVerticalSpacing(2);
     m_axis = new QComboBox;
     m_axis->setObjectName("robustnessAxis");
-    m_axis->addItems({tr("length ratio"), tr("delay")});
+    m_axis->addItems({tr("vertical axis: length ratio"), tr("vertical axis: delay")});
     m_axis->setToolTip(tr("The map's vertical axis: the real arm's length ratio, or the "
                           "computation delay τ from 0 to 3 T"));
     m_plant = new QComboBox;
@@ -149,14 +150,19 @@ QWidget* RobustnessPanel::buildRanges() {
     m_plant->addItems({tr("nonlinear arm"), tr("linearized model")});
     m_plant->setToolTip(tr("The plant of the study: the real arm integrated, or its "
                            "linearization at the model's operating point"));
-    grid->addWidget(new QLabel(tr("Vertical axis")), 0, 0);
-    grid->addWidget(m_axis, 0, 1, 1, 2);
-    grid->addWidget(new QLabel(tr("Plant")), 0, 3);
-    grid->addWidget(m_plant, 0, 4, 1, 2);
+    // Four columns (name, from, to, points) and the two choices on one row: the panel fits a
+    // 360 px column and leaves the maps 100 px at 1280 x 720 (issue 11.12).
+    auto* choices = new QHBoxLayout;
+    choices->addWidget(m_axis);
+    choices->addWidget(m_plant);
+    choices->addStretch(1);
+    grid->addLayout(choices, 0, 0, 1, 4);
     const QString labels[2] = {tr("Mass ratio"), tr("Length ratio")};
     for (int a = 0; a < 2; ++a) {
         m_from[a] = ratioBox(0.6, 5.0, tr("The first grid value (ratio to the model's)"));
+        m_from[a]->setPrefix(tr("from "));
         m_to[a] = ratioBox(1.4, 5.0, tr("The last grid value (ratio to the model's)"));
+        m_to[a]->setPrefix(tr("to "));
         m_count[a] = new QSpinBox;
         m_count[a]->setRange(2, 81);
         m_count[a]->setValue(21);
@@ -168,11 +174,9 @@ QWidget* RobustnessPanel::buildRanges() {
             m_secondLabel = label;
         }
         grid->addWidget(label, a + 1, 0);
-        grid->addWidget(new QLabel(tr("from")), a + 1, 1, Qt::AlignRight);
-        grid->addWidget(m_from[a], a + 1, 2);
-        grid->addWidget(new QLabel(tr("to")), a + 1, 3, Qt::AlignRight);
-        grid->addWidget(m_to[a], a + 1, 4);
-        grid->addWidget(m_count[a], a + 1, 5);
+        grid->addWidget(m_from[a], a + 1, 1);
+        grid->addWidget(m_to[a], a + 1, 2);
+        grid->addWidget(m_count[a], a + 1, 3);
         connect(m_from[a], &QDoubleSpinBox::valueChanged, this, &RobustnessPanel::controlsChanged);
         connect(m_to[a], &QDoubleSpinBox::valueChanged, this, &RobustnessPanel::controlsChanged);
         connect(m_count[a], &QSpinBox::valueChanged, this, &RobustnessPanel::controlsChanged);
@@ -186,7 +190,7 @@ QWidget* RobustnessPanel::buildMonteCarlo() {
     auto* box = new QWidget;
     auto* row = new QHBoxLayout(box);
     row->setContentsMargins(0, 0, 0, 0);
-    m_monteCarlo = new QCheckBox(tr("Monte Carlo band"));
+    m_monteCarlo = new QCheckBox(tr("Monte Carlo"));
     m_monteCarlo->setObjectName("monteCarloBand");
     m_monteCarlo->setToolTip(tr("N real arms with mass, length and payload within ±spread of "
                                 "the model's: their summary here, their θ band on the plots"));
@@ -203,15 +207,17 @@ QWidget* RobustnessPanel::buildMonteCarlo() {
     m_seed->setRange(0, 1000000);
     m_seed->setValue(1);
     m_seed->setToolTip(tr("Seed of the draws: the same seed draws the same arms"));
+    m_seed->setMaximumWidth(m_seed->fontMetrics().horizontalAdvance(tr("seed 00000")) + 30);
+    // (not sized for "seed 1000000": the row fits a 360 px column; a longer one scrolls)
     for (QAbstractSpinBox* b : std::initializer_list<QAbstractSpinBox*>{m_arms, m_spread, m_seed}) {
         b->setKeyboardTracking(false);
     }
+    m_arms->setPrefix(tr("N "));
+    m_spread->setPrefix(tr("± "));
+    m_seed->setPrefix(tr("seed "));
     row->addWidget(m_monteCarlo);
-    row->addWidget(new QLabel(tr("N")));
     row->addWidget(m_arms);
-    row->addWidget(new QLabel(tr("spread ±")));
     row->addWidget(m_spread);
-    row->addWidget(new QLabel(tr("seed")));
     row->addWidget(m_seed);
     row->addStretch(1);
     connect(m_monteCarlo, &QCheckBox::toggled, this, [this](bool on) {

@@ -197,9 +197,9 @@ void TestLoopPanel::gainsTableShowsMargins() {
     QCOMPARE(g->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
     QCOMPARE(g->cell("pole 2", Controller::Lqr), QStringLiteral("0.001092206296"));
     QCOMPARE(cells->headerData(GainsModel::row("gain margin"), Qt::Vertical).toString(),
-             QStringLiteral("Gain margin (at ω)"));
+             QStringLiteral("Gain margin"));
     QCOMPARE(cells->headerData(GainsModel::row("Ms"), Qt::Vertical).toString(),
-             QStringLiteral("Peak sensitivity Ms"));
+             QStringLiteral("Sensitivity Ms"));
 }
 
 void TestLoopPanel::exportedGainTableHasMargins() {

@@ -152,18 +152,22 @@ void TestMainWindow::gainsTableKeepsSelection() {
     QVERIFY(cells->data(lqrK1).toString() != QStringLiteral("-0.07196384809"));
     QCOMPARE(table->currentIndex(), lqrK1);
     QVERIFY(table->selectionModel()->isSelected(lqrK1));
-    // The columns fit their contents as QTableView measures them; the last one stretches.
-    QTableView reference;
-    reference.setModel(table->model());
-    reference.resizeColumnsToContents();
+    // The columns share the table's width (issue 11.15): each at least as wide as its header,
+    // together no wider than the table, so there is nothing to scroll sideways to.
     QVERIFY(table->isColumnHidden(2)); // the finite horizon, with its toggle off
+    w.resize(1280, 720);               // (the offscreen screen is 800 px wide: too narrow for that)
+    w.findChild<QAction*>("resetLayout")->trigger();
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    int total = 0;
     for (int c = 0; c < 4; ++c) {
-        if (table->isColumnHidden(c)) {
-            continue;
+        if (!table->isColumnHidden(c)) {
+            QVERIFY(table->columnWidth(c) >= table->horizontalHeader()->sectionSizeHint(c));
+            total += table->columnWidth(c);
         }
-        QVERIFY(c == 3 ? table->columnWidth(c) >= reference.columnWidth(c)
-                       : table->columnWidth(c) == reference.columnWidth(c));
     }
+    QVERIFY2(total <= table->viewport()->width(),
+             qPrintable(QStringLiteral("%1 > %2").arg(total).arg(table->viewport()->width())));
 }
 
 void TestMainWindow::plantSwitchChangesCurves() {

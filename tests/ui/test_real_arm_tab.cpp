@@ -14,13 +14,13 @@
 #include "figure_export.h"
 #include "main_window.h"
 #include "parameter_panel.h"
+#include "parameter_section.h"
 #include "response_plots.h"
 
 #include <qcustomplot.h>
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QGroupBox>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSlider>
@@ -99,12 +99,12 @@ void TestRealArmTab::tabHoldsTheRealArmFields() {
     }
     QCOMPARE(realFields, 16); // 5 switches, 5 values, friction; delay, counts, noise, seed, ω
     QStringList titles;
-    for (const QGroupBox* box : real->findChildren<QGroupBox*>()) {
-        titles << box->title();
+    for (const ParameterSection* section : real->findChildren<ParameterSection*>()) {
+        titles << section->title();
     }
     QCOMPARE(titles, QStringList({"Real arm", "Sensor and timing"}));
-    for (const QGroupBox* box : parameters->findChildren<QGroupBox*>()) {
-        QVERIFY2(!titles.contains(box->title()), qPrintable(box->title()));
+    for (const ParameterSection* section : parameters->findChildren<ParameterSection*>()) {
+        QVERIFY2(!titles.contains(section->title()), qPrintable(section->title()));
     }
     // At 1280 x 720 the tab fits the dock: nothing is cut off or scrolled sideways.
     w.resize(1280, 720);

@@ -310,8 +310,8 @@ void TestResponsePlots::theViewStaysInTheSimulatedSpan() {
     QCOMPARE(time->range().lower, 0.0);
     QCOMPARE(time->range().size(), size);
     QTest::mousePress(plot, Qt::LeftButton, {}, at);
-    QTest::mouseMove(plot, at - QPoint(600, 0));
-    QTest::mouseRelease(plot, Qt::LeftButton, {}, at - QPoint(600, 0));
+    QTest::mouseMove(plot, at - QPoint(1200, 0));
+    QTest::mouseRelease(plot, Qt::LeftButton, {}, at - QPoint(1200, 0));
     QCOMPARE(time->range().upper, 9.0);
     // Every plot shows the same time.
     QCOMPARE(plots->axisRect(Quantity::Angle)->axis(QCPAxis::atBottom)->range(), time->range());

@@ -1,25 +1,40 @@
-// The window on a 1280 x 720 screen (issue 11.12, 11.13). The test runs on the offscreen
+// The window on a 1280 x 720 screen (issue 11.12 to 11.17). The test runs on the offscreen
 // platform with a configured 1280 x 720 screen (tests/ui/screens/1280x720.json, set by
 // tests/CMakeLists.txt): the first start opens within the screen, a geometry saved on a larger
 // screen or off its edge is brought back onto it, and every dock's content lies inside the
 // window.
 
+#include "design_input.h"
+#include "fields.h"
+#include "gains_panel.h"
 #include "main_window.h"
 #include "paper_panel.h"
+#include "parameter_panel.h"
+#include "parameter_section.h"
 #include "robustness_map.h"
 #include "robustness_panel.h"
 
 #include <qcustomplot.h>
 
+#include <QAction>
 #include <QDockWidget>
+#include <QHeaderView>
 #include <QLayout>
+#include <QLineEdit>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStyle>
+#include <QStyleOptionViewItem>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 
+using namespace armtune;
 using namespace armtune::ui;
 
 namespace {
@@ -53,6 +68,10 @@ private slots:
     void restoredGeometryIsBroughtOntoTheScreen();
     void paperNotesAreWhole();
     void robustnessMapsAreReadable();
+    void commonFieldsFitWithoutScrolling();
+    void numbersAreWholeAndSlidersAligned();
+    void gainTableFitsItsColumn();
+    void aLargeScreenGoesToThePlots();
 };
 
 void TestWindowFit::screenIsSmall() {
@@ -71,9 +90,166 @@ void TestWindowFit::firstStartFitsTheScreen() {
     // (The offscreen platform then adds a 2 px frame on every side.)
     QVERIFY(w.width() <= room.width() && w.height() <= room.height());
     verifyNothingClipped(w);
-    // The plots keep a usable share of the width.
-    QVERIFY2(w.centralWidget()->width() >= 450,
+    // The plots keep at least half the width (issue 11.12; 467 of 1280 px before).
+    QVERIFY2(2 * w.centralWidget()->width() >= room.width(),
              qPrintable(QString::number(w.centralWidget()->width())));
+}
+
+void TestWindowFit::commonFieldsFitWithoutScrolling() {
+    // Issue 11.17: the Parameters page scrolled and hid the torque limit and the initial angle.
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    ParameterPanel* panel = w.parameters();
+    auto* page = qobject_cast<QScrollArea*>(panel->pages()->widget(0));
+    QVERIFY(page);
+    QVERIFY(!page->verticalScrollBar()->isVisible());
+    QVERIFY(!page->horizontalScrollBar()->isVisible());
+    int more = 0;
+    for (const FieldSpec& f : designFields()) {
+        more += f.more;
+        if (f.group[0] == '\0' || f.page != FieldSpec::Page::Parameters) {
+            continue;
+        }
+        const QWidget* field = panel->findChild<QWidget*>(QString::fromLatin1(f.key));
+        QVERIFY2(field && field->isVisible() == !f.more, f.key);
+    }
+    QCOMPARE(more, 13); // every key of core's list names a field
+    for (const char* key :
+         {"simulation.limitTorque", "simulation.maxTorque", "simulation.initialAngle"}) {
+        const QWidget* field = panel->findChild<QWidget*>(QString::fromLatin1(key));
+        QVERIFY2(field->isVisible() && !field->visibleRegion().isEmpty(), key);
+    }
+    // "More" shows the rest, says what it holds while closed, and a changed field is marked.
+    ParameterSection* arm = panel->section("Arm");
+    QVERIFY(arm);
+    QCOMPARE(arm->moreButton()->text(), QStringLiteral("More (3)"));
+    QVERIFY(arm->moreButton()->toolTip().contains(QStringLiteral("Gravity g 9.81 m/s²")));
+    w.setDesign([] {
+        DesignInput in = presetInput(Preset::Paper);
+        in.arm.damping = 0.05;
+        return in;
+    }());
+    QCOMPARE(arm->moreButton()->text(), QStringLiteral("More (3) *"));
+    QVERIFY(arm->moreButton()->toolTip().contains(QStringLiteral("Damping b 0.05 N m s/rad")));
+    QTest::mouseClick(arm->moreButton(), Qt::LeftButton);
+    QVERIFY(arm->isExpanded());
+    QVERIFY(panel->findChild<QWidget*>("arm.damping")->isVisible());
+    QCOMPARE(panel->expandedSections(), QStringList{"Arm"});
+}
+
+void TestWindowFit::numbersAreWholeAndSlidersAligned() {
+    // Issue 11.14: the spin boxes showed "0.10193679"; 11.16: the sliders were of two widths.
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    for (FieldSpec::Page page : {FieldSpec::Page::Parameters, FieldSpec::Page::RealArm}) {
+        w.parameters()->showPage(page);
+        QSet<int> widths;
+        for (const FieldSpec& f : designFields()) {
+            ParameterControl* c = w.parameters()->control(QString::fromLatin1(f.key));
+            if (c && f.page == page && c->slider()->isVisible()) {
+                widths << c->slider()->width();
+            }
+        }
+        QCOMPARE(widths.size(), 1);
+        QVERIFY(*widths.begin() >= 60);
+    }
+    w.parameters()->showPage(FieldSpec::Page::Parameters);
+    for (const auto& [key, text] :
+         {std::pair{"arm.mass", "0.1019367992"}, std::pair{"setpoint", "28.64788976"}}) {
+        NumberSpinBox* spin = w.parameters()->control(key)->spinBox();
+        QCOMPARE(spin->text(), QString::fromLatin1(text));
+        QVERIFY2(spin->fontMetrics().horizontalAdvance(spin->text()) <=
+                     spin->findChild<QLineEdit*>()->width(),
+                 key);
+    }
+    // Typed with 17 digits: ten of them shown, all of them kept.
+    ParameterControl* period = w.parameters()->control("period");
+    period->spinBox()->findChild<QLineEdit*>()->selectAll();
+    QTest::keyClicks(period->spinBox(), "0.47883553707136794");
+    QTest::keyClick(period->spinBox(), Qt::Key_Return);
+    QCOMPARE(period->spinBox()->text(), QStringLiteral("0.4788355371"));
+    QCOMPARE(period->value(), 0.47883553707136794);
+}
+
+void TestWindowFit::gainTableFitsItsColumn() {
+    // Issue 11.15: both scroll bars at the default size, the last row and a header cut.
+    for (const QSize size : {QSize(1280, 720), QSize(1560, 960)}) {
+        MainWindow w;
+        w.resize(size);
+        w.findChild<QAction*>("resetLayout")->trigger(); // the first start's layout at this size
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY2(2 * w.centralWidget()->width() >= size.width(),
+                 qPrintable(QString::number(w.centralWidget()->width())));
+        QTableView* table = w.gains()->table();
+        QTRY_VERIFY(!table->horizontalScrollBar()->isVisible());
+        const bool large = size.width() > 1500;
+        // At 1280 x 720 the table scrolls down (the z-plane and the arm are under it); on a
+        // 1600 x 1000 screen it is whole.
+        QCOMPARE(table->verticalScrollBar()->isVisible(), !large);
+        const QFontMetrics metrics(table->font());
+        const int padding =
+            2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
+        for (int r = 0; r < table->model()->rowCount(); ++r) {
+            for (int c = 0; c < table->model()->columnCount(); ++c) {
+                if (table->isColumnHidden(c)) {
+                    continue;
+                }
+                const QModelIndex index = table->model()->index(r, c);
+                const QString text = index.data().toString();
+                QStyleOptionViewItem option;
+                option.initFrom(table);
+                option.font = table->font();
+                option.fontMetrics = metrics;
+                option.features = QStyleOptionViewItem::WrapText;
+                option.widget = table;
+                option.rect = QRect(0, 0, table->columnWidth(c) - 1, 20);
+                const QSize needed = table->itemDelegate()->sizeHint(option, index);
+                const QString where = QStringLiteral("%1 at %2: %3")
+                                          .arg(describe(QRect(QPoint(), size)), r)
+                                          .arg(c)
+                                          .arg(text);
+                QVERIFY2(table->rowHeight(r) >= needed.height(), qPrintable(where));
+                bool number = false;
+                text.toDouble(&number);
+                if (large && number) { // all ten digits where there is room
+                    QVERIFY2(table->columnWidth(c) >= metrics.horizontalAdvance(text) + padding,
+                             qPrintable(where));
+                }
+            }
+            const QString label = table->model()->headerData(r, Qt::Vertical).toString();
+            QVERIFY2(table->rowHeight(r) >= table->verticalHeader()->sectionSizeHint(r),
+                     qPrintable(label));
+        }
+        // The z-plane and the arm side by side on the larger screen, tabbed on the smaller.
+        const bool together = w.findChild<QDockWidget*>("polesDock")->isVisible() &&
+                              !w.findChild<QDockWidget*>("polesDock")->visibleRegion().isEmpty() &&
+                              !w.findChild<QDockWidget*>("armDock")->visibleRegion().isEmpty();
+        QCOMPARE(together, large);
+        // No dock tab is elided.
+        for (const QTabBar* bar : w.findChildren<QTabBar*>()) {
+            for (int i = 0; bar->isVisible() && i < bar->count(); ++i) {
+                QVERIFY2(bar->tabRect(i).width() >=
+                             bar->fontMetrics().horizontalAdvance(bar->tabText(i)),
+                         qPrintable(bar->tabText(i)));
+                QVERIFY2(bar->rect().contains(bar->tabRect(i)), qPrintable(bar->tabText(i)));
+            }
+        }
+    }
+}
+
+void TestWindowFit::aLargeScreenGoesToThePlots() {
+    // "Grow gracefully to 4K": the docks stop growing, the plots take the rest.
+    MainWindow w;
+    w.resize(3840, 2100);
+    w.findChild<QAction*>("resetLayout")->trigger();
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY2(w.centralWidget()->width() >= 3840 - 420 - 760 - 40,
+             qPrintable(QString::number(w.centralWidget()->width())));
+    QVERIFY(!w.gains()->table()->verticalScrollBar()->isVisible());
 }
 
 void TestWindowFit::restoredGeometryIsBroughtOntoTheScreen() {
