@@ -5,6 +5,7 @@
 #include "validation.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace armtune {
 
@@ -101,26 +102,33 @@ std::vector<std::string> Evaluation::warnings() const {
             all.push_back(r.result.value->message);
         }
     }
+    if (std::string finite = finiteHorizonWarning(); !finite.empty()) {
+        all.push_back(std::move(finite));
+    }
+    return all;
+}
+
+std::string Evaluation::finiteHorizonWarning() const {
     // The finite horizon's gains end at N T, F(N) = 0: from there the arm runs open loop
     // (issue 11.21). Said when that happens before the response is done.
     const double end = input.horizon * input.period;
-    if (end < simulatedSpan(input)) {
-        std::string plants;
-        for (Plant p : kPlants) {
-            if (outlivesHorizon(response(Controller::LqrFinite, p), input, end)) {
-                plants += std::string(plants.empty() ? "" : " and ") +
-                          (p == Plant::Linear ? "the linear model" : "the nonlinear arm");
-            }
-        }
-        if (!plants.empty()) {
-            all.push_back(
-                "LQR, finite horizon: its N = " + std::to_string(input.horizon) +
-                " samples end at " + formatNumber(end, 4) + " s, before the response on " + plants +
-                " has settled; from then on the arm runs open loop: raise N (up to " +
-                formatNumber(findField("horizon")->range.max) + ") or use the steady-state LQR");
+    if (end >= simulatedSpan(input)) {
+        return {};
+    }
+    std::string plants;
+    for (Plant p : kPlants) {
+        if (outlivesHorizon(response(Controller::LqrFinite, p), input, end)) {
+            plants += std::string(plants.empty() ? "" : " and ") +
+                      (p == Plant::Linear ? "the linear model" : "the nonlinear arm");
         }
     }
-    return all;
+    if (plants.empty()) {
+        return {};
+    }
+    return "LQR, finite horizon: its N = " + std::to_string(input.horizon) + " samples end at " +
+           formatNumber(end, 4) + " s, before the response on " + plants +
+           " has settled; from then on the arm runs open loop: raise N (up to " +
+           formatNumber(findField("horizon")->range.max) + ") or use the steady-state LQR";
 }
 
 } // namespace armtune

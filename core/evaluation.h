@@ -44,8 +44,12 @@ struct Evaluation {
     const Response& response(Controller c, Plant p) const { return responses[index(c, p)]; }
 
     /// Everything the user should be told: the design's warnings, then why any response
-    /// stopped early (diverged).
+    /// stopped early (diverged), then finiteHorizonWarning().
     std::vector<std::string> warnings() const;
+    /// That the finite-horizon LQR's N samples end before its response settles (from then on
+    /// the arm runs open loop; issue 11.21), or "" when they do not. Apart, so that a window
+    /// whose finite-horizon controller is hidden can leave it out.
+    std::string finiteHorizonWarning() const;
 };
 
 /// True when a and b give the same Design (they differ at most in the simulation options and

@@ -4,6 +4,7 @@
 #include "validation.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QPushButton>
@@ -11,10 +12,53 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <iterator>
+#include <memory>
+
 namespace armtune::ui {
 
 namespace {
-enum Column { kTime, kKind, kSize, kUnit, kWidth, kColumns };
+enum Column { kTime, kKind, kSize, kWidth, kColumns };
+
+/// The kind and the unit in one choice, so that the table fits a 240 px column (issue 11.12:
+/// a unit column of its own cut "Jump" and "Width (s)").
+struct KindOption {
+    const char* label;
+    DisturbanceKind kind;
+    DisturbanceUnit unit;
+};
+const KindOption kKindOptions[] = {
+    {QT_TRANSLATE_NOOP("armtune::ui::DisturbanceEditor", "Jump (%)"), DisturbanceKind::OutputJump,
+     DisturbanceUnit::FractionOfSetpoint},
+    {QT_TRANSLATE_NOOP("armtune::ui::DisturbanceEditor", "Jump (rad)"), DisturbanceKind::OutputJump,
+     DisturbanceUnit::Radians},
+    {QT_TRANSLATE_NOOP("armtune::ui::DisturbanceEditor", "Step (N m)"), DisturbanceKind::TorqueStep,
+     DisturbanceUnit::NewtonMetres},
+    {QT_TRANSLATE_NOOP("armtune::ui::DisturbanceEditor", "Pulse (N m)"),
+     DisturbanceKind::TorquePulse, DisturbanceUnit::NewtonMetres},
+};
+
+int kindOption(const Disturbance& d) {
+    for (int i = 0; i < static_cast<int>(std::size(kKindOptions)); ++i) {
+        if (kKindOptions[i].kind == d.kind && (d.isTorque() || kKindOptions[i].unit == d.unit)) {
+            return i;
+        }
+    }
+    return 0;
+}
+
+QComboBox* kindChoice() {
+    auto* kind = new QComboBox;
+    for (const KindOption& option : kKindOptions) {
+        kind->addItem(DisturbanceEditor::tr(option.label));
+    }
+    kind->setToolTip(DisturbanceEditor::tr(
+        "Jump: the angle changes suddenly (the paper's output disturbance), by a percentage of "
+        "the setpoint or in rad. Step or pulse: a torque at the joint that the controller does "
+        "not know, from the time on or for the width, in N m."));
+    return kind;
+}
 
 /// The size as shown: percent for a fraction of the setpoint.
 double shownSize(const Disturbance& d) {
@@ -26,9 +70,14 @@ DisturbanceEditor::DisturbanceEditor(QWidget* parent) : QWidget(parent) {
     m_table = new QTableWidget(0, kColumns, this);
     m_table->setObjectName("disturbanceTable");
     m_table->setHorizontalHeaderLabels(
-        {tr("t (s)"), tr("Kind"), tr("Size"), tr("Unit"), tr("Width (s)")});
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+        {tr("t (s)"), tr("Kind"), tr("Size"), tr("Width\n(s)")}); // two lines: 240 px
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
     m_table->horizontalHeader()->setMinimumSectionSize(40);
+    {
+        const std::unique_ptr<QComboBox> measure(kindChoice());
+        m_kindWidth = measure->sizeHint().width();
+    }
+    m_table->installEventFilter(this);
     m_table->horizontalHeaderItem(kWidth)->setToolTip(tr("Length of a torque pulse, s"));
     m_table->verticalHeader()->hide();
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -55,6 +104,31 @@ DisturbanceEditor::DisturbanceEditor(QWidget* parent) : QWidget(parent) {
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(m_table, 1);
     layout->addLayout(buttons);
+}
+
+bool DisturbanceEditor::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == m_table && event->type() == QEvent::Resize) {
+        fitColumns();
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void DisturbanceEditor::fitColumns() {
+    // The kind as wide as its choice, the numbers as their headers; the rest shared by the
+    // numbers.
+    QHeaderView* header = m_table->horizontalHeader();
+    const int numbers[] = {kTime, kSize, kWidth};
+    const int kind = m_kindWidth + (m_table->showGrid() ? 1 : 0); // the cell is the rest
+    int room = m_table->maximumViewportSize().width() - kind;
+    header->resizeSection(kKind, kind);
+    for (const int c : numbers) {
+        room -= header->sectionSizeHint(c);
+    }
+    for (int i = 0; i < 3; ++i) {
+        const int share = std::max(0, room) / (3 - i);
+        header->resizeSection(numbers[i], header->sectionSizeHint(numbers[i]) + share);
+        room -= share;
+    }
 }
 
 void DisturbanceEditor::setDisturbances(const std::vector<Disturbance>& events) {
@@ -133,12 +207,8 @@ void DisturbanceEditor::rebuild() {
         time->setValue(d.time);
         time->setToolTip(tr("When the event happens, s (0 … 10⁴); one after the end of the run "
                             "is not reached"));
-        auto* kind = new QComboBox;
-        kind->addItems({tr("Jump"), tr("Step"), tr("Pulse")});
-        kind->setCurrentIndex(static_cast<int>(d.kind));
-        kind->setToolTip(tr("Jump: the angle changes suddenly (the paper's output disturbance). "
-                            "Step or pulse: a torque at the joint that the controller does not "
-                            "know, from the time on or for the width."));
+        auto* kind = kindChoice();
+        kind->setCurrentIndex(kindOption(d));
         auto* size = new NumberSpinBox;
         const bool fraction = d.unit == DisturbanceUnit::FractionOfSetpoint;
         size->setRange(fraction ? -1000.0 : -1e6, fraction ? 1000.0 : 1e6);
@@ -147,24 +217,18 @@ void DisturbanceEditor::rebuild() {
                          : d.unit == DisturbanceUnit::Radians
                              ? tr("Size of the jump, rad (−2π … 2π)")
                              : tr("Torque added at the joint, N m (−10⁶ … 10⁶)"));
-        auto* unit = new QComboBox;
-        if (d.isTorque()) {
-            unit->addItem(tr("N m"));
-            unit->setToolTip(tr("A torque is given in N m"));
-        } else {
-            unit->addItems({tr("%"), tr("rad")});
-            unit->setToolTip(tr("The unit of an output jump: % of the setpoint θr, or rad"));
-            unit->setCurrentIndex(d.unit == DisturbanceUnit::Radians ? 1 : 0);
-        }
         auto* width = new NumberSpinBox;
         width->setRange(limits::kPulseWidth.min, limits::kPulseWidth.max);
         width->setValue(d.width);
         width->setEnabled(d.kind == DisturbanceKind::TorquePulse);
         width->setToolTip(tr("Length of a torque pulse, s (10⁻⁶ … 10⁴); pulses only"));
+        // No arrows in a cell (the keys still step): the numbers keep the cell's width.
+        for (NumberSpinBox* box : {time, size, width}) {
+            box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+        }
         m_table->setCellWidget(r, kTime, time);
         m_table->setCellWidget(r, kKind, kind);
         m_table->setCellWidget(r, kSize, size);
-        m_table->setCellWidget(r, kUnit, unit);
         m_table->setCellWidget(r, kWidth, width);
 
         auto current = [this, r] { return m_events[static_cast<std::size_t>(r)]; };
@@ -175,23 +239,19 @@ void DisturbanceEditor::rebuild() {
         });
         connect(kind, &QComboBox::currentIndexChanged, this, [this, r, current](int i) {
             Disturbance e = current();
-            e.kind = static_cast<DisturbanceKind>(i);
-            if (e.isTorque() && e.unit != DisturbanceUnit::NewtonMetres) {
-                e.size = 0.01; // a sensible torque, N m
+            const KindOption& option = kKindOptions[i];
+            if (option.unit != e.unit) { // a sensible size in the new unit
+                e.size = option.unit == DisturbanceUnit::FractionOfSetpoint ? 0.1
+                         : option.unit == DisturbanceUnit::Radians          ? 0.05
+                                                                            : 0.01;
             }
+            e.kind = option.kind;
+            e.unit = option.unit;
             setEvent(r, e);
         });
         connect(size, &QDoubleSpinBox::valueChanged, this, [this, r, current](double v) {
             Disturbance e = current();
             e.size = e.unit == DisturbanceUnit::FractionOfSetpoint ? v / 100.0 : v;
-            setEvent(r, e);
-        });
-        connect(unit, &QComboBox::currentIndexChanged, this, [this, r, current](int i) {
-            Disturbance e = current();
-            if (!e.isTorque()) {
-                e.unit = i == 1 ? DisturbanceUnit::Radians : DisturbanceUnit::FractionOfSetpoint;
-                e.size = i == 1 ? 0.05 : 0.1;
-            }
             setEvent(r, e);
         });
         connect(width, &QDoubleSpinBox::valueChanged, this, [this, r, current](double v) {

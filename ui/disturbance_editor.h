@@ -10,8 +10,8 @@ class QTableWidget;
 
 namespace armtune::ui {
 
-/// A table of disturbance events (time, kind, size, unit, pulse width) with add and remove:
-/// the paper's output jumps and, beyond the paper, torque steps and pulses.
+/// A table of disturbance events (time, kind with its unit, size, pulse width) with add and
+/// remove: the paper's output jumps and, beyond the paper, torque steps and pulses.
 class DisturbanceEditor : public QWidget {
     Q_OBJECT
 public:
@@ -32,8 +32,14 @@ public slots:
 signals:
     void edited(const std::vector<armtune::Disturbance>& events);
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     void rebuild();
+    /// Sizes the columns to the table's width: none cut, nothing to scroll sideways to.
+    void fitColumns();
+    int m_kindWidth = 0; ///< what the kind's choice needs
     QTableWidget* m_table = nullptr;
     std::vector<Disturbance> m_events;
 };

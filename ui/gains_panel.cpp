@@ -151,6 +151,7 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
 void GainsPanel::setControllerVisible(Controller c, bool visible) {
     m_table->setColumnHidden(GainsModel::column(c), !visible);
     resizeColumns(); // the others share its room
+    showWarnings();
 }
 
 bool GainsPanel::eventFilter(QObject* watched, QEvent* event) {
@@ -325,12 +326,29 @@ void GainsPanel::showMessages(const Evaluation& e) {
     m_errors->setVisible(!errors.isEmpty());
     // Results that lose digits, a barely stable loop, a torque limit that cannot hold the arm,
     // a response that diverged: said in words, not only as numbers in the table.
-    QStringList warnings;
-    for (const std::string& w : e.warnings()) {
-        warnings << QStringLiteral("⚠ ") + QString::fromStdString(w).toHtmlEscaped();
+    m_warningLines.clear();
+    const std::vector<std::string> all = e.warnings();
+    const std::string finite = e.finiteHorizonWarning();
+    for (const std::string& w : all) {
+        if (w != finite) {
+            m_warningLines << QStringLiteral("⚠ ") + QString::fromStdString(w).toHtmlEscaped();
+        }
     }
-    m_warnings->setText(warnings.join(QStringLiteral("<br>")));
-    m_warnings->setVisible(!warnings.isEmpty());
+    m_finiteWarning = finite.empty()
+                          ? QString()
+                          : QStringLiteral("⚠ ") + QString::fromStdString(finite).toHtmlEscaped();
+    showWarnings();
+}
+
+void GainsPanel::showWarnings() {
+    // The finite horizon's warning only while its column (and its curves) are shown.
+    QStringList lines = m_warningLines;
+    if (!m_finiteWarning.isEmpty() &&
+        !m_table->isColumnHidden(GainsModel::column(Controller::LqrFinite))) {
+        lines << m_finiteWarning;
+    }
+    m_warnings->setText(lines.join(QStringLiteral("<br>")));
+    m_warnings->setVisible(!lines.isEmpty());
 }
 
 QStringList GainsPanel::warnings() const {

@@ -45,7 +45,8 @@ public:
     /// (Edit > Copy the gain table): only the selected cells' rows and columns when some are
     /// selected. It pastes into a spreadsheet.
     QString tableText() const;
-    /// The warnings shown under the table (Evaluation::warnings()), one a line.
+    /// The warnings shown under the table (Evaluation::warnings(), the finite horizon's only
+    /// while its column is shown), one a line.
     QStringList warnings() const;
 
 protected:
@@ -67,12 +68,15 @@ private:
     void resizeColumns();
     void measure();
     void showMessages(const Evaluation& evaluation);
+    void showWarnings();
 
     GainsModel* m_model = nullptr;
     QTableView* m_table = nullptr;
     QLabel* m_plantLabel = nullptr;
     QLabel* m_errors = nullptr;
     QLabel* m_warnings = nullptr;
+    QStringList m_warningLines; ///< every warning but the finite horizon's, as shown
+    QString m_finiteWarning;    ///< shown only while its controller is
     std::array<QString, 4> m_error;
     std::array<MeasuredCell, GainsModel::kRowCount * GainsModel::kColumnCount> m_measured;
     QFont m_measuredFont;                    ///< the table's font when m_measured was measured

@@ -211,6 +211,17 @@ void TestMainWindow::togglesHideResponses() {
     QVERIFY(plots->graph(Quantity::Angle, Controller::LqrFinite, Plant::Nonlinear)->visible());
     // Torque is drawn as zero-order-hold steps.
     QCOMPARE(g->lineStyle(), QCPGraph::lsStepLeft);
+    // The finite horizon's warning (N = 100 samples end at 1 s at T = 0.01, issue 11.21) is
+    // shown while its controller is, and not while it is hidden.
+    w.parameters()->control("period")->setValue(0.01);
+    auto saysFinite = [&w] {
+        return w.gains()->warnings().join(' ').contains(QStringLiteral("LQR, finite horizon"));
+    };
+    QVERIFY(saysFinite());
+    w.controllerToggle(Controller::LqrFinite)->setChecked(false);
+    QVERIFY(!saysFinite());
+    w.controllerToggle(Controller::LqrFinite)->setChecked(true);
+    QVERIFY(saysFinite());
 }
 
 void TestMainWindow::singularPeriodKeepsLqr() {

@@ -5,6 +5,7 @@
 // window.
 
 #include "design_input.h"
+#include "disturbance_editor.h"
 #include "fields.h"
 #include "gains_panel.h"
 #include "main_window.h"
@@ -17,6 +18,7 @@
 #include <qcustomplot.h>
 
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QHeaderView>
 #include <QLayout>
@@ -72,6 +74,7 @@ private slots:
     void numbersAreWholeAndSlidersAligned();
     void gainTableFitsItsColumn();
     void aLargeScreenGoesToThePlots();
+    void disturbancesFitTheirDock();
 };
 
 void TestWindowFit::screenIsSmall() {
@@ -235,6 +238,34 @@ void TestWindowFit::gainTableFitsItsColumn() {
                              bar->fontMetrics().horizontalAdvance(bar->tabText(i)),
                          qPrintable(bar->tabText(i)));
                 QVERIFY2(bar->rect().contains(bar->tabRect(i)), qPrintable(bar->tabText(i)));
+            }
+        }
+    }
+}
+
+void TestWindowFit::disturbancesFitTheirDock() {
+    // Issue 11.15: "Width (s" and, at 240 px, "Jum" for "Jump".
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.findChild<QDockWidget*>("disturbancesDock")->raise();
+    QTableWidget* table = w.disturbances()->table();
+    QTRY_VERIFY(table->isVisible());
+    QTRY_VERIFY(!table->horizontalScrollBar()->isVisible());
+    QHeaderView* header = table->horizontalHeader();
+    for (int c = 0; c < table->columnCount(); ++c) {
+        QVERIFY2(header->sectionSize(c) >= header->sectionSizeHint(c),
+                 qPrintable(table->horizontalHeaderItem(c)->text()));
+        for (int r = 0; r < table->rowCount(); ++r) {
+            const QWidget* cell = table->cellWidget(r, c);
+            QVERIFY(cell);
+            if (const auto* combo = qobject_cast<const QComboBox*>(cell)) {
+                QVERIFY2(combo->width() >= combo->sizeHint().width(),
+                         qPrintable(combo->currentText()));
+            } else if (const auto* spin = qobject_cast<const QAbstractSpinBox*>(cell)) {
+                const QWidget* edit = spin->findChild<QLineEdit*>();
+                QVERIFY2(spin->fontMetrics().horizontalAdvance(spin->text()) <= edit->width(),
+                         qPrintable(spin->text()));
             }
         }
     }

@@ -18,6 +18,7 @@
 #include <qcustomplot.h>
 
 #include <QAbstractSpinBox>
+#include <QComboBox>
 #include <QDomDocument>
 #include <QFile>
 #include <QImage>
@@ -277,6 +278,19 @@ void TestWorkflow::disturbanceEditor() {
     QCOMPARE(editor->table()->rowCount(), 3);
     editor->restorePaperEvents();
     QCOMPARE(h.window.document()->input().disturbances, presetInput(Preset::Paper).disturbances);
+    // The kind's choice holds the unit: "Jump (rad)" makes the first event a jump of 0.05 rad.
+    auto* kind = qobject_cast<QComboBox*>(editor->table()->cellWidget(0, 1));
+    QVERIFY(kind);
+    QCOMPARE(kind->currentText(), QStringLiteral("Jump (%)"));
+    kind->setCurrentIndex(1);
+    const Disturbance& jump = h.window.document()->input().disturbances[0];
+    QCOMPARE(jump.kind, DisturbanceKind::OutputJump);
+    QCOMPARE(jump.unit, DisturbanceUnit::Radians);
+    QCOMPARE(jump.size, 0.05);
+    kind = qobject_cast<QComboBox*>(editor->table()->cellWidget(0, 1)); // the rows are rebuilt
+    kind->setCurrentIndex(3);
+    QCOMPARE(h.window.document()->input().disturbances[0].kind, DisturbanceKind::TorquePulse);
+    QCOMPARE(h.window.document()->input().disturbances[0].unit, DisturbanceUnit::NewtonMetres);
 }
 
 void TestWorkflow::gainSchedule() {
