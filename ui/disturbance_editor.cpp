@@ -8,6 +8,7 @@
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -72,7 +73,7 @@ DisturbanceEditor::DisturbanceEditor(QWidget* parent) : QWidget(parent) {
     m_table->setHorizontalHeaderLabels(
         {tr("t (s)"), tr("Kind"), tr("Size"), tr("Width\n(s)")}); // two lines: 240 px
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-    m_table->horizontalHeader()->setMinimumSectionSize(40);
+    m_table->horizontalHeader()->setMinimumSectionSize(30); // with a vertical scroll bar too
     {
         const std::unique_ptr<QComboBox> measure(kindChoice());
         m_kindWidth = measure->sizeHint().width();
@@ -120,6 +121,13 @@ void DisturbanceEditor::fitColumns() {
     const int numbers[] = {kTime, kSize, kWidth};
     const int kind = m_kindWidth + (m_table->showGrid() ? 1 : 0); // the cell is the rest
     int room = m_table->maximumViewportSize().width() - kind;
+    int rows = 0;
+    for (int r = 0; r < m_table->rowCount(); ++r) {
+        rows += m_table->rowHeight(r);
+    }
+    if (rows > m_table->maximumViewportSize().height()) {
+        room -= m_table->verticalScrollBar()->sizeHint().width(); // many events: it scrolls
+    }
     header->resizeSection(kKind, kind);
     for (const int c : numbers) {
         room -= header->sectionSizeHint(c);
@@ -260,6 +268,7 @@ void DisturbanceEditor::rebuild() {
             setEvent(r, e);
         });
     }
+    fitColumns(); // a row more may bring the vertical scroll bar
 }
 
 } // namespace armtune::ui

@@ -93,7 +93,12 @@ public:
     void set(Row row, Controller c, const QString& text, const QString& tip = QString()) {
         GainsCell& cell = m_cells[row * GainsModel::kColumnCount + GainsModel::column(c)];
         cell.text = text;
-        cell.toolTip = tip.isEmpty() ? text : tip;
+        // A number's tip starts with all its digits: a narrow column shows fewer.
+        bool number = false;
+        text.toDouble(&number);
+        cell.toolTip = tip.isEmpty()                   ? text
+                       : number && !tip.contains(text) ? text + QStringLiteral(" — ") + tip
+                                                       : tip;
     }
 
     void setGainsUnavailable(Controller c) {

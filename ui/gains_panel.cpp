@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 #include <set>
 #include <vector>
@@ -39,19 +40,11 @@ constexpr int kLeastDigits = 5;
 /// Pixels a text laid out takes beyond its advance (rounding): a measured width's margin.
 constexpr int kSlack = 2;
 
-/// `text` when it fits `width` pixels; a number that does not, with fewer digits (down to
-/// kLeastDigits).
-QString fitNumber(const QString& text, const QFontMetrics& metrics, int width) {
-    if (metrics.horizontalAdvance(text) <= width || withDigits(text, 10).isNull()) {
-        return text;
-    }
-    for (int digits = 9; digits > kLeastDigits; --digits) {
-        const QString shorter = withDigits(text, digits);
-        if (metrics.horizontalAdvance(shorter) <= width) {
-            return shorter;
-        }
-    }
-    return withDigits(text, kLeastDigits);
+/// True when `shorter` reads as a round value (0, ±1) that `text` is not: a pole at
+/// 0.999996 must not read "1", on the unit circle (it is stable).
+bool roundsToLandmark(const QString& text, const QString& shorter) {
+    const double v = QLocale::c().toDouble(text), s = QLocale::c().toDouble(shorter);
+    return v != s && (s == 0.0 || std::abs(s) == 1.0);
 }
 
 /// Widths for columns of `levels` (each column's least, numbers whole, nothing wrapped) in
@@ -116,6 +109,26 @@ QLabel* messageLabel(const char* name, const QColor& color, QWidget* parent) {
     return label;
 }
 } // namespace
+
+/// `text` when it fits `width` pixels; a number that does not, with fewer digits (down to
+/// kLeastDigits, but never to a round 0 or ±1 it is not: then as many as that takes).
+QString fitNumber(const QString& text, const QFontMetrics& metrics, int width) {
+    if (metrics.horizontalAdvance(text) <= width || withDigits(text, 10).isNull()) {
+        return text;
+    }
+    QString fitted = text;
+    for (int digits = 9; digits >= kLeastDigits; --digits) {
+        const QString shorter = withDigits(text, digits);
+        if (roundsToLandmark(text, shorter)) {
+            break; // keep the digits that tell it from the landmark
+        }
+        fitted = shorter;
+        if (metrics.horizontalAdvance(shorter) <= width) {
+            break;
+        }
+    }
+    return fitted;
+}
 
 GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
     m_model = new GainsModel(this);
@@ -229,7 +242,9 @@ void GainsPanel::measure() {
             }
             measured.text = text;
             measured.width = metrics.horizontalAdvance(text) + padding + kSlack;
-            const QString shortest = withDigits(text, kLeastDigits);
+            const QString shortest = withDigits(text, kLeastDigits).isNull()
+                                         ? QString()
+                                         : fitNumber(text, metrics, 0); // the fewest digits
             measured.number = !shortest.isNull();
             if (measured.number) {
                 measured.least = std::min(measured.width,

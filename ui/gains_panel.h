@@ -12,7 +12,14 @@ class QLabel;
 class QStyle;
 class QTableView;
 
+class QFontMetrics;
+
 namespace armtune::ui {
+
+/// `text` as the gains table shows it in `width` pixels: as it is when it fits or is not a
+/// number; else the number with fewer significant digits, down to five, but never rounded to
+/// a 0 or ±1 it is not ("0.999996" stays, not "1").
+QString fitNumber(const QString& text, const QFontMetrics& metrics, int width);
 
 /// For each controller: K1, K2, feed-forward, closed-loop poles, the stability margins of the
 /// loop (gain, phase and delay margins, Ms), the metrics of its response on the chosen plant,

@@ -125,15 +125,16 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
     grid->setHorizontalSpacing(6);
     grid->setVerticalSpacing(0);
     // Row 1 is empty (no height) unless setAccessory() fills it.
-    grid->addWidget(m_label, 0, 0, 1, 2);
     grid->addWidget(m_slider, 2, 0);
     grid->addWidget(m_spin, 2, 1);
-    if (spec.display == DisplayUnit::Degrees) {
+    if (spec.display == DisplayUnit::Degrees) { // the value in rad beside the label
         m_secondary = new QLabel(this);
         m_secondary->setToolTip(tip);
         m_secondary->setStyleSheet(QStringLiteral("color: palette(mid);"));
         grid->addWidget(m_label, 0, 0);
         grid->addWidget(m_secondary, 0, 1, Qt::AlignRight);
+    } else {
+        grid->addWidget(m_label, 0, 0, 1, 2);
     }
     grid->setColumnStretch(0, 1);
 

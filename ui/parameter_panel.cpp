@@ -60,10 +60,12 @@ QString fieldSummary(const FieldSpec& f, const DesignInput& in) {
         return QObject::tr("%1: same as the model").arg(label);
     }
     const double v = f.get(in);
-    switch (f.type) {
-    case FieldType::Boolean:
+    if (f.checkLabel[0] != '\0') { // a check box: checked is true, or a choice's first option
+        const bool checked = f.type == FieldType::Boolean ? v != 0.0 : v == 0.0;
         return QStringLiteral("%1: %2").arg(QObject::tr(f.checkLabel),
-                                            v != 0.0 ? QObject::tr("on") : QObject::tr("off"));
+                                            checked ? QObject::tr("on") : QObject::tr("off"));
+    }
+    switch (f.type) {
     case FieldType::Choice: {
         const auto i = static_cast<std::size_t>(v);
         return i < f.optionLabels.size() ? QObject::tr(f.optionLabels[i]) : label;
@@ -79,7 +81,7 @@ QString fieldSummary(const FieldSpec& f, const DesignInput& in) {
                            : QObject::tr("%1: not used").arg(label);
 }
 
-/// True when the field is in use and differs from the paper's example.
+/// True when the field differs from the paper's example (and, with a switch, is switched on).
 bool isChanged(const FieldSpec& f, const DesignInput& in) {
     return (f.appliesTo(in) || !f.hasSwitch()) && f.get(in) != defaultValue(f);
 }

@@ -137,8 +137,9 @@ void TestMainWindow::gainsTableKeepsSelection() {
     const QModelIndex lqrK1 = cells->index(0, 1);
     QCOMPARE(cells->data(lqrK1).toString(), QStringLiteral("-0.07196384809"));
     QCOMPARE(cells->data(lqrK1, Qt::ToolTipRole).toString(), QStringLiteral("-0.07196384809"));
+    // A number's tip starts with all its digits (a narrow column shows fewer).
     QCOMPARE(cells->data(cells->index(2, 1), Qt::ToolTipRole).toString(),
-             QStringLiteral("u_ff = u_ss + K1 θr"));
+             QStringLiteral("0.03593190675 — u_ff = u_ss + K1 θr"));
     // Dragging a slider changes the cells in place: no reset, the selection stays.
     table->setCurrentIndex(lqrK1);
     QSignalSpy resets(cells, &QAbstractItemModel::modelReset);

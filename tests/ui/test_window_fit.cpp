@@ -18,6 +18,7 @@
 #include <qcustomplot.h>
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QHeaderView>
@@ -75,6 +76,7 @@ private slots:
     void gainTableFitsItsColumn();
     void aLargeScreenGoesToThePlots();
     void disturbancesFitTheirDock();
+    void shortenedNumbersDoNotMislead();
 };
 
 void TestWindowFit::screenIsSmall() {
@@ -189,8 +191,8 @@ void TestWindowFit::gainTableFitsItsColumn() {
         QTableView* table = w.gains()->table();
         QTRY_VERIFY(!table->horizontalScrollBar()->isVisible());
         const bool large = size.width() > 1500;
-        // At 1280 x 720 the table scrolls down (the z-plane and the arm are under it); on a
-        // 1600 x 1000 screen it is whole.
+        // At 1280 x 720 the table scrolls down (the z-plane and the arm are under it); in the
+        // default 1560 x 960 window (on a 1600 x 1000 screen) it is whole.
         QCOMPARE(table->verticalScrollBar()->isVisible(), !large);
         const QFontMetrics metrics(table->font());
         const int padding =
@@ -210,8 +212,9 @@ void TestWindowFit::gainTableFitsItsColumn() {
                 option.widget = table;
                 option.rect = QRect(0, 0, table->columnWidth(c) - 1, 20);
                 const QSize needed = table->itemDelegate()->sizeHint(option, index);
-                const QString where = QStringLiteral("%1 at %2: %3")
-                                          .arg(describe(QRect(QPoint(), size)), r)
+                const QString where = QStringLiteral("%1, cell %2, %3: %4")
+                                          .arg(describe(QRect(QPoint(), size)))
+                                          .arg(r)
                                           .arg(c)
                                           .arg(text);
                 QVERIFY2(table->rowHeight(r) >= needed.height(), qPrintable(where));
@@ -231,13 +234,14 @@ void TestWindowFit::gainTableFitsItsColumn() {
                               !w.findChild<QDockWidget*>("polesDock")->visibleRegion().isEmpty() &&
                               !w.findChild<QDockWidget*>("armDock")->visibleRegion().isEmpty();
         QCOMPARE(together, large);
-        // No dock tab is elided.
+        // No dock tab is elided: every tab bar has room for its tabs' own widths.
         for (const QTabBar* bar : w.findChildren<QTabBar*>()) {
-            for (int i = 0; bar->isVisible() && i < bar->count(); ++i) {
-                QVERIFY2(bar->tabRect(i).width() >=
-                             bar->fontMetrics().horizontalAdvance(bar->tabText(i)),
-                         qPrintable(bar->tabText(i)));
-                QVERIFY2(bar->rect().contains(bar->tabRect(i)), qPrintable(bar->tabText(i)));
+            if (bar->isVisible()) {
+                QVERIFY2(bar->sizeHint().width() <= bar->width(),
+                         qPrintable(QStringLiteral("%1 > %2 for %3")
+                                        .arg(bar->sizeHint().width())
+                                        .arg(bar->width())
+                                        .arg(bar->tabText(0))));
             }
         }
     }
@@ -268,6 +272,28 @@ void TestWindowFit::disturbancesFitTheirDock() {
                          qPrintable(spin->text()));
             }
         }
+    }
+    // So many events that the table scrolls down: still nothing to scroll sideways to.
+    for (int i = 0; i < 30; ++i) {
+        w.disturbances()->addEvent();
+    }
+    QTRY_VERIFY(table->verticalScrollBar()->isVisible());
+    QTRY_VERIFY(!table->horizontalScrollBar()->isVisible());
+}
+
+void TestWindowFit::shortenedNumbersDoNotMislead() {
+    // In a column too narrow for ten digits (issue 11.15): at least five, rounded, and a value
+    // that would round to 0 or ±1 keeps the digits that tell it apart (a stable pole at
+    // 0.999996 is not on the unit circle). Text and dashes stay as they are.
+    const QFontMetrics metrics(QApplication::font());
+    QCOMPARE(fitNumber("0.1853829893", metrics, 1), QStringLiteral("0.18538"));
+    QCOMPARE(fitNumber("-0.07196384809", metrics, 1), QStringLiteral("-0.071964"));
+    QCOMPARE(fitNumber("0.9999961234", metrics, 1), QStringLiteral("0.999996"));
+    QCOMPARE(fitNumber("-1.000000412", metrics, 1), QStringLiteral("-1.0000004"));
+    QCOMPARE(fitNumber("1.234567891e-05", metrics, 1), QStringLiteral("1.2346e-05"));
+    QCOMPARE(fitNumber("0.1853829893", metrics, 1000), QStringLiteral("0.1853829893"));
+    for (const char* text : {"0 (double)", "–", "1.387 at 31.42 rad/s", "0.8115616905 + 0.1i"}) {
+        QCOMPARE(fitNumber(QString::fromUtf8(text), metrics, 1), QString::fromUtf8(text));
     }
 }
 
