@@ -173,6 +173,10 @@ namespace {
 constexpr int kWideWindow = 1500;
 } // namespace
 
+// The docks' arrangement saved by an earlier version (version 0: a 600 px right column that
+// left the plots 467 of 1280 px) is not restored: the window starts with today's.
+const int MainWindow::kLayoutVersion = 1;
+
 void MainWindow::placeDocks() {
     const QSize size = this->size();
     auto find = [this](const char* name) { return findChild<QDockWidget*>(name); };
@@ -425,7 +429,8 @@ void MainWindow::restoreSession() {
         m_recent = m_settings->value("files/recent").toStringList();
         rebuildRecentMenu();
         restoreGeometry(m_settings->value("window/geometry").toByteArray());
-        m_layoutRestored = restoreState(m_settings->value("window/state").toByteArray());
+        m_layoutRestored =
+            restoreState(m_settings->value("window/state").toByteArray(), kLayoutVersion);
         m_parameters->setExpandedSections(m_settings->value("panel/expanded").toStringList());
         // A design with a file is reopened from the file, by its absolute path: what the
         // user kept is what is on disk, and Save writes there again.
@@ -464,7 +469,7 @@ void MainWindow::saveSession() {
         return;
     }
     m_settings->setValue("window/geometry", saveGeometry());
-    m_settings->setValue("window/state", saveState());
+    m_settings->setValue("window/state", saveState(kLayoutVersion));
     m_settings->setValue("panel/expanded", m_parameters->expandedSections());
     // After Save / Discard / Cancel was answered, unsaved changes still there were discarded:
     // keep what the user kept, the file's content (reopened from it) or, untitled, nothing.

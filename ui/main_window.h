@@ -122,6 +122,9 @@ private:
                     const std::function<QString(const QString&)>& write);
     Plant metricsPlant() const;
 
+    /// The version of the saved dock arrangement (QMainWindow::saveState); raised when the
+    /// default layout changes, so that an older one is not restored over it.
+    static const int kLayoutVersion;
     QSettings* m_settings;
     bool m_layoutRestored = false; ///< the docks as the last session left them
     Evaluator* m_evaluator = nullptr;

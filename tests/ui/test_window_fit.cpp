@@ -77,6 +77,7 @@ private slots:
     void aLargeScreenGoesToThePlots();
     void disturbancesFitTheirDock();
     void shortenedNumbersDoNotMislead();
+    void anOlderLayoutIsNotRestored();
 };
 
 void TestWindowFit::screenIsSmall() {
@@ -335,6 +336,39 @@ void TestWindowFit::restoredGeometryIsBroughtOntoTheScreen() {
     MainWindow moved(&third);
     QCOMPARE(moved.geometry().size(), QSize(1275, 700));
     QVERIFY(room.contains(moved.geometry()));
+}
+
+void TestWindowFit::anOlderLayoutIsNotRestored() {
+    // A dock arrangement saved before this layout (saveState() version 0, a 600 px right
+    // column) would leave the plots 467 px again: it is not restored. One of today's is: a
+    // closed z-plane stays closed.
+    QTemporaryDir dir;
+    const QString ini = dir.filePath("armtune.ini");
+    {
+        QSettings settings(ini, QSettings::IniFormat);
+        MainWindow w;
+        w.resize(1280, 720);
+        w.resizeDocks({w.findChild<QDockWidget*>("gainsDock")}, {600}, Qt::Horizontal);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(2 * w.centralWidget()->width() < 1280);   // the premise
+        settings.setValue("window/state", w.saveState()); // as the earlier version saved it
+    }
+    {
+        QSettings settings(ini, QSettings::IniFormat);
+        MainWindow w(&settings);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY2(2 * w.centralWidget()->width() >= 1280,
+                 qPrintable(QString::number(w.centralWidget()->width())));
+        w.findChild<QDockWidget*>("polesDock")->close();
+        QVERIFY(w.close());
+    }
+    QSettings settings(ini, QSettings::IniFormat);
+    MainWindow w(&settings);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(!w.findChild<QDockWidget*>("polesDock")->isVisible());
 }
 
 QTEST_MAIN(TestWindowFit)
