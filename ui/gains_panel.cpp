@@ -242,13 +242,11 @@ void GainsPanel::measure() {
             }
             measured.text = text;
             measured.width = metrics.horizontalAdvance(text) + padding + kSlack;
-            const QString shortest = withDigits(text, kLeastDigits).isNull()
-                                         ? QString()
-                                         : fitNumber(text, metrics, 0); // the fewest digits
-            measured.number = !shortest.isNull();
-            if (measured.number) {
+            measured.number = !withDigits(text, kLeastDigits).isNull();
+            if (measured.number) { // as fitNumber() shortens it at the least
                 measured.least = std::min(measured.width,
-                                          metrics.horizontalAdvance(shortest) + padding + kSlack);
+                                          metrics.horizontalAdvance(fitNumber(text, metrics, 0)) +
+                                              padding + kSlack);
                 continue;
             }
             int word = 0;

@@ -52,6 +52,11 @@ QString unitText(const char* unit) {
     return QString::fromUtf8(unit).replace(QStringLiteral("^2"), QStringLiteral("²"));
 }
 
+/// A field's SI unit as the window writes it: the slider span's, else the range's.
+QString fieldUnit(const FieldSpec& f) {
+    return unitText(f.typical.unit[0] ? f.typical.unit : f.range.unit);
+}
+
 /// A field as the "More" button's tool tip lists it: "Gravity g 9.81 m/s²", "Real damping
 /// b_true: same as the model", "Linearize at the setpoint (θ0 = θr): on".
 QString fieldSummary(const FieldSpec& f, const DesignInput& in) {
@@ -74,8 +79,7 @@ QString fieldSummary(const FieldSpec& f, const DesignInput& in) {
         break;
     }
     const bool degrees = f.display == FieldDisplay::Angle;
-    const QString unit =
-        degrees ? QStringLiteral("°") : unitText(f.typical.unit[0] ? f.typical.unit : f.range.unit);
+    const QString unit = degrees ? QStringLiteral("°") : fieldUnit(f);
     const QString shown = QLocale::c().toString(degrees ? v * 180.0 / kPi : v, 'g', 6);
     return f.appliesTo(in) ? QStringLiteral("%1 %2 %3").arg(label, shown, unit).trimmed()
                            : QObject::tr("%1: not used").arg(label);
@@ -92,7 +96,7 @@ ParameterSpec parameterSpec(const FieldSpec& f) {
     ParameterSpec s;
     s.name = QString::fromLatin1(f.key);
     s.label = QString::fromStdString(f.label());
-    s.unit = unitText(f.typical.unit[0] ? f.typical.unit : f.range.unit);
+    s.unit = fieldUnit(f);
     s.sliderMin = f.typical.min;
     s.sliderMax = f.typical.max;
     s.min = f.range.min;
@@ -133,7 +137,7 @@ QWidget* ParameterPanel::buildPage(FieldSpec::Page page, const QMap<QString, QWi
     }
     column->setContentsMargins(6, 4, 6, 4);
     column->setSpacing(4);
-    QMap<QString, ParameterSection*> sections;
+    QMap<QString, std::size_t> sections; ///< a group's index in m_sections
     std::vector<ParameterControl*> controls;
     for (const FieldSpec& f : designFields()) {
         const QString key = QString::fromLatin1(f.key);
@@ -142,26 +146,24 @@ QWidget* ParameterPanel::buildPage(FieldSpec::Page page, const QMap<QString, QWi
             continue; // a follower's switch is drawn in the follower's control
         }
         const QString title = tr(f.group);
-        ParameterSection* section = sections.value(title);
-        if (!section) {
-            section = new ParameterSection(title);
-            column->addWidget(section);
-            sections.insert(title, section);
-            m_sections.push_back({section, {}});
-            connect(section, &ParameterSection::expandedChanged, this,
+        if (!sections.contains(title)) {
+            auto* created = new ParameterSection(title);
+            column->addWidget(created);
+            sections.insert(title, m_sections.size());
+            m_sections.push_back({created, {}});
+            connect(created, &ParameterSection::expandedChanged, this,
                     &ParameterPanel::sectionsChanged);
         }
+        Section& section = m_sections[sections.value(title)];
         if (ParameterControl* c = m_controls.value(key)) {
             if (f.follows[0] != '\0' && f.hasSwitch()) {
                 c->setAccessory(widgets.value(QString::fromLatin1(f.switchKey)));
             }
             controls.push_back(c);
         }
-        section->addField(widgets.value(key), f.more);
+        section.widget->addField(widgets.value(key), f.more);
         if (f.more) {
-            auto found = std::find_if(m_sections.begin(), m_sections.end(),
-                                      [section](const Section& s) { return s.widget == section; });
-            found->more.push_back(&f);
+            section.more.push_back(&f);
         }
     }
     column->addStretch(1);

@@ -61,6 +61,17 @@ void verifyNothingClipped(const MainWindow& w) {
     }
 }
 
+/// Shows `w` with the dock `name` in front of its tabs, once its panel is visible.
+bool showWithDock(MainWindow& w, const char* name) {
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) {
+        return false;
+    }
+    QDockWidget* dock = w.findChild<QDockWidget*>(name);
+    dock->raise();
+    return QTest::qWaitFor([dock] { return dock->widget()->isVisible(); });
+}
+
 } // namespace
 
 class TestWindowFit : public QObject {
@@ -251,11 +262,8 @@ void TestWindowFit::gainTableFitsItsColumn() {
 void TestWindowFit::disturbancesFitTheirDock() {
     // Issue 11.15: "Width (s" and, at 240 px, "Jum" for "Jump".
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.findChild<QDockWidget*>("disturbancesDock")->raise();
+    QVERIFY(showWithDock(w, "disturbancesDock"));
     QTableWidget* table = w.disturbances()->table();
-    QTRY_VERIFY(table->isVisible());
     QTRY_VERIFY(!table->horizontalScrollBar()->isVisible());
     QHeaderView* header = table->horizontalHeader();
     for (int c = 0; c < table->columnCount(); ++c) {
@@ -377,10 +385,7 @@ void TestWindowFit::robustnessMapsAreReadable() {
     // robustness maps were 73 px tall with the earlier split, a strip of colour; 105 px now
     // that the read-out below them keeps two lines (test_robustness_panel).
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.findChild<QDockWidget*>("robustnessDock")->raise();
-    QTRY_VERIFY(w.robustness()->isVisible());
+    QVERIFY(showWithDock(w, "robustnessDock"));
     const QRect maps = w.robustness()->map()->plot()->axisRects().front()->rect();
     QVERIFY2(maps.height() >= 100, qPrintable(describe(maps)));
 }
@@ -389,11 +394,8 @@ void TestWindowFit::paperNotesAreWhole() {
     // Issue 11.15: at 1280 x 720 the paper panel's notes were cut with "…"; each row is now as
     // tall as its wrapped note.
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.findChild<QDockWidget*>("paperDock")->raise();
+    QVERIFY(showWithDock(w, "paperDock"));
     QTableWidget* table = w.paper()->table();
-    QTRY_VERIFY(table->isVisible());
     QVERIFY(table->rowCount() >= 7);
     const int width =
         table->columnWidth(3) - 2 * table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin) - 4;
