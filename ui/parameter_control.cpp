@@ -60,6 +60,11 @@ QSize NumberSpinBox::sizeHint() const {
 QSize NumberSpinBox::minimumSizeHint() const { return sizeHint(); }
 
 double NumberSpinBox::valueFromText(const QString& text) const {
+    if (text == textFromValue(value())) {
+        // The held value as shown: re-reading its ten digits (as a shortcut's commit does)
+        // would round a typed 0.47883553707136794 and push an undo step that changes nothing.
+        return value();
+    }
     bool ok = false;
     const double v = QLocale::c().toDouble(text.trimmed(), &ok);
     return ok ? v : value();

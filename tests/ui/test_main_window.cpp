@@ -533,8 +533,10 @@ void TestMainWindow::badEntriesSayWhy() {
     };
     ParameterControl* mass = w.parameters()->control("arm.mass");
     type(mass, "-5");
-    QCOMPARE(mass->value(), 0.1019367992);
-    QCOMPARE(w.document()->input().arm.mass, 0.1019367992);
+    // Kept exactly (1/g), not re-read from its ten shown digits.
+    const double paperMass = presetInput(Preset::Paper).arm.mass;
+    QCOMPARE(mass->value(), paperMass);
+    QCOMPARE(w.document()->input().arm.mass, paperMass);
     QVERIFY2(
         mass->entryMessage().contains("-5 is not valid here (0.001 … 1000 kg): kept 0.1019367992"),
         qPrintable(mass->entryMessage()));

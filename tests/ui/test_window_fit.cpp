@@ -6,6 +6,7 @@
 
 #include "design_input.h"
 #include "disturbance_editor.h"
+#include "document.h"
 #include "fields.h"
 #include "gains_panel.h"
 #include "main_window.h"
@@ -36,6 +37,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
+#include <QUndoStack>
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -188,6 +190,12 @@ void TestWindowFit::numbersAreWholeAndSlidersAligned() {
     QTest::keyClick(period->spinBox(), Qt::Key_Return);
     QCOMPARE(period->spinBox()->text(), QStringLiteral("0.4788355371"));
     QCOMPARE(period->value(), 0.47883553707136794);
+    // Reading the box again (what Ctrl+Z does first, to commit an entry) keeps every digit and
+    // pushes no undo step: the shown ten digits stand for the value held.
+    const int steps = w.document()->undoStack()->count();
+    period->spinBox()->interpretText();
+    QCOMPARE(period->value(), 0.47883553707136794);
+    QCOMPARE(w.document()->undoStack()->count(), steps);
 }
 
 void TestWindowFit::gainTableFitsItsColumn() {
