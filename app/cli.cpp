@@ -12,10 +12,13 @@
 
 #include "sweep.h"
 #include "version.h"
-#include <sstream>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace armtune::cli {
@@ -25,40 +28,128 @@ namespace {
 constexpr const char* kUsage = R"(armtune-cli - optimal position control of a one-link robot arm
 
 Usage:
-  armtune-cli design   [design options] [--format markdown|json|csv|latex|header]
-                       [--output FILE] [--save DESIGN.json]
-  armtune-cli simulate [design options] [--plant linear|nonlinear]
-                       [--controller none|deadbeat|lqr|lqr-finite]
-                       [--format csv|json|markdown|latex] [--output FILE] [--save DESIGN.json]
-  armtune-cli margins  [design options] [--format markdown|json|csv] [--output FILE]
+  armtune-cli design     [design options] [--format markdown|json|csv|latex|header]
+                         [--prefix NAME] [--output FILE] [--save DESIGN.json]
+  armtune-cli simulate   [design options] [--plant linear|nonlinear]
+                         [--controller none|deadbeat|lqr|lqr-finite]
+                         [--format csv|json|markdown|latex] [--output FILE] [--save DESIGN.json]
+  armtune-cli margins    [design options] [--format markdown|json|csv] [--output FILE]
   armtune-cli robustness [design options] --mass-ratio FROM:TO:COUNT
-                       (--length-ratio FROM:TO:COUNT | --delay-range FROM:TO:COUNT)
-                       [--plant nonlinear|linear] [--threads N] [--format csv|json]
-  armtune-cli robustness [design options] --monte-carlo N [--spread 0.2] [--seed S] [--band]
-                       ...
-  armtune-cli sweep    [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
-                       [--threads N] [--format csv|json] [--output FILE]
-  armtune-cli plot     [design options] --output FILE.png|FILE.pdf|FILE.svg
-                       [--figure responses|paper] [--plant linear|nonlinear|both]
-                       [--width PX] [--height PX] [--scale S]
+                         (--length-ratio FROM:TO:COUNT | --delay-range FROM:TO:COUNT) ...
+  armtune-cli robustness [design options] --monte-carlo N [--spread F] [--band] ...
+  armtune-cli sweep      [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
+                         [--schedule] [--strict] [--threads N] [--format csv|json]
+  armtune-cli plot       [design options] --output FILE.png|FILE.pdf|FILE.svg
+                         [--figure responses|paper] [--plant linear|nonlinear|both] ...
+  armtune-cli COMMAND --help       that command's flags, with defaults, units and ranges
   armtune-cli --help | --version
 
-design prints the linear and sampled models, the deadbeat and LQR designs with their
-diagnostics, the metrics of every response and, for the paper's example, the printed numbers
-beside the computed ones (--format header: a C/C++ header with the gains as constants).
-simulate prints the time series t, theta, omega, u at the samples. margins prints the
-deadbeat's and the LQR's gain, phase and delay margins and peak sensitivity (with --delay).
-robustness runs both controllers, designed on the model, on real arms: a grid of mass and
-length ratios (or delays), or N arms drawn within +-spread (--seed also seeds the draws);
-with --band, the envelope of theta over those arms at each sample (t, then per controller
-theta_min and theta_max).
-sweep prints both
-controllers' gains over a grid of operating points (and periods), on all cores. plot draws
-the responses, or the paper's Fig. 3/4 layout, headless (no display needed).
+Commands:
+  design      the linear and sampled models, the deadbeat and LQR designs with their
+              diagnostics, the metrics of every response, and for the paper's example the
+              printed numbers beside the computed ones; --format header: a C/C++ header
+  simulate    one response's time series t, theta, omega, u at the samples
+  margins     both controllers' gain, phase and delay margins and peak sensitivity
+  robustness  both controllers, designed on the model, run on other arms: a grid of mass and
+              length ratios (or delays), or N random arms (Monte Carlo)
+  sweep       both controllers' gains over a grid of operating points (and periods), streamed
+  plot        the responses, or the paper's Fig. 3/4 layout, drawn headless
+)";
 
+/// The flags of one command, before the design options.
+struct CommandHelp {
+    const char* command;
+    const char* usage;
+    const char* flags;
+};
+
+const CommandHelp kCommandHelp[] = {
+    {"design", "[design options] [--format F] [--prefix NAME] [--output FILE] [--save FILE]",
+     R"(The linear and sampled models, the deadbeat and LQR designs with their diagnostics
+(conditioning, warnings), the margins, the metrics of every response and, for the paper's
+example, the printed numbers beside the computed ones.
+
+  --format markdown|json|csv|latex|header
+                         the report's format (default markdown); header: a C/C++ header
+                         with the gains, margins and finite-horizon tables as constants
+  --prefix NAME          header only: the constants' prefix and include guard NAME_GAINS_H
+                         (default ARMTUNE); 1-32 of A-Z, 0-9, _, e.g. --prefix ARM2, so that
+                         two designs go into one program
+)"},
+    {"simulate",
+     "[design options] [--plant P] [--controller C] [--format F] [--output FILE] [--save FILE]",
+     R"(One response at the samples: columns t (s), theta (rad), omega (rad/s), u (N m), and
+measured_theta (rad) with a sensor model.
+
+  --plant linear|nonlinear          the plant (default linear): the sampled model, or the
+                                    nonlinear arm integrated by RK4 (--substeps per sample)
+  --controller none|deadbeat|lqr|lqr-finite
+                                    the controller (default lqr); none: the uncontrolled arm
+  --format csv|json|markdown|latex  default csv
+)"},
+    {"margins", "[design options] [--format F] [--output FILE] [--save FILE]",
+     R"(The deadbeat's and the LQR's gain margins (factor, upper and lower), phase margin
+(deg), delay margin (s) and peak sensitivity, the loop broken at the torque input, with the
+computation delay --delay.
+
+  --format markdown|json|csv        default markdown
+)"},
+    {"robustness", "[design options] (a map | --monte-carlo N) [--plant P] [--threads N] ...",
+     R"(Both controllers, designed on the model, run on real arms that differ from it.
+
+  --mass-ratio FROM:TO:COUNT        a map over real mass / model mass (a factor, > 0)
+  --length-ratio FROM:TO:COUNT      ... against real length / model length (a factor), or
+  --delay-range FROM:TO:COUNT       ... against the computation delay (s, 0 to 3 T)
+  --monte-carlo N                   N arms (1 to 1000000) with mass, length, damping and
+                                    payload drawn uniformly within +-spread of the model
+  --spread F                        the Monte Carlo spread, a fraction in [0, 1) (default 0.2)
+  --band                            with --monte-carlo: the envelope of theta over the arms at
+                                    each sample instead of one row per arm
+  --plant nonlinear|linear          default nonlinear (the real arm)
+  --threads N                       worker threads, 0 to 1024 (default 0: all cores)
+  --format csv|json                 default csv
+The noise seed --seed also seeds the Monte Carlo draws.
+)"},
+    {"sweep", "[design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT] ...",
+     R"(Both controllers' steady-state gains at every point of a grid, each designed as
+`design` would (linearized at the point's theta0), written as they are computed: rows stream
+in grid order (theta0 fastest) with bounded memory, whatever the grid's size.
+
+  --theta0 FROM:TO:COUNT            operating points, rad (required); COUNT points from FROM
+                                    to TO inclusive, the last exactly TO; COUNT 1 needs
+                                    FROM = TO; at most 10000000 points in all
+  --period FROM:TO:COUNT            sampling periods, s (default: the design's period)
+  --schedule                        a gain schedule: each point's setpoint theta_r is its
+                                    theta0 (default: theta_r stays --setpoint)
+  --strict                          exit 3 when a controller could not be designed at some
+                                    grid point (by default its cells are empty and stderr says
+                                    how many points failed)
+  --threads N                       worker threads, 0 to 1024 (default 0: all cores)
+  --format csv|json                 default csv; json is one array, an object per line
+Columns: theta0, setpoint (rad), period (s), C1 (1/s^2), holdingTorque (N m), deadbeatK1
+(N m/rad), deadbeatK2 (N m s/rad), deadbeatFeedForward (N m), deadbeatCondition (cond [H GH],
+scaled), lqrK1, lqrK2, lqrFeedForward, lqrResidual, lqrStabilityMargin (1 - |z|max),
+warningCount, warnings, deadbeatError, lqrError.
+)"},
+    {"plot", "[design options] --output FILE.png|FILE.pdf|FILE.svg [--figure F] ...",
+     R"(The responses (theta, omega and u against t, every controller), or the paper's
+Fig. 3/4 layout, drawn headless (no display needed).
+
+  --output FILE                     required; .png, .pdf or .svg chooses the format
+  --figure responses|paper          default responses
+  --plant linear|nonlinear|both     default: nonlinear (responses), both (paper)
+  --width N, --height N             the size, 100 to 10000: pixels in a PNG, points in a PDF
+                                    or SVG (defaults: see below)
+  --scale S                         PNG only: device pixels per pixel, 0.25 to 8 (default 1)
+)"},
+};
+
+constexpr const char* kDesignOptionsHead =
+    R"(
 Design options (applied in this order: preset or file, then each flag; SI units, angles in rad):
   --preset paper|paper-theta0-zero   start from a preset (default: paper)
-  --design FILE                      start from a design file (JSON, see README)
+  --design FILE                      start from a design file (JSON, see README); - reads it
+                                     from standard input
 )";
 
 constexpr const char* kHelpTail =
@@ -69,16 +160,21 @@ constexpr const char* kHelpTail =
   --no-disturbances                  remove all disturbances
 
 Output options:
-  --output FILE                      write the result to FILE (atomically) instead of stdout
+  --output FILE                      write the result to FILE instead of standard output (-):
+                                     atomically through a temporary file, following a symbolic
+                                     link to its target; a device or FIFO is written in place
   --save FILE                        also write the effective design as a design file
 
-Exit status: 0 success, 2 bad input (the message names the flag), 1 internal failure.
+Exit status: 0 success; 2 bad input (the message names the flag) or a failed write; 3 the
+input is valid but a controller the command needs could not be designed (the messages say
+why; design and margins still write their report, a header is not written); 1 internal
+failure. A long simulation (over 200000 samples) keeps every sample of 8 responses: about
+2 kB a sample, so 10^6 samples take about 2 GB; a note says so before it starts.
 )";
 
-/// "a|b|c": the names of a choice field.
-
-std::string helpText() {
-    std::string text = kUsage;
+/// The design options: one line per field of the table.
+std::string designOptionsHelp() {
+    std::string text = kDesignOptionsHead;
     for (const FieldSpec& f : designFields()) {
         if (f.flag[0] == '\0') {
             continue;
@@ -104,22 +200,76 @@ std::string helpText() {
     return text + kHelpTail;
 }
 
-/// Parses a finite double; rejects empty strings, trailing characters, hex, nan, inf, overflow.
+std::string helpText() {
+    return kUsage + std::string("\nEvery command takes the design options and --output:") +
+           designOptionsHelp();
+}
 
-void emit(const Options& o, const std::string& text, std::ostream& out) {
-    if (o.output) {
-        try {
-            writeFileAtomically(*o.output, text);
-        } catch (const std::runtime_error& e) {
-            throw UsageError(std::string("--output: ") + e.what());
+/// `armtune-cli COMMAND --help`: its usage, its own flags, then the design options.
+std::string commandHelp(const std::string& command) {
+    for (const CommandHelp& h : kCommandHelp) {
+        if (command == h.command) {
+            std::string text = "Usage: armtune-cli " + command + " " + h.usage + "\n\n" + h.flags;
+            if (command == "plot") {
+                const PlotOptions defaults;
+                text += "Default size: " + std::to_string(defaults.width) + " x " +
+                        std::to_string(defaults.height) + ".\n";
+            }
+            return text + designOptionsHelp();
         }
-    } else {
-        out << text;
-        out.flush();
-        if (!out) {
+    }
+    return helpText();
+}
+
+/// Where a command's result goes: the --output file, written atomically and put in place by
+/// commit() (a command that fails before leaves any existing file as it was), or standard
+/// output (no --output, or -).
+class Output {
+public:
+    Output(const Options& o, std::ostream& out) : m_out(out) {
+        if (o.output && *o.output != "-") {
+            try {
+                m_file = std::make_unique<AtomicFileWriter>(*o.output);
+            } catch (const std::runtime_error& e) {
+                throw UsageError(std::string("--output: ") + e.what());
+            }
+        }
+    }
+    void write(const std::string& text) {
+        if (m_file) {
+            try {
+                m_file->write(text);
+            } catch (const std::runtime_error& e) {
+                throw UsageError(std::string("--output: ") + e.what());
+            }
+        } else {
+            m_out << text;
+            if (!m_out) {
+                throw UsageError("cannot write to standard output");
+            }
+        }
+    }
+    void commit() {
+        if (m_file) {
+            try {
+                m_file->commit();
+            } catch (const std::runtime_error& e) {
+                throw UsageError(std::string("--output: ") + e.what());
+            }
+        } else if (!m_out.flush()) {
             throw UsageError("cannot write to standard output");
         }
     }
+
+private:
+    std::ostream& m_out;
+    std::unique_ptr<AtomicFileWriter> m_file;
+};
+
+void emit(const Options& o, const std::string& text, std::ostream& out) {
+    Output output(o, out);
+    output.write(text);
+    output.commit();
 }
 
 void saveDesign(const Options& o) {
@@ -132,33 +282,136 @@ void saveDesign(const Options& o) {
     }
 }
 
-int runDesign(const Options& o, std::ostream& out, std::ostream& err) {
-    const Evaluation e = evaluate(o.input);
-    emit(o, designReport(e, o.format), out);
-    for (const std::string& w : e.warnings()) {
+void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
+    for (const std::string& w : warnings) {
         err << "armtune-cli: warning: " << w << "\n";
     }
-    return kExitOk;
 }
 
-int runSweep(const Options& o, std::ostream& out) {
-    const GridSpec period = o.periodGrid.value_or(GridSpec{o.input.period, o.input.period, 1});
-    std::vector<GainRow> rows;
+/// "the time-optimal (deadbeat) controller", for messages.
+std::string controllerWords(Controller c) {
+    switch (c) {
+    case Controller::None:
+        return "the uncontrolled arm";
+    case Controller::Deadbeat:
+        return "the time-optimal (deadbeat) controller";
+    case Controller::Lqr:
+        return "the steady-state LQR";
+    case Controller::LqrFinite:
+        return "the finite-horizon LQR";
+    }
+    return "the controller";
+}
+
+/// Why `c` could not be designed, or "" when it was (or needs no design).
+std::string designError(const Design& d, Controller c) {
+    switch (c) {
+    case Controller::Deadbeat:
+        return d.deadbeat.error;
+    case Controller::Lqr:
+        return d.lqr.error;
+    case Controller::LqrFinite:
+        return d.finiteLqr.error;
+    case Controller::None:
+        break;
+    }
+    return {};
+}
+
+/// Prints an error for each controller of `d` that could not be designed; true if one was.
+bool reportDesignErrors(const Design& d, std::ostream& err) {
+    bool failed = false;
+    for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
+        if (const std::string why = designError(d, c); !why.empty()) {
+            err << "armtune-cli: error: " << controllerWords(c) << " could not be designed: " << why
+                << "\n";
+            failed = true;
+        }
+    }
+    return failed;
+}
+
+/// A note before a simulation long enough to take seconds and gigabytes (README, "Long
+/// simulations"): every response keeps every sample.
+void noteLongSimulation(const Options& o, std::ostream& err) {
+    const double samples = std::round(o.input.simulation.duration / o.input.period);
+    if (samples > 2e5) {
+        const int responses = o.command == "simulate" ? 1 : 8;
+        err << "armtune-cli: note: " << formatNumber(samples)
+            << " samples (--duration / --period) x " << responses
+            << (responses == 1 ? " response" : " responses")
+            << ": every sample is kept in memory, about "
+            << formatNumber(std::ceil(samples * 2.2e3 * responses / 8.0 / 1e8) / 10.0)
+            << " GB and some seconds; shorten --duration or raise --period to go faster\n";
+    }
+}
+
+int runDesign(const Options& o, std::ostream& out, std::ostream& err) {
+    noteLongSimulation(o, err);
+    const Evaluation e = evaluate(o.input);
+    const bool failed = reportDesignErrors(e.design, err);
+    if (o.format == ReportFormat::Header && failed) {
+        err << "armtune-cli: error: --format header: the header needs every controller's gains; "
+               "nothing written\n";
+        return kExitDesignFailed;
+    }
+    emit(o, o.format == ReportFormat::Header ? gainsHeader(e, o.prefix) : designReport(e, o.format),
+         out);
+    printWarnings(e.warnings(), err);
+    return failed ? kExitDesignFailed : kExitOk;
+}
+
+int runSweep(const Options& o, std::ostream& out, std::ostream& err) {
+    SweepSpec spec;
+    spec.theta0 = *o.theta0Grid;
+    spec.period = o.periodGrid.value_or(GridSpec{o.input.period, o.input.period, 1});
+    spec.setpointFollows = o.schedule;
     try {
-        rows = sweepGains(o.input, *o.theta0Grid, period, o.threads);
+        checkSweep(o.input, spec);
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("sweep: ") + e.what());
     }
-    emit(o, sweepReport(rows, o.format), out);
-    return kExitOk;
+    std::atomic<std::size_t> deadbeatFailed{0}, lqrFailed{0}, warned{0}, failedPoints{0};
+    const ReportFormat format = o.format;
+    Output output(o, out);
+    output.write(sweepHead(format));
+    streamSweep(
+        o.input, spec, o.threads,
+        [&](const GainRow& row, std::size_t i) {
+            deadbeatFailed += row.deadbeatOk ? 0 : 1;
+            lqrFailed += row.lqrOk ? 0 : 1;
+            failedPoints += row.deadbeatOk && row.lqrOk ? 0 : 1;
+            warned += row.warnings.empty() ? 0 : 1;
+            return sweepRow(row, i, format);
+        },
+        [&](const std::string& text) { output.write(text); });
+    output.write(sweepTail(format));
+    output.commit();
+    const double total = static_cast<double>(spec.theta0.count) * spec.period.count;
+    if (failedPoints > 0) {
+        err << "armtune-cli: " << (o.strict ? "error" : "warning") << ": sweep: at " << failedPoints
+            << " of " << formatNumber(total)
+            << " grid points a controller could not be designed (deadbeat at " << deadbeatFailed
+            << ", LQR at " << lqrFailed
+            << "): their gains are empty, the reasons in deadbeatError and lqrError\n";
+    }
+    if (warned > 0) {
+        err << "armtune-cli: warning: sweep: " << warned << " of " << formatNumber(total)
+            << " grid points have warnings (warningCount > 0; the text in warnings)\n";
+    }
+    return o.strict && failedPoints > 0 ? kExitDesignFailed : kExitOk;
 }
 
-int runMargins(const Options& o, const Design& design, std::ostream& out) {
+int runMargins(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
+    const bool failed = reportDesignErrors(design, err);
     emit(o, marginsReport(controllerMargins(o.input, design), o.format), out);
-    return kExitOk;
+    printWarnings(diagnose(o.input, design).warnings, err);
+    return failed ? kExitDesignFailed : kExitOk;
 }
 
-int runRobustness(const Options& o, std::ostream& out, std::ostream& err) {
+int runRobustness(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
+    const bool failed = reportDesignErrors(design, err);
+    printWarnings(diagnose(o.input, design).warnings, err);
     try {
         if (o.monteCarlo && o.band) {
             emit(o,
@@ -167,9 +420,7 @@ int runRobustness(const Options& o, std::ostream& out, std::ostream& err) {
                                            o.threads),
                             o.format),
                  out);
-            return kExitOk;
-        }
-        if (o.monteCarlo) {
+        } else if (o.monteCarlo) {
             const MonteCarloResult r =
                 monteCarlo(o.input, *o.monteCarlo, o.spread,
                            static_cast<std::uint64_t>(o.input.sensor.seed), o.plant, o.threads);
@@ -178,20 +429,36 @@ int runRobustness(const Options& o, std::ostream& out, std::ostream& err) {
             for (std::string line; std::getline(lines, line);) {
                 err << "armtune-cli: " << line << "\n";
             }
-            return kExitOk;
+        } else {
+            const bool delay = o.delayRange.has_value();
+            const std::vector<RobustnessRow> rows = mismatchMap(
+                o.input, *o.massRatio, delay ? *o.delayRange : *o.lengthRatio,
+                delay ? SecondAxis::Delay : SecondAxis::LengthRatio, o.plant, o.threads);
+            emit(o, robustnessReport(rows, nullptr, o.format), out);
         }
-        const bool delay = o.delayRange.has_value();
-        const std::vector<RobustnessRow> rows =
-            mismatchMap(o.input, *o.massRatio, delay ? *o.delayRange : *o.lengthRatio,
-                        delay ? SecondAxis::Delay : SecondAxis::LengthRatio, o.plant, o.threads);
-        emit(o, robustnessReport(rows, nullptr, o.format), out);
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     }
-    return kExitOk;
+    return failed ? kExitDesignFailed : kExitOk;
 }
 
-int runPlot(const Options& o, std::ostream& out, FigureRenderer renderer) {
+int runPlot(const Options& o, std::ostream& out, std::ostream& err, FigureRenderer renderer) {
+    // What the figure shows, said as design and simulate say it: the design's warnings, and
+    // why a response it draws stopped early or is missing.
+    const Evaluation e = evaluate(o.input);
+    const bool failed = reportDesignErrors(e.design, err);
+    std::vector<std::string> warnings = e.diagnostics.warnings;
+    const bool paper = o.plot.paper;
+    const std::string plant = o.plot.plant.empty() ? (paper ? "both" : "nonlinear") : o.plot.plant;
+    for (const Response& r : e.responses) {
+        const bool shown = plant == "both" || (plant == "linear") == (r.plant == Plant::Linear);
+        if (shown && r.result.ok() && r.result.value->status != SimulationStatus::Completed) {
+            warnings.push_back(r.result.value->message);
+        }
+    }
+    if (std::string finite = e.finiteHorizonWarning(); !finite.empty() && !paper) {
+        warnings.push_back(std::move(finite));
+    }
     std::string bytes;
     try {
         if (!renderer) {
@@ -202,31 +469,46 @@ int runPlot(const Options& o, std::ostream& out, FigureRenderer renderer) {
         throw UsageError(std::string("--output: ") + e.what());
     }
     emit(o, bytes, out);
-    return kExitOk;
+    printWarnings(warnings, err);
+    return failed ? kExitDesignFailed : kExitOk;
 }
 
 int runSimulate(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
-    SimulationResult result;
-    try {
-        result = simulate(o.input, design, o.plant, o.controller);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--controller: ") + e.what());
+    if (const std::string why = designError(design, o.controller); !why.empty()) {
+        err << "armtune-cli: error: simulate: " << controllerWords(o.controller)
+            << " could not be designed: " << why << "\n";
+        return kExitDesignFailed;
     }
+    noteLongSimulation(o, err);
+    const SimulationResult result = simulate(o.input, design, o.plant, o.controller);
     emit(o, simulationReport(result, o.format), out);
+    printWarnings(diagnose(o.input, design).warnings, err);
     if (result.status != SimulationStatus::Completed) {
-        err << "armtune-cli: " << result.message << "\n";
+        err << "armtune-cli: warning: " << result.message << "\n";
     }
     return kExitOk;
 }
 
-/// --help or --version anywhere (help) or first (version): what to print, or nothing.
+/// --help or -h anywhere before a -- (the command's help after a command), `help [COMMAND]`,
+/// or --version first: what to print, or nothing.
 std::optional<std::string> informational(const std::vector<std::string>& args) {
-    if (!args.empty() && (args[0] == "help" || args[0] == "--version")) {
-        return args[0] == "help" ? helpText() : "armtune-cli " ARMTUNE_VERSION "\n";
+    if (args.empty()) {
+        return std::nullopt;
+    }
+    if (args[0] == "--version") {
+        return "armtune-cli " ARMTUNE_VERSION "\n";
+    }
+    if (args[0] == "help") {
+        return args.size() > 1 ? commandHelp(args[1]) : helpText();
     }
     for (const std::string& a : args) {
+        if (a == "--") {
+            break;
+        }
         if (a == "--help" || a == "-h") {
-            return helpText();
+            const bool command =
+                std::find(commands().begin(), commands().end(), args[0]) != commands().end();
+            return command ? commandHelp(args[0]) : helpText();
         }
     }
     return std::nullopt;
@@ -259,16 +541,16 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             return runDesign(o, out, err);
         }
         if (o.command == "sweep") {
-            return runSweep(o, out);
+            return runSweep(o, out, err);
         }
         if (o.command == "margins") {
-            return runMargins(o, design, out);
+            return runMargins(o, design, out, err);
         }
         if (o.command == "robustness") {
-            return runRobustness(o, out, err);
+            return runRobustness(o, design, out, err);
         }
         if (o.command == "plot") {
-            return runPlot(o, out, renderer);
+            return runPlot(o, out, err, renderer);
         }
         return runSimulate(o, design, out, err);
     } catch (const UsageError& e) {

@@ -12,6 +12,9 @@ namespace armtune::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;  ///< an unexpected internal failure
 inline constexpr int kExitBadInput = 2; ///< bad flags, values, files, or a failed write
+/// The input is valid, but a controller the command needs could not be designed (singular
+/// sampling, no stabilizing LQR): the messages say which and why.
+inline constexpr int kExitDesignFailed = 3;
 
 /// What `plot` draws.
 struct PlotOptions {

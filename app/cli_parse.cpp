@@ -1,5 +1,6 @@
 #include "cli_parse.h"
 
+#include "atomic_file.h"
 #include "design_file.h"
 #include "validation.h"
 
@@ -131,23 +132,97 @@ void setField(const FieldSpec& f, const std::string& flag, const std::string& va
 
 using Flags = std::vector<std::pair<std::string, std::string>>;
 
-/// Splits into (flag, value) pairs; --flag=value and --flag value are both accepted.
+/// A flag of a command other than the design options, and whether it takes a value.
+struct CommandFlag {
+    const char* name;
+    bool value;
+};
+
+/// The flags `command` takes besides the design options.
+const std::vector<CommandFlag>& commandFlags(const std::string& command) {
+    static const std::vector<CommandFlag> design{
+        {"--format", true}, {"--output", true}, {"--save", true}, {"--prefix", true}};
+    static const std::vector<CommandFlag> simulate{{"--plant", true},
+                                                   {"--controller", true},
+                                                   {"--format", true},
+                                                   {"--output", true},
+                                                   {"--save", true}};
+    static const std::vector<CommandFlag> margins{
+        {"--format", true}, {"--output", true}, {"--save", true}};
+    static const std::vector<CommandFlag> robustness{
+        {"--mass-ratio", true},  {"--length-ratio", true}, {"--delay-range", true},
+        {"--monte-carlo", true}, {"--spread", true},       {"--band", false},
+        {"--plant", true},       {"--threads", true},      {"--format", true},
+        {"--output", true},      {"--save", true}};
+    static const std::vector<CommandFlag> sweep{
+        {"--theta0", true},  {"--period", true}, {"--schedule", false}, {"--strict", false},
+        {"--threads", true}, {"--format", true}, {"--output", true},    {"--save", true}};
+    static const std::vector<CommandFlag> plot{
+        {"--figure", true}, {"--plant", true},  {"--width", true}, {"--height", true},
+        {"--scale", true},  {"--output", true}, {"--save", true}};
+    static const std::vector<CommandFlag> none;
+    return command == "design"       ? design
+           : command == "simulate"   ? simulate
+           : command == "margins"    ? margins
+           : command == "robustness" ? robustness
+           : command == "sweep"      ? sweep
+           : command == "plot"       ? plot
+                                     : none;
+}
+
+/// Whether `command` takes `flag`, and if so whether with a value.
+std::optional<bool> flagTakesValue(const std::string& command, const std::string& flag) {
+    for (const CommandFlag& f : commandFlags(command)) {
+        if (flag == f.name) {
+            return f.value;
+        }
+    }
+    if (flag == "--no-disturbances") {
+        return false;
+    }
+    if (flag == "--preset" || flag == "--design" || flag == "--disturbance" ||
+        findFieldByFlag(flag) != nullptr) {
+        return true;
+    }
+    return std::nullopt;
+}
+
+/// Splits into (flag, value) pairs; --flag=value and --flag value are both accepted, a switch
+/// (--band) takes no value, and `--` ends the flags (nothing may follow it: no command takes
+/// other arguments).
 Flags tokenize(const std::vector<std::string>& args) {
+    const std::string& command = args[0];
+    const std::string seeHelp = " (see armtune-cli " + command + " --help)";
     Flags flags;
-    static const std::vector<std::string> noValue = {"--no-disturbances", "--band"};
     for (std::size_t i = 1; i < args.size(); ++i) {
         std::string flag = args[i];
+        if (flag == "--") {
+            if (i + 1 < args.size()) {
+                throw UsageError("unexpected argument '" + args[i + 1] + "' after --: " + command +
+                                 " takes only flags" + seeHelp);
+            }
+            break;
+        }
         if (flag.rfind("--", 0) != 0) {
-            throw UsageError("unexpected argument '" + flag + "' (flags start with --)");
+            throw UsageError("unexpected argument '" + flag + "' (flags start with --)" + seeHelp);
         }
         std::string value;
         const auto eq = flag.find('=');
-        if (eq != std::string::npos) {
+        const bool inline_ = eq != std::string::npos;
+        if (inline_) {
             value = flag.substr(eq + 1);
             flag = flag.substr(0, eq);
-        } else if (std::find(noValue.begin(), noValue.end(), flag) == noValue.end()) {
+        }
+        const std::optional<bool> takesValue = flagTakesValue(command, flag);
+        if (!takesValue) {
+            throw UsageError("unknown flag '" + flag + "' for " + command + seeHelp);
+        }
+        if (!*takesValue && inline_) {
+            throw UsageError(flag + " takes no value (got '" + flag + "=" + value + "')");
+        }
+        if (*takesValue && !inline_) {
             if (i + 1 >= args.size()) {
-                throw UsageError(flag + ": missing value");
+                throw UsageError(flag + ": missing value" + seeHelp);
             }
             value = args[++i];
         }
@@ -177,6 +252,16 @@ DesignInput startingPoint(const Flags& flags) {
                              "' (valid: " + enumNameList<Preset>() + ")");
         }
     }
+    if (designFile && *designFile == "-") { // standard input
+        try {
+            return designFromJson(readFileLimited("/dev/stdin", kMaxDesignFileBytes));
+        } catch (const DesignFileError& e) {
+            const std::string line = e.line() > 0 ? ":" + std::to_string(e.line()) : "";
+            throw UsageError("--design: standard input" + line + ": " + e.what());
+        } catch (const std::runtime_error& e) {
+            throw UsageError(std::string("--design: standard input: ") + e.what());
+        }
+    }
     if (designFile) {
         try {
             return readDesignFile(*designFile);
@@ -192,9 +277,13 @@ bool sweepFlag(Options& o, const std::string& flag, const std::string& value) {
     if (flag == "--theta0" || flag == "--period") {
         try {
             (flag == "--theta0" ? o.theta0Grid : o.periodGrid) = parseGrid(value);
-        } catch (const std::invalid_argument&) {
-            throw UsageError(flag + ": '" + value + "' must be FROM:TO:COUNT (COUNT >= 1)");
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(flag + ": " + e.what());
         }
+        return true;
+    }
+    if (flag == "--schedule" || flag == "--strict") {
+        (flag == "--schedule" ? o.schedule : o.strict) = true;
         return true;
     }
     if (flag == "--threads") {
@@ -218,8 +307,8 @@ bool robustnessFlag(Options& o, const std::string& flag, const std::string& valu
                                                                    : o.delayRange;
         try {
             grid = parseGrid(value);
-        } catch (const std::invalid_argument&) {
-            throw UsageError(flag + ": '" + value + "' must be FROM:TO:COUNT (COUNT >= 1)");
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(flag + ": " + e.what());
         }
         return true;
     }
@@ -239,9 +328,6 @@ bool robustnessFlag(Options& o, const std::string& flag, const std::string& valu
         return true;
     }
     if (flag == "--band") {
-        if (!value.empty()) {
-            throw UsageError("--band takes no value");
-        }
         o.band = true;
         return true;
     }
@@ -318,9 +404,24 @@ bool outputFlag(Options& o, const std::string& flag, const std::string& value) {
                              "' (valid: " + enumNameList<ReportFormat>() + ")");
         }
     } else if (flag == "--output") {
+        if (value.empty()) {
+            throw UsageError("--output: the file name is empty (- is standard output)");
+        }
         o.output = value;
     } else if (flag == "--save") {
+        if (value == "-" || value.empty()) {
+            throw UsageError("--save: give a file name ('" + value +
+                             "' is not one: standard output carries the result)");
+        }
         o.save = value;
+    } else if (flag == "--prefix") {
+        if (!isHeaderPrefix(value)) {
+            throw UsageError("--prefix: '" + value +
+                             "' must be 1 to 32 upper-case letters, digits and _, not starting "
+                             "with a digit (e.g. ARM2)");
+        }
+        o.prefix = value;
+        o.prefixGiven = true;
     } else {
         return false;
     }
@@ -361,7 +462,14 @@ bool sameFile(const std::string& a, const std::string& b) {
 }
 
 void checkOptions(const Options& o) {
-    if (o.save && o.output && sameFile(*o.save, *o.output)) {
+    if (o.prefixGiven && o.format != ReportFormat::Header) {
+        throw UsageError("--prefix: names the header's constants; it needs --format header");
+    }
+    if (o.command == "plot" && o.output && *o.output == "-") {
+        throw UsageError("--output: plot writes a file named FILE.png, FILE.pdf or FILE.svg (its "
+                         "extension chooses the format), not standard output");
+    }
+    if (o.save && o.output && *o.output != "-" && sameFile(*o.save, *o.output)) {
         throw UsageError("--save: '" + *o.save + "' is also the --output file");
     }
     if (o.format == ReportFormat::Header && o.command != "design") {
@@ -420,16 +528,30 @@ std::string enumList(const FieldSpec& f) {
 
 /// The help: the usage, one line per field of the table, then the rest.
 
+const std::vector<std::string>& commands() {
+    static const std::vector<std::string> names{"design",     "simulate", "margins",
+                                                "robustness", "sweep",    "plot"};
+    return names;
+}
+
+std::string commandList() {
+    std::string text;
+    const std::vector<std::string>& c = commands();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        text += (i == 0 ? "" : i + 1 == c.size() ? " or " : ", ") + c[i];
+    }
+    return text;
+}
+
 Options parse(const std::vector<std::string>& args) {
     Options o;
     if (args.empty()) {
-        throw UsageError("missing command: design, simulate, margins, sweep or plot (see --help)");
+        throw UsageError("missing command: " + commandList() + " (see armtune-cli --help)");
     }
     o.command = args[0];
-    if (o.command != "design" && o.command != "simulate" && o.command != "margins" &&
-        o.command != "robustness" && o.command != "sweep" && o.command != "plot") {
-        throw UsageError("unknown command '" + o.command +
-                         "' (valid: design, simulate, margins, robustness, sweep, plot)");
+    if (std::find(commands().begin(), commands().end(), o.command) == commands().end()) {
+        throw UsageError("unknown command '" + o.command + "' (valid: " + commandList() +
+                         "; see armtune-cli --help)");
     }
     const Flags flags = tokenize(args);
     o.input = startingPoint(flags);

@@ -31,6 +31,8 @@ struct Options {
     DesignInput input;
     // sweep
     std::optional<GridSpec> theta0Grid, periodGrid;
+    bool schedule = false; ///< --schedule: theta_r = theta_0 at every grid point
+    bool strict = false;   ///< --strict: a grid point without a controller fails the sweep
     unsigned threads = 0;
     // robustness
     std::optional<GridSpec> massRatio, lengthRatio, delayRange;
@@ -46,7 +48,15 @@ struct Options {
     Controller controller = Controller::Lqr;
     std::optional<std::string> output;
     std::optional<std::string> save; ///< write the effective design input here
+    std::string prefix = "ARMTUNE";  ///< --prefix: the header's names
+    bool prefixGiven = false;
 };
+
+/// The commands, in the order of the help.
+const std::vector<std::string>& commands();
+
+/// The commands as "design, simulate, margins, robustness, sweep or plot".
+std::string commandList();
 
 /// Parses `args` (without the program name); throws UsageError naming the flag, or
 /// std::invalid_argument.

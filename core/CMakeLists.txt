@@ -60,6 +60,7 @@ add_library(armtune_formats STATIC
     report_json.cpp
     report_band.cpp
     report_margins.cpp
+    report_sweep.cpp
     report_text.cpp
 )
 target_include_directories(armtune_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -23,8 +24,13 @@ namespace {
     throw DesignFileError(field + ": " + what, field, 0);
 }
 
+/// "a number", "an array", "a string", ... for messages.
 std::string typeName(const json& j) {
-    return j.is_number() ? "a number" : std::string("a ") + j.type_name();
+    if (j.is_number()) {
+        return j.is_number_integer() ? "a whole number" : "a number";
+    }
+    const std::string name = j.type_name();
+    return (name.find_first_of("aeiou") == 0 ? "an " : "a ") + name;
 }
 
 /// Reads the members of one JSON object, refusing unknown keys.
@@ -141,6 +147,23 @@ std::string libraryMessage(const json::exception& e) {
     return what;
 }
 
+/// The line of the n-th (1-based) occurrence of `key` as a key ("key" then ':'), 0 when it
+/// is not found as written (a key spelled with escapes).
+int keyLine(const std::string& text, const std::string& key, int n) {
+    const std::string quoted = "\"" + key + "\"";
+    for (std::size_t at = text.find(quoted); at != std::string::npos;
+         at = text.find(quoted, at + 1)) {
+        if (at > 0 && text[at - 1] == '\\') {
+            continue; // inside a string
+        }
+        const std::size_t next = text.find_first_not_of(" \t\r\n", at + quoted.size());
+        if (next != std::string::npos && text[next] == ':' && --n == 0) {
+            return lineOf(text, at);
+        }
+    }
+    return 0;
+}
+
 /// Parses with a callback that refuses duplicate keys and excessive nesting.
 json parseStrict(const std::string& text) {
     struct Frame {
@@ -148,6 +171,7 @@ json parseStrict(const std::string& text) {
     };
     std::vector<Frame> stack;
     std::string duplicate;
+    std::map<std::string, int> keysSeen; // how often each key has appeared, for the line
     bool tooDeep = false;
     json::parser_callback_t cb = [&](int depth, json::parse_event_t event, json& parsed) {
         switch (event) {
@@ -166,6 +190,7 @@ json parseStrict(const std::string& text) {
             }
             break;
         case json::parse_event_t::key:
+            ++keysSeen[parsed.get<std::string>()];
             if (!stack.empty() && !stack.back().keys.insert(parsed.get<std::string>()).second) {
                 duplicate = parsed.get<std::string>();
                 throw std::length_error("duplicate");
@@ -194,7 +219,8 @@ json parseStrict(const std::string& text) {
             throw DesignFileError(
                 "nested deeper than " + std::to_string(kMaxDesignNesting) + " levels", "", 0);
         }
-        throw DesignFileError("duplicate key \"" + duplicate + "\"", duplicate, 0);
+        throw DesignFileError("duplicate key \"" + duplicate + "\"", duplicate,
+                              keyLine(text, duplicate, keysSeen[duplicate]));
     }
 }
 
@@ -309,8 +335,13 @@ long long readHeader(ObjectReader& top) {
                           "\" (this is not an ArmTune design file)");
     }
     const json* version = top.find("version");
-    if (!version || !version->is_number_integer()) {
-        bad("version", "must be a whole number (the format version)");
+    if (!version) {
+        bad("version", "missing: a design file says its format version (this ArmTune writes " +
+                           std::to_string(kDesignFormatVersion) + ")");
+    }
+    if (!version->is_number_integer()) {
+        bad("version",
+            "must be a whole number, the format version (got " + typeName(*version) + ")");
     }
     const auto v = version->get<long long>();
     if (v > kDesignFormatVersion) {

@@ -150,9 +150,9 @@ bool newtonFromDeadbeat(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
 
 DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
                        double R) {
-    requireWeights("solveDare", Q, R);
+    requireWeights("the Riccati equation", Q, R);
     if (!A.allFinite() || !B.allFinite()) {
-        throw std::invalid_argument("solveDare: A and B must be finite");
+        throw std::invalid_argument("the Riccati equation: G and H must be finite");
     }
     DareSolution sol;
     bool found = doubling(A, B, Q, R, sol.P, sol.iterations) &&
@@ -215,7 +215,7 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const
 
 LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double r, double setpoint,
                     double uss) {
-    const Eigen::Matrix2d Q = diagonalQ("designLqr", q1, q2);
+    const Eigen::Matrix2d Q = diagonalQ("LQR", q1, q2);
     const DareSolution sol = solveDare(discrete.G, discrete.H, Q, r);
     LqrDesign d;
     d.P = sol.P;
@@ -230,10 +230,10 @@ LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double 
 
 FiniteHorizonLqr designFiniteHorizonLqr(const DiscreteModel& discrete, double q1, double q2,
                                         double r, int horizon, double setpoint, double uss) {
-    const Eigen::Matrix2d Q = diagonalQ("designFiniteHorizonLqr", q1, q2);
-    requireWeights("designFiniteHorizonLqr", Q, r);
+    const Eigen::Matrix2d Q = diagonalQ("LQR, finite horizon", q1, q2);
+    requireWeights("LQR, finite horizon", Q, r);
     if (horizon < 1) {
-        throw std::invalid_argument("designFiniteHorizonLqr: horizon N must be >= 1 (got " +
+        throw std::invalid_argument("LQR, finite horizon: N must be at least 1 sample (got " +
                                     std::to_string(horizon) + ")");
     }
     const Eigen::Matrix2d& G = discrete.G;

@@ -42,16 +42,6 @@ std::string simulationReport(const SimulationResult& result, ReportFormat format
     return simulationText(result, format);
 }
 
-std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format) {
-    if (format == ReportFormat::Json) {
-        return sweepJson(rows);
-    }
-    if (format != ReportFormat::Csv) {
-        throw std::invalid_argument("sweepReport: the sweep is written as csv or json");
-    }
-    return sweepCsv(rows);
-}
-
 std::string responsesCsv(const Evaluation& e) {
     std::vector<const SimulationResult*> shown;
     std::ostringstream out;

@@ -32,6 +32,18 @@ template <> struct EnumNames<ReportFormat> {
 /// the value.
 ReportFormat parseReportFormat(const std::string& name);
 
+/// The C/C++ header of `design --format header`: the period, setpoint, holding torque, both
+/// laws' gains and margins, the finite horizon's tables, the command line that designs it
+/// again and the warnings; every name starts with `prefix` + "_" ("ARMTUNE_LQR_K1"), and so
+/// does the include guard, so that headers with different prefixes go into one program.
+/// Throws std::invalid_argument when the prefix is not isHeaderPrefix().
+std::string gainsHeader(const Evaluation& evaluation, const std::string& prefix = "ARMTUNE");
+/// 1 to 32 of A-Z, 0-9 and _, not starting with a digit.
+bool isHeaderPrefix(const std::string& prefix);
+/// The armtune-cli design flags that give `input` again, every field exactly (17 digits) and
+/// the disturbances: "--mass 0.10193679918450561 ... --disturbance 2:10%".
+std::string designCommandLine(const DesignInput& input);
+
 /// The model, both designs, their diagnostics, the response metrics and, for the paper's
 /// example, the printed numbers beside the computed ones.
 std::string designReport(const Evaluation& evaluation, ReportFormat format);
@@ -65,9 +77,18 @@ std::string bandReport(const RobustnessBand& band, ReportFormat format);
 /// The Monte Carlo summary in one line per controller, for people.
 std::string monteCarloSummaryText(const MonteCarloResult& result);
 
-/// One row per grid point: theta0, T, C1, u_ss, the deadbeat's K1, K2, R and the LQR's K1,
-/// K2, u_ff (empty cells / null where a controller failed, with its error). CSV or JSON;
-/// throws std::invalid_argument for another format.
+/// A sweep, one row per grid point (README.md, "Sweeps"; docs/schemas/sweep.schema.json):
+/// CSV with the columns of sweepColumns(), or JSON, an array of objects with the same names as
+/// keys. Empty cells / null where a controller failed (its error in deadbeatError or
+/// lqrError). Written in three parts so that a sweep can stream: sweepHead(), then
+/// sweepRow() for each row in grid order (index 0 first), then sweepTail(). Each throws
+/// std::invalid_argument for a format other than CSV or JSON.
+std::string sweepHead(ReportFormat format);
+std::string sweepRow(const GainRow& row, std::size_t index, ReportFormat format);
+std::string sweepTail(ReportFormat format);
+/// The names of the sweep's columns (and JSON keys), in order.
+const std::vector<const char*>& sweepColumns();
+/// All three parts for rows held in memory.
 std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format);
 
 } // namespace armtune

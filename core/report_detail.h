@@ -46,10 +46,7 @@ std::string markdownRule(std::size_t columns);
 /// The formats themselves, dispatched by report.cpp.
 std::string designJson(const Evaluation& evaluation);
 std::string designText(const Evaluation& evaluation, ReportFormat format); ///< CSV, MD, LaTeX
-std::string gainsHeader(const Evaluation& evaluation);
 std::string simulationJson(const SimulationResult& result);
 std::string simulationText(const SimulationResult& result, ReportFormat format);
-std::string sweepJson(const std::vector<GainRow>& rows);
-std::string sweepCsv(const std::vector<GainRow>& rows);
 
 } // namespace armtune::report_detail

@@ -252,29 +252,4 @@ std::string simulationJson(const SimulationResult& r) {
     return j.dump(2) + "\n";
 }
 
-std::string sweepJson(const std::vector<GainRow>& rows) {
-    ordered_json list = ordered_json::array();
-    for (const GainRow& r : rows) {
-        ordered_json j;
-        j["theta0"] = r.theta0;
-        j["T"] = r.period;
-        j["C1"] = r.C1;
-        j["holdingTorque"] = r.holdingTorque;
-        if (r.deadbeatOk) {
-            j["deadbeat"] = {{"K", {r.deadbeatK(0), r.deadbeatK(1)}}, {"R", r.deadbeatFeedForward}};
-        } else {
-            j["deadbeat"] = {{"error", r.deadbeatError}};
-        }
-        if (r.lqrOk) {
-            j["lqr"] = {{"K", {r.lqrK(0), r.lqrK(1)}},
-                        {"feedForward", r.lqrFeedForward},
-                        {"residual", r.lqrResidual}};
-        } else {
-            j["lqr"] = {{"error", r.lqrError}};
-        }
-        list.push_back(j);
-    }
-    return list.dump(2) + "\n";
-}
-
 } // namespace armtune::report_detail

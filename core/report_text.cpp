@@ -190,36 +190,4 @@ std::string simulationText(const SimulationResult& r, ReportFormat format) {
     return out.str();
 }
 
-std::string sweepCsv(const std::vector<GainRow>& rows) {
-    std::string out = "theta0,T,C1,u_ss,deadbeat_K1,deadbeat_K2,deadbeat_R,lqr_K1,lqr_K2,lqr_uff,"
-                      "error\n";
-    out.reserve(rows.size() * 200);
-    for (const GainRow& r : rows) {
-        out += formatExact(r.theta0) + ',' + formatExact(r.period) + ',' + formatExact(r.C1) + ',' +
-               formatExact(r.holdingTorque) + ',';
-        if (r.deadbeatOk) {
-            out += formatExact(r.deadbeatK(0)) + ',' + formatExact(r.deadbeatK(1)) + ',' +
-                   formatExact(r.deadbeatFeedForward) + ',';
-        } else {
-            out += ",,,";
-        }
-        if (r.lqrOk) {
-            out += formatExact(r.lqrK(0)) + ',' + formatExact(r.lqrK(1)) + ',' +
-                   formatExact(r.lqrFeedForward) + ',';
-        } else {
-            out += ",,,";
-        }
-        std::string err = r.deadbeatOk ? std::string() : "deadbeat: " + r.deadbeatError;
-        if (!r.lqrOk) {
-            err += (err.empty() ? "" : "; ") + std::string("lqr: ") + r.lqrError;
-        }
-        if (!err.empty()) {
-            std::replace(err.begin(), err.end(), '"', '\'');
-            out += '"' + err + '"';
-        }
-        out += '\n';
-    }
-    return out;
-}
-
 } // namespace armtune::report_detail

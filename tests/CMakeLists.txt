@@ -14,7 +14,7 @@ foreach(unit reference discretization deadbeat lqr simulation metrics validation
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
-foreach(cli test_cli test_cli_studies)
+foreach(cli test_cli test_cli_studies test_cli_scripting)
     armtune_add_test(${cli} SOURCES cli/${cli}.cpp LIBS armtune_core Qt6::Gui)
     target_compile_definitions(${cli} PRIVATE ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
     add_dependencies(${cli} armtune-cli)
@@ -32,6 +32,23 @@ target_link_libraries(test_header_c PRIVATE m)
 set_target_properties(test_header_c PROPERTIES C_STANDARD 99 AUTOMOC OFF)
 target_compile_options(test_header_c PRIVATE -Werror)
 add_test(NAME test_header_c COMMAND test_header_c)
+# A second design with its own prefix, in one program with the first (C and C++), with every
+# warning on: distinct names and guards, nothing unused reported.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/heavy_gains.h
+                   COMMAND armtune-cli design --preset paper --mass 0.2 --format header
+                           --prefix ARM2 --output ${CMAKE_CURRENT_BINARY_DIR}/heavy_gains.h
+                   DEPENDS armtune-cli
+                   COMMENT "armtune-cli design --format header --prefix ARM2")
+foreach(lang c cpp)
+    add_executable(test_header_two_${lang} cli/two_headers.${lang}
+                   ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h ${CMAKE_CURRENT_BINARY_DIR}/heavy_gains.h)
+    target_include_directories(test_header_two_${lang} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+    set_target_properties(test_header_two_${lang} PROPERTIES C_STANDARD 99 CXX_STANDARD 17
+                                                             AUTOMOC OFF)
+    target_compile_options(test_header_two_${lang} PRIVATE -Wall -Wextra -Wunused-const-variable
+                                                           -Werror)
+    add_test(NAME test_header_two_${lang} COMMAND test_header_two_${lang})
+endforeach()
 target_compile_definitions(test_design_file PRIVATE
     ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 

@@ -137,7 +137,9 @@ void TestCli::designFromFile() {
 
 void TestCli::singularPeriodKeepsLqr() {
     const Run r = runCli({"design", "--period", "0.4788355371", "--format", "json"});
-    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.exitCode, 3); // the deadbeat could not be designed (issue 19.3)
+    QVERIFY(r.err.contains("armtune-cli: error: the time-optimal (deadbeat) controller could not "
+                           "be designed: the sampling period T = 0.4788355371 s is singular"));
     const QJsonObject j = json(r.out);
     QVERIFY(j["deadbeat"].toObject()["error"].toString().contains("nearest singular periods"));
     QCOMPARE(j["lqr"].toObject()["K"].toArray().size(), 2);
@@ -150,12 +152,13 @@ void TestCli::singularPeriodKeepsLqr() {
     QCOMPARE(j["warnings"].toArray().size(), 2);
     QVERIFY(j["conditioning"].toObject()["lqr"].toObject()["stabilityMargin"].toDouble() < 1e-9);
     const Run s = runCli({"simulate", "--period", "0.4788355371", "--controller", "deadbeat"});
-    QCOMPARE(s.exitCode, 2);
-    // In the user's words, without core's function names (issue 11.19).
-    QVERIFY2(s.err.contains("controller 'deadbeat' is not available: the sampling period T = "
-                            "0.4788355371 s is singular"),
+    QCOMPARE(s.exitCode, 3);
+    // In the user's words, without core's function names (issue 11.19), and without blaming
+    // --controller (issue 19.3).
+    QVERIFY2(s.err.contains("simulate: the time-optimal (deadbeat) controller could not be "
+                            "designed: the sampling period T = 0.4788355371 s is singular"),
              s.err.constData());
-    QVERIFY(!s.err.contains("design"));
+    QVERIFY(!s.err.contains("--controller") && !s.err.contains("Deadbeat("));
     QCOMPARE(s.err.count('\n'), 1);
 }
 
@@ -204,7 +207,9 @@ void TestCli::warningsSayWhatIsNotFinite() {
                               "2",      "--q1",     "1e6",     "--q2",       "1e6",    "--r",
                               "1e6",    "--theta0", "3.14159", "--setpoint", "3.14159"};
     const Run db = runCli(args);
-    QCOMPARE(db.exitCode, 0);
+    QCOMPARE(db.exitCode, 3); // the finite horizon's recursion overflows there
+    QVERIFY(db.err.contains("error: the finite-horizon LQR could not be designed: the Riccati "
+                            "recursion of the finite horizon overflowed"));
     QVERIFY2(db.err.contains("armtune-cli: warning: deadbeat: cond([H GH]) = 1.56e+51 (scaled "
                              "state): the gains keep no correct digits"),
              db.err.constData());
@@ -213,9 +218,17 @@ void TestCli::warningsSayWhatIsNotFinite() {
     QVERIFY2(db.out.contains("| LQR DARE condition | too large to estimate |  |\n"),
              db.out.constData());
     QVERIFY2(!QString::fromUtf8(db.out).contains(notFinite), db.out.constData());
+    // The header needs the finite horizon too, whose recursion stays finite for N = 5.
+    QCOMPARE(runCli(QStringList(args) << "--format"
+                                      << "header")
+                 .exitCode,
+             3);
     const Run header = runCli(QStringList(args) << "--format"
-                                                << "header");
+                                                << "header"
+                                                << "--horizon"
+                                                << "5");
     QCOMPARE(header.exitCode, 0);
+    QVERIFY(header.out.contains("#define ARMTUNE_LQR_HORIZON 5"));
     QVERIFY2(!QString::fromUtf8(header.out).contains(notFinite), header.out.constData());
 }
 
@@ -387,13 +400,13 @@ void TestCli::sweepMatchesDesign() {
     QCOMPARE(lines.size(), 1 + 10);
     // Each row equals a single design at that point: theta0 = 0, T = 0.1 is the 8th row.
     const QList<QByteArray> row = lines[8].split(',');
-    ARMTUNE_COMPARE_ABS(row[0].toDouble(), 0.0, 0.0);
-    ARMTUNE_COMPARE_ABS(row[1].toDouble(), 0.1, 0.0);
+    ARMTUNE_COMPARE_ABS(row[0].toDouble(), 0.0, 0.0); // theta0
+    ARMTUNE_COMPARE_ABS(row[2].toDouble(), 0.1, 0.0); // period
     const Run single = runCli({"design", "--theta0", "0", "--format", "json"});
     const QJsonObject j = json(single.out);
-    QCOMPARE(row[4].toDouble(), j["deadbeat"].toObject()["K"].toArray()[0].toDouble());
-    QCOMPARE(row[7].toDouble(), j["lqr"].toObject()["K"].toArray()[0].toDouble());
-    ARMTUNE_COMPARE_REL(row[7].toDouble(), -0.08969977534, 1e-9); // docs/method.md section 4
+    QCOMPARE(row[5].toDouble(), j["deadbeat"].toObject()["K"].toArray()[0].toDouble());
+    QCOMPARE(row[9].toDouble(), j["lqr"].toObject()["K"].toArray()[0].toDouble());
+    ARMTUNE_COMPARE_REL(row[9].toDouble(), -0.08969977534, 1e-9); // docs/method.md section 4
     const Run js = runCli({"sweep", "--theta0", "0:0:1", "--format", "json", "--threads", "1"});
     QCOMPARE(js.exitCode, 0);
     QVERIFY(QJsonDocument::fromJson(js.out).isArray());

@@ -17,9 +17,14 @@ struct Run {
     QByteArray out, err;
 };
 
-inline Run runCli(const QStringList& args) {
+/// Runs armtune-cli with `args`, and `input` on its standard input when given.
+inline Run runCli(const QStringList& args, const QByteArray* input = nullptr) {
     QProcess p;
     p.start(QStringLiteral(ARMTUNE_CLI_PATH), args);
+    if (input) {
+        p.write(*input);
+        p.closeWriteChannel();
+    }
     Run r;
     if (!p.waitForFinished(60000)) {
         p.kill();
