@@ -212,7 +212,7 @@ int runSimulate(const Options& o, const Design& design, std::ostream& out, std::
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--controller: ") + e.what());
     }
-    emit(o, simulationReport(result, o.format), out);
+    emit(o, simulationReport(result, o.input, o.format), out);
     if (result.status != SimulationStatus::Completed) {
         err << "armtune-cli: " << result.message << "\n";
     }

@@ -34,18 +34,21 @@ std::vector<PaperComparison> comparePaper(const DesignInput& in, const Design& d
     rows.push_back({"deadbeat R (eq. 14)", 0.164604, db.feedForward, false,
                     "printed number right; eq. (15-a) as printed gives " +
                         formatNumber(rPrinted, 6) +
-                        " here: it holds only for theta_0 = 0 (use R = u_ss + K1 theta_r)"});
-    rows.push_back({"deadbeat K1 (eq. 15-b)", 0.18538, db.K(0), false, "agrees"});
+                        " here: it holds only for theta_0 = 0 (use R = u_ss + K1 theta_r)",
+                    "N m"});
+    rows.push_back({"deadbeat K1 (eq. 15-b)", 0.18538, db.K(0), false, "agrees", "N m/rad"});
     rows.push_back({"deadbeat K2 (eq. 15-c)", 0.04251, db.K(1), true,
                     "printed number right; eq. (15-c) as printed lacks a division by "
                     "w = sqrt(C1) and gives " +
-                        formatNumber(k2Printed, 6)});
-    rows.push_back({"x1(T) rad", 0.25, x1(0) + d.model.theta0, false, "agrees"});
-    rows.push_back({"x2(T) rad/s", 4.82, x1(1), false, "agrees (printed to 3 digits)"});
+                        formatNumber(k2Printed, 6),
+                    "N m s/rad"});
+    rows.push_back({"x1(T)", 0.25, x1(0) + d.model.theta0, false, "agrees", "rad"});
+    rows.push_back({"x2(T)", 4.82, x1(1), false, "agrees (printed to 3 digits)", "rad/s"});
     rows.push_back({"LQR K1", -0.71963, lqr.K(0), true,
                     "decimal point slipped: the gain is -0.07196; -0.71963 makes the loop "
-                    "unstable (pole modulus 2.28)"});
-    rows.push_back({"LQR K2", 0.02912, lqr.K(1), false, "agrees"});
+                    "unstable (pole modulus 2.28)",
+                    "N m/rad"});
+    rows.push_back({"LQR K2", 0.02912, lqr.K(1), false, "agrees", "N m s/rad"});
     return rows;
 }
 

@@ -19,6 +19,7 @@ struct PaperComparison {
     double computed = 0.0; ///< what ArmTune computes for the same design
     bool erratum = false;  ///< the printed number (or formula) is wrong
     std::string note;      ///< one line: where it is printed and, for an erratum, what is wrong
+    std::string unit;      ///< of printed and computed ("N m/rad", "rad/s")
 };
 
 /// True when `input` has the paper example's model data (arm, operating point, T, setpoint,

@@ -2,6 +2,7 @@
 
 #include "number_format.h"
 #include "report_detail.h"
+#include "version.h"
 
 #include <sstream>
 #include <stdexcept>
@@ -28,18 +29,19 @@ std::string designReport(const Evaluation& e, ReportFormat format) {
     return designText(e, format);
 }
 
-std::string simulationReport(const SimulationResult& result, ReportFormat format) {
+std::string simulationReport(const SimulationResult& result, const DesignInput& input,
+                             ReportFormat format) {
     switch (format) {
     case ReportFormat::Header:
         throw std::invalid_argument("simulationReport: a time series has no header format");
     case ReportFormat::Json:
-        return simulationJson(result);
+        return simulationJson(result, input);
     case ReportFormat::Csv:
     case ReportFormat::Markdown:
     case ReportFormat::Latex:
         break;
     }
-    return simulationText(result, format);
+    return simulationText(result, input, format);
 }
 
 std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format) {
@@ -55,7 +57,8 @@ std::string sweepReport(const std::vector<GainRow>& rows, ReportFormat format) {
 std::string responsesCsv(const Evaluation& e) {
     std::vector<const SimulationResult*> shown;
     std::ostringstream out;
-    out << "t";
+    out << "# ArmTune " << ARMTUNE_VERSION << " responses\n# section,quantity,value,unit\n"
+        << inputCsv(e.input, "# ") << "t";
     std::size_t samples = 0;
     for (const Response& r : e.responses) {
         if (!r.result.ok()) {
@@ -71,7 +74,7 @@ std::string responsesCsv(const Evaluation& e) {
     }
     out << '\n';
     for (std::size_t k = 0; k < samples; ++k) {
-        out << formatNumber(static_cast<double>(k) * e.input.period, 15);
+        out << formatExact(static_cast<double>(k) * e.input.period);
         for (const SimulationResult* s : shown) {
             if (k < s->time.size()) {
                 out << ',' << formatExact(s->angle[k]) << ',' << formatExact(s->velocity[k]) << ','

@@ -11,8 +11,10 @@
 
 /// @file
 /// Text reports of a design and of a response, in the formats of the command line
-/// (README.md, "Command line"). Every number printed is finite; a missing value is "null" in
-/// JSON and "-" elsewhere.
+/// (README.md, "Command line", "File formats"). Every number printed is finite. The machine
+/// formats (JSON, CSV) hold each double in its shortest round-trip form, one value a cell, a
+/// missing value as null or an empty cell; the formats for people (Markdown, LaTeX) 10
+/// significant digits and "-". Every report holds every input.
 
 namespace armtune {
 
@@ -20,7 +22,7 @@ enum class ReportFormat {
     Json,
     Csv,
     Markdown,
-    Latex,  ///< booktabs tables
+    Latex,  ///< longtable tables (\usepackage{longtable}), symbols and units in math mode
     Header, ///< a C/C++ header with the gains as constants (design reports only)
 };
 
@@ -36,12 +38,16 @@ ReportFormat parseReportFormat(const std::string& name);
 /// example, the printed numbers beside the computed ones.
 std::string designReport(const Evaluation& evaluation, ReportFormat format);
 
-/// The time series of one response at the samples: columns t, theta, omega, u. Throws
-/// std::invalid_argument for ReportFormat::Header.
-std::string simulationReport(const SimulationResult& result, ReportFormat format);
+/// The time series of one response at the samples (columns t, theta, omega, u, and
+/// measured_theta when the sensor is not ideal), after every input of `input` (the design it
+/// was simulated from): JSON "input", the design CSV's input rows as "# " comment lines, a
+/// table in Markdown and LaTeX. Throws std::invalid_argument for ReportFormat::Header.
+std::string simulationReport(const SimulationResult& result, const DesignInput& input,
+                             ReportFormat format);
 
 /// Every available response as one CSV at the samples: t, then <controller>.<plant>.theta,
-/// .omega and .u for each (empty cells after a response stopped).
+/// .omega and .u for each (empty cells after a response stopped), after the inputs as "# "
+/// comment lines (as simulationReport()).
 std::string responsesCsv(const Evaluation& evaluation);
 
 /// The stability margins of the deadbeat and the LQR (docs/method.md section 8): JSON (one

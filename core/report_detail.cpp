@@ -3,26 +3,64 @@
 #include "fields.h"
 #include "number_format.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstring>
 
 namespace armtune::report_detail {
 
 namespace {
 
-std::vector<Row> designInputRows(const Evaluation& e) {
+/// A row whose quantity is `name` followed by the symbol `symbol` (ASCII, as in the field
+/// table), and in LaTeX the symbol in math mode.
+Row symbolRow(const std::string& section, const std::string& name, const std::string& symbol,
+              const std::string& value, const std::string& unit) {
+    const std::string space = name.empty() ? "" : " ";
+    return {section, name + space + symbol, value, unit,
+            latexEscape(name) + space + "$" + texSymbol(symbol) + "$"};
+}
+
+std::string disturbanceKindText(DisturbanceKind kind) {
+    switch (kind) {
+    case DisturbanceKind::OutputJump:
+        return "output jump";
+    case DisturbanceKind::TorqueStep:
+        return "torque step";
+    case DisturbanceKind::TorquePulse:
+        break;
+    }
+    return "torque pulse";
+}
+
+void addDisturbanceRows(const DesignInput& in, std::vector<Row>& rows) {
+    if (in.disturbances.empty()) {
+        rows.push_back({"disturbances", "events", "none", ""});
+    }
+    for (std::size_t i = 0; i < in.disturbances.size(); ++i) {
+        const Disturbance& d = in.disturbances[i];
+        const std::string event = "event " + std::to_string(i + 1);
+        rows.push_back({"disturbances", event + " kind", disturbanceKindText(d.kind), ""});
+        rows.push_back({"disturbances", event + " time", num(d.time), "s"});
+        if (d.unit == DisturbanceUnit::FractionOfSetpoint) {
+            rows.push_back({"disturbances", event + " size (fraction of the setpoint)", num(d.size),
+                            "",
+                            latexEscape(event) + " size (fraction of the setpoint $\\theta_{r}$)"});
+        } else {
+            rows.push_back({"disturbances", event + " size", num(d.size), enumName(d.unit)});
+        }
+        if (d.hasWidth()) {
+            rows.push_back({"disturbances", event + " width", num(d.width), "s"});
+        }
+    }
+}
+
+std::vector<Row> modelAndDesignRows(const Evaluation& e) {
     const DesignInput& in = e.input;
     const Design& d = e.design;
     std::vector<Row> rows;
     auto add = [&rows](const std::string& s, const std::string& q, const std::string& v,
-                       const std::string& u) {
-        rows.push_back({s, q, v, u});
-    };
-    for (const FieldSpec& f : designFields()) {
-        if (f.appliesTo(in)) {
-            add("input", f.textLabel(), fieldText(f, in), f.range.unit);
-        }
-    }
-    add("model", "operating point theta_0", num(d.operatingPoint), "rad");
+                       const std::string& u) { rows.push_back(symbolRow(s, "", q, v, u)); };
+    rows.push_back(symbolRow("model", "operating point", "theta_0", num(d.operatingPoint), "rad"));
     add("model", "C1", num(d.model.C1), "1/s^2");
     add("model", "C2", num(d.model.C2), "1/(kg m^2)");
     add("model", "D", num(d.model.D), "1/s");
@@ -33,42 +71,46 @@ std::vector<Row> designInputRows(const Evaluation& e) {
     add("model", "G22", num(d.discrete.G(1, 1)), "");
     add("model", "H1", num(d.discrete.H(0)), "rad/(N m)");
     add("model", "H2", num(d.discrete.H(1)), "rad/(N m s)");
-    add("model", "u_ss", num(d.holdingTorque), "N m");
+    rows.push_back(symbolRow("model", "steady-state torque", "u_ss", num(d.holdingTorque), "N m"));
     const std::vector<double> sing = singularPeriods(d.model, in.period, 2);
-    std::string singText;
-    for (double t : sing) {
-        singText += (singText.empty() ? "" : ", ") + num(t);
+    for (std::size_t i = 0; i < sing.size(); ++i) {
+        rows.push_back({"model", "singular period " + std::to_string(i + 1), num(sing[i]), "s"});
     }
-    add("model", "nearest singular periods", singText.empty() ? "none" : singText, "s");
+    if (sing.empty()) {
+        rows.push_back({"model", "singular periods", "none", ""});
+    }
     if (d.deadbeat.ok()) {
         const DeadbeatDesign& db = *d.deadbeat.value;
         add("deadbeat", "K1", num(db.K(0)), "N m/rad");
         add("deadbeat", "K2", num(db.K(1)), "N m s/rad");
-        add("deadbeat", "R (feed-forward)", num(db.feedForward), "N m");
+        rows.push_back(symbolRow("deadbeat", "feed-forward", "R", num(db.feedForward), "N m"));
         const auto& c = e.diagnostics.deadbeat;
         const auto poles = formatPolePair(db.poles, c ? c->poleAccuracy : 0.0);
-        add("deadbeat", "pole 1", poles[0], "");
-        add("deadbeat", "pole 2", poles[1], "");
-        add("deadbeat", "controllability |det[H GH]|/(C2^2 T^3)", num(db.controllability), "");
-        add("deadbeat", "cond([H GH])", formatCondition(db.conditionNumber), "");
+        rows.push_back({"deadbeat", "pole 1", poles[0], ""});
+        rows.push_back({"deadbeat", "pole 2", poles[1], ""});
+        rows.push_back({"deadbeat", "controllability |det[H GH]|/(C2^2 T^3)",
+                        num(db.controllability), "",
+                        "controllability $|\\det[H\\;GH]|/(C_2^2T^3)$"});
+        rows.push_back({"deadbeat", "cond([H GH])", formatCondition(db.conditionNumber), "",
+                        "$\\mathrm{cond}[H\\;GH]$"});
     } else {
-        add("deadbeat", "error", d.deadbeat.error, "");
+        rows.push_back({"deadbeat", "error", d.deadbeat.error, ""});
     }
     if (d.lqr.ok()) {
         const LqrDesign& l = *d.lqr.value;
         add("lqr", "K1", num(l.K(0)), "N m/rad");
         add("lqr", "K2", num(l.K(1)), "N m s/rad");
-        add("lqr", "u_ff (feed-forward)", num(l.feedForward), "N m");
+        rows.push_back(symbolRow("lqr", "feed-forward", "u_ff", num(l.feedForward), "N m"));
         add("lqr", "P11", num(l.P(0, 0)), "");
         add("lqr", "P12", num(l.P(0, 1)), "");
         add("lqr", "P22", num(l.P(1, 1)), "");
         const auto& c = e.diagnostics.lqr;
         const auto poles = formatPolePair(l.poles, c ? c->poleAccuracy : 0.0);
-        add("lqr", "pole 1", poles[0], "");
-        add("lqr", "pole 2", poles[1], "");
-        add("lqr", "DARE relative residual", num(l.residual), "");
+        rows.push_back({"lqr", "pole 1", poles[0], ""});
+        rows.push_back({"lqr", "pole 2", poles[1], ""});
+        rows.push_back({"lqr", "DARE relative residual", num(l.residual), ""});
     } else {
-        add("lqr", "error", d.lqr.error, "");
+        rows.push_back({"lqr", "error", d.lqr.error, ""});
     }
     if (d.finiteLqr.ok()) {
         const FiniteHorizonLqr& f = *d.finiteLqr.value;
@@ -76,13 +118,13 @@ std::vector<Row> designInputRows(const Evaluation& e) {
         add("lqr-finite", "K2(0)", num(f.gains.front()(1)), "N m s/rad");
         if (d.lqr.ok() && e.diagnostics.lqr) {
             // F(0) and P each carry about P's error estimate: a distance below it is noise.
-            add("lqr-finite", "|F(0) - P| / |P|",
-                formatToAccuracy((f.F0 - d.lqr.value->P).norm() / d.lqr.value->P.norm(),
-                                 2.0 * e.diagnostics.lqr->errorEstimate),
-                "");
+            rows.push_back({"lqr-finite", "|F(0) - P| / |P|",
+                            formatToAccuracy((f.F0 - d.lqr.value->P).norm() / d.lqr.value->P.norm(),
+                                             2.0 * e.diagnostics.lqr->errorEstimate),
+                            "", "$\\|F(0)-P\\|/\\|P\\|$"});
         }
     } else {
-        add("lqr-finite", "error", d.finiteLqr.error, "");
+        rows.push_back({"lqr-finite", "error", d.finiteLqr.error, ""});
     }
     return rows;
 }
@@ -99,21 +141,42 @@ std::string recoveryText(const ResponseMetrics& m) {
 
 std::string num(double x) { return std::isfinite(x) ? formatNumber(x, 10) : std::string("-"); }
 std::string opt(const std::optional<double>& x) { return x ? num(*x) : "-"; }
+std::vector<Row> inputRows(const DesignInput& in) {
+    std::vector<Row> rows;
+    for (const FieldSpec& f : designFields()) {
+        // A field its switch turns off is still an input (it comes back with the switch).
+        const std::string unused = f.appliesTo(in) ? "" : " (not used)";
+        const std::string label = f.textLabel();
+        Row row{"input", label + unused, fieldText(f, in), f.range.unit};
+        if (f.symbol[0] != '\0') {
+            const std::string name = label.substr(0, label.size() - std::strlen(f.symbol) - 1);
+            row.texQuantity = latexEscape(name) + " $" + texSymbol(f.symbol) + "$" + unused;
+        }
+        rows.push_back(row);
+    }
+    addDisturbanceRows(in, rows);
+    return rows;
+}
+
 std::vector<Row> designRows(const Evaluation& e) {
-    std::vector<Row> rows = designInputRows(e);
+    std::vector<Row> rows = inputRows(e.input);
+    const std::vector<Row> design = modelAndDesignRows(e);
+    rows.insert(rows.end(), design.begin(), design.end());
     addMarginRows(e.margins, rows);
     if (const auto& c = e.diagnostics.deadbeat) {
         rows.push_back({"conditioning", "deadbeat cond([H GH]), scaled state",
-                        formatCondition(c->condition), ""});
+                        formatCondition(c->condition), "",
+                        "deadbeat $\\mathrm{cond}[H\\;GH]$, scaled state"});
         rows.push_back({"conditioning", "deadbeat two-step residual", num(c->twoStepResidual), ""});
     }
     if (const auto& c = e.diagnostics.lqr) {
         // The error estimate is condition x residual: infinite exactly where the condition is.
         rows.push_back({"conditioning", "LQR DARE condition", formatCondition(c->condition), ""});
         rows.push_back({"conditioning", "LQR relative error estimate of P",
-                        formatCondition(c->errorEstimate), ""});
-        rows.push_back(
-            {"conditioning", "LQR stability margin 1 - rho", num(c->stabilityMargin), ""});
+                        formatCondition(c->errorEstimate), "",
+                        "LQR relative error estimate of $P$"});
+        rows.push_back({"conditioning", "LQR stability margin 1 - rho", num(c->stabilityMargin), "",
+                        "LQR stability margin $1-\\rho$"});
     }
     for (const std::string& w : e.warnings()) {
         rows.push_back({"warning", "", w, ""});
@@ -136,16 +199,210 @@ std::string latexEscape(const std::string& s) {
             out += c;
             break;
         case '^':
-            out += "\\^{}";
+            out += "\\textasciicircum{}";
+            break;
+        case '~':
+            out += "\\textasciitilde{}";
+            break;
+        case '\\':
+            out += "\\textbackslash{}";
             break;
         case '|':
             out += "\\textbar{}";
+            break;
+        case '<':
+            out += "\\textless{}";
+            break;
+        case '>':
+            out += "\\textgreater{}";
             break;
         default:
             out += c;
         }
     }
     return out;
+}
+
+namespace {
+
+bool isGreek(const std::string& word) {
+    for (const char* g : {"alpha", "beta", "theta", "omega", "sigma", "tau", "rho", "epsilon"}) {
+        if (word == g) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/// A subscript part: one character as it is, a word upright ("true", "max").
+std::string subscriptPart(const std::string& part) {
+    if (isGreek(part)) {
+        return "\\" + part;
+    }
+    return part.size() == 1 || std::isdigit(static_cast<unsigned char>(part[0])) != 0
+               ? part
+               : "\\mathrm{" + part + "}";
+}
+
+bool numberStart(const std::string& s, std::size_t i) {
+    auto isDigit = [&](std::size_t k) {
+        return k < s.size() && std::isdigit(static_cast<unsigned char>(s[k])) != 0;
+    };
+    if (!isDigit(i) && !(s[i] == '-' && isDigit(i + 1))) {
+        return false;
+    }
+    if (i == 0) {
+        return true;
+    }
+    const unsigned char before = static_cast<unsigned char>(s[i - 1]);
+    return std::isalnum(before) == 0 && before != '_' && before != '.' && before != '^';
+}
+
+/// The number that starts at s[i] (numberStart()) as LaTeX math; advances i past it.
+std::string texNumber(const std::string& s, std::size_t& i) {
+    auto isDigit = [&](std::size_t k) {
+        return k < s.size() && std::isdigit(static_cast<unsigned char>(s[k])) != 0;
+    };
+    std::string mantissa;
+    if (s[i] == '-') {
+        mantissa += '-';
+        ++i;
+    }
+    while (isDigit(i) || (i < s.size() && s[i] == '.' && isDigit(i + 1))) {
+        mantissa += s[i++];
+    }
+    std::string out = mantissa;
+    if (i + 1 < s.size() && (s[i] == 'e' || s[i] == 'E') &&
+        (isDigit(i + 1) || ((s[i + 1] == '-' || s[i + 1] == '+') && isDigit(i + 2)))) {
+        ++i;
+        const bool negative = s[i] == '-';
+        i += isDigit(i) ? 0 : 1;
+        std::string exponent;
+        while (isDigit(i)) {
+            exponent += s[i++];
+        }
+        exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+        out += "\\times 10^{" + std::string(negative ? "-" : "") + exponent + "}";
+    }
+    if (i < s.size() && s[i] == 'i' &&
+        (i + 1 == s.size() || std::isalpha(static_cast<unsigned char>(s[i + 1])) == 0)) {
+        out += "\\,\\mathrm{i}"; // the imaginary part of a pole
+        ++i;
+    }
+    return out;
+}
+
+} // namespace
+
+std::string texSymbol(const std::string& symbol) {
+    std::string base = symbol, suffix;
+    if (const auto paren = base.find('('); paren != std::string::npos) {
+        suffix = base.substr(paren);
+        base.erase(paren);
+    }
+    std::vector<std::string> parts;
+    for (std::size_t from = 0;;) {
+        const auto bar = base.find('_', from);
+        parts.push_back(base.substr(from, bar - from));
+        if (bar == std::string::npos) {
+            break;
+        }
+        from = bar + 1;
+    }
+    std::string head = parts.front(), digits;
+    if (!isGreek(head)) {
+        while (!head.empty() && std::isdigit(static_cast<unsigned char>(head.back())) != 0) {
+            digits.insert(digits.begin(), head.back());
+            head.pop_back();
+        }
+    }
+    std::string subscript = digits;
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+        subscript += (subscript.empty() ? "" : ",") + subscriptPart(parts[i]);
+    }
+    std::string out = isGreek(head) ? "\\" + head : head;
+    if (!subscript.empty()) {
+        out += "_{" + subscript + "}";
+    }
+    return out + suffix;
+}
+
+std::string texUnit(const std::string& unit) {
+    if (unit.empty()) {
+        return "";
+    }
+    if (unit == "%") {
+        return "\\%";
+    }
+    if (unit == "deg") {
+        return "${}^\\circ$";
+    }
+    std::string out = "$\\mathrm{";
+    for (std::size_t i = 0; i < unit.size(); ++i) {
+        const char c = unit[i];
+        if (c == ' ') {
+            out += "\\,";
+        } else if (c == '^') {
+            out += "^{";
+            while (i + 1 < unit.size() && std::isdigit(static_cast<unsigned char>(unit[i + 1]))) {
+                out += unit[++i];
+            }
+            out += "}";
+        } else {
+            out += c;
+        }
+    }
+    return out + "}$";
+}
+
+std::string texValue(const std::string& value) {
+    if (value == "-") {
+        return "--";
+    }
+    std::string out, text;
+    auto flush = [&] {
+        out += latexEscape(text);
+        text.clear();
+    };
+    for (std::size_t i = 0; i < value.size();) {
+        if (numberStart(value, i)) {
+            flush();
+            out += "$" + texNumber(value, i) + "$";
+        } else if (value[i] == '-' && i > 0 && value[i - 1] == ' ' && i + 1 < value.size() &&
+                   value[i + 1] == ' ') {
+            flush();
+            out += "$-$"; // "a - bi", "F(0) - P"
+            ++i;
+        } else {
+            text += value[i++];
+        }
+    }
+    flush();
+    return out;
+}
+
+std::string latexRowsTable(const std::vector<Row>& rows, const std::string& title) {
+    // Three paragraph columns within the text width (\tabcolsep 6 pt on each inner side), so
+    // that a long quantity or value wraps instead of running into the margin.
+    std::string out = "\\noindent\\textbf{" + latexEscape(title) +
+                      "}\n\\begin{longtable}{@{}p{0.42\\linewidth}p{0.3\\linewidth}"
+                      "p{0.2\\linewidth}@{}}\n\\hline\nquantity & value & unit \\\\\n\\hline\n"
+                      "\\endhead\n\\hline\n\\endfoot\n";
+    std::string section;
+    for (const Row& r : rows) {
+        if (r.section != section) {
+            section = r.section;
+            out += "\\multicolumn{3}{@{}l}{\\textit{" + latexEscape(section) + "}} \\\\\n";
+        }
+        if (r.quantity.empty() && r.unit.empty()) { // a sentence (a warning)
+            out += "\\multicolumn{3}{@{}p{0.92\\linewidth}@{}}{" + texValue(r.value) + "} \\\\\n";
+            continue;
+        }
+        const std::string quantity =
+            r.texQuantity.empty() ? latexEscape(r.quantity) : r.texQuantity;
+        out += quantity + " & " + texValue(r.value) + " & " + texUnit(r.unit) + " \\\\\n";
+    }
+    return out + "\\end{longtable}\n";
 }
 
 std::string csvField(const std::string& s) {

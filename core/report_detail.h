@@ -17,13 +17,20 @@ namespace armtune::report_detail {
 /// missing optional.
 std::string num(double x);
 std::string opt(const std::optional<double>& x);
-/// One row (section, quantity, value, unit) of the CSV, Markdown and LaTeX design reports.
+/// One row (section, quantity, value, unit) of the Markdown and LaTeX reports, for people:
+/// the value to 10 significant digits.
 struct Row {
     std::string section, quantity, value, unit;
+    /// The quantity in LaTeX (symbols in math mode); empty: latexEscape(quantity).
+    std::string texQuantity = {};
 };
 
-/// Every input field (the field table), the model, the three designs, their conditioning and
-/// the warnings.
+/// Every input: each field of the field table (a field its switch turns off marked "(not
+/// used)"), then each disturbance's kind, time, size and width, in section "input".
+std::vector<Row> inputRows(const DesignInput& input);
+
+/// The inputs (inputRows()), the model, the three designs, their conditioning and the
+/// warnings.
 std::vector<Row> designRows(const Evaluation& evaluation);
 
 /// The margins of each controller as rows of section "margins".
@@ -40,6 +47,21 @@ std::vector<std::string> metricsCells(const Response& response);
 
 std::string csvField(const std::string& s);
 std::string latexEscape(const std::string& s);
+/// An ASCII symbol of the field table or the reports ("theta_r", "m_p_true", "N_enc", "C1",
+/// "G12", "theta(0)") in LaTeX math, without the dollars: "\theta_{r}".
+std::string texSymbol(const std::string& symbol);
+/// A unit ("N m s/rad", "1/s^2", "%") as LaTeX text: "$\mathrm{N\,m\,s/rad}$".
+std::string texUnit(const std::string& unit);
+/// A value for people ("-0.07196384809", "1.5e-05", "0 + 1.4e-08i", "stable", "-") as LaTeX:
+/// numbers in math mode (a true minus sign, "1.5 \times 10^{-5}"), text escaped, "-" as a
+/// dash.
+std::string texValue(const std::string& value);
+/// The rows of `rows` as one LaTeX longtable (quantity, value, unit), a heading row for each
+/// section; `title` above it.
+std::string latexRowsTable(const std::vector<Row>& rows, const std::string& title);
+/// The inputs of the design as the machine rows of the design CSV (section "input"), each
+/// line prefixed with `prefix` ("" or "# ").
+std::string inputCsv(const DesignInput& input, const std::string& prefix);
 std::string markdownRow(const std::vector<std::string>& cells);
 std::string markdownRule(std::size_t columns);
 
@@ -47,8 +69,10 @@ std::string markdownRule(std::size_t columns);
 std::string designJson(const Evaluation& evaluation);
 std::string designText(const Evaluation& evaluation, ReportFormat format); ///< CSV, MD, LaTeX
 std::string gainsHeader(const Evaluation& evaluation);
-std::string simulationJson(const SimulationResult& result);
-std::string simulationText(const SimulationResult& result, ReportFormat format);
+std::string designCsv(const Evaluation& evaluation);
+std::string simulationJson(const SimulationResult& result, const DesignInput& input);
+std::string simulationText(const SimulationResult& result, const DesignInput& input,
+                           ReportFormat format);
 std::string sweepJson(const std::vector<GainRow>& rows);
 std::string sweepCsv(const std::vector<GainRow>& rows);
 

@@ -1,10 +1,14 @@
 #include "report_detail.h"
 
 #include "design_file.h"
+#include "fields.h"
+#include "number_format.h"
 #include "paper_reference.h"
 #include "version.h"
 
 #include <nlohmann/json.hpp>
+
+#include <algorithm>
 
 namespace armtune::report_detail {
 
@@ -53,7 +57,7 @@ ordered_json metricsJson(const Response& s) {
 
 ordered_json modelJson(const DesignInput& in, const Design& d) {
     ordered_json model;
-    model["theta0"] = d.operatingPoint;
+    model["operatingPoint"] = d.operatingPoint;
     model["u0"] = d.model.u0;
     model["C1"] = d.model.C1;
     model["C2"] = d.model.C2;
@@ -61,7 +65,7 @@ ordered_json modelJson(const DesignInput& in, const Design& d) {
     model["T"] = d.discrete.period;
     model["G"] = matrixJson(d.discrete.G);
     model["H"] = {d.discrete.H(0), d.discrete.H(1)};
-    model["holdingTorque"] = d.holdingTorque;
+    model["steadyStateTorque"] = d.holdingTorque;
     model["singularPeriods"] = singularPeriods(d.model, in.period, 2);
     return model;
 }
@@ -72,10 +76,10 @@ void controllersJson(const Design& d, ordered_json& j) {
     if (d.deadbeat.ok()) {
         const DeadbeatDesign& x = *d.deadbeat.value;
         db["K"] = {x.K(0), x.K(1)};
-        db["R"] = x.feedForward;
+        db["feedForward"] = x.feedForward;
         db["poles"] = polesJson(x.poles);
         db["controllability"] = x.controllability;
-        db["conditionNumber"] = x.conditionNumber;
+        db["conditionHGH"] = x.conditionNumber;
     } else {
         db["error"] = d.deadbeat.error;
     }
@@ -108,13 +112,13 @@ void controllersJson(const Design& d, ordered_json& j) {
 ordered_json conditioningJson(const Diagnostics& diagnostics) {
     ordered_json cond = ordered_json::object();
     if (diagnostics.deadbeat) {
-        cond["deadbeat"] = {{"condition", diagnostics.deadbeat->condition},
+        cond["deadbeat"] = {{"conditionHGHScaled", diagnostics.deadbeat->condition},
                             {"twoStepResidual", diagnostics.deadbeat->twoStepResidual},
                             {"poleAccuracy", diagnostics.deadbeat->poleAccuracy}};
     }
     if (diagnostics.lqr) {
         cond["lqr"] = {{"residual", diagnostics.lqr->residual},
-                       {"condition", diagnostics.lqr->condition},
+                       {"dareCondition", diagnostics.lqr->condition},
                        {"errorEstimate", diagnostics.lqr->errorEstimate},
                        {"stabilityMargin", diagnostics.lqr->stabilityMargin},
                        {"poleAccuracy", diagnostics.lqr->poleAccuracy}};
@@ -160,15 +164,170 @@ ordered_json paperJson(const std::vector<PaperComparison>& paper) {
         rows.push_back({{"quantity", p.quantity},
                         {"printed", p.printed},
                         {"computed", p.computed},
+                        {"unit", p.unit},
                         {"erratum", p.erratum},
                         {"note", p.note}});
     }
     return rows;
 }
 
-} // namespace
+/// The unit of each number of the design report below "input", by its path (a "*" stands
+/// for any array index); docs/schemas/design-report.schema.json says the same, and the tests
+/// compare the two. "1" for a dimensionless number.
+struct PathUnit {
+    const char* path;
+    const char* unit;
+};
+constexpr PathUnit kReportUnits[] = {
+    {"model.operatingPoint", "rad"},
+    {"model.u0", "N m"},
+    {"model.C1", "1/s^2"},
+    {"model.C2", "1/(kg m^2)"},
+    {"model.D", "1/s"},
+    {"model.T", "s"},
+    {"model.G.0.0", "1"},
+    {"model.G.0.1", "s"},
+    {"model.G.1.0", "1/s"},
+    {"model.G.1.1", "1"},
+    {"model.H.0", "rad/(N m)"},
+    {"model.H.1", "rad/(N m s)"},
+    {"model.steadyStateTorque", "N m"},
+    {"model.singularPeriods.*", "s"},
+    {"deadbeat.K.0", "N m/rad"},
+    {"deadbeat.K.1", "N m s/rad"},
+    {"deadbeat.feedForward", "N m"},
+    {"deadbeat.poles.*.*", "1"},
+    {"deadbeat.controllability", "1"},
+    {"deadbeat.conditionHGH", "1"},
+    {"lqr.K.0", "N m/rad"},
+    {"lqr.K.1", "N m s/rad"},
+    {"lqr.feedForward", "N m"},
+    {"lqr.P.*.*", "1"},
+    {"lqr.poles.*.*", "1"},
+    {"lqr.residual", "1"},
+    {"lqr.iterations", "1"},
+    {"lqrFinite.horizon", "samples"},
+    {"lqrFinite.K0.0", "N m/rad"},
+    {"lqrFinite.K0.1", "N m s/rad"},
+    {"lqrFinite.F0.*.*", "1"},
+    {"conditioning.deadbeat.conditionHGHScaled", "1"},
+    {"conditioning.deadbeat.twoStepResidual", "1"},
+    {"conditioning.deadbeat.poleAccuracy", "1"},
+    {"conditioning.lqr.residual", "1"},
+    {"conditioning.lqr.dareCondition", "1"},
+    {"conditioning.lqr.errorEstimate", "1"},
+    {"conditioning.lqr.stabilityMargin", "1"},
+    {"conditioning.lqr.poleAccuracy", "1"},
+    {"margins.*.gainMargin", "1"},
+    {"margins.*.gainMarginFrequency", "rad/s"},
+    {"margins.*.lowerGainMargin", "1"},
+    {"margins.*.lowerGainMarginFrequency", "rad/s"},
+    {"margins.*.phaseMargin", "deg"},
+    {"margins.*.phaseMarginFrequency", "rad/s"},
+    {"margins.*.crossovers.*.frequency", "rad/s"},
+    {"margins.*.crossovers.*.phaseMargin", "deg"},
+    {"margins.*.delayMargin", "s"},
+    {"margins.*.delayMarginSamples", "samples"},
+    {"margins.*.sensitivityPeak", "1"},
+    {"margins.*.sensitivityPeakFrequency", "rad/s"},
+    {"margins.*.modulusMargin", "1"},
+    {"responses.*.riseTime", "s"},
+    {"responses.*.settlingTime", "s"},
+    {"responses.*.overshoot", "%"},
+    {"responses.*.steadyStateError", "rad"},
+    {"responses.*.peakTorque", "N m"},
+    {"responses.*.cost", "1"},
+    {"responses.*.recoveryTimes.*", "s"},
+};
 
-std::string designJson(const Evaluation& e) {
+/// True when `path` matches `pattern` part by part ("*" matches any one part).
+bool pathMatches(const std::string& pattern, const std::string& path) {
+    std::size_t a = 0, b = 0;
+    while (a <= pattern.size() && b <= path.size()) {
+        const std::size_t ae = std::min(pattern.find('.', a), pattern.size());
+        const std::size_t be = std::min(path.find('.', b), path.size());
+        const std::string pa = pattern.substr(a, ae - a), pb = path.substr(b, be - b);
+        if (pa != "*" && pa != pb) {
+            return false;
+        }
+        if (ae == pattern.size() || be == path.size()) {
+            return ae == pattern.size() && be == path.size();
+        }
+        a = ae + 1;
+        b = be + 1;
+    }
+    return false;
+}
+
+/// The unit of the number at `path` ("input.arm.mass", "model.G.0.1") of `root`.
+std::string unitOf(const std::string& path, const ordered_json& root) {
+    const std::string input = "input.";
+    if (path.compare(0, input.size(), input) == 0) {
+        const std::string key = path.substr(input.size());
+        if (key.compare(0, 13, "disturbances.") == 0) {
+            const std::size_t dot = key.find('.', 13);
+            const std::string member = key.substr(dot + 1);
+            if (member == "size") { // the event's own unit
+                const std::size_t i = std::stoul(key.substr(13, dot - 13));
+                const std::string unit = root["input"]["disturbances"][i]["unit"];
+                return unit == "fraction" ? "1" : unit;
+            }
+            return "s";
+        }
+        const FieldSpec* f = findField(key);
+        return f && f->range.unit[0] != '\0' ? f->range.unit : "1";
+    }
+    for (const PathUnit& u : kReportUnits) {
+        if (pathMatches(u.path, path)) {
+            return u.unit;
+        }
+    }
+    if (path.compare(0, 6, "paper.") == 0) { // printed, computed
+        const std::size_t dot = path.find('.', 6);
+        return root["paper"][std::stoul(path.substr(6, dot - 6))]["unit"];
+    }
+    return "1";
+}
+
+/// One line of the machine CSV: the path's first part, the rest, the value, its unit.
+std::string csvLine(const std::string& path, const ordered_json& value, const ordered_json& root) {
+    const std::size_t dot = path.find('.');
+    std::string cell, unit;
+    if (value.is_number_float()) {
+        cell = formatExact(value.get<double>());
+    } else if (value.is_number()) {
+        cell = value.dump();
+    } else if (value.is_boolean()) {
+        cell = value.get<bool>() ? "true" : "false";
+    } else if (value.is_string()) {
+        cell = value.get<std::string>();
+    } else if (!value.is_null()) {
+        cell = value.dump(); // an empty list or object: "[]", "{}"
+    }                        // null: an empty cell
+    if (value.is_number() || value.is_null()) {
+        unit = unitOf(path, root);
+    }
+    return csvField(path.substr(0, dot)) + ',' +
+           csvField(dot == std::string::npos ? "" : path.substr(dot + 1)) + ',' + csvField(cell) +
+           ',' + csvField(unit) + '\n';
+}
+
+/// Every scalar of `j` below `path` as CSV lines, in document order (arrays by index); an
+/// empty array or object as one line, its value "[]" or "{}".
+void flatten(const ordered_json& j, const std::string& path, const ordered_json& root,
+             std::string& out) {
+    if ((j.is_object() || j.is_array()) && !j.empty()) {
+        std::size_t i = 0;
+        for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+            const std::string part = j.is_object() ? it.key() : std::to_string(i);
+            flatten(*it, path.empty() ? part : path + "." + part, root, out);
+        }
+        return;
+    }
+    out += csvLine(path, j, root);
+}
+
+ordered_json designJsonObject(const Evaluation& e) {
     ordered_json j;
     j["armtune"] = ARMTUNE_VERSION;
     j["input"] = ordered_json::parse(designToJson(e.input));
@@ -185,7 +344,32 @@ std::string designJson(const Evaluation& e) {
     if (!paper.empty()) {
         j["paper"] = paperJson(paper);
     }
-    return j.dump(2) + "\n";
+    return j;
+}
+
+} // namespace
+
+std::string designJson(const Evaluation& e) { return designJsonObject(e).dump(2) + "\n"; }
+
+std::string designCsv(const Evaluation& e) {
+    const ordered_json j = designJsonObject(e);
+    std::string out = "section,quantity,value,unit\n";
+    flatten(j, "", j, out);
+    return out;
+}
+
+std::string inputCsv(const DesignInput& input, const std::string& prefix) {
+    ordered_json root;
+    root["input"] = ordered_json::parse(designToJson(input));
+    std::string lines;
+    flatten(root, "", root, lines);
+    std::string out;
+    for (std::size_t from = 0; from < lines.size();) {
+        const std::size_t end = lines.find('\n', from);
+        out += prefix + lines.substr(from, end + 1 - from);
+        from = end + 1;
+    }
+    return out;
 }
 
 std::string marginsJson(const ControllerMargins& margins) {
@@ -234,8 +418,10 @@ std::string robustnessJson(const std::vector<RobustnessRow>& rows,
     return j.dump(2) + "\n";
 }
 
-std::string simulationJson(const SimulationResult& r) {
+std::string simulationJson(const SimulationResult& r, const DesignInput& input) {
     ordered_json j;
+    j["armtune"] = ARMTUNE_VERSION;
+    j["input"] = ordered_json::parse(designToJson(input));
     j["plant"] = toString(r.plant);
     j["controller"] = toString(r.controller);
     j["status"] = r.status == SimulationStatus::Completed ? "completed" : "diverged";

@@ -2,6 +2,7 @@
 
 #include "number_format.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,41 +22,57 @@ std::vector<Row> marginQuantities(const char* controller, const LoopMargins& m) 
     add("gain margin", opt(m.gainMargin), "");
     add("gain margin frequency", opt(m.gainMarginFrequency), "rad/s");
     add("lower gain margin", opt(m.lowerGainMargin), "");
+    add("lower gain margin frequency", opt(m.lowerGainMarginFrequency), "rad/s");
     add("phase margin", opt(m.phaseMargin), "deg");
     add("phase margin frequency", opt(m.phaseMarginFrequency), "rad/s");
     for (std::size_t i = 0; i < m.crossovers.size(); ++i) {
-        add("crossover " + std::to_string(i + 1),
-            num(m.crossovers[i].frequency) + " rad/s, " + num(m.crossovers[i].phaseMargin) + " deg",
-            "");
+        const std::string crossover = "crossover " + std::to_string(i + 1);
+        add(crossover + " frequency", num(m.crossovers[i].frequency), "rad/s");
+        add(crossover + " phase margin", num(m.crossovers[i].phaseMargin), "deg");
     }
     add("delay margin", opt(m.delayMargin), "s");
     add("delay margin", opt(m.delayMarginSamples), "samples");
     add("peak sensitivity Ms", num(m.sensitivityPeak), "");
+    rows.back().texQuantity = "peak sensitivity $M_s$";
+    add("peak sensitivity frequency", num(m.sensitivityPeakFrequency), "rad/s");
     add("modulus margin 1/Ms", num(m.modulusMargin), "");
+    rows.back().texQuantity = "modulus margin $1/M_s$";
     return rows;
 }
 
 std::string cell(const std::optional<double>& x) { return x ? formatExact(*x) : ""; }
 
 std::string marginsCsv(const ControllerMargins& margins) {
+    // One value a cell: a column pair for each gain crossover, as many as the loop with the
+    // most has (empty cells for the other).
+    std::size_t crossovers = 0;
+    for (const std::optional<LoopMargins>* m : {&margins.deadbeat, &margins.lqr}) {
+        crossovers = *m ? std::max(crossovers, (*m)->crossovers.size()) : crossovers;
+    }
     std::ostringstream out;
     out << "controller,stable,gain_margin,gain_margin_frequency,lower_gain_margin,"
            "lower_gain_margin_frequency,phase_margin,phase_margin_frequency,delay_margin,"
-           "delay_margin_samples,sensitivity_peak,sensitivity_peak_frequency,modulus_margin,"
-           "crossover_frequencies,crossover_phase_margins\n";
-    auto row = [&out](const char* name, const LoopMargins& m) {
-        std::string frequencies, phases;
-        for (const Crossover& c : m.crossovers) {
-            frequencies += (frequencies.empty() ? "" : " ") + formatExact(c.frequency);
-            phases += (phases.empty() ? "" : " ") + formatExact(c.phaseMargin);
-        }
+           "delay_margin_samples,sensitivity_peak,sensitivity_peak_frequency,modulus_margin";
+    for (std::size_t i = 1; i <= crossovers; ++i) {
+        out << ",crossover_" << i << "_frequency,crossover_" << i << "_phase_margin";
+    }
+    out << '\n';
+    auto row = [&out, crossovers](const char* name, const LoopMargins& m) {
         out << name << ',' << (m.stable ? "true" : "false") << ',' << cell(m.gainMargin) << ','
             << cell(m.gainMarginFrequency) << ',' << cell(m.lowerGainMargin) << ','
             << cell(m.lowerGainMarginFrequency) << ',' << cell(m.phaseMargin) << ','
             << cell(m.phaseMarginFrequency) << ',' << cell(m.delayMargin) << ','
             << cell(m.delayMarginSamples) << ',' << formatExact(m.sensitivityPeak) << ','
-            << formatExact(m.sensitivityPeakFrequency) << ',' << formatExact(m.modulusMargin) << ','
-            << frequencies << ',' << phases << '\n';
+            << formatExact(m.sensitivityPeakFrequency) << ',' << formatExact(m.modulusMargin);
+        for (std::size_t i = 0; i < crossovers; ++i) {
+            if (i < m.crossovers.size()) {
+                out << ',' << formatExact(m.crossovers[i].frequency) << ','
+                    << formatExact(m.crossovers[i].phaseMargin);
+            } else {
+                out << ",,";
+            }
+        }
+        out << '\n';
     };
     if (margins.deadbeat) {
         row("deadbeat", *margins.deadbeat);

@@ -10,7 +10,7 @@ function(armtune_add_test name)
 endfunction()
 
 foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file accuracy
-             report sweep decimation envelope real_arm margins robustness robustness_band)
+             report sweep decimation envelope real_arm margins robustness robustness_band schemas)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
@@ -34,6 +34,13 @@ target_compile_options(test_header_c PRIVATE -Werror)
 add_test(NAME test_header_c COMMAND test_header_c)
 target_compile_definitions(test_design_file PRIVATE
     ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
+# The JSON Schemas and their checker (Debian's /usr/bin/python3 with python3-jsonschema).
+target_compile_definitions(test_schemas PRIVATE
+    ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples"
+    ARMTUNE_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/docs/schemas"
+    ARMTUNE_VALIDATOR="${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py")
+# Reads the design CSV back into a design file (nlohmann's JSON pointers).
+target_link_libraries(test_report PRIVATE nlohmann_json::nlohmann_json)
 
 armtune_add_test(test_main_window SOURCES ui/test_main_window.cpp LIBS armtune_ui)
 armtune_add_test(test_response_plots SOURCES ui/test_response_plots.cpp LIBS armtune_ui)

@@ -15,6 +15,7 @@
 
 #include "cli_run.h"
 
+using armtune::test::csvData;
 using armtune::test::json;
 using armtune::test::Run;
 using armtune::test::runCli;
@@ -56,7 +57,7 @@ void TestCli::designJsonPaper() {
     ARMTUNE_COMPARE_REL(j["model"].toObject()["G"].toArray()[0].toArray()[1].toDouble(),
                         0.09297859850, 1e-9);
     ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["K"].toArray()[1].toDouble(), 0.04250701642, 1e-9);
-    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["R"].toDouble(), 0.1646053254, 1e-9);
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["feedForward"].toDouble(), 0.1646053254, 1e-9);
     ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[0].toDouble(), -0.07196384809, 1e-9);
     ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[1].toDouble(), 0.02912818067, 1e-9);
     QVERIFY(j["lqr"].toObject()["residual"].toDouble() < 1e-12);
@@ -64,7 +65,7 @@ void TestCli::designJsonPaper() {
     QCOMPARE(j["deadbeat"].toObject()["poles"].toArray().size(), 2);
     // Conditioning: the example is well conditioned, so no warnings.
     const QJsonObject c = j["conditioning"].toObject();
-    const double cond = c["deadbeat"].toObject()["condition"].toDouble();
+    const double cond = c["deadbeat"].toObject()["conditionHGHScaled"].toDouble();
     QVERIFY2(cond > 1.0 && cond < 10.0, qPrintable(QString::number(cond)));
     QVERIFY(c["deadbeat"].toObject()["twoStepResidual"].toDouble() < 1e-15);
     QVERIFY(c["lqr"].toObject()["errorEstimate"].toDouble() < 1e-13);
@@ -79,7 +80,7 @@ void TestCli::designJsonTheta0Zero() {
     const QJsonObject j = json(r.out);
     // docs/method.md section 4, second regression case.
     ARMTUNE_COMPARE_REL(j["model"].toObject()["C1"].toDouble(), 49.05, 1e-9);
-    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["R"].toDouble(), 0.1593115156, 1e-9);
+    ARMTUNE_COMPARE_REL(j["deadbeat"].toObject()["feedForward"].toDouble(), 0.1593115156, 1e-9);
     ARMTUNE_COMPARE_REL(j["lqr"].toObject()["K"].toArray()[0].toDouble(), -0.08969977534, 1e-9);
     QVERIFY(!j.contains("paper")); // the printed numbers are for the other reading
 }
@@ -119,7 +120,7 @@ void TestCli::designFormats() {
     const Run csv = runCli({"design", "--format", "csv"});
     QVERIFY(csv.out.startsWith("section,quantity,value,unit\n"));
     const Run tex = runCli({"design", "--format", "latex"});
-    QVERIFY(tex.out.contains("\\toprule"));
+    QVERIFY(tex.out.contains("\\begin{longtable}"));
 }
 
 void TestCli::designFromFile() {
@@ -195,7 +196,7 @@ void TestCli::warningsSayWhatIsNotFinite() {
     QVERIFY2(!QString::fromUtf8(lqr.err).contains(notFinite), lqr.err.constData());
     const QJsonObject j = json(lqr.out);
     const QJsonObject cond = j["conditioning"].toObject()["lqr"].toObject();
-    QVERIFY(cond["condition"].isNull() && cond["errorEstimate"].isNull()); // README: null
+    QVERIFY(cond["dareCondition"].isNull() && cond["errorEstimate"].isNull()); // README: null
     QVERIFY(cond["stabilityMargin"].toDouble() > 0.0);
     for (const QJsonValue& w : j["warnings"].toArray()) {
         QVERIFY2(!w.toString().contains(notFinite), qPrintable(w.toString()));
@@ -222,7 +223,8 @@ void TestCli::warningsSayWhatIsNotFinite() {
 void TestCli::simulateCsv() {
     const Run r = runCli({"simulate", "--controller", "deadbeat", "--plant", "linear"});
     QCOMPARE(r.exitCode, 0);
-    const QList<QByteArray> lines = r.out.trimmed().split('\n');
+    QVERIFY(r.out.startsWith("# ArmTune ")); // the inputs first
+    const QList<QByteArray> lines = csvData(r.out).trimmed().split('\n');
     QCOMPARE(lines[0], QByteArray("t,theta,omega,u"));
     QCOMPARE(lines.size(), 92);
     const QList<QByteArray> at2T = lines[3].split(',');
@@ -360,7 +362,7 @@ void TestCli::outputFile() {
     QVERIFY(r.out.isEmpty());
     QFile f(out);
     QVERIFY(f.open(QIODevice::ReadOnly));
-    QVERIFY(f.readAll().startsWith("t,theta,omega,u\n"));
+    QVERIFY(csvData(f.readAll()).startsWith("t,theta,omega,u\n"));
 }
 
 void TestCli::saveDesignRoundTrip() {

@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+using armtune::test::csvData;
 using armtune::test::json;
 using armtune::test::Run;
 using armtune::test::runCli;
@@ -42,7 +43,8 @@ void TestCliStudies::realArmFlags() {
     const Run model = runCli({"simulate", "--plant", "linear", "--controller", "lqr"});
     const Run heavy =
         runCli({"simulate", "--plant", "linear", "--controller", "lqr", "--true-mass", "0.12"});
-    QCOMPARE(heavy.out, model.out);
+    QCOMPARE(csvData(heavy.out), csvData(model.out));
+    QVERIFY(heavy.out != model.out); // the inputs before the series say which arm
     const QStringList nonlinear{"simulate", "--plant", "nonlinear", "--controller", "lqr"};
     const Run heavyNl = runCli(nonlinear + QStringList{"--true-mass", "0.12"});
     QCOMPARE(heavyNl.exitCode, 0);
@@ -51,10 +53,10 @@ void TestCliStudies::realArmFlags() {
 
 void TestCliStudies::sensorColumns() {
     const Run ideal = runCli({"simulate", "--controller", "lqr"});
-    QVERIFY(ideal.out.startsWith("t,theta,omega,u\n"));
+    QVERIFY(csvData(ideal.out).startsWith("t,theta,omega,u\n"));
     const Run enc = runCli({"simulate", "--controller", "lqr", "--encoder-counts", "64"});
     QCOMPARE(enc.exitCode, 0);
-    const QList<QByteArray> lines = enc.out.trimmed().split('\n');
+    const QList<QByteArray> lines = csvData(enc.out).trimmed().split('\n');
     QCOMPARE(lines[0], QByteArray("t,theta,omega,u,measured_theta"));
     const double count = 2.0 * 3.141592653589793 / 64;
     for (int i = 1; i < lines.size(); ++i) {
@@ -129,7 +131,7 @@ void TestCliStudies::robustnessBand() {
     QCOMPARE(lines[0], QByteArray("t,deadbeat_theta_min,deadbeat_theta_max,lqr_theta_min,"
                                   "lqr_theta_max"));
     const Run lqr = runCli({"simulate", "--plant", "nonlinear", "--controller", "lqr"});
-    const QList<QByteArray> nominal = lqr.out.trimmed().split('\n');
+    const QList<QByteArray> nominal = csvData(lqr.out).trimmed().split('\n');
     QCOMPARE(nominal.size(), lines.size());
     for (int k = 1; k < lines.size(); ++k) {
         const QList<QByteArray> band = lines[k].split(','), sim = nominal[k].split(',');

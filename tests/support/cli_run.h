@@ -33,4 +33,15 @@ inline Run runCli(const QStringList& args) {
 
 inline QJsonObject json(const QByteArray& text) { return QJsonDocument::fromJson(text).object(); }
 
+/// A CSV without its "# " comment lines (the inputs that simulate writes before the series).
+inline QByteArray csvData(const QByteArray& text) {
+    QByteArray out;
+    for (const QByteArray& line : text.split('\n')) {
+        if (!line.startsWith('#') && !line.isEmpty()) {
+            out += line + '\n';
+        }
+    }
+    return out;
+}
+
 } // namespace armtune::test

@@ -320,13 +320,14 @@ void TestWorkflow::exportGainTables() {
     QCOMPARE(j["input"].toObject()["period"].toDouble(), 0.1);
     // CSV, Markdown, LaTeX, header: structure and the parameters they came from.
     QVERIFY(exportGainTable(e, dir.filePath("g.csv")).isEmpty());
-    QVERIFY(
-        readAll(dir.filePath("g.csv")).startsWith("section,quantity,value,unit\ninput,mass m,"));
+    QVERIFY(readAll(dir.filePath("g.csv"))
+                .startsWith("section,quantity,value,unit\narmtune,,")); // then the design file
     QVERIFY(exportGainTable(e, dir.filePath("g.md")).isEmpty());
     QVERIFY(readAll(dir.filePath("g.md")).contains("| sampling period T | 0.1 | s |"));
     QVERIFY(exportGainTable(e, dir.filePath("g.tex")).isEmpty());
     const QByteArray tex = readAll(dir.filePath("g.tex"));
-    QVERIFY(tex.contains("\\toprule") && tex.contains("\\midrule") && tex.contains("\\bottomrule"));
+    QVERIFY(tex.contains("\\begin{longtable}") && tex.contains("\\endhead") &&
+            tex.contains("sampling period $T$ & $0.1$ & $\\mathrm{s}$"));
     QVERIFY(exportGainTable(e, dir.filePath("gains.h")).isEmpty());
     const QByteArray header = readAll(dir.filePath("gains.h"));
     QVERIFY(header.contains("#define ARMTUNE_DEADBEAT_K1 0.18538298931"));
@@ -381,7 +382,14 @@ void TestWorkflow::exportPaperFigureAndSeries() {
                 .isEmpty());
     QCOMPARE(QImage(dir.filePath("fig.png")).size(), QSize(1200, 900));
     QVERIFY(exportTimeSeries(h.window.evaluator()->evaluation(), dir.filePath("ts.csv")).isEmpty());
-    const QList<QByteArray> lines = readAll(dir.filePath("ts.csv")).trimmed().split('\n');
+    const QByteArray series = readAll(dir.filePath("ts.csv"));
+    QVERIFY(series.contains("\n# input,period,0.1,s\n")); // the inputs first
+    QList<QByteArray> lines;
+    for (const QByteArray& line : series.trimmed().split('\n')) {
+        if (!line.startsWith('#')) {
+            lines << line;
+        }
+    }
     QCOMPARE(lines.size(), 92);
     QVERIFY(lines[0].startsWith("t,none.linear.theta,none.linear.omega,none.linear.u,"));
     QCOMPARE(lines[0].count(','), 8 * 3);

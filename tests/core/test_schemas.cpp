@@ -1,0 +1,265 @@
+// The JSON Schemas of docs/schemas: every JSON output validates against its schema (Debian's
+// python3-jsonschema, through tests/schema/validate.py), the design CSV holds the design
+// report's values at their JSON paths with the schema's units, and the design file's schema
+// says what the field table says (keys, types, ranges, units, options).
+
+#include "design_file.h"
+#include "fields.h"
+#include "report.h"
+#include "robustness.h"
+#include "validation.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace armtune;
+
+namespace {
+
+const QString kSchemas = QStringLiteral(ARMTUNE_SCHEMA_DIR);
+const QString kValidator = QStringLiteral(ARMTUNE_VALIDATOR);
+const QString kPython = QStringLiteral("/usr/bin/python3"); // Debian's, with python3-jsonschema
+
+/// True when Debian's python has jsonschema.
+bool haveJsonschema() {
+    QProcess p;
+    p.start(kPython, {QStringLiteral("-c"), QStringLiteral("import jsonschema")});
+    return p.waitForFinished(60000) && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
+}
+
+/// Runs the validator; its output, empty when everything holds.
+QString runValidator(const QStringList& args) {
+    QProcess p;
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(kPython, QStringList{kValidator, kSchemas} + args);
+    if (!p.waitForFinished(120000)) {
+        return QStringLiteral("validator did not finish");
+    }
+    const QString out = QString::fromUtf8(p.readAll());
+    if (p.exitCode() != 0) {
+        return out.isEmpty() ? QStringLiteral("exit %1").arg(p.exitCode()) : out;
+    }
+    return {};
+}
+
+QString write(const QTemporaryDir& dir, const QString& name, const std::string& text) {
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly) ||
+        f.write(text.data(), static_cast<qint64>(text.size())) != qint64(text.size())) {
+        qFatal("cannot write %s", qPrintable(path));
+    }
+    return path;
+}
+
+/// Every field away from its default, every switch on, four kinds of event.
+DesignInput everythingSet() {
+    DesignInput in = presetInput(Preset::Paper);
+    in.arm = {0.2, 0.4, 9.7, 0.001, 0.01};
+    in.setpoint = 0.6;
+    in.linearization = Linearization::AtTheta0;
+    in.theta0 = 0.3;
+    in.period = 0.05;
+    in.holdingTorque = HoldingTorque::RealArm;
+    in.q1 = 3.0;
+    in.q2 = 2.0;
+    in.r = 0.5;
+    in.horizon = 50;
+    in.simulation = {2.0, 7, true, 0.9, 0.05, 0.1};
+    in.realArm = {false, 0.21, false, 0.41, false, 0.02, false, 0.002, false, 9.6, 0.001};
+    in.sensor = {0.01, 4096, 1e-4, 7, VelocitySource::Difference};
+    in.disturbances = {
+        {0.5, 0.1, DisturbanceUnit::FractionOfSetpoint},
+        {0.8, 0.01, DisturbanceUnit::Radians},
+        {1.0, 0.02, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorqueStep},
+        {1.5, 0.03, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorquePulse, 0.2}};
+    return in;
+}
+
+std::vector<std::pair<QString, DesignInput>> designs() {
+    DesignInput singular = presetInput(Preset::Paper);
+    singular.period = 0.4788355371; // the deadbeat fails; warnings
+    DesignInput none = presetInput(Preset::Paper);
+    none.disturbances.clear();
+    return {{"paper", presetInput(Preset::Paper)},
+            {"theta0-zero", presetInput(Preset::PaperTheta0Zero)},
+            {"singular", singular},
+            {"no-events", none},
+            {"everything", everythingSet()}};
+}
+
+} // namespace
+
+class TestSchemas : public QObject {
+    Q_OBJECT
+private slots:
+    void init();
+    void schemasAreValidAndHaveUnits();
+    void designFileSchemaIsTheFieldTable();
+    void designFilesValidate();
+    void designReportsValidate();
+    void simulationsValidate();
+    void marginsAndRobustnessValidate();
+    void validatorCatchesMistakes();
+};
+
+void TestSchemas::init() {
+    if (!haveJsonschema()) {
+        QSKIP("/usr/bin/python3 has no jsonschema (apt-get install python3-jsonschema)");
+    }
+}
+
+void TestSchemas::schemasAreValidAndHaveUnits() {
+    const QString out = runValidator({});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
+}
+
+void TestSchemas::designFileSchemaIsTheFieldTable() {
+    QFile f(kSchemas + "/design-file.schema.json");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject schema = QJsonDocument::fromJson(f.readAll()).object();
+    const QJsonObject top = schema["properties"].toObject();
+    int fields = 0;
+    for (const FieldSpec& field : designFields()) {
+        const QString key = QString::fromUtf8(field.key);
+        const QStringList parts = key.split('.');
+        QJsonObject s = top;
+        for (int i = 0; i + 1 < parts.size(); ++i) {
+            s = s[parts[i]].toObject()["properties"].toObject();
+        }
+        const QJsonObject p = s[parts.back()].toObject();
+        QVERIFY2(!p.isEmpty(), qPrintable(key + ": not in the schema"));
+        ++fields;
+        switch (field.type) {
+        case FieldType::Real:
+        case FieldType::Integer: {
+            QCOMPARE(p["type"].toString(),
+                     QString(field.type == FieldType::Real ? "number" : "integer"));
+            QVERIFY2(p["minimum"].toDouble() == field.range.min, qPrintable(key));
+            QVERIFY2(p["maximum"].toDouble() == field.range.max, qPrintable(key));
+            const QString unit = field.range.unit[0] ? field.range.unit : "1";
+            QVERIFY2(p["unit"].toString() == unit,
+                     qPrintable(key + ": " + p["unit"].toString() + " vs " + unit));
+            break;
+        }
+        case FieldType::Boolean:
+            QCOMPARE(p["type"].toString(), QStringLiteral("boolean"));
+            break;
+        case FieldType::Choice: {
+            QStringList names;
+            for (const char* n : field.optionNames) {
+                names << n;
+            }
+            QCOMPARE(p["enum"].toVariant().toStringList(), names);
+            break;
+        }
+        }
+    }
+    // ...and nothing else: format, version, disturbances and the table's fields.
+    int inSchema = 0;
+    for (auto it = top.begin(); it != top.end(); ++it) {
+        const QJsonObject o = it.value().toObject();
+        inSchema += o["type"] == "object" ? o["properties"].toObject().size() : 1;
+    }
+    QCOMPARE(inSchema, fields + 3);
+}
+
+void TestSchemas::designFilesValidate() {
+    QTemporaryDir dir;
+    for (const auto& [name, in] : designs()) {
+        const QString out =
+            runValidator({"design-file", write(dir, name + ".json", designToJson(in))});
+        QVERIFY2(out.isEmpty(), qPrintable(name + ": " + out));
+    }
+    const QStringList examples =
+        QDir(QStringLiteral(ARMTUNE_EXAMPLES_DIR)).entryList({"*.json"}, QDir::Files);
+    QVERIFY(!examples.isEmpty());
+    for (const QString& e : examples) {
+        const QString out =
+            runValidator({"design-file", QStringLiteral(ARMTUNE_EXAMPLES_DIR) + "/" + e});
+        QVERIFY2(out.isEmpty(), qPrintable(e + ": " + out));
+    }
+}
+
+void TestSchemas::designReportsValidate() {
+    QTemporaryDir dir;
+    for (const auto& [name, in] : designs()) {
+        const Evaluation e = evaluate(in);
+        const QString json = write(dir, name + ".json", designReport(e, ReportFormat::Json));
+        const QString csv = write(dir, name + ".csv", designReport(e, ReportFormat::Csv));
+        const QString out = runValidator({"design-report", json, csv});
+        QVERIFY2(out.isEmpty(), qPrintable(name + ": " + out));
+    }
+}
+
+void TestSchemas::simulationsValidate() {
+    QTemporaryDir dir;
+    for (const auto& [name, in] : designs()) {
+        const Design d = computeDesign(in);
+        for (Plant plant : {Plant::Linear, Plant::Nonlinear}) {
+            const SimulationResult r = simulate(in, d, plant, Controller::Lqr);
+            const QString file = name + "-" + toString(plant) + ".json";
+            const QString out = runValidator(
+                {"simulation", write(dir, file, simulationReport(r, in, ReportFormat::Json))});
+            QVERIFY2(out.isEmpty(), qPrintable(file + ": " + out));
+        }
+    }
+}
+
+void TestSchemas::marginsAndRobustnessValidate() {
+    QTemporaryDir dir;
+    for (const auto& [name, in] : designs()) {
+        const ControllerMargins m = controllerMargins(in, computeDesign(in));
+        const QString out = runValidator(
+            {"margins", write(dir, name + "-margins.json", marginsReport(m, ReportFormat::Json))});
+        QVERIFY2(out.isEmpty(), qPrintable(name + ": " + out));
+    }
+    const DesignInput in = presetInput(Preset::Paper);
+    const std::vector<RobustnessRow> rows =
+        mismatchMap(in, GridSpec{0.8, 1.6, 3}, GridSpec{1.0, 1.2, 2}, SecondAxis::LengthRatio,
+                    Plant::Nonlinear, 1);
+    QString out =
+        runValidator({"robustness",
+                      write(dir, "map.json", robustnessReport(rows, nullptr, ReportFormat::Json))});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
+    const MonteCarloResult mc = monteCarlo(in, 20, 0.3, 3, Plant::Nonlinear, 1);
+    out = runValidator(
+        {"robustness", write(dir, "mc.json", robustnessReport(mc.rows, &mc, ReportFormat::Json))});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
+}
+
+void TestSchemas::validatorCatchesMistakes() {
+    // The checks can fail: an old key, a value the CSV does not hold, a wrong unit.
+    QTemporaryDir dir;
+    const Evaluation e = evaluate(presetInput(Preset::Paper));
+    std::string json = designReport(e, ReportFormat::Json);
+    const std::string csv = designReport(e, ReportFormat::Csv);
+    const QString csvPath = write(dir, "good.csv", csv);
+    std::string old = json;
+    old.replace(old.find("\"feedForward\""), 13, "\"R\"");
+    QVERIFY(runValidator({"design-report", write(dir, "old.json", old)}).contains("'R'"));
+    std::string wrongUnit = csv;
+    const std::size_t unitAt = wrongUnit.find("1/s^2", wrongUnit.find("model,C1,"));
+    wrongUnit.replace(unitAt, 5, "1/s");
+    QVERIFY(runValidator(
+                {"design-report", write(dir, "good.json", json), write(dir, "bad.csv", wrongUnit)})
+                .contains("model.C1: CSV unit"));
+    std::string missing = csv;
+    const std::size_t row = missing.find("lqr,K.1,");
+    missing.erase(row, missing.find('\n', row) + 1 - row);
+    QVERIFY(
+        runValidator({"design-report", dir.filePath("good.json"), write(dir, "short.csv", missing)})
+            .contains("lqr.K.1: in the JSON, not in the CSV"));
+    QVERIFY(runValidator({"design-report", dir.filePath("good.json"), csvPath}).isEmpty());
+}
+
+QTEST_APPLESS_MAIN(TestSchemas)
+#include "test_schemas.moc"
