@@ -2,6 +2,7 @@
 // controller carries its error while the other still appears.
 
 #include "compare.h"
+#include "every_field.h"
 
 #include "design_file.h"
 #include "fields.h"
@@ -25,6 +26,7 @@
 #include <limits>
 
 using namespace armtune;
+using armtune::test::everythingSet;
 
 namespace {
 /// The text between `from` and the next `to` in `text` (empty if `from` is missing).
@@ -109,30 +111,6 @@ void checkInputsForPeople(const DesignInput& in, const std::string& md, const st
         QVERIFY(md.find(" | " + report_detail::num(in.disturbances[i].size) + " |") !=
                 std::string::npos);
     }
-}
-
-/// Every field away from its default, every switch on, four kinds of event.
-DesignInput everythingSet() {
-    DesignInput in = presetInput(Preset::Paper);
-    in.arm = {0.2, 0.4, 9.7, 0.001, 0.01};
-    in.setpoint = 0.6;
-    in.linearization = Linearization::AtTheta0;
-    in.theta0 = 0.3;
-    in.period = 0.05;
-    in.holdingTorque = HoldingTorque::RealArm;
-    in.q1 = 3.0;
-    in.q2 = 2.0;
-    in.r = 0.5;
-    in.horizon = 50;
-    in.simulation = {2.0, 7, true, 0.9, 0.05, 0.1};
-    in.realArm = {false, 0.21, false, 0.41, false, 0.02, false, 0.002, false, 9.6, 0.001};
-    in.sensor = {0.01, 4096, 1e-4, 7, VelocitySource::Difference};
-    in.disturbances = {
-        {0.5, 0.1, DisturbanceUnit::FractionOfSetpoint},
-        {0.8, 0.01, DisturbanceUnit::Radians},
-        {1.0, 0.02, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorqueStep},
-        {1.5, 0.03, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorquePulse, 0.2}};
-    return in;
 }
 
 /// The overfull boxes of a pdflatex log over 1 pt, one line each.

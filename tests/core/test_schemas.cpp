@@ -4,6 +4,7 @@
 // says what the field table says (keys, types, ranges, units, options).
 
 #include "design_file.h"
+#include "every_field.h"
 #include "fields.h"
 #include "report.h"
 #include "robustness.h"
@@ -21,6 +22,7 @@
 #include <cmath>
 
 using namespace armtune;
+using armtune::test::everythingSet;
 
 namespace {
 
@@ -58,30 +60,6 @@ QString write(const QTemporaryDir& dir, const QString& name, const std::string& 
         qFatal("cannot write %s", qPrintable(path));
     }
     return path;
-}
-
-/// Every field away from its default, every switch on, four kinds of event.
-DesignInput everythingSet() {
-    DesignInput in = presetInput(Preset::Paper);
-    in.arm = {0.2, 0.4, 9.7, 0.001, 0.01};
-    in.setpoint = 0.6;
-    in.linearization = Linearization::AtTheta0;
-    in.theta0 = 0.3;
-    in.period = 0.05;
-    in.holdingTorque = HoldingTorque::RealArm;
-    in.q1 = 3.0;
-    in.q2 = 2.0;
-    in.r = 0.5;
-    in.horizon = 50;
-    in.simulation = {2.0, 7, true, 0.9, 0.05, 0.1};
-    in.realArm = {false, 0.21, false, 0.41, false, 0.02, false, 0.002, false, 9.6, 0.001};
-    in.sensor = {0.01, 4096, 1e-4, 7, VelocitySource::Difference};
-    in.disturbances = {
-        {0.5, 0.1, DisturbanceUnit::FractionOfSetpoint},
-        {0.8, 0.01, DisturbanceUnit::Radians},
-        {1.0, 0.02, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorqueStep},
-        {1.5, 0.03, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorquePulse, 0.2}};
-    return in;
 }
 
 std::vector<std::pair<QString, DesignInput>> designs() {
