@@ -64,7 +64,7 @@ std::string robustnessReport(const std::vector<RobustnessRow>& rows,
 /// The Monte Carlo band (monteCarloBand()) at the samples: CSV with columns t and, per
 /// controller, <controller>_theta_min and <controller>_theta_max (empty cells after all its
 /// arms stopped), or JSON {"arms", "spread", "seed", "plant", "time", and per controller
-/// {"arms", "diverged", "thetaMin", "thetaMax"}}; throws std::invalid_argument for another
+/// {"arms", "unstable", "thetaMin", "thetaMax"}}; throws std::invalid_argument for another
 /// format.
 std::string bandReport(const RobustnessBand& band, ReportFormat format);
 

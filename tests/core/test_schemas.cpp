@@ -8,6 +8,7 @@
 #include "fields.h"
 #include "report.h"
 #include "robustness.h"
+#include "robustness_band.h"
 #include "validation.h"
 
 #include <QDir>
@@ -208,9 +209,13 @@ void TestSchemas::marginsAndRobustnessValidate() {
         runValidator({"robustness",
                       write(dir, "map.json", robustnessReport(rows, nullptr, ReportFormat::Json))});
     QVERIFY2(out.isEmpty(), qPrintable(out));
-    const MonteCarloResult mc = monteCarlo(in, 20, 0.3, 3, Plant::Nonlinear, 1);
+    RobustnessBand band;
+    const MonteCarloResult mc = monteCarlo(in, 20, 0.3, 3, Plant::Nonlinear, 1, &band);
     out = runValidator(
         {"robustness", write(dir, "mc.json", robustnessReport(mc.rows, &mc, ReportFormat::Json))});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
+    out = runValidator(
+        {"robustness-band", write(dir, "band.json", bandReport(band, ReportFormat::Json))});
     QVERIFY2(out.isEmpty(), qPrintable(out));
 }
 
