@@ -99,7 +99,8 @@ void TestCliStudies::marginsCommand() {
     QVERIFY(lines[1].startsWith("deadbeat,false,,"));
     QVERIFY(lines[2].startsWith("lqr,true,"));
     const Run m = runCli({"margins"});
-    QVERIFY(m.out.contains("| margins (lqr) | crossover 2 | 13.29714143 rad/s, 61.19146402 deg |"));
+    QVERIFY(m.out.contains("| margins (lqr) | crossover 2 frequency | 13.29714143 | rad/s |\n"
+                           "| margins (lqr) | crossover 2 phase margin | 61.19146402 | deg |\n"));
 }
 
 void TestCliStudies::robustnessCommand() {
