@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace armtune::report_detail {
 
@@ -294,7 +295,9 @@ std::string csvLine(const std::string& path, const ordered_json& value, const or
     const std::size_t dot = path.find('.');
     std::string cell, unit;
     if (value.is_number_float()) {
-        cell = formatExact(value.get<double>());
+        // As the JSON text: a number that is not finite is null there, an empty cell here.
+        const double x = value.get<double>();
+        cell = std::isfinite(x) ? formatExact(x) : "";
     } else if (value.is_number()) {
         cell = value.dump();
     } else if (value.is_boolean()) {

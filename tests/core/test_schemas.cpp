@@ -68,10 +68,19 @@ std::vector<std::pair<QString, DesignInput>> designs() {
     singular.period = 0.4788355371; // the deadbeat fails; warnings
     DesignInput none = presetInput(Preset::Paper);
     none.disturbances.clear();
+    DesignInput ill = presetInput(Preset::Paper); // the DARE's condition is not finite: null
+    ill.arm.mass = 1000.0;
+    ill.arm.length = 10.0;
+    ill.period = 2.0;
+    ill.q1 = ill.q2 = 1e-6;
+    ill.r = 1e6;
+    ill.linearization = Linearization::AtTheta0;
+    ill.theta0 = ill.setpoint = 1.5707963267948966; // the free mass: C1 = 0
     return {{"paper", presetInput(Preset::Paper)},
             {"theta0-zero", presetInput(Preset::PaperTheta0Zero)},
             {"singular", singular},
             {"no-events", none},
+            {"ill-conditioned", ill},
             {"everything", everythingSet()}};
 }
 
@@ -172,6 +181,9 @@ void TestSchemas::designReportsValidate() {
     QTemporaryDir dir;
     for (const auto& [name, in] : designs()) {
         const Evaluation e = evaluate(in);
+        if (name == "ill-conditioned") {
+            QVERIFY(e.diagnostics.lqr && !std::isfinite(e.diagnostics.lqr->condition));
+        }
         const QString json = write(dir, name + ".json", designReport(e, ReportFormat::Json));
         const QString csv = write(dir, name + ".csv", designReport(e, ReportFormat::Csv));
         const QString out = runValidator({"design-report", json, csv});
