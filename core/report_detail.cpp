@@ -282,7 +282,9 @@ std::string texNumber(const std::string& s, std::size_t& i) {
             exponent += s[i++];
         }
         exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
-        out += "\\times 10^{" + std::string(negative ? "-" : "") + exponent + "}";
+        const std::string power = "10^{" + std::string(negative ? "-" : "") + exponent + "}";
+        out = mantissa == "1" || mantissa == "-1" ? mantissa.substr(0, mantissa.size() - 1) + power
+                                                  : mantissa + "\\times " + power; // 1e-06: 10^{-6}
     }
     if (i < s.size() && s[i] == 'i' &&
         (i + 1 == s.size() || std::isalpha(static_cast<unsigned char>(s[i + 1])) == 0)) {

@@ -322,6 +322,18 @@ void TestReport::latexIsTypeset() {
         }
         QVERIFY2(!line.contains(QRegularExpression(QStringLiteral(" -[0-9]"))), qPrintable(line));
     }
+    // Values: numbers in math mode with a true minus and powers of ten, the rest escaped.
+    using report_detail::texValue;
+    QCOMPARE(texValue("1e-06"), std::string("$10^{-6}$"));
+    QCOMPARE(texValue("-1.5e-05"), std::string("$-1.5\\times 10^{-5}$"));
+    QCOMPARE(texValue("0.8 - 1.4e+20i"),
+             std::string("$0.8$ $-$ $1.4\\times 10^{20}\\,\\mathrm{i}$"));
+    QCOMPARE(texValue("-"), std::string("--"));
+    QCOMPARE(texValue("|z| < 1_a^b"),
+             std::string("\\textbar{}z\\textbar{} \\textless{} $1$\\_a\\textasciicircum{}b"));
+    QCOMPARE(report_detail::texSymbol("m_p_true"), std::string("m_{p,\\mathrm{true}}"));
+    QCOMPARE(report_detail::texSymbol("theta(0)"), std::string("\\theta(0)"));
+    QCOMPARE(report_detail::texUnit("1/(kg m^2)"), std::string("$\\mathrm{1/(kg\\,m^{2})}$"));
     QVERIFY(tex.find("The paper's printed values") != std::string::npos);
     QVERIFY(tex.find("LQR $K_{1}$ & $\\mathrm{N\\,m/rad}$ & $-0.71963$ & $-0.07196384809$ "
                      "\\\\*\n\\multicolumn{4}{@{}p{0.9\\linewidth}@{}}{\\quad\\small "
