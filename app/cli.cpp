@@ -126,8 +126,8 @@ in grid order (theta0 fastest) with bounded memory, whatever the grid's size.
                                     how many points failed)
   --threads N                       worker threads, 0 to 1024 (default 0: all cores)
   --format csv|json                 default csv; json is one array, an object per line
-Columns: theta0, setpoint (rad), period (s), C1 (1/s^2), holdingTorque (N m), deadbeatK1
-(N m/rad), deadbeatK2 (N m s/rad), deadbeatFeedForward (N m), deadbeatCondition (cond [H GH],
+Columns: theta0, setpoint (rad), period (s), C1 (1/s^2), steadyStateTorque (N m), deadbeatK1
+(N m/rad), deadbeatK2 (N m s/rad), deadbeatFeedForward (N m), deadbeatConditionHGHScaled (cond [H GH],
 scaled), lqrK1, lqrK2, lqrFeedForward, lqrResidual, lqrStabilityMargin (1 - |z|max),
 warningCount, warnings, deadbeatError, lqrError.
 )"},
@@ -481,7 +481,7 @@ int runSimulate(const Options& o, const Design& design, std::ostream& out, std::
     }
     noteLongSimulation(o, err);
     const SimulationResult result = simulate(o.input, design, o.plant, o.controller);
-    emit(o, simulationReport(result, o.format), out);
+    emit(o, simulationReport(result, o.input, o.format), out);
     printWarnings(diagnose(o.input, design).warnings, err);
     if (result.status != SimulationStatus::Completed) {
         err << "armtune-cli: warning: " << result.message << "\n";

@@ -247,8 +247,8 @@ void streamSweep(const DesignInput& base, const SweepSpec& spec, unsigned thread
 }
 
 std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
-                                const GridSpec& period, unsigned threads) {
-    const SweepSpec spec{theta0, period, false};
+                                const GridSpec& period, unsigned threads, bool setpointFollows) {
+    const SweepSpec spec{theta0, period, setpointFollows};
     checkSweep(base, spec);
     const auto total =
         static_cast<std::size_t>(theta0.count) * static_cast<std::size_t>(period.count);

@@ -92,8 +92,10 @@ void streamSweep(const DesignInput& base, const SweepSpec& spec, unsigned thread
                  const std::function<void(const std::string&)>& write,
                  std::size_t blockRows = 8192);
 
-/// The whole sweep as rows in memory (the window's gain schedule; small grids).
+/// The whole sweep as rows in memory (the window's gain schedule; small grids);
+/// setpointFollows as in SweepSpec.
 std::vector<GainRow> sweepGains(const DesignInput& base, const GridSpec& theta0,
-                                const GridSpec& period, unsigned threads = 0);
+                                const GridSpec& period, unsigned threads = 0,
+                                bool setpointFollows = false);
 
 } // namespace armtune

@@ -117,10 +117,11 @@ void Evaluator::accept(std::shared_ptr<Evaluation> result) {
     }
 }
 
-std::vector<GainRow> Evaluator::gainSchedule(int count) const {
+std::vector<GainRow> Evaluator::gainSchedule(int count, bool setpointFollows) const {
     try {
         return sweepGains(m_evaluation->input, GridSpec{-kPi, kPi, count},
-                          GridSpec{m_evaluation->input.period, m_evaluation->input.period, 1}, 1);
+                          GridSpec{m_evaluation->input.period, m_evaluation->input.period, 1}, 1,
+                          setpointFollows);
     } catch (const std::exception&) {
         return {}; // the last good input is valid, so this does not happen
     }

@@ -170,12 +170,12 @@ void TestCliScripting::sweepShowsConditioning() {
     const QList<QStringList> rows = csvRows(r.out);
     const QStringList head = rows[0];
     QCOMPARE(head.join(','),
-             QStringLiteral("theta0,setpoint,period,C1,holdingTorque,deadbeatK1,deadbeatK2,"
-                            "deadbeatFeedForward,deadbeatCondition,lqrK1,lqrK2,lqrFeedForward,"
+             QStringLiteral("theta0,setpoint,period,C1,steadyStateTorque,deadbeatK1,deadbeatK2,"
+                            "deadbeatFeedForward,deadbeatConditionHGHScaled,lqrK1,lqrK2,lqrFeedForward,"
                             "lqrResidual,lqrStabilityMargin,warningCount,warnings,deadbeatError,"
                             "lqrError"));
     QCOMPARE(rows.size(), 6);
-    const int cond = head.indexOf("deadbeatCondition");
+    const int cond = head.indexOf("deadbeatConditionHGHScaled");
     const int count = head.indexOf("warningCount");
     const int k2 = head.indexOf("deadbeatK2");
     int warned = 0;

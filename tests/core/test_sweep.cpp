@@ -133,8 +133,8 @@ void TestSweep::csvAndJson() {
     const std::vector<GainRow> rows =
         sweepGains(presetInput(Preset::Paper), GridSpec{0, 1, 3}, GridSpec{0.1, 0.1, 1});
     const std::string csv = sweepReport(rows, ReportFormat::Csv);
-    QVERIFY(csv.rfind("theta0,setpoint,period,C1,holdingTorque,deadbeatK1,deadbeatK2,"
-                      "deadbeatFeedForward,deadbeatCondition,lqrK1,lqrK2,lqrFeedForward,"
+    QVERIFY(csv.rfind("theta0,setpoint,period,C1,steadyStateTorque,deadbeatK1,deadbeatK2,"
+                      "deadbeatFeedForward,deadbeatConditionHGHScaled,lqrK1,lqrK2,lqrFeedForward,"
                       "lqrResidual,lqrStabilityMargin,warningCount,warnings,deadbeatError,"
                       "lqrError\n",
                       0) == 0);
