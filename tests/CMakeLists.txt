@@ -61,6 +61,7 @@ target_link_libraries(test_report PRIVATE nlohmann_json::nlohmann_json)
 
 armtune_add_test(test_main_window SOURCES ui/test_main_window.cpp LIBS armtune_ui)
 armtune_add_test(test_response_plots SOURCES ui/test_response_plots.cpp LIBS armtune_ui)
+armtune_add_test(test_gain_schedule SOURCES ui/test_gain_schedule.cpp LIBS armtune_ui)
 armtune_add_test(test_evaluator SOURCES ui/test_evaluator.cpp LIBS armtune_ui)
 armtune_add_test(test_soak SOURCES ui/test_soak.cpp LIBS armtune_ui)
 find_package(Qt6 REQUIRED COMPONENTS Xml)

@@ -4,6 +4,8 @@
 
 #include <qcustomplot.h>
 
+#include <QCheckBox>
+#include <QHBoxLayout>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -32,6 +34,14 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
             graph->setName(controllerName(ctrl));
             m_graphs[g][c] = graph;
         }
+        // Points whose design has warnings: hollow circles over both controllers' curves.
+        QCPGraph* warned =
+            m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        warned->setLineStyle(QCPGraph::lsNone);
+        warned->setScatterStyle(
+            QCPScatterStyle(QCPScatterStyle::ssCircle, colors::warning(), Qt::NoBrush, 7));
+        warned->setName(tr("design has warnings"));
+        m_warned[g] = warned;
         auto* line = new QCPItemStraightLine(m_plot);
         line->setClipAxisRect(rect);
         line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
@@ -51,16 +61,34 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
     for (int c = 0; c < 2; ++c) {
         m_graphs[0][c]->addToLegend(legend);
     }
+    m_warned[0]->addToLegend(legend);
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_plot->setPlottingHint(QCP::phFastPolylines, true);
     auto* exportButton = new QPushButton(tr("Export the table…"), this);
     exportButton->setToolTip(tr("Both controllers' gains over θ0 as CSV or JSON"));
     connect(exportButton, &QPushButton::clicked, this, &GainSchedulePanel::exportRequested);
+    m_follows = new QCheckBox(tr("Setpoint θr = θ0 at each point"), this);
+    m_follows->setObjectName("scheduleSetpointFollows");
+    m_follows->setToolTip(tr("On: each point's design holds the arm where it is linearized (a "
+                             "gain schedule, as armtune-cli sweep --schedule). Off: every point "
+                             "keeps the design's setpoint θr."));
+    connect(m_follows, &QCheckBox::toggled, this, [this] {
+        m_dirty = true;
+        if (m_shown && isVisible()) {
+            refresh();
+        }
+    });
+    auto* row = new QHBoxLayout;
+    row->addWidget(exportButton);
+    row->addWidget(m_follows);
+    row->addStretch(1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(m_plot, 1);
-    layout->addWidget(exportButton, 0, Qt::AlignLeft);
+    layout->addLayout(row);
 }
+
+bool GainSchedulePanel::setpointFollows() const { return m_follows->isChecked(); }
 
 void GainSchedulePanel::invalidate(double currentTheta0) {
     m_theta0 = currentTheta0;
@@ -86,8 +114,20 @@ void GainSchedulePanel::showEvent(QShowEvent* event) {
 
 void GainSchedulePanel::refresh() {
     m_dirty = false;
-    m_rows = m_source();
+    m_rows = m_source(m_follows->isChecked());
     for (int g = 0; g < 2; ++g) {
+        QVector<double> wx, wy;
+        for (const GainRow& r : m_rows) {
+            if (!r.warnings.empty()) {
+                for (int c = 0; c < 2; ++c) {
+                    if (c == 0 ? r.deadbeatOk : r.lqrOk) {
+                        wx << r.theta0;
+                        wy << (c == 0 ? r.deadbeatK(g) : r.lqrK(g));
+                    }
+                }
+            }
+        }
+        m_warned[g]->setData(wx, wy);
         for (int c = 0; c < 2; ++c) {
             QVector<double> x, y;
             for (const GainRow& r : m_rows) {

@@ -62,7 +62,8 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_arm = new ArmPanel;
     m_paper = new PaperPanel;
     m_disturbances = new DisturbanceEditor;
-    m_schedule = new GainSchedulePanel([this] { return m_evaluator->gainSchedule(); });
+    m_schedule = new GainSchedulePanel(
+        [this](bool follows) { return m_evaluator->gainSchedule(181, follows); });
     m_robustness = new RobustnessPanel;
     m_shown = m_evaluator->sharedEvaluation();
     setCentralWidget(m_plots);

@@ -169,7 +169,8 @@ void MainWindow::buildExportMenu(QMenu* exportMenu) {
     exportMenu->addAction(tr("Gain &schedule…"), this, [this] {
         exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
                    [this](const QString& p) {
-                       return exportGainSchedule(m_evaluator->gainSchedule(), p);
+                       return exportGainSchedule(
+                           m_evaluator->gainSchedule(181, m_schedule->setpointFollows()), p);
                    });
     });
 }

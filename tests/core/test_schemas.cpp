@@ -96,6 +96,7 @@ private slots:
     void designReportsValidate();
     void simulationsValidate();
     void marginsAndRobustnessValidate();
+    void sweepsValidate();
     void validatorCatchesMistakes();
 };
 
@@ -229,6 +230,39 @@ void TestSchemas::marginsAndRobustnessValidate() {
     out = runValidator(
         {"robustness-band", write(dir, "band.json", bandReport(band, ReportFormat::Json))});
     QVERIFY2(out.isEmpty(), qPrintable(out));
+}
+
+void TestSchemas::sweepsValidate() {
+    // Every design's sweep around it (near-singular periods included, so that failed points
+    // and warnings are in it), with and without the schedule; and the CSV's columns are the
+    // schema's keys in order.
+    QTemporaryDir dir;
+    for (const auto& [name, in] : designs()) {
+        for (bool follows : {false, true}) {
+            const std::vector<GainRow> rows =
+                sweepGains(in, GridSpec{-1.5, 1.5, 4},
+                           GridSpec{0.4788355371 - 1e-7, 0.4788355371 + 1e-7, 3}, 1, follows);
+            const QString out = runValidator(
+                {"sweep", write(dir, name + "-sweep.json", sweepReport(rows, ReportFormat::Json))});
+            QVERIFY2(out.isEmpty(), qPrintable(name + ": " + out));
+        }
+    }
+    QFile f(kSchemas + "/sweep.schema.json");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList keys = QJsonDocument::fromJson(f.readAll())
+                                 .object()["items"]
+                                 .toObject()["properties"]
+                                 .toObject()
+                                 .keys(); // sorted by QJsonObject
+    QStringList columns;
+    for (const char* c : sweepColumns()) {
+        columns << QString::fromLatin1(c);
+    }
+    QStringList sorted = columns;
+    sorted.sort();
+    QStringList sortedKeys = keys;
+    sortedKeys.sort();
+    QCOMPARE(sorted, sortedKeys);
 }
 
 void TestSchemas::validatorCatchesMistakes() {
