@@ -6,6 +6,7 @@ add_library(armtune_ui STATIC
     colors.h
     curve_layer.cpp curve_layer.h
     disturbance_editor.cpp disturbance_editor.h
+    disturbance_model.cpp disturbance_model.h
     document.cpp document.h
     exporter.cpp exporter.h
     figure_export.cpp figure_export.h

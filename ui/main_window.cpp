@@ -263,7 +263,7 @@ void MainWindow::connectPanels() {
     connectPanel(m_parameters, m_document);
     connect(m_document, &Document::inputChanged, m_evaluator, &Evaluator::setInput);
     connect(m_document, &Document::inputChanged, this,
-            [this](const DesignInput& in) { m_disturbances->setDisturbances(in.disturbances); });
+            [this](const DesignInput& in) { m_disturbances->setInput(in); });
     connect(m_parameters, &ParameterPanel::fieldEdited, this,
             [this](const QString&, double, bool dragging) { m_plots->setFastDrawing(dragging); });
     connect(m_parameters, &ParameterPanel::editFinished, this,

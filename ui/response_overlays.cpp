@@ -7,6 +7,7 @@
 
 #include <qcustomplot.h>
 
+#include <QFontMetrics>
 #include <QLabel>
 
 #include <algorithm>
@@ -18,13 +19,17 @@ namespace {
 
 const char* kAxisNames[3] = {"θ (rad)", "ω (rad/s)", "u (N m)"};
 
-/// "+10 %", "−0.05 rad", "+0.02 N m step", "+0.02 N m, 0.3 s".
-QString markerLabel(const Disturbance& d) {
+/// "+10 %", "−0.05 rad", "+0.02 N m step", "+0.02 N m, 0.3 s"; "+10 % of θr = 0: none" for a
+/// percentage of a zero setpoint, which is 0 rad (issue 19.23).
+QString markerLabel(const Disturbance& d, double setpoint) {
     const QString sign = d.size >= 0 ? QStringLiteral("+") : QStringLiteral("−");
     const QString magnitude = formatValue(
         std::abs(d.unit == DisturbanceUnit::FractionOfSetpoint ? d.size * 100 : d.size), 4);
     switch (d.kind) {
     case DisturbanceKind::OutputJump:
+        if (d.unit == DisturbanceUnit::FractionOfSetpoint && setpoint == 0.0 && d.size != 0.0) {
+            return sign + magnitude + QStringLiteral(" % of θr = 0: none");
+        }
         return sign + magnitude +
                (d.unit == DisturbanceUnit::FractionOfSetpoint ? QStringLiteral(" %")
                                                               : QStringLiteral(" rad"));
@@ -66,11 +71,51 @@ void ResponsePlots::updateMarkers() {
             r->bottomRight->setCoords(static_cast<double>(m_grid.ends[i]) * in.period, 0.0);
             r->setVisible(pulse);
         }
-        const QString size = markerLabel(in.disturbances[i]);
+        const QString size = markerLabel(in.disturbances[i], in.setpoint);
         for (QCPItemText* text : m_markerText[i]) {
             text->setText(size);
             text->position->setCoords(t, 0.02);
             text->setVisible(reached);
+        }
+    }
+    layoutMarkerLabels();
+}
+
+void ResponsePlots::layoutMarkerLabels() {
+    // Labels of events close in time go one under the other (issue 19.15): each to the first
+    // line where it clears the labels already there, in pixels at the current zoom.
+    constexpr double kTop = 0.02; // of the plot's height
+    constexpr int kGap = 4;       // px between labels on a line
+    for (int q = 0; q < 3; ++q) {
+        QCPAxisRect* rect = m_rects[q];
+        const QCPAxis* time = rect->axis(QCPAxis::atBottom);
+        std::vector<std::pair<double, QCPItemText*>> shown;
+        for (const auto& texts : m_markerText) {
+            QCPItemText* text = texts[static_cast<std::size_t>(q)];
+            if (text->visible()) {
+                shown.emplace_back(time->coordToPixel(text->position->coords().x()), text);
+            }
+        }
+        std::stable_sort(shown.begin(), shown.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::vector<double> lineEnds; // the right end of the last label on each line, px
+        for (const auto& [left, text] : shown) {
+            const QFontMetrics metrics(text->font());
+            const QMargins pad = text->padding();
+            const double width =
+                metrics.horizontalAdvance(text->text()) + pad.left() + pad.right() + kGap;
+            const double height = metrics.height() + pad.top() + pad.bottom();
+            std::size_t line = 0;
+            while (line < lineEnds.size() && lineEnds[line] > left) {
+                ++line;
+            }
+            if (line == lineEnds.size()) {
+                lineEnds.push_back(0.0);
+            }
+            lineEnds[line] = left + width;
+            const double y =
+                kTop + static_cast<double>(line) * height / std::max(1, rect->height());
+            text->position->setCoords(text->position->coords().x(), y);
         }
     }
 }

@@ -195,6 +195,7 @@ void ResponsePlots::connectPlot() {
         if (size != m_sampledSize && m_resampleColumns == 0) {
             refreshData();
         }
+        layoutMarkerLabels();
     });
     connect(m_plot, &QCustomPlot::afterReplot, this, [this] {
         m_drawnScene = sceneKey();

@@ -137,6 +137,9 @@ private:
     void rebuildMarkers(std::size_t count);
     void updateVisibility();
     void updateMarkers();
+    /// Moves the markers' labels down a line where they would overprint (after each layout:
+    /// a zoom or a new size changes the pixels between them).
+    void layoutMarkerLabels();
     void replot();
     /// The view over the whole duration and the curves' value ranges, without the replot;
     /// `keepIfClose` keeps a value range that still holds the curves and is at most 1.5 times

@@ -271,14 +271,27 @@ void TestWindowFit::disturbancesFitTheirDock() {
     // Issue 11.15: "Width (s" and, at 240 px, "Jum" for "Jump".
     MainWindow w;
     QVERIFY(showWithDock(w, "disturbancesDock"));
-    QTableWidget* table = w.disturbances()->table();
+    QTableView* table = w.disturbances()->table();
     QTRY_VERIFY(!table->horizontalScrollBar()->isVisible());
     QHeaderView* header = table->horizontalHeader();
-    for (int c = 0; c < table->columnCount(); ++c) {
+    const QAbstractItemModel* model = table->model();
+    const int padding = 2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin) + 1);
+    for (int c = 0; c < model->columnCount(); ++c) {
         QVERIFY2(header->sectionSize(c) >= header->sectionSizeHint(c),
-                 qPrintable(table->horizontalHeaderItem(c)->text()));
-        for (int r = 0; r < table->rowCount(); ++r) {
-            const QWidget* cell = table->cellWidget(r, c);
+                 qPrintable(model->headerData(c, Qt::Horizontal).toString()));
+        for (int r = 0; r < model->rowCount(); ++r) {
+            // The text as drawn, and the cell's editor once open (the kind's whole choice).
+            const QModelIndex index = model->index(r, c);
+            const QString text = index.data().toString();
+            QVERIFY2(table->fontMetrics().horizontalAdvance(text) + padding <=
+                         table->columnWidth(c),
+                     qPrintable(text));
+            table->setCurrentIndex(index);
+            QApplication::processEvents();
+            const QWidget* cell = table->indexWidget(index);
+            if (!(model->flags(index) & Qt::ItemIsEditable)) {
+                continue;
+            }
             QVERIFY(cell);
             if (const auto* combo = qobject_cast<const QComboBox*>(cell)) {
                 QVERIFY2(combo->width() >= combo->sizeHint().width(),

@@ -249,7 +249,7 @@ void TestWorkflow::corruptSettingsFallBack() {
 void TestWorkflow::disturbanceEditor() {
     Harness h;
     DisturbanceEditor* editor = h.window.disturbances();
-    QCOMPARE(editor->table()->rowCount(), 2); // the paper's two events
+    QCOMPARE(editor->table()->model()->rowCount(), 2); // the paper's two events
     editor->addEvent();
     QCOMPARE(h.window.document()->input().disturbances.size(), std::size_t(3));
     Disturbance pulse;
@@ -258,7 +258,8 @@ void TestWorkflow::disturbanceEditor() {
     pulse.size = 0.02;
     pulse.width = 0.3;
     editor->setEvent(2, pulse);
-    const Disturbance& stored = h.window.document()->input().disturbances[2];
+    // The rows are in time order: the pulse at 1 s is the first event now.
+    const Disturbance& stored = h.window.document()->input().disturbances[0];
     QCOMPARE(stored.kind, DisturbanceKind::TorquePulse);
     QCOMPARE(stored.unit, DisturbanceUnit::NewtonMetres); // kept consistent with the kind
     // The pulse moves the deadbeat off the setpoint after 1 s on the linear model.
@@ -272,23 +273,22 @@ void TestWorkflow::disturbanceEditor() {
     editor->table()->selectRow(0);
     editor->removeSelected();
     QCOMPARE(h.window.document()->input().disturbances.size(), std::size_t(2));
-    QCOMPARE(editor->table()->rowCount(), 2);
+    QCOMPARE(editor->table()->model()->rowCount(), 2);
     // Every edit is an undo step; undo brings the rows back.
     h.window.document()->undoStack()->undo();
-    QCOMPARE(editor->table()->rowCount(), 3);
+    QCOMPARE(editor->table()->model()->rowCount(), 3);
     editor->restorePaperEvents();
     QCOMPARE(h.window.document()->input().disturbances, presetInput(Preset::Paper).disturbances);
     // The kind's choice holds the unit: "Jump (rad)" makes the first event a jump of 0.05 rad.
-    auto* kind = qobject_cast<QComboBox*>(editor->table()->cellWidget(0, 1));
-    QVERIFY(kind);
-    QCOMPARE(kind->currentText(), QStringLiteral("Jump (%)"));
-    kind->setCurrentIndex(1);
+    // (test_disturbance_editor has the keyboard; here the model's edit of the kind.)
+    QAbstractItemModel* model = editor->table()->model();
+    QCOMPARE(model->index(0, 1).data().toString(), QStringLiteral("Jump (%)"));
+    QVERIFY(model->setData(model->index(0, 1), 1));
     const Disturbance& jump = h.window.document()->input().disturbances[0];
     QCOMPARE(jump.kind, DisturbanceKind::OutputJump);
     QCOMPARE(jump.unit, DisturbanceUnit::Radians);
-    QCOMPARE(jump.size, 0.05);
-    kind = qobject_cast<QComboBox*>(editor->table()->cellWidget(0, 1)); // the rows are rebuilt
-    kind->setCurrentIndex(3);
+    QCOMPARE(jump.size, 0.05); // 10 % of 0.5 rad, the same jump
+    QVERIFY(model->setData(model->index(0, 1), 3));
     QCOMPARE(h.window.document()->input().disturbances[0].kind, DisturbanceKind::TorquePulse);
     QCOMPARE(h.window.document()->input().disturbances[0].unit, DisturbanceUnit::NewtonMetres);
 }
