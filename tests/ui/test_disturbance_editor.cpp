@@ -155,6 +155,21 @@ void TestDisturbanceEditor::theEditedRowMovesWithItsTime() {
     press(Qt::Key_Return);
     QCOMPARE(eventOf(w, 1).size, 0.05); // the moved event
     QCOMPARE(eventOf(w, 0).size, 0.2);
+    // By Enter the cell stays open and goes with its row: 6 s -> 8 s passes the 7 s event.
+    clickCell(table, 0, DisturbanceModel::Time);
+    type("8");
+    press(Qt::Key_Enter);
+    QCOMPARE(eventOf(w, 1).time, 8.0);
+    QCOMPARE(eventOf(w, 1).size, 0.2);
+    QCOMPARE(table->currentIndex(), table->model()->index(1, DisturbanceModel::Time));
+    auto* box = qobject_cast<QAbstractSpinBox*>(QApplication::focusWidget());
+    QVERIFY(box);
+    QTRY_COMPARE(box->geometry().center(),
+                 table->visualRect(table->model()->index(1, DisturbanceModel::Time)).center());
+    press(Qt::Key_Up);
+    press(Qt::Key_Enter);
+    QCOMPARE(eventOf(w, 1).time, 8.1);
+    QCOMPARE(eventOf(w, 0).time, 7.0);
 }
 
 void TestDisturbanceEditor::percentToRadiansKeepsTheJump() {
