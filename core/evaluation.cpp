@@ -1,5 +1,6 @@
 #include "evaluation.h"
 
+#include "arm_model.h"
 #include "fields.h"
 #include "number_format.h"
 #include "validation.h"
@@ -102,10 +103,44 @@ std::vector<std::string> Evaluation::warnings() const {
             all.push_back(r.result.value->message);
         }
     }
+    if (std::string off = offTargetWarning(); !off.empty()) {
+        all.push_back(std::move(off));
+    }
     if (std::string finite = finiteHorizonWarning(); !finite.empty()) {
         all.push_back(std::move(finite));
     }
     return all;
+}
+
+std::string Evaluation::offTargetWarning() const {
+    if (input.linearization != Linearization::AtTheta0 ||
+        input.holdingTorque != HoldingTorque::LinearModel) {
+        return {}; // linearized at the target, or holding it with the real arm's torque
+    }
+    // The band of the settling time (metrics.cpp): 2 % of the step, or of the target.
+    const double step = std::abs(input.setpoint - input.simulation.initialAngle);
+    const double band =
+        kSettlingBand * (step > 1e-9 ? step : std::max(std::abs(input.setpoint), 0.01));
+    std::string settled;
+    for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
+        const Response& r = response(c, Plant::Nonlinear);
+        const std::optional<double>& error = r.metrics.steadyStateError;
+        if (r.result.ok() && r.result.value->status == SimulationStatus::Completed && error &&
+            std::abs(*error) > band) {
+            settled += controllerWords(c) + std::string(" at ") +
+                       formatNumber(input.setpoint + *error, 3) + " rad; ";
+        }
+    }
+    if (settled.empty()) {
+        return {};
+    }
+    return "the nonlinear arm settles off target (" + settled +
+           "for theta_r = " + formatNumber(input.setpoint, 6) +
+           " rad): the holding torque u_ss = " + formatNumber(design.holdingTorque, 4) +
+           " N m is the model's linearized at theta_0 = " + formatNumber(input.theta0, 6) +
+           " rad, the real arm needs " +
+           formatNumber(gravityTorque(realArmParameters(input), input.setpoint), 4) +
+           " N m there: linearize at the setpoint or choose the holding torque of the real arm";
 }
 
 std::string Evaluation::finiteHorizonWarning() const {

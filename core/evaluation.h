@@ -50,6 +50,10 @@ struct Evaluation {
     /// the arm runs open loop; issue 11.21), or "" when they do not. Apart, so that a window
     /// whose finite-horizon controller is hidden can leave it out.
     std::string finiteHorizonWarning() const;
+    /// That the nonlinear arm settles off target because the holding torque is the model's
+    /// linearized at theta_0 != theta_r (issue 19.24: the LQR at 0.657 rad for 0.5 rad), with
+    /// where each controller settles; "" when none does.
+    std::string offTargetWarning() const;
 };
 
 /// True when a and b give the same Design (they differ at most in the simulation options and

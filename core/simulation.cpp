@@ -215,7 +215,7 @@ std::string controllerUnavailable(const Design& design, Controller controller) {
     if (!error || error->empty()) {
         return {};
     }
-    return std::string("controller '") + toString(controller) + "' is not available: " + *error;
+    return std::string(controllerWords(controller)) + " is not available: " + *error;
 }
 
 SimulationResult simulate(const DesignInput& in, const Design& design, Plant plant,
@@ -247,6 +247,24 @@ void simulateOnArms(const DesignInput& in, const Design& design, const Controlle
 const char* toString(Plant plant) { return enumName(plant); }
 
 const char* toString(Controller controller) { return enumName(controller); }
+
+const char* controllerWords(Controller controller) {
+    switch (controller) {
+    case Controller::None:
+        return "Uncontrolled";
+    case Controller::Deadbeat:
+        return "Time-optimal (deadbeat)";
+    case Controller::Lqr:
+        return "LQR";
+    case Controller::LqrFinite:
+        return "LQR, finite horizon";
+    }
+    return "";
+}
+
+const char* plantWords(Plant plant) {
+    return plant == Plant::Linear ? "linear model" : "nonlinear arm";
+}
 
 Plant parsePlant(const std::string& name) { return parseEnum<Plant>(name, "parsePlant", "plant"); }
 

@@ -124,12 +124,17 @@ void simulateOnArms(const DesignInput& input, const Design& design, const Contro
                     const ArmParameters* arms, SimulationResult* const* results, std::size_t count,
                     SimulationScratch& scratch);
 
-/// Why `controller` cannot be simulated with `design` ("simulate: controller 'lqr' is not
-/// available: " and its design's error), or "" when it can.
+/// Why `controller` cannot be simulated with `design` ("LQR is not available: " and its
+/// design's error), or "" when it can.
 std::string controllerUnavailable(const Design& design, Controller controller);
 
 const char* toString(Plant plant);           ///< "linear", "nonlinear"
 const char* toString(Controller controller); ///< "none", "deadbeat", "lqr", "lqr-finite"
+/// The controller as the window names it, for messages: "Uncontrolled", "Time-optimal
+/// (deadbeat)", "LQR", "LQR, finite horizon" (issue 19.20).
+const char* controllerWords(Controller controller);
+/// The plant in words: "linear model", "nonlinear arm".
+const char* plantWords(Plant plant);
 /// Parse the names above; throw std::invalid_argument naming the value and the valid names.
 Plant parsePlant(const std::string& name);
 Controller parseController(const std::string& name);

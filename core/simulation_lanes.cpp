@@ -298,14 +298,13 @@ void SimulationLanes::advanceNonlinear(double t, double next) {
 void SimulationLanes::stop(std::size_t l, double t) {
     SimulationResult& res = *m_writers[l].res;
     res.status = SimulationStatus::Diverged;
-    // In the window's words (issue 11.19): "the uncontrolled response on the linear model".
-    static constexpr const char* kNames[] = {"uncontrolled", "time-optimal (deadbeat)", "LQR",
-                                             "finite-horizon LQR"};
-    res.message =
-        std::string("the ") + kNames[static_cast<int>(m_controllers[l])] + " response on the " +
-        (m_plan.plant == Plant::Linear ? "linear model" : "nonlinear arm") +
-        " diverged at t = " + formatNumber(t, 6) + " s (theta = " + formatNumber(m_theta[l], 6) +
-        " rad, omega = " + formatNumber(m_omega[l], 6) + " rad/s); stopped there";
+    // In the window's words (issues 11.19, 19.20), as its other warnings start ("LQR: ..."):
+    // "LQR, finite horizon, on the nonlinear arm: the response diverged at t = 1.2 s ...".
+    res.message = std::string(controllerWords(m_controllers[l])) + ", on the " +
+                  plantWords(m_plan.plant) +
+                  ": the response diverged at t = " + formatNumber(t, 6) +
+                  " s (theta = " + formatNumber(m_theta[l], 6) +
+                  " rad, omega = " + formatNumber(m_omega[l], 6) + " rad/s); stopped there";
     m_active[l] = false;
     m_theta[l] = m_omega[l] = m_applied[l] = m_appliedBefore[l] = 0.0; // integrates zeros
     --m_running;

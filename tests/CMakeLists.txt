@@ -48,6 +48,9 @@ armtune_add_test(test_window_fit SOURCES ui/test_window_fit.cpp LIBS armtune_ui)
 # On a 1280 x 720 screen (the offscreen platform's own is 800 x 800).
 set_tests_properties(test_window_fit PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
+armtune_add_test(test_window_session SOURCES ui/test_window_session.cpp LIBS armtune_ui)
+set_tests_properties(test_window_session PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_robustness_panel SOURCES ui/test_robustness_panel.cpp LIBS armtune_ui)
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and

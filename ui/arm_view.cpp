@@ -143,6 +143,11 @@ void ArmPanel::setPlaying(bool playing) {
     }
 }
 
+void ArmPanel::hideEvent(QHideEvent* event) {
+    QWidget::hideEvent(event);
+    setPlaying(false);
+}
+
 void ArmPanel::advance() {
     const qint64 now = QDateTime::currentMSecsSinceEpoch();
     const double dt = (now - m_lastTick) / 1000.0;

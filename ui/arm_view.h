@@ -54,6 +54,11 @@ public:
 signals:
     void timeChanged(double t);
 
+protected:
+    /// Pauses the animation when the panel is no longer seen (its dock closed, or another tab
+    /// in front): nothing would be left to stop it with (issue 19.22).
+    void hideEvent(QHideEvent* event) override;
+
 private:
     void advance();
     void show();

@@ -80,6 +80,13 @@ void Document::setField(const QString& key, double value, bool dragging) {
     } else {
         f->set(after, value);
     }
+    // Unchecking "Linearize at the setpoint" starts θ0 where the model was linearized, at θr,
+    // not at a θ0 left from before (0 for a new design; issue 19.24).
+    if (f->key == std::string("linearization") &&
+        m_input.linearization == Linearization::AtSetpoint &&
+        after.linearization == Linearization::AtTheta0) {
+        after.theta0 = m_input.setpoint;
+    }
     clampToLimits(after);
     push(after, QString::fromStdString(f->label()), dragging, key);
 }

@@ -6,6 +6,7 @@
 #include <qcustomplot.h>
 
 #include <QFileInfo>
+#include <QRegularExpression>
 
 #include <stdexcept>
 
@@ -95,6 +96,25 @@ QString gainTableFilter() {
 
 QString imageFilter() {
     return QObject::tr("PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)");
+}
+
+QString designFilter(bool open) {
+    const QString designs = QObject::tr("ArmTune designs (*.json)");
+    return open ? designs + QStringLiteral(";;") + QObject::tr("All files (*)") : designs;
+}
+
+QString filterExtension(const QString& filter) {
+    static const QRegularExpression pattern(QStringLiteral(R"(\(\*\.([A-Za-z0-9_]+)[ )])"));
+    const QRegularExpressionMatch m = pattern.match(filter);
+    return m.hasMatch() ? m.captured(1) : QString();
+}
+
+QString withFilterExtension(const QString& path, const QString& filter) {
+    const QString ext = filterExtension(filter);
+    if (ext.isEmpty() || !QFileInfo(path).suffix().isEmpty() || path.endsWith(QLatin1Char('/'))) {
+        return path;
+    }
+    return path + (path.endsWith(QLatin1Char('.')) ? ext : QLatin1Char('.') + ext);
 }
 
 } // namespace armtune::ui

@@ -30,5 +30,15 @@ QString exportGainSchedule(const std::vector<GainRow>& rows, const QString& path
 /// The file-dialog filters of the exports above.
 QString gainTableFilter();
 QString imageFilter();
+/// The design files' filter; for Open, with "All files (*)" after it, so that a design saved
+/// under another name can be found.
+QString designFilter(bool open = false);
+
+/// The extension of a file-dialog filter's first pattern, without the dot: "csv" for
+/// "CSV (*.csv)"; empty for "All files (*)" or no pattern.
+QString filterExtension(const QString& filter);
+/// `path` with `filter`'s extension appended when its file name has none ("d1" and
+/// "ArmTune designs (*.json)" give "d1.json"); otherwise `path` as it is.
+QString withFilterExtension(const QString& path, const QString& filter);
 
 } // namespace armtune::ui

@@ -47,6 +47,10 @@ namespace armtune::ui {
 
 namespace {
 constexpr int kMaxRecent = 8;
+
+QString joinProblems(const QString& a, const QString& b) {
+    return a.isEmpty() ? b : a + QLatin1Char(' ') + b;
+}
 } // namespace
 
 MainWindow::MainWindow(QSettings* settings, QWidget* parent)
@@ -69,9 +73,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     setDefaultDialogs();
     buildDocks();
     buildToolBar();
-    m_status = new QLabel;
+    m_status = new StatusLine;
     m_status->setObjectName("statusMessage");
-    m_status->setWordWrap(true);
+    m_status->setTextFormat(Qt::PlainText);
     statusBar()->addWidget(m_status, 1);
     buildFileMenu();
     buildEditMenu();
@@ -103,7 +107,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
 }
 
 void MainWindow::fitToScreen() {
-    const QScreen* shown = screen();
+    // The screen the window lands on: a geometry saved on a second screen goes back to it.
+    const QScreen* landing = QGuiApplication::screenAt(geometry().center());
+    const QScreen* shown = landing ? landing : screen();
     if (!shown) {
         return;
     }
@@ -126,13 +132,48 @@ void MainWindow::setDefaultDialogs() {
             tr("“%1” has unsaved changes. Save them?").arg(m_document->displayName()),
             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     };
-    m_choose = [this](const QString& caption, const QString& filter, bool save) {
-        return save ? QFileDialog::getSaveFileName(this, caption, QString(), filter)
-                    : QFileDialog::getOpenFileName(this, caption, QString(), filter);
+    m_choose = [this](const FileRequest& request) {
+        QFileDialog dialog(this, request.caption, request.folder, request.filter);
+        dialog.setAcceptMode(request.save ? QFileDialog::AcceptSave : QFileDialog::AcceptOpen);
+        dialog.setFileMode(request.save ? QFileDialog::AnyFile : QFileDialog::ExistingFile);
+        // The dialog itself adds the selected filter's extension, so that it asks before
+        // overwriting the file that is really written.
+        auto suffix = [&dialog](const QString& filter) {
+            dialog.setDefaultSuffix(filterExtension(filter));
+        };
+        suffix(dialog.selectedNameFilter());
+        connect(&dialog, &QFileDialog::filterSelected, &dialog, suffix);
+        if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) {
+            return FileChoice{};
+        }
+        return FileChoice{dialog.selectedFiles().constFirst(), dialog.selectedNameFilter()};
     };
     m_showError = [this](const QString& message) {
         QMessageBox::warning(this, tr("ArmTune"), message);
     };
+}
+
+void MainWindow::setFileChooser(
+    std::function<QString(const QString& caption, const QString& filter, bool save)> choose) {
+    m_choose = [choose = std::move(choose)](const FileRequest& r) {
+        return FileChoice{choose(r.caption, r.filter, r.save),
+                          r.filter.section(QStringLiteral(";;"), 0, 0)};
+    };
+}
+
+QString MainWindow::chooseFile(const QString& caption, const QString& filter, bool save) {
+    const FileChoice choice = m_choose(FileRequest{caption, filter, save, m_lastFolder});
+    if (choice.path.isEmpty() || !save) {
+        return choice.path;
+    }
+    return withFilterExtension(choice.path, choice.filter);
+}
+
+void MainWindow::useFolder(const QString& path) {
+    m_lastFolder = QFileInfo(path).absolutePath();
+    if (m_settings) {
+        m_settings->setValue("files/folder", m_lastFolder);
+    }
 }
 
 void MainWindow::buildDocks() {
@@ -261,6 +302,8 @@ void MainWindow::buildToolBar() {
 /// The one-way path of a design: control -> document -> evaluator -> panels.
 void MainWindow::connectPanels() {
     connectPanel(m_parameters, m_document);
+    // Before the evaluator: the evaluation of the first edit shows its own status line.
+    connect(m_document, &Document::inputChanged, this, [this] { m_notice.clear(); });
     connect(m_document, &Document::inputChanged, m_evaluator, &Evaluator::setInput);
     connect(m_document, &Document::inputChanged, this,
             [this](const DesignInput& in) { m_disturbances->setDisturbances(in.disturbances); });
@@ -279,15 +322,13 @@ void MainWindow::connectPanels() {
     connectRobustness(m_robustness, m_evaluator, m_document, m_plots); // after the plots
     connect(
         m_evaluator, &Evaluator::rejected, this, [this](const QString&, const QString& message) {
-            m_status->setStyleSheet(colors::textStyle(colors::error()));
-            m_status->setText(tr("Not applied: %1. Showing the last valid design.").arg(message));
+            showStatus(tr("Not applied: %1. Showing the last valid design.").arg(message), true);
         });
     connect(m_evaluator, &Evaluator::busyChanged, this, [this](bool busy) {
         if (busy) {
-            m_status->setStyleSheet(QString());
-            m_status->setText(tr("Computing %1 samples per response in the background…")
-                                  .arg(std::llround(m_document->input().simulation.duration /
-                                                    m_document->input().period)));
+            showStatus(tr("Computing %1 samples per response in the background…")
+                           .arg(std::llround(m_document->input().simulation.duration /
+                                             m_document->input().period)));
         }
     });
     connect(m_plantChoice, &QComboBox::currentIndexChanged, this, [this](int i) {
@@ -308,17 +349,35 @@ void MainWindow::connectPanels() {
 bool MainWindow::openFile(const QString& path) {
     const QString error = m_document->open(path);
     if (!error.isEmpty()) {
+        showStatus(tr("Not opened: %1").arg(error), true);
         m_showError(
             tr("The design was not opened; the current one is unchanged.\n\n%1").arg(error));
         return false;
     }
+    useFolder(path);
     addRecent(path);
     return true;
 }
 
+bool MainWindow::openRecent(const QString& path) {
+    if (!QFileInfo(path).isFile()) { // said before any question about unsaved changes
+        m_recent.removeAll(path);
+        rebuildRecentMenu();
+        if (m_settings) {
+            m_settings->setValue("files/recent", m_recent);
+        }
+        const QString gone =
+            tr("'%1' is no longer there; it was removed from the recent files.").arg(path);
+        showStatus(gone, true);
+        m_showError(gone);
+        return false;
+    }
+    return maybeSave() && openFile(path);
+}
+
 bool MainWindow::saveFile() {
     if (m_document->filePath().isEmpty()) {
-        const QString path = m_choose(tr("Save the design"), tr("ArmTune designs (*.json)"), true);
+        const QString path = chooseFile(tr("Save the design"), designFilter(), true);
         return !path.isEmpty() && saveFileAs(path);
     }
     return saveFileAs(m_document->filePath());
@@ -327,9 +386,12 @@ bool MainWindow::saveFile() {
 bool MainWindow::saveFileAs(const QString& path) {
     const QString error = m_document->saveAs(path);
     if (!error.isEmpty()) {
+        showStatus(tr("Not saved: %1").arg(error), true); // not a stale "Exported"
         m_showError(tr("The design was not saved.\n\n%1").arg(error));
         return false;
     }
+    useFolder(path);
+    showStatus(tr("Saved %1.").arg(QDir::toNativeSeparators(QFileInfo(path).absoluteFilePath())));
     addRecent(path);
     return true;
 }
@@ -375,16 +437,17 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::exportWith(const QString& caption, const QString& filter,
                             const std::function<QString(const QString&)>& write) {
-    const QString path = m_choose(caption, filter, true);
+    const QString path = chooseFile(caption, filter, true);
     if (path.isEmpty()) {
         return;
     }
     const QString error = write(path);
     if (!error.isEmpty()) {
+        showStatus(tr("Nothing was exported: %1").arg(error), true); // not a stale "Exported"
         m_showError(tr("Nothing was exported.\n\n%1").arg(error));
     } else {
-        m_status->setStyleSheet(QString());
-        m_status->setText(tr("Exported %1.").arg(QDir::toNativeSeparators(path)));
+        useFolder(path);
+        showStatus(tr("Exported %1.").arg(QDir::toNativeSeparators(path)));
     }
 }
 
@@ -410,12 +473,7 @@ void MainWindow::rebuildRecentMenu() {
     m_recentMenu->clear();
     for (const QString& path : m_recent) {
         m_recentMenu
-            ->addAction(QFileInfo(path).fileName(), this,
-                        [this, path] {
-                            if (maybeSave()) {
-                                openFile(path);
-                            }
-                        })
+            ->addAction(QFileInfo(path).fileName(), this, [this, path] { openRecent(path); })
             ->setToolTip(path);
     }
     m_recentMenu->setEnabled(!m_recent.isEmpty());
@@ -424,11 +482,13 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::restoreSession() {
     DesignInput start = presetInput(Preset::Paper);
     QString path, problem;
+    bool reopened = false;
     m_document->newDesign(); // an empty history, untitled
     if (m_settings) {
-        m_recent = m_settings->value("files/recent").toStringList();
-        rebuildRecentMenu();
-        restoreGeometry(m_settings->value("window/geometry").toByteArray());
+        problem = restoreRecent();
+        m_lastFolder = m_settings->value("files/folder").toString();
+        restoreViewChoices();
+        restoreWindowGeometry(m_settings->value("window/geometry").toByteArray());
         m_layoutRestored =
             restoreState(m_settings->value("window/state").toByteArray(), kLayoutVersion);
         m_parameters->setExpandedSections(m_settings->value("panel/expanded").toStringList());
@@ -437,30 +497,103 @@ void MainWindow::restoreSession() {
         const QString file = m_settings->value("design/file").toString();
         if (!file.isEmpty()) {
             const QString error = m_document->open(file);
-            if (error.isEmpty()) {
-                return;
+            reopened = error.isEmpty();
+            if (!reopened) {
+                problem = joinProblems(
+                    problem, tr("The last design could not be reopened (%1).").arg(error));
             }
-            problem = tr("The last design could not be reopened (%1).").arg(error);
         }
-        const QString last = m_settings->value("design/last").toString();
+        const QString last = reopened ? QString() : m_settings->value("design/last").toString();
         if (!last.isEmpty()) {
             try {
                 start = designFromJson(last.toStdString());
                 path = m_settings->value("design/name").toString();
             } catch (const std::exception& e) {
-                problem = tr("The last design in the settings could not be read (%1); starting "
-                             "from the paper's example.")
-                              .arg(QString::fromUtf8(e.what()));
+                problem = joinProblems(problem,
+                                       tr("The last design in the settings could not be read (%1); "
+                                          "starting from the paper's example.")
+                                           .arg(QString::fromUtf8(e.what())));
             }
         }
     }
-    if (start != presetInput(Preset::Paper) || !path.isEmpty()) {
+    if (!reopened && (start != presetInput(Preset::Paper) || !path.isEmpty())) {
         m_document->openText(QByteArray::fromStdString(designToJson(start)),
                              path.isEmpty() ? tr("Untitled") : path);
     }
     if (!problem.isEmpty()) {
-        m_status->setStyleSheet(colors::textStyle(colors::error()));
-        m_status->setText(problem);
+        qWarning().noquote() << "armtune:" << problem;
+        // Kept in the status line until the first edit, not replaced by the first evaluation.
+        m_notice = problem;
+        showStatus(problem, true);
+    }
+}
+
+QString MainWindow::restoreRecent() {
+    // Only names of files: a corrupt entry (not a string, empty) is dropped, not listed blank.
+    const QVariant saved = m_settings->value("files/recent");
+    const QStringList entries = saved.toStringList();
+    m_recent.clear();
+    int dropped = 0;
+    for (const QString& path : entries) {
+        const QString clean = path.trimmed();
+        if (clean.isEmpty() || clean.contains(QChar::Null) || m_recent.contains(clean) ||
+            m_recent.size() == kMaxRecent) {
+            ++dropped;
+        } else {
+            m_recent << clean;
+        }
+    }
+    rebuildRecentMenu();
+    // A file of garbage parses without an error, into none of the window's keys.
+    bool known = false;
+    for (const char* group : {"design", "files", "panel", "view", "window"}) {
+        known = known || m_settings->childGroups().contains(QLatin1String(group));
+    }
+    const QFileInfo file(m_settings->fileName());
+    const bool unreadable =
+        m_settings->status() != QSettings::NoError ||
+        (file.isFile() && file.size() > 0 && !known) ||
+        (saved.isValid() && entries.isEmpty() && saved.typeId() != QMetaType::QStringList &&
+         !saved.toString().isEmpty());
+    if (unreadable) {
+        return tr("The settings file %1 could not be read; the recent files are lost.")
+            .arg(QDir::toNativeSeparators(m_settings->fileName()));
+    }
+    if (dropped > 0) {
+        return tr("%n entry(ies) of the recent files could not be read and were dropped.", nullptr,
+                  dropped);
+    }
+    return {};
+}
+
+void MainWindow::restoreWindowGeometry(const QByteArray& saved) {
+    if (saved.isEmpty() || !restoreGeometry(saved)) {
+        return;
+    }
+    // Absurd values (hand-edited or corrupt settings: 32767 x 23001 px at x = -5000) would
+    // allocate gigabytes for a window that never shows: the default size is kept instead.
+    const QRect frame = geometry();
+    const QScreen* landing = QGuiApplication::screenAt(frame.center());
+    const QScreen* shown = landing ? landing : screen();
+    const QRect room = shown ? shown->availableGeometry() : QRect();
+    const double area = double(frame.width()) * frame.height();
+    const double roomArea = double(room.width()) * room.height();
+    if (frame.width() <= 0 || frame.height() <= 0 || (room.isValid() && area > 4.0 * roomArea)) {
+        setGeometry(QRect(room.isValid() ? room.topLeft() : QPoint(0, 0), QSize(1560, 960)));
+    }
+}
+
+void MainWindow::restoreViewChoices() {
+    bool ok = false;
+    const int plant = m_settings->value("view/plant").toInt(&ok);
+    if (ok && plant >= 0 && plant < m_plantChoice->count()) {
+        m_plantChoice->setCurrentIndex(plant);
+    }
+    if (m_settings->contains("view/hiddenCurves")) {
+        const QStringList hidden = m_settings->value("view/hiddenCurves").toStringList();
+        for (Controller c : kControllers) {
+            controllerToggle(c)->setChecked(!hidden.contains(QString::fromLatin1(toString(c))));
+        }
     }
 }
 
@@ -486,6 +619,14 @@ void MainWindow::saveSession() {
         m_settings->remove("design/name");
     }
     m_settings->setValue("files/recent", m_recent);
+    m_settings->setValue("view/plant", m_plantChoice->currentIndex());
+    QStringList hidden;
+    for (Controller c : kControllers) {
+        if (!controllerToggle(c)->isChecked()) {
+            hidden << QString::fromLatin1(toString(c));
+        }
+    }
+    m_settings->setValue("view/hiddenCurves", hidden);
     m_settings->sync();
 }
 
@@ -496,12 +637,15 @@ Plant MainWindow::metricsPlant() const {
 void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_shown = std::move(shown);
     const Evaluation& e = *m_shown;
-    m_status->setStyleSheet(QString());
-    m_status->setText(tr("θ0 = %1 rad, C1 = %2 1/s², T = %3 s: %4 samples per response.")
-                          .arg(QLocale::c().toString(e.design.operatingPoint, 'g', 6),
-                               QLocale::c().toString(e.design.model.C1, 'g', 6),
-                               QLocale::c().toString(e.input.period, 'g', 6))
-                          .arg(responseSamples(e.input) + 1)); // a diverged response stops early
+    if (!m_notice.isEmpty()) {
+        showStatus(m_notice, true);
+    } else {
+        showStatus(tr("θ0 = %1 rad, C1 = %2 1/s², T = %3 s: %4 samples per response.")
+                       .arg(QLocale::c().toString(e.design.operatingPoint, 'g', 6),
+                            QLocale::c().toString(e.design.model.C1, 'g', 6),
+                            QLocale::c().toString(e.input.period, 'g', 6))
+                       .arg(responseSamples(e.input) + 1)); // a diverged response stops early
+    }
     m_plots->setEvaluation(m_shown);
     m_gains->setEvaluation(e, metricsPlant());
     m_loop->setEvaluation(e);
@@ -511,6 +655,36 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_schedule->invalidate(e.design.operatingPoint);
 }
 
-QString MainWindow::statusText() const { return m_status->text(); }
+QString MainWindow::statusText() const { return m_status->message(); }
+
+void MainWindow::showStatus(const QString& text, bool error) {
+    m_status->setStyleSheet(error ? colors::textStyle(colors::error()) : QString());
+    m_status->setMessage(text);
+}
+
+void StatusLine::setMessage(const QString& text) {
+    m_message = text;
+    setToolTip(text);
+    elide();
+}
+
+QSize StatusLine::minimumSizeHint() const {
+    // One line's height whether or not there is a message: the status bar never changes.
+    const QMargins m = contentsMargins();
+    return {0, fontMetrics().height() + m.top() + m.bottom() + 2 * margin()};
+}
+
+QSize StatusLine::sizeHint() const { return minimumSizeHint(); }
+
+void StatusLine::resizeEvent(QResizeEvent* event) {
+    QLabel::resizeEvent(event);
+    elide();
+}
+
+void StatusLine::elide() {
+    QString line = m_message;
+    line.replace(QLatin1Char('\n'), QLatin1Char(' '));
+    setText(fontMetrics().elidedText(line.simplified(), Qt::ElideRight, contentsRect().width()));
+}
 
 } // namespace armtune::ui

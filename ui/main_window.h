@@ -2,6 +2,7 @@
 
 #include "evaluation.h"
 
+#include <QLabel>
 #include <QMainWindow>
 #include <QMessageBox>
 
@@ -11,7 +12,6 @@
 
 class QCheckBox;
 class QComboBox;
-class QLabel;
 class QMenu;
 class QSettings;
 class QToolBar;
@@ -30,6 +30,24 @@ class PolePlot;
 class Evaluator;
 class ResponsePlots;
 class RobustnessPanel;
+
+/// The status bar's message: one line whatever its length, elided at the window's edge with
+/// the whole of it as the tool tip, so that a long message never moves the layout (issue 19.24).
+class StatusLine : public QLabel {
+public:
+    using QLabel::QLabel;
+    void setMessage(const QString& text);
+    QString message() const { return m_message; }
+    QSize minimumSizeHint() const override;
+    QSize sizeHint() const override;
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void elide();
+    QString m_message;
+};
 
 /// The design window. It assembles the panels, the menus, the document and the evaluator, and
 /// wires them so that a design flows one way: control -> document -> evaluator -> panels. With a
@@ -70,15 +88,37 @@ public:
     bool saveFileAs(const QString& path);
     /// Asks whether to save unsaved changes; false when the user cancels.
     bool maybeSave();
+    /// File > Open Recent's entry: a file that is gone is said so and leaves the list, before
+    /// any question about unsaved changes; otherwise as Open.
+    bool openRecent(const QString& path);
+    /// The folder the file dialogs start in: the last one a file was opened, saved or
+    /// exported in.
+    QString lastFolder() const { return m_lastFolder; }
+
+    /// What a file dialog is asked: its caption, its filters (";;"-separated), whether it
+    /// saves, and the folder it starts in (the last one used).
+    struct FileRequest {
+        QString caption;
+        QString filter;
+        bool save = false;
+        QString folder;
+    };
+    /// A file dialog's answer: the name chosen (empty when cancelled) and the filter selected.
+    struct FileChoice {
+        QString path;
+        QString filter;
+    };
 
     /// Test hooks for the dialogs: the unsaved-changes question, file choice, error display.
     void setSaveQuestion(std::function<QMessageBox::StandardButton()> ask) {
         m_ask = std::move(ask);
     }
-    void setFileChooser(
-        std::function<QString(const QString& caption, const QString& filter, bool save)> choose) {
+    void setFileChooser(std::function<FileChoice(const FileRequest&)> choose) {
         m_choose = std::move(choose);
     }
+    /// A chooser that names a file only; the selected filter is then the first one.
+    void setFileChooser(
+        std::function<QString(const QString& caption, const QString& filter, bool save)> choose);
     void setErrorSink(std::function<void(const QString&)> show) { m_showError = std::move(show); }
 
 protected:
@@ -120,6 +160,19 @@ private:
     void saveSession();
     void exportWith(const QString& caption, const QString& filter,
                     const std::function<QString(const QString&)>& write);
+    /// Asks for a file; a name without an extension gets the selected filter's (issue 19.18).
+    /// Empty when cancelled.
+    QString chooseFile(const QString& caption, const QString& filter, bool save);
+    /// Remembers the folder of `path` for the next dialog.
+    void useFolder(const QString& path);
+    /// The status line: `text`, in the error colour when `error`.
+    void showStatus(const QString& text, bool error = false);
+    /// Restores the saved window geometry, unless it is absurd (issue 19.17).
+    void restoreWindowGeometry(const QByteArray& saved);
+    /// The plant choice and the curves' check boxes as the last session left them.
+    void restoreViewChoices();
+    /// The recent files from the settings, corrupt entries dropped; what went wrong, if anything.
+    QString restoreRecent();
     Plant metricsPlant() const;
 
     /// The version of the saved dock arrangement (QMainWindow::saveState); raised when the
@@ -145,11 +198,14 @@ private:
     QToolBar* m_toolBar = nullptr;
     std::vector<const QAction*> m_shortcutActions; ///< the actions with a key, for eventFilter()
     std::array<QCheckBox*, 4> m_toggles{};
-    QLabel* m_status = nullptr;
+    StatusLine* m_status = nullptr;
     QMenu* m_recentMenu = nullptr;
     QStringList m_recent;
     std::function<QMessageBox::StandardButton()> m_ask;
-    std::function<QString(const QString&, const QString&, bool)> m_choose;
+    std::function<FileChoice(const FileRequest&)> m_choose;
+    QString m_lastFolder;
+    /// What the last session's settings lost, shown until the first edit.
+    QString m_notice;
     std::function<void(const QString&)> m_showError;
 };
 

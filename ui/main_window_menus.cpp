@@ -94,7 +94,7 @@ void MainWindow::buildFileMenu() {
         if (!maybeSave()) {
             return;
         }
-        const QString path = m_choose(tr("Open a design"), tr("ArmTune designs (*.json)"), false);
+        const QString path = chooseFile(tr("Open a design"), designFilter(true), false);
         if (!path.isEmpty()) {
             openFile(path);
         }
@@ -122,8 +122,7 @@ void MainWindow::buildFileMenu() {
     // QKeySequence::SaveAs is empty on some platforms (this one): bind it explicitly.
     QAction* saveAs =
         file->addAction(tr("Save &As…"), QKeySequence(tr("Ctrl+Shift+S")), this, [this] {
-            const QString path =
-                m_choose(tr("Save the design"), tr("ArmTune designs (*.json)"), true);
+            const QString path = chooseFile(tr("Save the design"), designFilter(), true);
             if (!path.isEmpty()) {
                 saveFileAs(path);
             }
@@ -186,8 +185,7 @@ void MainWindow::buildEditMenu() {
     QAction* copy =
         edit->addAction(tr("&Copy the gain table"), QKeySequence(tr("Ctrl+Shift+C")), this, [this] {
             QApplication::clipboard()->setText(m_gains->tableText());
-            m_status->setText(tr("The gain table is on the clipboard "
-                                 "(tab-separated)."));
+            showStatus(tr("The gain table is on the clipboard (tab-separated)."));
         });
     copy->setObjectName("copyGainTable");
     copy->setToolTip(tr("The gain table as shown, tab-separated, to paste into a spreadsheet "
@@ -214,8 +212,17 @@ void MainWindow::buildDesignMenu() {
 
 void MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* d : findChildren<QDockWidget*>()) {
-        view->addAction(d->toggleViewAction());
+    // In the order they are on the screen (issue 19.24): the left column, then the right
+    // column's tabs from left to right, then the z-plane and the arm below them.
+    const char* const order[] = {"parametersDock", "disturbancesDock", nullptr,    "gainsDock",
+                                 "paperDock",      "scheduleDock",     "loopDock", "robustnessDock",
+                                 nullptr,          "polesDock",        "armDock"};
+    for (const char* name : order) {
+        if (!name) {
+            view->addSeparator();
+        } else if (auto* d = findChild<QDockWidget*>(name)) {
+            view->addAction(d->toggleViewAction());
+        }
     }
 }
 

@@ -276,10 +276,14 @@ void ParameterPanel::showInput(const DesignInput& in) {
                 const FieldRange r = f.crossLimit(in).range;
                 c->setRange(std::max(r.min, f.range.min), std::min(r.max, f.range.max));
             }
-            // A value that follows a model field shows the model's while its own is not used.
+            // A value that follows a model field shows the model's while its own is not used;
+            // θ0 shows θr while the model is linearized at the setpoint (the value it starts
+            // from when unchecked).
             const bool applies = f.appliesTo(in);
-            c->setValueSilently(!applies && f.follows[0] != '\0' ? findField(f.follows)->get(in)
-                                                                 : v);
+            const char* shown = f.follows[0] != '\0'                   ? f.follows
+                                : std::string(f.offWord) == "setpoint" ? "setpoint"
+                                                                       : "";
+            c->setValueSilently(!applies && shown[0] != '\0' ? findField(shown)->get(in) : v);
             c->setEditable(applies);
         } else if (QCheckBox* box = m_checks.value(key)) {
             const QSignalBlocker block(box);

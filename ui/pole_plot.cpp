@@ -11,6 +11,7 @@
 #include <QToolTip>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace armtune::ui {
@@ -159,7 +160,24 @@ void PolePlot::resizeEvent(QResizeEvent* event) {
 }
 
 void PolePlot::keepAspect() {
-    const QCPAxisRect* rect = m_plot->axisRect();
+    QCPAxisRect* rect = m_plot->axisRect();
+    const QCPRange x = m_plot->xAxis->range(), y = m_plot->yAxis->range();
+    fitAspect(rect);
+    auto same = [](const QCPRange& a, const QCPRange& b) {
+        const double tolerance = 1e-9 * std::max(a.size(), b.size());
+        return std::abs(a.lower - b.lower) <= tolerance && std::abs(a.upper - b.upper) <= tolerance;
+    };
+    if (!same(x, m_plot->xAxis->range()) || !same(y, m_plot->yAxis->range())) {
+        // Called after the layout (afterLayout), whose ticks were made for the old ranges:
+        // make them for the new ones before they are drawn, and lay out once more, as the
+        // labels' widths may have changed (issue 19.21: Im z labelled -1..1 while it spans
+        // +-3, after a dock was shown again or the window resized).
+        rect->update(QCPLayoutElement::upPreparation);
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+    }
+}
+
+void PolePlot::fitAspect(const QCPAxisRect* rect) {
     if (m_fitted && rect->width() > 0 && rect->height() > 0) {
         // The unit circle whole at equal scales: the tighter direction decides, the other one
         // widens (in a wide plot the circle was cut at Im z = ±0.45).

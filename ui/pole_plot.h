@@ -9,6 +9,7 @@
 #include <vector>
 
 class QCustomPlot;
+class QCPAxisRect;
 class QCPGraph;
 
 namespace armtune::ui {
@@ -42,6 +43,8 @@ private:
     };
     /// Equal scales on both axes; while not panned or zoomed, with the unit circle whole.
     void keepAspect();
+    /// keepAspect()'s ranges for the axis rect's size.
+    void fitAspect(const QCPAxisRect* rect);
     void showReadout();
     QCustomPlot* m_plot = nullptr;
     bool m_fitted = true; ///< not panned or zoomed since the start or a double-click

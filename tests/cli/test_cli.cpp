@@ -152,7 +152,7 @@ void TestCli::singularPeriodKeepsLqr() {
     const Run s = runCli({"simulate", "--period", "0.4788355371", "--controller", "deadbeat"});
     QCOMPARE(s.exitCode, 2);
     // In the user's words, without core's function names (issue 11.19).
-    QVERIFY2(s.err.contains("controller 'deadbeat' is not available: the sampling period T = "
+    QVERIFY2(s.err.contains("Time-optimal (deadbeat) is not available: the sampling period T = "
                             "0.4788355371 s is singular"),
              s.err.constData());
     QVERIFY(!s.err.contains("design"));

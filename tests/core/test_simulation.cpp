@@ -27,6 +27,8 @@ private slots:
     void nonlinearMatchesLinearForSmallMotion();
     void nonlinearRk4Converges();
     void realArmHoldingTorqueSettlesOnTarget();
+    void offTargetIsSaid();
+    void messagesUseTheWindowsWords();
     void torqueLimitClips();
     void torqueLimitThatCannotHoldIsSaid();
     void finiteHorizonEnds();
@@ -167,6 +169,54 @@ void TestSimulation::realArmHoldingTorqueSettlesOnTarget() {
     const double offReal = simulate(in, d, Plant::Nonlinear, Controller::Lqr).angle.back() - 0.5;
     QVERIFY2(std::abs(offLinear) > 1e-3, qPrintable(QString::number(offLinear)));
     ARMTUNE_VERIFY_BELOW(std::abs(offReal), 1e-9);
+}
+
+void TestSimulation::offTargetIsSaid() {
+    // Issue 19.24: linearized at theta_0 = 0 for a 0.5 rad target, the linear model's holding
+    // torque leaves the real arm off target (the LQR at 0.583 rad): a design warning says
+    // where each controller settles and what to do. Linearized at the setpoint, or with the
+    // real arm's holding torque, it settles on target and nothing is said.
+    DesignInput in = presetInput(Preset::PaperTheta0Zero);
+    Evaluation e = evaluate(in);
+    const std::string w = e.offTargetWarning();
+    QVERIFY2(w.find("the nonlinear arm settles off target (") == 0, w.c_str());
+    QVERIFY2(w.find("(Time-optimal (deadbeat) at 0.51 rad; LQR at 0.583 rad; LQR, finite "
+                    "horizon at 0.584 rad; for theta_r = 0.5 rad)") != std::string::npos,
+             w.c_str());
+    QVERIFY2(w.find("linearized at theta_0 = 0 rad") != std::string::npos, w.c_str());
+    QVERIFY2(w.find("holding torque of the real arm") != std::string::npos, w.c_str());
+    const std::vector<std::string> all = e.warnings();
+    QVERIFY(std::find(all.begin(), all.end(), w) != all.end());
+    const double lqrEnd = e.response(Controller::Lqr, Plant::Nonlinear).result.value->angle.back();
+    ARMTUNE_COMPARE_ABS(lqrEnd, 0.583, 5e-4); // what the warning says, to its digits
+    in.holdingTorque = HoldingTorque::RealArm;
+    QCOMPARE(evaluate(in).offTargetWarning(), std::string());
+    in.holdingTorque = HoldingTorque::LinearModel;
+    in.linearization = Linearization::AtSetpoint;
+    QCOMPARE(evaluate(in).offTargetWarning(), std::string());
+    QVERIFY(evaluate(presetInput(Preset::Paper)).warnings().empty());
+}
+
+void TestSimulation::messagesUseTheWindowsWords() {
+    // Issue 19.20: the warnings name the controllers and plants as the window does, never by
+    // core's names ("none", "lqr-finite", "plant").
+    DesignInput in = presetInput(Preset::Paper);
+    in.setpoint = 3.0;
+    in.simulation.duration = 100.0;
+    in.disturbances.clear();
+    in.simulation.initialAngle = 2.9;
+    const Design d = computeDesign(in);
+    const std::string m = simulate(in, d, Plant::Linear, Controller::None).message;
+    QVERIFY2(m.find("Uncontrolled, on the linear model: the response diverged at t = ") == 0,
+             m.c_str());
+    QCOMPARE(std::string(controllerWords(Controller::LqrFinite)),
+             std::string("LQR, finite horizon"));
+    QCOMPARE(std::string(plantWords(Plant::Nonlinear)), std::string("nonlinear arm"));
+    DesignInput singular = presetInput(Preset::Paper);
+    singular.period = 0.4788355371;
+    const std::string u = controllerUnavailable(computeDesign(singular), Controller::Deadbeat);
+    QVERIFY2(u.find("Time-optimal (deadbeat) is not available: the sampling period T = ") == 0,
+             u.c_str());
 }
 
 void TestSimulation::torqueLimitClips() {
