@@ -298,26 +298,26 @@ void TestWindowSession::poleTicksFollowTheRange() {
     poles.resize(600, 200);
     poles.show();
     QVERIFY(QTest::qWaitForWindowExposed(&poles));
-    for (const QSize size : {QSize(600, 200), QSize(200, 600), QSize(600, 200)}) {
-        poles.resize(size);
-        poles.plot()->replot();
+    for (const QSize size : {QSize(200, 600), QSize(600, 200), QSize(300, 300)}) {
+        poles.resize(size); // replots at once (QCustomPlot::resizeEvent), nothing after
+        QTest::qWait(50);
         for (QCPAxis* axis : {poles.plot()->xAxis, poles.plot()->yAxis}) {
-            QTRY_VERIFY2(
-                !axis->tickVector().isEmpty() &&
-                    axis->tickVector().last() > axis->range().upper * 0.6 &&
-                    axis->tickVector().first() < axis->range().lower * 0.6,
-                qPrintable(QString("%1 x %2: ticks %3..%4 on %5..%6")
-                               .arg(size.width())
-                               .arg(size.height())
-                               .arg(axis->tickVector().value(0))
-                               .arg(axis->tickVector().value(axis->tickVector().size() - 1))
-                               .arg(axis->range().lower)
-                               .arg(axis->range().upper)));
+            QVERIFY2(!axis->tickVector().isEmpty() &&
+                         axis->tickVector().last() > axis->range().upper * 0.6 &&
+                         axis->tickVector().first() < axis->range().lower * 0.6,
+                     qPrintable(QString("%1 x %2: ticks %3..%4 on %5..%6")
+                                    .arg(size.width())
+                                    .arg(size.height())
+                                    .arg(axis->tickVector().value(0))
+                                    .arg(axis->tickVector().value(axis->tickVector().size() - 1))
+                                    .arg(axis->range().lower)
+                                    .arg(axis->range().upper)));
         }
     }
-    // The wide plot spans more than +-1.3 along Re z: the premise of the ticks' check.
+    // A wide plot spans more than +-1.3 along Re z: the premise of the ticks' check.
     poles.resize(600, 200);
-    QTRY_VERIFY(poles.plot()->xAxis->range().upper > 2.5);
+    QTest::qWait(50);
+    QVERIFY(poles.plot()->xAxis->range().upper > 2.5);
 }
 
 void TestWindowSession::closingTheArmDockStopsTheAnimation() {
