@@ -39,13 +39,17 @@ using namespace armtune;
 using namespace armtune::ui;
 
 /// The input the panel's controls show: `in` with every control's value read back. A value
-/// that follows a model field while it does not apply shows the model's (kept when it does).
+/// that follows a model field while it does not apply shows the model's (kept when it does),
+/// and θ0 shows θr while the model is linearized at the setpoint.
 DesignInput shownByPanel(const ParameterPanel& panel, DesignInput in) {
     for (const FieldSpec& f : designFields()) {
         const QString key = QString::fromLatin1(f.key);
         if (const ParameterControl* c = panel.control(key)) {
-            const bool showsModel = f.follows[0] != '\0' && !f.appliesTo(in) &&
-                                    c->value() == findField(f.follows)->get(in);
+            const char* shown = f.follows[0] != '\0'                   ? f.follows
+                                : std::string(f.offWord) == "setpoint" ? "setpoint"
+                                                                       : "";
+            const bool showsModel =
+                shown[0] != '\0' && !f.appliesTo(in) && c->value() == findField(shown)->get(in);
             f.set(in, showsModel ? f.get(in) : c->value());
         } else if (const QCheckBox* box = panel.check(key)) {
             const bool on = box->isChecked();
