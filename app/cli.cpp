@@ -289,7 +289,7 @@ void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) 
 }
 
 /// "the time-optimal (deadbeat) controller", for messages.
-std::string controllerWords(Controller c) {
+std::string controllerPhrase(Controller c) {
     switch (c) {
     case Controller::None:
         return "the uncontrolled arm";
@@ -323,7 +323,7 @@ bool reportDesignErrors(const Design& d, std::ostream& err) {
     bool failed = false;
     for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
         if (const std::string why = designError(d, c); !why.empty()) {
-            err << "armtune-cli: error: " << controllerWords(c) << " could not be designed: " << why
+            err << "armtune-cli: error: " << controllerPhrase(c) << " could not be designed: " << why
                 << "\n";
             failed = true;
         }
@@ -475,7 +475,7 @@ int runPlot(const Options& o, std::ostream& out, std::ostream& err, FigureRender
 
 int runSimulate(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
     if (const std::string why = designError(design, o.controller); !why.empty()) {
-        err << "armtune-cli: error: simulate: " << controllerWords(o.controller)
+        err << "armtune-cli: error: simulate: " << controllerPhrase(o.controller)
             << " could not be designed: " << why << "\n";
         return kExitDesignFailed;
     }
