@@ -117,7 +117,7 @@ void TestCliScripting::simulateBlamesTheDesign() {
     // The uncontrolled arm needs no design.
     const Run none = runCli({"simulate", "--period", kSingularPeriod, "--controller", "none"});
     QCOMPARE(none.exitCode, 0);
-    QVERIFY(none.out.startsWith("t,theta,omega,u\n"));
+    QVERIFY(none.out.contains("\nt,theta,omega,u\n")); // after the inputs' # lines
 }
 
 void TestCliScripting::sweepCountsFailures() {
@@ -148,13 +148,13 @@ void TestCliScripting::everyCommandWarns() {
     QVERIFY2(plot.err.contains(holding), plot.err.constData());
     // A diverged response and a missing controller, in plot.
     const Run over = runCli({"plot", "--period", "0.4788355", "--output", dir.filePath("o.png")});
-    QVERIFY2(over.err.contains("warning: the time-optimal (deadbeat) response on the nonlinear "
-                               "arm diverged at t = 0.574603 s"),
+    QVERIFY2(over.err.contains("warning: Time-optimal (deadbeat), on the nonlinear arm: the "
+                               "response diverged at t = 0.574603 s"),
              over.err.constData());
     // Only what the figure shows: --plant linear leaves the nonlinear arm's out.
     const Run linear = runCli(
         {"plot", "--period", "0.4788355", "--plant", "linear", "--output", dir.filePath("l.png")});
-    QVERIFY2(!linear.err.contains("nonlinear arm diverged"), linear.err.constData());
+    QVERIFY2(!linear.err.contains("on the nonlinear arm: the response diverged"), linear.err.constData());
     const Run missing =
         runCli({"plot", "--period", kSingularPeriod, "--output", dir.filePath("m.png")});
     QCOMPARE(missing.exitCode, 3);
@@ -280,13 +280,13 @@ void TestCliScripting::outputFollowsLinks() {
     QVERIFY(QFile::link(target, link));
     QCOMPARE(runCli({"simulate", "--output", link}).exitCode, 0);
     QVERIFY(QFileInfo(link).isSymLink());
-    QVERIFY(readAll(target).startsWith("t,theta,omega,u\n"));
+    QVERIFY(readAll(target).contains("\nt,theta,omega,u\n"));
     // A dangling link creates its target.
     const QString dangling = dir.filePath("dangling.csv");
     QVERIFY(QFile::link(dir.filePath("new.csv"), dangling));
     QCOMPARE(runCli({"simulate", "--output", dangling}).exitCode, 0);
     QVERIFY(QFileInfo(dangling).isSymLink());
-    QVERIFY(readAll(dir.filePath("new.csv")).startsWith("t,theta"));
+    QVERIFY(readAll(dir.filePath("new.csv")).contains("\nt,theta"));
     // No temporary file is left behind.
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::System).size(), 4);
 }
@@ -332,7 +332,7 @@ void TestCliScripting::longFileNames() {
     const QString name = QString(250, 'a') + ".csv"; // 254 bytes, within the 255 of a name
     const Run r = runCli({"simulate", "--output", dir.filePath(name)});
     QVERIFY2(r.exitCode == 0, r.err.constData());
-    QVERIFY(readAll(dir.filePath(name)).startsWith("t,theta"));
+    QVERIFY(readAll(dir.filePath(name)).contains("\nt,theta"));
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
 }
 
