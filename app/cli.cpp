@@ -323,8 +323,8 @@ bool reportDesignErrors(const Design& d, std::ostream& err) {
     bool failed = false;
     for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
         if (const std::string why = designError(d, c); !why.empty()) {
-            err << "armtune-cli: error: " << controllerPhrase(c) << " could not be designed: " << why
-                << "\n";
+            err << "armtune-cli: error: " << controllerPhrase(c)
+                << " could not be designed: " << why << "\n";
             failed = true;
         }
     }
