@@ -41,6 +41,7 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
         warned->setScatterStyle(
             QCPScatterStyle(QCPScatterStyle::ssCircle, colors::warning(), Qt::NoBrush, 7));
         warned->setName(tr("design has warnings"));
+        warned->removeFromLegend();
         m_warned[g] = warned;
         auto* line = new QCPItemStraightLine(m_plot);
         line->setClipAxisRect(rect);
@@ -61,7 +62,8 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
     for (int c = 0; c < 2; ++c) {
         m_graphs[0][c]->addToLegend(legend);
     }
-    m_warned[0]->addToLegend(legend);
+    legend->setWrap(2); // the warnings' entry, when shown, on a second row
+    m_legend = legend;
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_plot->setPlottingHint(QCP::phFastPolylines, true);
     auto* exportButton = new QPushButton(tr("Export the table…"), this);
@@ -128,6 +130,13 @@ void GainSchedulePanel::refresh() {
             }
         }
         m_warned[g]->setData(wx, wy);
+        if (g == 0) { // in the legend only while there is such a point
+            if (wx.isEmpty()) {
+                m_warned[0]->removeFromLegend(m_legend);
+            } else if (!m_legend->hasItemWithPlottable(m_warned[0])) {
+                m_warned[0]->addToLegend(m_legend);
+            }
+        }
         for (int c = 0; c < 2; ++c) {
             QVector<double> x, y;
             for (const GainRow& r : m_rows) {

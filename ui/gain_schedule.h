@@ -10,6 +10,7 @@ class QCustomPlot;
 class QCPGraph;
 class QCPItemStraightLine;
 class QCheckBox;
+class QCPLegend;
 
 namespace armtune::ui {
 
@@ -54,6 +55,7 @@ private:
     QCPItemStraightLine* m_current[2] = {};
     QCPGraph* m_warned[2] = {}; ///< per gain: the points with warnings, both controllers
     QCheckBox* m_follows = nullptr;
+    QCPLegend* m_legend = nullptr;
 };
 
 } // namespace armtune::ui
