@@ -1,5 +1,6 @@
 // The ArmTune design window.
 
+#include "format.h"
 #include "main_window.h"
 #include "version.h"
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     QElapsedTimer clock;
     clock.start();
     QApplication app(argc, argv);
+    armtune::ui::useDecimalPoint(); // '.' in every number, whatever the locale (README)
     QApplication::setApplicationName(QStringLiteral("ArmTune"));
     QApplication::setOrganizationName(QStringLiteral("ArmTune"));
     QApplication::setApplicationVersion(QStringLiteral(ARMTUNE_VERSION));

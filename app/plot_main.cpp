@@ -1,6 +1,7 @@
 // armtune-plot: `armtune-cli plot ...`, with Qt. armtune-cli execs it for the plot command.
 
 #include "cli.h"
+#include "format.h"
 
 #include <QApplication>
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
         qputenv("XDG_RUNTIME_DIR", dir);
     }
     QApplication app(argc, argv);
+    armtune::ui::useDecimalPoint(); // '.' in every number, whatever the locale (README)
     const std::vector<std::string> args(argv + 1, argv + argc);
     return armtune::cli::run(args, std::cout, std::cerr, &armtune::cli::renderFigureForCli);
 }

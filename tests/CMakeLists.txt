@@ -49,6 +49,11 @@ armtune_add_test(test_window_fit SOURCES ui/test_window_fit.cpp LIBS armtune_ui)
 set_tests_properties(test_window_fit PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_robustness_panel SOURCES ui/test_robustness_panel.cpp LIBS armtune_ui)
+# Under a German locale made with localedef: armtune, armtune-cli and armtune-plot write '.'.
+armtune_add_test(test_locale SOURCES ui/test_locale.cpp LIBS armtune_ui Qt6::Xml)
+target_compile_definitions(test_locale PRIVATE ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>"
+                                               ARMTUNE_GUI_PATH="$<TARGET_FILE:armtune>")
+add_dependencies(test_locale armtune-cli armtune)
 
 # A real X11 window under Xvfb: start armtune, wait for its first frame, grab the screen and
 # check that it is not blank.

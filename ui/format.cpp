@@ -4,9 +4,15 @@
 #include <QLocale>
 
 #include <algorithm>
+#include <clocale>
 #include <cmath>
 
 namespace armtune::ui {
+
+void useDecimalPoint() {
+    std::setlocale(LC_NUMERIC, "C");
+    QLocale::setDefault(QLocale::c());
+}
 
 QString formatValue(double x, int digits) {
     if (!std::isfinite(x)) {

@@ -7,6 +7,14 @@
 
 namespace armtune::ui {
 
+/// Makes every number this process writes and shows use '.' as its decimal point, whatever the
+/// locale (issue 19.1): QApplication calls setlocale(LC_ALL, ""), which gives C's printf and
+/// strtod the user's decimal comma (de_DE: "0,75"), and QLocale() (spin boxes, the plots'
+/// tick labels) follows the system. This puts LC_NUMERIC back to "C" and makes QLocale::c()
+/// the default; the other categories (messages, character set) stay the user's. Call right
+/// after constructing the QApplication, before any widget (app/main.cpp, app/plot_main.cpp).
+void useDecimalPoint();
+
 /// x with `digits` significant digits; "–" for a non-finite value, so no NaN or infinity
 /// ever reaches a label.
 QString formatValue(double x, int digits = 10);
