@@ -40,7 +40,7 @@ Usage:
                        [--threads N] [--format csv|json] [--output FILE]
   armtune-cli plot     [design options] --output FILE.png|FILE.pdf|FILE.svg
                        [--figure responses|paper] [--plant linear|nonlinear|both]
-                       [--width PX] [--height PX] [--scale S]
+                       [--width PX|PT] [--height PX|PT] [--scale S]
   armtune-cli --help | --version
 
 design prints the linear and sampled models, the deadbeat and LQR designs with their
@@ -54,7 +54,9 @@ with --band, the envelope of theta over those arms at each sample (t, then per c
 theta_min and theta_max).
 sweep prints both
 controllers' gains over a grid of operating points (and periods), on all cores. plot draws
-the responses, or the paper's Fig. 3/4 layout, headless (no display needed).
+the responses, or the paper's Fig. 3/4 layout, headless (no display needed); --width and
+--height are pixels for PNG (default 1200 x 900) and points for PDF and SVG (default 504 x 378,
+7 x 5.25 in: text prints at its size, 8 pt and up).
 
 Design options (applied in this order: preset or file, then each flag; SI units, angles in rad):
   --preset paper|paper-theta0-zero   start from a preset (default: paper)

@@ -17,7 +17,9 @@ inline constexpr int kExitBadInput = 2; ///< bad flags, values, files, or a fail
 struct PlotOptions {
     bool paper = false; ///< the paper's Fig. 3/4 layout instead of the stacked responses
     std::string plant;  ///< "linear", "nonlinear", "both"; empty: the figure's default
-    int width = 1200, height = 900;
+    /// Pixels for PNG, points for PDF and SVG; 0: the format's default (1200 x 900 px for PNG,
+    /// 504 x 378 pt, 7 x 5.25 in, for PDF and SVG: ui::defaultImageSize).
+    int width = 0, height = 0;
     double scale = 1.0;
 };
 

@@ -268,7 +268,8 @@ bool plotFlag(Options& o, const std::string& flag, const std::string& value) {
     } else if (flag == "--width" || flag == "--height") {
         const int px = parseInteger(flag, value);
         if (px < 100 || px > 10000) {
-            throw UsageError(flag + ": must be in [100, 10000] pixels (got " + value + ")");
+            throw UsageError(flag + ": must be in [100, 10000] (pixels for PNG, points for PDF " +
+                             "and SVG; got " + value + ")");
         }
         (flag == "--width" ? o.plot.width : o.plot.height) = px;
     } else if (flag == "--scale") {

@@ -4,7 +4,6 @@
 
 #include "evaluation.h"
 #include "figure_export.h"
-#include "report.h"
 #include "response_plots.h"
 
 #include <qcustomplot.h>
@@ -22,8 +21,10 @@ std::string renderFigureForCli(const DesignInput& input, const PlotOptions& opti
     if (!QApplication::instance()) {
         throw std::logic_error("renderFigureForCli: needs a QApplication (see plot_main.cpp)");
     }
-    const ui::ImageSize size{options.width, options.height, options.scale};
-    const QString caption = QString::fromStdString("ArmTune: " + designCaption(input));
+    const ui::ImageSize standard = ui::defaultImageSize(format);
+    const ui::ImageSize size{options.width > 0 ? options.width : standard.width,
+                             options.height > 0 ? options.height : standard.height, options.scale};
+    const QString caption = ui::figureCaption(input);
     auto plantMode = [&](ui::PlantMode fallback) {
         if (options.plant == "linear")
             return ui::PlantMode::Linear;
@@ -37,7 +38,8 @@ std::string renderFigureForCli(const DesignInput& input, const PlotOptions& opti
     if (options.paper) {
         const Evaluation disturbed = evaluate(ui::withPaperDisturbancesIfNone(input));
         const Evaluation undisturbed = evaluate(ui::withoutDisturbances(input), &disturbed);
-        auto plot = ui::buildPaperFigure(disturbed, undisturbed, plantMode(ui::PlantMode::Linear));
+        auto plot = ui::buildPaperFigure(disturbed, undisturbed, plantMode(ui::PlantMode::Linear),
+                                         ui::layoutSize(format, size).width());
         bytes = ui::renderPlot(plot.get(), caption, format, size);
     } else {
         ui::ResponsePlots plots;

@@ -508,7 +508,34 @@ std::string fieldText(const FieldSpec& field, const DesignInput& in, int digits)
     return i < field.optionNames.size() ? field.optionNames[i] : "?";
 }
 
-std::string designCaption(const DesignInput& in) {
+namespace {
+
+/// `text` with every field's ASCII symbol, as a whole word, written as its window symbol
+/// ("linearized at theta_0" -> "linearized at θ0").
+std::string withWindowSymbols(std::string text) {
+    auto wordChar = [&text](std::size_t i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        return std::isalnum(c) || c == '_';
+    };
+    for (const FieldSpec& f : designFields()) {
+        const std::string ascii = f.symbol, ui = f.uiSymbol;
+        if (ascii.empty() || ui.empty() || ascii == ui) {
+            continue;
+        }
+        for (auto at = text.find(ascii); at != std::string::npos; at = text.find(ascii, at + 1)) {
+            const std::size_t end = at + ascii.size();
+            if ((at == 0 || !wordChar(at - 1)) && (end == text.size() || !wordChar(end))) {
+                text.replace(at, ascii.size(), ui);
+            }
+        }
+    }
+    return text;
+}
+
+} // namespace
+
+std::string designCaption(const DesignInput& in, CaptionSymbols symbols) {
+    const bool window = symbols == CaptionSymbols::Window;
     std::string text;
     for (const FieldSpec& f : designFields()) {
         if (!f.inCaption || !f.appliesTo(in) ||
@@ -519,9 +546,10 @@ std::string designCaption(const DesignInput& in) {
         if (f.type == FieldType::Choice) {
             item = f.optionLabels.at(static_cast<std::size_t>(f.get(in)));
             item[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(item[0])));
+            item = window ? withWindowSymbols(item) : item;
         } else {
-            item = std::string(f.symbol) + " = " + fieldText(f, in) +
-                   (f.range.unit[0] ? std::string(" ") + f.range.unit : "");
+            item = std::string(window && f.uiSymbol[0] ? f.uiSymbol : f.symbol) + " = " +
+                   fieldText(f, in) + (f.range.unit[0] ? std::string(" ") + f.range.unit : "");
         }
         text += (text.empty() ? "" : ", ") + item;
     }

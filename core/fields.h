@@ -133,9 +133,14 @@ double defaultValue(const FieldSpec& field);
 /// "true"/"false" (Boolean) or the option's name (Choice).
 std::string fieldText(const FieldSpec& field, const DesignInput& in, int digits = 10);
 
+/// The symbols a caption writes: ASCII ("theta_r", for text files and C headers) or the
+/// window's UTF-8 ones ("θr", for the figures, which draw the window's θ on their axes).
+enum class CaptionSymbols { Ascii, Window };
+
 /// One line with the design's fields ("m = 0.1 kg, l = 0.3 m, ..."), for figure captions and
-/// file headers: every field marked inCaption that applies.
-std::string designCaption(const DesignInput& in);
+/// file headers: every field marked inCaption that applies. With CaptionSymbols::Window each
+/// field's uiSymbol, also where a choice's label names a field ("linearized at θ0").
+std::string designCaption(const DesignInput& in, CaptionSymbols symbols = CaptionSymbols::Ascii);
 
 /// Moves every field with a cross limit into the range the other fields leave it (in table
 /// order: the duration within the samples allowed for the period, then the substeps). A whole

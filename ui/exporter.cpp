@@ -58,8 +58,7 @@ QString exportImage(QCustomPlot* plot, const DesignInput& input, const QString& 
                     const ImageSize& size) {
     try {
         const ImageFormat format = imageFormatFor(path);
-        const QByteArray bytes = renderPlot(
-            plot, QString::fromStdString("ArmTune: " + designCaption(input)), format, size);
+        const QByteArray bytes = renderPlot(plot, figureCaption(input), format, size);
         return write(path, bytes.toStdString());
     } catch (const std::exception& ex) {
         return QString::fromUtf8(ex.what());
@@ -70,10 +69,10 @@ QString exportPaperFigure(const Evaluation& disturbed, const Evaluation& undistu
                           PlantMode plant, const QString& path, const ImageSize& size) {
     try {
         const ImageFormat format = imageFormatFor(path);
-        auto figure = buildPaperFigure(disturbed, undisturbed, plant);
-        const QByteArray bytes = renderPlot(
-            figure.get(), QString::fromStdString("ArmTune: " + designCaption(disturbed.input)),
-            format, size);
+        auto figure =
+            buildPaperFigure(disturbed, undisturbed, plant, layoutSize(format, size).width());
+        const QByteArray bytes =
+            renderPlot(figure.get(), figureCaption(disturbed.input), format, size);
         return write(path, bytes.toStdString());
     } catch (const std::exception& ex) {
         return QString::fromUtf8(ex.what());

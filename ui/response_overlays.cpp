@@ -291,8 +291,10 @@ void ResponsePlots::hoverAt(Quantity q, double t) {
 QString ResponsePlots::hoverText() const { return m_hoverText; }
 
 QString ResponsePlots::responseName(Controller c, Plant p) const {
-    return m_mode == PlantMode::Both ? controllerName(c) + " (" + plantName(p) + ")"
-                                     : controllerName(c);
+    // "…, linear": with "(linear model)" two entries a row were wider than a 500 px export.
+    return m_mode == PlantMode::Both
+               ? controllerName(c) + (p == Plant::Linear ? tr(", linear") : tr(", nonlinear"))
+               : controllerName(c);
 }
 
 void ResponsePlots::clearHover() {

@@ -9,6 +9,7 @@
 
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -21,6 +22,17 @@ namespace {
 const char* kAxisLabels[3] = {"θ (rad)", "ω (rad/s)", "u (N m)"};
 
 } // namespace
+
+std::pair<double, double> paddedRange(double lo, double hi) {
+    const double magnitude = std::max(std::abs(lo), std::abs(hi));
+    if (hi - lo <= 1e-5 * magnitude || magnitude == 0.0) {
+        const double pad = magnitude > 0.0 ? 0.05 * magnitude : 1.0;
+        const double mid = 0.5 * (lo + hi);
+        return {mid - pad, mid + pad};
+    }
+    const double pad = 0.06 * (hi - lo);
+    return {lo - pad, hi + pad};
+}
 
 std::pair<const std::vector<double>&, const std::vector<double>&>
 responseCurve(Quantity q, const SimulationResult& s) {
@@ -38,6 +50,7 @@ responseCurve(Quantity q, const SimulationResult& s) {
 ResponsePlots::ResponsePlots(QWidget* parent) : QWidget(parent) {
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("responsePlot");
+    m_plot->setLocale(QLocale::c());  // '.' in the tick labels, whatever the locale (issue 19.1)
     m_plot->installEventFilter(this); // the pointer leaving clears the read-out
     m_plot->setMinimumSize(460, 420); // with the docks, the window fits 1280 px
     m_readout = new QLabel(this);
@@ -404,6 +417,9 @@ void ResponsePlots::updateVisibility() {
     }
     m_shownKey = key;
     m_legend->clearItems();
+    // Three entries a row, two with the plants' longer names; set before the entries are added,
+    // which are placed by it (set after, the first legend was one row wider than the plot).
+    m_legend->setWrap(m_mode == PlantMode::Both ? 2 : 3);
     bool anyMeasured = false;
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
@@ -436,8 +452,6 @@ void ResponsePlots::updateVisibility() {
     if (m_disturbanceTorque->visible()) {
         m_disturbanceTorque->addToLegend(m_legend);
     }
-    // Three entries a row, two with the plants' longer names.
-    m_legend->setWrap(m_mode == PlantMode::Both ? 2 : 3);
     m_legend->setVisible(m_legend->itemCount() > 0);
 }
 

@@ -11,6 +11,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class QCustomPlot;
@@ -34,6 +35,11 @@ enum class Quantity { Angle, Velocity, Torque };
 /// when there is one, the torque as held over each sample.
 std::pair<const std::vector<double>&, const std::vector<double>&>
 responseCurve(Quantity q, const SimulationResult& s);
+
+/// The value axis's range for curves within [lo, hi]: 6 % of the span on either side, and a
+/// curve flat to the tick labels' six digits (a constant torque) centred in +-5 % of its value
+/// (+-1 at 0), so that the ticks read as different numbers (were four "0.0719138", issue 19.14).
+std::pair<double, double> paddedRange(double lo, double hi);
 
 /// Three stacked plots with a shared time axis: theta(t) with the setpoint, omega(t), and u(t)
 /// drawn as zero-order-hold steps, for every response; beside theta(t), thin and dotted in
@@ -114,7 +120,7 @@ protected:
 private:
     void buildPlots();
     void refreshHover();
-    /// "LQR (Pontryagin)", with the plant when both are shown.
+    /// "LQR (Pontryagin)", with the plant when both are shown ("LQR (Pontryagin), linear").
     QString responseName(Controller c, Plant p) const;
     void buildAxes();
     void buildLayers();

@@ -140,17 +140,16 @@ void ResponsePlots::fitView(bool keepIfClose) {
             lo = -1.0;
             hi = 1.0;
         }
-        const double pad = std::max(0.06 * (hi - lo), 1e-9);
+        const auto [from, to] = paddedRange(lo, hi);
         QCPAxis* axis = m_rects[q]->axis(QCPAxis::atLeft);
         // A range that still holds the curves, and not much more, is kept: a drag then
         // neither jitters the axes nor redraws them.
         const QCPRange now = axis->range();
-        if (keepIfClose && now.lower <= lo && now.upper >= hi &&
-            now.size() <= 1.5 * (hi - lo + 2.0 * pad)) {
+        if (keepIfClose && now.lower <= lo && now.upper >= hi && now.size() <= 1.5 * (to - from)) {
             continue;
         }
         const QSignalBlocker noResample(axis);
-        axis->setRange(lo - pad, hi + pad);
+        axis->setRange(from, to);
     }
 }
 

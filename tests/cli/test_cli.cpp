@@ -423,11 +423,17 @@ void TestCli::plotFormats() {
     const QByteArray text = f.readAll();
     QVERIFY(text.contains("<svg") && text.contains("<polyline"));
     QVERIFY(text.contains("Pontryagin"));
+    // Issue 19.14: PDF and SVG default to 504 x 378 pt (7 x 5.25 in), PNG to 1200 x 900 px.
+    QVERIFY(text.contains("<svg width=\"177.8mm\" height=\"133.35mm\"")); // 7 x 5.25 in
     const Run pdf = runCli({"plot", "--plant", "both", "--output", dir.filePath("r.pdf")});
     QCOMPARE(pdf.exitCode, 0);
     QFile p(dir.filePath("r.pdf"));
     QVERIFY(p.open(QIODevice::ReadOnly));
-    QVERIFY(p.readAll().startsWith("%PDF-"));
+    const QByteArray pdfBytes = p.readAll();
+    QVERIFY(pdfBytes.startsWith("%PDF-"));
+    QVERIFY(pdfBytes.contains("/MediaBox [0 0 504.000000 378.000000]"));
+    QCOMPARE(runCli({"plot", "--output", dir.filePath("d.png")}).exitCode, 0);
+    QCOMPARE(QImage(dir.filePath("d.png")).size(), QSize(1200, 900));
 }
 
 void TestCli::plotFailures() {

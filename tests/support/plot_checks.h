@@ -2,6 +2,10 @@
 
 #include <qcustomplot.h>
 
+#include <QFontMetrics>
+#include <QStringList>
+
+#include <algorithm>
 #include <cmath>
 
 /// @file
@@ -47,6 +51,73 @@ inline int legendsOverAxes(QCustomPlot& plot, QSize size) {
         }
     }
     return over;
+}
+
+/// What of `plot`'s layout, as last drawn into an image of `size` (toPixmap), does not fit:
+/// a text element's line wider than its rect (cut), a text element or a legend reaching out of
+/// the image (by more than a pixel), a legend entry out of the image. Empty when all fits.
+inline QStringList layoutProblems(const QCustomPlot& plot, QSize size) {
+    QStringList problems;
+    // A pixel beyond is allowed: QCustomPlot rounds its columns' widths (a right one ends at 1201).
+    const QRect image = QRect(QPoint(0, 0), size).adjusted(-1, -1, 1, 1);
+    for (QCPLayoutElement* element : plot.plotLayout()->elements(true)) {
+        if (auto* text = qobject_cast<QCPTextElement*>(element)) {
+            const QFontMetrics metrics(text->font());
+            for (const QString& line : text->text().split(QLatin1Char('\n'))) {
+                if (metrics.horizontalAdvance(line) > text->rect().width()) {
+                    problems << QStringLiteral("'%1' is %2 px in %3 px")
+                                    .arg(line)
+                                    .arg(metrics.horizontalAdvance(line))
+                                    .arg(text->rect().width());
+                }
+            }
+            if (!image.contains(text->outerRect())) {
+                const QRect r = text->outerRect();
+                problems << QStringLiteral("'%1' (%2, %3, %4 x %5) is out of the image")
+                                .arg(text->text())
+                                .arg(r.x())
+                                .arg(r.y())
+                                .arg(r.width())
+                                .arg(r.height());
+            }
+        }
+        auto* legend = qobject_cast<QCPLegend*>(element);
+        if (legend && legend->visible() && legend->itemCount() > 0) {
+            if (!image.contains(legend->outerRect())) {
+                problems << QStringLiteral("a legend is out of the image");
+            }
+            for (int i = 0; i < legend->itemCount(); ++i) {
+                if (!image.contains(legend->item(i)->outerRect())) {
+                    problems << QStringLiteral("legend entry %1 is out of the image").arg(i);
+                }
+            }
+        }
+    }
+    return problems;
+}
+
+/// The smallest point size of the text `plot` draws: the axes' tick labels and labels, the
+/// text elements (titles, captions) and the legends.
+inline double smallestFont(const QCustomPlot& plot) {
+    double smallest = 1e9;
+    for (const QCPAxisRect* rect : plot.axisRects()) {
+        for (const QCPAxis* axis : rect->axes()) {
+            smallest = std::min(
+                {smallest, axis->tickLabelFont().pointSizeF(), axis->labelFont().pointSizeF()});
+        }
+    }
+    for (QCPLayoutElement* element : plot.plotLayout()->elements(true)) {
+        if (auto* text = qobject_cast<QCPTextElement*>(element)) {
+            smallest = std::min(smallest, text->font().pointSizeF());
+        }
+        if (auto* legend = qobject_cast<QCPLegend*>(element)) {
+            smallest = std::min(smallest, legend->font().pointSizeF());
+            for (int i = 0; i < legend->itemCount(); ++i) {
+                smallest = std::min(smallest, legend->item(i)->font().pointSizeF());
+            }
+        }
+    }
+    return smallest;
 }
 
 } // namespace armtune::test

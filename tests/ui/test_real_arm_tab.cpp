@@ -272,15 +272,14 @@ void TestRealArmTab::measuredAngleOfAnEncoder() {
     };
     auto paper = buildPaperFigure(e, e, PlantMode::Nonlinear);
     QVERIFY(countMeasured(*paper) >= 4); // time-optimal and LQR, in both columns
-    int entries = 0;                     // one per panel, and nothing else
+    int legends = 0; // the figure's, which names the measured angle's dotted line too
     for (QCPLayoutElement* element : paper->plotLayout()->elements(true)) {
         if (auto* legend = qobject_cast<QCPLegend*>(element)) {
-            QCOMPARE(legend->itemCount(), 1);
             QVERIFY(legendHas(legend, "measured θ"));
-            ++entries;
+            ++legends;
         }
     }
-    QVERIFY(entries >= 4);
+    QCOMPARE(legends, 1);
 
     // The ideal sensor again: nothing measured, nothing drawn.
     w.parameters()->control("sensor.encoderCounts")->spinBox()->setValue(0);

@@ -10,6 +10,7 @@
 
 #include "document.h"
 #include "evaluator.h"
+#include "fields.h"
 #include "figure_export.h"
 #include "main_window.h"
 #include "parameter_panel.h"
@@ -26,8 +27,10 @@
 using namespace armtune;
 using namespace armtune::ui;
 using armtune::test::allFinite;
+using armtune::test::layoutProblems;
 using armtune::test::legendHas;
 using armtune::test::legendsOverAxes;
+using armtune::test::smallestFont;
 
 namespace {
 
@@ -59,6 +62,11 @@ private slots:
     void theReadoutFollowsTheDesign();
     void torqueLimitAndDisturbanceTorqueAreDrawn();
     void legendsHideNoCurve();
+    void paperFigureNamesItsLines();
+    void aConstantAxisHasDistinctTicks();
+    void figuresFitSmallSizes();
+    void printedFiguresHaveReadableText();
+    void captionsUseTheWindowsSymbols();
 };
 
 void TestResponsePlots::curvesAreDecimatedToPixels() {
@@ -426,6 +434,151 @@ void TestResponsePlots::legendsHideNoCurve() {
     const auto paper = buildPaperFigure(w.evaluator()->disturbed(), w.evaluator()->undisturbed(),
                                         PlantMode::Nonlinear);
     QCOMPARE(legendsOverAxes(*paper, QSize(1200, 900)), 0);
+}
+
+void TestResponsePlots::paperFigureNamesItsLines() {
+    // Issue 19.14: with both plants, a legend says which line is which, in the curves' styles.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    const Evaluation& e = w.evaluator()->evaluation();
+    auto figureLegends = [](QCustomPlot& figure) {
+        QList<QCPLegend*> legends;
+        for (QCPLayoutElement* element : figure.plotLayout()->elements(true)) {
+            if (auto* legend = qobject_cast<QCPLegend*>(element)) {
+                legends << legend;
+            }
+        }
+        return legends;
+    };
+    auto styleOf = [](QCPLegend* legend, const QString& name) {
+        for (int i = 0; i < legend->itemCount(); ++i) {
+            auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i));
+            if (item && item->plottable()->name() == name) {
+                return item->plottable()->pen().style();
+            }
+        }
+        return Qt::NoPen;
+    };
+    const auto both = buildPaperFigure(e, e, PlantMode::Both);
+    const QList<QCPLegend*> legends = figureLegends(*both);
+    QCOMPARE(legends.size(), 1); // one for the figure
+    QCOMPARE(legends[0]->itemCount(), 3);
+    QCOMPARE(styleOf(legends[0], "nonlinear arm"), Qt::SolidLine);
+    QCOMPARE(styleOf(legends[0], "linear model"), Qt::DashLine);
+    QCOMPARE(styleOf(legends[0], "setpoint"), Qt::DashDotLine);
+    // The curves are drawn in those styles: the LQR's, solid on the arm and dashed on the model.
+    QSet<Qt::PenStyle> lqrStyles;
+    for (int i = 0; i < both->graphCount(); ++i) {
+        const QCPGraph* g = both->graph(i);
+        if (g->dataCount() > 0 && g->pen().color() == controllerColor(Controller::Lqr)) {
+            lqrStyles << g->pen().style();
+        }
+    }
+    QCOMPARE(lqrStyles, (QSet<Qt::PenStyle>{Qt::SolidLine, Qt::DashLine}));
+    QCOMPARE(legendsOverAxes(*both, QSize(1200, 900)), 0);
+    // One plant: its name alone, solid.
+    const auto linear = buildPaperFigure(e, e, PlantMode::Linear);
+    QCOMPARE(figureLegends(*linear)[0]->itemCount(), 2);
+    QCOMPARE(styleOf(figureLegends(*linear)[0], "linear model"), Qt::SolidLine);
+    QVERIFY(!legendHas(figureLegends(*linear)[0], "nonlinear"));
+}
+
+void TestResponsePlots::aConstantAxisHasDistinctTicks() {
+    // Issue 19.14: the uncontrolled arm's torque is constant (u0); its axis read four times
+    // "0.0719138" (a range of 2e-9 around it).
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    ResponsePlots* plots = w.plots();
+    for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
+        plots->setControllerVisible(c, false);
+    }
+    plots->resetView();
+    plots->plot()->replot(QCustomPlot::rpImmediateRefresh);
+    const QCPAxis* u = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft);
+    const double u0 = w.evaluator()->evaluation().design.holdingTorque;
+    QVERIFY(u->range().contains(u0));
+    const QVector<QString> labels = u->tickVectorLabels();
+    QVERIFY2(labels.size() >= 3, qPrintable(QStringList(labels.begin(), labels.end()).join(' ')));
+    QCOMPARE(QSet<QString>(labels.begin(), labels.end()).size(), labels.size());
+    // The range: +-5 % around a flat curve, +-1 around 0, 6 % padding otherwise.
+    const auto [lo, hi] = paddedRange(u0, u0);
+    QVERIFY(std::abs(lo - 0.95 * u0) < 1e-12 && std::abs(hi - 1.05 * u0) < 1e-12);
+    QCOMPARE(paddedRange(0.0, 0.0), (std::pair<double, double>(-1.0, 1.0)));
+    const auto [from, to] = paddedRange(0.0, 0.5);
+    QVERIFY(std::abs(from + 0.03) < 1e-12 && std::abs(to - 0.53) < 1e-12);
+}
+
+void TestResponsePlots::figuresFitSmallSizes() {
+    // Issue 19.14: at 600 px a panel title was cut ("ryagin's..."), at 400 px the caption was one
+    // line past the image, at 500 x 300 the legend stuck out above the theta plot and the
+    // caption was cut. Every title and caption line fits its width, nothing leaves the image.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    const Evaluation& e = w.evaluator()->evaluation();
+    const QString caption = figureCaption(e.input);
+    // (the paper's figure or the responses, with both plants or the nonlinear arm, size): the
+    // paper's six panels need about 450 px of height (`--width 400` keeps the default height),
+    // the six entries of both plants' responses 500 x 300. 672 x 504 is the default PDF's
+    // layout (504 x 378 pt at 96 dpi).
+    const struct {
+        bool paper;
+        PlantMode plant;
+        QSize size;
+    } cases[] = {{true, PlantMode::Both, {1200, 900}},     {true, PlantMode::Both, {600, 900}},
+                 {true, PlantMode::Both, {400, 900}},      {true, PlantMode::Both, {672, 504}},
+                 {false, PlantMode::Both, {1200, 900}},    {false, PlantMode::Both, {600, 450}},
+                 {false, PlantMode::Both, {500, 300}},     {false, PlantMode::Both, {672, 504}},
+                 {false, PlantMode::Nonlinear, {400, 300}}};
+    for (const auto& [paper, plant, size] : cases) {
+        const QString at = QStringLiteral(" at %1 x %2").arg(size.width()).arg(size.height());
+        w.plots()->setPlantMode(plant);
+        auto figure = buildPaperFigure(w.evaluator()->disturbed(), w.evaluator()->undisturbed(),
+                                       plant, size.width());
+        QCustomPlot* plot = paper ? figure.get() : w.plots()->plot();
+        const ExportLayout layout(plot, caption, size);
+        QVERIFY(!plot->toPixmap(size.width(), size.height()).isNull());
+        const QStringList problems = layoutProblems(*plot, size);
+        QVERIFY2(problems.isEmpty(), qPrintable(problems.join("; ") + at));
+        const QStringList lines = layout.caption()->text().split('\n');
+        QVERIFY2(size.width() >= 1200 || lines.size() > 1, qPrintable(lines.join('|') + at));
+        QCOMPARE(lines.join(' '), caption); // wrapped, nothing lost
+        for (const QCPAxisRect* rect : plot->axisRects()) {
+            QVERIFY2(rect->rect().height() >= 16, qPrintable("a flat plot" + at));
+        }
+    }
+    // Afterwards the window's plot is as it was: no caption row, the legend's own wrap.
+    QCOMPARE(w.plots()->plot()->plotLayout()->rowCount(), 4);
+    QCOMPARE(w.plots()->legend()->wrap(), 3);
+    QCOMPARE(w.plots()->legend()->rowCount(), 1);
+}
+
+void TestResponsePlots::printedFiguresHaveReadableText() {
+    // Issue 19.14: the default PDF and SVG are 504 x 378 pt (7 x 5.25 in, a two-column paper's
+    // full width), where text is printed at its size: at least 8 pt everywhere.
+    QCOMPARE(defaultImageSize(ImageFormat::Pdf).width, 504);
+    QCOMPARE(defaultImageSize(ImageFormat::Svg).height, 378);
+    QCOMPARE(defaultImageSize(ImageFormat::Png).width, 1200);
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    auto paper = buildPaperFigure(w.evaluator()->disturbed(), w.evaluator()->undisturbed(),
+                                  PlantMode::Both, 504);
+    for (QCustomPlot* plot : {paper.get(), w.plots()->plot()}) {
+        const ExportLayout layout(plot, figureCaption(w.evaluator()->evaluation().input),
+                                  QSize(504, 378));
+        QVERIFY(smallestFont(*plot) >= 8.0);
+    }
+}
+
+void TestResponsePlots::captionsUseTheWindowsSymbols() {
+    // Issue 19.24: a figure's caption writes θr and θ0 as the window and the axes do.
+    DesignInput in = presetInput(Preset::Paper);
+    QVERIFY(figureCaption(in).startsWith("ArmTune: "));
+    QVERIFY(figureCaption(in).contains("θr = 0.5 rad"));
+    in.linearization = Linearization::AtTheta0;
+    QVERIFY2(figureCaption(in).contains("linearized at θ0"), qPrintable(figureCaption(in)));
+    QVERIFY(!figureCaption(in).contains("theta"));
+    // The text files keep ASCII.
+    QVERIFY(QString::fromStdString(designCaption(in)).contains("linearized at theta_0"));
 }
 
 QTEST_MAIN(TestResponsePlots)

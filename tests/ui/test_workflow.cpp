@@ -354,7 +354,9 @@ void TestWorkflow::exportImages() {
     // Vector drawing: the curves are polylines, the labels text.
     QVERIFY(svg.elementsByTagName("polyline").size() + svg.elementsByTagName("path").size() > 10);
     QVERIFY(svg.elementsByTagName("text").size() > 10);
-    QVERIFY(readAll(dir.filePath("p.svg")).contains("theta_r = 0.5 rad")); // the caption
+    // The caption, with the window's symbols (issue 19.24).
+    QVERIFY(readAll(dir.filePath("p.svg")).contains("θr = 0.5 rad"));
+    QVERIFY(!readAll(dir.filePath("p.svg")).contains("theta_r"));
     // Issue 19.2: a caption with XML's special characters stays well-formed XML.
     const QByteArray special = renderPlot(plot, QStringLiteral("|u| <= 0.05 N m & \"more\""),
                                           ImageFormat::Svg, {800, 600, 1.0});
