@@ -40,7 +40,8 @@ Usage:
   armtune-cli sweep      [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
                          [--schedule] [--strict] [--threads N] [--format csv|json]
   armtune-cli plot       [design options] --output FILE.png|FILE.pdf|FILE.svg
-                         [--figure responses|paper] [--plant linear|nonlinear|both] ...
+                         [--figure responses|paper] [--plant linear|nonlinear|both]
+                         [--width PX|PT] [--height PX|PT] [--scale S]
   armtune-cli COMMAND --help       that command's flags, with defaults, units and ranges
   armtune-cli --help | --version
 
@@ -211,9 +212,8 @@ std::string commandHelp(const std::string& command) {
         if (command == h.command) {
             std::string text = "Usage: armtune-cli " + command + " " + h.usage + "\n\n" + h.flags;
             if (command == "plot") {
-                const PlotOptions defaults;
-                text += "Default size: " + std::to_string(defaults.width) + " x " +
-                        std::to_string(defaults.height) + ".\n";
+                text += "Default size: 1200 x 900 pixels for PNG; 504 x 378 points (7 x 5.25 in, "
+                        "a two-column figure, text 8 pt and up) for PDF and SVG.\n";
             }
             return text + designOptionsHelp();
         }
