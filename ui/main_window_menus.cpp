@@ -43,14 +43,28 @@ namespace armtune::ui {
 
 namespace {
 
-/// Asks for the size of an exported picture; false when cancelled.
-bool askImageSize(QWidget* parent, ImageSize& size) {
+/// Asks for the size of an exported picture; false when cancelled. `custom` says whether the
+/// user changed the width or height: if not, the export takes the default of the format the
+/// file name chooses (1200 x 900 px for PNG, 504 x 378 pt for PDF and SVG), which is not known
+/// before the file dialog.
+bool askImageSize(QWidget* parent, ImageSize& size, bool& custom) {
     QDialog dialog(parent);
     dialog.setWindowTitle(QObject::tr("Picture size"));
+    const ImageSize png = defaultImageSize(ImageFormat::Png);
+    const ImageSize pdf = defaultImageSize(ImageFormat::Pdf);
+    auto* note = new QLabel(QObject::tr("Defaults: %1 × %2 px for PNG, %3 × %4 pt for PDF and SVG "
+                                        "(a two-column figure), chosen by the file's type.")
+                                .arg(png.width)
+                                .arg(png.height)
+                                .arg(pdf.width)
+                                .arg(pdf.height));
+    note->setWordWrap(true);
     auto* width = new QSpinBox;
+    width->setObjectName("imageWidth");
     width->setRange(100, 10000);
     width->setValue(size.width);
     auto* height = new QSpinBox;
+    height->setObjectName("imageHeight");
     height->setRange(100, 10000);
     height->setValue(size.height);
     auto* scale = new QDoubleSpinBox;
@@ -58,6 +72,7 @@ bool askImageSize(QWidget* parent, ImageSize& size) {
     scale->setValue(size.scale);
     scale->setToolTip(QObject::tr("PNG only: 2 gives twice the pixels at the same layout"));
     auto* form = new QFormLayout(&dialog);
+    form->addRow(note);
     form->addRow(QObject::tr("Width (px, pt for PDF/SVG)"), width);
     form->addRow(QObject::tr("Height"), height);
     form->addRow(QObject::tr("Scale (PNG)"), scale);
@@ -68,8 +83,23 @@ bool askImageSize(QWidget* parent, ImageSize& size) {
     if (dialog.exec() != QDialog::Accepted) {
         return false;
     }
+    custom = width->value() != size.width || height->value() != size.height;
     size = {width->value(), height->value(), scale->value()};
     return true;
+}
+
+/// The size to export `path` at: the one asked for, or the default of its format.
+ImageSize sizeFor(const QString& path, ImageSize size, bool custom) {
+    if (!custom) {
+        try {
+            const ImageSize d = defaultImageSize(imageFormatFor(path));
+            size.width = d.width;
+            size.height = d.height;
+        } catch (const std::invalid_argument&) {
+            // not an image name: the export refuses it and says why
+        }
+    }
+    return size;
 }
 
 const struct {
@@ -140,11 +170,13 @@ void MainWindow::buildExportMenu(QMenu* exportMenu) {
                    [this](const QString& p) { return exportGainTable(*m_shown, p); });
     });
     exportMenu->addAction(tr("&Plot…"), QKeySequence(tr("Ctrl+Shift+E")), this, [this] {
-        ImageSize size;
-        if (!askImageSize(this, size)) {
+        ImageSize asked;
+        bool custom = false;
+        if (!askImageSize(this, asked, custom)) {
             return;
         }
-        exportWith(tr("Export the plot"), imageFilter(), [this, size](const QString& p) {
+        exportWith(tr("Export the plot"), imageFilter(), [this, asked, custom](const QString& p) {
+            const ImageSize size = sizeFor(p, asked, custom);
             m_plots->resample(size.columns());
             const auto result = exportImage(m_plots->plot(), m_shown->input, p, size);
             m_plots->resample(0);
@@ -152,14 +184,17 @@ void MainWindow::buildExportMenu(QMenu* exportMenu) {
         });
     });
     exportMenu->addAction(tr("The paper's &figure (Fig. 3/4)…"), this, [this] {
-        ImageSize size;
-        if (!askImageSize(this, size)) {
+        ImageSize asked;
+        bool custom = false;
+        if (!askImageSize(this, asked, custom)) {
             return;
         }
-        exportWith(tr("Export the paper's figure"), imageFilter(), [this, size](const QString& p) {
-            return exportPaperFigure(m_evaluator->disturbed(), m_evaluator->undisturbed(),
-                                     m_plots->plantMode(), p, size);
-        });
+        exportWith(tr("Export the paper's figure"), imageFilter(),
+                   [this, asked, custom](const QString& p) {
+                       return exportPaperFigure(m_evaluator->disturbed(),
+                                                m_evaluator->undisturbed(), m_plots->plantMode(), p,
+                                                sizeFor(p, asked, custom));
+                   });
     });
     exportMenu->addAction(tr("&Time series (CSV)…"), this, [this] {
         exportWith(tr("Export the time series"), tr("CSV (*.csv)"),

@@ -21,17 +21,22 @@
 #include <qcustomplot.h>
 
 #include <QAction>
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
 #include <QDockWidget>
 #include <QFile>
+#include <QImage>
 #include <QMenu>
 #include <QMenuBar>
 #include <QScreen>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -105,6 +110,7 @@ private slots:
     void viewMenuInScreenOrder();
     void longStatusKeepsTheLayout();
     void failedExportClearsExported();
+    void plotExportsTakeTheirFormatsSize();
 };
 
 void TestWindowSession::absurdGeometryFitsTheScreen() {
@@ -210,6 +216,48 @@ void TestWindowSession::exportsFollowTheSelectedFilter() {
     QVERIFY2(h.errors.isEmpty(), qPrintable(h.errors.join('\n')));
     QVERIFY2(h.window.statusText().contains("table.tex"), qPrintable(h.window.statusText()));
     QCOMPARE(h.asked.last().folder, QFileInfo(dir.path()).absoluteFilePath());
+}
+
+void TestWindowSession::plotExportsTakeTheirFormatsSize() {
+    // Issue 19.14: the size dialog offered 1200 x 900 for every format, so a PDF from the window
+    // was 1200 x 900 pt; left as offered, each file takes its format's default (504 x 378 pt for
+    // PDF, 1200 x 900 px for PNG), and a size the user typed is kept.
+    QTemporaryDir dir;
+    Harness h;
+    QAction* exportMenu = menuAction(h.window, "File", "Export");
+    QVERIFY(exportMenu && exportMenu->menu());
+    QAction* plot = nullptr;
+    for (QAction* a : exportMenu->menu()->actions()) {
+        if (a->text().remove('&').startsWith("Plot")) {
+            plot = a;
+        }
+    }
+    QVERIFY(plot);
+    auto answerDialog = [](int width) {
+        QTimer::singleShot(0, [width] {
+            auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            if (width > 0) {
+                dialog->findChild<QSpinBox*>("imageWidth")->setValue(width);
+            }
+            dialog->accept();
+        });
+    };
+    h.nextPath = dir.filePath("fig.pdf");
+    answerDialog(0);
+    plot->trigger();
+    QVERIFY2(h.errors.isEmpty(), qPrintable(h.errors.join('\n')));
+    QFile pdf(dir.filePath("fig.pdf"));
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    QVERIFY2(pdf.readAll().contains("/MediaBox [0 0 504.000000 378.000000]"), "not 504 x 378 pt");
+    h.nextPath = dir.filePath("fig.png");
+    answerDialog(0);
+    plot->trigger();
+    QCOMPARE(QImage(dir.filePath("fig.png")).size(), QSize(1200, 900));
+    h.nextPath = dir.filePath("wide.png");
+    answerDialog(800);
+    plot->trigger();
+    QCOMPARE(QImage(dir.filePath("wide.png")).width(), 800);
 }
 
 void TestWindowSession::goneRecentFileLeavesTheList() {
