@@ -250,8 +250,14 @@ void TestLocale::theWindowExportsPoints() {
     }
     QVERIFY(!QJsonDocument::fromJson(readAll(dir.filePath("g.json"))).isNull());
     QVERIFY(exportTimeSeries(e, dir.filePath("t.csv")).isEmpty());
-    const QList<QByteArray> rows = readAll(dir.filePath("t.csv")).trimmed().split('\n');
+    QList<QByteArray> rows; // after the inputs' "# " lines
+    for (const QByteArray& line : readAll(dir.filePath("t.csv")).trimmed().split('\n')) {
+        if (!line.startsWith('#')) {
+            rows << line;
+        }
+    }
     QVERIFY(rows.size() > 10);
+    QVERIFY(rows[0].startsWith("t,"));
     for (const QByteArray& row : rows) { // a decimal comma would add columns
         QCOMPARE(row.count(','), rows[0].count(','));
     }
