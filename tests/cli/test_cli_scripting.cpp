@@ -154,7 +154,8 @@ void TestCliScripting::everyCommandWarns() {
     // Only what the figure shows: --plant linear leaves the nonlinear arm's out.
     const Run linear = runCli(
         {"plot", "--period", "0.4788355", "--plant", "linear", "--output", dir.filePath("l.png")});
-    QVERIFY2(!linear.err.contains("on the nonlinear arm: the response diverged"), linear.err.constData());
+    QVERIFY2(!linear.err.contains("on the nonlinear arm: the response diverged"),
+             linear.err.constData());
     const Run missing =
         runCli({"plot", "--period", kSingularPeriod, "--output", dir.filePath("m.png")});
     QCOMPARE(missing.exitCode, 3);
@@ -169,11 +170,12 @@ void TestCliScripting::sweepShowsConditioning() {
     QCOMPARE(r.exitCode, 0);
     const QList<QStringList> rows = csvRows(r.out);
     const QStringList head = rows[0];
-    QCOMPARE(head.join(','),
-             QStringLiteral("theta0,setpoint,period,C1,steadyStateTorque,deadbeatK1,deadbeatK2,"
-                            "deadbeatFeedForward,deadbeatConditionHGHScaled,lqrK1,lqrK2,lqrFeedForward,"
-                            "lqrResidual,lqrStabilityMargin,warningCount,warnings,deadbeatError,"
-                            "lqrError"));
+    QCOMPARE(
+        head.join(','),
+        QStringLiteral("theta0,setpoint,period,C1,steadyStateTorque,deadbeatK1,deadbeatK2,"
+                       "deadbeatFeedForward,deadbeatConditionHGHScaled,lqrK1,lqrK2,lqrFeedForward,"
+                       "lqrResidual,lqrStabilityMargin,warningCount,warnings,deadbeatError,"
+                       "lqrError"));
     QCOMPARE(rows.size(), 6);
     const int cond = head.indexOf("deadbeatConditionHGHScaled");
     const int count = head.indexOf("warningCount");
