@@ -242,11 +242,15 @@ void TestCliScripting::sweepStreams() {
     p.start(QStringLiteral(ARMTUNE_CLI_PATH),
             {"sweep", "--theta0", "-1:1:10000", "--period", "0.05:0.2:1000"});
     QVERIFY(p.waitForStarted());
+    // Four blocks of 8192 rows out of 10^7: rows stream long before the grid is done. (No
+    // time is asserted: under the sanitizers in Debug, beside the soak test, 90 000 rows took
+    // 50 s; 30 000 take 0.3 s in the normal build.)
+    constexpr qint64 wanted = 4 * 8192;
     QByteArray out;
     qint64 lines = 0;
     QElapsedTimer clock;
     clock.start();
-    while (lines < 100000 && clock.elapsed() < 50000) {
+    while (lines < wanted && clock.elapsed() < 240000 && p.state() == QProcess::Running) {
         p.waitForReadyRead(1000);
         const QByteArray chunk = p.readAllStandardOutput();
         lines += chunk.count('\n');
@@ -258,7 +262,7 @@ void TestCliScripting::sweepStreams() {
     const QByteArray status = readAll(QStringLiteral("/proc/%1/status").arg(p.processId()));
     p.kill();
     p.waitForFinished();
-    QVERIFY2(lines >= 100000, qPrintable(QString::number(lines) + " lines in 50 s"));
+    QVERIFY2(lines >= wanted, qPrintable(QString::number(lines) + " lines in 240 s"));
     QVERIFY(out.startsWith("theta0,setpoint,period,"));
     const QRegularExpressionMatch m =
         QRegularExpression("VmHWM:\\s+(\\d+) kB").match(QString::fromLatin1(status));
