@@ -303,21 +303,6 @@ std::string controllerPhrase(Controller c) {
     return "the controller";
 }
 
-/// Why `c` could not be designed, or "" when it was (or needs no design).
-std::string designError(const Design& d, Controller c) {
-    switch (c) {
-    case Controller::Deadbeat:
-        return d.deadbeat.error;
-    case Controller::Lqr:
-        return d.lqr.error;
-    case Controller::LqrFinite:
-        return d.finiteLqr.error;
-    case Controller::None:
-        break;
-    }
-    return {};
-}
-
 /// Prints an error for each controller of `d` that could not be designed; true if one was.
 bool reportDesignErrors(const Design& d, std::ostream& err) {
     bool failed = false;

@@ -197,25 +197,25 @@ void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
 
 } // namespace
 
-std::string controllerUnavailable(const Design& design, Controller controller) {
-    const std::string* error = nullptr;
+const std::string& designError(const Design& design, Controller controller) {
+    static const std::string none;
     switch (controller) {
-    case Controller::None:
-        return {};
     case Controller::Deadbeat:
-        error = &design.deadbeat.error;
-        break;
+        return design.deadbeat.error;
     case Controller::Lqr:
-        error = &design.lqr.error;
-        break;
+        return design.lqr.error;
     case Controller::LqrFinite:
-        error = &design.finiteLqr.error;
+        return design.finiteLqr.error;
+    case Controller::None:
         break;
     }
-    if (!error || error->empty()) {
-        return {};
-    }
-    return std::string(controllerWords(controller)) + " is not available: " + *error;
+    return none;
+}
+
+std::string controllerUnavailable(const Design& design, Controller controller) {
+    const std::string& error = designError(design, controller);
+    return error.empty() ? std::string()
+                         : std::string(controllerWords(controller)) + " is not available: " + error;
 }
 
 SimulationResult simulate(const DesignInput& in, const Design& design, Plant plant,

@@ -127,6 +127,9 @@ void simulateOnArms(const DesignInput& input, const Design& design, const Contro
 /// Why `controller` cannot be simulated with `design` ("LQR is not available: " and its
 /// design's error), or "" when it can.
 std::string controllerUnavailable(const Design& design, Controller controller);
+/// Why `controller` could not be designed in `design` (its Outcome's error), "" when it was
+/// or needs no design (None).
+const std::string& designError(const Design& design, Controller controller);
 
 const char* toString(Plant plant);           ///< "linear", "nonlinear"
 const char* toString(Controller controller); ///< "none", "deadbeat", "lqr", "lqr-finite"

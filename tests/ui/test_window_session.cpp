@@ -77,6 +77,20 @@ QAction* menuAction(const MainWindow& w, const QString& menu, const QString& tex
     return nullptr;
 }
 
+/// The action of File > Export whose text starts with `start` ("Plot"), or nullptr.
+QAction* exportAction(const MainWindow& w, const QString& start) {
+    QAction* exportMenu = menuAction(w, "File", "Export");
+    if (!exportMenu || !exportMenu->menu()) {
+        return nullptr;
+    }
+    for (QAction* a : exportMenu->menu()->actions()) {
+        if (a->text().remove('&').startsWith(start)) {
+            return a;
+        }
+    }
+    return nullptr;
+}
+
 QMenu* recentMenu(const MainWindow& w) {
     QAction* a = menuAction(w, "File", "Open Recent");
     return a ? a->menu() : nullptr;
@@ -188,17 +202,8 @@ void TestWindowSession::exportsFollowTheSelectedFilter() {
     // as gs2.csv, and "gs3" with "JSON" as gs3.json.
     QTemporaryDir dir;
     Harness h;
-    QAction* schedule = menuAction(h.window, "File", "Export");
-    QVERIFY(schedule && schedule->menu());
-    QAction* gainSchedule = nullptr;
-    QAction* gainTable = nullptr;
-    for (QAction* a : schedule->menu()->actions()) {
-        if (a->text().remove('&').startsWith("Gain schedule")) {
-            gainSchedule = a;
-        } else if (a->text().remove('&').startsWith("Gain table")) {
-            gainTable = a;
-        }
-    }
+    QAction* gainSchedule = exportAction(h.window, "Gain schedule");
+    QAction* gainTable = exportAction(h.window, "Gain table");
     QVERIFY(gainSchedule && gainTable);
     h.nextPath = dir.filePath("gs2");
     h.nextFilter = "CSV (*.csv)";
@@ -224,14 +229,7 @@ void TestWindowSession::plotExportsTakeTheirFormatsSize() {
     // PDF, 1200 x 900 px for PNG), and a size the user typed is kept.
     QTemporaryDir dir;
     Harness h;
-    QAction* exportMenu = menuAction(h.window, "File", "Export");
-    QVERIFY(exportMenu && exportMenu->menu());
-    QAction* plot = nullptr;
-    for (QAction* a : exportMenu->menu()->actions()) {
-        if (a->text().remove('&').startsWith("Plot")) {
-            plot = a;
-        }
-    }
+    QAction* plot = exportAction(h.window, "Plot");
     QVERIFY(plot);
     auto answerDialog = [](int width) {
         QTimer::singleShot(0, [width] {
