@@ -89,7 +89,7 @@ QString exportGainSchedule(const std::vector<GainRow>& rows, const QString& path
 }
 
 QString gainTableFilter() {
-    return QObject::tr("CSV (*.csv);;JSON (*.json);;Markdown (*.md);;LaTeX, booktabs (*.tex);;"
+    return QObject::tr("CSV (*.csv);;JSON (*.json);;Markdown (*.md);;LaTeX, longtable (*.tex);;"
                        "C/C++ header (*.h)");
 }
 

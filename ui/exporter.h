@@ -13,7 +13,7 @@ namespace armtune::ui {
 /// Each export writes its file atomically and returns the error message (naming the file and
 /// the reason), or an empty string. A failed export leaves any existing file as it was.
 
-/// The gain table in the format of the extension: .csv, .json, .md, .tex (booktabs) or .h
+/// The gain table in the format of the extension: .csv, .json, .md, .tex (longtable) or .h
 /// (a C/C++ header with the gains as constants); each carries the design parameters.
 QString exportGainTable(const Evaluation& evaluation, const QString& path);
 /// Every response at the samples, as CSV.

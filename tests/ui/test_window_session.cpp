@@ -180,7 +180,7 @@ void TestWindowSession::saveAsAddsTheFiltersExtension() {
     QCOMPARE(withFilterExtension("/a/d1.", "CSV (*.csv)"), QStringLiteral("/a/d1.csv"));
     QCOMPARE(withFilterExtension("/a/d1.md", "CSV (*.csv)"), QStringLiteral("/a/d1.md"));
     QCOMPARE(withFilterExtension("/a/d1", "All files (*)"), QStringLiteral("/a/d1"));
-    QCOMPARE(filterExtension("LaTeX, booktabs (*.tex)"), QStringLiteral("tex"));
+    QCOMPARE(filterExtension("LaTeX, longtable (*.tex)"), QStringLiteral("tex"));
     QCOMPARE(filterExtension("C/C++ header (*.h)"), QStringLiteral("h"));
     // The folder is kept across a restart.
     const QString ini = dir.filePath("armtune.ini");
@@ -215,7 +215,7 @@ void TestWindowSession::exportsFollowTheSelectedFilter() {
     gainSchedule->trigger();
     QVERIFY(QFile(dir.filePath("gs3.json")).size() > 100);
     h.nextPath = dir.filePath("table");
-    h.nextFilter = "LaTeX, booktabs (*.tex)";
+    h.nextFilter = "LaTeX, longtable (*.tex)";
     gainTable->trigger();
     QVERIFY(QFile(dir.filePath("table.tex")).size() > 100);
     QVERIFY2(h.errors.isEmpty(), qPrintable(h.errors.join('\n')));
