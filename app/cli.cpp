@@ -192,10 +192,14 @@ std::string designOptionsHelp() {
         if (f.offWord[0] != '\0') {
             right += std::string(", or ") + f.offWord;
         }
-        right +=
-            " (default " +
-            (!f.appliesTo(DesignInput{}) ? std::string(f.offWord) : fieldText(f, DesignInput{})) +
-            ")";
+        if (f.type == FieldType::Boolean) {
+            right += " (a switch; off by default)";
+        } else {
+            right += " (default " +
+                     (!f.appliesTo(DesignInput{}) ? std::string(f.offWord)
+                                                  : fieldText(f, DesignInput{})) +
+                     ")";
+        }
         text += left + right + "\n";
     }
     return text + kHelpTail;
@@ -299,6 +303,16 @@ std::string controllerPhrase(Controller c) {
         return "the steady-state LQR";
     case Controller::LqrFinite:
         return "the finite-horizon LQR";
+    case Controller::DeadbeatDelay:
+        return "the delay-compensated deadbeat";
+    case Controller::LqrDelay:
+        return "the delay-compensated LQR";
+    case Controller::Lqi:
+        return "the LQR with integral action";
+    case Controller::MinTime:
+        return "the minimum-time law";
+    case Controller::Scheduled:
+        return "the scheduled LQR";
     }
     return "the controller";
 }
@@ -306,7 +320,7 @@ std::string controllerPhrase(Controller c) {
 /// Prints an error for each controller of `d` that could not be designed; true if one was.
 bool reportDesignErrors(const Design& d, std::ostream& err) {
     bool failed = false;
-    for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
+    for (Controller c : kControllers) { // the ones that are off have no error
         if (const std::string why = designError(d, c); !why.empty()) {
             err << "armtune-cli: error: " << controllerPhrase(c)
                 << " could not be designed: " << why << "\n";

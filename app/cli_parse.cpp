@@ -117,6 +117,8 @@ void setField(const FieldSpec& f, const std::string& flag, const std::string& va
         f.set(in, parseInteger(flag, value));
         break;
     case FieldType::Boolean:
+        f.set(in, 1.0); // its flag is a switch that turns it on
+        break;
     case FieldType::Choice: {
         const auto it = std::find(f.optionNames.begin(), f.optionNames.end(), value);
         if (it == f.optionNames.end()) {
@@ -180,8 +182,10 @@ std::optional<bool> flagTakesValue(const std::string& command, const std::string
     if (flag == "--no-disturbances") {
         return false;
     }
-    if (flag == "--preset" || flag == "--design" || flag == "--disturbance" ||
-        findFieldByFlag(flag) != nullptr) {
+    if (const FieldSpec* f = findFieldByFlag(flag)) {
+        return f->type != FieldType::Boolean; // a Boolean's flag is a switch: --lqi
+    }
+    if (flag == "--preset" || flag == "--design" || flag == "--disturbance") {
         return true;
     }
     return std::nullopt;

@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 add_library(armtune_numerics STATIC
     accuracy.cpp accuracy.h
     arm_model.cpp arm_model.h
+    augmented.cpp augmented.h
     control_law.cpp control_law.h
     deadbeat.cpp deadbeat.h
     decimation.cpp decimation.h
@@ -26,6 +27,7 @@ add_library(armtune_numerics STATIC
     metrics.cpp metrics.h
     number_format.cpp number_format.h
     paper_reference.cpp paper_reference.h
+    schedule.cpp schedule.h
     simulation.cpp simulation.h
     simulation_lanes.cpp simulation_lanes.h
     stick_slip.cpp stick_slip.h

@@ -6,13 +6,38 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <vector>
 
 /// @file
 /// The torque a controller of a Design computes at each sample, as simulation applies it.
 
 namespace armtune {
 
-/// The law u(k) = uff(k) - K(k) X(k): a table (the finite horizon's, not copied) or one gain.
+/// The form of a law.
+enum class LawKind {
+    Constant, ///< u = c - K X
+    Table,    ///< u = u_ff(k) - K(k) X (the finite horizon), u = after beyond the table
+    Memory,   ///< u = c - K X - sum_j K_j u(k-j): its own past commands (delay compensation)
+    /// The LQR with integral action (docs/method.md section 9): u = u^ - K (X - X^) - Ki z,
+    /// z(k+1) = z(k) + T (theta - theta^), where X^ is the linear model under the LQR (u^ its
+    /// torque): an exact model gives the LQR's response, a mismatch the integral's correction.
+    Integral,
+    Scheduled, ///< u = u_ff(theta) - K(theta) X (gain scheduling)
+};
+
+/// The most past commands a Memory law keeps: ceil(3 T / T).
+inline constexpr int kMaxLawMemory = 3;
+
+/// What a law carries from one sample to the next, one a response.
+struct LawState {
+    double memory[kMaxLawMemory] = {}; ///< u(k-1), ..., u(k-p): its commands as applied
+    double integral = 0.0;             ///< z in rad s
+    double reference[2] = {};          ///< X^ = (theta^, omega^), the LQR on the linear model
+    double referenceTorque = 0.0;      ///< u^, its torque at this sample
+};
+
+/// The law u(k) = uff(k) - K(k) X(k) and its extensions: a table (the finite horizon's, not
+/// copied), one gain, or a gain with the law's own state (LawKind).
 struct ControlLaw {
     const Eigen::RowVector2d* gains = nullptr;
     const double* feedForward = nullptr;
@@ -21,8 +46,25 @@ struct ControlLaw {
     double constant = 0.0;                                ///< and its feed-forward
     double after = 0.0; ///< torque applied once k passes the table (finite horizon)
     bool table = false;
+    LawKind kind = LawKind::Constant;
+    double memoryGain[kMaxLawMemory] = {}; ///< Memory: K_1 ... K_p
+    int memory = 0;                        ///< p
+    double integralGain = 0.0;             ///< Integral: Ki
+    double setpoint = 0.0;                 ///< theta_r, rad
+    double period = 0.0;                   ///< T, s
+    bool antiWindup = true;                ///< conditional integration
+    /// Integral: the reference loop, the LQR (gain `referenceGain`, constant `referenceConstant`)
+    /// on the sampled linear model X(k+1) = G (X - X0) + H (u - u0) + X0, its torque clipped to
+    /// +-`referenceLimit` (infinite without the torque limit).
+    Eigen::RowVector2d referenceGain = Eigen::RowVector2d::Zero();
+    double referenceConstant = 0.0;
+    double referenceLimit = 0.0;
+    Eigen::Matrix2d G = Eigen::Matrix2d::Identity();
+    Eigen::Vector2d H = Eigen::Vector2d::Zero();
+    double theta0 = 0.0, u0 = 0.0;
+    const GainSchedule* schedule = nullptr;
 
-    /// u(k) for the state x = (theta, omega).
+    /// u(k) for the state x = (theta, omega) of a law without state (Constant, Table).
     double torque(std::size_t k, const Eigen::Vector2d& x) const {
         if (!table) {
             return constant - gain.dot(x);
@@ -32,10 +74,42 @@ struct ControlLaw {
         }
         return feedForward[k] - gains[k].dot(x);
     }
+    /// True when the law has a state (LawState) to start and update.
+    bool stateful() const { return kind != LawKind::Constant && kind != LawKind::Table; }
+    /// The state before t_0: the joint has been holding `preTorque` (N m) at x0.
+    void start(LawState& s, double preTorque, const Eigen::Vector2d& x0) const;
+    /// u(k) for the measured x = (theta, omega) and the law's state.
+    double torque(std::size_t k, const Eigen::Vector2d& x, const LawState& s) const {
+        switch (kind) {
+        case LawKind::Constant:
+        case LawKind::Table:
+            return torque(k, x);
+        case LawKind::Memory: {
+            double u = constant - gain.dot(x);
+            for (int j = 0; j < memory; ++j) {
+                u -= memoryGain[j] * s.memory[j];
+            }
+            return u;
+        }
+        case LawKind::Integral: {
+            const Eigen::Vector2d reference(s.reference[0], s.reference[1]);
+            return s.referenceTorque - gain.dot(x - reference) - integralGain * s.integral;
+        }
+        case LawKind::Scheduled:
+            break;
+        }
+        Eigen::RowVector2d K;
+        double uff = 0.0;
+        schedule->at(x(0), K, uff);
+        return uff - K.dot(x);
+    }
+    /// After the sample: `raw` is what torque() returned, `applied` the command after the torque
+    /// limit (the controller knows its limit), x the state torque() saw.
+    void update(LawState& s, const Eigen::Vector2d& x, double raw, double applied) const;
 };
 
 /// The law of `controller` in `design`, which must outlive it. Throws std::invalid_argument
 /// with controllerUnavailable()'s message when the controller could not be designed.
-ControlLaw controlLaw(const Design& design, Controller controller);
+ControlLaw controlLaw(const DesignInput& input, const Design& design, Controller controller);
 
 } // namespace armtune

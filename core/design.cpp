@@ -7,8 +7,12 @@
 namespace armtune {
 
 namespace {
-template <class T, class F> Outcome<T> attempt(F&& f) {
+template <class T, class F> Outcome<T> attempt(F&& f, bool on = true) {
     Outcome<T> out;
+    if (!on) {
+        out.off = true;
+        return out;
+    }
     try {
         out.value = f();
     } catch (const std::exception& e) {
@@ -37,6 +41,31 @@ Design computeValidDesign(const DesignInput& in) {
         return designFiniteHorizonLqr(d.discrete, in.q1, in.q2, in.r, in.horizon, in.setpoint,
                                       d.holdingTorque);
     });
+    const ControllerOptions& c = in.controllers;
+    const double delay = in.sensor.delay;
+    d.deadbeatDelay = attempt<AugmentedDesign>(
+        [&] {
+            if (!d.deadbeat.ok()) { // singular sampling: the augmented model is not controllable
+                throw std::runtime_error(d.deadbeat.error);
+            }
+            return designDelayDeadbeat(d.model, d.discrete, delay, in.setpoint, d.holdingTorque);
+        },
+        c.compensateDelay);
+    d.lqrDelay = attempt<AugmentedDesign>(
+        [&] {
+            return designDelayLqr(d.model, d.discrete, delay, in.q1, in.q2, in.r, in.setpoint,
+                                  d.holdingTorque);
+        },
+        c.compensateDelay);
+    d.lqi = attempt<AugmentedDesign>(
+        [&] {
+            if (!d.lqr.ok()) { // the LQR is the integral law's reference loop
+                throw std::runtime_error(d.lqr.error);
+            }
+            return designLqi(d.discrete, in.q1, in.q2, c.qi, in.r, in.setpoint, d.holdingTorque);
+        },
+        c.lqi);
+    d.scheduled = attempt<GainSchedule>([&] { return designSchedule(in); }, c.scheduled);
     return d;
 }
 

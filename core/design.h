@@ -1,10 +1,12 @@
 #pragma once
 
 #include "arm_model.h"
+#include "augmented.h"
 #include "deadbeat.h"
 #include "design_input.h"
 #include "discretization.h"
 #include "lqr.h"
+#include "schedule.h"
 
 #include <optional>
 #include <string>
@@ -16,10 +18,12 @@
 
 namespace armtune {
 
-/// A value or the message of the exception that prevented it.
+/// A value or the message of the exception that prevented it; a controller beyond the paper
+/// whose switch is off has neither (off).
 template <class T> struct Outcome {
     std::optional<T> value;
     std::string error; ///< empty when value is set
+    bool off = false;  ///< not asked for: no value and no error
     bool ok() const { return value.has_value(); }
 };
 
@@ -31,6 +35,12 @@ struct Design {
     Outcome<DeadbeatDesign> deadbeat;
     Outcome<LqrDesign> lqr;
     Outcome<FiniteHorizonLqr> finiteLqr;
+    /// The controllers beyond the paper (docs/method.md section 9), each off unless
+    /// DesignInput::controllers turns it on.
+    Outcome<AugmentedDesign> deadbeatDelay; ///< the deadbeat on the delay-augmented model
+    Outcome<AugmentedDesign> lqrDelay;      ///< the LQR on the delay-augmented model
+    Outcome<AugmentedDesign> lqi;           ///< the LQR with integral action
+    Outcome<GainSchedule> scheduled;        ///< the LQR scheduled along the move
 };
 
 /// Designs everything for `input`. Throws std::invalid_argument listing every validation

@@ -139,6 +139,31 @@ struct SensorOptions {
     }
 };
 
+/// How the LQR with integral action keeps its integrator when the torque saturates.
+enum class AntiWindup {
+    Conditional, ///< the integrator holds while the torque is clipped and the error would
+                 ///< drive it further into the limit (conditional integration)
+    Off,         ///< it always integrates (to show what windup does)
+};
+
+template <> struct EnumNames<AntiWindup> {
+    static constexpr std::array<const char*, 2> names{"conditional", "off"};
+};
+
+/// The controllers beyond the paper (docs/method.md section 9). Each is off by default; the
+/// paper's laws are always designed.
+struct ControllerOptions {
+    /// Also design the deadbeat and the LQR on the model augmented with the delayed torques
+    /// (state [theta, omega, u(k-1), ..., u(k-p)], p = ceil(delay / T)).
+    bool compensateDelay = false;
+    bool lqi = false; ///< design the LQR with integral action
+    double qi = 1.0;  ///< its weight on the integral of the angle error, 1/(rad s)^2, > 0
+    AntiWindup antiWindup = AntiWindup::Conditional;
+    bool minTime = false;   ///< the minimum-time law under the torque limit (needs the limit on)
+    bool scheduled = false; ///< the LQR with gains scheduled along the move
+    int schedulePoints = 9; ///< operating points from theta(0) to theta_r, >= 2
+};
+
 /// Everything a design is computed from. The defaults are the paper's worked example. Every
 /// scalar field has its entry in the field table (fields.h), which says its range, its key
 /// in files, its flag and its label; a new field is declared here and there.
@@ -156,6 +181,7 @@ struct DesignInput {
     SimulationOptions simulation;
     RealArm realArm;
     SensorOptions sensor;
+    ControllerOptions controllers;
     /// The paper's Fig. 4: +10 % and +20 % of the setpoint, at 3 s and 6 s.
     std::vector<Disturbance> disturbances{{3.0, 0.1, DisturbanceUnit::FractionOfSetpoint},
                                           {6.0, 0.2, DisturbanceUnit::FractionOfSetpoint}};

@@ -5,13 +5,25 @@
 #include "number_format.h"
 #include "validation.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
 namespace armtune {
 
 bool sameDesign(const DesignInput& a, const DesignInput& b) {
-    return sameFields(a, b, FieldEffect::Design) && sameFields(a, b, FieldEffect::OperatingPoint);
+    if (!sameFields(a, b, FieldEffect::Design) || !sameFields(a, b, FieldEffect::OperatingPoint)) {
+        return false;
+    }
+    // The simulation's fields that the controllers beyond the paper are designed with (equal
+    // switches: the Design fields above include them).
+    const ControllerOptions& c = a.controllers;
+    const SimulationOptions &sa = a.simulation, &sb = b.simulation;
+    return (!c.compensateDelay || a.sensor.delay == b.sensor.delay) &&
+           (!c.scheduled || sa.initialAngle == sb.initialAngle) &&
+           (!c.minTime ||
+            (sa.limitTorque == sb.limitTorque && sa.maxTorque == sb.maxTorque &&
+             sa.initialAngle == sb.initialAngle && sa.initialVelocity == sb.initialVelocity));
 }
 
 Evaluation evaluate(const DesignInput& input, const Evaluation* previous) {
@@ -62,7 +74,10 @@ void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluat
             results[count] = &*r.result.value;
             ++count;
         }
-        simulateTogether(input, e.design, p, together, results, count, e.scratch);
+        for (std::size_t first = 0; first < count; first += kSimulationLanes) {
+            simulateTogether(input, e.design, p, together + first, results + first,
+                             std::min(kSimulationLanes, count - first), e.scratch);
+        }
         for (Controller c : kControllers) {
             Response& r = e.responses[Evaluation::index(c, p)];
             if (r.result.value) {

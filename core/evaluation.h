@@ -10,13 +10,19 @@
 #include <array>
 
 /// @file
-/// One DesignInput fully evaluated: the design and every response (four controllers on two
-/// plants) with its metrics. What the GUI shows and the design report prints.
+/// One DesignInput fully evaluated: the design and every response (the paper's four controllers
+/// and those beyond it that are on, on two plants) with its metrics. What the GUI shows and the
+/// design report prints.
 
 namespace armtune {
 
-inline constexpr std::array<Controller, 4> kControllers = {Controller::None, Controller::Deadbeat,
-                                                           Controller::Lqr, Controller::LqrFinite};
+inline constexpr std::array<Controller, 9> kControllers = {
+    Controller::None,      Controller::Deadbeat,      Controller::Lqr,
+    Controller::LqrFinite, Controller::DeadbeatDelay, Controller::LqrDelay,
+    Controller::Lqi,       Controller::MinTime,       Controller::Scheduled};
+/// The paper's four: the uncontrolled arm, the deadbeat and both LQRs.
+inline constexpr std::array<Controller, 4> kPaperControllers = {
+    Controller::None, Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite};
 inline constexpr std::array<Plant, 2> kPlants = {Plant::Linear, Plant::Nonlinear};
 
 /// One response: the simulation, or why there is none (its controller could not be designed).
@@ -57,7 +63,8 @@ struct Evaluation {
 };
 
 /// True when a and b give the same Design (they differ at most in the simulation options and
-/// the disturbances).
+/// the disturbances that no design reads: the delay is the compensated laws', the initial
+/// angle the schedule's, and the torque limit and initial state the minimum-time law's).
 bool sameDesign(const DesignInput& a, const DesignInput& b);
 
 /// Designs and simulates everything for `input`. Throws std::invalid_argument when the input

@@ -36,6 +36,8 @@ constexpr FieldRange kDelay{0.0, 6.0, "s"}; // 3 T at the longest period
 constexpr FieldRange kEncoderCounts{0.0, 1e9, "counts/rev"};
 constexpr FieldRange kNoise{0.0, 1.0, "rad"};
 constexpr FieldRange kSeed{0.0, 2147483647.0, ""};
+constexpr FieldRange kIntegralWeight{1e-9, 1e9, "1/(rad s)^2"};
+constexpr FieldRange kSchedulePoints{2.0, 200.0, "points"};
 using limits::kMaxIntegrationSteps;
 using limits::kMaxSamples;
 
@@ -46,6 +48,10 @@ constexpr const char* kWeights = "LQR weights";
 constexpr const char* kSimulation = "Simulation";
 constexpr const char* kRealArm = "Real arm";
 constexpr const char* kSensor = "Sensor and timing";
+constexpr const char* kDelayCompensation = "Delay compensation";
+constexpr const char* kIntegral = "Integral action";
+constexpr const char* kMinTime = "Minimum time";
+constexpr const char* kScheduling = "Gain scheduling";
 
 /// The duration covers at least one and at most kMaxSamples sampling periods.
 CrossLimit durationLimit(const DesignInput& in) {
@@ -406,6 +412,69 @@ void addSensorFields(FieldList& f) {
     }
 }
 
+/// A switch of the Controllers page: a bare flag on the command line (--lqi).
+FieldSpec controllerSwitch(const char* key, const char* flag, const char* name, const char* group,
+                           const char* help) {
+    FieldSpec f = boolean(real(key, flag, "", name, {"", ""}, {0.0, 1.0, ""}, {0.0, 1.0, ""},
+                               S::Linear, group, help));
+    f.checkLabel = name;
+    f.page = FieldSpec::Page::Controllers;
+    f.inCaption = f.quietAtDefault = true;
+    return f;
+}
+
+/// A value of the Controllers page, in use while its switch is on.
+FieldSpec* controllerValue(FieldList& f, FieldSpec value, const char* switchKey,
+                           double (*get)(const DesignInput&), void (*set)(DesignInput&, double)) {
+    value.switchKey = switchKey;
+    value.page = FieldSpec::Page::Controllers;
+    return f.add(value, get, set);
+}
+
+void addControllerFields(FieldList& f) {
+    f.add(controllerSwitch("controllers.compensateDelay", "--compensate-delay",
+                           "Compensate the delay", kDelayCompensation,
+                           "Also design the deadbeat and the LQR on the model augmented with the "
+                           "torques still on their way (p = ⌈τ/T⌉ samples), shown beside the "
+                           "paper's laws under the same delay."),
+          ARMTUNE_ACCESS(controllers.compensateDelay));
+    f.add(controllerSwitch("controllers.lqi", "--lqi", "LQR with integral action", kIntegral,
+                           "An integrator of the angle error as a third state, designed by the "
+                           "DARE: no steady error under a constant torque or a wrong mass."),
+          ARMTUNE_ACCESS(controllers.lqi));
+    FieldSpec* qi = controllerValue(
+        f,
+        real("controllers.qi", "--qi", "X", "Integral weight", {"q_i", "qi"}, kIntegralWeight,
+             {1e-2, 1e3, "1/(rad s)^2"}, S::Logarithmic, kIntegral,
+             "LQI weight on the integral of the angle error, Q = diag(q1, q2, qi)."),
+        "controllers.lqi", ARMTUNE_ACCESS(controllers.qi));
+    qi->inCaption = true;
+    FieldSpec* windup = controllerValue(
+        f,
+        choice<AntiWindup>("controllers.antiWindup", "--anti-windup", "Anti-windup", kIntegral,
+                           "Conditional integration: while the torque is clipped, the integrator "
+                           "holds when the error would drive it further into the limit.",
+                           {"conditional integration", "off (the integrator winds up)"}),
+        "controllers.lqi", ARMTUNE_ACCESS(controllers.antiWindup));
+    windup->inCaption = windup->quietAtDefault = true;
+    f.add(controllerSwitch("controllers.minTime", "--min-time", "Minimum-time law", kMinTime,
+                           "The fewest samples to the setpoint at rest with |u| ≤ u_max (a "
+                           "linear program re-solved every sample), then the LQR holds; needs "
+                           "the torque limit."),
+          ARMTUNE_ACCESS(controllers.minTime));
+    f.add(controllerSwitch("controllers.scheduled", "--scheduled", "Scheduled LQR", kScheduling,
+                           "The LQR designed at operating points from θ(0) to θr and "
+                           "interpolated at the measured angle: for large moves."),
+          ARMTUNE_ACCESS(controllers.scheduled));
+    FieldSpec* points = controllerValue(
+        f,
+        integer(real("controllers.schedulePoints", "--schedule-points", "N", "Schedule points",
+                     {"n_s", "ns"}, kSchedulePoints, {2.0, 25.0, "points"}, S::Linear, kScheduling,
+                     "Operating points of the schedule, equally spaced from θ(0) to θr.")),
+        "controllers.scheduled", ARMTUNE_ACCESS(controllers.schedulePoints));
+    points->inCaption = true;
+}
+
 /// The fields behind their group's "More" in the window (issue 11.17): the paper's example
 /// leaves them at their defaults, and most designs do.
 constexpr const char* kMoreFields[] = {"arm.gravity",
@@ -430,6 +499,7 @@ std::vector<FieldSpec> makeFields() {
     addSimulationFields(f);
     addRealArmFields(f);
     addSensorFields(f);
+    addControllerFields(f);
     std::vector<FieldSpec> fields = f.take();
     for (FieldSpec& field : fields) {
         field.more =

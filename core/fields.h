@@ -101,8 +101,8 @@ struct FieldSpec {
     /// "": none. Otherwise the key of the model's field whose value this one takes when its
     /// switch turns it on (the real arm's mass starts from the model's mass).
     const char* follows = "";
-    /// The window's page that shows the field: the Parameters tab, or the Real arm tab.
-    enum class Page { Parameters, RealArm } page = Page::Parameters;
+    /// The window's page that shows the field: the Parameters, Real arm or Controllers tab.
+    enum class Page { Parameters, RealArm, Controllers } page = Page::Parameters;
 
     /// "Setpoint θr": the panel's label and the undo text.
     std::string label() const { return uiSymbol[0] ? std::string(name) + " " + uiSymbol : name; }

@@ -365,6 +365,30 @@ LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K, cons
     return out;
 }
 
+const std::optional<LoopMargins>& ControllerMargins::of(Controller c) const {
+    static const std::optional<LoopMargins> none;
+    switch (c) {
+    case Controller::Deadbeat:
+        return deadbeat;
+    case Controller::Lqr:
+        return lqr;
+    case Controller::DeadbeatDelay:
+        return deadbeatDelay;
+    case Controller::LqrDelay:
+        return lqrDelay;
+    case Controller::Lqi:
+        return lqi;
+    case Controller::Scheduled:
+        return scheduled;
+    case Controller::MinTime:
+        return minTime;
+    case Controller::None:
+    case Controller::LqrFinite:
+        break;
+    }
+    return none;
+}
+
 ControllerMargins controllerMargins(const DesignInput& input, const Design& design) {
     const DelayedPlant plant = delayedPlant(design.model, design.discrete, input.sensor.delay);
     ControllerMargins m;
@@ -374,6 +398,13 @@ ControllerMargins controllerMargins(const DesignInput& input, const Design& desi
     }
     if (design.lqr.ok()) {
         m.lqr = loopMargins(plant, design.lqr.value->K, sweep);
+    }
+    if (design.scheduled.ok()) {
+        // At the end of the move: the last point's gain on the model linearized there.
+        const LinearModel there = linearize(input.arm, input.setpoint);
+        const DelayedPlant end =
+            delayedPlant(there, discretize(there, input.period), input.sensor.delay);
+        m.scheduled = loopMargins(end, design.scheduled.value->gains.back());
     }
     return m;
 }

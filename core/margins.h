@@ -3,6 +3,7 @@
 #include "arm_model.h"
 #include "design.h"
 #include "discretization.h"
+#include "simulation.h"
 
 #include <Eigen/Core>
 
@@ -93,6 +94,14 @@ LoopMargins loopMargins(const DelayedPlant& plant, const Eigen::RowVector2d& K,
 struct ControllerMargins {
     std::optional<LoopMargins> deadbeat; ///< empty when the deadbeat could not be designed
     std::optional<LoopMargins> lqr;
+    /// Beyond the paper (docs/method.md section 9), empty when off or not designed: the
+    /// delay-compensated laws' loops (with their memory of the torques), the LQR with integral
+    /// action's, the scheduled LQR's at the setpoint (its last point) and the minimum-time law's
+    /// holding LQR.
+    std::optional<LoopMargins> deadbeatDelay, lqrDelay, lqi, scheduled, minTime;
+
+    /// The margins of `c`'s loop; empty for a law without one (none, the finite horizon).
+    const std::optional<LoopMargins>& of(Controller c) const;
 };
 
 ControllerMargins controllerMargins(const DesignInput& input, const Design& design);

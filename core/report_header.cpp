@@ -121,6 +121,12 @@ std::string designCommandLine(const DesignInput& in) {
             }
             continue;
         }
+        if (f.type == FieldType::Boolean) { // a switch: written when it is on
+            if (f.get(in) != 0.0) {
+                line += std::string(line.empty() ? "" : " ") + f.flag;
+            }
+            continue;
+        }
         line += std::string(line.empty() ? "" : " ") + f.flag + " " + fieldText(f, in, 17);
     }
     if (in.disturbances.empty()) {

@@ -176,7 +176,7 @@ void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
     }
     ControlLaw laws[kSimulationLanes];
     for (std::size_t l = 0; l < count; ++l) {
-        laws[l] = controlLaw(design, controllers[l]); // throws before anything is written
+        laws[l] = controlLaw(in, design, controllers[l]); // throws before anything is written
     }
     SimulationPlan plan = simulationPlan(in, design, plant, laws);
     for (std::size_t l = 0; arms && l < count; ++l) {
@@ -197,22 +197,73 @@ void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
 
 } // namespace
 
-const std::string& designError(const Design& design, Controller controller) {
-    static const std::string none;
+namespace {
+
+/// Whether `controller`'s design is off, and its error.
+struct DesignState {
+    bool off = false;
+    const std::string* error = nullptr;
+};
+
+DesignState designState(const Design& design, Controller controller) {
+    auto of = [](const auto& outcome) { return DesignState{outcome.off, &outcome.error}; };
     switch (controller) {
     case Controller::Deadbeat:
-        return design.deadbeat.error;
+        return of(design.deadbeat);
     case Controller::Lqr:
-        return design.lqr.error;
+        return of(design.lqr);
     case Controller::LqrFinite:
-        return design.finiteLqr.error;
+        return of(design.finiteLqr);
+    case Controller::DeadbeatDelay:
+        return of(design.deadbeatDelay);
+    case Controller::LqrDelay:
+        return of(design.lqrDelay);
+    case Controller::Lqi:
+        return of(design.lqi);
+    case Controller::MinTime:
+        return {true, nullptr}; // MINTIME: wired at the solver's merge
+    case Controller::Scheduled:
+        return of(design.scheduled);
     case Controller::None:
         break;
     }
-    return none;
+    return {};
+}
+
+} // namespace
+
+const std::string& designError(const Design& design, Controller controller) {
+    static const std::string none;
+    const DesignState s = designState(design, controller);
+    return s.error ? *s.error : none;
+}
+
+bool controllerOff(const Design& design, Controller controller) {
+    return designState(design, controller).off;
+}
+
+const char* controllerSwitchFlag(Controller controller) {
+    switch (controller) {
+    case Controller::DeadbeatDelay:
+    case Controller::LqrDelay:
+        return "--compensate-delay";
+    case Controller::Lqi:
+        return "--lqi";
+    case Controller::MinTime:
+        return "--min-time";
+    case Controller::Scheduled:
+        return "--scheduled";
+    default:
+        break;
+    }
+    return "";
 }
 
 std::string controllerUnavailable(const Design& design, Controller controller) {
+    if (controllerOff(design, controller)) {
+        return std::string(controllerWords(controller)) + " is off (turn it on with " +
+               controllerSwitchFlag(controller) + ")";
+    }
     const std::string& error = designError(design, controller);
     return error.empty() ? std::string()
                          : std::string(controllerWords(controller)) + " is not available: " + error;
@@ -258,6 +309,16 @@ const char* controllerWords(Controller controller) {
         return "LQR";
     case Controller::LqrFinite:
         return "LQR, finite horizon";
+    case Controller::DeadbeatDelay:
+        return "Deadbeat, delay-compensated";
+    case Controller::LqrDelay:
+        return "LQR, delay-compensated";
+    case Controller::Lqi:
+        return "LQR with integral action";
+    case Controller::MinTime:
+        return "Minimum time";
+    case Controller::Scheduled:
+        return "Scheduled LQR";
     }
     return "";
 }

@@ -32,10 +32,18 @@ enum class Controller {
     Deadbeat,  ///< u = R - K X (eq. 14), Fig. 3-b, 4-b.
     Lqr,       ///< steady-state LQR u = u_ff - K X, Fig. 3-c, 4-c.
     LqrFinite, ///< finite-horizon LQR u = u_ff(k) - K(k) X for k < N, u = u_ss after.
+    // Beyond the paper (docs/method.md section 9), each designed when its switch is on:
+    DeadbeatDelay, ///< the deadbeat on the delay-augmented model (compensateDelay)
+    LqrDelay,      ///< the LQR on the delay-augmented model (compensateDelay)
+    Lqi,           ///< the LQR with integral action (lqi)
+    MinTime,       ///< the minimum-time law under the torque limit, then the LQR (minTime)
+    Scheduled,     ///< the LQR scheduled along the move (scheduled)
 };
 
 template <> struct EnumNames<Controller> {
-    static constexpr std::array<const char*, 4> names{"none", "deadbeat", "lqr", "lqr-finite"};
+    static constexpr std::array<const char*, 9> names{"none",       "deadbeat",       "lqr",
+                                                      "lqr-finite", "deadbeat-delay", "lqr-delay",
+                                                      "lqi",        "min-time",       "scheduled"};
 };
 
 /// How a simulation ended.
@@ -125,11 +133,15 @@ void simulateOnArms(const DesignInput& input, const Design& design, const Contro
                     SimulationScratch& scratch);
 
 /// Why `controller` cannot be simulated with `design` ("LQR is not available: " and its
-/// design's error), or "" when it can.
+/// design's error, or "... is off (turn it on with --lqi)"), or "" when it can.
 std::string controllerUnavailable(const Design& design, Controller controller);
-/// Why `controller` could not be designed in `design` (its Outcome's error), "" when it was
-/// or needs no design (None).
+/// Why `controller` could not be designed in `design` (its Outcome's error), "" when it was,
+/// needs no design (None) or is off.
 const std::string& designError(const Design& design, Controller controller);
+/// True when `controller` is beyond the paper and its switch is off in the design's input.
+bool controllerOff(const Design& design, Controller controller);
+/// The command-line switch that turns `controller` on ("--lqi"), "" for the paper's.
+const char* controllerSwitchFlag(Controller controller);
 
 const char* toString(Plant plant);           ///< "linear", "nonlinear"
 const char* toString(Controller controller); ///< "none", "deadbeat", "lqr", "lqr-finite"

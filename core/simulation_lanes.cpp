@@ -67,6 +67,8 @@ SimulationLanes::SimulationLanes(const SimulationPlan& plan, SimulationScratch& 
         m_omega[l] = plan.initialVelocity;
         m_active[l] = true;
         m_restTheta[l] = std::numeric_limits<double>::quiet_NaN(); // no stick test yet
+        plan.laws[l].start(m_lawState[l], plan.preTorque,
+                           Eigen::Vector2d(plan.initialAngle, plan.initialVelocity));
     }
 }
 
@@ -92,21 +94,26 @@ void SimulationLanes::sample(std::size_t k) {
             continue;
         }
         m_theta[l] += jump;
-        double u = 0.0, seen = m_theta[l];
-        if (!m_plan.measures) {
-            u = m_plan.laws[l].torque(k, Eigen::Vector2d(m_theta[l], m_omega[l]));
-        } else {
+        const ControlLaw& law = m_plan.laws[l];
+        double seen = m_theta[l], omega = m_omega[l];
+        if (m_plan.measures) {
             seen = measure(l, k);
             // The backward difference has no sample before t_0: there it is the initial
             // velocity, which the controller knows.
-            const double omega = !m_plan.differenceVelocity || k == 0
-                                     ? m_omega[l]
-                                     : (seen - m_lastMeasured[l]) / m_plan.period;
+            if (m_plan.differenceVelocity && k != 0) {
+                omega = (seen - m_lastMeasured[l]) / m_plan.period;
+            }
             m_lastMeasured[l] = seen;
-            u = m_plan.laws[l].torque(k, Eigen::Vector2d(seen, omega));
         }
+        const Eigen::Vector2d x(seen, omega);
+        const bool stateful = law.stateful();
+        const double raw = stateful ? law.torque(k, x, m_lawState[l]) : law.torque(k, x);
+        double u = raw;
         if (m_plan.limitTorque) {
             u = std::clamp(u, -m_plan.maxTorque, m_plan.maxTorque);
+        }
+        if (stateful) {
+            law.update(m_lawState[l], x, raw, u);
         }
         m_writers[l].sample(t, m_theta[l], m_omega[l], u, seen);
         // The fine trace has the pre-jump state from the last substep; a repeated time shows a

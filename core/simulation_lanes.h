@@ -131,6 +131,7 @@ private:
     double m_appliedBefore[kSimulationLanes] = {}; ///< ...before the delay's switch
     double m_commands[kSimulationLanes][8] = {};   ///< u(k) by k mod 8, for the delay
     double m_lastMeasured[kSimulationLanes] = {};  ///< theta_m(k - 1)
+    LawState m_lawState[kSimulationLanes];         ///< what each lane's law carries
     /// The last stick test of a lane at rest: its angle and torque, and the outcome.
     double m_restTheta[kSimulationLanes] = {};
     double m_restTorque[kSimulationLanes] = {};

@@ -23,7 +23,9 @@ inline QColor warning() { return QColor(0x8a, 0x4b, 0x00); }        ///< warning
 inline QString textStyle(const QColor& c) { return QStringLiteral("color: %1;").arg(c.name()); }
 } // namespace colors
 
-/// Fixed, colour-blind-safe colours (Okabe-Ito) for the four responses.
+/// Fixed, colour-blind-safe colours for the responses: Okabe-Ito for the paper's four and for
+/// the delay-compensated and integral laws (each next to the colour of the law it extends),
+/// Paul Tol's wine and teal for the minimum-time and scheduled laws.
 inline QColor controllerColor(Controller c) {
     switch (c) {
     case Controller::None:
@@ -34,6 +36,16 @@ inline QColor controllerColor(Controller c) {
         return QColor(0x00, 0x72, 0xB2); // blue
     case Controller::LqrFinite:
         return QColor(0x00, 0x9E, 0x73); // green
+    case Controller::DeadbeatDelay:
+        return QColor(0xD5, 0x5E, 0x00); // vermillion, beside the deadbeat's orange
+    case Controller::LqrDelay:
+        return QColor(0x56, 0xB4, 0xE9); // sky blue, beside the LQR's blue
+    case Controller::Lqi:
+        return QColor(0xCC, 0x79, 0xA7); // reddish purple
+    case Controller::MinTime:
+        return QColor(0x88, 0x22, 0x55); // wine
+    case Controller::Scheduled:
+        return QColor(0x44, 0xAA, 0x99); // teal
     }
     return colors::reference();
 }
@@ -49,8 +61,10 @@ inline QString controllerName(Controller c) {
         return QStringLiteral("LQR (Pontryagin)");
     case Controller::LqrFinite:
         return QStringLiteral("LQR, finite horizon");
+    default:
+        break;
     }
-    return {};
+    return QString::fromUtf8(controllerWords(c)); // beyond the paper: core's words
 }
 
 /// The same, in one word, for a legend in a narrow dock (the colours match the long names').
@@ -60,6 +74,14 @@ inline QString controllerShortName(Controller c) {
         return QStringLiteral("Deadbeat");
     case Controller::Lqr:
         return QStringLiteral("LQR");
+    case Controller::DeadbeatDelay:
+        return QStringLiteral("Deadbeat+τ");
+    case Controller::LqrDelay:
+        return QStringLiteral("LQR+τ");
+    case Controller::Lqi:
+        return QStringLiteral("LQI");
+    case Controller::Scheduled:
+        return QStringLiteral("Scheduled");
     default:
         return controllerName(c);
     }

@@ -1,0 +1,143 @@
+#include "augmented.h"
+
+#include "dare_tmp.h"
+#include "lqr.h"
+#include "margins.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include <stdexcept>
+
+namespace armtune {
+
+namespace {
+
+std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& M) {
+    const Eigen::VectorXcd v = Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues();
+    return {v.data(), v.data() + v.size()};
+}
+
+/// c of u = c - K z at the target: z = (theta_r, 0, u_ss ... u_ss) and u = u_ss.
+double delayFeedForward(const Eigen::RowVectorXd& K, double setpoint, double uss) {
+    return uss + K(0) * setpoint + uss * K.tail(K.size() - 2).sum();
+}
+
+} // namespace
+
+DelayModel delayModel(const LinearModel& model, const DiscreteModel& sampled, double delay) {
+    const DelayedPlant plant = delayedPlant(model, sampled, delay);
+    const int m = plant.wholeSamples;
+    const bool fraction = plant.H1.squaredNorm() > 0.0;
+    DelayModel out;
+    out.memory = m + (fraction ? 1 : 0);
+    const int n = 2 + out.memory;
+    out.Phi = Eigen::MatrixXd::Zero(n, n);
+    out.Gamma = Eigen::VectorXd::Zero(n);
+    out.Phi.topLeftCorner<2, 2>() = plant.G;
+    // x(k+1) = G x(k) + H0 u(k-m) + H1 u(k-m-1); u(k-j) is state 1 + j (j >= 1).
+    auto input = [&](int lag, const Eigen::Vector2d& h) {
+        if (lag == 0) {
+            out.Gamma.head<2>() += h;
+        } else {
+            out.Phi.block<2, 1>(0, 1 + lag) += h;
+        }
+    };
+    input(m, plant.H0);
+    if (fraction) {
+        input(m + 1, plant.H1);
+    }
+    if (out.memory > 0) {
+        out.Gamma(2) = 1.0; // u(k) becomes u(k-1)
+        for (int j = 1; j < out.memory; ++j) {
+            out.Phi(2 + j, 1 + j) = 1.0; // u(k-j) becomes u(k-j-1)
+        }
+    }
+    return out;
+}
+
+AugmentedDesign designDelayDeadbeat(const LinearModel& model, const DiscreteModel& sampled,
+                                    double delay, double setpoint, double uss) {
+    const DelayModel dm = delayModel(model, sampled, delay);
+    const Eigen::Index n = dm.Phi.rows();
+    // Ackermann: K = e_n' C^-1 Phi^n, C = [Gamma, Phi Gamma, ..., Phi^(n-1) Gamma].
+    Eigen::MatrixXd C(n, n);
+    C.col(0) = dm.Gamma;
+    for (Eigen::Index j = 1; j < n; ++j) {
+        C.col(j) = dm.Phi * C.col(j - 1);
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(C);
+    const Eigen::VectorXd s = svd.singularValues();
+    const double condition = s(n - 1) > 0.0 ? s(0) / s(n - 1) : INFINITY;
+    if (!(condition < 1e12)) {
+        throw std::runtime_error("the delay-augmented sampled model is not controllable "
+                                 "(cond of its controllability matrix " +
+                                 std::to_string(condition) + ")");
+    }
+    Eigen::VectorXd last = Eigen::VectorXd::Zero(n);
+    last(n - 1) = 1.0;
+    Eigen::MatrixXd power = Eigen::MatrixXd::Identity(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        power = dm.Phi * power;
+    }
+    const Eigen::VectorXd y = C.transpose().fullPivLu().solve(last);
+    AugmentedDesign d;
+    d.K = y.transpose() * power;
+    d.memory = dm.memory;
+    d.holdingTorque = uss;
+    d.feedForward = delayFeedForward(d.K, setpoint, uss);
+    d.poles = eigenvalues(dm.Phi - dm.Gamma * d.K);
+    d.reachSamples = static_cast<int>(n);
+    d.conditionNumber = condition;
+    return d;
+}
+
+AugmentedDesign designDelayLqr(const LinearModel& model, const DiscreteModel& sampled, double delay,
+                               double q1, double q2, double r, double setpoint, double uss) {
+    const DelayModel dm = delayModel(model, sampled, delay);
+    const Eigen::Index n = dm.Phi.rows();
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
+    Q(0, 0) = q1;
+    Q(1, 1) = q2;
+    const DareSolutionN dare = solveDare(dm.Phi, dm.Gamma, Q, r);
+    AugmentedDesign d;
+    d.K = dareGain(dm.Phi, dm.Gamma, r, dare.P);
+    d.P = dare.P;
+    d.residual = dare.residual;
+    d.iterations = dare.iterations;
+    d.memory = dm.memory;
+    d.holdingTorque = uss;
+    d.feedForward = delayFeedForward(d.K, setpoint, uss);
+    d.poles = eigenvalues(dm.Phi - dm.Gamma * d.K);
+    return d;
+}
+
+AugmentedDesign designLqi(const DiscreteModel& sampled, double q1, double q2, double qi, double r,
+                          double setpoint, double uss) {
+    if (!(std::isfinite(qi) && qi > 0.0)) {
+        throw std::invalid_argument("the integral weight qi must be positive (got " +
+                                    std::to_string(qi) + ")");
+    }
+    Eigen::MatrixXd Phi = Eigen::MatrixXd::Zero(3, 3);
+    Phi.topLeftCorner<2, 2>() = sampled.G;
+    Phi(2, 0) = sampled.period; // z(k+1) = z(k) + T (theta(k) - theta_r)
+    Phi(2, 2) = 1.0;
+    Eigen::VectorXd Gamma = Eigen::VectorXd::Zero(3);
+    Gamma.head<2>() = sampled.H;
+    const Eigen::Vector3d weights(q1, q2, qi);
+    const Eigen::MatrixXd Q = weights.asDiagonal();
+    const DareSolutionN dare = solveDare(Phi, Gamma, Q, r);
+    AugmentedDesign d;
+    d.K = dareGain(Phi, Gamma, r, dare.P);
+    d.P = dare.P;
+    d.residual = dare.residual;
+    d.iterations = dare.iterations;
+    d.memory = 1;
+    d.holdingTorque = uss;
+    d.feedForward = uss + d.K(0) * setpoint;
+    d.poles = eigenvalues(Phi - Gamma * d.K);
+    return d;
+}
+
+} // namespace armtune
