@@ -54,6 +54,67 @@ void addDisturbanceRows(const DesignInput& in, std::vector<Row>& rows) {
     }
 }
 
+/// "0.1 + 0.2i, 0.3" for the poles of a law beyond the paper.
+std::string poleList(const std::vector<std::complex<double>>& poles) {
+    std::string text;
+    for (const auto& p : poles) {
+        text += (text.empty() ? "" : ", ") + formatComplexToAccuracy(p, 0.0, 6);
+    }
+    return text;
+}
+
+/// The rows of the controllers beyond the paper that are on (docs/method.md section 9).
+void addBeyondPaperRows(const Design& d, std::vector<Row>& rows) {
+    auto add = [&rows](const char* section, const std::string& q, const std::string& v,
+                       const char* unit) {
+        rows.push_back({section, q, v, unit});
+    };
+    auto augmented = [&](const char* section, const Outcome<AugmentedDesign>& o, bool lqi) {
+        if (o.off) {
+            return;
+        }
+        if (!o.ok()) {
+            add(section, "error", o.error, "");
+            return;
+        }
+        const AugmentedDesign& a = *o.value;
+        add(section, "K1", num(a.K(0)), "N m/rad");
+        add(section, "K2", num(a.K(1)), "N m s/rad");
+        if (lqi) {
+            add(section, "Ki", num(a.K(2)), "N m/(rad s)");
+        } else {
+            for (int j = 0; j < a.memory; ++j) {
+                add(section,
+                    "K_u" + std::to_string(j + 1) + " (on u(k-" + std::to_string(j + 1) + "))",
+                    num(a.K(2 + j)), "1");
+            }
+            add(section, "feed-forward u_ff", num(a.feedForward), "N m");
+        }
+        add(section, "poles", poleList(a.poles), "");
+        if (a.reachSamples > 0) {
+            add(section, "samples to the setpoint", std::to_string(a.reachSamples), "samples");
+        } else {
+            add(section, "DARE relative residual", num(a.residual), "");
+        }
+    };
+    augmented("deadbeat-delay", d.deadbeatDelay, false);
+    augmented("lqr-delay", d.lqrDelay, false);
+    augmented("lqi", d.lqi, true);
+    if (!d.scheduled.off) {
+        if (!d.scheduled.ok()) {
+            add("scheduled", "error", d.scheduled.error, "");
+        } else {
+            const GainSchedule& g = *d.scheduled.value;
+            for (std::size_t i = 0; i < g.angles.size(); ++i) {
+                const std::string at = " at theta_0 = " + num(g.angles[i]) + " rad";
+                add("scheduled", "K1" + at, num(g.gains[i](0)), "N m/rad");
+                add("scheduled", "K2" + at, num(g.gains[i](1)), "N m s/rad");
+                add("scheduled", "u_ff" + at, num(g.feedForward[i]), "N m");
+            }
+        }
+    }
+}
+
 std::vector<Row> modelAndDesignRows(const Evaluation& e) {
     const DesignInput& in = e.input;
     const Design& d = e.design;
@@ -126,6 +187,7 @@ std::vector<Row> modelAndDesignRows(const Evaluation& e) {
     } else {
         rows.push_back({"lqr-finite", "error", d.finiteLqr.error, ""});
     }
+    addBeyondPaperRows(d, rows);
     return rows;
 }
 

@@ -71,7 +71,95 @@ ordered_json modelJson(const DesignInput& in, const Design& d) {
     return model;
 }
 
-/// "deadbeat", "lqr" and "lqrFinite", each its design or its error, added to `j`.
+ordered_json polesJson(const std::vector<std::complex<double>>& poles) {
+    ordered_json j = ordered_json::array();
+    for (const auto& p : poles) {
+        j.push_back({p.real(), p.imag()});
+    }
+    return j;
+}
+
+ordered_json vectorJson(const Eigen::RowVectorXd& v) {
+    ordered_json j = ordered_json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+        j.push_back(v(i));
+    }
+    return j;
+}
+
+ordered_json matrixJson(const Eigen::MatrixXd& m) {
+    ordered_json j = ordered_json::array();
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        j.push_back(vectorJson(m.row(r)));
+    }
+    return j;
+}
+
+/// The controllers beyond the paper that are on (docs/method.md section 9), each its design or
+/// its error, added to `j`: "deadbeatDelay", "lqrDelay", "lqi", "scheduled".
+void beyondPaperJson(const Design& d, ordered_json& j) {
+    auto augmented = [&j](const char* key, const Outcome<AugmentedDesign>& o, bool lqr) {
+        if (o.off) {
+            return;
+        }
+        ordered_json x;
+        if (!o.ok()) {
+            x["error"] = o.error;
+            j[key] = x;
+            return;
+        }
+        const AugmentedDesign& a = *o.value;
+        x["K"] = vectorJson(a.K);
+        x["memory"] = a.memory;
+        x["feedForward"] = a.feedForward;
+        x["poles"] = polesJson(a.poles);
+        if (lqr) {
+            x["P"] = matrixJson(a.P);
+            x["residual"] = a.residual;
+            x["iterations"] = a.iterations;
+        } else {
+            x["reachSamples"] = a.reachSamples;
+            x["conditionControllability"] = a.conditionNumber;
+        }
+        j[key] = x;
+    };
+    augmented("deadbeatDelay", d.deadbeatDelay, false);
+    augmented("lqrDelay", d.lqrDelay, true);
+    if (!d.lqi.off) {
+        ordered_json x;
+        if (d.lqi.ok()) {
+            const AugmentedDesign& a = *d.lqi.value;
+            x["K"] = {a.K(0), a.K(1)};
+            x["Ki"] = a.K(2);
+            x["P"] = matrixJson(a.P);
+            x["poles"] = polesJson(a.poles);
+            x["residual"] = a.residual;
+            x["iterations"] = a.iterations;
+        } else {
+            x["error"] = d.lqi.error;
+        }
+        j["lqi"] = x;
+    }
+    if (!d.scheduled.off) {
+        ordered_json x;
+        if (d.scheduled.ok()) {
+            const GainSchedule& g = *d.scheduled.value;
+            x["points"] = ordered_json::array();
+            for (std::size_t i = 0; i < g.angles.size(); ++i) {
+                x["points"].push_back({{"theta0", g.angles[i]},
+                                       {"K", {g.gains[i](0), g.gains[i](1)}},
+                                       {"feedForward", g.feedForward[i]},
+                                       {"holdingTorque", g.holdingTorque[i]}});
+            }
+        } else {
+            x["error"] = d.scheduled.error;
+        }
+        j["scheduled"] = x;
+    }
+}
+
+/// "deadbeat", "lqr" and "lqrFinite", each its design or its error, added to `j`, then the
+/// controllers beyond the paper that are on.
 void controllersJson(const Design& d, ordered_json& j) {
     ordered_json db;
     if (d.deadbeat.ok()) {
@@ -108,6 +196,7 @@ void controllersJson(const Design& d, ordered_json& j) {
         fin["error"] = d.finiteLqr.error;
     }
     j["lqrFinite"] = fin;
+    beyondPaperJson(d, j);
 }
 
 ordered_json conditioningJson(const Diagnostics& diagnostics) {
@@ -155,6 +244,15 @@ ordered_json controllerMarginsJson(const ControllerMargins& margins) {
     }
     if (margins.lqr) {
         j["lqr"] = loopMarginsJson(*margins.lqr);
+    }
+    for (const auto& [key, c] :
+         {std::pair{"deadbeatDelay", Controller::DeadbeatDelay},
+          std::pair{"lqrDelay", Controller::LqrDelay}, std::pair{"lqi", Controller::Lqi},
+          std::pair{"minTime", Controller::MinTime},
+          std::pair{"scheduled", Controller::Scheduled}}) {
+        if (const auto& m = margins.of(c)) {
+            j[key] = loopMarginsJson(*m);
+        }
     }
     return j;
 }
@@ -207,6 +305,23 @@ constexpr PathUnit kReportUnits[] = {
     {"lqr.poles.*.*", "1"},
     {"lqr.residual", "1"},
     {"lqr.iterations", "1"},
+    {"deadbeatDelay.K.0", "N m/rad"},
+    {"deadbeatDelay.K.1", "N m s/rad"},
+    {"deadbeatDelay.feedForward", "N m"},
+    {"deadbeatDelay.reachSamples", "samples"},
+    {"deadbeatDelay.memory", "samples"},
+    {"lqrDelay.K.0", "N m/rad"},
+    {"lqrDelay.K.1", "N m s/rad"},
+    {"lqrDelay.feedForward", "N m"},
+    {"lqrDelay.memory", "samples"},
+    {"lqi.K.0", "N m/rad"},
+    {"lqi.K.1", "N m s/rad"},
+    {"lqi.Ki", "N m/(rad s)"},
+    {"scheduled.points.*.theta0", "rad"},
+    {"scheduled.points.*.K.0", "N m/rad"},
+    {"scheduled.points.*.K.1", "N m s/rad"},
+    {"scheduled.points.*.feedForward", "N m"},
+    {"scheduled.points.*.holdingTorque", "N m"},
     {"lqrFinite.horizon", "samples"},
     {"lqrFinite.K0.0", "N m/rad"},
     {"lqrFinite.K0.1", "N m s/rad"},
@@ -341,7 +456,9 @@ ordered_json designJsonObject(const Evaluation& e) {
     j["warnings"] = e.warnings();
     j["responses"] = ordered_json::array();
     for (const Response& s : e.responses) {
-        j["responses"].push_back(metricsJson(s));
+        if (!controllerOff(e.design, s.controller)) { // a controller that is off has none
+            j["responses"].push_back(metricsJson(s));
+        }
     }
     const std::vector<PaperComparison> paper = comparePaper(e.input, e.design);
     if (!paper.empty()) {

@@ -97,10 +97,9 @@ std::string marginsMarkdown(const ControllerMargins& margins) {
 } // namespace
 
 void addMarginRows(const ControllerMargins& margins, std::vector<Row>& rows) {
-    for (const auto& [name, m] :
-         {std::pair{"deadbeat", &margins.deadbeat}, std::pair{"lqr", &margins.lqr}}) {
-        if (*m) {
-            const std::vector<Row> more = marginQuantities(name, **m);
+    for (Controller c : kControllers) {
+        if (const auto& m = margins.of(c)) {
+            const std::vector<Row> more = marginQuantities(toString(c), *m);
             rows.insert(rows.end(), more.begin(), more.end());
         }
     }

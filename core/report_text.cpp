@@ -30,7 +30,9 @@ std::string designMarkdown(const Evaluation& e, const std::vector<Row>& rows,
     out << "\n## responses\n\n"
         << markdownRow(metricsHeader()) << markdownRule(metricsHeader().size());
     for (const Response& s : e.responses) {
-        out << markdownRow(metricsCells(s));
+        if (!controllerOff(e.design, s.controller)) {
+            out << markdownRow(metricsCells(s));
+        }
     }
     for (const Response& s : e.responses) {
         if (s.result.ok() && !s.result.value->message.empty()) {
@@ -52,6 +54,9 @@ std::string designMarkdown(const Evaluation& e, const std::vector<Row>& rows,
 std::vector<Row> responseRows(const Evaluation& e) {
     std::vector<Row> rows;
     for (const Response& s : e.responses) {
+        if (controllerOff(e.design, s.controller)) {
+            continue;
+        }
         const std::string section =
             std::string("response: ") + toString(s.controller) +
             (s.plant == Plant::Linear ? " on the linear model" : " on the nonlinear arm");

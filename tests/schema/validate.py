@@ -35,13 +35,13 @@ def expand(schema, root, store):
     out = []
     if "$ref" in schema:
         ref = schema["$ref"]
-        if ref.startswith("#/"):
-            target = root
-            for part in ref[2:].split("/"):
-                target = target[part]
-            out += expand(target, root, store)
-        else:
-            out += expand(store[ref], store[ref], store)
+        # "#/a/b" within this schema, "urn:...#/a/b" within another, "urn:..." a whole one.
+        document, _, pointer = ref.partition("#")
+        base = store[document] if document else root
+        target = base
+        for part in pointer.lstrip("/").split("/") if pointer else []:
+            target = target[part]
+        out += expand(target, base, store)
     for key in ("oneOf", "anyOf", "allOf"):
         for branch in schema.get(key, []):
             out += expand(branch, root, store)

@@ -23,6 +23,7 @@ inline DesignInput everythingSet() {
     in.simulation = {2.0, 7, true, 0.9, 0.05, 0.1};
     in.realArm = {false, 0.21, false, 0.41, false, 0.02, false, 0.002, false, 9.6, 0.001};
     in.sensor = {0.01, 4096, 1e-4, 7, VelocitySource::Difference};
+    in.controllers = {true, true, 2.5, AntiWindup::Off, true, true, 5};
     in.disturbances = {
         {0.5, 0.1, DisturbanceUnit::FractionOfSetpoint},
         {0.8, 0.01, DisturbanceUnit::Radians},
