@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 add_library(armtune_numerics STATIC
     accuracy.cpp accuracy.h
     arm_model.cpp arm_model.h
+    augmented.cpp augmented.h
     control_law.cpp control_law.h
     deadbeat.cpp deadbeat.h
     decimation.cpp decimation.h

@@ -3,6 +3,7 @@
 #include "matrix2.h"
 #include "number_format.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -14,11 +15,40 @@ namespace armtune {
 
 namespace {
 
-void requireWeights(const char* function, const Eigen::Matrix2d& Q, double R) {
+// One algorithm for every size: the templates below take N = 2 (Eigen's fixed-size 2 x 2
+// types, the arm's model, with its closed forms from matrix2.h) or N = Eigen::Dynamic (an
+// augmented model, docs/method.md section 8.4), and only the few operations that differ by
+// size are overloaded.
+template <int N> using Mat = Eigen::Matrix<double, N, N>;
+template <int N> using Vec = Eigen::Matrix<double, N, 1>;
+template <int N> using Row = Eigen::Matrix<double, 1, N>;
+constexpr int squared(int n) { return n == Eigen::Dynamic ? Eigen::Dynamic : n * n; }
+template <int N> using SteinMat = Eigen::Matrix<double, squared(N), squared(N)>;
+template <int N> using SteinVec = Eigen::Matrix<double, squared(N), 1>;
+
+double smallestSymmetricEigenvalue(const Eigen::Matrix2d& S) {
+    return smallestSymmetricEigenvalue2(S);
+}
+double smallestSymmetricEigenvalue(const Eigen::MatrixXd& S) {
+    const Eigen::MatrixXd sym = 0.5 * (S + S.transpose());
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym, Eigen::EigenvaluesOnly)
+        .eigenvalues()
+        .minCoeff();
+}
+double spectralRadius(const Eigen::Matrix2d& M) { return spectralRadius2(M); }
+double spectralRadius(const Eigen::MatrixXd& M) {
+    return Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+Eigen::Matrix2d inverseOf(const Eigen::Matrix2d& W) {
+    return W.inverse(); // 2 x 2: the closed form, with its determinant
+}
+Eigen::MatrixXd inverseOf(const Eigen::MatrixXd& W) { return W.fullPivLu().inverse(); }
+
+template <int N> void requireWeights(const char* function, const Mat<N>& Q, double R) {
     if (!Q.allFinite() || (Q - Q.transpose()).norm() > 1e-14 * Q.norm()) {
         throw std::invalid_argument(std::string(function) + ": Q must be finite and symmetric");
     }
-    const double smallest = smallestSymmetricEigenvalue2(Q);
+    const double smallest = smallestSymmetricEigenvalue(Q);
     if (smallest < -1e-14 * std::max(1.0, Q.norm())) {
         throw std::invalid_argument(std::string(function) +
                                     ": Q must be positive semi-definite (smallest eigenvalue " +
@@ -38,72 +68,69 @@ Eigen::Matrix2d diagonalQ(const char* function, double q1, double q2) {
     return Eigen::Vector2d(q1, q2).asDiagonal();
 }
 
-Eigen::RowVector2d gainOf(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, double R,
-                          const Eigen::Matrix2d& P) {
+template <int N> Row<N> gainOf(const Mat<N>& A, const Vec<N>& B, double R, const Mat<N>& P) {
     const double s = R + B.dot(P * B);
     return (B.transpose() * P * A) / s;
 }
 
-Eigen::Matrix2d symmetrize(const Eigen::Matrix2d& M) { return 0.5 * (M + M.transpose()); }
+template <int N> Mat<N> symmetrize(const Mat<N>& M) { return 0.5 * (M + M.transpose()); }
 
-/// Solves the Stein (discrete Lyapunov) equation P = Ac' P Ac + W for symmetric W.
-Eigen::Matrix2d solveStein(const Eigen::Matrix2d& Ac, const Eigen::Matrix2d& W) {
-    const Eigen::Vector4d v(W(0, 0), W(1, 0), W(0, 1), W(1, 1));
-    const Eigen::Vector4d x = steinOperator(Ac).fullPivLu().solve(v);
-    Eigen::Matrix2d P;
-    P << x(0), x(2), x(1), x(3);
-    return symmetrize(P);
-}
-
-/// One Newton (Hewer) step: the cost P of the gain K belonging to P0.
-Eigen::Matrix2d newtonStep(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
-                           const Eigen::Matrix2d& Q, double R, const Eigen::Matrix2d& P0) {
-    const Eigen::RowVector2d K = gainOf(A, B, R, P0);
-    return solveStein(A - B * K, Q + R * K.transpose() * K);
-}
-
-} // namespace
-
-Eigen::Matrix4d steinOperator(const Eigen::Matrix2d& Ac) {
-    // vec(P) - kron(Ac', Ac') vec(P), column-major vec: block (j, i) of kron(Ac', Ac') is
-    // Ac(i, j) Ac'.
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
-    for (int i = 0; i < 2; ++i) {
-        for (int j = 0; j < 2; ++j) {
-            M.block<2, 2>(2 * j, 2 * i) -= Ac(i, j) * Ac.transpose();
+/// I - Ac' (x) Ac' for the column-major vec: block (j, i) of kron(Ac', Ac') is Ac(i, j) Ac'.
+template <int N> SteinMat<N> steinOperatorOf(const Mat<N>& Ac) {
+    const Eigen::Index n = Ac.rows();
+    SteinMat<N> M = SteinMat<N>::Identity(n * n, n * n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+            M.block(n * j, n * i, n, n) -= Ac(i, j) * Ac.transpose();
         }
     }
     return M;
 }
 
-double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
-                    double R, const Eigen::Matrix2d& P) {
-    const Eigen::Matrix2d apa = A.transpose() * P * A;
-    const Eigen::Vector2d apb = A.transpose() * P * B;
-    const Eigen::Matrix2d corr = apb * apb.transpose() / (R + B.dot(P * B));
-    const Eigen::Matrix2d res = Q + apa - corr - P;
+/// Solves the Stein (discrete Lyapunov) equation P = Ac' P Ac + W for symmetric W.
+template <int N> Mat<N> solveStein(const Mat<N>& Ac, const Mat<N>& W) {
+    const Eigen::Index n = Ac.rows();
+    const SteinVec<N> v = Eigen::Map<const SteinVec<N>>(W.data(), n * n); // vec(W)
+    const SteinVec<N> x = steinOperatorOf<N>(Ac).fullPivLu().solve(v);
+    const Mat<N> P = Eigen::Map<const Mat<N>>(x.data(), n, n);
+    return symmetrize<N>(P);
+}
+
+/// One Newton (Hewer) step: the cost P of the gain K belonging to P0.
+template <int N>
+Mat<N> newtonStep(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, const Mat<N>& P0) {
+    const Row<N> K = gainOf<N>(A, B, R, P0);
+    return solveStein<N>(A - B * K, Q + R * K.transpose() * K);
+}
+
+template <int N>
+double residualOf(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, const Mat<N>& P) {
+    const Mat<N> apa = A.transpose() * P * A;
+    const Vec<N> apb = A.transpose() * P * B;
+    const Mat<N> corr = apb * apb.transpose() / (R + B.dot(P * B));
+    const Mat<N> res = Q + apa - corr - P;
     const double scale = Q.norm() + apa.norm() + corr.norm() + P.norm();
     return scale > 0.0 ? res.norm() / scale : res.norm();
 }
 
-namespace {
-
 /// Structured doubling: A_{k+1} = A_k W^-1 A_k, G_{k+1} = G_k + A_k W^-1 G_k A_k',
 /// H_{k+1} = H_k + A_k' H_k W^-1 A_k with W = I + G_k H_k; H_k -> P. Returns false when it
 /// does not converge to finite values.
-bool doubling(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
-              double R, Eigen::Matrix2d& P, int& iterations) {
-    Eigen::Matrix2d Ak = A;
-    Eigen::Matrix2d Gk = B * B.transpose() / R;
-    Eigen::Matrix2d Hk = Q;
+template <int N>
+bool doubling(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, Mat<N>& P,
+              int& iterations) {
+    const Eigen::Index n = A.rows();
+    Mat<N> Ak = A;
+    Mat<N> Gk = B * B.transpose() / R;
+    Mat<N> Hk = Q;
     constexpr int kMaxIterations = 100;
     for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
-        const Eigen::Matrix2d W = Eigen::Matrix2d::Identity() + Gk * Hk;
-        const Eigen::Matrix2d Wi = W.inverse(); // 2 x 2: the closed form, with its determinant
-        const Eigen::Matrix2d WiA = Wi * Ak;
-        const Eigen::Matrix2d WiG = Wi * Gk;
-        const Eigen::Matrix2d Hn = symmetrize(Hk + Ak.transpose() * Hk * WiA);
-        Gk = symmetrize(Gk + Ak * WiG * Ak.transpose());
+        const Mat<N> W = Mat<N>::Identity(n, n) + Gk * Hk;
+        const Mat<N> Wi = inverseOf(W);
+        const Mat<N> WiA = Wi * Ak;
+        const Mat<N> WiG = Wi * Gk;
+        const Mat<N> Hn = symmetrize<N>(Hk + Ak.transpose() * Hk * WiA);
+        Gk = symmetrize<N>(Gk + Ak * WiG * Ak.transpose());
         Ak = Ak * WiA;
         const double change = (Hn - Hk).norm();
         Hk = Hn;
@@ -118,26 +145,37 @@ bool doubling(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::M
     return false;
 }
 
-/// Newton (Hewer) iteration from the deadbeat gain, which is stabilizing whenever (A, B) is
-/// controllable. It converges to the maximal solution, the stabilizing one where it exists,
-/// also when (A, Q) is not detectable and the doubling above stops at another solution.
-bool newtonFromDeadbeat(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
-                        const Eigen::Matrix2d& Q, double R, Eigen::Matrix2d& P, int& iterations) {
-    Eigen::Matrix2d ctrb;
-    ctrb << B, A * B;
-    const Eigen::FullPivLU<Eigen::Matrix2d> lu(ctrb);
+/// Newton (Hewer) iteration from the deadbeat gain K0 = e_n' [B AB ... A^{n-1}B]^-1 A^n,
+/// which is stabilizing whenever (A, B) is controllable. It converges to the maximal
+/// solution, the stabilizing one where it exists, also when (A, Q) is not detectable and the
+/// doubling above stops at another solution.
+template <int N>
+bool newtonFromDeadbeat(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, Mat<N>& P,
+                        int& iterations) {
+    const Eigen::Index n = A.rows();
+    Mat<N> ctrb = Mat<N>::Zero(n, n);
+    ctrb.col(0) = B;
+    for (Eigen::Index i = 1; i < n; ++i) {
+        ctrb.col(i) = A * ctrb.col(i - 1);
+    }
+    const Eigen::FullPivLU<Mat<N>> lu(ctrb);
     if (!lu.isInvertible()) {
         return false;
     }
-    Eigen::RowVector2d K = Eigen::RowVector2d(0.0, 1.0) * lu.inverse() * A * A;
-    Eigen::Matrix2d prev = Eigen::Matrix2d::Constant(INFINITY);
+    Row<N> last = Row<N>::Zero(n);
+    last(n - 1) = 1.0;
+    Row<N> K = last * lu.inverse();
+    for (Eigen::Index i = 0; i < n; ++i) {
+        K = K * A;
+    }
+    Mat<N> prev = Mat<N>::Constant(n, n, INFINITY);
     constexpr int kMaxIterations = 200;
     for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
-        P = solveStein(A - B * K, Q + R * K.transpose() * K);
+        P = solveStein<N>(A - B * K, Q + R * K.transpose() * K);
         if (!P.allFinite()) {
             return false;
         }
-        K = gainOf(A, B, R, P);
+        K = gainOf<N>(A, B, R, P);
         if ((P - prev).norm() <= 1e-15 * P.norm()) {
             return true;
         }
@@ -146,26 +184,30 @@ bool newtonFromDeadbeat(const Eigen::Matrix2d& A, const Eigen::Vector2d& B,
     return true; // linear convergence near the boundary; the stability check decides
 }
 
-} // namespace
+template <int N> struct Solution {
+    Mat<N> P;
+    double residual = 0.0;
+    int iterations = 0;
+};
 
-DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
-                       double R) {
-    requireWeights("the Riccati equation", Q, R);
+template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R) {
+    requireWeights<N>("the Riccati equation", Q, R);
     if (!A.allFinite() || !B.allFinite()) {
         throw std::invalid_argument("the Riccati equation: G and H must be finite");
     }
-    DareSolution sol;
-    bool found = doubling(A, B, Q, R, sol.P, sol.iterations) &&
-                 spectralRadius2(A - B * gainOf(A, B, R, sol.P)) < 1.0;
+    Solution<N> sol;
+    sol.P = Mat<N>::Zero(A.rows(), A.rows());
+    bool found = doubling<N>(A, B, Q, R, sol.P, sol.iterations) &&
+                 spectralRadius(Mat<N>(A - B * gainOf<N>(A, B, R, sol.P))) < 1.0;
     if (!found) {
-        found = newtonFromDeadbeat(A, B, Q, R, sol.P, sol.iterations);
+        found = newtonFromDeadbeat<N>(A, B, Q, R, sol.P, sol.iterations);
     }
     if (!found) {
         throw std::runtime_error(
             "no stabilizing solution: (G, H) is not stabilizable (the sampled arm "
             "cannot be steered)");
     }
-    sol.residual = dareResidual(A, B, Q, R, sol.P);
+    sol.residual = residualOf<N>(A, B, Q, R, sol.P);
     // Newton (Hewer) steps polish what doubling left, each kept only while it lowers the
     // residual. One is usually enough, and is taken even when the residual is already tiny:
     // where the equation is ill-conditioned a residual of 5e-16 can still hide an error of
@@ -173,11 +215,11 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const
     // while the residual is still above 1e-14: with a very cheap control (R far below H'PH)
     // several are needed.
     for (int step = 0; step < 8 && (step == 0 || sol.residual > 1e-14); ++step) {
-        const Eigen::Matrix2d refined = newtonStep(A, B, Q, R, sol.P);
+        const Mat<N> refined = newtonStep<N>(A, B, Q, R, sol.P);
         if (!refined.allFinite()) {
             break;
         }
-        const double r2 = dareResidual(A, B, Q, R, refined);
+        const double r2 = residualOf<N>(A, B, Q, R, refined);
         if (!(r2 < sol.residual)) {
             break;
         }
@@ -188,9 +230,10 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const
         // Doubling can stall on a wrong fixed point when the control is very cheap (R far
         // below H'PH: it then inverts I + G_k H_k with entries near 1e23). Newton from the
         // deadbeat gain only ever solves Stein equations with a stable closed loop.
-        DareSolution alt;
-        if (newtonFromDeadbeat(A, B, Q, R, alt.P, alt.iterations)) {
-            alt.residual = dareResidual(A, B, Q, R, alt.P);
+        Solution<N> alt;
+        alt.P = Mat<N>::Zero(A.rows(), A.rows());
+        if (newtonFromDeadbeat<N>(A, B, Q, R, alt.P, alt.iterations)) {
+            alt.residual = residualOf<N>(A, B, Q, R, alt.P);
             if (alt.residual < sol.residual) {
                 sol = alt;
             }
@@ -203,13 +246,80 @@ DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const
             formatNumber(sol.residual, 3) + ", above the bound " +
             formatNumber(kDareResidualBound) + " (try a larger R or smaller weights q1, q2)");
     }
-    const double rho = spectralRadius2(A - B * gainOf(A, B, R, sol.P));
+    const double rho = spectralRadius(Mat<N>(A - B * gainOf<N>(A, B, R, sol.P)));
     if (!(rho < 1.0 - 1e-12)) {
         throw std::runtime_error(
             "no stabilizing solution (closed-loop spectral radius " + formatNumber(rho) +
             " >= 1): (G, H) is not stabilizable or (G, Q) has "
             "unobservable modes on the unit circle (e.g. q1 = 0 with an undamped arm)");
     }
+    return sol;
+}
+
+/// The sizes of an n-state DARE: A n x n with 1 <= n <= kMaxDareStates, B and Q to match.
+void requireSizes(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, const Eigen::MatrixXd& Q) {
+    const auto size = [](const Eigen::MatrixXd& M) {
+        return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
+    };
+    if (A.rows() != A.cols() || A.rows() < 1 || A.rows() > kMaxDareStates) {
+        throw std::invalid_argument("the Riccati equation: A must be square with 1 to " +
+                                    std::to_string(kMaxDareStates) + " rows (got " + size(A) + ")");
+    }
+    if (B.size() != A.rows()) {
+        throw std::invalid_argument("the Riccati equation: B must have " +
+                                    std::to_string(A.rows()) + " entries, one per state (got " +
+                                    std::to_string(B.size()) + ")");
+    }
+    if (Q.rows() != A.rows() || Q.cols() != A.rows()) {
+        throw std::invalid_argument("the Riccati equation: Q must be " + size(A) + " (got " +
+                                    size(Q) + ")");
+    }
+}
+
+} // namespace
+
+Eigen::Matrix4d steinOperator(const Eigen::Matrix2d& Ac) { return steinOperatorOf<2>(Ac); }
+
+double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
+                    double R, const Eigen::Matrix2d& P) {
+    return residualOf<2>(A, B, Q, R, P);
+}
+
+DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
+                       double R) {
+    const Solution<2> s = solve<2>(A, B, Q, R);
+    DareSolution sol;
+    sol.P = s.P;
+    sol.residual = s.residual;
+    sol.iterations = s.iterations;
+    return sol;
+}
+
+double dareResidual(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, const Eigen::MatrixXd& Q,
+                    double R, const Eigen::MatrixXd& P) {
+    requireSizes(A, B, Q);
+    if (P.rows() != A.rows() || P.cols() != A.rows()) {
+        throw std::invalid_argument("the Riccati equation's residual: P must be " +
+                                    std::to_string(A.rows()) + " x " + std::to_string(A.rows()));
+    }
+    return residualOf<Eigen::Dynamic>(A, B, Q, R, P);
+}
+
+Eigen::RowVectorXd dareGain(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, double R,
+                            const Eigen::MatrixXd& P) {
+    requireSizes(A, B, P);
+    return gainOf<Eigen::Dynamic>(A, B, R, P);
+}
+
+DareSolutionN solveDare(const Eigen::MatrixXd& A, const Eigen::VectorXd& B,
+                        const Eigen::MatrixXd& Q, double R) {
+    requireSizes(A, B, Q);
+    Solution<Eigen::Dynamic> s = solve<Eigen::Dynamic>(A, B, Q, R);
+    DareSolutionN sol;
+    sol.P = std::move(s.P);
+    sol.residual = s.residual;
+    sol.iterations = s.iterations;
+    sol.K = gainOf<Eigen::Dynamic>(A, B, R, sol.P);
     return sol;
 }
 
@@ -221,7 +331,7 @@ LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double 
     d.P = sol.P;
     d.residual = sol.residual;
     d.iterations = sol.iterations;
-    d.K = gainOf(discrete.G, discrete.H, r, sol.P);
+    d.K = gainOf<2>(discrete.G, discrete.H, r, sol.P);
     d.holdingTorque = uss;
     d.feedForward = uss + d.K(0) * setpoint;
     d.poles = eigenvalues2(discrete.G - discrete.H * d.K);
@@ -231,7 +341,7 @@ LqrDesign designLqr(const DiscreteModel& discrete, double q1, double q2, double 
 FiniteHorizonLqr designFiniteHorizonLqr(const DiscreteModel& discrete, double q1, double q2,
                                         double r, int horizon, double setpoint, double uss) {
     const Eigen::Matrix2d Q = diagonalQ("LQR, finite horizon", q1, q2);
-    requireWeights("LQR, finite horizon", Q, r);
+    requireWeights<2>("LQR, finite horizon", Q, r);
     if (horizon < 1) {
         throw std::invalid_argument("LQR, finite horizon: N must be at least 1 sample (got " +
                                     std::to_string(horizon) + ")");
@@ -244,10 +354,10 @@ FiniteHorizonLqr designFiniteHorizonLqr(const DiscreteModel& discrete, double q1
     d.feedForward.resize(static_cast<std::size_t>(horizon));
     Eigen::Matrix2d F = Eigen::Matrix2d::Zero(); // F(N)
     for (int k = horizon - 1; k >= 0; --k) {
-        const Eigen::RowVector2d K = gainOf(G, H, r, F);
+        const Eigen::RowVector2d K = gainOf<2>(G, H, r, F);
         const Eigen::Matrix2d Ac = G - H * K;
         const Eigen::Matrix2d next =
-            symmetrize(Q + r * K.transpose() * K + Ac.transpose() * F * Ac);
+            symmetrize<2>(Q + r * K.transpose() * K + Ac.transpose() * F * Ac);
         d.gains[static_cast<std::size_t>(k)] = K;
         d.feedForward[static_cast<std::size_t>(k)] = uss + K(0) * setpoint;
         if (next == F) {

@@ -51,6 +51,35 @@ double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Ei
 DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
                        double R);
 
+/// The largest state the n-state DARE below takes: the arm's 2 states, up to 4 delayed
+/// torques (a delay of up to 3 T, fractional) and an integrator (docs/method.md section 8.4).
+inline constexpr int kMaxDareStates = 8;
+
+/// A solution of the n-state DARE, with its gain.
+struct DareSolutionN {
+    Eigen::MatrixXd P;     ///< the stabilizing solution, n x n, symmetric PSD.
+    Eigen::RowVectorXd K;  ///< (R + B'PB)^-1 B'PA, 1 x n: u = -K x.
+    double residual = 0.0; ///< as DareSolution::residual.
+    int iterations = 0;    ///< as DareSolution::iterations.
+};
+
+/// The DARE for n states, 1 <= n <= kMaxDareStates: A n x n, B n x 1, Q n x n symmetric PSD,
+/// R > 0. The same algorithm, checks, exceptions and messages as the 2 x 2 solveDare() (one
+/// template serves both), with Eigen's general eigen solver for the spectral radius. Throws
+/// std::invalid_argument also when the sizes do not match (naming A, B or Q and the size).
+/// With arguments of mixed fixed and dynamic types the call is ambiguous: pass MatrixXd,
+/// VectorXd and MatrixXd.
+DareSolutionN solveDare(const Eigen::MatrixXd& A, const Eigen::VectorXd& B,
+                        const Eigen::MatrixXd& Q, double R);
+
+/// Relative residual of P in the n-state DARE, as DareSolution::residual.
+double dareResidual(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, const Eigen::MatrixXd& Q,
+                    double R, const Eigen::MatrixXd& P);
+
+/// The gain K = (R + B'PB)^-1 B'PA (1 x n) of a solution P of the n-state DARE.
+Eigen::RowVectorXd dareGain(const Eigen::MatrixXd& A, const Eigen::VectorXd& B, double R,
+                            const Eigen::MatrixXd& P);
+
 /// Steady-state LQR design.
 struct LqrDesign {
     Eigen::RowVector2d K = Eigen::RowVector2d::Zero(); ///< (K1, K2) in N m/rad, N m s/rad.

@@ -118,17 +118,20 @@ double phaseMarginOf(Complex L) {
     return pm;
 }
 
-void findCrossovers(const DelayedPlant& p, const Eigen::RowVector2d& K,
-                    const std::vector<double>& grid, const std::vector<Complex>& L,
-                    LoopMargins& out) {
-    auto excess = [&](double w) { return std::norm(loopGain(p, K, w)) - 1.0; }; // |L|^2 - 1
+// The finders below take the loop as `loop(omega)` = L(e^{j omega T}): the constant gain's
+// K times the plant's resolvent, or a dynamic law's C(z) times it; L holds it on the grid.
+
+template <class Loop>
+void findCrossovers(const Loop& loop, double period, const std::vector<double>& grid,
+                    const std::vector<Complex>& L, LoopMargins& out) {
+    auto excess = [&](double w) { return std::norm(loop(w)) - 1.0; }; // |L|^2 - 1
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
         const double a = std::norm(L[i]) - 1.0, b = std::norm(L[i + 1]) - 1.0;
         if (!std::isfinite(a) || !std::isfinite(b) || (a < 0.0) == (b < 0.0)) {
             continue;
         }
         const double w = refineRoot(excess, grid[i], grid[i + 1]);
-        out.crossovers.push_back({w, phaseMarginOf(loopGain(p, K, w))});
+        out.crossovers.push_back({w, phaseMarginOf(loop(w))});
     }
     double best = HUGE_VAL, delay = HUGE_VAL;
     for (const Crossover& c : out.crossovers) {
@@ -142,19 +145,19 @@ void findCrossovers(const DelayedPlant& p, const Eigen::RowVector2d& K,
     if (!out.crossovers.empty()) {
         out.phaseMargin = best;
         out.delayMargin = delay;
-        out.delayMarginSamples = delay / p.period;
+        out.delayMarginSamples = delay / period;
     }
 }
 
 /// The gains k = -1 / L at which a closed-loop pole is on the unit circle: where L is real
 /// and negative (Im L changes sign with L finite), and at 0 and pi/T, where L is real.
-void findGainMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
-                     const std::vector<double>& grid, const std::vector<Complex>& L,
-                     LoopMargins& out) {
-    auto imag = [&](double w) { return loopGain(p, K, w).imag(); };
+template <class Loop>
+void findGainMargins(const Loop& loop, const std::vector<double>& grid,
+                     const std::vector<Complex>& L, LoopMargins& out) {
+    auto imag = [&](double w) { return loop(w).imag(); };
     std::vector<std::pair<double, double>> candidates; // (k, frequency)
     auto consider = [&](double w) {
-        const Complex l = loopGain(p, K, w);
+        const Complex l = loop(w);
         if (std::isfinite(std::abs(l)) && l.real() < 0.0 &&
             std::abs(l.imag()) <= 1e-9 * std::abs(l)) {
             candidates.emplace_back(-1.0 / l.real(), w);
@@ -180,10 +183,10 @@ void findGainMargins(const DelayedPlant& p, const Eigen::RowVector2d& K,
     }
 }
 
-void findSensitivityPeak(const DelayedPlant& p, const Eigen::RowVector2d& K,
-                         const std::vector<double>& grid, const std::vector<Complex>& L,
-                         LoopMargins& out) {
-    auto s = [&](double w) { return 1.0 / std::sqrt(std::norm(1.0 + loopGain(p, K, w))); };
+template <class Loop>
+void findSensitivityPeak(const Loop& loop, const std::vector<double>& grid,
+                         const std::vector<Complex>& L, LoopMargins& out) {
+    auto s = [&](double w) { return 1.0 / std::sqrt(std::norm(1.0 + loop(w))); };
     std::vector<double> v(grid.size());
     for (std::size_t i = 0; i < grid.size(); ++i) {
         v[i] = 1.0 / std::sqrt(std::norm(1.0 + L[i]));
@@ -208,6 +211,23 @@ void findSensitivityPeak(const DelayedPlant& p, const Eigen::RowVector2d& K,
         }
     }
     out.modulusMargin = 1.0 / out.sensitivityPeak;
+}
+
+/// The margins of `loop` from its values L on `grid` (docs/method.md section 8.2).
+template <class Loop>
+LoopMargins marginsOf(const Loop& loop, double period, bool stable, const std::vector<double>& grid,
+                      const std::vector<Complex>& L, bool sensitivity) {
+    LoopMargins out;
+    out.stable = stable;
+    if (sensitivity) {
+        findSensitivityPeak(loop, grid, L, out);
+    }
+    if (!out.stable) {
+        return out; // margins of an unstable loop mean nothing
+    }
+    findCrossovers(loop, period, grid, L, out);
+    findGainMargins(loop, grid, L, out);
+    return out;
 }
 
 /// p q without the checks for infinite parts that make the library's product a call (the
@@ -347,22 +367,131 @@ LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K) {
 
 LoopMargins loopMargins(const DelayedPlant& p, const Eigen::RowVector2d& K, const LoopSweep& sweep,
                         bool sensitivity) {
-    LoopMargins out;
-    out.stable = closedLoopRadius(p, K) < 1.0;
+    const bool stable = closedLoopRadius(p, K) < 1.0;
     const std::vector<double>& grid = sweep.frequencies;
     std::vector<Complex> L(grid.size());
     for (std::size_t i = 0; i < grid.size(); ++i) {
         L[i] = K(0) * sweep.resolvent[i][0] + K(1) * sweep.resolvent[i][1];
     }
-    if (sensitivity) {
-        findSensitivityPeak(p, K, grid, L, out);
+    return marginsOf([&](double w) { return loopGain(p, K, w); }, p.period, stable, grid, L,
+                     sensitivity);
+}
+
+AugmentedModel delayAugmented(const DelayedPlant& p) {
+    const int m = p.wholeSamples;
+    const bool fractional = !p.H1.isZero(0.0);
+    const int q = m + (fractional ? 1 : 0); // ceil(delay / T)
+    AugmentedModel a;
+    a.delayStates = q;
+    a.period = p.period;
+    a.Phi = Eigen::MatrixXd::Zero(2 + q, 2 + q);
+    a.Gamma = Eigen::VectorXd::Zero(2 + q);
+    a.Phi.topLeftCorner<2, 2>() = p.G;
+    // x(k+1) = G x(k) + H0 u(k - m) + H1 u(k - m - 1); u(k - i) is state 2 + i - 1.
+    if (m == 0) {
+        a.Gamma.head<2>() = p.H0;
+    } else {
+        a.Phi.block<2, 1>(0, 2 + m - 1) = p.H0;
     }
-    if (!out.stable) {
-        return out; // margins of an unstable loop mean nothing
+    if (fractional) {
+        a.Phi.block<2, 1>(0, 2 + m) = p.H1;
     }
-    findCrossovers(p, K, grid, L, out);
-    findGainMargins(p, K, grid, L, out);
-    return out;
+    if (q > 0) {
+        a.Gamma(2) = 1.0; // u(k) becomes u(k-1)
+        for (int i = 3; i < 2 + q; ++i) {
+            a.Phi(i, i - 1) = 1.0; // u(k-i) becomes u(k-i-1)
+        }
+    }
+    return a;
+}
+
+namespace {
+
+/// C(z) = (Kx + Kc (zI - Ac)^-1 Bx) / (1 + Kc (zI - Ac)^-1 Bu) of a law with n_c > 0, on
+/// fixed-capacity matrices (no allocation per frequency). At an eigenvalue of Ac on the unit
+/// circle (an integrator at z = 1) C is infinite.
+class LawResponse {
+public:
+    explicit LawResponse(const DynamicLaw& law) : law_(law) {
+        rhs_.resize(law.states(), 3);
+        rhs_.leftCols<2>() = law.Bx.cast<Complex>();
+        rhs_.col(2) = law.Bu.cast<Complex>();
+    }
+    std::array<Complex, 2> at(Complex z) const {
+        Small M = -law_.Ac.cast<Complex>();
+        M.diagonal().array() += z;
+        const Rhs y = M.partialPivLu().solve(rhs_);
+        const Eigen::Matrix<Complex, 1, 3> t = law_.Kc.cast<Complex>() * y;
+        const Complex den = 1.0 + t(2);
+        if (!y.allFinite() || !std::isfinite(std::abs(den))) {
+            return {Complex(HUGE_VAL, 0.0), Complex(HUGE_VAL, 0.0)};
+        }
+        return {(law_.Kx(0) + t(0)) / den, (law_.Kx(1) + t(1)) / den};
+    }
+
+private:
+    using Small = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                kMaxLawStates, kMaxLawStates>;
+    using Rhs = Eigen::Matrix<Complex, Eigen::Dynamic, 3, Eigen::ColMajor, kMaxLawStates, 3>;
+    const DynamicLaw& law_;
+    Rhs rhs_;
+};
+
+Complex lawLoopGain(const DelayedPlant& p, const LawResponse& c, double omega) {
+    const Complex z = std::polar(1.0, omega * p.period);
+    const std::array<Complex, 2> x = resolventAt(p, z);
+    const std::array<Complex, 2> k = c.at(z);
+    return k[0] * x[0] + k[1] * x[1];
+}
+
+} // namespace
+
+std::complex<double> loopGain(const DelayedPlant& p, const DynamicLaw& law, double omega) {
+    requireLaw(law);
+    if (law.states() == 0) {
+        return loopGain(p, law.Kx, omega);
+    }
+    return lawLoopGain(p, LawResponse(law), omega);
+}
+
+double closedLoopRadius(const DelayedPlant& p, const DynamicLaw& law, double k) {
+    requireLaw(law);
+    if (law.states() == 0) {
+        return closedLoopRadius(p, law.Kx, k);
+    }
+    // The state [x; u_p(k-1) ... u_p(k-q); xi] with the plant input u_p = k u and
+    // u = -Kx x - Kc xi.
+    const AugmentedModel a = delayAugmented(p);
+    const Eigen::Index np = a.size(), nc = law.states();
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(np + nc, np + nc);
+    A.topLeftCorner(np, np) = a.Phi;
+    A.topLeftCorner(np, 2) -= k * a.Gamma * law.Kx;
+    A.topRightCorner(np, nc) = -k * a.Gamma * law.Kc;
+    A.bottomLeftCorner(nc, 2) = law.Bx - law.Bu * law.Kx;
+    A.bottomRightCorner(nc, nc) = law.Ac - law.Bu * law.Kc;
+    return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+LoopMargins loopMargins(const DelayedPlant& p, const DynamicLaw& law) {
+    return loopMargins(p, law, loopSweep(p));
+}
+
+LoopMargins loopMargins(const DelayedPlant& p, const DynamicLaw& law, const LoopSweep& sweep,
+                        bool sensitivity) {
+    requireLaw(law);
+    if (law.states() == 0) {
+        return loopMargins(p, law.Kx, sweep, sensitivity);
+    }
+    const bool stable = closedLoopRadius(p, law) < 1.0;
+    const LawResponse c(law);
+    const std::vector<double>& grid = sweep.frequencies;
+    std::vector<Complex> L(grid.size());
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        const std::array<Complex, 2> k = c.at(std::polar(1.0, grid[i] * p.period));
+        L[i] = k[0] * sweep.resolvent[i][0] + k[1] * sweep.resolvent[i][1];
+    }
+    return marginsOf([&](double w) { return lawLoopGain(p, c, w); }, p.period, stable, grid, L,
+                     sensitivity);
 }
 
 ControllerMargins controllerMargins(const DesignInput& input, const Design& design) {

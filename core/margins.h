@@ -1,6 +1,7 @@
 #pragma once
 
 #include "arm_model.h"
+#include "augmented.h"
 #include "design.h"
 #include "discretization.h"
 
@@ -87,6 +88,29 @@ LoopSweep loopSweep(const DelayedPlant& plant);
 /// gain, phase and delay margins).
 LoopMargins loopMargins(const DelayedPlant& plant, const Eigen::RowVector2d& K,
                         const LoopSweep& sweep, bool sensitivity = true);
+
+/// The delay-augmented sampled model (docs/method.md section 8.4): the state
+/// z(k) = [x(k); u(k-1); ...; u(k-p)] with p = ceil(delay / T) (m, or m + 1 with a fraction;
+/// 0 without delay), input u(k), so that x(k+1) = G x(k) + H0 u(k-m) + H1 u(k-m-1) is
+/// z(k+1) = Phi z(k) + Gamma u(k).
+AugmentedModel delayAugmented(const DelayedPlant& plant);
+
+/// A dynamic law's loop, broken at the plant input with the law's memory inside the
+/// controller (docs/method.md section 8.4): L(z) = C(z) P(z) with
+/// C(z) = (Kx + Kc (zI - Ac)^-1 Bx) / (1 + Kc (zI - Ac)^-1 Bu) and P(z) the delayed
+/// resolvent. A law with n_c = 0 gives exactly the constant gain Kx's numbers. Each throws
+/// std::invalid_argument for a law whose sizes do not agree (requireLaw()).
+std::complex<double> loopGain(const DelayedPlant& plant, const DynamicLaw& law, double omega);
+
+/// The spectral radius of the closed loop with the plant input k u(k), on the state
+/// [x; the plant's delayed inputs; xi].
+double closedLoopRadius(const DelayedPlant& plant, const DynamicLaw& law, double k = 1.0);
+
+/// The margins of a dynamic law's loop, found as for a constant gain (the same sweep, the
+/// same crossings; the sweep of `plant` may be shared with other laws).
+LoopMargins loopMargins(const DelayedPlant& plant, const DynamicLaw& law);
+LoopMargins loopMargins(const DelayedPlant& plant, const DynamicLaw& law, const LoopSweep& sweep,
+                        bool sensitivity = true);
 
 /// The margins of the controllers that are constant state feedback: the deadbeat and the
 /// steady-state LQR (the finite horizon's gains change with k), with the delay of `input`.

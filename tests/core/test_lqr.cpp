@@ -6,7 +6,9 @@
 #include "design_grid.h"
 
 #include "design.h"
+#include "diagnostics.h"
 #include "lqr.h"
+#include "margins.h"
 
 #include <QTest>
 
@@ -14,6 +16,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <limits>
 
 using namespace armtune;
 using armtune::test::designGrid;
@@ -39,6 +42,11 @@ private slots:
     void throwsWithoutStabilizingSolution();
     void cheapControlFindsTheRealSolution();
     void longHorizonEqualsFullRecursion();
+    void dareNEqualsTwoByTwo_data() { armtune::test::addGridRows(); }
+    void dareNEqualsTwoByTwo();
+    void augmentedDare_data();
+    void augmentedDare();
+    void dareNThrows();
 };
 
 void TestLqr::dareProperties_data() {
@@ -291,6 +299,158 @@ void TestLqr::longHorizonEqualsFullRecursion() {
         QCOMPARE(f.gains[static_cast<std::size_t>(k)], K);
     }
     QCOMPARE(f.F0, F);
+}
+
+void TestLqr::dareNEqualsTwoByTwo() {
+    // The n-state solver (the same template on dynamic matrices, with Eigen's general eigen
+    // solver and LU inverse in place of the 2 x 2 closed forms) on the arm's own model gives
+    // the 2 x 2 solver's P and K, over the property grid and both weightings of
+    // dareProperties.
+    QFETCH(int, index);
+    DesignInput in = designGrid()[static_cast<std::size_t>(index)].input;
+    for (const Eigen::Vector3d& w : {Eigen::Vector3d(4, 1, 1), Eigen::Vector3d(1e3, 0, 1e-2)}) {
+        in.q1 = w(0);
+        in.q2 = w(1);
+        in.r = w(2);
+        const Design d = computeDesign(in);
+        QVERIFY2(d.lqr.ok(), d.lqr.error.c_str());
+        const Eigen::Matrix2d Q = Eigen::Vector2d(in.q1, in.q2).asDiagonal();
+        const DareSolutionN n = solveDare(Eigen::MatrixXd(d.discrete.G),
+                                          Eigen::VectorXd(d.discrete.H), Eigen::MatrixXd(Q), in.r);
+        const LqrDesign& l = *d.lqr.value;
+        ARMTUNE_VERIFY_BELOW(n.residual, kDareResidualBound);
+        // Where the DARE is well conditioned the two agree to 1e-12; where it is not (th0 = 2,
+        // T = 1 s: Stein condition 2.7e4) rounding differs in the last digits of every step and
+        // the two differ by up to about 0.1 condition x eps (2.5e-10 there), so the bound is
+        // 1e3 condition x eps: a loose check of the ill-conditioned corner, a tight one
+        // elsewhere.
+        const double eps = std::numeric_limits<double>::epsilon();
+        const double tolerance = std::max(1e-12, 1e3 * diagnose(in, d).lqr->condition * eps);
+        ARMTUNE_VERIFY_BELOW((n.P - l.P).norm() / l.P.norm(), tolerance);
+        ARMTUNE_VERIFY_BELOW((n.K - l.K).norm() / l.K.norm(), tolerance);
+    }
+}
+
+namespace {
+
+/// The Riccati recursion P <- Q + A'PA - A'PB (R + B'PB)^-1 B'PA from P = Q, iterated until
+/// it stops changing (an independent check of the doubling: it converges to the stabilizing
+/// solution when (A, Q) is detectable, like rho^2 per step).
+Eigen::MatrixXd riccatiRecursion(const Eigen::MatrixXd& A, const Eigen::VectorXd& B,
+                                 const Eigen::MatrixXd& Q, double R) {
+    Eigen::MatrixXd P = Q;
+    for (int i = 0; i < 1000000; ++i) {
+        const Eigen::VectorXd apb = A.transpose() * P * B;
+        Eigen::MatrixXd next =
+            Q + A.transpose() * P * A - apb * apb.transpose() / (R + B.dot(P * B));
+        next = 0.5 * (next + next.transpose());
+        const double change = (next - P).norm();
+        P = next;
+        if (change <= 1e-16 * P.norm()) {
+            break;
+        }
+    }
+    return P;
+}
+
+} // namespace
+
+void TestLqr::augmentedDare_data() {
+    QTest::addColumn<double>("delay"); // in periods
+    QTest::addColumn<bool>("integrator");
+    QTest::addColumn<int>("states");
+    for (const double delay : {0.25, 1.0, 1.5, 2.5, 3.0}) {
+        const int p = static_cast<int>(std::ceil(delay - 1e-9));
+        QTest::addRow("delay %g T", delay) << delay << false << 2 + p;
+    }
+    QTest::addRow("LQI") << 0.0 << true << 3;
+    QTest::addRow("LQI, delay 1.5 T") << 1.5 << true << 5;
+    QTest::addRow("LQI, delay 2.5 T") << 2.5 << true << 6;
+}
+
+void TestLqr::augmentedDare() {
+    // The DARE on the delay-augmented (and integrator-augmented) paper arm with
+    // Q = diag(q1, q2, 0 ... [, qi]): the delayed torques are not weighted, and their modes
+    // (at z = 0) are stable, so (Phi, Q) is detectable (docs/method.md section 8.4).
+    QFETCH(double, delay);
+    QFETCH(bool, integrator);
+    QFETCH(int, states);
+    DesignInput in = presetInput(Preset::Paper);
+    const Design d = computeDesign(in);
+    AugmentedModel a = delayAugmented(delayedPlant(d.model, d.discrete, delay * in.period));
+    if (integrator) {
+        a = integralAugmented(a);
+    }
+    QCOMPARE(a.size(), states);
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(states, states);
+    Q(0, 0) = in.q1;
+    Q(1, 1) = in.q2;
+    if (integrator) {
+        Q(states - 1, states - 1) = 0.5;
+    }
+    const DareSolutionN s = solveDare(a.Phi, a.Gamma, Q, in.r);
+    ARMTUNE_VERIFY_BELOW(s.residual, 1e-12);
+    ARMTUNE_COMPARE_REL(s.residual, dareResidual(a.Phi, a.Gamma, Q, in.r, s.P), 0.0);
+    QCOMPARE(s.K.size(), Eigen::Index{states});
+    ARMTUNE_VERIFY_BELOW((s.K - dareGain(a.Phi, a.Gamma, in.r, s.P)).norm(), 0.0);
+    // P symmetric PSD; the closed loop stable.
+    ARMTUNE_VERIFY_BELOW((s.P - s.P.transpose()).norm(), 0.0);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s.P, Eigen::EigenvaluesOnly);
+    QVERIFY(eig.eigenvalues()(0) >= -1e-12 * eig.eigenvalues().maxCoeff());
+    const Eigen::MatrixXd closed = a.Phi - a.Gamma * s.K;
+    const double rho =
+        Eigen::EigenSolver<Eigen::MatrixXd>(closed, false).eigenvalues().cwiseAbs().maxCoeff();
+    ARMTUNE_VERIFY_BELOW(rho, 1.0 - 1e-6);
+    // The recursion iterated to convergence.
+    const Eigen::MatrixXd ref = riccatiRecursion(a.Phi, a.Gamma, Q, in.r);
+    ARMTUNE_VERIFY_BELOW((s.P - ref).norm() / ref.norm(), 1e-11);
+    // Without delay or integrator the augmented model is the arm's: the same P as designLqr.
+    if (delay == 0.0 && !integrator) {
+        ARMTUNE_VERIFY_BELOW((s.P - d.lqr.value->P).norm() / s.P.norm(), 1e-13);
+    }
+}
+
+void TestLqr::dareNThrows() {
+    const Design d = computeDesign(presetInput(Preset::Paper));
+    const AugmentedModel a = delayAugmented(delayedPlant(d.model, d.discrete, 0.15));
+    const Eigen::MatrixXd Q = Eigen::Vector4d(4, 1, 0, 0).asDiagonal();
+    auto message = [](auto&& f) {
+        try {
+            f();
+        } catch (const std::invalid_argument& e) {
+            return QString::fromLatin1(e.what());
+        }
+        return QStringLiteral("no exception");
+    };
+    // Sizes: each names the matrix and the size it must have.
+    QCOMPARE(message([&] { solveDare(a.Phi, a.Gamma.head(3).eval(), Q, 1.0); }),
+             QStringLiteral("the Riccati equation: B must have 4 entries, one per state (got 3)"));
+    QCOMPARE(
+        message([&] { solveDare(a.Phi, a.Gamma, Eigen::MatrixXd(Q.topLeftCorner(3, 3)), 1.0); }),
+        QStringLiteral("the Riccati equation: Q must be 4 x 4 (got 3 x 3)"));
+    QCOMPARE(message([&] { solveDare(Eigen::MatrixXd(a.Phi.leftCols(3)), a.Gamma, Q, 1.0); }),
+             QStringLiteral("the Riccati equation: A must be square with 1 to 8 rows (got 4 x 3)"));
+    QCOMPARE(message([&] {
+                 const Eigen::MatrixXd I9 = Eigen::MatrixXd::Identity(9, 9);
+                 solveDare(I9, Eigen::VectorXd(Eigen::VectorXd::Ones(9)), I9, 1.0);
+             }),
+             QStringLiteral("the Riccati equation: A must be square with 1 to 8 rows (got 9 x 9)"));
+    // Weights as the 2 x 2 solver.
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, solveDare(a.Phi, a.Gamma, Q, 0.0));
+    Eigen::MatrixXd indefinite = Q;
+    indefinite(2, 2) = -1e-3;
+    QVERIFY(message([&] {
+                solveDare(a.Phi, a.Gamma, indefinite, 1.0);
+            }).contains("Q must be positive semi-definite"));
+    // An unstable mode the input cannot reach (as throwsWhenNotStabilizable, with a delayed
+    // torque): A = diag(2, 0.5) and the delay line, the torque acting on the second state only.
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, 3);
+    A(0, 0) = 2.0;
+    A(1, 1) = 0.5;
+    A(1, 2) = 1.0;
+    const Eigen::VectorXd B = Eigen::Vector3d(0.0, 0.0, 1.0);
+    QVERIFY_THROWS_EXCEPTION(
+        std::runtime_error, solveDare(A, B, Eigen::MatrixXd(Eigen::MatrixXd::Identity(3, 3)), 1.0));
 }
 
 QTEST_APPLESS_MAIN(TestLqr)
