@@ -1,5 +1,8 @@
 #include "augmented.h"
 
+#include "number_format.h"
+
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +43,24 @@ AugmentedModel integralAugmented(const AugmentedModel& model) {
     out.Gamma.head(n) = model.Gamma;
     out.integratorStates = 1;
     return out;
+}
+
+Eigen::MatrixXd augmentedWeights(const AugmentedModel& model, double q1, double q2, double qi) {
+    const Eigen::Index n = requireModel("augmented weights", model);
+    for (const double q : {q1, q2, qi}) {
+        if (!(std::isfinite(q) && q >= 0.0)) {
+            throw std::invalid_argument("augmented weights: q1, q2 and qi must be >= 0 (got " +
+                                        formatNumber(q1) + ", " + formatNumber(q2) + ", " +
+                                        formatNumber(qi) + ")");
+        }
+    }
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
+    Q(0, 0) = q1;
+    Q(1, 1) = q2;
+    if (model.integratorStates > 0) {
+        Q(n - 1, n - 1) = qi;
+    }
+    return Q;
 }
 
 void requireLaw(const DynamicLaw& law) {

@@ -28,6 +28,12 @@ struct AugmentedModel {
 /// `model` has one already or is not at least 2 x 2.
 AugmentedModel integralAugmented(const AugmentedModel& model);
 
+/// Q = diag(q1, q2, 0 ... 0[, qi]) for `model`: the arm's angle and velocity, none on the
+/// delayed torques (their modes are at z = 0, so the pair stays detectable), qi on the
+/// integrator when it has one. std::invalid_argument unless every weight is finite and >= 0.
+Eigen::MatrixXd augmentedWeights(const AugmentedModel& model, double q1, double q2,
+                                 double qi = 0.0);
+
 /// A state-feedback law with a state of its own, xi (n_c = 0 ... kMaxLawStates):
 ///   u(k) = -Kx x(k) - Kc xi(k),   xi(k+1) = Ac xi(k) + Bx x(k) + Bu u(k).
 /// With n_c = 0 it is the constant gain u = -Kx x.

@@ -382,12 +382,7 @@ void TestLqr::augmentedDare() {
         a = integralAugmented(a);
     }
     QCOMPARE(a.size(), states);
-    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(states, states);
-    Q(0, 0) = in.q1;
-    Q(1, 1) = in.q2;
-    if (integrator) {
-        Q(states - 1, states - 1) = 0.5;
-    }
+    const Eigen::MatrixXd Q = augmentedWeights(a, in.q1, in.q2, 0.5);
     const DareSolutionN s = solveDare(a.Phi, a.Gamma, Q, in.r);
     ARMTUNE_VERIFY_BELOW(s.residual, 1e-12);
     ARMTUNE_COMPARE_REL(s.residual, dareResidual(a.Phi, a.Gamma, Q, in.r, s.P), 0.0);

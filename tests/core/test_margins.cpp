@@ -8,11 +8,16 @@
 
 #include "design.h"
 #include "evaluation.h"
+#include "lqr.h"
 #include "margins.h"
+#include "simulation.h"
 
 #include <QTest>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
+#include <random>
 
 using namespace armtune;
 
@@ -43,6 +48,12 @@ private slots:
     void openLoopUnstableHasLowerGainMargin();
     void delayMarginIsAPhaseLag();
     void evaluationKeepsMarginsUpToDate();
+    void delayAugmentedIsTheRecursion_data();
+    void delayAugmentedIsTheRecursion();
+    void dynamicLawMargins_data();
+    void dynamicLawMargins();
+    void staticLawIsTheGain();
+    void badLawIsRefused();
 };
 
 void TestMargins::paperDeadbeat() {
@@ -230,6 +241,198 @@ void TestMargins::evaluationKeepsMarginsUpToDate() {
     QCOMPARE(*redesigned.margins.lqr->phaseMargin,
              *controllerMargins(in, redesigned.design).lqr->phaseMargin);
     QVERIFY(*redesigned.margins.lqr->phaseMargin != *delayed.margins.lqr->phaseMargin);
+}
+
+void TestMargins::delayAugmentedIsTheRecursion_data() {
+    QTest::addColumn<double>("delay"); // in periods
+    QTest::addColumn<int>("p");        // ceil(delay / T)
+    for (const auto& [delay, p] : {std::pair{0.0, 0}, {0.25, 1}, {1.0, 1}, {1.5, 2}, {3.0, 3}}) {
+        QTest::addRow("delay %g T", delay) << delay << p;
+    }
+}
+
+void TestMargins::delayAugmentedIsTheRecursion() {
+    // docs/method.md section 8.4: stepping [x; u(k-1) ... u(k-p)] gives the x(k) of the
+    // DelayedPlant recursion x(k+1) = G x + H0 u(k-m) + H1 u(k-m-1) for any inputs, and of
+    // the simulation (the linear plant's exact ZOH with the delay inside the period, section
+    // 7.3) for the open-loop step torque.
+    QFETCH(double, delay);
+    QFETCH(int, p);
+    DesignInput in = presetInput(Preset::Paper);
+    in.arm.damping = 0.01;
+    in.sensor.delay = delay * in.period;
+    in.simulation.initialAngle = 0.2;
+    in.simulation.initialVelocity = 0.3;
+    in.simulation.duration = 2.5;
+    in.disturbances.clear();
+    const Loops l = loops(in);
+    const AugmentedModel a = delayAugmented(l.plant);
+    QCOMPARE(a.delayStates, p);
+    QCOMPARE(a.size(), 2 + p);
+    QCOMPARE(a.Gamma.size(), Eigen::Index{2 + p});
+    // Any inputs: random torques, and random ones before k = 0.
+    std::mt19937_64 rng(14);
+    std::uniform_real_distribution<double> draw(-1.0, 1.0);
+    const int n = 40, m = l.plant.wholeSamples;
+    std::vector<double> u(static_cast<std::size_t>(n + p)); // u[j + p] = u(j), j = -p ... n-1
+    for (double& v : u) {
+        v = draw(rng);
+    }
+    auto input = [&](int j) { return u[static_cast<std::size_t>(j + p)]; };
+    Eigen::Vector2d x(0.1, -0.4);
+    Eigen::VectorXd z(2 + p);
+    z.head<2>() = x;
+    for (int i = 1; i <= p; ++i) {
+        z(1 + i) = input(-i);
+    }
+    for (int k = 0; k < n; ++k) {
+        x = l.plant.G * x + l.plant.H0 * input(k - m) +
+            (p > m ? Eigen::Vector2d(l.plant.H1 * input(k - m - 1)) : Eigen::Vector2d::Zero());
+        z = a.Phi * z + a.Gamma * input(k);
+        ARMTUNE_VERIFY_BELOW((z.head<2>() - x).norm(), 1e-13 * (1.0 + x.norm()));
+    }
+    // The simulation of the step torque u_ss on the linear plant; before the first command
+    // arrives it holds the torque that keeps the model at rest at theta(0) (section 7.3).
+    const SimulationResult r = simulate(in, l.design, Plant::Linear, Controller::None);
+    const LinearModel& model = l.design.model;
+    const double hold = model.C1 / model.C2 * (in.simulation.initialAngle - model.theta0);
+    z.setConstant(hold); // the delayed torques, as deviations from u0
+    z(0) = in.simulation.initialAngle - model.theta0;
+    z(1) = in.simulation.initialVelocity;
+    const double v = l.design.holdingTorque - model.u0;
+    double largest = 0.0;
+    for (std::size_t k = 0; k < r.angle.size(); ++k) {
+        largest = std::max(largest, std::abs(r.angle[k] - model.theta0));
+        ARMTUNE_COMPARE_ABS(r.angle[k] - model.theta0, z(0), 1e-12 * std::max(1.0, largest));
+        ARMTUNE_COMPARE_ABS(r.velocity[k], z(1), 1e-11 * std::max(1.0, largest));
+        z = a.Phi * z + a.Gamma * v;
+    }
+    QCOMPARE(r.angle.size(), std::size_t{26});
+}
+
+void TestMargins::dynamicLawMargins_data() {
+    QTest::addColumn<double>("delay"); // in periods
+    QTest::addColumn<bool>("integrator");
+    for (const double delay : {0.25, 1.0, 1.5, 3.0}) {
+        QTest::addRow("compensated LQR, delay %g T", delay) << delay << false;
+    }
+    QTest::addRow("LQI") << 0.0 << true;
+    QTest::addRow("LQI compensated, delay 1.5 T") << 1.5 << true;
+}
+
+void TestMargins::dynamicLawMargins() {
+    // A law designed by the DARE on the augmented model (Q = diag(q1, q2, 0 ... [, qi])), its
+    // loop broken at the plant input with the law's memory inside the controller
+    // (docs/method.md section 8.4): the loop is stable, its radius at k = 1 is that of
+    // Phi - Gamma K, a closed-loop pole is on the unit circle at the gain margin(s), and
+    // |L| = 1 at the crossovers. C(z) is checked against its closed form.
+    QFETCH(double, delay);
+    QFETCH(bool, integrator);
+    DesignInput in = presetInput(Preset::Paper);
+    in.sensor.delay = delay * in.period;
+    const Loops l = loops(in);
+    AugmentedModel a = delayAugmented(l.plant);
+    if (integrator) {
+        a = integralAugmented(a);
+    }
+    const int n = a.size();
+    const Eigen::MatrixXd Q = augmentedWeights(a, in.q1, in.q2, 0.5);
+    const DareSolutionN s = solveDare(a.Phi, a.Gamma, Q, in.r);
+    const DynamicLaw law = augmentedLaw(a, s.K);
+    QCOMPARE(law.states(), n - 2);
+    // The dedicated helpers build the same law.
+    if (!integrator || a.delayStates == 0) {
+        const DynamicLaw own = integrator ? integralLaw(s.K) : delayCompensationLaw(s.K);
+        QCOMPARE(own.Ac, law.Ac);
+        QCOMPARE(own.Bx, law.Bx);
+        QCOMPARE(own.Bu, law.Bu);
+        QCOMPARE(own.Kc, law.Kc);
+    }
+    // C(z) in closed form at z = e^{j w T}: (zI - S)^-1 e1 = (z^-1 ... z^-p) for the delay
+    // line, so C = Kx / (1 + sum Kc_i z^-i); C = Kx + Kc [1 0] / (z - 1) for the integrator.
+    for (const double w : {0.7, 5.0, 20.0}) {
+        const std::complex<double> zc = std::polar(1.0, w * in.period);
+        std::complex<double> c0 = s.K(0), c1 = s.K(1), den = 1.0;
+        for (int i = 1; i <= a.delayStates; ++i) {
+            den += s.K(1 + i) * std::pow(zc, -i);
+        }
+        if (integrator) {
+            c0 += s.K(n - 1) / (zc - 1.0);
+        }
+        const std::array<std::complex<double>, 2> P = delayedResolvent(l.plant, w);
+        const std::complex<double> expected = (c0 * P[0] + c1 * P[1]) / den;
+        ARMTUNE_VERIFY_BELOW(std::abs(loopGain(l.plant, law, w) - expected),
+                             1e-12 * std::abs(expected));
+    }
+    // k = 1: the closed loop is Phi - Gamma K (with the law's copy of the delay line, whose
+    // difference from the plant's decays in p steps: extra poles at 0).
+    const Eigen::MatrixXd closed = a.Phi - a.Gamma * s.K;
+    const double rho =
+        Eigen::EigenSolver<Eigen::MatrixXd>(closed, false).eigenvalues().cwiseAbs().maxCoeff();
+    ARMTUNE_COMPARE_ABS(closedLoopRadius(l.plant, law), rho, 1e-9);
+    const LoopMargins m = loopMargins(l.plant, law);
+    QVERIFY(m.stable);
+    // Compensated, stable where the paper's LQR with the same delay is not (one sample or
+    // more: its delay margin is 0.80 samples, docs/method.md section 8.3).
+    if (delay >= 1.0) {
+        QVERIFY(closedLoopRadius(l.plant, l.design.lqr.value->K) > 1.0);
+    }
+    QVERIFY(m.gainMargin);
+    ARMTUNE_COMPARE_ABS(closedLoopRadius(l.plant, law, *m.gainMargin), 1.0, 1e-9);
+    QVERIFY(closedLoopRadius(l.plant, law, *m.gainMargin * (1 - 1e-6)) < 1.0);
+    QVERIFY(closedLoopRadius(l.plant, law, *m.gainMargin * (1 + 1e-6)) > 1.0);
+    if (m.lowerGainMargin) {
+        ARMTUNE_COMPARE_ABS(closedLoopRadius(l.plant, law, *m.lowerGainMargin), 1.0, 1e-9);
+        QVERIFY(closedLoopRadius(l.plant, law, *m.lowerGainMargin * (1 + 1e-6)) < 1.0);
+    }
+    QVERIFY(m.phaseMargin);
+    ARMTUNE_COMPARE_ABS(std::abs(loopGain(l.plant, law, *m.phaseMarginFrequency)), 1.0, 1e-10);
+    for (const Crossover& c : m.crossovers) {
+        ARMTUNE_COMPARE_ABS(std::abs(loopGain(l.plant, law, c.frequency)), 1.0, 1e-10);
+    }
+    ARMTUNE_COMPARE_REL(1.0 / std::abs(1.0 + loopGain(l.plant, law, m.sensitivityPeakFrequency)),
+                        m.sensitivityPeak, 1e-12);
+}
+
+void TestMargins::staticLawIsTheGain() {
+    // n_c = 0: the constant gain's numbers, exactly (over delays with and without fraction).
+    for (const double delay : {0.0, 0.03, 0.1}) {
+        DesignInput in = presetInput(Preset::Paper);
+        in.sensor.delay = delay;
+        const Loops l = loops(in);
+        const Eigen::RowVector2d K = l.design.lqr.value->K;
+        const LoopMargins a = loopMargins(l.plant, K), b = loopMargins(l.plant, staticLaw(K));
+        QCOMPARE(b.stable, a.stable);
+        QCOMPARE(b.gainMargin, a.gainMargin);
+        QCOMPARE(b.phaseMargin, a.phaseMargin);
+        QCOMPARE(b.delayMargin, a.delayMargin);
+        QCOMPARE(b.sensitivityPeak, a.sensitivityPeak);
+        QCOMPARE(b.crossovers.size(), a.crossovers.size());
+        QCOMPARE(closedLoopRadius(l.plant, staticLaw(K), 1.3), closedLoopRadius(l.plant, K, 1.3));
+        QCOMPARE(loopGain(l.plant, staticLaw(K), 3.0), loopGain(l.plant, K, 3.0));
+    }
+}
+
+void TestMargins::badLawIsRefused() {
+    const Loops l = loops(presetInput(Preset::Paper));
+    DynamicLaw law = delayCompensationLaw(Eigen::RowVector3d(1.0, 0.5, 0.2));
+    law.Ac = Eigen::MatrixXd::Zero(2, 2);
+    try {
+        loopMargins(l.plant, law);
+        QFAIL("no exception");
+    } catch (const std::invalid_argument& e) {
+        QCOMPARE(QString::fromLatin1(e.what()),
+                 QStringLiteral("dynamic law: Ac must be 1 x 1 (got 2 x 2)"));
+    }
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             delayCompensationLaw(Eigen::RowVector2d(1.0, 0.5)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, integralLaw(Eigen::RowVector4d::Ones()));
+    const AugmentedModel a = delayAugmented(l.plant);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, augmentedWeights(a, 4.0, -1.0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, augmentedLaw(a, Eigen::RowVector3d::Ones()));
+    law = integralLaw(Eigen::RowVector3d(1.0, 0.5, 0.2));
+    law.Bu(0) = std::nan("");
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, closedLoopRadius(l.plant, law));
 }
 
 QTEST_APPLESS_MAIN(TestMargins)
