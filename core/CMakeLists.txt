@@ -8,6 +8,7 @@ add_library(armtune_numerics STATIC
     accuracy.cpp accuracy.h
     arm_model.cpp arm_model.h
     augmented.cpp augmented.h
+    augmented_design.cpp augmented_design.h
     control_law.cpp control_law.h
     deadbeat.cpp deadbeat.h
     decimation.cpp decimation.h

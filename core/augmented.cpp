@@ -1,143 +1,154 @@
 #include "augmented.h"
 
-#include "dare_tmp.h"
-#include "lqr.h"
-#include "margins.h"
+#include "number_format.h"
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/SVD>
-
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace armtune {
 
 namespace {
 
-std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& M) {
-    const Eigen::VectorXcd v = Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues();
-    return {v.data(), v.data() + v.size()};
+std::string sizeOf(Eigen::Index rows, Eigen::Index cols) {
+    return std::to_string(rows) + " x " + std::to_string(cols);
 }
 
-/// c of u = c - K z at the target: z = (theta_r, 0, u_ss ... u_ss) and u = u_ss.
-double delayFeedForward(const Eigen::RowVectorXd& K, double setpoint, double uss) {
-    return uss + K(0) * setpoint + uss * K.tail(K.size() - 2).sum();
+/// The size n of `model`, which must have a square Phi of at least 2 x 2 and Gamma to match.
+Eigen::Index requireModel(const char* function, const AugmentedModel& model) {
+    const Eigen::Index n = model.Phi.rows();
+    if (n < 2 || model.Phi.cols() != n || model.Gamma.size() != n) {
+        throw std::invalid_argument(std::string(function) +
+                                    ": the model must have a square Phi of at least 2 x 2 and a "
+                                    "Gamma to match (got Phi " +
+                                    sizeOf(n, model.Phi.cols()) + ", Gamma " +
+                                    std::to_string(model.Gamma.size()) + ")");
+    }
+    return n;
 }
 
 } // namespace
 
-DelayModel delayModel(const LinearModel& model, const DiscreteModel& sampled, double delay) {
-    const DelayedPlant plant = delayedPlant(model, sampled, delay);
-    const int m = plant.wholeSamples;
-    const bool fraction = plant.H1.squaredNorm() > 0.0;
-    DelayModel out;
-    out.memory = m + (fraction ? 1 : 0);
-    const int n = 2 + out.memory;
-    out.Phi = Eigen::MatrixXd::Zero(n, n);
-    out.Gamma = Eigen::VectorXd::Zero(n);
-    out.Phi.topLeftCorner<2, 2>() = plant.G;
-    // x(k+1) = G x(k) + H0 u(k-m) + H1 u(k-m-1); u(k-j) is state 1 + j (j >= 1).
-    auto input = [&](int lag, const Eigen::Vector2d& h) {
-        if (lag == 0) {
-            out.Gamma.head<2>() += h;
-        } else {
-            out.Phi.block<2, 1>(0, 1 + lag) += h;
-        }
-    };
-    input(m, plant.H0);
-    if (fraction) {
-        input(m + 1, plant.H1);
+AugmentedModel integralAugmented(const AugmentedModel& model) {
+    const Eigen::Index n = requireModel("integral action", model);
+    if (model.integratorStates != 0) {
+        throw std::invalid_argument("integral action: the model has an integrator already");
     }
-    if (out.memory > 0) {
-        out.Gamma(2) = 1.0; // u(k) becomes u(k-1)
-        for (int j = 1; j < out.memory; ++j) {
-            out.Phi(2 + j, 1 + j) = 1.0; // u(k-j) becomes u(k-j-1)
-        }
-    }
+    AugmentedModel out = model;
+    out.Phi = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    out.Phi.topLeftCorner(n, n) = model.Phi;
+    out.Phi(n, 0) = 1.0; // xi(k+1) = xi(k) + theta(k) - theta_r
+    out.Phi(n, n) = 1.0;
+    out.Gamma = Eigen::VectorXd::Zero(n + 1);
+    out.Gamma.head(n) = model.Gamma;
+    out.integratorStates = 1;
     return out;
 }
 
-AugmentedDesign designDelayDeadbeat(const LinearModel& model, const DiscreteModel& sampled,
-                                    double delay, double setpoint, double uss) {
-    const DelayModel dm = delayModel(model, sampled, delay);
-    const Eigen::Index n = dm.Phi.rows();
-    // Ackermann: K = e_n' C^-1 Phi^n, C = [Gamma, Phi Gamma, ..., Phi^(n-1) Gamma].
-    Eigen::MatrixXd C(n, n);
-    C.col(0) = dm.Gamma;
-    for (Eigen::Index j = 1; j < n; ++j) {
-        C.col(j) = dm.Phi * C.col(j - 1);
+Eigen::MatrixXd augmentedWeights(const AugmentedModel& model, double q1, double q2, double qi) {
+    const Eigen::Index n = requireModel("augmented weights", model);
+    for (const double q : {q1, q2, qi}) {
+        if (!(std::isfinite(q) && q >= 0.0)) {
+            throw std::invalid_argument("augmented weights: q1, q2 and qi must be >= 0 (got " +
+                                        formatNumber(q1) + ", " + formatNumber(q2) + ", " +
+                                        formatNumber(qi) + ")");
+        }
     }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(C);
-    const Eigen::VectorXd s = svd.singularValues();
-    const double condition = s(n - 1) > 0.0 ? s(0) / s(n - 1) : INFINITY;
-    if (!(condition < 1e12)) {
-        throw std::runtime_error("the delay-augmented sampled model is not controllable "
-                                 "(cond of its controllability matrix " +
-                                 std::to_string(condition) + ")");
-    }
-    Eigen::VectorXd last = Eigen::VectorXd::Zero(n);
-    last(n - 1) = 1.0;
-    Eigen::MatrixXd power = Eigen::MatrixXd::Identity(n, n);
-    for (Eigen::Index j = 0; j < n; ++j) {
-        power = dm.Phi * power;
-    }
-    const Eigen::VectorXd y = C.transpose().fullPivLu().solve(last);
-    AugmentedDesign d;
-    d.K = y.transpose() * power;
-    d.memory = dm.memory;
-    d.holdingTorque = uss;
-    d.feedForward = delayFeedForward(d.K, setpoint, uss);
-    d.poles = eigenvalues(dm.Phi - dm.Gamma * d.K);
-    d.reachSamples = static_cast<int>(n);
-    d.conditionNumber = condition;
-    return d;
-}
-
-AugmentedDesign designDelayLqr(const LinearModel& model, const DiscreteModel& sampled, double delay,
-                               double q1, double q2, double r, double setpoint, double uss) {
-    const DelayModel dm = delayModel(model, sampled, delay);
-    const Eigen::Index n = dm.Phi.rows();
     Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
     Q(0, 0) = q1;
     Q(1, 1) = q2;
-    const DareSolutionN dare = solveDare(dm.Phi, dm.Gamma, Q, r);
-    AugmentedDesign d;
-    d.K = dareGain(dm.Phi, dm.Gamma, r, dare.P);
-    d.P = dare.P;
-    d.residual = dare.residual;
-    d.iterations = dare.iterations;
-    d.memory = dm.memory;
-    d.holdingTorque = uss;
-    d.feedForward = delayFeedForward(d.K, setpoint, uss);
-    d.poles = eigenvalues(dm.Phi - dm.Gamma * d.K);
-    return d;
+    if (model.integratorStates > 0) {
+        Q(n - 1, n - 1) = qi;
+    }
+    return Q;
 }
 
-AugmentedDesign designLqi(const DiscreteModel& sampled, double q1, double q2, double qi, double r,
-                          double setpoint, double uss) {
-    if (!(std::isfinite(qi) && qi > 0.0)) {
-        throw std::invalid_argument("the integral weight qi must be positive (got " +
-                                    std::to_string(qi) + ")");
+void requireLaw(const DynamicLaw& law) {
+    const Eigen::Index nc = law.Kc.size();
+    if (nc > kMaxLawStates) {
+        throw std::invalid_argument("dynamic law: Kc must have 0 to " +
+                                    std::to_string(kMaxLawStates) + " entries (got " +
+                                    std::to_string(nc) + ")");
     }
-    Eigen::MatrixXd Phi = Eigen::MatrixXd::Zero(3, 3);
-    Phi.topLeftCorner<2, 2>() = sampled.G;
-    Phi(2, 0) = sampled.period; // z(k+1) = z(k) + T (theta(k) - theta_r)
-    Phi(2, 2) = 1.0;
-    Eigen::VectorXd Gamma = Eigen::VectorXd::Zero(3);
-    Gamma.head<2>() = sampled.H;
-    const Eigen::Vector3d weights(q1, q2, qi);
-    const Eigen::MatrixXd Q = weights.asDiagonal();
-    const DareSolutionN dare = solveDare(Phi, Gamma, Q, r);
-    AugmentedDesign d;
-    d.K = dareGain(Phi, Gamma, r, dare.P);
-    d.P = dare.P;
-    d.residual = dare.residual;
-    d.iterations = dare.iterations;
-    d.memory = 1;
-    d.holdingTorque = uss;
-    d.feedForward = uss + d.K(0) * setpoint;
-    d.poles = eigenvalues(Phi - Gamma * d.K);
-    return d;
+    if (law.Ac.rows() != nc || law.Ac.cols() != nc) {
+        throw std::invalid_argument("dynamic law: Ac must be " + sizeOf(nc, nc) + " (got " +
+                                    sizeOf(law.Ac.rows(), law.Ac.cols()) + ")");
+    }
+    if (law.Bx.rows() != nc || law.Bx.cols() != 2) {
+        throw std::invalid_argument("dynamic law: Bx must be " + sizeOf(nc, 2) + " (got " +
+                                    sizeOf(law.Bx.rows(), law.Bx.cols()) + ")");
+    }
+    if (law.Bu.size() != nc) {
+        throw std::invalid_argument("dynamic law: Bu must have " + std::to_string(nc) +
+                                    " entries (got " + std::to_string(law.Bu.size()) + ")");
+    }
+    if (!law.Kx.allFinite() || !law.Kc.allFinite() || !law.Ac.allFinite() || !law.Bx.allFinite() ||
+        !law.Bu.allFinite()) {
+        throw std::invalid_argument("dynamic law: Kx, Kc, Ac, Bx and Bu must be finite");
+    }
+}
+
+DynamicLaw staticLaw(const Eigen::RowVector2d& K) {
+    DynamicLaw law;
+    law.Kx = K;
+    law.Kc = Eigen::RowVectorXd(0);
+    law.Ac = Eigen::MatrixXd(0, 0);
+    law.Bx = Eigen::MatrixXd(0, 2);
+    law.Bu = Eigen::VectorXd(0);
+    return law;
+}
+
+DynamicLaw augmentedLaw(const AugmentedModel& model, const Eigen::RowVectorXd& K) {
+    const Eigen::Index n = requireModel("augmented law", model);
+    if (K.size() != n) {
+        throw std::invalid_argument("augmented law: K must have " + std::to_string(n) +
+                                    " entries, one per state of the model (got " +
+                                    std::to_string(K.size()) + ")");
+    }
+    const Eigen::Index nc = n - 2;
+    DynamicLaw law;
+    law.Kx = K.head<2>();
+    law.Kc = K.tail(nc);
+    law.Ac = model.Phi.bottomRightCorner(nc, nc);
+    law.Bx = model.Phi.bottomLeftCorner(nc, 2);
+    law.Bu = model.Gamma.tail(nc);
+    requireLaw(law);
+    return law;
+}
+
+DynamicLaw delayCompensationLaw(const Eigen::RowVectorXd& Kaug) {
+    const Eigen::Index p = Kaug.size() - 2;
+    if (p < 1 || p > 4) {
+        throw std::invalid_argument("delay compensation: K_aug must have 3 to 6 entries "
+                                    "(2 + p, p = 1 ... 4 delayed torques; got " +
+                                    std::to_string(Kaug.size()) + ")");
+    }
+    DynamicLaw law;
+    law.Kx = Kaug.head<2>();
+    law.Kc = Kaug.tail(p);
+    law.Ac = Eigen::MatrixXd::Zero(p, p);
+    law.Ac.diagonal(-1).setOnes(); // u(k-i) becomes u(k-i-1)
+    law.Bx = Eigen::MatrixXd::Zero(p, 2);
+    law.Bu = Eigen::VectorXd::Unit(p, 0); // u(k) becomes u(k-1)
+    requireLaw(law);
+    return law;
+}
+
+DynamicLaw integralLaw(const Eigen::RowVectorXd& Kaug) {
+    if (Kaug.size() != 3) {
+        throw std::invalid_argument("integral action: K_aug must have 3 entries (K1, K2, Ki; "
+                                    "got " +
+                                    std::to_string(Kaug.size()) + ")");
+    }
+    DynamicLaw law;
+    law.Kx = Kaug.head<2>();
+    law.Kc = Kaug.tail(1);
+    law.Ac = Eigen::MatrixXd::Ones(1, 1);
+    law.Bx = Eigen::MatrixXd::Zero(1, 2);
+    law.Bx(0, 0) = 1.0;
+    law.Bu = Eigen::VectorXd::Zero(1);
+    requireLaw(law);
+    return law;
 }
 
 } // namespace armtune

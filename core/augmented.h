@@ -1,67 +1,74 @@
 #pragma once
 
-#include "arm_model.h"
-#include "discretization.h"
-
 #include <Eigen/Core>
 
-#include <complex>
-#include <vector>
-
 /// @file
-/// Laws designed on augmented sampled models (docs/method.md section 9): the deadbeat and the
-/// LQR that compensate a computation delay (the state carries the torques still on their way)
-/// and the LQR with integral action (the state carries the integral of the angle error).
+/// Sampled models augmented with the controller's own states, and the dynamic state-feedback
+/// laws designed on them (docs/method.md section 8.4): delay compensation (the state carries
+/// the torques still on their way to the arm) and integral action (it carries the integral of
+/// the angle error).
 
 namespace armtune {
 
-/// A law u(k) = c - K z(k) on an augmented state z = [theta, omega, xi_1 ... xi_p]: the
-/// delayed torques u(k-1) ... u(k-p) for delay compensation, the integral of the angle error
-/// for the LQI.
-struct AugmentedDesign {
-    Eigen::RowVectorXd K;       ///< [K1, K2, K_xi...]: N m/rad, N m s/rad, then per state
-    double feedForward = 0.0;   ///< c in N m: holds (theta_r, 0) with u = u_ss
-    double holdingTorque = 0.0; ///< u_ss in N m
-    int memory = 0;             ///< p, the augmented states beyond (theta, omega)
-    std::vector<std::complex<double>> poles; ///< eigenvalues of Phi - Gamma K
-    /// The LQR's: the DARE's solution, its relative residual and iterations (empty for the
-    /// deadbeat).
-    Eigen::MatrixXd P;
-    double residual = 0.0;
-    int iterations = 0;
-    /// The deadbeat's: the samples to the setpoint at rest on the delayed linear model, 2 + p,
-    /// and the 2-norm condition number of its controllability matrix.
-    int reachSamples = 0;
-    double conditionNumber = 0.0;
-
-    /// The gain on (theta, omega).
-    Eigen::RowVector2d stateGain() const { return K.head<2>(); }
+/// z(k+1) = Phi z(k) + Gamma u(k) with z = [x(k); u(k-1); ...; u(k-p); xi(k)]: the arm's
+/// state x = (theta - theta0, omega), then the p delayed torques (delayStates), then the
+/// integrator (integratorStates, 0 or 1). Built by delayAugmented() (margins.h) and
+/// integralAugmented().
+struct AugmentedModel {
+    Eigen::MatrixXd Phi;   ///< (2 + p + i) square
+    Eigen::VectorXd Gamma; ///< 2 + p + i
+    int delayStates = 0;   ///< p = ceil(delay / T): 0 without delay
+    int integratorStates = 0;
+    double period = 0.0; ///< T in s
+    int size() const { return static_cast<int>(Phi.rows()); }
 };
 
-/// The sampled model with a computation delay tau = m T + f (0 <= tau <= 3 T) as a delay-free
-/// model of the state [x(k), u(k-1), ..., u(k-p)], p = ceil(tau / T), input u(k).
-struct DelayModel {
-    Eigen::MatrixXd Phi;
-    Eigen::VectorXd Gamma;
-    int memory = 0; ///< p
+/// `model` with the integrator xi(k+1) = xi(k) + theta(k) - theta_r appended as the last
+/// state (for the loop only its part Phi(last, 0) = 1 matters). std::invalid_argument when
+/// `model` has one already or is not at least 2 x 2.
+AugmentedModel integralAugmented(const AugmentedModel& model);
+
+/// Q = diag(q1, q2, 0 ... 0[, qi]) for `model`: the arm's angle and velocity, none on the
+/// delayed torques (their modes are at z = 0, so the pair stays detectable), qi on the
+/// integrator when it has one. std::invalid_argument unless every weight is finite and >= 0.
+Eigen::MatrixXd augmentedWeights(const AugmentedModel& model, double q1, double q2,
+                                 double qi = 0.0);
+
+/// A state-feedback law with a state of its own, xi (n_c = 0 ... kMaxLawStates):
+///   u(k) = -Kx x(k) - Kc xi(k),   xi(k+1) = Ac xi(k) + Bx x(k) + Bu u(k).
+/// With n_c = 0 it is the constant gain u = -Kx x.
+struct DynamicLaw {
+    Eigen::RowVector2d Kx = Eigen::RowVector2d::Zero();
+    Eigen::RowVectorXd Kc; ///< 1 x n_c
+    Eigen::MatrixXd Ac;    ///< n_c x n_c
+    Eigen::MatrixXd Bx;    ///< n_c x 2
+    Eigen::VectorXd Bu;    ///< n_c
+    int states() const { return static_cast<int>(Kc.size()); }
 };
-DelayModel delayModel(const LinearModel& model, const DiscreteModel& sampled, double delay);
 
-/// The deadbeat law on the delay-augmented model: all 2 + p closed-loop poles at z = 0
-/// (Ackermann), so the delayed linear model reaches (theta_r, 0) at rest in 2 + p samples and
-/// stays. Throws std::runtime_error when the augmented model is not controllable.
-AugmentedDesign designDelayDeadbeat(const LinearModel& model, const DiscreteModel& sampled,
-                                    double delay, double setpoint, double uss);
+/// The most states a DynamicLaw may have (4 delayed torques and an integrator, and one more).
+inline constexpr int kMaxLawStates = 6;
 
-/// The LQR on the delay-augmented model, Q = diag(q1, q2, 0, ..., 0): Q weights the arm's
-/// state only. Throws as solveDare().
-AugmentedDesign designDelayLqr(const LinearModel& model, const DiscreteModel& sampled, double delay,
-                               double q1, double q2, double r, double setpoint, double uss);
+/// std::invalid_argument naming the member and the size expected when `law`'s sizes do not
+/// agree (or n_c > kMaxLawStates) or an entry is not finite.
+void requireLaw(const DynamicLaw& law);
 
-/// The LQR with integral action: the state [x - x_r, z] with z(k+1) = z(k) + T (theta(k) -
-/// theta_r) (rad s), Q = diag(q1, q2, qi). The law is u = c - K1 theta - K2 omega - Ki z with
-/// c = u_ss + K1 theta_r. Throws as solveDare().
-AugmentedDesign designLqi(const DiscreteModel& sampled, double q1, double q2, double qi, double r,
-                          double setpoint, double uss);
+/// The constant gain u = -K x as a law (n_c = 0).
+DynamicLaw staticLaw(const Eigen::RowVector2d& K);
+
+/// The law of a gain K (1 x n, u = -K z) designed on an augmented model: Kx = K(0:2),
+/// Kc = K(2:n), and the controller's states are the model's own rows: Ac, Bx and Bu are the
+/// bottom-right, bottom-left (n_c x 2) and bottom parts of Phi and Gamma. Exact for the delay
+/// line and the integrator, whose rows depend on x, themselves and u alone.
+DynamicLaw augmentedLaw(const AugmentedModel& model, const Eigen::RowVectorXd& K);
+
+/// Delay compensation from K_aug (1 x (2 + p), p = 1 ... 4 on the state of delayAugmented()):
+/// xi = the law's own past commands [u(k-1) ... u(k-p)], Ac the shift (ones below the
+/// diagonal), Bx = 0, Bu = e1, Kc = K_aug(2:).
+DynamicLaw delayCompensationLaw(const Eigen::RowVectorXd& Kaug);
+
+/// The LQI from K_aug (1 x 3, on [x; xi]): xi the integral of the angle error, Ac = 1,
+/// Bx = [1 0], Bu = 0, Kc = K_aug(2).
+DynamicLaw integralLaw(const Eigen::RowVectorXd& Kaug);
 
 } // namespace armtune

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "arm_model.h"
-#include "augmented.h"
+#include "augmented_design.h"
 #include "deadbeat.h"
 #include "design_input.h"
 #include "discretization.h"

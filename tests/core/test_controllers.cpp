@@ -87,7 +87,8 @@ private slots:
         QCOMPARE(d.deadbeatDelay.value->reachSamples, n);
         // Phi - Gamma K is nilpotent: its n-th power vanishes (its eigenvalues, of a
         // defective zero, are computed only to the n-th root of round-off).
-        const DelayModel dm = delayModel(d.model, d.discrete, in.sensor.delay);
+        const AugmentedModel dm =
+            delayAugmented(delayedPlant(d.model, d.discrete, in.sensor.delay));
         Eigen::MatrixXd closed = dm.Phi - dm.Gamma * d.deadbeatDelay.value->K, power = closed;
         for (int j = 1; j < n; ++j) {
             power = power * closed;
