@@ -30,6 +30,7 @@ add_library(armtune_numerics STATIC
     simulation_lanes.cpp simulation_lanes.h
     stick_slip.cpp stick_slip.h
     margins.cpp margins.h
+    min_time.cpp min_time.h
     robustness.cpp robustness.h
     robustness_band.cpp robustness_band.h band_envelope.h
     robustness_draw.h
@@ -42,6 +43,10 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 target_include_directories(armtune_numerics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                    ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(armtune_numerics PUBLIC Eigen3::Eigen Threads::Threads)
+# COIN-OR Clp (coinor-libclp-dev), the LP solver of the minimum-time law (min_time.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+target_link_libraries(armtune_numerics PRIVATE PkgConfig::CLP)
 # glibc's vector math library (libc6-dev) for integrateLanes(); without it, std::sin.
 find_library(ARMTUNE_LIBMVEC mvec)
 if(ARMTUNE_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

@@ -10,7 +10,8 @@ function(armtune_add_test name)
 endfunction()
 
 foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file accuracy
-             report sweep decimation envelope real_arm margins robustness robustness_band schemas)
+             report sweep decimation envelope real_arm margins robustness robustness_band schemas
+             min_time)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
