@@ -6,8 +6,13 @@
 #include <ClpSimplex.hpp>
 #include <Eigen/Dense>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -112,6 +117,19 @@ EndPointRows endPointRows(const MinTimeProblem& p, const Eigen::Vector2d& x0, in
     return r;
 }
 
+/// The least-norm x of A x = r for a 2-row A with unit rows: A^T (A A^T)^-1 r, or for nearly
+/// parallel rows the least-squares fit of their mean (a 2 x 2 Gram matrix: no N x N work).
+Eigen::VectorXd leastNormSolve(const Eigen::Matrix2Xd& A, const Eigen::Vector2d& r) {
+    const Eigen::Matrix2d gram = A * A.transpose();
+    if (gram.determinant() > 1e-14 * gram.trace() * gram.trace()) {
+        return A.transpose() * gram.inverse() * r;
+    }
+    const Eigen::RowVectorXd row = A.colwise().sum();
+    const double n2 = row.squaredNorm();
+    return n2 > 0.0 ? Eigen::VectorXd(row.transpose() * ((r(0) + r(1)) / n2))
+                    : Eigen::VectorXd::Zero(A.cols());
+}
+
 /// Corrects `torque` so that columns * torque = rhs to round-off, moving only the torques not
 /// at +-umax (the least-norm change over them, a torque that would leave the band is put on
 /// its bound and the rest solved again). True when the residual is at round-off.
@@ -148,8 +166,7 @@ bool polish(const Eigen::Matrix2Xd& columns, const Eigen::Vector2d& residual, do
             scale(i) = scale(i) > 0.0 ? 1.0 / scale(i) : 1.0;
         }
         const Eigen::Matrix2Xd As = scale.asDiagonal() * A;
-        const Eigen::VectorXd delta =
-            As.completeOrthogonalDecomposition().solve(Eigen::Vector2d(scale.cwiseProduct(r)));
+        const Eigen::VectorXd delta = leastNormSolve(As, scale.cwiseProduct(r));
         bool clipped = false;
         for (std::size_t j = 0; j < free.size(); ++j) {
             const int k = free[j];
@@ -213,7 +230,24 @@ struct MinTimeSolver::Impl {
     std::vector<int> index;
     std::vector<double> value, lower, upper, objective;
 
-    Impl() { lp.setLogLevel(0); }
+    Impl() {
+        lp.setLogLevel(0);
+        keepSmallFreesMapped();
+    }
+
+    /// Clp allocates and frees ~0.7 MB of factorization work areas in every solve; glibc then
+    /// gives the heap's top back to the kernel and the next solve page-faults it in again,
+    /// which made an LP of 2 rows cost ~200 us instead of ~25 us. Once per process: keep up to
+    /// 4 MB of free heap mapped and serve blocks below 1 MB from the heap (glibc only).
+    static void keepSmallFreesMapped() {
+#if defined(__GLIBC__)
+        static std::once_flag once;
+        std::call_once(once, [] {
+            mallopt(M_TRIM_THRESHOLD, 4 << 20);
+            mallopt(M_MMAP_THRESHOLD, 1 << 20);
+        });
+#endif
+    }
 };
 
 MinTimeSolver::MinTimeSolver() : m_impl(std::make_unique<Impl>()) {}
@@ -259,8 +293,7 @@ bool MinTimeSolver::solveColumns(const Eigen::Matrix2Xd& columns, const Eigen::V
     s.lp.loadProblem(2 * n, 2, s.start.data(), s.index.data(), s.value.data(), s.lower.data(),
                      s.upper.data(), s.objective.data(), rows, rows);
     s.lp.setMaximumIterations(100 + 20 * n);
-    s.lp.setMaximumSeconds(5.0);
-    s.lp.dual();
+    s.lp.dual(); // its bound flips make the bang-bang optimum cheap: ~1 ms for N = 200
     if (!s.lp.isProvenOptimal()) {
         return false;
     }

@@ -101,5 +101,7 @@ endif()
 # Benchmarks: built with the tests, run by scripts/bench, never by ctest.
 add_executable(bench_recompute bench/bench_recompute.cpp)
 target_link_libraries(bench_recompute PRIVATE armtune_ui)
+add_executable(bench_min_time bench/bench_min_time.cpp)
+target_link_libraries(bench_min_time PRIVATE armtune_core)
 add_executable(bench_robustness bench/bench_robustness.cpp)
 target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)
