@@ -6,8 +6,10 @@
 #include "design_file.h"
 #include "evaluation.h"
 #include "fields.h"
+#include "min_time_study.h"
 #include "number_format.h"
 #include "report.h"
+#include "report_min_time.h"
 #include "simulation.h"
 
 #include "sweep.h"
@@ -39,6 +41,8 @@ Usage:
   armtune-cli robustness [design options] --monte-carlo N [--spread F] [--band] ...
   armtune-cli sweep      [design options] --theta0 FROM:TO:COUNT [--period FROM:TO:COUNT]
                          [--schedule] [--strict] [--threads N] [--format csv|json]
+  armtune-cli mintime    [design options] --umax NM|FROM:TO:COUNT [--format json|csv]
+                         [--output FILE]
   armtune-cli plot       [design options] --output FILE.png|FILE.pdf|FILE.svg
                          [--figure responses|paper] [--plant linear|nonlinear|both]
                          [--width PX|PT] [--height PX|PT] [--scale S]
@@ -54,6 +58,9 @@ Commands:
   robustness  both controllers, designed on the model, run on other arms: a grid of mass and
               length ratios (or delays), or N random arms (Monte Carlo)
   sweep       both controllers' gains over a grid of operating points (and periods), streamed
+  mintime     the least number of samples to the setpoint at rest under the torque limit and
+              its torque sequence, on the linear model and refined on the nonlinear arm; or
+              the move time against a range of limits
   plot        the responses, or the paper's Fig. 3/4 layout, drawn headless
 )";
 
@@ -131,6 +138,27 @@ Columns: theta0, setpoint (rad), period (s), C1 (1/s^2), steadyStateTorque (N m)
 (N m/rad), deadbeatK2 (N m s/rad), deadbeatFeedForward (N m), deadbeatConditionHGHScaled (cond [H GH],
 scaled), lqrK1, lqrK2, lqrFeedForward, lqrResidual, lqrStabilityMargin (1 - |z|max),
 warningCount, warnings, deadbeatError, lqrError.
+)"},
+    {"mintime", "[design options] --umax NM|FROM:TO:COUNT [--format F] [--output FILE] ...",
+     R"(The minimum-time move (docs/method.md section 10): from the design's initial state
+(--initial-angle, --initial-velocity) to the setpoint at rest, the least number of samples N
+with |u| <= u_max on the sampled linear model (one LP per N, COIN-OR Clp; bisection on N up
+to 1000 samples), the torques of least sum |u - u_ss| among those of that N, and that
+sequence refined on the nonlinear arm (eq. 1, RK4 with --substeps) until it ends within
+1e-6 rad and 1e-5 rad/s of the setpoint (N grows when it must).
+
+  --umax NM                         the torque limit, N m (> 0): one move, JSON {"linear":
+                                    {samples, time, torque, final}, "nonlinear": {samples,
+                                    time, torque, finalError, iterations, converged, message}}
+                                    or CSV (the torques by sample after "# " summary lines)
+  --umax FROM:TO:COUNT              COUNT limits (1 to 10000) from FROM to TO N m: one row
+                                    per limit (umax, reachable, samples, time,
+                                    nonlinear_samples, nonlinear_time, nonlinear_converged,
+                                    message), the move time against the motor's limit
+  --format json|csv                 default json
+An unreachable setpoint (the limit below the holding torque, or no N up to 1000 samples)
+exits 3 with the reason for one limit, and is a row with reachable false in a sweep. A
+refinement that does not converge keeps the linear torques, says so, and exits 0.
 )"},
     {"plot", "[design options] --output FILE.png|FILE.pdf|FILE.svg [--figure F] ...",
      R"(The responses (theta, omega and u against t, every controller), or the paper's
@@ -458,6 +486,37 @@ int runPlot(const Options& o, std::ostream& out, std::ostream& err, FigureRender
     return failed ? kExitDesignFailed : kExitOk;
 }
 
+int runMinTime(const Options& o, std::ostream& out, std::ostream& err) {
+    if (o.umaxGrid) {
+        const std::vector<MinTimeLimitRow> rows = minTimeLimitSweep(o.input, *o.umaxGrid);
+        emit(o, minTimeSweepReport(rows, o.format), out);
+        std::size_t unreachable = 0, unconverged = 0;
+        for (const MinTimeLimitRow& r : rows) {
+            unreachable += r.reachable ? 0 : 1;
+            unconverged += r.reachable && !r.nonlinearConverged ? 1 : 0;
+        }
+        if (unreachable > 0) {
+            err << "armtune-cli: warning: mintime: the setpoint is unreachable at " << unreachable
+                << " of " << rows.size() << " limits (reachable false; the reason in message)\n";
+        }
+        if (unconverged > 0) {
+            err << "armtune-cli: warning: mintime: the nonlinear refinement did not converge at "
+                << unconverged << " of " << rows.size() << " limits (nonlinear_converged false)\n";
+        }
+        return kExitOk;
+    }
+    const MinTimeStudy study = studyMinTime(o.input, o.input.simulation.maxTorque);
+    if (!study.linear) {
+        err << "armtune-cli: error: " << study.error << "\n";
+        return kExitDesignFailed;
+    }
+    emit(o, minTimeReport(study, o.input, o.format), out);
+    if (study.nonlinear && !study.nonlinear->converged) {
+        err << "armtune-cli: warning: " << study.nonlinear->message << "\n";
+    }
+    return kExitOk;
+}
+
 int runSimulate(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
     if (const std::string why = designError(design, o.controller); !why.empty()) {
         err << "armtune-cli: error: simulate: " << controllerPhrase(o.controller)
@@ -536,6 +595,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         if (o.command == "plot") {
             return runPlot(o, out, err, renderer);
+        }
+        if (o.command == "mintime") {
+            return runMinTime(o, out, err);
         }
         return runSimulate(o, design, out, err);
     } catch (const UsageError& e) {

@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "design_file.h"
+#include "min_time_study.h"
 #include "validation.h"
 
 #include <algorithm>
@@ -160,6 +161,8 @@ const std::vector<CommandFlag>& commandFlags(const std::string& command) {
     static const std::vector<CommandFlag> plot{
         {"--figure", true}, {"--plant", true},  {"--width", true}, {"--height", true},
         {"--scale", true},  {"--output", true}, {"--save", true}};
+    static const std::vector<CommandFlag> mintime{
+        {"--format", true}, {"--output", true}, {"--save", true}};
     static const std::vector<CommandFlag> none;
     return command == "design"       ? design
            : command == "simulate"   ? simulate
@@ -167,6 +170,7 @@ const std::vector<CommandFlag>& commandFlags(const std::string& command) {
            : command == "robustness" ? robustness
            : command == "sweep"      ? sweep
            : command == "plot"       ? plot
+           : command == "mintime"    ? mintime
                                      : none;
 }
 
@@ -370,6 +374,31 @@ bool plotFlag(Options& o, const std::string& flag, const std::string& value) {
     return true;
 }
 
+/// A flag of mintime: --umax FROM:TO:COUNT (a single --umax is the design's field); false when
+/// it is not one.
+bool mintimeFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag != "--umax" || value.find(':') == std::string::npos) {
+        if (flag == "--umax") {
+            o.umaxGrid.reset(); // the last --umax counts
+        }
+        return false;
+    }
+    try {
+        o.umaxGrid = parseGrid(value);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(flag + ": " + e.what());
+    }
+    if (!(o.umaxGrid->from > 0.0 && o.umaxGrid->to > 0.0)) {
+        throw UsageError(flag + ": the limits FROM and TO must be positive N m (got " + value +
+                         ")");
+    }
+    if (o.umaxGrid->count > kMaxMinTimeLimits) {
+        throw UsageError(flag + ": COUNT must be in [1, " + std::to_string(kMaxMinTimeLimits) +
+                         "] limits (got " + std::to_string(o.umaxGrid->count) + ")");
+    }
+    return true;
+}
+
 /// A flag of simulate; false when it is not one.
 bool simulateFlag(Options& o, const std::string& flag, const std::string& value) {
     if (flag == "--plant") {
@@ -499,6 +528,15 @@ void checkOptions(const Options& o) {
     if (o.command == "sweep" && !o.theta0Grid) {
         throw UsageError("--theta0: sweep needs --theta0 FROM:TO:COUNT");
     }
+    if (o.command == "mintime") {
+        if (o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
+            throw UsageError("--format: mintime is written as json or csv");
+        }
+        if (!o.input.simulation.limitTorque && !o.umaxGrid) {
+            throw UsageError("--umax: mintime needs a torque limit: --umax NM (N m, > 0) or "
+                             "--umax FROM:TO:COUNT");
+        }
+    }
     if (o.command == "plot" && !o.output) {
         throw UsageError("--output: plot needs --output FILE.png, FILE.pdf or FILE.svg");
     }
@@ -530,8 +568,8 @@ std::string enumList(const FieldSpec& f) {
 /// The help: the usage, one line per field of the table, then the rest.
 
 const std::vector<std::string>& commands() {
-    static const std::vector<std::string> names{"design",     "simulate", "margins",
-                                                "robustness", "sweep",    "plot"};
+    static const std::vector<std::string> names{"design", "simulate", "margins", "robustness",
+                                                "sweep",  "mintime",  "plot"};
     return names;
 }
 
@@ -563,6 +601,7 @@ Options parse(const std::vector<std::string>& args) {
                            (o.command == "plot" && plotFlag(o, flag, value)) ||
                            (o.command == "simulate" && simulateFlag(o, flag, value)) ||
                            (o.command == "robustness" && robustnessFlag(o, flag, value)) ||
+                           (o.command == "mintime" && mintimeFlag(o, flag, value)) ||
                            outputFlag(o, flag, value) ||
                            designFlag(o.input, disturbancesReplaced, flag, value);
         if (!known) {
@@ -572,6 +611,9 @@ Options parse(const std::vector<std::string>& args) {
     if ((o.command == "simulate" || o.command == "sweep" || o.command == "robustness") &&
         !o.formatGiven) {
         o.format = ReportFormat::Csv;
+    }
+    if (o.command == "mintime" && !o.formatGiven) {
+        o.format = ReportFormat::Json;
     }
     if (o.command == "robustness" && !o.plantGiven) {
         o.plant = Plant::Nonlinear; // the real arm

@@ -39,6 +39,8 @@ struct Options {
     std::optional<int> monteCarlo;
     double spread = 0.2;
     bool band = false; ///< --band: the Monte Carlo envelope of theta instead of the rows
+    // mintime
+    std::optional<GridSpec> umaxGrid; ///< --umax FROM:TO:COUNT: one row per torque limit
     // plot
     PlotOptions plot;
     ReportFormat format = ReportFormat::Markdown;

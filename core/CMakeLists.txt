@@ -31,6 +31,7 @@ add_library(armtune_numerics STATIC
     stick_slip.cpp stick_slip.h
     margins.cpp margins.h
     min_time.cpp min_time.h
+    min_time_study.cpp min_time_study.h
     robustness.cpp robustness.h
     robustness_band.cpp robustness_band.h band_envelope.h
     robustness_draw.h
@@ -65,6 +66,7 @@ add_library(armtune_formats STATIC
     report_json.cpp
     report_band.cpp
     report_margins.cpp
+    report_min_time.cpp report_min_time.h
     report_sweep.cpp
     report_text.cpp
 )

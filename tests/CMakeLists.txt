@@ -15,7 +15,7 @@ foreach(unit reference discretization deadbeat lqr simulation metrics validation
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
-foreach(cli test_cli test_cli_studies test_cli_scripting)
+foreach(cli test_cli test_cli_studies test_cli_scripting test_cli_mintime)
     armtune_add_test(${cli} SOURCES cli/${cli}.cpp LIBS armtune_core Qt6::Gui)
     target_compile_definitions(${cli} PRIVATE ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
     add_dependencies(${cli} armtune-cli)

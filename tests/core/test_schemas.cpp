@@ -7,6 +7,7 @@
 #include "every_field.h"
 #include "fields.h"
 #include "report.h"
+#include "report_min_time.h"
 #include "robustness.h"
 #include "robustness_band.h"
 #include "validation.h"
@@ -97,6 +98,7 @@ private slots:
     void simulationsValidate();
     void marginsAndRobustnessValidate();
     void sweepsValidate();
+    void minTimeValidates();
     void validatorCatchesMistakes();
 };
 
@@ -263,6 +265,32 @@ void TestSchemas::sweepsValidate() {
     QStringList sortedKeys = keys;
     sortedKeys.sort();
     QCOMPARE(sorted, sortedKeys);
+}
+
+void TestSchemas::minTimeValidates() {
+    QTemporaryDir dir;
+    DesignInput in = presetInput(Preset::Paper);
+    for (double umax : {0.1, 5.0}) {
+        const MinTimeStudy s = studyMinTime(in, umax);
+        QVERIFY(s.linear && s.nonlinear);
+        const QString out = runValidator(
+            {"min-time", write(dir, "move.json", minTimeReport(s, in, ReportFormat::Json))});
+        QVERIFY2(out.isEmpty(), qPrintable(out));
+    }
+    // A sweep with unreachable limits (below the holding torque 0.0719 N m: nulls) and a
+    // refinement that does not converge (2.6 rad to 2.5 rad at 0.0898 N m: nulls too).
+    const std::vector<MinTimeLimitRow> rows = minTimeLimitSweep(in, GridSpec{0.05, 0.3, 4});
+    QVERIFY(!rows.front().reachable && rows.back().reachable);
+    QString out = runValidator(
+        {"min-time-sweep", write(dir, "sweep.json", minTimeSweepReport(rows, ReportFormat::Json))});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
+    in.setpoint = 2.5;
+    in.simulation.initialAngle = 2.6;
+    const std::vector<MinTimeLimitRow> hard = minTimeLimitSweep(in, GridSpec{0.0898, 0.0898, 1});
+    QVERIFY(hard.front().reachable && !hard.front().nonlinearConverged);
+    out = runValidator(
+        {"min-time-sweep", write(dir, "hard.json", minTimeSweepReport(hard, ReportFormat::Json))});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
 }
 
 void TestSchemas::validatorCatchesMistakes() {
