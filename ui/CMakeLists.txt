@@ -20,6 +20,7 @@ add_library(armtune_ui STATIC
     loop_response.cpp loop_response.h
     main_window.cpp main_window.h
     main_window_menus.cpp
+    min_time_panel.cpp min_time_panel.h
     paper_panel.cpp paper_panel.h
     parameter_control.cpp parameter_control.h
     parameter_panel.cpp parameter_panel.h

@@ -10,6 +10,7 @@
 #include "gain_schedule.h"
 #include "gains_panel.h"
 #include "loop_panel.h"
+#include "min_time_panel.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
 #include "pole_plot.h"
@@ -69,6 +70,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_schedule = new GainSchedulePanel(
         [this](bool follows) { return m_evaluator->gainSchedule(181, follows); });
     m_robustness = new RobustnessPanel;
+    m_minTime = new MinTimePanel;
     m_shown = m_evaluator->sharedEvaluation();
     setCentralWidget(m_plots);
     setDefaultDialogs();
@@ -193,6 +195,8 @@ void MainWindow::buildDocks() {
                  {QT_TR_NOOP("Arm"), "armDock", m_arm, nullptr},
                  {QT_TR_NOOP("Paper"), "paperDock", m_paper, QT_TR_NOOP("The paper's values")},
                  {QT_TR_NOOP("Gain schedule"), "scheduleDock", m_schedule, nullptr},
+                 {QT_TR_NOOP("Min time"), "minTimeDock", m_minTime,
+                  QT_TR_NOOP("Minimum time under the torque limit")},
                  {QT_TR_NOOP("Loop"), "loopDock", m_loop, nullptr},
                  {QT_TR_NOOP("Robustness"), "robustnessDock", m_robustness, nullptr}};
     for (const auto& d : docks) {
@@ -207,6 +211,8 @@ void MainWindow::buildDocks() {
             &GainSchedulePanel::setShown);
     connect(findChild<QDockWidget*>("robustnessDock"), &QDockWidget::visibilityChanged,
             m_robustness, &RobustnessPanel::setShown);
+    connect(findChild<QDockWidget*>("minTimeDock"), &QDockWidget::visibilityChanged, m_minTime,
+            &MinTimePanel::setShown);
     placeDocks();
 }
 
@@ -229,7 +235,7 @@ void MainWindow::placeDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, params);
     addDockWidget(Qt::LeftDockWidgetArea, find("disturbancesDock"));
     for (const char* name : {"gainsDock", "polesDock", "armDock", "paperDock", "scheduleDock",
-                             "loopDock", "robustnessDock"}) {
+                             "minTimeDock", "loopDock", "robustnessDock"}) {
         addDockWidget(Qt::RightDockWidgetArea, find(name));
     }
     tabifyDockWidget(params, find("disturbancesDock"));
@@ -243,7 +249,11 @@ void MainWindow::placeDocks() {
     }
     tabifyDockWidget(gains, find("paperDock"));
     tabifyDockWidget(find("paperDock"), find("scheduleDock"));
-    tabifyDockWidget(find("scheduleDock"), find("loopDock"));
+    tabifyDockWidget(find("scheduleDock"), find("minTimeDock"));
+    tabifyDockWidget(find("minTimeDock"), find("loopDock"));
+    // Closed until View > Minimum time opens it: a sixth tab does not fit the right column's
+    // 384 px unelided (test_window_fit), and a closed panel computes nothing.
+    find("minTimeDock")->hide();
     tabifyDockWidget(find("loopDock"), find("robustnessDock"));
     gains->raise();
     // While the docks were moved one by one they stood side by side, and the layout's minimum
@@ -654,6 +664,7 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_arm->setEvaluation(m_shown);
     m_paper->setEvaluation(e);
     m_schedule->invalidate(e.design.operatingPoint);
+    m_minTime->invalidate(e.input);
 }
 
 QString MainWindow::statusText() const { return m_status->message(); }

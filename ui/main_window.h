@@ -22,6 +22,7 @@ class ArmPanel;
 class DisturbanceEditor;
 class Document;
 class GainSchedulePanel;
+class MinTimePanel;
 class GainsPanel;
 class LoopPanel;
 class PaperPanel;
@@ -69,6 +70,7 @@ public:
     PaperPanel* paper() const { return m_paper; }
     DisturbanceEditor* disturbances() const { return m_disturbances; }
     GainSchedulePanel* schedule() const { return m_schedule; }
+    MinTimePanel* minTime() const { return m_minTime; }
     RobustnessPanel* robustness() const { return m_robustness; }
     QComboBox* plantChoice() const { return m_plantChoice; }
     QCheckBox* controllerToggle(Controller c) const { return m_toggles[static_cast<int>(c)]; }
@@ -194,6 +196,7 @@ private:
     DisturbanceEditor* m_disturbances = nullptr;
     GainSchedulePanel* m_schedule = nullptr;
     RobustnessPanel* m_robustness = nullptr;
+    MinTimePanel* m_minTime = nullptr;
     QComboBox* m_plantChoice = nullptr;
     QToolBar* m_toolBar = nullptr;
     std::vector<const QAction*> m_shortcutActions; ///< the actions with a key, for eventFilter()

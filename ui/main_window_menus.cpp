@@ -250,8 +250,9 @@ void MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     // In the order they are on the screen (issue 19.24): the left column, then the right
     // column's tabs from left to right, then the z-plane and the arm below them.
-    const char* const order[] = {"parametersDock", "disturbancesDock", nullptr,    "gainsDock",
-                                 "paperDock",      "scheduleDock",     "loopDock", "robustnessDock",
+    const char* const order[] = {"parametersDock", "disturbancesDock", nullptr,
+                                 "gainsDock",      "paperDock",        "scheduleDock",
+                                 "minTimeDock",    "loopDock",         "robustnessDock",
                                  nullptr,          "polesDock",        "armDock"};
     for (const char* name : order) {
         if (!name) {
