@@ -4,6 +4,7 @@
 
 #include "design.h"
 #include "min_time.h"
+#include "min_time_study.h"
 
 #include <algorithm>
 #include <chrono>
@@ -33,11 +34,6 @@ template <class F> double medianMicroseconds(int runs, F&& f) {
     return median(times);
 }
 
-MinTimeProblem problemFor(const DesignInput& in, double umax) {
-    const Design d = computeDesign(in);
-    return {d.model, d.discrete, in.setpoint, d.holdingTorque, umax};
-}
-
 /// The free mass (g = 0) with the limit whose rest-to-rest move of 0.5 rad takes about n
 /// samples: umax = 4 d J / (T^2 n^2) (test_min_time's closed form), 1 % above it.
 void benchLinear(int n) {
@@ -45,7 +41,7 @@ void benchLinear(int n) {
     in.arm.gravity = 0.0;
     const double J = in.arm.mass * in.arm.length * in.arm.length / 3.0;
     const double umax = 1.01 * 4.0 * 0.5 * J / (in.period * in.period * n * n);
-    const MinTimeProblem p = problemFor(in, umax);
+    const MinTimeProblem p = minTimeProblem(in, umax);
     int samples = 0;
     const double us = medianMicroseconds(51, [&] {
         samples = solveMinTime(p, {0.0, 0.0}).samples;
@@ -56,7 +52,7 @@ void benchLinear(int n) {
 void benchArm(const char* name, double setpoint, double umax, double from) {
     DesignInput in = presetInput(Preset::Paper);
     in.setpoint = setpoint;
-    const MinTimeProblem p = problemFor(in, umax);
+    const MinTimeProblem p = minTimeProblem(in, umax);
     const Eigen::Vector2d x0(from, 0.0);
     MinTimeSequence s;
     const double linear = medianMicroseconds(51, [&] { s = solveMinTime(p, x0); });
@@ -70,7 +66,7 @@ void benchArm(const char* name, double setpoint, double umax, double from) {
 
 void benchFixedHorizon() {
     const DesignInput in = presetInput(Preset::Paper);
-    const MinTimeProblem p = problemFor(in, 0.1);
+    const MinTimeProblem p = minTimeProblem(in, 0.1);
     std::vector<double> u;
     for (int n : {3, 20, 100, 200}) {
         const double us = medianMicroseconds(201, [&] { solveFixedHorizon(p, {0.0, 0.0}, n, u); });

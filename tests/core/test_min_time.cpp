@@ -7,6 +7,7 @@
 
 #include "design.h"
 #include "min_time.h"
+#include "min_time_study.h"
 
 #include <QElapsedTimer>
 #include <QTest>
@@ -18,17 +19,6 @@
 using namespace armtune;
 
 namespace {
-
-MinTimeProblem problemFor(const DesignInput& in, double umax) {
-    const Design d = computeDesign(in);
-    MinTimeProblem p;
-    p.model = d.model;
-    p.discrete = d.discrete;
-    p.setpoint = in.setpoint;
-    p.holdingTorque = d.holdingTorque;
-    p.umax = umax;
-    return p;
-}
 
 Eigen::Vector2d start(const DesignInput& in) {
     return {in.simulation.initialAngle, in.simulation.initialVelocity};
@@ -105,7 +95,7 @@ void TestMinTime::leastSamplesOnTheLinearModel() {
     DesignInput in = presetInput(Preset::Paper);
     in.setpoint = setpoint;
     in.arm.damping = damping;
-    const MinTimeProblem p = problemFor(in, umax);
+    const MinTimeProblem p = minTimeProblem(in, umax);
     const MinTimeSequence s = solveMinTime(p, start(in));
     QVERIFY(s.samples >= 2);
     checkLinear(p, start(in), s);
@@ -135,7 +125,7 @@ void TestMinTime::freeMassMatchesClosedFormReach() {
         if (std::abs(freeMassReach(in, umax, expected) / d - 1.0) < 1e-6) {
             continue; // on the boundary: the LP's tolerance decides
         }
-        const MinTimeProblem p = problemFor(in, umax);
+        const MinTimeProblem p = minTimeProblem(in, umax);
         QCOMPARE(p.model.C1, 0.0);
         const MinTimeSequence s = solveMinTime(p, start(in));
         QCOMPARE(s.samples, expected);
@@ -153,14 +143,14 @@ void TestMinTime::fallsToTheDeadbeat() {
     QVERIFY(d.deadbeat.ok());
     int previous = 1 << 30;
     for (double umax = 0.075; umax < 100.0; umax *= 1.5) {
-        const MinTimeSequence s = solveMinTime(problemFor(in, umax), start(in));
+        const MinTimeSequence s = solveMinTime(minTimeProblem(in, umax), start(in));
         QVERIFY2(s.samples <= previous, qPrintable(QString::number(umax)));
         previous = s.samples;
     }
     QCOMPARE(previous, 2);
     // With the limit out of the way the 2-sample sequence is unique: the deadbeat's torques
     // u = R - K x (eq. 14) from the start and from its state after one sample.
-    const MinTimeProblem p = problemFor(in, 100.0);
+    const MinTimeProblem p = minTimeProblem(in, 100.0);
     const MinTimeSequence s = solveMinTime(p, start(in));
     QCOMPARE(s.samples, 2);
     const DeadbeatDesign& db = *d.deadbeat.value;
@@ -178,7 +168,7 @@ void TestMinTime::unreachableIsFastAndSaysWhy() {
     QElapsedTimer timer;
     timer.start();
     // Below the holding torque (m/2) g l sin(0.5) = 0.0719 N m.
-    const MinTimeProblem low = problemFor(in, 0.07);
+    const MinTimeProblem low = minTimeProblem(in, 0.07);
     try {
         solveMinTime(low, start(in));
         QFAIL("no exception below the holding torque");
@@ -191,7 +181,7 @@ void TestMinTime::unreachableIsFastAndSaysWhy() {
     // 0.08977 N m): 12 samples, so not within a bound of 5.
     DesignInput above = in;
     above.setpoint = 2.5;
-    const MinTimeProblem tight = problemFor(above, 0.0898);
+    const MinTimeProblem tight = minTimeProblem(above, 0.0898);
     const Eigen::Vector2d from(2.6, 0.0);
     try {
         solveMinTime(tight, from, 5);
@@ -207,7 +197,7 @@ void TestMinTime::unreachableIsFastAndSaysWhy() {
     // From rest at 0 the linear model about 2.5 rad needs about 0.39 N m at the start (its
     // gravity term C1 (theta - theta_r) / C2): no N up to the bound reaches it with 0.2 N m.
     try {
-        solveMinTime(problemFor(above, 0.2), start(in));
+        solveMinTime(minTimeProblem(above, 0.2), start(in));
         QFAIL("no exception from 0 to 2.5 rad with 0.2 N m");
     } catch (const std::runtime_error& e) {
         QVERIFY2(std::string(e.what()).find(std::to_string(kMinTimeMaxSamples) + " samples") !=
@@ -216,21 +206,22 @@ void TestMinTime::unreachableIsFastAndSaysWhy() {
     }
     QVERIFY2(timer.elapsed() < 2000, qPrintable(QString::number(timer.elapsed())));
     // Bad arguments.
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, solveMinTime(problemFor(in, 0.0), start(in)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             solveMinTime(problemFor(in, std::nan("")), start(in)));
+                             solveMinTime(minTimeProblem(in, 0.0), start(in)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             solveMinTime(problemFor(in, 1.0), start(in), 0));
+                             solveMinTime(minTimeProblem(in, std::nan("")), start(in)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             solveMinTime(minTimeProblem(in, 1.0), start(in), 0));
     // At the setpoint at rest: nothing to do.
     const MinTimeSequence none =
-        solveMinTime(problemFor(in, 1.0), Eigen::Vector2d(in.setpoint, 0.0));
+        solveMinTime(minTimeProblem(in, 1.0), Eigen::Vector2d(in.setpoint, 0.0));
     QCOMPARE(none.samples, 0);
     QVERIFY(none.torque.empty());
 }
 
 void TestMinTime::fixedHorizon() {
     const DesignInput in = presetInput(Preset::Paper);
-    const MinTimeProblem p = problemFor(in, 0.1);
+    const MinTimeProblem p = minTimeProblem(in, 0.1);
     const MinTimeSequence s = solveMinTime(p, start(in));
     // Any longer horizon is feasible too (hold u_ss at the end), with no larger sum |u - u_ss|.
     double previousCost = 1e300;
@@ -268,7 +259,7 @@ void TestMinTime::nonlinearRefinement() {
     QFETCH(double, umax);
     DesignInput in = presetInput(Preset::Paper);
     in.setpoint = setpoint;
-    const MinTimeProblem p = problemFor(in, umax);
+    const MinTimeProblem p = minTimeProblem(in, umax);
     const MinTimeSequence s = solveMinTime(p, start(in));
     const MinTimeNonlinear r =
         refineMinTimeNonlinear(p, in.arm, in.simulation.substeps, start(in), s);
