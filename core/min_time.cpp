@@ -130,10 +130,10 @@ Eigen::VectorXd leastNormSolve(const Eigen::Matrix2Xd& A, const Eigen::Vector2d&
                     : Eigen::VectorXd::Zero(A.cols());
 }
 
-/// Corrects `torque` so that columns * torque = rhs to round-off, moving only the torques not
-/// at +-umax (the least-norm change over them, a torque that would leave the band is put on
-/// its bound and the rest solved again). True when the residual is at round-off.
-bool polish(const Eigen::Matrix2Xd& columns, const Eigen::Vector2d& residual, double umax,
+/// Corrects `torque` by the end-point `residual` (rhs - columns * torque), moving only the
+/// torques not at +-umax: the least-norm change over them; a torque that would leave the band
+/// is put on its bound and the rest solved again. The callers check the residual after.
+void polish(const Eigen::Matrix2Xd& columns, const Eigen::Vector2d& residual, double umax,
             std::vector<double>& torque) {
     const int n = static_cast<int>(torque.size());
     Eigen::Vector2d r = residual;
@@ -182,11 +182,9 @@ bool polish(const Eigen::Matrix2Xd& columns, const Eigen::Vector2d& residual, do
             for (std::size_t j = 0; j < free.size(); ++j) {
                 torque[free[j]] += delta(j);
             }
-            r -= A * delta;
             break;
         }
     }
-    return true;
 }
 
 double scaledResidual(const Eigen::Matrix2Xd& columns, const Eigen::Vector2d& rhs,
