@@ -33,7 +33,8 @@ Usage:
   armtune-cli design     [design options] [--format markdown|json|csv|latex|header]
                          [--prefix NAME] [--output FILE] [--save DESIGN.json]
   armtune-cli simulate   [design options] [--plant linear|nonlinear]
-                         [--controller none|deadbeat|lqr|lqr-finite]
+                         [--controller none|deadbeat|lqr|lqr-finite|deadbeat-delay|
+                                       lqr-delay|lqi|min-time|scheduled]
                          [--format csv|json|markdown|latex] [--output FILE] [--save DESIGN.json]
   armtune-cli margins    [design options] [--format markdown|json|csv] [--output FILE]
   armtune-cli robustness [design options] --mass-ratio FROM:TO:COUNT
@@ -91,8 +92,11 @@ measured_theta (rad) with a sensor model.
 
   --plant linear|nonlinear          the plant (default linear): the sampled model, or the
                                     nonlinear arm integrated by RK4 (--substeps per sample)
-  --controller none|deadbeat|lqr|lqr-finite
-                                    the controller (default lqr); none: the uncontrolled arm
+  --controller none|deadbeat|lqr|lqr-finite|deadbeat-delay|lqr-delay|lqi|min-time|scheduled
+                                    the controller (default lqr); none: the uncontrolled arm;
+                                    the last five are beyond the paper (README, "Controllers
+                                    beyond the paper") and are turned on by choosing them
+                                    (min-time needs --umax)
   --format csv|json|markdown|latex  default csv
 )"},
     {"margins", "[design options] [--format F] [--output FILE] [--save FILE]",

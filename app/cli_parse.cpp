@@ -622,6 +622,12 @@ Options parse(const std::vector<std::string>& args) {
     if (o.command == "robustness" && !o.plantGiven) {
         o.plant = Plant::Nonlinear; // the real arm
     }
+    // simulate --controller lqi: the controller chosen is designed, its switch need not be
+    // given as well (--lqi).
+    if (const FieldSpec* sw = findFieldByFlag(controllerSwitchFlag(o.controller));
+        sw && o.command == "simulate") {
+        sw->set(o.input, 1.0);
+    }
     checkOptions(o);
     return o;
 }

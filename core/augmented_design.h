@@ -9,7 +9,7 @@
 #include <vector>
 
 /// @file
-/// The laws designed on augmented sampled models (augmented.h) (docs/method.md section 9): the
+/// The laws designed on augmented sampled models (augmented.h) (docs/method.md section 11): the
 /// deadbeat and the LQR that compensate a computation delay (the state carries the torques still on
 /// their way) and the LQR with integral action (the state carries the integral of the angle error).
 

@@ -26,9 +26,38 @@ void ControlLaw::start(LawState& s, double preTorque, const Eigen::Vector2d& x0)
     s.reference[0] = x0(0);
     s.reference[1] = x0(1);
     s.referenceTorque = kind == LawKind::Integral ? referenceTorqueAt(*this, s.reference) : 0.0;
+    s.remaining = minTime ? minTime->plan.samples : 0;
+    s.sequence.clear();
+}
+
+double ControlLaw::minTimeTorque(const Eigen::Vector2d& x, LawState& s) const {
+    if (s.remaining > 0) {
+        // The samples that remain, from where the arm is: a disturbance or a model mismatch is
+        // corrected, not replayed.
+        if (!solveFixedHorizon(minTime->problem, x, s.remaining, s.sequence)) {
+            try { // pushed out of reach of the remaining samples: the fewest from here
+                const MinTimeSequence again = solveMinTime(minTime->problem, x);
+                s.sequence = again.torque;
+                s.remaining = again.samples;
+            } catch (const std::exception&) {
+                s.remaining = 0; // unreachable from here: the LQR takes over
+            }
+        }
+        if (s.remaining > 0 && !s.sequence.empty()) {
+            return s.sequence.front();
+        }
+        s.remaining = 0;
+    }
+    return minTime->hold.feedForward - minTime->hold.K.dot(x);
 }
 
 void ControlLaw::update(LawState& s, const Eigen::Vector2d& x, double raw, double applied) const {
+    if (kind == LawKind::MinTime) {
+        if (s.remaining > 0) {
+            --s.remaining;
+        }
+        return;
+    }
     if (kind == LawKind::Memory) {
         for (int j = memory - 1; j > 0; --j) {
             s.memory[j] = s.memory[j - 1];
@@ -42,7 +71,7 @@ void ControlLaw::update(LawState& s, const Eigen::Vector2d& x, double raw, doubl
         s.reference[1] = next(1);
         s.referenceTorque = referenceTorqueAt(*this, s.reference);
         // Conditional integration: while the command is clipped, the integrator holds when its
-        // step would push the law's torque further past the limit (docs/method.md section 9).
+        // step would push the law's torque further past the limit (docs/method.md section 11).
         const double push = -integralGain * step;
         const bool clipped = raw != applied;
         if (antiWindup && clipped &&
@@ -124,7 +153,9 @@ ControlLaw controlLaw(const DesignInput& input, const Design& design, Controller
         law.schedule = &*design.scheduled.value;
         break;
     case Controller::MinTime:
-        throw std::invalid_argument("MINTIME");
+        law.kind = LawKind::MinTime;
+        law.minTime = &*design.minTime.value;
+        break;
     }
     return law;
 }

@@ -18,11 +18,14 @@ enum class LawKind {
     Constant, ///< u = c - K X
     Table,    ///< u = u_ff(k) - K(k) X (the finite horizon), u = after beyond the table
     Memory,   ///< u = c - K X - sum_j K_j u(k-j): its own past commands (delay compensation)
-    /// The LQR with integral action (docs/method.md section 9): u = u^ - K (X - X^) - Ki z,
+    /// The LQR with integral action (docs/method.md section 11): u = u^ - K (X - X^) - Ki z,
     /// z(k+1) = z(k) + T (theta - theta^), where X^ is the linear model under the LQR (u^ its
     /// torque): an exact model gives the LQR's response, a mismatch the integral's correction.
     Integral,
     Scheduled, ///< u = u_ff(theta) - K(theta) X (gain scheduling)
+    /// The minimum-time law: the first torque of the fewest-samples sequence re-solved from the
+    /// measured state with the samples that remain (shrinking horizon), then the LQR.
+    MinTime,
 };
 
 /// The most past commands a Memory law keeps: ceil(3 T / T).
@@ -34,6 +37,8 @@ struct LawState {
     double integral = 0.0;             ///< z in rad s
     double reference[2] = {};          ///< X^ = (theta^, omega^), the LQR on the linear model
     double referenceTorque = 0.0;      ///< u^, its torque at this sample
+    int remaining = 0;                 ///< MinTime: samples to the setpoint; 0: the LQR holds
+    std::vector<double> sequence;      ///< MinTime: the last sequence solved
 };
 
 /// The law u(k) = uff(k) - K(k) X(k) and its extensions: a table (the finite horizon's, not
@@ -63,6 +68,7 @@ struct ControlLaw {
     Eigen::Vector2d H = Eigen::Vector2d::Zero();
     double theta0 = 0.0, u0 = 0.0;
     const GainSchedule* schedule = nullptr;
+    const MinTimeDesign* minTime = nullptr;
 
     /// u(k) for the state x = (theta, omega) of a law without state (Constant, Table).
     double torque(std::size_t k, const Eigen::Vector2d& x) const {
@@ -78,8 +84,9 @@ struct ControlLaw {
     bool stateful() const { return kind != LawKind::Constant && kind != LawKind::Table; }
     /// The state before t_0: the joint has been holding `preTorque` (N m) at x0.
     void start(LawState& s, double preTorque, const Eigen::Vector2d& x0) const;
-    /// u(k) for the measured x = (theta, omega) and the law's state.
-    double torque(std::size_t k, const Eigen::Vector2d& x, const LawState& s) const {
+    /// u(k) for the measured x = (theta, omega) and the law's state (the minimum-time law
+    /// keeps the sequence it solves there).
+    double torque(std::size_t k, const Eigen::Vector2d& x, LawState& s) const {
         switch (kind) {
         case LawKind::Constant:
         case LawKind::Table:
@@ -95,6 +102,8 @@ struct ControlLaw {
             const Eigen::Vector2d reference(s.reference[0], s.reference[1]);
             return s.referenceTorque - gain.dot(x - reference) - integralGain * s.integral;
         }
+        case LawKind::MinTime:
+            return minTimeTorque(x, s);
         case LawKind::Scheduled:
             break;
         }
@@ -103,6 +112,8 @@ struct ControlLaw {
         schedule->at(x(0), K, uff);
         return uff - K.dot(x);
     }
+    /// The minimum-time law's u(k) (LawKind::MinTime).
+    double minTimeTorque(const Eigen::Vector2d& x, LawState& s) const;
     /// After the sample: `raw` is what torque() returned, `applied` the command after the torque
     /// limit (the controller knows its limit), x the state torque() saw.
     void update(LawState& s, const Eigen::Vector2d& x, double raw, double applied) const;

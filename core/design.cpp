@@ -66,6 +66,24 @@ Design computeValidDesign(const DesignInput& in) {
         },
         c.lqi);
     d.scheduled = attempt<GainSchedule>([&] { return designSchedule(in); }, c.scheduled);
+    d.minTime = attempt<MinTimeDesign>(
+        [&] {
+            if (!in.simulation.limitTorque) {
+                throw std::runtime_error("the minimum-time law needs the torque limit: give "
+                                         "--umax NM (in the window: Limit the torque)");
+            }
+            if (!d.lqr.ok()) { // the LQR holds the setpoint once it is reached
+                throw std::runtime_error(d.lqr.error);
+            }
+            MinTimeDesign m;
+            m.problem = {d.model, d.discrete, in.setpoint, d.holdingTorque,
+                         in.simulation.maxTorque};
+            m.plan = solveMinTime(m.problem, Eigen::Vector2d(in.simulation.initialAngle,
+                                                             in.simulation.initialVelocity));
+            m.hold = *d.lqr.value;
+            return m;
+        },
+        c.minTime);
     return d;
 }
 

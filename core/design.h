@@ -6,6 +6,7 @@
 #include "design_input.h"
 #include "discretization.h"
 #include "lqr.h"
+#include "min_time.h"
 #include "schedule.h"
 
 #include <optional>
@@ -27,6 +28,14 @@ template <class T> struct Outcome {
     bool ok() const { return value.has_value(); }
 };
 
+/// The minimum-time law (docs/method.md section 10): its problem on the sampled model, the
+/// sequence from the initial state, and the LQR that holds the setpoint once it is reached.
+struct MinTimeDesign {
+    MinTimeProblem problem;
+    MinTimeSequence plan; ///< from (theta(0), omega(0)) on the linear model
+    LqrDesign hold;
+};
+
 struct Design {
     double operatingPoint = 0.0; ///< theta_0 in rad
     LinearModel model;
@@ -35,12 +44,13 @@ struct Design {
     Outcome<DeadbeatDesign> deadbeat;
     Outcome<LqrDesign> lqr;
     Outcome<FiniteHorizonLqr> finiteLqr;
-    /// The controllers beyond the paper (docs/method.md section 9), each off unless
+    /// The controllers beyond the paper (docs/method.md section 11), each off unless
     /// DesignInput::controllers turns it on.
     Outcome<AugmentedDesign> deadbeatDelay; ///< the deadbeat on the delay-augmented model
     Outcome<AugmentedDesign> lqrDelay;      ///< the LQR on the delay-augmented model
     Outcome<AugmentedDesign> lqi;           ///< the LQR with integral action
     Outcome<GainSchedule> scheduled;        ///< the LQR scheduled along the move
+    Outcome<MinTimeDesign> minTime;         ///< the minimum-time law under the torque limit
 };
 
 /// Designs everything for `input`. Throws std::invalid_argument listing every validation

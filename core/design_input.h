@@ -150,7 +150,7 @@ template <> struct EnumNames<AntiWindup> {
     static constexpr std::array<const char*, 2> names{"conditional", "off"};
 };
 
-/// The controllers beyond the paper (docs/method.md section 9). Each is off by default; the
+/// The controllers beyond the paper (docs/method.md section 11). Each is off by default; the
 /// paper's laws are always designed.
 struct ControllerOptions {
     /// Also design the deadbeat and the LQR on the model augmented with the delayed torques

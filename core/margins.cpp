@@ -529,7 +529,7 @@ ControllerMargins controllerMargins(const DesignInput& input, const Design& desi
         m.lqr = loopMargins(plant, design.lqr.value->K, sweep);
     }
     // The loops of the laws with a memory: broken at the torque input, the law's own states
-    // (its past commands, its integral) inside the controller (docs/method.md section 9).
+    // (its past commands, its integral) inside the controller (docs/method.md section 11).
     auto compensated = [&](const Outcome<AugmentedDesign>& o) -> std::optional<LoopMargins> {
         if (!o.ok()) {
             return std::nullopt;
@@ -550,6 +550,9 @@ ControllerMargins controllerMargins(const DesignInput& input, const Design& desi
         law.Bx(0, 0) = input.period;
         law.Bu = Eigen::VectorXd::Zero(1);
         m.lqi = loopMargins(plant, law, sweep);
+    }
+    if (design.minTime.ok() && m.lqr) {
+        m.minTime = m.lqr; // once at the setpoint the LQR holds it
     }
     if (design.scheduled.ok()) {
         // At the end of the move: the last point's gain on the model linearized there.

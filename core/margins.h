@@ -118,7 +118,7 @@ LoopMargins loopMargins(const DelayedPlant& plant, const DynamicLaw& law, const 
 struct ControllerMargins {
     std::optional<LoopMargins> deadbeat; ///< empty when the deadbeat could not be designed
     std::optional<LoopMargins> lqr;
-    /// Beyond the paper (docs/method.md section 9), empty when off or not designed: the
+    /// Beyond the paper (docs/method.md section 11), empty when off or not designed: the
     /// delay-compensated laws' loops (with their memory of the torques), the LQR with integral
     /// action's, the scheduled LQR's at the setpoint (its last point) and the minimum-time law's
     /// holding LQR.

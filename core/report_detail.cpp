@@ -63,7 +63,7 @@ std::string poleList(const std::vector<std::complex<double>>& poles) {
     return text;
 }
 
-/// The rows of the controllers beyond the paper that are on (docs/method.md section 9).
+/// The rows of the controllers beyond the paper that are on (docs/method.md section 11).
 void addBeyondPaperRows(const Design& d, std::vector<Row>& rows) {
     auto add = [&rows](const char* section, const std::string& q, const std::string& v,
                        const char* unit) {

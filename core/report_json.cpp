@@ -95,7 +95,7 @@ ordered_json matrixJson(const Eigen::MatrixXd& m) {
     return j;
 }
 
-/// The controllers beyond the paper that are on (docs/method.md section 9), each its design or
+/// The controllers beyond the paper that are on (docs/method.md section 11), each its design or
 /// its error, added to `j`: "deadbeatDelay", "lqrDelay", "lqi", "scheduled".
 void beyondPaperJson(const Design& d, ordered_json& j) {
     auto augmented = [&j](const char* key, const Outcome<AugmentedDesign>& o, bool lqr) {

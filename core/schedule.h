@@ -7,7 +7,7 @@
 #include <vector>
 
 /// @file
-/// Gain scheduling for large moves (docs/method.md section 9): the steady-state LQR's gains
+/// Gain scheduling for large moves (docs/method.md section 11): the steady-state LQR's gains
 /// and feed-forward designed at operating points from the initial angle to the setpoint
 /// (the gain sweep's designs), interpolated at the measured angle at every sample.
 

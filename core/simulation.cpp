@@ -221,7 +221,7 @@ DesignState designState(const Design& design, Controller controller) {
     case Controller::Lqi:
         return of(design.lqi);
     case Controller::MinTime:
-        return {true, nullptr}; // MINTIME: wired at the solver's merge
+        return of(design.minTime);
     case Controller::Scheduled:
         return of(design.scheduled);
     case Controller::None:

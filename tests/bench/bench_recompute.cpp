@@ -58,14 +58,26 @@ template <class F> double medianMicroseconds(int runs, F&& f) {
 }
 
 /// "full recompute N=...": evaluate() of the paper's example with N samples; with `realArm`,
-/// on a real arm with Coulomb friction, angle noise and a fractional computation delay.
-void benchFullRecompute(int n, bool realArm = false) {
+/// on a real arm with Coulomb friction, angle noise and a fractional computation delay; with
+/// `beyond`, the five controllers beyond the paper on as well (docs/method.md sections 10, 11:
+/// a delay of 0.05 s compensated, the LQI, the minimum-time law under u_max = 0.15 N m, the
+/// scheduled LQR from 0 to the setpoint).
+void benchFullRecompute(int n, bool realArm = false, bool beyond = false) {
     DesignInput in = presetInput(Preset::Paper);
     in.simulation.duration = n * in.period;
     if (realArm) {
         in.realArm.friction = 0.003;
         in.sensor.noise = 1e-3;
         in.sensor.delay = 0.0234; // not on the substep grid
+    }
+    if (beyond) {
+        in.sensor.delay = 0.05;
+        in.simulation.limitTorque = true;
+        in.simulation.maxTorque = 0.15;
+        in.controllers.compensateDelay = true;
+        in.controllers.lqi = true;
+        in.controllers.minTime = true;
+        in.controllers.scheduled = true;
     }
     const int runs = n >= 10000 ? 21 : 101;
     // As the window does: into the arrays of an earlier evaluation, the design recomputed.
@@ -78,7 +90,10 @@ void benchFullRecompute(int n, bool realArm = false) {
         sink =
             sink + e.responses[Evaluation::index(Controller::Lqr, Plant::Nonlinear)].metrics.cost;
     });
-    std::printf("full recompute N=%d%s: %.1f us\n", n, realArm ? " (friction, noise, delay)" : "",
+    std::printf("full recompute N=%d%s: %.1f us\n", n,
+                beyond    ? " (controllers beyond the paper on)"
+                : realArm ? " (friction, noise, delay)"
+                          : "",
                 us);
 }
 
@@ -351,6 +366,9 @@ int main(int argc, char** argv) {
     }
     for (int n : {1000, 10000}) {
         benchFullRecompute(n, true);
+    }
+    for (int n : {100, 1000}) {
+        benchFullRecompute(n, false, true);
     }
     benchMargins();
     benchRobustness();

@@ -1,4 +1,4 @@
-// The controllers beyond the paper (docs/method.md section 9): the delay-compensated deadbeat
+// The controllers beyond the paper (docs/method.md section 11): the delay-compensated deadbeat
 // reaches the setpoint at rest in exactly 2 + ceil(tau/T) samples on the delayed linear model;
 // the delay-compensated LQR is stable where the paper's LQR is not; the LQR with integral action
 // leaves no steady error under a torque step or a wrong mass, and its conditional integration
@@ -243,6 +243,58 @@ private slots:
             QCOMPARE(held.status, SimulationStatus::Completed);
             QVERIFY(std::abs(held.angle.back() - in.setpoint) < 1e-6);
         }
+    }
+
+    void minTimeReachesTheSetpointInItsSamplesThenHolds() {
+        DesignInput in = quiet();
+        in.controllers.minTime = true;
+        in.simulation.limitTorque = true;
+        in.simulation.maxTorque = 0.15;
+        const Design d = computeDesign(in);
+        QVERIFY2(d.minTime.ok(), d.minTime.error.c_str());
+        const int N = d.minTime.value->plan.samples;
+        QVERIFY(N > 2);
+        const SimulationResult r = simulate(in, d, Plant::Linear, Controller::MinTime);
+        QCOMPARE(r.status, SimulationStatus::Completed);
+        for (double u : r.torque) {
+            QVERIFY(std::abs(u) <= 0.15);
+        }
+        // The torques of the plan, re-solved at each sample from where the arm is.
+        for (int k = 0; k < N; ++k) {
+            ARMTUNE_COMPARE_ABS(r.torque[k], d.minTime.value->plan.torque[k], 1e-7);
+        }
+        const auto [angle, velocity] = offTarget(r, in.setpoint, static_cast<std::size_t>(N));
+        QVERIFY2(angle < 1e-9 && velocity < 1e-9, qPrintable(QString::number(angle)));
+        QVERIFY(offTarget(r, in.setpoint, static_cast<std::size_t>(N - 1)).first > 1e-6);
+        // The deadbeat's two samples need more torque than the limit gives.
+        in.simulation.limitTorque = false;
+        const SimulationResult free = simulate(in, d, Plant::Linear, Controller::Deadbeat);
+        QVERIFY(std::abs(free.torque[0]) > 0.15);
+    }
+
+    void minTimeCorrectsADisturbanceOnTheWay() {
+        DesignInput in = quiet();
+        in.controllers.minTime = true;
+        in.simulation.limitTorque = true;
+        in.simulation.maxTorque = 0.15;
+        in.disturbances = {{0.2, 0.05, DisturbanceUnit::Radians}}; // during the move
+        const Design d = computeDesign(in);
+        const int N = d.minTime.value->plan.samples;
+        const SimulationResult r = simulate(in, d, Plant::Linear, Controller::MinTime);
+        // Reached at rest all the same, a sample or two later at most, and held.
+        const auto [angle, velocity] = offTarget(r, in.setpoint, static_cast<std::size_t>(N + 2));
+        QVERIFY2(angle < 1e-9 && velocity < 1e-9, qPrintable(QString::number(angle)));
+        // On the nonlinear arm the LQR finishes what the linear plan leaves.
+        const SimulationResult arm = simulate(in, d, Plant::Nonlinear, Controller::MinTime);
+        QVERIFY(std::abs(arm.angle.back() - in.setpoint) < 1e-6);
+    }
+
+    void minTimeNeedsTheTorqueLimit() {
+        DesignInput in = quiet();
+        in.controllers.minTime = true;
+        const Design d = computeDesign(in);
+        QVERIFY(!d.minTime.ok());
+        QVERIFY2(d.minTime.error.find("--umax") != std::string::npos, d.minTime.error.c_str());
     }
 
     void scheduleWithoutAMoveIsTheLqr() {
