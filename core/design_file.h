@@ -14,8 +14,8 @@
 namespace armtune {
 
 inline constexpr const char* kDesignFormatName = "armtune-design";
-inline constexpr int kDesignFormatVersion =
-    3; ///< 2 added arm.payload, 3 realArm and sensor; 1 and 2 still read
+/// 2 added arm.payload, 3 realArm and sensor, 4 controllers; 1 to 3 still read
+inline constexpr int kDesignFormatVersion = 4;
 inline constexpr std::size_t kMaxDesignFileBytes = 1 << 20; ///< 1 MiB
 inline constexpr int kMaxDesignNesting = 16;
 

@@ -148,6 +148,120 @@ bool isHeaderPrefix(const std::string& prefix) {
     });
 }
 
+namespace {
+
+/// An array of the header: `inline constexpr` in C++17, `static const` marked unused in C.
+void tableLine(std::ostringstream& out, const std::string& P, const std::string& name,
+               const std::vector<double>& values) {
+    out << "#if defined(__cplusplus) && __cplusplus >= 201703L\ninline constexpr double\n"
+        << "#elif defined(__GNUC__)\nstatic const double __attribute__((unused))\n"
+        << "#else\nstatic const double\n#endif\n"
+        << P << name << "[" << values.size() << "] = {" << cArray(values) << "};\n";
+}
+
+/// The controllers beyond the paper that are on (docs/method.md sections 10, 11).
+void beyondPaperLines(std::ostringstream& out, const std::string& P, const Evaluation& e) {
+    const Design& d = e.design;
+    auto unavailable = [&](const char* what, const std::string& error) {
+        out << "/* " << what << ": not available: " << commentSafe(error) << " */\n\n";
+    };
+    auto memory = [&](const char* what, const std::string& name, const Outcome<AugmentedDesign>& o,
+                      const std::optional<LoopMargins>& margins) {
+        if (o.off) {
+            return;
+        }
+        if (!o.ok()) {
+            unavailable(what, o.error);
+            return;
+        }
+        const AugmentedDesign& a = *o.value;
+        out << "/* " << what << " (docs/method.md section 11.1): with U[j] = u(k-1-j), the\n"
+            << " * law's own past commands as applied (the delay line starts at the held torque),\n"
+            << " *   u = " << P << name << "UFF - " << P << name << "K1 * theta - " << P << name
+            << "K2 * omega - sum_j " << P << name << "KU[j] * U[j]. */\n"
+            << "#define " << P << name << "K1 " << cNumber(a.K(0)) << " /* N m/rad */\n"
+            << "#define " << P << name << "K2 " << cNumber(a.K(1)) << " /* N m s/rad */\n"
+            << "#define " << P << name << "UFF " << cNumber(a.feedForward) << " /* N m */\n"
+            << "#define " << P << name << "MEMORY " << a.memory << " /* samples */\n";
+        if (a.memory > 0) {
+            std::vector<double> ku(a.K.data() + 2, a.K.data() + a.K.size());
+            tableLine(out, P, name + "KU", ku);
+        }
+        if (margins) {
+            marginLines(out, P + name, *margins);
+        }
+        out << '\n';
+    };
+    memory("Deadbeat, delay-compensated", "DEADBEAT_DELAY_", d.deadbeatDelay,
+           e.margins.deadbeatDelay);
+    memory("LQR, delay-compensated", "LQR_DELAY_", d.lqrDelay, e.margins.lqrDelay);
+    if (!d.lqi.off) {
+        if (d.lqi.ok()) {
+            const AugmentedDesign& a = *d.lqi.value;
+            const DiscreteModel& m = d.discrete;
+            out << "/* LQR with integral action (docs/method.md section 11.2): the reference\n"
+                << " * X^ runs the LQR (" << P << "LQR_K1, _K2, _UFF) on the model\n"
+                << " *   X^(k+1) = G (X^ - (THETA0, 0)) + H (u^ - U0) + (THETA0, 0),\n"
+                << " * u^ its torque, z(k+1) = z + " << P << "PERIOD * (theta - theta^), and\n"
+                << " *   u = u^ - K1 (theta - theta^) - K2 (omega - omega^) - KI z. */\n"
+                << "#define " << P << "LQI_K1 " << cNumber(a.K(0)) << " /* N m/rad */\n"
+                << "#define " << P << "LQI_K2 " << cNumber(a.K(1)) << " /* N m s/rad */\n"
+                << "#define " << P << "LQI_KI " << cNumber(a.K(2)) << " /* N m/(rad s) */\n"
+                << "#define " << P << "LQI_THETA0 " << cNumber(d.model.theta0) << " /* rad */\n"
+                << "#define " << P << "LQI_U0 " << cNumber(d.model.u0) << " /* N m */\n";
+            tableLine(out, P, "LQI_G", {m.G(0, 0), m.G(0, 1), m.G(1, 0), m.G(1, 1)});
+            tableLine(out, P, "LQI_H", {m.H(0), m.H(1)});
+            if (e.margins.lqi) {
+                marginLines(out, P + "LQI_", *e.margins.lqi);
+            }
+            out << '\n';
+        } else {
+            unavailable("LQR with integral action", d.lqi.error);
+        }
+    }
+    if (!d.scheduled.off) {
+        if (d.scheduled.ok()) {
+            const GainSchedule& g = *d.scheduled.value;
+            std::vector<double> k1, k2;
+            for (const Eigen::RowVector2d& k : g.gains) {
+                k1.push_back(k(0));
+                k2.push_back(k(1));
+            }
+            out << "/* Scheduled LQR (docs/method.md section 11.3): K and u_ff linear in the\n"
+                << " * measured angle between the points THETA0[i] (the end points' beyond),\n"
+                << " *   u = UFF(theta) - K1(theta) * theta - K2(theta) * omega. */\n"
+                << "#define " << P << "SCHEDULE_POINTS " << g.angles.size() << "\n";
+            tableLine(out, P, "SCHEDULE_THETA0", g.angles);
+            tableLine(out, P, "SCHEDULE_K1", k1);
+            tableLine(out, P, "SCHEDULE_K2", k2);
+            tableLine(out, P, "SCHEDULE_UFF", g.feedForward);
+            out << '\n';
+        } else {
+            unavailable("Scheduled LQR", d.scheduled.error);
+        }
+    }
+    if (!d.minTime.off) {
+        if (d.minTime.ok()) {
+            const MinTimeDesign& m = *d.minTime.value;
+            out << "/* Minimum time under |u| <= " << num(m.problem.umax)
+                << " N m (docs/method.md section 10): the plan from theta(0) = "
+                << num(e.input.simulation.initialAngle) << " rad, omega(0) = "
+                << num(e.input.simulation.initialVelocity)
+                << " rad/s on the linear model, then the LQR\n * holds. The feedback law "
+                   "re-solves the plan at every sample from the measured state. */\n"
+                << "#define " << P << "MIN_TIME_SAMPLES " << m.plan.samples << "\n";
+            if (!m.plan.torque.empty()) {
+                tableLine(out, P, "MIN_TIME_U", m.plan.torque);
+            }
+            out << '\n';
+        } else {
+            unavailable("Minimum time", d.minTime.error);
+        }
+    }
+}
+
+} // namespace
+
 std::string gainsHeader(const Evaluation& e, const std::string& name) {
     if (!isHeaderPrefix(name)) {
         throw std::invalid_argument("the header's prefix '" + name +
@@ -243,6 +357,7 @@ std::string gainsHeader(const Evaluation& e, const std::string& name) {
             << cArray(f.feedForward) << "};\n"
             << "#undef " << P << "TABLE\n\n";
     }
+    beyondPaperLines(out, P, e);
     out << "#endif /* " << P << "GAINS_H */\n";
     return out.str();
 }

@@ -40,10 +40,19 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/heavy_gains.h
                            --prefix ARM2 --output ${CMAKE_CURRENT_BINARY_DIR}/heavy_gains.h
                    DEPENDS armtune-cli
                    COMMENT "armtune-cli design --format header --prefix ARM2")
+# A third with every controller beyond the paper on (docs/method.md sections 10, 11).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/beyond_gains.h
+                   COMMAND armtune-cli design --preset paper --compensate-delay --delay 0.1 --lqi
+                           --scheduled --min-time --umax 0.15 --format header --prefix BEYOND
+                           --output ${CMAKE_CURRENT_BINARY_DIR}/beyond_gains.h
+                   DEPENDS armtune-cli
+                   COMMENT "armtune-cli design --format header --prefix BEYOND")
 foreach(lang c cpp)
     add_executable(test_header_two_${lang} cli/two_headers.${lang}
-                   ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h ${CMAKE_CURRENT_BINARY_DIR}/heavy_gains.h)
+                   ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h ${CMAKE_CURRENT_BINARY_DIR}/heavy_gains.h
+                   ${CMAKE_CURRENT_BINARY_DIR}/beyond_gains.h)
     target_include_directories(test_header_two_${lang} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+    target_link_libraries(test_header_two_${lang} PRIVATE m)
     set_target_properties(test_header_two_${lang} PROPERTIES C_STANDARD 99 CXX_STANDARD 17
                                                              AUTOMOC OFF)
     target_compile_options(test_header_two_${lang} PRIVATE -Wall -Wextra -Wunused-const-variable
