@@ -7,6 +7,7 @@
 #include <QDateTime>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QListView>
 #include <QPainter>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -114,6 +115,15 @@ double ArmPanel::duration() const {
 
 void ArmPanel::setEvaluation(std::shared_ptr<const Evaluation> e) {
     m_evaluation = std::move(e);
+    // The responses of a controller beyond the paper are listed while it is on.
+    if (auto* list = qobject_cast<QListView*>(m_choice->view())) {
+        for (int i = 0; i < m_choice->count(); ++i) {
+            const Controller c =
+                m_evaluation->responses[static_cast<std::size_t>(m_choice->itemData(i).toInt())]
+                    .controller;
+            list->setRowHidden(i, controllerOff(m_evaluation->design, c));
+        }
+    }
     m_time = std::min(m_time, duration());
     show();
 }

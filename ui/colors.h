@@ -1,10 +1,32 @@
 #pragma once
 
+#include "evaluation.h"
 #include "simulation.h"
+
+#include <algorithm>
 
 #include <QColor>
 
 namespace armtune::ui {
+
+/// True when kControllers lists the controllers in the enum's order: the window's per-controller
+/// arrays are of kControllers.size() and indexed by static_cast<std::size_t>(c).
+constexpr bool controllersInEnumOrder() {
+    for (std::size_t i = 0; i < kControllers.size(); ++i) {
+        if (static_cast<std::size_t>(kControllers[i]) != i) {
+            return false;
+        }
+    }
+    return true;
+}
+static_assert(controllersInEnumOrder());
+
+/// One of the paper's four (always designed) rather than a controller beyond it (designed
+/// while its switch is on).
+inline bool isPaperController(Controller c) {
+    return std::find(kPaperControllers.begin(), kPaperControllers.end(), c) !=
+           kPaperControllers.end();
+}
 
 /// The other colours of the window and the figures, each named for its role.
 namespace colors {

@@ -3,9 +3,16 @@
 #include "colors.h"
 #include "format.h"
 
+#include "accuracy.h"
 #include "number_format.h"
 
 #include <QBrush>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
 
 namespace armtune::ui {
 
@@ -18,6 +25,7 @@ enum Row : int {
     kFeedForward,
     kPole1,
     kPole2,
+    kExtraGains,
     kGainMargin,
     kPhaseMargin,
     kDelayMargin,
@@ -46,6 +54,9 @@ const RowName kRows[] = {
     {"feed-forward", "Feed-forward\n(N m)", "The constant torque u_ff of the law"},
     {"pole 1", "Pole 1", "First closed-loop pole in the z-plane"},
     {"pole 2", "Pole 2", "Second closed-loop pole in the z-plane"},
+    {"extra gains", "Extra gains",
+     "An augmented law's gains on its extra states: K_u1 … K_up on the torques still on their "
+     "way (N m/N m), Ki on the integral of the angle error (N m/(rad s))"},
     {"gain margin", "Gain margin", "Gain margin of the loop, at the phase crossover frequency"},
     {"phase margin", "Phase margin", "Phase margin of the loop, at the gain crossover frequency"},
     {"delay margin", "Delay margin", "The extra delay the loop tolerates, in samples and ms"},
@@ -66,18 +77,25 @@ const RowName kRows[] = {
 };
 static_assert(std::size(kRows) == GainsModel::kRowCount);
 
-// Columns in this order.
-constexpr Controller kColumns[] = {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite,
-                                   Controller::None};
+// Columns in this order: the paper's, then those beyond it.
+constexpr Controller kColumns[] = {
+    Controller::Deadbeat, Controller::Lqr,           Controller::LqrFinite,
+    Controller::None,     Controller::DeadbeatDelay, Controller::LqrDelay,
+    Controller::Lqi,      Controller::MinTime,       Controller::Scheduled};
 static_assert(std::size(kColumns) == GainsModel::kColumnCount);
 const char* const kColumnLabels[] = {
     QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Time-optimal"),
     QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQR"),
     QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQR, N steps"),
     QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Open loop"), // "Uncontrolled": too wide
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Deadbeat +τ"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQR +τ"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "LQI"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Min. time"),
+    QT_TRANSLATE_NOOP("armtune::ui::GainsModel", "Scheduled"),
 };
 
-const Row kGainRows[] = {kK1, kK2, kFeedForward, kPole1, kPole2};
+const Row kGainRows[] = {kK1, kK2, kFeedForward, kPole1, kPole2, kExtraGains};
 const Row kMarginRows[] = {kGainMargin, kPhaseMargin, kDelayMargin, kSensitivityPeak};
 const Row kMetricRows[] = {kSettling,   kRise, kOvershoot, kSteadyStateError,
                            kPeakTorque, kCost, kRecovery};
@@ -145,6 +163,7 @@ void writeDeadbeat(CellWriter& w, const Design& d, double poleAccuracy) {
     const auto poles = poleTexts(db.poles, poleAccuracy);
     w.set(kPole1, c, poles[0]);
     w.set(kPole2, c, poles[1]);
+    w.set(kExtraGains, c, dash(), GainsModel::tr("no states beyond θ and ω"));
     w.set(kDiagnostic, c,
           GainsModel::tr("controllability %1").arg(formatValue(db.controllability, 3)),
           GainsModel::tr("|det[H GH]| / (C2² T³): 1 for a free mass, 0 at singular sampling; "
@@ -166,6 +185,7 @@ void writeLqr(CellWriter& w, const Design& d, double poleAccuracy) {
     const auto poles = poleTexts(l.poles, poleAccuracy);
     w.set(kPole1, c, poles[0]);
     w.set(kPole2, c, poles[1]);
+    w.set(kExtraGains, c, dash(), GainsModel::tr("no states beyond θ and ω"));
     w.set(kDiagnostic, c, GainsModel::tr("DARE residual %1").arg(formatValue(l.residual, 2)),
           GainsModel::tr("Relative residual of the discrete algebraic Riccati equation"));
 }
@@ -183,6 +203,7 @@ void writeFiniteLqr(CellWriter& w, const Design& d) {
     w.set(kFeedForward, c, formatValue(f.feedForward.front()));
     w.set(kPole1, c, dash(), GainsModel::tr("time-varying"));
     w.set(kPole2, c, dash(), GainsModel::tr("time-varying"));
+    w.set(kExtraGains, c, dash(), GainsModel::tr("no states beyond θ and ω"));
     const QString diagnostic =
         d.lqr.ok()
             ? GainsModel::tr("|F(0) − P|/|P| = %1")
@@ -196,6 +217,158 @@ void writeUncontrolled(CellWriter& w, const Design& d) {
     w.setGainsUnavailable(c);
     w.set(kFeedForward, c, formatValue(d.holdingTorque), GainsModel::tr("step torque u = u_ss"));
     w.set(kDiagnostic, c, GainsModel::tr("open loop"));
+}
+
+/// "0.5 ± 0.1i" for a pole to `accuracy`, with the window's "−".
+QString poleText(std::complex<double> z, double accuracy) {
+    return QString::fromStdString(formatComplexToAccuracy(z, accuracy, 6))
+        .replace(QStringLiteral(" - "), QStringLiteral(" − "));
+}
+
+/// The accuracy of n closed-loop poles that may coincide: a pole of multiplicity n (the
+/// delay-compensated deadbeat's n-fold pole at 0) moves by up to (e |A|)^(1/n) under a rounding
+/// e of the closed-loop matrix A, taken as 64 ulps of a matrix of norm 1 (its entries in the
+/// z-plane's scale, as for the paper's laws in closedLoopPoleAccuracy()).
+double multiplePoleAccuracy(std::size_t n) {
+    return std::pow(64.0 * DBL_EPSILON, 1.0 / static_cast<double>(std::max<std::size_t>(n, 1)));
+}
+
+/// The closed-loop poles of an augmented law: two as the paper's laws' pair; more (the delayed
+/// torques' or the integrator's) as the spectral radius and their count, every pole in the tips.
+void writePoles(CellWriter& w, Controller c, const std::vector<std::complex<double>>& poles) {
+    const double accuracy = multiplePoleAccuracy(poles.size());
+    if (poles.size() == 2) {
+        const auto pair = poleTexts({poles[0], poles[1]}, accuracy);
+        w.set(kPole1, c, pair[0]);
+        w.set(kPole2, c, pair[1]);
+        return;
+    }
+    QStringList all;
+    double radius = 0.0;
+    for (const std::complex<double>& z : poles) {
+        all << poleText(z, accuracy);
+        radius = std::max(radius, std::abs(z));
+    }
+    const QString tip = GainsModel::tr("The %1 closed-loop poles in the z-plane: %2")
+                            .arg(poles.size())
+                            .arg(all.join(QStringLiteral("; ")));
+    w.set(kPole1, c,
+          GainsModel::tr("|z| ≤ %1")
+              .arg(QString::fromStdString(formatToAccuracy(radius, accuracy, 4))),
+          GainsModel::tr("Spectral radius, the largest |z|. %1").arg(tip));
+    w.set(kPole2, c, GainsModel::tr("%1 poles").arg(poles.size()), tip);
+}
+
+/// A law on an augmented state (docs/method.md section 9): the delay-compensated deadbeat and
+/// LQR, the LQR with integral action.
+void writeAugmented(CellWriter& w, Controller c, const Outcome<AugmentedDesign>& outcome) {
+    if (outcome.off) {
+        w.setGainsUnavailable(c);
+        w.set(kDiagnostic, c, GainsModel::tr("off"),
+              GainsModel::tr("Off: switch it on in the Controllers tab (%1)")
+                  .arg(QString::fromLatin1(controllerSwitchFlag(c))));
+        return;
+    }
+    if (!outcome.ok()) {
+        w.setGainsUnavailable(c);
+        w.set(kDiagnostic, c, GainsModel::tr("not designed"),
+              QString::fromStdString(outcome.error));
+        return;
+    }
+    const AugmentedDesign& a = *outcome.value;
+    w.set(kK1, c, formatValue(a.K(0)));
+    w.set(kK2, c, formatValue(a.K(1)));
+    w.set(kFeedForward, c, formatValue(a.feedForward),
+          c == Controller::Lqi ? GainsModel::tr("c = u_ss + K1 θr, the integrator's state aside")
+                               : GainsModel::tr("c: holds (θr, 0) with u = u_ss"));
+    writePoles(w, c, a.poles);
+    QStringList extra;
+    for (Eigen::Index i = 2; i < a.K.size(); ++i) {
+        extra << formatValue(a.K(i), 6);
+    }
+    if (extra.isEmpty()) {
+        w.set(kExtraGains, c, dash(), GainsModel::tr("no delay: no torque on its way"));
+    } else if (c == Controller::Lqi) {
+        w.set(kExtraGains, c, GainsModel::tr("Ki %1").arg(extra.join(QStringLiteral(", "))),
+              GainsModel::tr("Ki = %1 N m/(rad s), on the integral of θ − θr")
+                  .arg(formatValue(a.K(2))));
+    } else {
+        QStringList named;
+        for (Eigen::Index i = 2; i < a.K.size(); ++i) {
+            named << GainsModel::tr("K_u%1 = %2").arg(i - 1).arg(formatValue(a.K(i)));
+        }
+        w.set(kExtraGains, c, GainsModel::tr("Ku %1").arg(extra.join(QStringLiteral(", "))),
+              GainsModel::tr("On the torques u(k−1) … u(k−%1) still on their way: %2")
+                  .arg(a.memory)
+                  .arg(named.join(QStringLiteral(", "))));
+    }
+    if (c == Controller::DeadbeatDelay) {
+        w.set(kDiagnostic, c, GainsModel::tr("at rest in %1 samples").arg(a.reachSamples),
+              GainsModel::tr("2 + p samples to (θr, 0) on the delayed linear model (p = %1); "
+                             "cond of the controllability matrix %2")
+                  .arg(a.memory)
+                  .arg(formatValue(a.conditionNumber, 3)));
+    } else {
+        w.set(kDiagnostic, c, GainsModel::tr("DARE residual %1").arg(formatValue(a.residual, 2)),
+              GainsModel::tr("Relative residual of the augmented Riccati equation, after %1 "
+                             "iterations")
+                  .arg(a.iterations));
+    }
+}
+
+/// The scheduled LQR: its gains at the setpoint (the schedule's last point) with its poles on
+/// the model linearized there; the schedule's points in the tips.
+void writeScheduled(CellWriter& w, const Evaluation& e) {
+    const Controller c = Controller::Scheduled;
+    const Outcome<GainSchedule>& outcome = e.design.scheduled;
+    if (outcome.off || !outcome.ok()) {
+        w.setGainsUnavailable(c);
+        w.set(kDiagnostic, c, outcome.off ? GainsModel::tr("off") : GainsModel::tr("not designed"),
+              outcome.off ? GainsModel::tr("Off: switch it on in the Controllers tab (--scheduled)")
+                          : QString::fromStdString(outcome.error));
+        return;
+    }
+    const GainSchedule& s = *outcome.value;
+    QStringList points;
+    for (std::size_t i = 0; i < s.angles.size(); ++i) {
+        points << GainsModel::tr("θ0 %1 rad: K [%2, %3], u_ff %4")
+                      .arg(formatValue(s.angles[i], 4), formatValue(s.gains[i](0), 5),
+                           formatValue(s.gains[i](1), 5), formatValue(s.feedForward[i], 5));
+    }
+    const QString schedule =
+        GainsModel::tr("At the setpoint (the last of %1 points); the schedule:\n%2")
+            .arg(s.angles.size())
+            .arg(points.join(QLatin1Char('\n')));
+    const Eigen::RowVector2d& K = s.gains.back();
+    w.set(kK1, c, formatValue(K(0)), schedule);
+    w.set(kK2, c, formatValue(K(1)), schedule);
+    w.set(kFeedForward, c, formatValue(s.feedForward.back()), schedule);
+    const LinearModel there = linearize(e.input.arm, e.input.setpoint);
+    const DiscreteModel sampled = discretize(there, e.input.period);
+    const Eigen::Matrix2d closed = sampled.G - sampled.H * K;
+    const Eigen::Vector2cd z = closed.eigenvalues();
+    const auto poles = poleTexts({z(0), z(1)}, closedLoopPoleAccuracy(sampled, K, 0.0));
+    const QString at = GainsModel::tr("On the model linearized at the setpoint");
+    w.set(kPole1, c, poles[0], at);
+    w.set(kPole2, c, poles[1], at);
+    w.set(kExtraGains, c, dash(), GainsModel::tr("no states beyond θ and ω"));
+    w.set(kDiagnostic, c, GainsModel::tr("%1 points").arg(s.angles.size()), schedule);
+}
+
+/// The minimum-time law: a torque sequence re-solved every sample, no gain where it acts (its
+/// holding LQR's margins are its margins).
+void writeMinTime(CellWriter& w, const Design& d) {
+    const Controller c = Controller::MinTime;
+    w.setGainsUnavailable(c);
+    const QString error = QString::fromStdString(designError(d, c));
+    if (controllerOff(d, c)) {
+        w.set(kDiagnostic, c, GainsModel::tr("off"),
+              GainsModel::tr("Off: switch it on in the Controllers tab (--min-time)"));
+    } else if (!error.isEmpty()) {
+        w.set(kDiagnostic, c, GainsModel::tr("not designed"), error);
+    } else {
+        w.set(kDiagnostic, c, dash(), GainsModel::tr("a torque sequence, then the LQR holds"));
+    }
 }
 
 /// "1.387 at 31.42 rad/s".
@@ -260,12 +433,16 @@ void writeLoopMargins(CellWriter& w, Controller c, const LoopMargins& m, double 
 
 void writeMargins(CellWriter& w, const Evaluation& e) {
     const double delay = e.input.sensor.delay;
-    for (const auto& [c, m] : {std::pair{Controller::Deadbeat, &e.margins.deadbeat},
-                               std::pair{Controller::Lqr, &e.margins.lqr}}) {
-        if (*m) {
-            writeLoopMargins(w, c, **m, delay);
+    for (Controller c : kControllers) {
+        if (c == Controller::None || c == Controller::LqrFinite) {
+            continue;
+        }
+        if (const std::optional<LoopMargins>& m = e.margins.of(c)) {
+            writeLoopMargins(w, c, *m, delay);
         } else {
-            w.setMarginsUnavailable(c, GainsModel::tr("not designed"));
+            const bool designed = !controllerOff(e.design, c) && designError(e.design, c).empty();
+            w.setMarginsUnavailable(c, designed ? GainsModel::tr("not computed for this law yet")
+                                                : GainsModel::tr("not designed"));
         }
     }
     w.setMarginsUnavailable(Controller::LqrFinite,
@@ -321,6 +498,11 @@ void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     writeLqr(w, e.design, e.diagnostics.lqr ? e.diagnostics.lqr->poleAccuracy : 0.0);
     writeFiniteLqr(w, e.design);
     writeUncontrolled(w, e.design);
+    writeAugmented(w, Controller::DeadbeatDelay, e.design.deadbeatDelay);
+    writeAugmented(w, Controller::LqrDelay, e.design.lqrDelay);
+    writeAugmented(w, Controller::Lqi, e.design.lqi);
+    writeMinTime(w, e.design);
+    writeScheduled(w, e);
     writeMargins(w, e);
     writeMetrics(w, e, metricsPlant);
     // One dataChanged() a changed cell, as QTableWidget did: a view repaints those cells

@@ -15,16 +15,18 @@ struct GainsCell {
 };
 
 /// The "Gains and metrics" table: one row per quantity (K1, K2, feed-forward, the closed-loop
-/// poles, the stability margins, the metrics of the responses on the chosen plant, a diagnostic),
-/// one column per controller (time-optimal, LQR, LQR N steps, uncontrolled). Holds the texts
+/// poles, the gains on an augmented law's extra states, the stability margins, the metrics of
+/// the responses on the chosen plant, a diagnostic), one column per controller: the paper's
+/// (time-optimal, LQR, LQR N steps, uncontrolled), then those beyond it in kControllers' order
+/// (the panel shows their columns while they are on). Holds the texts
 /// computed from the last evaluation. The shape never changes: a new evaluation emits dataChanged()
 /// for each cell whose text or tooltip changed (so a view repaints only those cells) and never
 /// resets, so a view keeps its selection and scroll position.
 class GainsModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    static constexpr int kRowCount = 17;
-    static constexpr int kColumnCount = 4;
+    static constexpr int kRowCount = 18;
+    static constexpr int kColumnCount = static_cast<int>(kControllers.size());
     /// All cells, row by row.
     using Cells = std::array<GainsCell, kRowCount * kColumnCount>;
 
@@ -34,8 +36,8 @@ public:
     /// `metricsPlant`.
     void setEvaluation(const Evaluation& evaluation, Plant metricsPlant);
 
-    /// The row of a key ("K1", "K2", "feed-forward", "pole 1", "pole 2", "gain margin",
-    /// "phase margin", "delay margin", "Ms", "settling", "rise", "overshoot",
+    /// The row of a key ("K1", "K2", "feed-forward", "pole 1", "pole 2", "extra gains",
+    /// "gain margin", "phase margin", "delay margin", "Ms", "settling", "rise", "overshoot",
     /// "steady-state error", "peak |u|", "cost J", "recovery", "diagnostic"); -1 for any other
     /// key.
     static int row(const QString& key);

@@ -131,6 +131,7 @@ QString fitNumber(const QString& text, const QFontMetrics& metrics, int width) {
 }
 
 GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
+    m_toggled.fill(true);
     m_model = new GainsModel(this);
     m_table = new QTableView(this);
     m_table->setObjectName("gainsTable");
@@ -162,9 +163,27 @@ GainsPanel::GainsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void GainsPanel::setControllerVisible(Controller c, bool visible) {
-    m_table->setColumnHidden(GainsModel::column(c), !visible);
+    m_toggled[static_cast<std::size_t>(c)] = visible;
+    showColumns();
     resizeColumns(); // the others share its room
     showWarnings();
+}
+
+bool GainsPanel::isColumnShown(Controller c) const {
+    return !m_table->isColumnHidden(GainsModel::column(c));
+}
+
+void GainsPanel::showColumns() {
+    bool extra = false;
+    const int extraRow = GainsModel::row(QStringLiteral("extra gains"));
+    for (Controller c : kControllers) {
+        const auto i = static_cast<std::size_t>(c);
+        const bool shown = m_toggled[i] && !m_off[i];
+        m_table->setColumnHidden(GainsModel::column(c), !shown);
+        const QString& text = m_model->cell(extraRow, GainsModel::column(c)).text;
+        extra = extra || (shown && !text.isEmpty() && text != QStringLiteral("–"));
+    }
+    m_table->setRowHidden(extraRow, !extra); // the paper's laws have none
 }
 
 bool GainsPanel::eventFilter(QObject* watched, QEvent* event) {
@@ -218,6 +237,10 @@ QString GainsPanel::tableText() const {
 void GainsPanel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     m_plantLabel->setText(tr("Metrics of the responses on the %1.").arg(plantName(metricsPlant)));
     m_model->setEvaluation(e, metricsPlant);
+    for (Controller c : kControllers) {
+        m_off[static_cast<std::size_t>(c)] = controllerOff(e.design, c);
+    }
+    showColumns();
     resizeColumns();
     showMessages(e);
 }
@@ -312,8 +335,8 @@ void GainsPanel::resizeColumns() {
                                         lineHeight - option.fontMetrics.height());
                 }
             }
-            rows->resizeSection(r, h);
-            height += h;
+            rows->resizeSection(r, h); // a hidden row keeps it for when it is shown
+            height += m_table->isRowHidden(r) ? 0 : h;
         }
         if (height <= m_table->maximumViewportSize().height()) {
             break; // no vertical scroll bar
@@ -324,13 +347,10 @@ void GainsPanel::resizeColumns() {
 
 void GainsPanel::showMessages(const Evaluation& e) {
     const Design& d = e.design;
-    m_error = {};
-    m_error[static_cast<int>(Controller::Deadbeat)] = QString::fromStdString(d.deadbeat.error);
-    m_error[static_cast<int>(Controller::Lqr)] = QString::fromStdString(d.lqr.error);
-    m_error[static_cast<int>(Controller::LqrFinite)] = QString::fromStdString(d.finiteLqr.error);
     QStringList errors;
-    for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite}) {
-        const QString& err = m_error[static_cast<int>(c)];
+    for (Controller c : kControllers) {
+        QString& err = m_error[static_cast<std::size_t>(c)];
+        err = QString::fromStdString(designError(d, c)); // "" when designed or off
         if (!err.isEmpty()) {
             errors << QStringLiteral("<b>%1:</b> %2").arg(controllerName(c), err.toHtmlEscaped());
         }
@@ -371,6 +391,6 @@ QStringList GainsPanel::warnings() const {
 
 QString GainsPanel::cell(const QString& row, Controller c) const { return m_model->text(row, c); }
 
-QString GainsPanel::error(Controller c) const { return m_error[static_cast<int>(c)]; }
+QString GainsPanel::error(Controller c) const { return m_error[static_cast<std::size_t>(c)]; }
 
 } // namespace armtune::ui

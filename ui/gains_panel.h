@@ -40,8 +40,11 @@ public:
     /// "settling", "diagnostic", ...).
     QString cell(const QString& row, Controller c) const;
     /// Shows or hides a controller's column, as its toolbar toggle does (issue 11.18: the
-    /// finite horizon's column stayed with its toggle off).
+    /// finite horizon's column stayed with its toggle off). A controller beyond the paper has
+    /// its column only while it is on as well.
     void setControllerVisible(Controller c, bool visible);
+    /// True when the column of `c` is shown (its toggle checked, and on).
+    bool isColumnShown(Controller c) const;
     /// The error shown for a controller (empty when it was designed).
     QString error(Controller c) const;
     /// The view of the table ("gainsTable").
@@ -76,6 +79,9 @@ private:
     void measure();
     void showMessages(const Evaluation& evaluation);
     void showWarnings();
+    /// Hides the columns of the controllers toggled off or off in the design, and the extra
+    /// gains' row while no shown column has any.
+    void showColumns();
 
     GainsModel* m_model = nullptr;
     QTableView* m_table = nullptr;
@@ -84,7 +90,9 @@ private:
     QLabel* m_warnings = nullptr;
     QStringList m_warningLines; ///< every warning but the finite horizon's, as shown
     QString m_finiteWarning;    ///< shown only while its controller is
-    std::array<QString, 4> m_error;
+    std::array<QString, kControllers.size()> m_error;
+    std::array<bool, kControllers.size()> m_toggled; ///< as the toolbar's toggles
+    std::array<bool, kControllers.size()> m_off{};   ///< off in the design shown
     std::array<MeasuredCell, GainsModel::kRowCount * GainsModel::kColumnCount> m_measured;
     QFont m_measuredFont;                    ///< the table's font when m_measured was measured
     const QStyle* m_measuredStyle = nullptr; ///< and its style

@@ -282,14 +282,20 @@ void MainWindow::buildToolBar() {
     bar->addWidget(m_plantChoice);
     bar->addSeparator();
     for (Controller c : kControllers) {
-        auto* box = new QCheckBox(controllerName(c));
+        // The paper's four by their names; those beyond it, shown only while on, by their short
+        // ones (with all five on the toolbar still fits 1280 px).
+        const bool paper = isPaperController(c);
+        auto* box = new QCheckBox(paper ? controllerName(c) : controllerShortName(c));
         box->setObjectName(QStringLiteral("show-") + toString(c));
         box->setChecked(m_plots->isControllerVisible(c));
         box->setStyleSheet(QStringLiteral("QCheckBox { color: %1; font-weight: bold; }")
                                .arg(controllerColor(c).name()));
-        box->setToolTip(tr("Show or hide this response"));
-        bar->addWidget(box);
-        m_toggles[static_cast<int>(c)] = box;
+        box->setToolTip(paper ? tr("Show or hide this response")
+                              : tr("Show or hide this response: %1").arg(controllerName(c)));
+        const auto i = static_cast<std::size_t>(c);
+        m_toggleActions[i] = bar->addWidget(box);
+        m_toggleActions[i]->setVisible(paper); // off until its switch is on
+        m_toggles[i] = box;
         m_loop->setControllerVisible(c, box->isChecked());
         m_gains->setControllerVisible(c, box->isChecked());
         connect(box, &QCheckBox::toggled, this, [this, c](bool on) {
@@ -631,6 +637,12 @@ void MainWindow::saveSession() {
     m_settings->sync();
 }
 
+void MainWindow::showToggles(const Design& design) {
+    for (Controller c : kControllers) {
+        m_toggleActions[static_cast<std::size_t>(c)]->setVisible(!controllerOff(design, c));
+    }
+}
+
 Plant MainWindow::metricsPlant() const {
     return m_plantChoice->currentIndex() == 0 ? Plant::Linear : Plant::Nonlinear;
 }
@@ -647,6 +659,7 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
                             QLocale::c().toString(e.input.period, 'g', 6))
                        .arg(responseSamples(e.input) + 1)); // a diverged response stops early
     }
+    showToggles(e.design);
     m_plots->setEvaluation(m_shown);
     m_gains->setEvaluation(e, metricsPlant());
     m_loop->setEvaluation(e);

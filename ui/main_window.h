@@ -6,10 +6,12 @@
 #include <QMainWindow>
 #include <QMessageBox>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
 
+class QAction;
 class QCheckBox;
 class QComboBox;
 class QMenu;
@@ -71,7 +73,11 @@ public:
     GainSchedulePanel* schedule() const { return m_schedule; }
     RobustnessPanel* robustness() const { return m_robustness; }
     QComboBox* plantChoice() const { return m_plantChoice; }
-    QCheckBox* controllerToggle(Controller c) const { return m_toggles[static_cast<int>(c)]; }
+    /// The toolbar's show/hide box of a controller; those beyond the paper are in the toolbar
+    /// only while their switch is on (isVisible() false otherwise).
+    QCheckBox* controllerToggle(Controller c) const {
+        return m_toggles[static_cast<std::size_t>(c)];
+    }
     QString statusText() const;
     /// Help > About: the version, the paper's citation and the licence (rich text).
     QString aboutText() const;
@@ -174,6 +180,8 @@ private:
     /// The recent files from the settings, corrupt entries dropped; what went wrong, if anything.
     QString restoreRecent();
     Plant metricsPlant() const;
+    /// Puts the toggles of the controllers beyond the paper in the toolbar while they are on.
+    void showToggles(const Design& design);
 
     /// The version of the saved dock arrangement (QMainWindow::saveState); raised when the
     /// default layout changes, so that an older one is not restored over it.
@@ -197,7 +205,8 @@ private:
     QComboBox* m_plantChoice = nullptr;
     QToolBar* m_toolBar = nullptr;
     std::vector<const QAction*> m_shortcutActions; ///< the actions with a key, for eventFilter()
-    std::array<QCheckBox*, 4> m_toggles{};
+    std::array<QCheckBox*, kControllers.size()> m_toggles{};
+    std::array<QAction*, kControllers.size()> m_toggleActions{}; ///< their places in the toolbar
     StatusLine* m_status = nullptr;
     QMenu* m_recentMenu = nullptr;
     QStringList m_recent;

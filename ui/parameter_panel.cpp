@@ -21,18 +21,36 @@ namespace armtune::ui {
 
 namespace {
 
-constexpr FieldSpec::Page kPages[] = {FieldSpec::Page::Parameters, FieldSpec::Page::RealArm};
+/// In FieldSpec::Page order (showPage() indexes the tabs by it).
+constexpr FieldSpec::Page kPages[] = {FieldSpec::Page::Parameters, FieldSpec::Page::RealArm,
+                                      FieldSpec::Page::Controllers};
 
 QString pageTitle(FieldSpec::Page page) {
-    return page == FieldSpec::Page::RealArm ? QObject::tr("Real arm") : QObject::tr("Parameters");
+    switch (page) {
+    case FieldSpec::Page::RealArm:
+        return QObject::tr("Real arm");
+    case FieldSpec::Page::Controllers:
+        return QObject::tr("Controllers");
+    case FieldSpec::Page::Parameters:
+        break;
+    }
+    return QObject::tr("Parameters");
 }
 
 /// A line at the top of the page, or "".
 QString pageNote(FieldSpec::Page page) {
-    return page == FieldSpec::Page::RealArm
-               ? QObject::tr("What the responses run on: the controllers are designed on the "
-                             "model of the Parameters page.")
-               : QString();
+    switch (page) {
+    case FieldSpec::Page::RealArm:
+        return QObject::tr("What the responses run on: the controllers are designed on the "
+                           "model of the Parameters page.");
+    case FieldSpec::Page::Controllers:
+        return QObject::tr("Controllers beyond the paper (docs/method.md section 9): each one "
+                           "switched on adds its curves, its toggle in the toolbar and its "
+                           "column in the gain table.");
+    case FieldSpec::Page::Parameters:
+        break;
+    }
+    return QString();
 }
 
 /// The spin boxes of a page in one column: every control's as wide as the widest, so the

@@ -23,11 +23,11 @@ ParameterSpec parameterSpec(const FieldSpec& field);
 
 /// A control for every field of core's table that has a panel group: sliders with spin boxes
 /// for numbers, check boxes and combo boxes for switches and choices, on one tab per
-/// FieldSpec::Page ("Parameters", "Real arm"), in sections by group, the rarely changed fields
-/// of a group behind its "More" button; the spin boxes of a page are of one width, and so are
-/// its sliders. A value that follows a model field has its switch ("same as the model") under
-/// its label, and shows the model's value while it does not apply. It keeps no design of its own:
-/// it shows the input it is given and reports each edit as (field key, value).
+/// FieldSpec::Page ("Parameters", "Real arm", "Controllers"), in sections by group, the rarely
+/// changed fields of a group behind its "More" button; the spin boxes of a page are of one width,
+/// and so are its sliders. A value that follows a model field has its switch ("same as the model")
+/// under its label, and shows the model's value while it does not apply. It keeps no design of its
+/// own: it shows the input it is given and reports each edit as (field key, value).
 class ParameterPanel : public QWidget {
     Q_OBJECT
 public:

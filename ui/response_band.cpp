@@ -94,7 +94,7 @@ void ResponsePlots::addBandToLegend() {
     }
     for (int c = 0; c < 2; ++c) {
         const Controller ctrl = kBandControllers[c];
-        if (m_bandData->of(ctrl) && m_visible[static_cast<int>(ctrl)]) {
+        if (m_bandData->of(ctrl) && m_visible[static_cast<std::size_t>(ctrl)]) {
             // The unstable arms are left out (robustness_band.h); the Robustness tab's summary
             // gives the fraction stable. The counts made the entry too wide for the plot at
             // 1280 x 720.

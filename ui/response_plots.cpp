@@ -157,7 +157,8 @@ void ResponsePlots::buildGraphs(int q) {
             }
             g->removeFromLegend();
             g->setLayer(m_curves);
-            m_graphs[q][static_cast<int>(c)][static_cast<int>(p)] = g;
+            m_graphs[static_cast<std::size_t>(q)][static_cast<std::size_t>(c)]
+                    [static_cast<std::size_t>(p)] = g;
         }
     }
     auto* cursor = new QCPItemStraightLine(m_plot);
@@ -183,7 +184,8 @@ void ResponsePlots::buildMeasuredGraphs() {
     };
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
-            m_measured[static_cast<int>(c)][static_cast<int>(p)] = add(controllerColor(c));
+            m_measured[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)] =
+                add(controllerColor(c));
         }
     }
     m_measuredEntry = add(colors::reference());
@@ -240,7 +242,8 @@ void ResponsePlots::connectPlot() {
 }
 
 QCPGraph* ResponsePlots::graph(Quantity q, Controller c, Plant p) const {
-    return m_graphs[static_cast<int>(q)][static_cast<int>(c)][static_cast<int>(p)];
+    return m_graphs[static_cast<std::size_t>(q)][static_cast<std::size_t>(c)]
+                   [static_cast<std::size_t>(p)];
 }
 
 void ResponsePlots::setEvaluation(std::shared_ptr<const Evaluation> shared) {
@@ -379,7 +382,7 @@ void ResponsePlots::setPlantMode(PlantMode mode) {
 }
 
 void ResponsePlots::setControllerVisible(Controller c, bool visible) {
-    m_visible[static_cast<int>(c)] = visible;
+    m_visible[static_cast<std::size_t>(c)] = visible;
     updateVisibility();
     refreshHover();
     refreshData();
@@ -393,7 +396,7 @@ void ResponsePlots::updateVisibility() {
         const bool plantShown =
             m_mode == PlantMode::Both || (m_mode == PlantMode::Linear) == (p == Plant::Linear);
         const Response* r = m_evaluation ? &m_evaluation->response(c, p) : nullptr;
-        if (!plantShown || !m_visible[static_cast<int>(c)] || !r || !r->result.ok()) {
+        if (!plantShown || !m_visible[static_cast<std::size_t>(c)] || !r || !r->result.ok()) {
             return '0';
         }
         if (r->result.value->status == SimulationStatus::Diverged) {
@@ -426,7 +429,8 @@ void ResponsePlots::updateVisibility() {
         for (Plant p : kPlants) {
             const char as = shownAs(c, p);
             for (int q = 0; q < 3; ++q) {
-                QCPGraph* g = m_graphs[q][static_cast<int>(c)][static_cast<int>(p)];
+                QCPGraph* g = m_graphs[static_cast<std::size_t>(q)][static_cast<std::size_t>(c)]
+                                      [static_cast<std::size_t>(p)];
                 QPen pen = g->pen();
                 pen.setStyle(m_mode == PlantMode::Both && p == Plant::Linear ? Qt::DashLine
                                                                              : Qt::SolidLine);

@@ -55,7 +55,7 @@ public:
     void setPlantMode(PlantMode mode);
     PlantMode plantMode() const { return m_mode; }
     void setControllerVisible(Controller c, bool visible);
-    bool isControllerVisible(Controller c) const { return m_visible[static_cast<int>(c)]; }
+    bool isControllerVisible(Controller c) const { return m_visible[static_cast<std::size_t>(c)]; }
     /// A cursor line at t on every plot (the animation's time); nullopt hides it.
     void setCursorTime(std::optional<double> t);
     /// Fits every axis to the visible data (what a double-click does).
@@ -75,7 +75,7 @@ public:
     /// The measured angle theta_m(k) of a response, on the theta plot: visible with the
     /// response when its SimulationResult::measuredAngle is not empty.
     QCPGraph* measuredGraph(Controller c, Plant p) const {
-        return m_measured[static_cast<int>(c)][static_cast<int>(p)];
+        return m_measured[static_cast<std::size_t>(c)][static_cast<std::size_t>(p)];
     }
     /// The Monte Carlo band to draw behind the theta curves of the deadbeat and the LQR on
     /// its plant (light, in the controller's colour), or nullptr for none.
@@ -169,8 +169,8 @@ private:
     std::array<QCPAxisRect*, 3> m_rects{};
     QCPLegend* m_legend = nullptr;
     /// [quantity][controller][plant]
-    std::array<std::array<std::array<QCPGraph*, 2>, 4>, 3> m_graphs{};
-    std::array<std::array<QCPGraph*, 2>, 4> m_measured{}; ///< [controller][plant]
+    std::array<std::array<std::array<QCPGraph*, 2>, kControllers.size()>, 3> m_graphs{};
+    std::array<std::array<QCPGraph*, 2>, kControllers.size()> m_measured{}; ///< [controller][plant]
     QCPGraph* m_measuredEntry = nullptr; ///< no data: the legend's "measured θ" line
     QCPItemStraightLine* m_setpoint = nullptr;
     std::array<QCPItemStraightLine*, 3> m_cursor{};
@@ -183,7 +183,10 @@ private:
     DisturbanceGrid m_grid; ///< the disturbances on the samples, kept between evaluations
     std::shared_ptr<const Evaluation> m_evaluation;
     PlantMode m_mode = PlantMode::Nonlinear;
-    std::array<bool, 4> m_visible{true, true, true, false};
+    /// Shown unless hidden: the finite horizon is hidden at first; a controller beyond the paper
+    /// is shown as soon as its switch is on (it has no response while off).
+    std::array<bool, kControllers.size()> m_visible{true, true, true, false, true,
+                                                    true, true, true, true};
     bool m_userZoomed = false;
     bool m_fast = false;
     int m_resampleColumns = 0;

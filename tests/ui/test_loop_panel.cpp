@@ -193,7 +193,7 @@ void TestLoopPanel::gainsTableShowsMargins() {
         QCOMPARE(g->cell(row, Controller::None), QStringLiteral("–"));
     }
     // The other rows are as they were.
-    QCOMPARE(cells->rowCount(), 17);
+    QCOMPARE(cells->rowCount(), 18); // with the extra gains (hidden for the paper's laws)
     QCOMPARE(g->cell("K1", Controller::Deadbeat), QStringLiteral("0.1853829893"));
     QCOMPARE(g->cell("pole 2", Controller::Lqr), QStringLiteral("0.001092206296"));
     QCOMPARE(cells->headerData(GainsModel::row("gain margin"), Qt::Vertical).toString(),

@@ -124,8 +124,8 @@ void TestMainWindow::gainsTableKeepsSelection() {
     MainWindow w;
     QTableView* table = w.gains()->table();
     const QAbstractItemModel* cells = table->model();
-    QCOMPARE(cells->rowCount(), 17);
-    QCOMPARE(cells->columnCount(), 4);
+    QCOMPARE(cells->rowCount(), 18);   // with the extra gains (hidden for the paper's laws)
+    QCOMPARE(cells->columnCount(), 9); // the paper's four shown, the five beyond it off
     // Headers: the quantities with their units, the controllers in their colours.
     QCOMPARE(cells->headerData(0, Qt::Vertical).toString(), QStringLiteral("K1 (N m/rad)"));
     QCOMPARE(cells->headerData(1, Qt::Horizontal).toString(), QStringLiteral("LQR"));

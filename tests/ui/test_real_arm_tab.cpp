@@ -79,11 +79,13 @@ private slots:
 void TestRealArmTab::tabHoldsTheRealArmFields() {
     MainWindow w;
     QTabWidget* tabs = w.parameters()->pages();
-    QCOMPARE(tabs->count(), 2);
+    QCOMPARE(tabs->count(), 3);
     QCOMPARE(tabs->tabText(0), QStringLiteral("Parameters"));
     QCOMPARE(tabs->tabText(1), QStringLiteral("Real arm"));
+    QCOMPARE(tabs->tabText(2), QStringLiteral("Controllers")); // test_controllers_window
     QWidget* parameters = tabs->widget(0);
     QWidget* real = tabs->widget(1);
+    QWidget* controllers = tabs->widget(2);
     // By key, not by the table's page, so that a field on the wrong page is caught too.
     int realFields = 0;
     for (const FieldSpec& f : designFields()) {
@@ -92,10 +94,15 @@ void TestRealArmTab::tabHoldsTheRealArmFields() {
         }
         const QString key = QString::fromLatin1(f.key);
         const bool isReal = key.startsWith("realArm.") || key.startsWith("sensor.");
+        const bool isController = key.startsWith("controllers.");
         realFields += isReal;
         const QWidget* onReal = real->findChild<QWidget*>(key);
         const QWidget* onParameters = parameters->findChild<QWidget*>(key);
-        QVERIFY2(isReal ? onReal && !onParameters : onParameters && !onReal, qPrintable(key));
+        const QWidget* onControllers = controllers->findChild<QWidget*>(key);
+        QVERIFY2(isReal         ? onReal && !onParameters && !onControllers
+                 : isController ? onControllers && !onReal && !onParameters
+                                : onParameters && !onReal && !onControllers,
+                 qPrintable(key));
     }
     QCOMPARE(realFields, 16); // 5 switches, 5 values, friction; delay, counts, noise, seed, ω
     QStringList titles;
