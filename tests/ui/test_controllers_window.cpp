@@ -10,6 +10,7 @@
 #include "colors.h"
 #include "design.h"
 #include "document.h"
+#include "evaluator.h"
 #include "format.h"
 #include "gains_model.h"
 #include "gains_panel.h"
@@ -86,7 +87,7 @@ std::vector<double> coreGains(const DesignInput& in, Controller c) {
 
 /// Everything of `c` is gone from the window: toggle, curves, column.
 void verifyHidden(const MainWindow& w, Controller c) {
-    QVERIFY2(!w.controllerToggle(c)->isVisible(), qPrintable(controllerName(c)));
+    QTRY_VERIFY2(!w.controllerToggle(c)->isVisible(), qPrintable(controllerName(c)));
     QVERIFY(!columnShown(w, c));
     for (Plant p : kPlants) {
         QVERIFY(!w.plots()->graph(Quantity::Angle, c, p)->visible());
@@ -147,13 +148,18 @@ void TestControllersWindow::eachSwitchShowsItsController() {
         for (Controller c : s.controllers) {
             const QString name = controllerName(c);
             QCheckBox* toggle = w.controllerToggle(c);
-            QVERIFY2(toggle->isVisible() && toggle->isChecked(), qPrintable(name));
+            // (The toolbar lays its widgets out on its next event.)
+            QTRY_VERIFY2(toggle->isVisible() && toggle->isChecked(), qPrintable(name));
             QVERIFY(columnShown(w, c));
             QVERIFY(w.gains()->error(c).isEmpty());
             // Its curves on the plant shown, finite, in its colour and in the legend.
             for (Quantity q : {Quantity::Angle, Quantity::Velocity, Quantity::Torque}) {
                 const QCPGraph* g = w.plots()->graph(q, c, Plant::Nonlinear);
-                QVERIFY2(g->visible() && g->dataCount() > 10, qPrintable(name));
+                // (A held torque is thinned to what the axis resolves: with one sample of
+                // delay the uncompensated deadbeat's grows to 23 N m, and flattens the others.)
+                const int least = q == Quantity::Torque ? 1 : 10;
+                QVERIFY2(g->visible() && g->dataCount() > least,
+                         qPrintable(name + QStringLiteral(" %1").arg(g->dataCount())));
                 QVERIFY(allFinite(g));
                 QCOMPARE(g->pen().color(), controllerColor(c));
             }
@@ -171,10 +177,12 @@ void TestControllersWindow::eachSwitchShowsItsController() {
             toggle->click();
             QVERIFY(w.plots()->graph(Quantity::Angle, c, Plant::Nonlinear)->dataCount() > 10);
             QVERIFY(columnShown(w, c));
-            // The metrics under the plots: a settling time on the nonlinear arm.
-            bool number = false;
-            w.gains()->cell("settling", c).toDouble(&number);
-            QVERIFY2(number, qPrintable(w.gains()->cell("settling", c)));
+            // Its metrics on the nonlinear arm: the peak torque and the cost, numbers.
+            for (const char* row : {"peak |u|", "cost J"}) {
+                bool number = false;
+                w.gains()->cell(row, c).toDouble(&number);
+                QVERIFY2(number, qPrintable(name + ": " + w.gains()->cell(row, c)));
+            }
             // Copy the gain table has its column.
             QVERIFY(w.gains()->tableText().contains(
                 w.gains()->model()->headerData(GainsModel::column(c), Qt::Horizontal).toString()));
