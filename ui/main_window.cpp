@@ -638,8 +638,16 @@ void MainWindow::saveSession() {
 }
 
 void MainWindow::showToggles(const Design& design) {
+    bool beyond = false;
     for (Controller c : kControllers) {
-        m_toggleActions[static_cast<std::size_t>(c)]->setVisible(!controllerOff(design, c));
+        const bool on = !controllerOff(design, c);
+        m_toggleActions[static_cast<std::size_t>(c)]->setVisible(on);
+        beyond = beyond || (on && !isPaperController(c));
+    }
+    // With any of those beyond the paper shown, the paper's by their short names too: with all
+    // of them on, the toolbar's actions still fit 1280 px.
+    for (Controller c : kPaperControllers) {
+        controllerToggle(c)->setText(beyond ? controllerShortName(c) : controllerName(c));
     }
 }
 

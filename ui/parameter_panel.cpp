@@ -11,6 +11,7 @@
 #include <QLocale>
 #include <QScrollArea>
 #include <QSignalBlocker>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -136,6 +137,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     m_pages = new QTabWidget;
     m_pages->setObjectName("parameterPages");
     m_pages->setDocumentMode(true);
+    // Three tabs in the 240 px dock at 1280 x 720: narrower padding than the style's (with it
+    // "Controllers" was cut and the tabs scrolled).
+    m_pages->tabBar()->setStyleSheet(QStringLiteral("QTabBar::tab { padding: 4px 7px; }"));
     for (FieldSpec::Page page : kPages) {
         m_pages->addTab(buildPage(page, widgets), pageTitle(page));
     }

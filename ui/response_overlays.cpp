@@ -337,9 +337,12 @@ QString ResponsePlots::hoverText() const { return m_hoverText; }
 
 QString ResponsePlots::responseName(Controller c, Plant p) const {
     // "…, linear": with "(linear model)" two entries a row were wider than a 500 px export.
+    // More than four controllers shown (those beyond the paper on): their short names, so that
+    // three entries a row fit the plot at 1280 x 720.
+    const QString name = m_shortNames ? controllerShortName(c) : controllerName(c);
     return m_mode == PlantMode::Both
-               ? controllerName(c) + (p == Plant::Linear ? tr(", linear") : tr(", nonlinear"))
-               : controllerName(c);
+               ? name + (p == Plant::Linear ? tr(", linear") : tr(", nonlinear"))
+               : name;
 }
 
 void ResponsePlots::clearHover() {

@@ -420,6 +420,11 @@ void ResponsePlots::updateVisibility() {
         return;
     }
     m_shownKey = key;
+    int controllersShown = 0;
+    for (Controller c : kControllers) {
+        controllersShown += shownAs(c, Plant::Linear) != '0' || shownAs(c, Plant::Nonlinear) != '0';
+    }
+    m_shortNames = controllersShown > 4;
     m_legend->clearItems();
     // Three entries a row, two with the plants' longer names; set before the entries are added,
     // which are placed by it (set after, the first legend was one row wider than the plot).

@@ -187,6 +187,7 @@ private:
     /// is shown as soon as its switch is on (it has no response while off).
     std::array<bool, kControllers.size()> m_visible{true, true, true, false, true,
                                                     true, true, true, true};
+    bool m_shortNames = false; ///< the legend names the controllers briefly (responseName())
     bool m_userZoomed = false;
     bool m_fast = false;
     int m_resampleColumns = 0;

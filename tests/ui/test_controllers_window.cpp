@@ -20,10 +20,12 @@
 
 #include <qcustomplot.h>
 
+#include <QAction>
 #include <QCheckBox>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -85,6 +87,13 @@ std::vector<double> coreGains(const DesignInput& in, Controller c) {
     return {K(0), K(1)};
 }
 
+/// The legend names `c`: by its name, or with more than four controllers shown by its short
+/// name.
+bool inLegend(const MainWindow& w, Controller c) {
+    return legendHas(w.plots()->legend(), controllerName(c)) ||
+           legendHas(w.plots()->legend(), controllerShortName(c));
+}
+
 /// Everything of `c` is gone from the window: toggle, curves, column.
 void verifyHidden(const MainWindow& w, Controller c) {
     QTRY_VERIFY2(!w.controllerToggle(c)->isVisible(), qPrintable(controllerName(c)));
@@ -93,7 +102,7 @@ void verifyHidden(const MainWindow& w, Controller c) {
         QVERIFY(!w.plots()->graph(Quantity::Angle, c, p)->visible());
         QCOMPARE(w.plots()->graph(Quantity::Angle, c, p)->dataCount(), 0);
     }
-    QVERIFY(!legendHas(w.plots()->legend(), controllerName(c)));
+    QVERIFY(!inLegend(w, c));
     QVERIFY(!w.gains()->tableText().contains(
         w.gains()->model()->headerData(GainsModel::column(c), Qt::Horizontal).toString()));
 }
@@ -164,7 +173,7 @@ void TestControllersWindow::eachSwitchShowsItsController() {
                 QCOMPARE(g->pen().color(), controllerColor(c));
             }
             QVERIFY(!w.plots()->graph(Quantity::Angle, c, Plant::Linear)->visible());
-            QVERIFY(legendHas(w.plots()->legend(), name));
+            QVERIFY(inLegend(w, c));
             // And on the linear model when both plants are shown.
             w.plantChoice()->setCurrentIndex(static_cast<int>(PlantMode::Both));
             QVERIFY(w.plots()->graph(Quantity::Angle, c, Plant::Linear)->dataCount() > 10);
@@ -173,7 +182,7 @@ void TestControllersWindow::eachSwitchShowsItsController() {
             toggle->click();
             QVERIFY(!w.plots()->graph(Quantity::Angle, c, Plant::Nonlinear)->visible());
             QVERIFY(!columnShown(w, c));
-            QVERIFY(!legendHas(w.plots()->legend(), name));
+            QVERIFY(!inLegend(w, c));
             toggle->click();
             QVERIFY(w.plots()->graph(Quantity::Angle, c, Plant::Nonlinear)->dataCount() > 10);
             QVERIFY(columnShown(w, c));
@@ -294,6 +303,23 @@ void TestControllersWindow::everythingOnFits() {
         QVERIFY(table->columnWidth(GainsModel::column(c)) > 0);
     }
     QVERIFY(!columnShown(w, Controller::MinTime)); // not wired in core yet: off
+    // Seven controllers shown: the legend and the paper's toggles name them briefly, and every
+    // action of the toolbar is on it (none in its overflow menu).
+    QVERIFY(legendHas(w.plots()->legend(), QStringLiteral("LQR+τ")));
+    QCOMPARE(w.controllerToggle(Controller::Deadbeat)->text(), QStringLiteral("Deadbeat"));
+    auto* bar = w.findChild<QToolBar*>("viewToolBar");
+    QVERIFY(bar);
+    for (QAction* action : bar->actions()) {
+        if (action->isVisible() && !action->isSeparator()) {
+            QWidget* shown = bar->widgetForAction(action);
+            QVERIFY2(shown && shown->isVisible(), qPrintable(action->text()));
+        }
+    }
+    // The Controllers tab is not cut: the three tabs fit the dock without scroll buttons.
+    QTabBar* tabs = w.parameters()->pages()->tabBar();
+    QVERIFY2(
+        tabs->sizeHint().width() <= tabs->width(),
+        qPrintable(QStringLiteral("%1 > %2").arg(tabs->sizeHint().width()).arg(tabs->width())));
 }
 
 void TestControllersWindow::hiddenCurvesAreKept() {

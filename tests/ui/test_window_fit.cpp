@@ -219,7 +219,7 @@ void TestWindowFit::gainTableFitsItsColumn() {
             2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
         for (int r = 0; r < table->model()->rowCount(); ++r) {
             for (int c = 0; c < table->model()->columnCount(); ++c) {
-                if (table->isColumnHidden(c)) {
+                if (table->isColumnHidden(c) || table->isRowHidden(r)) { // the extra gains' row
                     continue;
                 }
                 const QModelIndex index = table->model()->index(r, c);
