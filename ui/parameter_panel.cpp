@@ -11,6 +11,7 @@
 #include <QLocale>
 #include <QScrollArea>
 #include <QSignalBlocker>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -21,18 +22,36 @@ namespace armtune::ui {
 
 namespace {
 
-constexpr FieldSpec::Page kPages[] = {FieldSpec::Page::Parameters, FieldSpec::Page::RealArm};
+/// In FieldSpec::Page order (showPage() indexes the tabs by it).
+constexpr FieldSpec::Page kPages[] = {FieldSpec::Page::Parameters, FieldSpec::Page::RealArm,
+                                      FieldSpec::Page::Controllers};
 
 QString pageTitle(FieldSpec::Page page) {
-    return page == FieldSpec::Page::RealArm ? QObject::tr("Real arm") : QObject::tr("Parameters");
+    switch (page) {
+    case FieldSpec::Page::RealArm:
+        return QObject::tr("Real arm");
+    case FieldSpec::Page::Controllers:
+        return QObject::tr("Controllers");
+    case FieldSpec::Page::Parameters:
+        break;
+    }
+    return QObject::tr("Parameters");
 }
 
 /// A line at the top of the page, or "".
 QString pageNote(FieldSpec::Page page) {
-    return page == FieldSpec::Page::RealArm
-               ? QObject::tr("What the responses run on: the controllers are designed on the "
-                             "model of the Parameters page.")
-               : QString();
+    switch (page) {
+    case FieldSpec::Page::RealArm:
+        return QObject::tr("What the responses run on: the controllers are designed on the "
+                           "model of the Parameters page.");
+    case FieldSpec::Page::Controllers:
+        return QObject::tr("Controllers beyond the paper (docs/method.md section 9): each one "
+                           "switched on adds its curves, its toggle in the toolbar and its "
+                           "column in the gain table.");
+    case FieldSpec::Page::Parameters:
+        break;
+    }
+    return QString();
 }
 
 /// The spin boxes of a page in one column: every control's as wide as the widest, so the
@@ -118,6 +137,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     m_pages = new QTabWidget;
     m_pages->setObjectName("parameterPages");
     m_pages->setDocumentMode(true);
+    // Three tabs in the 240 px dock at 1280 x 720: narrower padding than the style's (with it
+    // "Controllers" was cut and the tabs scrolled).
+    m_pages->tabBar()->setStyleSheet(QStringLiteral("QTabBar::tab { padding: 4px 7px; }"));
     for (FieldSpec::Page page : kPages) {
         m_pages->addTab(buildPage(page, widgets), pageTitle(page));
     }
