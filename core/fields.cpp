@@ -618,8 +618,7 @@ std::string designCaption(const DesignInput& in, CaptionSymbols symbols) {
             item[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(item[0])));
             item = window ? withWindowSymbols(item) : item;
         } else if (f.type == FieldType::Boolean) { // a switch beyond the paper, when on
-            item = f.name;
-            item[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(item[0])));
+            item = f.textLabel(); // "compensate the delay", "LQR with integral action"
         } else {
             item = std::string(window && f.uiSymbol[0] ? f.uiSymbol : f.symbol) + " = " +
                    fieldText(f, in) + (f.range.unit[0] ? std::string(" ") + f.range.unit : "");
