@@ -27,24 +27,42 @@ void ControlLaw::start(LawState& s, double preTorque, const Eigen::Vector2d& x0)
     s.reference[1] = x0(1);
     s.referenceTorque = kind == LawKind::Integral ? referenceTorqueAt(*this, s.reference) : 0.0;
     s.remaining = minTime ? minTime->plan.samples : 0;
-    s.sequence.clear();
+    s.replans = 0;
+    if (minTime) { // the design's plan from the initial state, which the controller knows
+        s.sequence = minTime->plan.torque;
+        s.predicted[0] = x0(0);
+        s.predicted[1] = x0(1);
+        s.next = 0;
+    } else {
+        s.sequence.clear();
+    }
 }
 
 double ControlLaw::minTimeTorque(const Eigen::Vector2d& x, LawState& s) const {
     if (s.remaining > 0) {
-        // The samples that remain, from where the arm is: a disturbance or a model mismatch is
-        // corrected, not replayed.
+        // Where the plan said the arm would be (to 1e-9 rad and rad/s, the plan's own end-point
+        // accuracy): its next torque is the re-solved sequence's first, no LP needed.
+        if (s.next < s.sequence.size() && std::abs(x(0) - s.predicted[0]) <= 1e-9 &&
+            std::abs(x(1) - s.predicted[1]) <= 1e-9) {
+            return s.sequence[s.next];
+        }
+        // Elsewhere, the samples that remain from where the arm is: a disturbance or a model
+        // mismatch is corrected, not replayed.
+        s.next = 0;
         if (!solveFixedHorizon(minTime->problem, x, s.remaining, s.sequence)) {
-            try { // pushed out of reach of the remaining samples: the fewest from here
-                const MinTimeSequence again = solveMinTime(minTime->problem, x);
-                s.sequence = again.torque;
-                s.remaining = again.samples;
-            } catch (const std::exception&) {
-                s.remaining = 0; // unreachable from here: the LQR takes over
+            s.remaining = 0; // unreachable from here, or too many plans broken: the LQR
+            if (s.replans < kMinTimeReplans) {
+                ++s.replans;
+                try { // pushed out of reach of the remaining samples: the fewest from here
+                    const MinTimeSequence again = solveMinTime(minTime->problem, x);
+                    s.sequence = again.torque;
+                    s.remaining = again.samples;
+                } catch (const std::exception&) {
+                }
             }
         }
         if (s.remaining > 0 && !s.sequence.empty()) {
-            return s.sequence.front();
+            return s.sequence.front(); // s.next = 0
         }
         s.remaining = 0;
     }
@@ -55,6 +73,14 @@ void ControlLaw::update(LawState& s, const Eigen::Vector2d& x, double raw, doubl
     if (kind == LawKind::MinTime) {
         if (s.remaining > 0) {
             --s.remaining;
+            // The linear model's next state under the torque applied (the plan's prediction).
+            const MinTimeProblem& p = minTime->problem;
+            const Eigen::Vector2d deviation(x(0) - p.model.theta0, x(1));
+            const Eigen::Vector2d next =
+                p.discrete.G * deviation + p.discrete.H * (applied - p.model.u0);
+            s.predicted[0] = next(0) + p.model.theta0;
+            s.predicted[1] = next(1);
+            ++s.next;
         }
         return;
     }

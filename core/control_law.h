@@ -28,6 +28,12 @@ enum class LawKind {
     MinTime,
 };
 
+/// The most fresh searches of the least N a minimum-time response makes after its plan became
+/// infeasible from the measured state (a disturbance, a mismatch the model does not know, an
+/// uncompensated delay); beyond them the LQR takes over, so a plan that can never be kept does
+/// not cost a search at every sample.
+inline constexpr int kMinTimeReplans = 3;
+
 /// The most past commands a Memory law keeps: ceil(3 T / T).
 inline constexpr int kMaxLawMemory = 3;
 
@@ -38,7 +44,10 @@ struct LawState {
     double reference[2] = {};          ///< X^ = (theta^, omega^), the LQR on the linear model
     double referenceTorque = 0.0;      ///< u^, its torque at this sample
     int remaining = 0;                 ///< MinTime: samples to the setpoint; 0: the LQR holds
-    std::vector<double> sequence;      ///< MinTime: the last sequence solved
+    int replans = 0;                   ///< MinTime: fresh searches so far (kMinTimeReplans)
+    std::vector<double> sequence;      ///< MinTime: the last sequence solved, from its next
+    std::size_t next = 0;              ///< MinTime: the index of its torque for this sample
+    double predicted[2] = {};          ///< MinTime: where the linear model says the arm is
 };
 
 /// The law u(k) = uff(k) - K(k) X(k) and its extensions: a table (the finite horizon's, not
