@@ -245,8 +245,8 @@ void beyondPaperLines(std::ostringstream& out, const std::string& P, const Evalu
             const MinTimeDesign& m = *d.minTime.value;
             out << "/* Minimum time under |u| <= " << num(m.problem.umax)
                 << " N m (docs/method.md section 10): the plan from theta(0) = "
-                << num(e.input.simulation.initialAngle) << " rad, omega(0) = "
-                << num(e.input.simulation.initialVelocity)
+                << num(e.input.simulation.initialAngle)
+                << " rad, omega(0) = " << num(e.input.simulation.initialVelocity)
                 << " rad/s on the linear model, then the LQR\n * holds. The feedback law "
                    "re-solves the plan at every sample from the measured state. */\n"
                 << "#define " << P << "MIN_TIME_SAMPLES " << m.plan.samples << "\n";
