@@ -25,7 +25,8 @@ static int compensatedDeadbeatArrives(void) {
             return 0;
         }
         acting = past; /* one sample late: u(k-1) acts over [t_k, t_k+1) */
-        theta = BEYOND_LQI_G[0] * d + BEYOND_LQI_G[1] * omega + BEYOND_LQI_H[0] * (acting - u0) + t0;
+        theta =
+            BEYOND_LQI_G[0] * d + BEYOND_LQI_G[1] * omega + BEYOND_LQI_H[0] * (acting - u0) + t0;
         omega = BEYOND_LQI_G[2] * d + BEYOND_LQI_G[3] * omega + BEYOND_LQI_H[1] * (acting - u0);
         past = u;
     }
