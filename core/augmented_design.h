@@ -20,7 +20,9 @@ namespace armtune {
 /// for the LQI.
 struct AugmentedDesign {
     Eigen::RowVectorXd K;       ///< [K1, K2, K_xi...]: N m/rad, N m s/rad, then per state
-    double feedForward = 0.0;   ///< c in N m: holds (theta_r, 0) with u = u_ss
+    /// c in N m: holds (theta_r, 0) with u = u_ss; for the LQI (in a Design), the constant of
+    /// its reference loop, the LQR's u_ff, which is what its law feeds forward.
+    double feedForward = 0.0;
     double holdingTorque = 0.0; ///< u_ss in N m
     int memory = 0;             ///< p, the augmented states beyond (theta, omega)
     std::vector<std::complex<double>> poles; ///< eigenvalues of Phi - Gamma K

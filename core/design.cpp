@@ -62,7 +62,10 @@ Design computeValidDesign(const DesignInput& in) {
             if (!d.lqr.ok()) { // the LQR is the integral law's reference loop
                 throw std::runtime_error(d.lqr.error);
             }
-            return designLqi(d.discrete, in.q1, in.q2, c.qi, in.r, in.setpoint, d.holdingTorque);
+            AugmentedDesign lqi =
+                designLqi(d.discrete, in.q1, in.q2, c.qi, in.r, in.setpoint, d.holdingTorque);
+            lqi.feedForward = d.lqr.value->feedForward; // its reference loop's constant
+            return lqi;
         },
         c.lqi);
     d.scheduled = attempt<GainSchedule>([&] { return designSchedule(in); }, c.scheduled);

@@ -181,6 +181,7 @@ private slots:
         const SimulationResult lqi = simulate(in, d, Plant::Linear, Controller::Lqi);
         const SimulationResult lqr = simulate(in, d, Plant::Linear, Controller::Lqr);
         QVERIFY(*std::max_element(lqr.torque.begin(), lqr.torque.end()) == 0.09);
+        QCOMPARE(d.lqi.value->feedForward, d.lqr.value->feedForward); // what the table shows
         for (std::size_t k = 0; k < lqr.angle.size(); ++k) {
             ARMTUNE_COMPARE_ABS(lqi.angle[k], lqr.angle[k], 1e-12);
             ARMTUNE_COMPARE_ABS(lqi.torque[k], lqr.torque[k], 1e-12);
