@@ -19,12 +19,12 @@ namespace armtune {
 /// delayed torques u(k-1) ... u(k-p) for delay compensation, the integral of the angle error
 /// for the LQI.
 struct AugmentedDesign {
-    Eigen::RowVectorXd K;       ///< [K1, K2, K_xi...]: N m/rad, N m s/rad, then per state
+    Eigen::RowVectorXd K; ///< [K1, K2, K_xi...]: N m/rad, N m s/rad, then per state
     /// c in N m: holds (theta_r, 0) with u = u_ss; for the LQI (in a Design), the constant of
     /// its reference loop, the LQR's u_ff, which is what its law feeds forward.
     double feedForward = 0.0;
-    double holdingTorque = 0.0; ///< u_ss in N m
-    int memory = 0;             ///< p, the augmented states beyond (theta, omega)
+    double holdingTorque = 0.0;              ///< u_ss in N m
+    int memory = 0;                          ///< p, the augmented states beyond (theta, omega)
     std::vector<std::complex<double>> poles; ///< eigenvalues of Phi - Gamma K
     /// The LQR's: the DARE's solution, its relative residual and iterations (empty for the
     /// deadbeat).
