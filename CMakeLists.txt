@@ -48,3 +48,12 @@ endif()
 if(ARMTUNE_FUZZ)
     add_subdirectory(tests/fuzz)
 endif()
+
+# The libraries' sources compile in batches of 8 (one translation unit each): the Eigen, Qt and
+# QCustomPlot headers are parsed once a batch instead of once a file, which halves a clean
+# build (README "Build"). OFF compiles every file on its own, for quicker rebuilds of one file.
+option(ARMTUNE_UNITY "Compile each library's sources in batches (unity build)" ON)
+if(ARMTUNE_UNITY)
+    set_target_properties(armtune_numerics armtune_formats armtune_ui armtune_cli
+                          PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()

@@ -50,11 +50,13 @@ double ControlLaw::minTimeTorque(const Eigen::Vector2d& x, LawState& s) const {
         // mismatch is corrected, not replayed.
         s.next = 0;
         if (!solveFixedHorizon(minTime->problem, x, s.remaining, s.sequence)) {
+            const int tooFew = s.remaining;
             s.remaining = 0; // unreachable from here, or too many plans broken: the LQR
             if (s.replans < kMinTimeReplans) {
                 ++s.replans;
                 try { // pushed out of reach of the remaining samples: the fewest from here
-                    const MinTimeSequence again = solveMinTime(minTime->problem, x);
+                    const MinTimeSequence again =
+                        solveMinTime(minTime->problem, x, kMinTimeMaxSamples, tooFew + 1);
                     s.sequence = again.torque;
                     s.remaining = again.samples;
                 } catch (const std::exception&) {

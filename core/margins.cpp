@@ -407,34 +407,68 @@ AugmentedModel delayAugmented(const DelayedPlant& p) {
 
 namespace {
 
-/// C(z) = (Kx + Kc (zI - Ac)^-1 Bx) / (1 + Kc (zI - Ac)^-1 Bu) of a law with n_c > 0, on
-/// fixed-capacity matrices (no allocation per frequency). At an eigenvalue of Ac on the unit
-/// circle (an integrator at z = 1) C is infinite.
+/// det(zI - A) of a small real matrix: its coefficients, lowest power first (monic, degree n),
+/// by the recurrence on A's Hessenberg form (La Budde's method), backward stable for small n.
+Eigen::VectorXd characteristicPolynomial(const Eigen::MatrixXd& A) {
+    const Eigen::Index n = A.rows();
+    Eigen::MatrixXd H = A;
+    if (n > 2) {
+        H = Eigen::HessenbergDecomposition<Eigen::MatrixXd>(A).matrixH();
+    }
+    std::vector<Eigen::VectorXd> p(n + 1); // p[i]: the leading i x i block's, degree i
+    p[0] = Eigen::VectorXd::Ones(1);
+    for (Eigen::Index i = 1; i <= n; ++i) {
+        p[i] = Eigen::VectorXd::Zero(i + 1);
+        p[i].tail(i) = p[i - 1];                    // z p[i-1]
+        p[i].head(i) -= H(i - 1, i - 1) * p[i - 1]; // - h_ii p[i-1]
+        double subdiagonal = 1.0;
+        for (Eigen::Index m = 1; m < i; ++m) {
+            subdiagonal *= H(i - m, i - m - 1);
+            p[i].head(i - m) -= H(i - m - 1, i - 1) * subdiagonal * p[i - m - 1];
+        }
+    }
+    return p[n];
+}
+
+/// c(z) by Horner's rule, c lowest power first.
+Complex polynomialAt(const Eigen::VectorXd& c, Complex z) {
+    Complex v = c(c.size() - 1);
+    for (Eigen::Index i = c.size() - 2; i >= 0; --i) {
+        v = times(v, z) + c(i);
+    }
+    return v;
+}
+
+/// C(z) = (Kx + Kc (zI - Ac)^-1 Bx) / (1 + Kc (zI - Ac)^-1 Bu) of a law with n_c > 0, as a
+/// ratio of polynomials computed once: by the matrix determinant lemma,
+/// det(zI - Ac + b k) = det(zI - Ac) (1 + k (zI - Ac)^-1 b), so with p_M(z) = det(zI - M)
+///   C_i(z) = ((Kx_i - 1) p_Ac(z) + p_{Ac - Bx_i Kc}(z)) / p_{Ac - Bu Kc}(z),
+/// a few multiply-adds a frequency instead of a complex LU (docs/method.md section 8.4). Where
+/// the denominator vanishes (an integrator at z = 1, with Bu = 0) C is infinite.
 class LawResponse {
 public:
-    explicit LawResponse(const DynamicLaw& law) : law_(law) {
-        rhs_.resize(law.states(), 3);
-        rhs_.leftCols<2>() = law.Bx.cast<Complex>();
-        rhs_.col(2) = law.Bu.cast<Complex>();
+    explicit LawResponse(const DynamicLaw& law) {
+        const Eigen::VectorXd own = characteristicPolynomial(law.Ac);
+        for (int i = 0; i < 2; ++i) {
+            numerator_[i] =
+                (law.Kx(i) - 1.0) * own + characteristicPolynomial(law.Ac - law.Bx.col(i) * law.Kc);
+        }
+        denominator_ = characteristicPolynomial(law.Ac - law.Bu * law.Kc);
     }
     std::array<Complex, 2> at(Complex z) const {
-        Small M = -law_.Ac.cast<Complex>();
-        M.diagonal().array() += z;
-        const Rhs y = M.partialPivLu().solve(rhs_);
-        const Eigen::Matrix<Complex, 1, 3> t = law_.Kc.cast<Complex>() * y;
-        const Complex den = 1.0 + t(2);
-        if (!y.allFinite() || !std::isfinite(std::abs(den))) {
+        const Complex den = polynomialAt(denominator_, z);
+        const double scale = std::norm(den);
+        if (!(scale > 0.0) || !std::isfinite(scale)) {
             return {Complex(HUGE_VAL, 0.0), Complex(HUGE_VAL, 0.0)};
         }
-        return {(law_.Kx(0) + t(0)) / den, (law_.Kx(1) + t(1)) / den};
+        const Complex inverse = std::conj(den) / scale;
+        return {times(polynomialAt(numerator_[0], z), inverse),
+                times(polynomialAt(numerator_[1], z), inverse)};
     }
 
 private:
-    using Small = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
-                                kMaxLawStates, kMaxLawStates>;
-    using Rhs = Eigen::Matrix<Complex, Eigen::Dynamic, 3, Eigen::ColMajor, kMaxLawStates, 3>;
-    const DynamicLaw& law_;
-    Rhs rhs_;
+    std::array<Eigen::VectorXd, 2> numerator_;
+    Eigen::VectorXd denominator_;
 };
 
 Complex lawLoopGain(const DelayedPlant& p, const LawResponse& c, double omega) {

@@ -351,7 +351,8 @@ Eigen::Vector2d linearEndState(const MinTimeProblem& p, const Eigen::Vector2d& x
     return {X(0) + p.model.theta0, X(1)};
 }
 
-MinTimeSequence solveMinTime(const MinTimeProblem& p, const Eigen::Vector2d& x0, int maxSamples) {
+MinTimeSequence solveMinTime(const MinTimeProblem& p, const Eigen::Vector2d& x0, int maxSamples,
+                             int atLeast) {
     requireProblem(p, x0);
     if (maxSamples < 1 || maxSamples > 100000) {
         throw std::invalid_argument("min-time: the bound on the samples must be in [1, 100000] "
@@ -379,10 +380,13 @@ MinTimeSequence solveMinTime(const MinTimeProblem& p, const Eigen::Vector2d& x0,
     if (atSetpoint(p, x0)) {
         return finish(0, {});
     }
-    MinTimeSolver solver;
+    thread_local MinTimeSolver solver; // its work areas kept between searches
     std::vector<double> best, trial;
-    int lo = 0, hi = -1; // lo infeasible, hi feasible
-    for (int N = 1;; N = std::min(2 * N, maxSamples)) {
+    // lo infeasible (or 0), hi feasible; N = lo + 1, lo + 2, lo + 4, ... until feasible.
+    const int known = std::clamp(atLeast, 1, maxSamples) - 1;
+    int lo = known, hi = -1;
+    for (int step = 1;; step = std::min(2 * step, maxSamples)) {
+        const int N = std::min(known + step, maxSamples);
         if (solver.solve(p, x0, N, trial)) {
             hi = N;
             best = trial;

@@ -65,9 +65,11 @@ Eigen::Vector2d linearEndState(const MinTimeProblem& problem, const Eigen::Vecto
 /// section 10). Throws std::invalid_argument for umax not positive and finite, maxSamples
 /// outside [1, 100000] or a non-finite x0, and std::runtime_error naming --umax and the holding
 /// torque when |u_ss| > umax (the setpoint cannot be held), or naming the bound when no
-/// N <= maxSamples reaches it. Every LP has an iteration cap: it never hangs.
+/// N <= maxSamples reaches it. Every LP has an iteration cap: it never hangs. A caller that
+/// knows every N < atLeast infeasible (a shrinking horizon that broke) passes it: the search
+/// then tries atLeast, atLeast + 1, atLeast + 3, ... first.
 MinTimeSequence solveMinTime(const MinTimeProblem& problem, const Eigen::Vector2d& x0,
-                             int maxSamples = kMinTimeMaxSamples);
+                             int maxSamples = kMinTimeMaxSamples, int atLeast = 1);
 
 /// The fixed-horizon problem for a shrinking-horizon feedback: re-solves an LP of N samples
 /// from the measured state at every call, reusing one ClpSimplex (a solver object per thread of

@@ -111,10 +111,13 @@ else()
     message(STATUS "xvfb-run not found: the smoke_xvfb test is not registered")
 endif()
 
-# Benchmarks: built with the tests, run by scripts/bench, never by ctest.
-add_executable(bench_recompute bench/bench_recompute.cpp)
-target_link_libraries(bench_recompute PRIVATE armtune_ui)
-add_executable(bench_min_time bench/bench_min_time.cpp)
-target_link_libraries(bench_min_time PRIVATE armtune_core)
-add_executable(bench_robustness bench/bench_robustness.cpp)
-target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)
+# Benchmarks: built with the tests, run by scripts/bench, never by ctest; not in the sanitizer
+# build, whose timings would mean nothing (it saves scripts/test a minute).
+if(NOT ARMTUNE_SANITIZE)
+    add_executable(bench_recompute bench/bench_recompute.cpp)
+    target_link_libraries(bench_recompute PRIVATE armtune_ui)
+    add_executable(bench_min_time bench/bench_min_time.cpp)
+    target_link_libraries(bench_min_time PRIVATE armtune_core)
+    add_executable(bench_robustness bench/bench_robustness.cpp)
+    target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)
+endif()

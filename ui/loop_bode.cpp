@@ -13,7 +13,6 @@ namespace armtune::ui {
 
 namespace {
 
-constexpr Controller kLoopControllers[LoopBode::kLoops] = {Controller::Deadbeat, Controller::Lqr};
 /// The magnitude axis holds the curves within these (dB): beyond, a resonance's peak.
 constexpr double kShownDbLow = -100.0, kShownDbHigh = 40.0;
 /// The odd multiples of 180° drawn: 180° (k = 1) down to −1260° (k = −3).

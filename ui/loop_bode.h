@@ -26,7 +26,7 @@ class CurveLayer;
 class LoopBode {
 public:
     /// The loops drawn: 0 the deadbeat, 1 the LQR.
-    static constexpr int kLoops = 2;
+    static constexpr int kLoops = static_cast<int>(std::size(kLoopControllers));
 
     /// Builds the plot, a child of `parent`.
     explicit LoopBode(QWidget* parent);

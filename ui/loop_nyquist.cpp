@@ -13,9 +13,6 @@ namespace armtune::ui {
 
 namespace {
 
-constexpr Controller kLoopControllers[LoopNyquist::kLoops] = {Controller::Deadbeat,
-                                                              Controller::Lqr};
-
 /// A circle of `points` segments.
 QVector<QCPCurveData> circle(double cx, double cy, double radius, int points = 90) {
     QVector<QCPCurveData> pts;

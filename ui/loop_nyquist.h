@@ -25,7 +25,7 @@ class CurveLayer;
 /// of kNyquistClip (loop_response.h), so it neither stretches the axes nor draws a chord.
 class LoopNyquist {
 public:
-    static constexpr int kLoops = 2;
+    static constexpr int kLoops = static_cast<int>(std::size(kLoopControllers));
     /// The curves are kept in view up to this distance from −1.
     static constexpr double kNyquistReach = 2.5;
 

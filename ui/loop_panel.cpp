@@ -17,7 +17,6 @@ namespace armtune::ui {
 
 namespace {
 
-constexpr Controller kLoopControllers[2] = {Controller::Deadbeat, Controller::Lqr};
 QString lineHelp() {
     return LoopPanel::tr("The loop broken at the torque input, with the computation delay: gain "
                          "margin GM, phase margin PM of each gain crossover, delay margin DM (in "

@@ -6,6 +6,7 @@
 #include <QPointF>
 #include <QVector>
 
+#include <iterator>
 #include <vector>
 
 /// @file
@@ -14,6 +15,9 @@
 /// by designing again.
 
 namespace armtune::ui {
+
+/// The loops the Loop panel draws (its Bode and Nyquist plots and its margins lines), in order.
+inline constexpr Controller kLoopControllers[] = {Controller::Deadbeat, Controller::Lqr};
 
 /// The frequency response of one loop, ready to draw. Every value is finite.
 struct LoopResponse {

@@ -16,6 +16,7 @@
 //   correct digits").
 
 #include "compare.h"
+#include "sanitizer.h"
 
 #include "evaluation.h"
 #include "report.h"
@@ -81,6 +82,7 @@ std::vector<DesignInput> envelope() {
     std::uniform_real_distribution<double> angle(-kPi, kPi), unit(0.0, 1.0);
     for (int i = 0; i < 1500; ++i) {
         DesignInput in = base;
+        const bool kept = !test::kSanitized || i % 5 == 0; // every fifth under the sanitizers
         in.arm.mass = logUniform(rng, 1e-3, 1e3);
         in.arm.length = logUniform(rng, 1e-2, 10.0);
         in.arm.gravity = unit(rng) < 0.1 ? 0.0 : 9.81;
@@ -92,7 +94,9 @@ std::vector<DesignInput> envelope() {
         in.theta0 = angle(rng);
         in.setpoint = unit(rng) < 0.5 ? in.theta0 : angle(rng);
         in.horizon = static_cast<int>(std::round(logUniform(rng, 1.0, 1e5)));
-        designs.push_back(in);
+        if (kept) { // drawn either way: the rows are the same designs in both builds
+            designs.push_back(in);
+        }
     }
     for (DesignInput& in : designs) {
         // Short responses: the properties, not the run time, are under test.
@@ -372,8 +376,10 @@ void TestEnvelope::everyDesignKeepsItsPromises() {
     qInfo("C headers scanned for %td designs (N <= %d)", headersScanned, kHeaderScanHorizon);
     QVERIFY2(failures.empty(), (std::to_string(failures.size()) + " broken promises").c_str());
     // Most of the envelope is designable: these are not vacuous.
-    QVERIFY(deadbeatOk > 1000 && lqrOk > 1000 && finiteOk > 1000 && diverged > 0);
-    QVERIFY(headersScanned > 1000);
+    // Of 1628 designs (428 under the sanitizers: the 128 corners and every fifth random one).
+    const int most = test::kSanitized ? 380 : 1000, scanned = test::kSanitized ? 250 : 1000;
+    QVERIFY(deadbeatOk > most && lqrOk > most && finiteOk > most && diverged > 0);
+    QVERIFY(headersScanned > scanned);
 }
 
 QTEST_APPLESS_MAIN(TestEnvelope)

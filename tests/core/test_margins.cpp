@@ -53,6 +53,7 @@ private slots:
     void dynamicLawMargins_data();
     void dynamicLawMargins();
     void staticLawIsTheGain();
+    void generalLawIsItsTransferFunction();
     void badLawIsRefused();
 };
 
@@ -411,6 +412,77 @@ void TestMargins::staticLawIsTheGain() {
         QCOMPARE(closedLoopRadius(l.plant, staticLaw(K), 1.3), closedLoopRadius(l.plant, K, 1.3));
         QCOMPARE(loopGain(l.plant, staticLaw(K), 3.0), loopGain(l.plant, K, 3.0));
     }
+}
+
+void TestMargins::generalLawIsItsTransferFunction() {
+    // The margins evaluate C(z) as a ratio of characteristic polynomials (docs/method.md
+    // section 8.4); here it is checked against C = (Kx + Kc R Bx) / (1 + Kc R Bu) with
+    // R = (zI - Ac)^-1 from a complex LU, for laws of every size with general Ac, Bx, Bu (Ac
+    // scaled to a spectral radius of 0.8), a delay line's nilpotent Ac, and an integrator near
+    // z = 1 (the lowest frequencies of the sweep).
+    DesignInput in = presetInput(Preset::Paper);
+    in.sensor.delay = 0.03;
+    const Loops l = loops(in);
+    std::mt19937_64 rng(20261218);
+    std::normal_distribution<double> gauss;
+    auto random = [&](Eigen::Index rows, Eigen::Index cols, double scale) {
+        Eigen::MatrixXd m(rows, cols);
+        for (Eigen::Index i = 0; i < m.size(); ++i) {
+            m(i) = scale * gauss(rng);
+        }
+        return m;
+    };
+    using Complex = std::complex<double>;
+    int checked = 0;
+    for (int n = 1; n <= kMaxLawStates; ++n) {
+        for (int kind = 0; kind < 3; ++kind) {
+            DynamicLaw law;
+            law.Kx = random(1, 2, 10.0);
+            law.Kc = random(1, n, 0.3);
+            law.Bx = random(n, 2, 0.3);
+            law.Bu = random(n, 1, 0.3);
+            if (kind == 0) {
+                law.Ac = random(n, n, 1.0);
+                const double rho = Eigen::EigenSolver<Eigen::MatrixXd>(law.Ac, false)
+                                       .eigenvalues()
+                                       .cwiseAbs()
+                                       .maxCoeff();
+                law.Ac *= 0.8 / rho;
+            } else if (kind == 1) { // a delay line: ones below the diagonal
+                law.Ac = Eigen::MatrixXd::Zero(n, n);
+                law.Ac.diagonal(-1).setOnes();
+            } else { // an integrator on the first state
+                law.Ac = 0.5 * Eigen::MatrixXd::Identity(n, n);
+                law.Ac(0, 0) = 1.0;
+            }
+            for (const double w : {1e-4, 0.01, 0.7, 5.0, 20.0, 31.0}) {
+                const Complex z = std::polar(1.0, w * in.period);
+                const Eigen::MatrixXcd M =
+                    z * Eigen::MatrixXcd::Identity(n, n) - law.Ac.cast<Complex>();
+                const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
+                const Eigen::MatrixXcd rx = lu.solve(law.Bx.cast<Complex>());
+                const Eigen::VectorXcd ru = lu.solve(law.Bu.cast<Complex>());
+                const Eigen::RowVector2cd top =
+                    law.Kx.cast<Complex>() + law.Kc.cast<Complex>() * rx;
+                const Complex den = 1.0 + (law.Kc.cast<Complex>() * ru)(0);
+                const std::array<Complex, 2> P = delayedResolvent(l.plant, w);
+                const Complex expected = (top(0) * P[0] + top(1) * P[1]) / den;
+                const Complex got = loopGain(l.plant, law, w);
+                QVERIFY2(std::abs(got - expected) <= 1e-11 * std::abs(expected),
+                         qPrintable(QStringLiteral("n_c %1, kind %2, w %3: |diff| %4 of %5")
+                                        .arg(n)
+                                        .arg(kind)
+                                        .arg(w)
+                                        .arg(std::abs(got - expected))
+                                        .arg(std::abs(expected))));
+                ++checked;
+            }
+        }
+    }
+    QCOMPARE(checked, kMaxLawStates * 3 * 6);
+    // At z = 1 exactly the integrator's C is infinite (Bu = 0: the denominator is z - 1).
+    const DynamicLaw integrator = integralLaw(Eigen::RowVector3d(1.0, 0.5, 0.2));
+    QVERIFY(!std::isfinite(std::abs(loopGain(l.plant, integrator, 0.0))));
 }
 
 void TestMargins::badLawIsRefused() {

@@ -16,7 +16,9 @@
 #include "parameter_panel.h"
 #include "resident_memory.h"
 
+#include "sanitizer.h"
 #include <QCheckBox>
+
 #include <QComboBox>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -25,15 +27,6 @@
 
 #include <cmath>
 #include <random>
-
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ARMTUNE_HAS_ASAN 1
-#endif
-#endif
-#ifndef ARMTUNE_HAS_ASAN
-#define ARMTUNE_HAS_ASAN 0
-#endif
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -196,7 +189,9 @@ void TestSoak::tenThousandEdits() {
     QUndoStack* undo = w.document()->undoStack();
     const double startMegabytes = residentMegabytes();
     SoakCounts n;
-    for (int i = 0; i < 10000; ++i) {
+    // 10^4 edits; 2500 of the same sequence in the sanitizer build (support/sanitizer.h).
+    const int total = test::kSanitized ? 2500 : 10000;
+    for (int i = 0; i < total; ++i) {
         randomOperation(w, controls, file, draw, n);
         if (QTest::currentTestFailed()) {
             return; // a failed save/open round trip ends the test
@@ -213,7 +208,7 @@ void TestSoak::tenThousandEdits() {
     const auto [edits, undos, redos, trips] = n;
     qInfo("%d edits, %d undos, %d redos, %d save/open round trips; resident %.0f -> %.0f MB", edits,
           undos, redos, trips, startMegabytes, residentMegabytes());
-    QVERIFY(edits > 5000 && undos > 500 && redos > 100 && trips > 200);
+    QVERIFY(edits > total / 2 && undos > total / 20 && redos > total / 100 && trips > total / 50);
     // The end state equals a fresh computation of the final input.
     QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 30000);
     const DesignInput last = w.document()->input();
@@ -236,7 +231,7 @@ void TestSoak::tenThousandEdits() {
     QCOMPARE(w.document()->input(), readDesignFile(file.toStdString()));
     // No growth beyond the buffers of the largest design seen. (Under AddressSanitizer freed
     // memory sits in its quarantine, so there the leak check at exit is the test.)
-#if !defined(__SANITIZE_ADDRESS__) && !ARMTUNE_HAS_ASAN
+#if !ARMTUNE_SANITIZED
     QVERIFY2(residentMegabytes() < startMegabytes + 100.0,
              qPrintable(QString::number(residentMegabytes())));
 #endif
