@@ -34,10 +34,14 @@ AugmentedModel integralAugmented(const AugmentedModel& model) {
     if (model.integratorStates != 0) {
         throw std::invalid_argument("integral action: the model has an integrator already");
     }
+    if (!(std::isfinite(model.period) && model.period > 0.0)) {
+        throw std::invalid_argument("integral action: the period must be positive (got " +
+                                    formatNumber(model.period) + ")");
+    }
     AugmentedModel out = model;
     out.Phi = Eigen::MatrixXd::Zero(n + 1, n + 1);
     out.Phi.topLeftCorner(n, n) = model.Phi;
-    out.Phi(n, 0) = 1.0; // xi(k+1) = xi(k) + theta(k) - theta_r
+    out.Phi(n, 0) = model.period; // xi(k+1) = xi(k) + T (theta(k) - theta_r)
     out.Phi(n, n) = 1.0;
     out.Gamma = Eigen::VectorXd::Zero(n + 1);
     out.Gamma.head(n) = model.Gamma;
@@ -134,18 +138,22 @@ DynamicLaw delayCompensationLaw(const Eigen::RowVectorXd& Kaug) {
     return law;
 }
 
-DynamicLaw integralLaw(const Eigen::RowVectorXd& Kaug) {
+DynamicLaw integralLaw(const Eigen::RowVectorXd& Kaug, double period) {
     if (Kaug.size() != 3) {
         throw std::invalid_argument("integral action: K_aug must have 3 entries (K1, K2, Ki; "
                                     "got " +
                                     std::to_string(Kaug.size()) + ")");
+    }
+    if (!(std::isfinite(period) && period > 0.0)) {
+        throw std::invalid_argument("integral action: the period must be positive (got " +
+                                    formatNumber(period) + ")");
     }
     DynamicLaw law;
     law.Kx = Kaug.head<2>();
     law.Kc = Kaug.tail(1);
     law.Ac = Eigen::MatrixXd::Ones(1, 1);
     law.Bx = Eigen::MatrixXd::Zero(1, 2);
-    law.Bx(0, 0) = 1.0;
+    law.Bx(0, 0) = period;
     law.Bu = Eigen::VectorXd::Zero(1);
     requireLaw(law);
     return law;

@@ -23,9 +23,10 @@ struct AugmentedModel {
     int size() const { return static_cast<int>(Phi.rows()); }
 };
 
-/// `model` with the integrator xi(k+1) = xi(k) + theta(k) - theta_r appended as the last
-/// state (for the loop only its part Phi(last, 0) = 1 matters). std::invalid_argument when
-/// `model` has one already or is not at least 2 x 2.
+/// `model` with the integrator xi(k+1) = xi(k) + T (theta(k) - theta_r) appended as the last
+/// state, T = model.period (for the loop only its part Phi(last, 0) = T matters; designLqi
+/// designs on it). std::invalid_argument when `model` has one already, is not at least 2 x 2
+/// or its period is not positive.
 AugmentedModel integralAugmented(const AugmentedModel& model);
 
 /// Q = diag(q1, q2, 0 ... 0[, qi]) for `model`: the arm's angle and velocity, none on the
@@ -67,8 +68,8 @@ DynamicLaw augmentedLaw(const AugmentedModel& model, const Eigen::RowVectorXd& K
 /// diagonal), Bx = 0, Bu = e1, Kc = K_aug(2:).
 DynamicLaw delayCompensationLaw(const Eigen::RowVectorXd& Kaug);
 
-/// The LQI from K_aug (1 x 3, on [x; xi]): xi the integral of the angle error, Ac = 1,
-/// Bx = [1 0], Bu = 0, Kc = K_aug(2).
-DynamicLaw integralLaw(const Eigen::RowVectorXd& Kaug);
+/// The LQI from K_aug (1 x 3, on [x; xi]): xi the integral of the angle error over the period
+/// T (s, > 0), Ac = 1, Bx = [T 0], Bu = 0, Kc = K_aug(2): the law of integralAugmented().
+DynamicLaw integralLaw(const Eigen::RowVectorXd& Kaug, double period);
 
 } // namespace armtune

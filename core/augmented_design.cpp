@@ -71,11 +71,8 @@ AugmentedDesign designDelayDeadbeat(const LinearModel& model, const DiscreteMode
 AugmentedDesign designDelayLqr(const LinearModel& model, const DiscreteModel& sampled, double delay,
                                double q1, double q2, double r, double setpoint, double uss) {
     const AugmentedModel dm = delayModel(model, sampled, delay);
-    const Eigen::Index n = dm.Phi.rows();
-    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
-    Q(0, 0) = q1;
-    Q(1, 1) = q2;
-    const DareSolutionN dare = solveDare(dm.Phi, dm.Gamma, Q, r);
+    // Q weights the arm's state only (zero on the delayed torques).
+    const DareSolutionN dare = solveDare(dm.Phi, dm.Gamma, augmentedWeights(dm, q1, q2, 0.0), r);
     AugmentedDesign d;
     d.K = dare.K;
     d.P = dare.P;
@@ -94,15 +91,12 @@ AugmentedDesign designLqi(const DiscreteModel& sampled, double q1, double q2, do
         throw std::invalid_argument("the integral weight qi must be positive (got " +
                                     std::to_string(qi) + ")");
     }
-    Eigen::MatrixXd Phi = Eigen::MatrixXd::Zero(3, 3);
-    Phi.topLeftCorner<2, 2>() = sampled.G;
-    Phi(2, 0) = sampled.period; // z(k+1) = z(k) + T (theta(k) - theta_r)
-    Phi(2, 2) = 1.0;
-    Eigen::VectorXd Gamma = Eigen::VectorXd::Zero(3);
-    Gamma.head<2>() = sampled.H;
-    const Eigen::Vector3d weights(q1, q2, qi);
-    const Eigen::MatrixXd Q = weights.asDiagonal();
-    const DareSolutionN dare = solveDare(Phi, Gamma, Q, r);
+    AugmentedModel arm; // the sampled arm, then z(k+1) = z(k) + T (theta(k) - theta_r)
+    arm.Phi = sampled.G;
+    arm.Gamma = sampled.H;
+    arm.period = sampled.period;
+    const AugmentedModel a = integralAugmented(arm);
+    const DareSolutionN dare = solveDare(a.Phi, a.Gamma, augmentedWeights(a, q1, q2, qi), r);
     AugmentedDesign d;
     d.K = dare.K;
     d.P = dare.P;
@@ -111,7 +105,7 @@ AugmentedDesign designLqi(const DiscreteModel& sampled, double q1, double q2, do
     d.memory = 1;
     d.holdingTorque = uss;
     d.feedForward = uss + d.K(0) * setpoint;
-    d.poles = eigenvalues(Phi - Gamma * d.K);
+    d.poles = eigenvalues(a.Phi - a.Gamma * d.K);
     return d;
 }
 

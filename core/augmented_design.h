@@ -52,8 +52,9 @@ AugmentedDesign designDelayLqr(const LinearModel& model, const DiscreteModel& sa
                                double q1, double q2, double r, double setpoint, double uss);
 
 /// The LQR with integral action: the state [x - x_r, z] with z(k+1) = z(k) + T (theta(k) -
-/// theta_r) (rad s), Q = diag(q1, q2, qi). The law is u = c - K1 theta - K2 omega - Ki z with
-/// c = u_ss + K1 theta_r. Throws as solveDare().
+/// theta_r) (rad s), Q = diag(q1, q2, qi), on integralAugmented()'s model. Its feedForward here
+/// is u_ss + K1 theta_r; computeDesign() replaces it with the LQR's u_ff, which the law's
+/// reference loop feeds forward (docs/method.md section 11.2). Throws as solveDare().
 AugmentedDesign designLqi(const DiscreteModel& sampled, double q1, double q2, double qi, double r,
                           double setpoint, double uss);
 

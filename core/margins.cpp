@@ -575,15 +575,8 @@ ControllerMargins controllerMargins(const DesignInput& input, const Design& desi
     m.deadbeatDelay = compensated(design.deadbeatDelay);
     m.lqrDelay = compensated(design.lqrDelay);
     if (design.lqi.ok()) {
-        const AugmentedDesign& a = *design.lqi.value;
-        DynamicLaw law; // z(k+1) = z(k) + T theta(k) + ...: the integral of the angle
-        law.Kx = a.stateGain();
-        law.Kc = Eigen::RowVectorXd::Constant(1, a.K(2));
-        law.Ac = Eigen::MatrixXd::Identity(1, 1);
-        law.Bx = Eigen::MatrixXd::Zero(1, 2);
-        law.Bx(0, 0) = input.period;
-        law.Bu = Eigen::VectorXd::Zero(1);
-        m.lqi = loopMargins(plant, law, sweep);
+        // z(k+1) = z(k) + T theta(k) + ...: the integral of the angle, as designLqi has it
+        m.lqi = loopMargins(plant, integralLaw(design.lqi.value->K, input.period), sweep);
     }
     if (design.minTime.ok() && m.lqr) {
         m.minTime = m.lqr; // once at the setpoint the LQR holds it

@@ -100,6 +100,19 @@ void addBeyondPaperRows(const Design& d, std::vector<Row>& rows) {
     augmented("deadbeat-delay", d.deadbeatDelay, false);
     augmented("lqr-delay", d.lqrDelay, false);
     augmented("lqi", d.lqi, true);
+    if (!d.minTime.off) {
+        if (!d.minTime.ok()) {
+            add("min-time", "error", d.minTime.error, "");
+        } else {
+            const MinTimeSequence& plan = d.minTime.value->plan;
+            add("min-time", "samples to the setpoint N", std::to_string(plan.samples), "samples");
+            add("min-time", "time N T", num(plan.time), "s");
+            add("min-time", "torque limit u_max", num(d.minTime.value->problem.umax), "N m");
+            for (std::size_t k = 0; k < plan.torque.size(); ++k) {
+                add("min-time", "u(" + std::to_string(k) + ")", num(plan.torque[k]), "N m");
+            }
+        }
+    }
     if (!d.scheduled.off) {
         if (!d.scheduled.ok()) {
             add("scheduled", "error", d.scheduled.error, "");

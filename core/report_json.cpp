@@ -96,7 +96,7 @@ ordered_json matrixJson(const Eigen::MatrixXd& m) {
 }
 
 /// The controllers beyond the paper that are on (docs/method.md section 11), each its design or
-/// its error, added to `j`: "deadbeatDelay", "lqrDelay", "lqi", "scheduled".
+/// its error, added to `j`: "deadbeatDelay", "lqrDelay", "lqi", "minTime", "scheduled".
 void beyondPaperJson(const Design& d, ordered_json& j) {
     auto augmented = [&j](const char* key, const Outcome<AugmentedDesign>& o, bool lqr) {
         if (o.off) {
@@ -139,6 +139,20 @@ void beyondPaperJson(const Design& d, ordered_json& j) {
             x["error"] = d.lqi.error;
         }
         j["lqi"] = x;
+    }
+    if (!d.minTime.off) {
+        ordered_json x;
+        if (d.minTime.ok()) {
+            const MinTimeDesign& m = *d.minTime.value;
+            x["samples"] = m.plan.samples;
+            x["time"] = m.plan.time;
+            x["umax"] = m.problem.umax;
+            x["torque"] = m.plan.torque;
+            x["final"] = {m.plan.final(0), m.plan.final(1)};
+        } else {
+            x["error"] = d.minTime.error;
+        }
+        j["minTime"] = x;
     }
     if (!d.scheduled.off) {
         ordered_json x;
@@ -317,6 +331,12 @@ constexpr PathUnit kReportUnits[] = {
     {"lqi.K.0", "N m/rad"},
     {"lqi.K.1", "N m s/rad"},
     {"lqi.Ki", "N m/(rad s)"},
+    {"minTime.samples", "samples"},
+    {"minTime.time", "s"},
+    {"minTime.umax", "N m"},
+    {"minTime.torque.*", "N m"},
+    {"minTime.final.0", "rad"},
+    {"minTime.final.1", "rad/s"},
     {"scheduled.points.*.theta0", "rad"},
     {"scheduled.points.*.K.0", "N m/rad"},
     {"scheduled.points.*.K.1", "N m s/rad"},

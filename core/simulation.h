@@ -32,7 +32,7 @@ enum class Controller {
     Deadbeat,  ///< u = R - K X (eq. 14), Fig. 3-b, 4-b.
     Lqr,       ///< steady-state LQR u = u_ff - K X, Fig. 3-c, 4-c.
     LqrFinite, ///< finite-horizon LQR u = u_ff(k) - K(k) X for k < N, u = u_ss after.
-    // Beyond the paper (docs/method.md section 9), each designed when its switch is on:
+    // Beyond the paper (docs/method.md section 11), each designed when its switch is on:
     DeadbeatDelay, ///< the deadbeat on the delay-augmented model (compensateDelay)
     LqrDelay,      ///< the LQR on the delay-augmented model (compensateDelay)
     Lqi,           ///< the LQR with integral action (lqi)

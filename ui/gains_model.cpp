@@ -259,14 +259,19 @@ void writePoles(CellWriter& w, Controller c, const std::vector<std::complex<doub
     w.set(kPole2, c, GainsModel::tr("%1 poles").arg(poles.size()), tip);
 }
 
-/// A law on an augmented state (docs/method.md section 9): the delay-compensated deadbeat and
+/// The diagnostic cell of a controller whose switch is off, naming the switch.
+void writeOff(CellWriter& w, Controller c) {
+    w.set(kDiagnostic, c, GainsModel::tr("off"),
+          GainsModel::tr("Off: switch it on in the Controllers tab (%1)")
+              .arg(QString::fromLatin1(controllerSwitchFlag(c))));
+}
+
+/// A law on an augmented state (docs/method.md section 11): the delay-compensated deadbeat and
 /// LQR, the LQR with integral action.
 void writeAugmented(CellWriter& w, Controller c, const Outcome<AugmentedDesign>& outcome) {
     if (outcome.off) {
         w.setGainsUnavailable(c);
-        w.set(kDiagnostic, c, GainsModel::tr("off"),
-              GainsModel::tr("Off: switch it on in the Controllers tab (%1)")
-                  .arg(QString::fromLatin1(controllerSwitchFlag(c))));
+        writeOff(w, c);
         return;
     }
     if (!outcome.ok()) {
@@ -279,8 +284,9 @@ void writeAugmented(CellWriter& w, Controller c, const Outcome<AugmentedDesign>&
     w.set(kK1, c, formatValue(a.K(0)));
     w.set(kK2, c, formatValue(a.K(1)));
     w.set(kFeedForward, c, formatValue(a.feedForward),
-          c == Controller::Lqi ? GainsModel::tr("c = u_ss + K1 θr, the integrator's state aside")
-                               : GainsModel::tr("c: holds (θr, 0) with u = u_ss"));
+          c == Controller::Lqi
+              ? GainsModel::tr("c: the LQR's u_ff, which its reference loop feeds forward")
+              : GainsModel::tr("c: holds (θr, 0) with u = u_ss"));
     writePoles(w, c, a.poles);
     QStringList extra;
     for (Eigen::Index i = 2; i < a.K.size(); ++i) {
@@ -290,7 +296,8 @@ void writeAugmented(CellWriter& w, Controller c, const Outcome<AugmentedDesign>&
         w.set(kExtraGains, c, dash(), GainsModel::tr("no delay: no torque on its way"));
     } else if (c == Controller::Lqi) {
         w.set(kExtraGains, c, GainsModel::tr("Ki %1").arg(extra.join(QStringLiteral(", "))),
-              GainsModel::tr("Ki = %1 N m/(rad s), on the integral of θ − θr")
+              GainsModel::tr("Ki = %1 N m/(rad s), on the integral of θ − θ̂ (θ̂: the LQR's "
+                             "response on the model)")
                   .arg(formatValue(a.K(2))));
     } else {
         QStringList named;
@@ -323,9 +330,12 @@ void writeScheduled(CellWriter& w, const Evaluation& e) {
     const Outcome<GainSchedule>& outcome = e.design.scheduled;
     if (outcome.off || !outcome.ok()) {
         w.setGainsUnavailable(c);
-        w.set(kDiagnostic, c, outcome.off ? GainsModel::tr("off") : GainsModel::tr("not designed"),
-              outcome.off ? GainsModel::tr("Off: switch it on in the Controllers tab (--scheduled)")
-                          : QString::fromStdString(outcome.error));
+        if (outcome.off) {
+            writeOff(w, c);
+        } else {
+            w.set(kDiagnostic, c, GainsModel::tr("not designed"),
+                  QString::fromStdString(outcome.error));
+        }
         return;
     }
     const GainSchedule& s = *outcome.value;
@@ -362,8 +372,7 @@ void writeMinTime(CellWriter& w, const Design& d) {
     w.setGainsUnavailable(c);
     const QString error = QString::fromStdString(designError(d, c));
     if (controllerOff(d, c)) {
-        w.set(kDiagnostic, c, GainsModel::tr("off"),
-              GainsModel::tr("Off: switch it on in the Controllers tab (--min-time)"));
+        writeOff(w, c);
     } else if (!error.isEmpty()) {
         w.set(kDiagnostic, c, GainsModel::tr("not designed"), error);
     } else {

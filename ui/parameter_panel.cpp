@@ -45,7 +45,7 @@ QString pageNote(FieldSpec::Page page) {
         return QObject::tr("What the responses run on: the controllers are designed on the "
                            "model of the Parameters page.");
     case FieldSpec::Page::Controllers:
-        return QObject::tr("Controllers beyond the paper (docs/method.md section 9): each one "
+        return QObject::tr("Controllers beyond the paper (docs/method.md section 11): each one "
                            "switched on adds its curves, its toggle in the toolbar and its "
                            "column in the gain table.");
     case FieldSpec::Page::Parameters:

@@ -7,6 +7,7 @@
 
 #include "compare.h"
 
+#include "control_law.h"
 #include "design.h"
 #include "evaluation.h"
 #include "margins.h"
@@ -25,6 +26,15 @@ namespace {
 DesignInput quiet() {
     DesignInput in = presetInput(Preset::Paper);
     in.disturbances.clear();
+    return in;
+}
+
+/// quiet() with the minimum-time law on under u_max = 0.15 N m.
+DesignInput minTimeUnderALimit() {
+    DesignInput in = quiet();
+    in.controllers.minTime = true;
+    in.simulation.limitTorque = true;
+    in.simulation.maxTorque = 0.15;
     return in;
 }
 
@@ -154,6 +164,44 @@ private slots:
                             1e-10);
     }
 
+    void shippedLawsKeepTheirMargins() {
+        // controllerMargins() of the laws the design ships, against docs/method.md sections
+        // 8.4 and 11.1 (the paper's example, q1 = 4, q2 = 1, R = 1): the compensated laws at
+        // tau = T and 1.5 T, and the LQI with qi = 0.5, whose integrator runs over T.
+        auto at = [](double delaySamples) {
+            DesignInput in = presetInput(Preset::Paper);
+            in.sensor.delay = delaySamples * in.period;
+            in.controllers.compensateDelay = delaySamples > 0.0;
+            in.controllers.lqi = delaySamples == 0.0;
+            in.controllers.qi = 0.5;
+            return controllerMargins(in, computeDesign(in));
+        };
+        const ControllerMargins one = at(1.0);
+        QVERIFY(one.deadbeatDelay && one.deadbeatDelay->stable && one.deadbeatDelay->gainMargin);
+        ARMTUNE_COMPARE_ABS(*one.deadbeatDelay->gainMargin, 1.40, 5e-3);
+        ARMTUNE_COMPARE_ABS(*one.deadbeatDelay->lowerGainMargin, 0.68, 5e-3);
+        ARMTUNE_COMPARE_ABS(*one.deadbeatDelay->delayMargin, 0.052, 5e-4);
+        QVERIFY(one.lqrDelay && one.lqrDelay->stable && one.lqrDelay->gainMargin);
+        ARMTUNE_COMPARE_ABS(*one.lqrDelay->gainMargin, 1.34374, 5e-6);
+        ARMTUNE_COMPARE_ABS(*one.lqrDelay->phaseMargin, -34.578, 5e-4);
+        ARMTUNE_COMPARE_ABS(*one.lqrDelay->phaseMarginFrequency, 3.0811, 5e-5);
+        ARMTUNE_COMPARE_ABS(one.lqrDelay->sensitivityPeak, 3.9092, 5e-5);
+        ARMTUNE_COMPARE_ABS(*one.lqrDelay->delayMargin, 0.135, 5e-4);
+        const ControllerMargins oneAndHalf = at(1.5);
+        QVERIFY(oneAndHalf.lqrDelay && oneAndHalf.lqrDelay->lowerGainMargin);
+        ARMTUNE_COMPARE_ABS(*oneAndHalf.lqrDelay->gainMargin, 1.3356, 5e-5);
+        ARMTUNE_COMPARE_ABS(*oneAndHalf.lqrDelay->lowerGainMargin, 0.484975, 5e-7);
+        ARMTUNE_COMPARE_ABS(oneAndHalf.lqrDelay->sensitivityPeak, 3.9797, 5e-5);
+        const ControllerMargins none = at(0.0);
+        QVERIFY(none.lqi && none.lqi->stable && none.lqi->gainMargin && none.lqi->phaseMargin);
+        ARMTUNE_COMPARE_ABS(*none.lqi->gainMargin, 1.99083, 5e-6);
+        ARMTUNE_COMPARE_ABS(*none.lqi->phaseMargin, 59.450, 5e-4);
+        ARMTUNE_COMPARE_ABS(*none.lqi->phaseMarginFrequency, 13.384, 5e-4);
+        ARMTUNE_COMPARE_ABS(none.lqi->sensitivityPeak, 2.0093, 5e-5);
+        ARMTUNE_COMPARE_ABS(*none.lqi->delayMargin, 0.0775, 5e-5);
+        QVERIFY(!none.deadbeatDelay && !none.lqrDelay); // off without the switch
+    }
+
     void lqiRemovesTheSteadyErrorOfATorqueStep() {
         DesignInput in = quiet();
         in.controllers.lqi = true;
@@ -247,10 +295,7 @@ private slots:
     }
 
     void minTimeReachesTheSetpointInItsSamplesThenHolds() {
-        DesignInput in = quiet();
-        in.controllers.minTime = true;
-        in.simulation.limitTorque = true;
-        in.simulation.maxTorque = 0.15;
+        DesignInput in = minTimeUnderALimit();
         const Design d = computeDesign(in);
         QVERIFY2(d.minTime.ok(), d.minTime.error.c_str());
         const int N = d.minTime.value->plan.samples;
@@ -274,10 +319,7 @@ private slots:
     }
 
     void minTimeCorrectsADisturbanceOnTheWay() {
-        DesignInput in = quiet();
-        in.controllers.minTime = true;
-        in.simulation.limitTorque = true;
-        in.simulation.maxTorque = 0.15;
+        DesignInput in = minTimeUnderALimit();
         in.disturbances = {{0.2, 0.05, DisturbanceUnit::Radians}}; // during the move
         const Design d = computeDesign(in);
         const int N = d.minTime.value->plan.samples;
@@ -288,6 +330,35 @@ private slots:
         // On the nonlinear arm the LQR finishes what the linear plan leaves.
         const SimulationResult arm = simulate(in, d, Plant::Nonlinear, Controller::MinTime);
         QVERIFY(std::abs(arm.angle.back() - in.setpoint) < 1e-6);
+    }
+
+    void minTimeReplansThenHandsOverToTheLqr() {
+        // A joint that never moves (a mismatch no model knows): each sample the remaining
+        // horizon is infeasible from x0, so the law searches the least N again (N itself, from
+        // the broken horizon up), at most kMinTimeReplans times; then the LQR holds.
+        DesignInput in = minTimeUnderALimit();
+        const Design d = computeDesign(in);
+        QVERIFY2(d.minTime.ok(), d.minTime.error.c_str());
+        const MinTimeDesign& m = *d.minTime.value;
+        const ControlLaw law = controlLaw(in, d, Controller::MinTime);
+        const Eigen::Vector2d x0(in.simulation.initialAngle, 0.0);
+        LawState s;
+        law.start(s, m.plan.torque.front(), x0);
+        std::vector<int> replans;
+        for (std::size_t k = 0; k < 12; ++k) {
+            const double u = law.torque(k, x0, s);
+            QVERIFY(std::abs(u) <= 0.15 || s.remaining == 0);
+            if (s.remaining > 0) {
+                QCOMPARE(s.remaining, m.plan.samples); // searched again: the same least N
+            }
+            law.update(s, x0, u, std::clamp(u, -0.15, 0.15));
+            replans.push_back(s.replans);
+        }
+        QCOMPARE(s.replans, kMinTimeReplans);
+        QCOMPARE(s.remaining, 0);
+        QCOMPARE(replans.front(), 0); // the design's plan from x0 first
+        QCOMPARE(replans.back(), kMinTimeReplans);
+        QCOMPARE(law.torque(12, x0, s), m.hold.feedForward - m.hold.K.dot(x0)); // the LQR's
     }
 
     void minTimeNeedsTheTorqueLimit() {

@@ -343,14 +343,14 @@ void TestMargins::dynamicLawMargins() {
     QCOMPARE(law.states(), n - 2);
     // The dedicated helpers build the same law.
     if (!integrator || a.delayStates == 0) {
-        const DynamicLaw own = integrator ? integralLaw(s.K) : delayCompensationLaw(s.K);
+        const DynamicLaw own = integrator ? integralLaw(s.K, in.period) : delayCompensationLaw(s.K);
         QCOMPARE(own.Ac, law.Ac);
         QCOMPARE(own.Bx, law.Bx);
         QCOMPARE(own.Bu, law.Bu);
         QCOMPARE(own.Kc, law.Kc);
     }
     // C(z) in closed form at z = e^{j w T}: (zI - S)^-1 e1 = (z^-1 ... z^-p) for the delay
-    // line, so C = Kx / (1 + sum Kc_i z^-i); C = Kx + Kc [1 0] / (z - 1) for the integrator.
+    // line, so C = Kx / (1 + sum Kc_i z^-i); C = Kx + Kc [T 0] / (z - 1) for the integrator.
     for (const double w : {0.7, 5.0, 20.0}) {
         const std::complex<double> zc = std::polar(1.0, w * in.period);
         std::complex<double> c0 = s.K(0), c1 = s.K(1), den = 1.0;
@@ -358,7 +358,7 @@ void TestMargins::dynamicLawMargins() {
             den += s.K(1 + i) * std::pow(zc, -i);
         }
         if (integrator) {
-            c0 += s.K(n - 1) / (zc - 1.0);
+            c0 += s.K(n - 1) * in.period / (zc - 1.0);
         }
         const std::array<std::complex<double>, 2> P = delayedResolvent(l.plant, w);
         const std::complex<double> expected = (c0 * P[0] + c1 * P[1]) / den;
@@ -481,7 +481,7 @@ void TestMargins::generalLawIsItsTransferFunction() {
     }
     QCOMPARE(checked, kMaxLawStates * 3 * 6);
     // At z = 1 exactly the integrator's C is infinite (Bu = 0: the denominator is z - 1).
-    const DynamicLaw integrator = integralLaw(Eigen::RowVector3d(1.0, 0.5, 0.2));
+    const DynamicLaw integrator = integralLaw(Eigen::RowVector3d(1.0, 0.5, 0.2), in.period);
     QVERIFY(!std::isfinite(std::abs(loopGain(l.plant, integrator, 0.0))));
 }
 
@@ -498,11 +498,12 @@ void TestMargins::badLawIsRefused() {
     }
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              delayCompensationLaw(Eigen::RowVector2d(1.0, 0.5)));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, integralLaw(Eigen::RowVector4d::Ones()));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, integralLaw(Eigen::RowVector4d::Ones(), 0.1));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, integralLaw(Eigen::RowVector3d::Ones(), 0.0));
     const AugmentedModel a = delayAugmented(l.plant);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, augmentedWeights(a, 4.0, -1.0));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, augmentedLaw(a, Eigen::RowVector3d::Ones()));
-    law = integralLaw(Eigen::RowVector3d(1.0, 0.5, 0.2));
+    law = integralLaw(Eigen::RowVector3d(1.0, 0.5, 0.2), 0.1);
     law.Bu(0) = std::nan("");
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, closedLoopRadius(l.plant, law));
 }

@@ -65,6 +65,7 @@ class TestMinTime : public QObject {
 private slots:
     void leastSamplesOnTheLinearModel_data();
     void leastSamplesOnTheLinearModel();
+    void searchFromAKnownBound();
     void freeMassMatchesClosedFormReach();
     void fallsToTheDeadbeat();
     void unreachableIsFastAndSaysWhy();
@@ -110,6 +111,26 @@ void TestMinTime::leastSamplesOnTheLinearModel() {
         inside += onBound || holding ? 0 : 1;
     }
     QVERIFY2(inside <= 2, qPrintable(QString::number(inside)));
+}
+
+void TestMinTime::searchFromAKnownBound() {
+    // A caller that knows every N below `atLeast` infeasible (the shrinking horizon that broke)
+    // gets the same least N for any atLeast <= N; a wrong bound gives atLeast itself, the
+    // first feasible N from there (feasibility is monotone in N).
+    DesignInput in = presetInput(Preset::Paper);
+    for (const double umax : {0.08, 0.1, 0.3}) {
+        const MinTimeProblem p = minTimeProblem(in, umax);
+        const MinTimeSequence least = solveMinTime(p, start(in));
+        for (int atLeast = 1; atLeast <= least.samples; ++atLeast) {
+            const MinTimeSequence s = solveMinTime(p, start(in), kMinTimeMaxSamples, atLeast);
+            QCOMPARE(s.samples, least.samples);
+            checkLinear(p, start(in), s);
+        }
+        const MinTimeSequence later =
+            solveMinTime(p, start(in), kMinTimeMaxSamples, least.samples + 3);
+        QCOMPARE(later.samples, least.samples + 3);
+        checkLinear(p, start(in), later);
+    }
 }
 
 void TestMinTime::freeMassMatchesClosedFormReach() {

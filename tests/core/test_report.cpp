@@ -142,6 +142,7 @@ class TestReport : public QObject {
 private slots:
     void designJsonKeys();
     void oneNamePerConcept();
+    void designReportHasTheMinimumTimePlan();
     void designCsvKeepsEveryDigit();
     void everyReportHoldsEveryInput_data();
     void everyReportHoldsEveryInput();
@@ -179,6 +180,46 @@ void TestReport::designJsonKeys() {
     QCOMPARE(j["responses"].toArray().size(), 8);
     QCOMPARE(j["paper"].toArray().size(), 7);
     QCOMPARE(j["input"].toObject()["format"].toString(), QStringLiteral("armtune-design"));
+}
+
+void TestReport::designReportHasTheMinimumTimePlan() {
+    // The plan the minimum-time law starts from (docs/method.md section 10), in the JSON and
+    // in the table formats, the same numbers as Design::minTime; absent while it is off.
+    DesignInput in = presetInput(Preset::Paper);
+    QVERIFY(!parseJson(designReport(evaluate(in), ReportFormat::Json)).contains("minTime"));
+    in.controllers.minTime = true;
+    in.simulation.limitTorque = true;
+    in.simulation.maxTorque = 0.15;
+    const Evaluation e = evaluate(in);
+    QVERIFY2(e.design.minTime.ok(), e.design.minTime.error.c_str());
+    const MinTimeSequence& plan = e.design.minTime.value->plan;
+    QVERIFY(plan.samples > 2);
+    const QJsonObject m = parseJson(designReport(e, ReportFormat::Json))["minTime"].toObject();
+    QCOMPARE(m["samples"].toInt(), plan.samples);
+    QCOMPARE(m["time"].toDouble(), plan.time);
+    QCOMPARE(m["umax"].toDouble(), 0.15);
+    const QJsonArray torque = m["torque"].toArray();
+    QCOMPARE(torque.size(), plan.samples);
+    for (int k = 0; k < plan.samples; ++k) {
+        QCOMPARE(torque[k].toDouble(), plan.torque[k]);
+        QVERIFY(std::abs(torque[k].toDouble()) <= 0.15);
+    }
+    ARMTUNE_COMPARE_ABS(m["final"].toArray()[0].toDouble(), in.setpoint, 1e-9);
+    const std::string csv = designReport(e, ReportFormat::Csv);
+    QVERIFY(csv.find("\nminTime,samples," + std::to_string(plan.samples) + ",samples\n") !=
+            std::string::npos);
+    const std::string last = "\nminTime,torque." + std::to_string(plan.samples - 1) + ",";
+    QVERIFY(csv.find(last) != std::string::npos);
+    QVERIFY(csv.find("\nminTime,torque." + std::to_string(plan.samples) + ",") ==
+            std::string::npos);
+    const std::string markdown = designReport(e, ReportFormat::Markdown);
+    QVERIFY(markdown.find("| samples to the setpoint N | " + std::to_string(plan.samples)) !=
+            std::string::npos);
+    // Unreachable under the limit: the error instead.
+    in.simulation.maxTorque = 0.05;
+    const QJsonObject bad =
+        parseJson(designReport(evaluate(in), ReportFormat::Json))["minTime"].toObject();
+    QVERIFY(bad["error"].toString().contains(QStringLiteral("--umax")));
 }
 
 void TestReport::oneNamePerConcept() {
