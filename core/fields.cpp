@@ -469,7 +469,7 @@ void addControllerFields(FieldList& f) {
     FieldSpec* points = controllerValue(
         f,
         integer(real("controllers.schedulePoints", "--schedule-points", "N", "Schedule points",
-                     {"n_s", "ns"}, kSchedulePoints, {2.0, 25.0, "points"}, S::Linear, kScheduling,
+                     {"n", "n"}, kSchedulePoints, {2.0, 25.0, "points"}, S::Linear, kScheduling,
                      "Operating points of the schedule, equally spaced from θ(0) to θr.")),
         "controllers.scheduled", ARMTUNE_ACCESS(controllers.schedulePoints));
     points->inCaption = true;

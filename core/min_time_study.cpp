@@ -9,7 +9,12 @@
 namespace armtune {
 
 MinTimeProblem minTimeProblem(const DesignInput& input, double umax) {
-    const Design d = computeDesign(input);
+    // Only the model, its sampling and the holding torque are needed: the design without the
+    // controllers beyond the paper (no least-N search, no schedule) and a horizon of 1.
+    DesignInput plain = input;
+    plain.controllers = ControllerOptions{};
+    plain.horizon = 1;
+    const Design d = computeDesign(plain);
     MinTimeProblem p;
     p.model = d.model;
     p.discrete = d.discrete;
