@@ -21,6 +21,7 @@ add_library(armtune_ui STATIC
     main_window.cpp main_window.h
     main_window_menus.cpp
     min_time_panel.cpp min_time_panel.h
+    plot_items.cpp plot_items.h
     paper_panel.cpp paper_panel.h
     parameter_control.cpp parameter_control.h
     parameter_panel.cpp parameter_panel.h

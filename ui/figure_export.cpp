@@ -2,6 +2,7 @@
 
 #include "colors.h"
 #include "fields.h"
+#include "plot_items.h"
 
 #include <qcustomplot.h>
 
@@ -318,15 +319,7 @@ bool addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, QCPLayoutGrid* head, co
 /// The figure's legend, in a row above the panels: the line styles, in black (a line's colour
 /// is its panel's controller).
 void addFigureLegend(QCustomPlot* plot, QCPAxisRect* rect, PlantMode plant, bool measured) {
-    auto* legend = new QCPLegend;
-    plot->plotLayout()->insertRow(0);
-    plot->plotLayout()->addElement(0, 0, legend);
-    plot->plotLayout()->setRowStretchFactor(0, 0.001);
-    legend->setLayer(QStringLiteral("legend"));
-    legend->setBorderPen(Qt::NoPen);
-    legend->setFont(QFont(plot->font().family(), 8));
-    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst); // one row, wrapped by ExportLayout
-    legend->setMargins(QMargins(4, 2, 4, 0));
+    QCPLegend* legend = addLegendRow(plot); // one row, wrapped by ExportLayout
     auto entry = [&](const QString& name, Qt::PenStyle style, double width) {
         QCPGraph* g = plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         g->setPen(QPen(colors::reference(), width, style));

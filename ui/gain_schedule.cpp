@@ -1,6 +1,7 @@
 #include "gain_schedule.h"
 
 #include "colors.h"
+#include "plot_items.h"
 
 #include <qcustomplot.h>
 
@@ -43,22 +44,10 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
         warned->setName(tr("design has warnings"));
         warned->removeFromLegend();
         m_warned[g] = warned;
-        auto* line = new QCPItemStraightLine(m_plot);
-        line->setClipAxisRect(rect);
-        line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        line->setPen(QPen(colors::reference(), 1.0, Qt::DashLine));
-        m_current[g] = line;
+        m_current[g] = addStraightLine(m_plot, rect, QPen(colors::reference(), 1.0, Qt::DashLine));
     }
     // The legend in a row above the plots, where it covers no gain (issue 11.7).
-    auto* legend = new QCPLegend;
-    m_plot->plotLayout()->insertRow(0);
-    m_plot->plotLayout()->addElement(0, 0, legend);
-    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
-    legend->setFillOrder(QCPLegend::foColumnsFirst);
-    legend->setBorderPen(Qt::NoPen);
-    legend->setLayer("legend");
-    legend->setFont(QFont(font().family(), 8));
+    QCPLegend* legend = addLegendRow(m_plot);
     for (int c = 0; c < 2; ++c) {
         m_graphs[0][c]->addToLegend(legend);
     }

@@ -258,7 +258,15 @@ void MainWindow::buildViewMenu() {
         if (!name) {
             view->addSeparator();
         } else if (auto* d = findChild<QDockWidget*>(name)) {
-            view->addAction(d->toggleViewAction());
+            QAction* toggle = d->toggleViewAction();
+            view->addAction(toggle);
+            // Shown from the menu, a dock tabbed with others comes to the front: otherwise
+            // the only sign of it would be a new tab behind the current one.
+            connect(toggle, &QAction::triggered, d, [d](bool on) {
+                if (on) {
+                    d->raise();
+                }
+            });
         }
     }
 }

@@ -1,6 +1,7 @@
 #include "min_time_panel.h"
 
 #include "colors.h"
+#include "plot_items.h"
 
 #include <qcustomplot.h>
 
@@ -74,26 +75,12 @@ MinTimePanel::MinTimePanel(QWidget* parent) : QWidget(parent) {
         m_torque[i]->setName(names[i]);
         m_torque[i]->removeFromLegend();
     }
-    auto line = [this](QCPAxisRect* rect, const QPen& pen) {
-        auto* l = new QCPItemStraightLine(m_plot);
-        l->setClipAxisRect(rect);
-        l->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        l->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        l->setPen(pen);
-        return l;
-    };
-    m_limitLine = line(curveRect, QPen(colors::torqueLimit(), 1.0, Qt::DashLine));
-    m_band[0] = line(torqueRect, QPen(colors::torqueLimit(), 1.2, Qt::DashLine));
-    m_band[1] = line(torqueRect, QPen(colors::torqueLimit(), 1.2, Qt::DashLine));
-    m_band[2] = line(torqueRect, QPen(colors::reference(), 1.0, Qt::DotLine));
-    auto* legend = new QCPLegend;
-    m_plot->plotLayout()->insertRow(0);
-    m_plot->plotLayout()->addElement(0, 0, legend);
-    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
-    legend->setFillOrder(QCPLegend::foColumnsFirst);
-    legend->setBorderPen(Qt::NoPen);
-    legend->setLayer("legend");
-    legend->setFont(QFont(font().family(), 8));
+    m_limitLine =
+        addStraightLine(m_plot, curveRect, QPen(colors::torqueLimit(), 1.0, Qt::DashLine));
+    m_band[0] = addStraightLine(m_plot, torqueRect, QPen(colors::torqueLimit(), 1.2, Qt::DashLine));
+    m_band[1] = addStraightLine(m_plot, torqueRect, QPen(colors::torqueLimit(), 1.2, Qt::DashLine));
+    m_band[2] = addStraightLine(m_plot, torqueRect, QPen(colors::reference(), 1.0, Qt::DotLine));
+    QCPLegend* legend = addLegendRow(m_plot);
     for (QCPGraph* g : m_time) {
         g->addToLegend(legend);
     }

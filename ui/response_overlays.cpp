@@ -4,6 +4,7 @@
 
 #include "colors.h"
 #include "format.h"
+#include "plot_items.h"
 
 #include <qcustomplot.h>
 
@@ -144,12 +145,8 @@ void ResponsePlots::rebuildMarkers(std::size_t count) {
             std::array<QCPItemStraightLine*, 3> lines{};
             for (int q = 0; q < 3; ++q) {
                 QCPAxisRect* rect = m_rects[q];
-                auto* l = new QCPItemStraightLine(m_plot);
-                l->setClipAxisRect(rect);
-                l->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                l->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-                l->setPen(QPen(colors::disturbance(), 1.0, Qt::DashLine));
-                lines[static_cast<std::size_t>(q)] = l;
+                lines[static_cast<std::size_t>(q)] =
+                    addStraightLine(m_plot, rect, QPen(colors::disturbance(), 1.0, Qt::DashLine));
             }
             m_markers.push_back(lines);
             std::array<QCPItemRect*, 3> spans{};
@@ -191,11 +188,7 @@ void ResponsePlots::rebuildMarkers(std::size_t count) {
 void ResponsePlots::buildTorqueOverlays() {
     QCPAxisRect* rect = m_rects[static_cast<int>(Quantity::Torque)];
     for (auto*& line : m_limitLines) {
-        line = new QCPItemStraightLine(m_plot);
-        line->setClipAxisRect(rect);
-        line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-        line->setPen(QPen(colors::torqueLimit(), 1.0, Qt::DotLine));
+        line = addStraightLine(m_plot, rect, QPen(colors::torqueLimit(), 1.0, Qt::DotLine));
         line->setVisible(false);
     }
     m_limitText = new QCPItemText(m_plot);

@@ -2,6 +2,7 @@
 
 #include "colors.h"
 #include "format.h"
+#include "plot_items.h"
 
 #include "decimation.h"
 
@@ -119,17 +120,7 @@ void ResponsePlots::buildAxes() {
             }
         }
     }
-    // The legend in a row of its own above the plots: inside an axis rect it hid curves
-    // (issue 11.7), and no corner is empty for every design.
-    m_legend = new QCPLegend;
-    m_plot->plotLayout()->insertRow(0);
-    m_plot->plotLayout()->addElement(0, 0, m_legend);
-    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
-    m_legend->setLayer("legend");
-    m_legend->setFillOrder(QCPLegend::foColumnsFirst);
-    m_legend->setBorderPen(Qt::NoPen);
-    m_legend->setFont(QFont(font().family(), 8));
-    m_legend->setMargins(QMargins(4, 2, 4, 0));
+    m_legend = addLegendRow(m_plot);
 }
 
 void ResponsePlots::buildLayers() {
@@ -161,11 +152,7 @@ void ResponsePlots::buildGraphs(int q) {
                     [static_cast<std::size_t>(p)] = g;
         }
     }
-    auto* cursor = new QCPItemStraightLine(m_plot);
-    cursor->setClipAxisRect(rect);
-    cursor->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-    cursor->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-    cursor->setPen(QPen(colors::cursor(), 1.0, Qt::SolidLine));
+    auto* cursor = addStraightLine(m_plot, rect, QPen(colors::cursor(), 1.0, Qt::SolidLine));
     cursor->setVisible(false);
     m_cursor[static_cast<std::size_t>(q)] = cursor;
 }
@@ -193,13 +180,8 @@ void ResponsePlots::buildMeasuredGraphs() {
 }
 
 void ResponsePlots::buildSetpoint() {
-    m_setpoint = new QCPItemStraightLine(m_plot);
-    m_setpoint->setClipAxisRect(m_rects[0]);
-    m_setpoint->point1->setAxes(m_rects[0]->axis(QCPAxis::atBottom),
-                                m_rects[0]->axis(QCPAxis::atLeft));
-    m_setpoint->point2->setAxes(m_rects[0]->axis(QCPAxis::atBottom),
-                                m_rects[0]->axis(QCPAxis::atLeft));
-    m_setpoint->setPen(QPen(colors::reference(), 1.0, Qt::DashDotLine));
+    m_setpoint =
+        addStraightLine(m_plot, m_rects[0], QPen(colors::reference(), 1.0, Qt::DashDotLine));
 }
 
 void ResponsePlots::connectPlot() {

@@ -120,7 +120,10 @@ void TestMinTimePanel::tabInTheWindow() {
     dock->toggleViewAction()->trigger();
     QVERIFY(dock->isVisible());
     QVERIFY(w.tabifiedDockWidgets(dock).contains(w.findChild<QDockWidget*>("scheduleDock")));
-    dock->raise();
+    // Opened from the menu, its tab comes to the front (not a new tab behind the current one),
+    // and it computes.
+    QTRY_VERIFY(!w.minTime()->visibleRegion().isEmpty());
+    QVERIFY(w.findChild<QDockWidget*>("gainsDock")->widget()->visibleRegion().isEmpty());
     QTRY_VERIFY(w.minTime()->study().linear.has_value() || !w.minTime()->message().isEmpty());
 }
 
