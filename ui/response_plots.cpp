@@ -358,6 +358,7 @@ void ResponsePlots::refreshData() {
 void ResponsePlots::setPlantMode(PlantMode mode) {
     m_mode = mode;
     updateVisibility();
+    refitUnlessZoomed();
     refreshHover();
     refreshData();
     replot();
@@ -366,9 +367,18 @@ void ResponsePlots::setPlantMode(PlantMode mode) {
 void ResponsePlots::setControllerVisible(Controller c, bool visible) {
     m_visible[static_cast<std::size_t>(c)] = visible;
     updateVisibility();
+    refitUnlessZoomed();
     refreshHover();
     refreshData();
     replot();
+}
+
+void ResponsePlots::refitUnlessZoomed() {
+    // The view follows what is shown until the user zooms by hand: hiding a diverging
+    // curve gives the others back the axes it had taken.
+    if (!m_userZoomed) {
+        fitView(true);
+    }
 }
 
 void ResponsePlots::updateVisibility() {

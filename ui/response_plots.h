@@ -151,6 +151,8 @@ private:
     /// `keepIfClose` keeps a value range that still holds the curves and is at most 1.5 times
     /// the fitted one.
     void fitView(bool keepIfClose);
+    /// fitView(true) unless the user has zoomed or panned by hand.
+    void refitUnlessZoomed();
     /// The response is shown and ran the whole span (it did not diverge).
     bool shownCompleted(Controller c, Plant p) const;
     /// What a replot draws besides the curves; equal keys: only the curves layer changed.

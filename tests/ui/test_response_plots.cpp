@@ -18,8 +18,10 @@
 
 #include <qcustomplot.h>
 
+#include <QApplication>
 #include <QPushButton>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -57,6 +59,7 @@ private slots:
     void curvesLayerAloneDrawsTheSame();
     void aClickKeepsTheViewAutomatic();
     void aDivergedResponseKeepsTheOthersInView();
+    void hidingACurveRefitsTheView();
     void aNewDesignGetsAFittedView();
     void theViewStaysInTheSimulatedSpan();
     void theReadoutFollowsTheDesign();
@@ -203,6 +206,31 @@ void TestResponsePlots::aClickKeepsTheViewAutomatic() {
     QVERIFY(!reset->isVisible());
     const QCPRange fitted = plots->axisRect(Quantity::Torque)->axis(QCPAxis::atLeft)->range();
     QVERIFY2(fitted.upper < 1.0, qPrintable(QString::number(fitted.upper)));
+}
+
+void TestResponsePlots::hidingACurveRefitsTheView() {
+    // At 133.6 deg the uncontrolled arm turns on to 625 rad and takes the theta axis; hiding
+    // it with its toggle gives the controlled curves the axis back, showing it takes it again;
+    // after a zoom by hand the view stays where the user put it.
+    MainWindow w;
+    QVERIFY(shown(w, QSize(1500, 950)));
+    ResponsePlots* plots = w.plots();
+    DesignInput in = presetInput(Preset::Paper);
+    in.setpoint = 133.6 * M_PI / 180.0;
+    QVERIFY(evaluated(w, in));
+    QCPAxis* theta = plots->axisRect(Quantity::Angle)->axis(QCPAxis::atLeft);
+    QVERIFY2(theta->range().upper > 600.0, qPrintable(QString::number(theta->range().upper)));
+    plots->setControllerVisible(Controller::None, false);
+    QVERIFY2(theta->range().upper < 10.0, qPrintable(QString::number(theta->range().upper)));
+    plots->setControllerVisible(Controller::None, true);
+    QVERIFY(theta->range().upper > 600.0);
+    plots->setControllerVisible(Controller::None, false);
+    QWheelEvent wheel(QPointF(400, 200), plots->mapToGlobal(QPointF(400, 200)), QPoint(),
+                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(plots->findChild<QCustomPlot*>(), &wheel);
+    const QCPRange zoomed = theta->range();
+    plots->setControllerVisible(Controller::None, true);
+    QCOMPARE(theta->range(), zoomed);
 }
 
 void TestResponsePlots::aDivergedResponseKeepsTheOthersInView() {
