@@ -95,81 +95,67 @@ ordered_json matrixJson(const Eigen::MatrixXd& m) {
     return j;
 }
 
+/// j[key] for a controller beyond the paper: nothing while its switch is off, {"error"} when it
+/// could not be designed, else what `fill` writes of its design.
+template <class T, class F>
+void outcomeJson(ordered_json& j, const char* key, const Outcome<T>& o, F&& fill) {
+    if (o.off) {
+        return;
+    }
+    ordered_json x;
+    if (o.ok()) {
+        fill(*o.value, x);
+    } else {
+        x["error"] = o.error;
+    }
+    j[key] = x;
+}
+
 /// The controllers beyond the paper that are on (docs/method.md section 11), each its design or
 /// its error, added to `j`: "deadbeatDelay", "lqrDelay", "lqi", "minTime", "scheduled".
 void beyondPaperJson(const Design& d, ordered_json& j) {
-    auto augmented = [&j](const char* key, const Outcome<AugmentedDesign>& o, bool lqr) {
-        if (o.off) {
-            return;
-        }
-        ordered_json x;
-        if (!o.ok()) {
-            x["error"] = o.error;
-            j[key] = x;
-            return;
-        }
-        const AugmentedDesign& a = *o.value;
-        x["K"] = vectorJson(a.K);
-        x["memory"] = a.memory;
-        x["feedForward"] = a.feedForward;
-        x["poles"] = polesJson(a.poles);
-        if (lqr) {
-            x["P"] = matrixJson(a.P);
-            x["residual"] = a.residual;
-            x["iterations"] = a.iterations;
-        } else {
-            x["reachSamples"] = a.reachSamples;
-            x["conditionControllability"] = a.conditionNumber;
-        }
-        j[key] = x;
-    };
-    augmented("deadbeatDelay", d.deadbeatDelay, false);
-    augmented("lqrDelay", d.lqrDelay, true);
-    if (!d.lqi.off) {
-        ordered_json x;
-        if (d.lqi.ok()) {
-            const AugmentedDesign& a = *d.lqi.value;
-            x["K"] = {a.K(0), a.K(1)};
-            x["Ki"] = a.K(2);
-            x["P"] = matrixJson(a.P);
+    auto augmented = [](bool lqr) {
+        return [lqr](const AugmentedDesign& a, ordered_json& x) {
+            x["K"] = vectorJson(a.K);
+            x["memory"] = a.memory;
+            x["feedForward"] = a.feedForward;
             x["poles"] = polesJson(a.poles);
-            x["residual"] = a.residual;
-            x["iterations"] = a.iterations;
-        } else {
-            x["error"] = d.lqi.error;
-        }
-        j["lqi"] = x;
-    }
-    if (!d.minTime.off) {
-        ordered_json x;
-        if (d.minTime.ok()) {
-            const MinTimeDesign& m = *d.minTime.value;
-            x["samples"] = m.plan.samples;
-            x["time"] = m.plan.time;
-            x["umax"] = m.problem.umax;
-            x["torque"] = m.plan.torque;
-            x["final"] = {m.plan.final(0), m.plan.final(1)};
-        } else {
-            x["error"] = d.minTime.error;
-        }
-        j["minTime"] = x;
-    }
-    if (!d.scheduled.off) {
-        ordered_json x;
-        if (d.scheduled.ok()) {
-            const GainSchedule& g = *d.scheduled.value;
-            x["points"] = ordered_json::array();
-            for (std::size_t i = 0; i < g.angles.size(); ++i) {
-                x["points"].push_back({{"theta0", g.angles[i]},
-                                       {"K", {g.gains[i](0), g.gains[i](1)}},
-                                       {"feedForward", g.feedForward[i]},
-                                       {"holdingTorque", g.holdingTorque[i]}});
+            if (lqr) {
+                x["P"] = matrixJson(a.P);
+                x["residual"] = a.residual;
+                x["iterations"] = a.iterations;
+            } else {
+                x["reachSamples"] = a.reachSamples;
+                x["conditionControllability"] = a.conditionNumber;
             }
-        } else {
-            x["error"] = d.scheduled.error;
+        };
+    };
+    outcomeJson(j, "deadbeatDelay", d.deadbeatDelay, augmented(false));
+    outcomeJson(j, "lqrDelay", d.lqrDelay, augmented(true));
+    outcomeJson(j, "lqi", d.lqi, [](const AugmentedDesign& a, ordered_json& x) {
+        x["K"] = {a.K(0), a.K(1)};
+        x["Ki"] = a.K(2);
+        x["P"] = matrixJson(a.P);
+        x["poles"] = polesJson(a.poles);
+        x["residual"] = a.residual;
+        x["iterations"] = a.iterations;
+    });
+    outcomeJson(j, "minTime", d.minTime, [](const MinTimeDesign& m, ordered_json& x) {
+        x["samples"] = m.plan.samples;
+        x["time"] = m.plan.time;
+        x["umax"] = m.problem.umax;
+        x["torque"] = m.plan.torque;
+        x["final"] = {m.plan.final(0), m.plan.final(1)};
+    });
+    outcomeJson(j, "scheduled", d.scheduled, [](const GainSchedule& g, ordered_json& x) {
+        x["points"] = ordered_json::array();
+        for (std::size_t i = 0; i < g.angles.size(); ++i) {
+            x["points"].push_back({{"theta0", g.angles[i]},
+                                   {"K", {g.gains[i](0), g.gains[i](1)}},
+                                   {"feedForward", g.feedForward[i]},
+                                   {"holdingTorque", g.holdingTorque[i]}});
         }
-        j["scheduled"] = x;
-    }
+    });
 }
 
 /// "deadbeat", "lqr" and "lqrFinite", each its design or its error, added to `j`, then the
