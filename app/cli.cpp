@@ -10,6 +10,8 @@
 #include "number_format.h"
 #include "report.h"
 #include "report_min_time.h"
+#include "report_requirements.h"
+#include "requirements_check.h"
 #include "simulation.h"
 
 #include "sweep.h"
@@ -44,6 +46,13 @@ Usage:
                          [--schedule] [--strict] [--threads N] [--format csv|json]
   armtune-cli mintime    [design options] --umax NM|FROM:TO:COUNT [--format json|csv]
                          [--output FILE]
+  armtune-cli check      [design options] [--controller C] [--plant P] --require EXPR ...
+                         [--format markdown|json] [--output FILE]
+  armtune-cli tune       [design options] [--controller lqr|lqi|deadbeat] --require EXPR ...
+                         [--vary q1,q2,r,period] [--objective cost|settling|peak-torque]
+                         [--format markdown|json] [--output DESIGN.json]
+  armtune-cli explore    [design options] --r FROM:TO:COUNT --q1 FROM:TO:COUNT
+                         [--period FROM:TO:COUNT] [--controller lqr|lqi] [--format csv|json]
   armtune-cli plot       [design options] --output FILE.png|FILE.pdf|FILE.svg
                          [--figure responses|paper] [--plant linear|nonlinear|both]
                          [--width PX|PT] [--height PX|PT] [--scale S]
@@ -62,7 +71,28 @@ Commands:
   mintime     the least number of samples to the setpoint at rest under the torque limit and
               its torque sequence, on the linear model and refined on the nonlinear arm; or
               the move time against a range of limits
+  check       requirements (settling<=0.8, phase-margin>=45, robust:...) on one controller:
+              a PASS/FAIL line each; exit 0 when all hold, 1 when one fails
+  tune        searches the LQR weights (and the period) for a design that meets the
+              requirements at the least cost (NLopt); exit 0 when found, 1 when not
+  explore     the LQR over a grid of R, q1 (and T): settling time, peak torque, delay
+              margin, the requirements and the Pareto front
   plot        the responses, or the paper's Fig. 3/4 layout, drawn headless
+)";
+
+/// The requirement expressions, for the help of check and tune.
+constexpr const char* kRequirementHelp =
+    R"(  --require EXPR                    a requirement, repeatable (the first replaces the
+                                    design file's); EXPR is KIND<=BOUND for settling (s),
+                                    rise (s), overshoot (%), steady-error (rad), peak-torque
+                                    (N m), recovery (s, after every disturbance),
+                                    sensitivity-peak, and KIND>=BOUND for gain-margin (a
+                                    factor), phase-margin (deg), delay-margin (s, or samples
+                                    as 0.5T); robust: before it checks it on every arm of the
+                                    box set by --mass-spread, --length-spread, --payload-max
+                                    and --delay-max (3 values of each: 3^d arms), the worst
+                                    counts
+  --no-requirements                 drop the design file's requirements
 )";
 
 /// The flags of one command, before the design options.
@@ -164,6 +194,54 @@ An unreachable setpoint (the limit below the holding torque, or no N up to 1000 
 exits 3 with the reason for one limit, and is a row with reachable false in a sweep. A
 refinement that does not converge keeps the linear torques, says so, and exits 0.
 )"},
+    {"check", "[design options] [--controller C] [--plant P] --require EXPR ... [--format F]",
+     R"(Checks the requirements on one controller's response (on the plant: the nonlinear arm,
+i.e. the real arm, by default) and on its loop (the margins, with the model as the margins
+command has them): one line each, PASS or FAIL, the measured value and the bound; a robust one
+also says where in the box its worst value is. Exit 0 when all hold, 1 when any fails, 2 for
+bad input (an unknown requirement names the valid ones), 3 when the controller cannot be
+designed. Usable in a firmware team's CI to guard a gain change.
+
+  --controller NAME                 default lqr; any of simulate's (a switch is turned on)
+  --plant nonlinear|linear          default nonlinear
+  --format markdown|json            default: the lines
+)"},
+    {"tune", "[design options] [--controller C] --require EXPR ... [--vary LIST] ...",
+     R"(Searches the varied fields for a design that meets every requirement and has the least
+objective: NLopt's controlled random search (GN_CRS2_LM, seeded by --seed) over the ranges,
+then its subplex (LN_SBPLX) from the best point; each requirement missed adds 100 times its
+relative miss to the objective (relative to the start's). Prints the design found, its
+requirement lines, the objective and the number of evaluations. Exit 0 when all requirements
+hold; 1 when no design was found (the closest is printed with what it misses, by how much).
+
+  --controller lqr|lqi|deadbeat     default lqr (the deadbeat has only the period to vary)
+  --vary LIST                       default q1,q2,r; names q1, q2, r, qi (the LQI's), period,
+                                    each optionally NAME:LOW:HIGH; default ranges a weight
+                                    times 1e-3 to 1e3 (log scale), the period T/5 to 2 T
+  --objective cost|settling|peak-torque
+                                    default cost: J of eq. (17) with the starting Q and R,
+                                    times T / T_start
+  --plant nonlinear|linear          default nonlinear
+  --format markdown|json            default: the lines
+  --output DESIGN.json              write the design found as a design file (only when every
+                                    requirement holds)
+)"},
+    {"explore", "[design options] --r FROM:TO:COUNT --q1 FROM:TO:COUNT [--period ...] ...",
+     R"(The LQR (or the LQI) designed at every point of a grid: its settling time, peak torque,
+delay margin and cost, whether it meets the design's requirements, and whether it is on the
+Pareto front of settling time against peak torque (no other design settles sooner with no
+more torque). Rows in grid order, R fastest.
+
+  --r FROM:TO:COUNT                 R values, log-spaced (required)
+  --q1 FROM:TO:COUNT                q1 values, log-spaced (required)
+  --period FROM:TO:COUNT            sampling periods, evenly spaced (default the design's)
+  --controller lqr|lqi              default lqr
+  --plant nonlinear|linear          default nonlinear
+  --threads N                       worker threads, 0 to 1024 (default 0: all cores)
+  --format csv|json                 default csv
+Columns: r, q1, period (s), designed, settling_time (s), peak_torque (N m), delay_margin (s;
+inf when nothing limits it), cost, meets, pareto, error.
+)"},
     {"plot", "[design options] --output FILE.png|FILE.pdf|FILE.svg [--figure F] ...",
      R"(The responses (theta, omega and u against t, every controller), or the paper's
 Fig. 3/4 layout, drawn headless (no display needed).
@@ -250,6 +328,9 @@ std::string commandHelp(const std::string& command) {
             if (command == "plot") {
                 text += "Default size: 1200 x 900 pixels for PNG; 504 x 378 points (7 x 5.25 in, "
                         "a two-column figure, text 8 pt and up) for PDF and SVG.\n";
+            }
+            if (command == "check" || command == "tune" || command == "explore") {
+                text += kRequirementHelp;
             }
             return text + designOptionsHelp();
         }
@@ -535,6 +616,63 @@ int runMinTime(const Options& o, std::ostream& out, std::ostream& err) {
     return kExitOk;
 }
 
+int runCheck(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
+    if (const std::string why = designError(design, o.controller); !why.empty()) {
+        err << "armtune-cli: error: check: " << controllerPhrase(o.controller)
+            << " could not be designed: " << why << "\n";
+        return kExitDesignFailed;
+    }
+    const std::vector<RequirementResult> results =
+        checkRequirements(o.input, design, o.controller, o.plant, o.input.requirements);
+    emit(o, checkReport(results, o.controller, o.plant, o.format), out);
+    printWarnings(diagnose(o.input, design).warnings, err);
+    return allPass(results) ? kExitOk : kExitFailure;
+}
+
+int runTune(const Options& o, std::ostream& out, std::ostream& err) {
+    TuneSpec spec;
+    spec.controller = o.controller;
+    spec.plant = o.plant;
+    spec.objective = o.objective;
+    spec.seed = static_cast<std::uint64_t>(o.input.sensor.seed);
+    spec.vary = parseTuneVariables(o.vary, o.input, o.controller);
+    const TuneResult result = tune(o.input, spec);
+    Options report = o;
+    report.output.reset(); // --output is the design found
+    emit(report, tuneReport(result, spec, o.format), out);
+    if (!result.feasible) {
+        err << "armtune-cli: tune: no design meets every requirement (" << result.evaluations
+            << " evaluations); the closest is printed"
+            << (o.output ? ", and --output is not written" : "") << "\n";
+        return kExitFailure;
+    }
+    if (o.output) {
+        try {
+            writeDesignFile(*o.output, result.input);
+        } catch (const std::runtime_error& e) {
+            throw UsageError(std::string("--output: ") + e.what());
+        }
+    }
+    return kExitOk;
+}
+
+int runExplore(const Options& o, std::ostream& out) {
+    ExploreSpec spec;
+    spec.r = *o.rGrid;
+    spec.q1 = *o.q1Grid;
+    spec.period = o.periodGrid.value_or(GridSpec{o.input.period, o.input.period, 1});
+    spec.controller = o.controller;
+    spec.plant = o.plant;
+    std::vector<ExplorePoint> points;
+    try {
+        points = explore(o.input, spec, o.threads);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    emit(o, exploreReport(points, o.format), out);
+    return kExitOk;
+}
+
 int runSimulate(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
     if (const std::string why = designError(design, o.controller); !why.empty()) {
         err << "armtune-cli: error: simulate: " << controllerPhrase(o.controller)
@@ -616,6 +754,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         if (o.command == "mintime") {
             return runMinTime(o, out, err);
+        }
+        if (o.command == "check") {
+            return runCheck(o, design, out, err);
+        }
+        if (o.command == "tune") {
+            return runTune(o, out, err);
+        }
+        if (o.command == "explore") {
+            return runExplore(o, out);
         }
         return runSimulate(o, design, out, err);
     } catch (const UsageError& e) {

@@ -165,6 +165,18 @@ const std::vector<CommandFlag>& commandFlags(const std::string& command) {
         {"--scale", true},  {"--output", true}, {"--save", true}};
     static const std::vector<CommandFlag> mintime{
         {"--format", true}, {"--output", true}, {"--save", true}};
+    static const std::vector<CommandFlag> check{{"--controller", true},
+                                                {"--plant", true},
+                                                {"--format", true},
+                                                {"--output", true},
+                                                {"--save", true}};
+    static const std::vector<CommandFlag> tune{
+        {"--controller", true}, {"--plant", true},  {"--vary", true}, {"--objective", true},
+        {"--format", true},     {"--output", true}, {"--save", true}};
+    static const std::vector<CommandFlag> explore{
+        {"--controller", true}, {"--plant", true},  {"--r", true},
+        {"--q1", true},         {"--period", true}, {"--threads", true},
+        {"--format", true},     {"--output", true}, {"--save", true}};
     static const std::vector<CommandFlag> none;
     return command == "design"       ? design
            : command == "simulate"   ? simulate
@@ -173,6 +185,9 @@ const std::vector<CommandFlag>& commandFlags(const std::string& command) {
            : command == "sweep"      ? sweep
            : command == "plot"       ? plot
            : command == "mintime"    ? mintime
+           : command == "check"      ? check
+           : command == "tune"       ? tune
+           : command == "explore"    ? explore
                                      : none;
 }
 
@@ -183,13 +198,14 @@ std::optional<bool> flagTakesValue(const std::string& command, const std::string
             return f.value;
         }
     }
-    if (flag == "--no-disturbances") {
+    if (flag == "--no-disturbances" || flag == "--no-requirements") {
         return false;
     }
     if (const FieldSpec* f = findFieldByFlag(flag)) {
         return f->type != FieldType::Boolean; // a Boolean's flag is a switch: --lqi
     }
-    if (flag == "--preset" || flag == "--design" || flag == "--disturbance") {
+    if (flag == "--preset" || flag == "--design" || flag == "--disturbance" ||
+        flag == "--require") {
         return true;
     }
     return std::nullopt;
@@ -403,6 +419,44 @@ bool mintimeFlag(Options& o, const std::string& flag, const std::string& value) 
     return true;
 }
 
+/// A flag of tune; false when it is not one (--controller and --plant are simulate's).
+bool tuneFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--vary") {
+        o.vary = value;
+        return true;
+    }
+    if (flag == "--objective") {
+        if (const std::optional<TuneObjective> obj = enumFromName<TuneObjective>(value)) {
+            o.objective = *obj;
+            return true;
+        }
+        throw UsageError("--objective: unknown objective '" + value +
+                         "' (valid: " + enumNameList<TuneObjective>() + ")");
+    }
+    return (flag == "--controller" || flag == "--plant") && simulateFlag(o, flag, value);
+}
+
+/// A flag of explore: --r, --q1 and --period with FROM:TO:COUNT are its grids (a plain
+/// number sets the design's field); false when it is not one of its own.
+bool exploreFlag(Options& o, const std::string& flag, const std::string& value) {
+    if ((flag == "--r" || flag == "--q1" || flag == "--period") &&
+        value.find(':') != std::string::npos) {
+        std::optional<GridSpec>& grid = flag == "--r"    ? o.rGrid
+                                        : flag == "--q1" ? o.q1Grid
+                                                         : o.periodGrid;
+        try {
+            grid = parseGrid(value);
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(flag + ": " + e.what());
+        }
+        return true;
+    }
+    if (flag == "--threads") {
+        return sweepFlag(o, flag, value);
+    }
+    return (flag == "--controller" || flag == "--plant") && simulateFlag(o, flag, value);
+}
+
 /// A flag of simulate; false when it is not one.
 bool simulateFlag(Options& o, const std::string& flag, const std::string& value) {
     if (flag == "--plant") {
@@ -462,9 +516,24 @@ bool outputFlag(Options& o, const std::string& flag, const std::string& value) {
     return true;
 }
 
-/// A design flag: a field of the table, or the disturbance list; false when it is not one.
-bool designFlag(DesignInput& in, bool& disturbancesReplaced, const std::string& flag,
-                const std::string& value) {
+/// A design flag: a field of the table, the disturbance list or the requirements; false when
+/// it is not one. The first --disturbance (--require) replaces the list the design had.
+bool designFlag(DesignInput& in, bool& disturbancesReplaced, bool& requirementsReplaced,
+                const std::string& flag, const std::string& value) {
+    if (flag == "--require" || flag == "--no-requirements") {
+        if (!requirementsReplaced || flag == "--no-requirements") {
+            in.requirements.clear();
+            requirementsReplaced = true;
+        }
+        if (flag == "--require") {
+            try {
+                in.requirements.push_back(parseRequirement(value));
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("--require: ") + e.what());
+            }
+        }
+        return true;
+    }
     if (const FieldSpec* f = findFieldByFlag(flag)) {
         setField(*f, flag, value, in);
     } else if (flag == "--disturbance" || flag == "--no-disturbances") {
@@ -541,6 +610,45 @@ void checkOptions(const Options& o) {
                              "--umax FROM:TO:COUNT");
         }
     }
+    if (o.command == "check" || o.command == "tune") {
+        if (o.format != ReportFormat::Markdown && o.format != ReportFormat::Json) {
+            throw UsageError("--format: " + o.command +
+                             " is written as lines (the default, markdown) or json");
+        }
+        if (std::none_of(o.input.requirements.begin(), o.input.requirements.end(),
+                         [](const Requirement& r) { return r.enabled; })) {
+            throw UsageError("--require: " + o.command +
+                             " needs a requirement: --require EXPR (e.g. settling<=0.8, "
+                             "robust:phase-margin>=45; kinds: " +
+                             enumNameList<RequirementKind>() +
+                             "), or a design file with enabled ones");
+        }
+    }
+    if (o.command == "tune") {
+        if (o.controller != Controller::Lqr && o.controller != Controller::Lqi &&
+            o.controller != Controller::Deadbeat) {
+            throw UsageError(std::string("--controller: tune designs lqr, lqi or deadbeat (got ") +
+                             toString(o.controller) + ")");
+        }
+        if (o.output && *o.output == "-") {
+            throw UsageError("--output: tune writes the design found to a design file; the "
+                             "report goes to standard output");
+        }
+        try {
+            parseTuneVariables(o.vary, o.input, o.controller);
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--vary: ") + e.what());
+        }
+    }
+    if (o.command == "explore") {
+        if (!o.rGrid || !o.q1Grid) {
+            throw UsageError("explore needs --r FROM:TO:COUNT and --q1 FROM:TO:COUNT (a log "
+                             "grid of the weights; --period FROM:TO:COUNT is optional)");
+        }
+        if (o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
+            throw UsageError("--format: explore is written as csv or json");
+        }
+    }
     if (o.command == "plot" && !o.output) {
         throw UsageError("--output: plot needs --output FILE.png, FILE.pdf or FILE.svg");
     }
@@ -572,8 +680,9 @@ std::string enumList(const FieldSpec& f) {
 /// The help: the usage, one line per field of the table, then the rest.
 
 const std::vector<std::string>& commands() {
-    static const std::vector<std::string> names{"design", "simulate", "margins", "robustness",
-                                                "sweep",  "mintime",  "plot"};
+    static const std::vector<std::string> names{"design",  "simulate", "margins", "robustness",
+                                                "sweep",   "mintime",  "check",   "tune",
+                                                "explore", "plot"};
     return names;
 }
 
@@ -598,16 +707,20 @@ Options parse(const std::vector<std::string>& args) {
     }
     const Flags flags = tokenize(args);
     o.input = startingPoint(flags);
-    bool disturbancesReplaced = false;
+    bool disturbancesReplaced = false, requirementsReplaced = false;
     for (const auto& [flag, value] : flags) {
-        const bool known = flag == "--preset" || flag == "--design" ||
-                           (o.command == "sweep" && sweepFlag(o, flag, value)) ||
-                           (o.command == "plot" && plotFlag(o, flag, value)) ||
-                           (o.command == "simulate" && simulateFlag(o, flag, value)) ||
-                           (o.command == "robustness" && robustnessFlag(o, flag, value)) ||
-                           (o.command == "mintime" && mintimeFlag(o, flag, value)) ||
-                           outputFlag(o, flag, value) ||
-                           designFlag(o.input, disturbancesReplaced, flag, value);
+        const bool known =
+            flag == "--preset" || flag == "--design" ||
+            (o.command == "sweep" && sweepFlag(o, flag, value)) ||
+            (o.command == "plot" && plotFlag(o, flag, value)) ||
+            (o.command == "simulate" && simulateFlag(o, flag, value)) ||
+            (o.command == "robustness" && robustnessFlag(o, flag, value)) ||
+            (o.command == "mintime" && mintimeFlag(o, flag, value)) ||
+            (o.command == "check" && (flag == "--controller" || flag == "--plant") &&
+             simulateFlag(o, flag, value)) ||
+            (o.command == "tune" && tuneFlag(o, flag, value)) ||
+            (o.command == "explore" && exploreFlag(o, flag, value)) || outputFlag(o, flag, value) ||
+            designFlag(o.input, disturbancesReplaced, requirementsReplaced, flag, value);
         if (!known) {
             throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
         }
@@ -619,13 +732,19 @@ Options parse(const std::vector<std::string>& args) {
     if (o.command == "mintime" && !o.formatGiven) {
         o.format = ReportFormat::Json;
     }
-    if (o.command == "robustness" && !o.plantGiven) {
+    if ((o.command == "robustness" || o.command == "check" || o.command == "tune" ||
+         o.command == "explore") &&
+        !o.plantGiven) {
         o.plant = Plant::Nonlinear; // the real arm
     }
-    // simulate --controller lqi: the controller chosen is designed, its switch need not be
-    // given as well (--lqi).
+    if (o.command == "explore" && !o.formatGiven) {
+        o.format = ReportFormat::Csv;
+    }
+    // simulate (check, tune, explore) --controller lqi: the controller chosen is designed, its
+    // switch need not be given as well (--lqi).
     if (const FieldSpec* sw = findFieldByFlag(controllerSwitchFlag(o.controller));
-        sw && o.command == "simulate") {
+        sw && (o.command == "simulate" || o.command == "check" || o.command == "tune" ||
+               o.command == "explore")) {
         sw->set(o.input, 1.0);
     }
     checkOptions(o);

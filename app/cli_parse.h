@@ -5,6 +5,7 @@
 #include "report.h"
 #include "simulation.h"
 #include "sweep.h"
+#include "tuner.h"
 
 #include <optional>
 #include <stdexcept>
@@ -41,6 +42,10 @@ struct Options {
     bool band = false; ///< --band: the Monte Carlo envelope of theta instead of the rows
     // mintime
     std::optional<GridSpec> umaxGrid; ///< --umax FROM:TO:COUNT: one row per torque limit
+    // tune, explore
+    std::string vary = "q1,q2,r"; ///< --vary: the fields the tuner varies
+    TuneObjective objective = TuneObjective::Cost;
+    std::optional<GridSpec> rGrid, q1Grid; ///< explore --r, --q1 FROM:TO:COUNT
     // plot
     PlotOptions plot;
     ReportFormat format = ReportFormat::Markdown;

@@ -20,6 +20,7 @@ add_library(armtune_numerics STATIC
     disturbance_grid.cpp disturbance_grid.h
     enum_names.h
     evaluation.cpp evaluation.h
+    explorer.cpp explorer.h
     fields.cpp fields.h
     lane_integrator.cpp lane_integrator.h
     linear_substeps.cpp linear_substeps.h
@@ -28,6 +29,8 @@ add_library(armtune_numerics STATIC
     metrics.cpp metrics.h
     number_format.cpp number_format.h
     paper_reference.cpp paper_reference.h
+    requirement.cpp requirement.h
+    requirements_check.cpp requirements_check.h
     schedule.cpp schedule.h
     simulation.cpp simulation.h
     simulation_lanes.cpp simulation_lanes.h
@@ -40,6 +43,7 @@ add_library(armtune_numerics STATIC
     robustness_draw.h
     simulation_limits.h
     sweep.cpp sweep.h
+    tuner.cpp tuner.h
     validation.cpp validation.h
     ${CMAKE_CURRENT_BINARY_DIR}/version.h
 )
@@ -51,6 +55,9 @@ target_link_libraries(armtune_numerics PUBLIC Eigen3::Eigen Threads::Threads)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 target_link_libraries(armtune_numerics PRIVATE PkgConfig::CLP)
+# NLopt (libnlopt-cxx-dev), the tuner's global and local optimizers (tuner.cpp).
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+target_link_libraries(armtune_numerics PRIVATE PkgConfig::NLOPT)
 # glibc's vector math library (libc6-dev) for integrateLanes(); without it, std::sin.
 find_library(ARMTUNE_LIBMVEC mvec)
 if(ARMTUNE_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
@@ -70,6 +77,7 @@ add_library(armtune_formats STATIC
     report_band.cpp
     report_margins.cpp
     report_min_time.cpp report_min_time.h
+    report_requirements.cpp report_requirements.h
     report_sweep.cpp
     report_text.cpp
 )

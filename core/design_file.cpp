@@ -327,6 +327,42 @@ void readDisturbances(const json& list, DesignInput& in) {
     }
 }
 
+Requirement readRequirement(const json& value, const std::string& path) {
+    ObjectReader r(value, path);
+    Requirement q;
+    r.choice("kind", q.kind);
+    r.number("bound", q.bound);
+    if (q.kind == RequirementKind::DelayMargin) {
+        r.boolean("inSamples", q.inSamples);
+    } else if (r.find("inSamples")) {
+        bad(r.field("inSamples"), std::string("only a delay margin is given in samples (this is ") +
+                                      enumName(q.kind) + ")");
+    }
+    r.boolean("robust", q.robust);
+    r.boolean("enabled", q.enabled);
+    r.refuseUnknown();
+    if (const std::string problem = requirementProblem(q); !problem.empty()) {
+        bad(r.field("bound"), problem);
+    }
+    return q;
+}
+
+void readRequirements(const json& list, DesignInput& in) {
+    if (!list.is_array()) {
+        bad("requirements", "must be an array (got " + typeName(list) + ")");
+    }
+    if (list.size() > limits::kMaxRequirements) {
+        bad("requirements", "at most " + std::to_string(limits::kMaxRequirements) +
+                                " requirements are allowed (got " + std::to_string(list.size()) +
+                                ")");
+    }
+    in.requirements.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        in.requirements.push_back(
+            readRequirement(list[i], "requirements[" + std::to_string(i) + "]"));
+    }
+}
+
 /// Checks "format" and "version"; returns the version.
 long long readHeader(ObjectReader& top) {
     const json* format = top.find("format");
@@ -373,6 +409,16 @@ std::string designToJson(const DesignInput& in) {
         }
         j["disturbances"].push_back(e);
     }
+    j["requirements"] = ordered_json::array();
+    for (const Requirement& q : in.requirements) {
+        ordered_json e = {{"kind", q.kind}, {"bound", q.bound}};
+        if (q.kind == RequirementKind::DelayMargin) {
+            e["inSamples"] = q.inSamples;
+        }
+        e["robust"] = q.robust;
+        e["enabled"] = q.enabled;
+        j["requirements"].push_back(e);
+    }
     return j.dump(2) + "\n";
 }
 
@@ -395,6 +441,9 @@ DesignInput designFromJson(const std::string& text) {
     }
     if (const json* list = top.find("disturbances")) {
         readDisturbances(*list, in);
+    }
+    if (const json* list = top.find("requirements")) {
+        readRequirements(*list, in);
     }
     top.refuseUnknown();
 

@@ -14,8 +14,9 @@
 namespace armtune {
 
 inline constexpr const char* kDesignFormatName = "armtune-design";
-/// 2 added arm.payload, 3 realArm and sensor, 4 controllers; 1 to 3 still read
-inline constexpr int kDesignFormatVersion = 4;
+/// 2 added arm.payload, 3 realArm and sensor, 4 controllers, 5 robust and requirements; 1 to 4
+/// still read
+inline constexpr int kDesignFormatVersion = 5;
 inline constexpr std::size_t kMaxDesignFileBytes = 1 << 20; ///< 1 MiB
 inline constexpr int kMaxDesignNesting = 16;
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "enum_names.h"
+#include "requirement.h"
 
 #include <string>
 #include <vector>
@@ -185,6 +186,10 @@ struct DesignInput {
     /// The paper's Fig. 4: +10 % and +20 % of the setpoint, at 3 s and 6 s.
     std::vector<Disturbance> disturbances{{3.0, 0.1, DisturbanceUnit::FractionOfSetpoint},
                                           {6.0, 0.2, DisturbanceUnit::FractionOfSetpoint}};
+    /// What the design must do (docs/method.md section 12), none by default; checked per
+    /// controller, robust ones over the box `robust`.
+    std::vector<Requirement> requirements;
+    RobustBox robust;
 
     /// The operating point the model is linearized about.
     double operatingPoint() const {

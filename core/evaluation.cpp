@@ -85,6 +85,15 @@ void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluat
             }
         }
     }
+    for (Controller c : kControllers) {
+        std::vector<RequirementResult>& verdicts = e.requirements[static_cast<std::size_t>(c)];
+        verdicts.clear();
+        const Response& r = e.responses[Evaluation::index(c, Plant::Nonlinear)];
+        if (!input.requirements.empty() && r.result.value) {
+            verdicts = checkRequirements(input, e.design, c, Plant::Nonlinear, input.requirements,
+                                         &*r.result.value, &e.margins);
+        }
+    }
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include "diagnostics.h"
 #include "margins.h"
 #include "metrics.h"
+#include "requirements_check.h"
 #include "simulation.h"
 
 #include <array>
@@ -40,6 +41,13 @@ struct Evaluation {
     Diagnostics diagnostics;   ///< diagnose(input, design)
     ControllerMargins margins; ///< controllerMargins(input, design)
     std::array<Response, kControllers.size() * kPlants.size()> responses; ///< see index()
+    /// The verdicts of the input's enabled requirements on each controller with a response,
+    /// on the nonlinear plant (the real arm): checkRequirements(), by Controller; empty
+    /// without requirements and for a controller without a response.
+    std::array<std::vector<RequirementResult>, kControllers.size()> requirements;
+    const std::vector<RequirementResult>& requirementsOf(Controller c) const {
+        return requirements[static_cast<std::size_t>(c)];
+    }
     /// No result: the buffers an evaluate() into this Evaluation simulates with, kept (as the
     /// responses' arrays are) for the next.
     SimulationScratch scratch;

@@ -38,6 +38,7 @@ constexpr FieldRange kNoise{0.0, 1.0, "rad"};
 constexpr FieldRange kSeed{0.0, 2147483647.0, ""};
 constexpr FieldRange kIntegralWeight{1e-9, 1e9, "1/(rad s)^2"};
 constexpr FieldRange kSchedulePoints{2.0, 200.0, "points"};
+constexpr FieldRange kSpread{0.0, 0.9, ""};
 using limits::kMaxIntegrationSteps;
 using limits::kMaxSamples;
 
@@ -52,6 +53,7 @@ constexpr const char* kDelayCompensation = "Delay compensation";
 constexpr const char* kIntegral = "Integral action";
 constexpr const char* kMinTime = "Minimum time";
 constexpr const char* kScheduling = "Gain scheduling";
+constexpr const char* kRobustBox = "Robust requirements: the box";
 
 /// The duration covers at least one and at most kMaxSamples sampling periods.
 CrossLimit durationLimit(const DesignInput& in) {
@@ -88,17 +90,23 @@ CrossLimit substepsLimit(const DesignInput& in) {
     return l;
 }
 
-/// The computation delay is at most three sampling periods.
-CrossLimit delayLimit(const DesignInput& in) {
+/// A delay `delay` of `in` is at most three sampling periods.
+CrossLimit withinThreeSamples(const DesignInput& in, double delay) {
     CrossLimit l{{0.0, 3.0 * in.period, "s"}, {}};
-    if (!kPeriod.contains(in.period) || !kDelay.contains(in.sensor.delay)) {
+    if (!kPeriod.contains(in.period) || !kDelay.contains(delay)) {
         return l;
     }
-    if (in.sensor.delay > 3.0 * in.period) {
+    if (delay > 3.0 * in.period) {
         l.message = "must be at most 3 sampling periods (" + formatNumber(3.0 * in.period) +
-                    " s; got " + formatNumber(in.sensor.delay) + " s)";
+                    " s; got " + formatNumber(delay) + " s)";
     }
     return l;
+}
+
+/// The computation delay, and the robust box's largest one.
+CrossLimit delayLimit(const DesignInput& in) { return withinThreeSamples(in, in.sensor.delay); }
+CrossLimit delayMaxLimit(const DesignInput& in) {
+    return withinThreeSamples(in, in.robust.delayMax);
 }
 
 /// A symbol as (ASCII, UTF-8).
@@ -475,6 +483,45 @@ void addControllerFields(FieldList& f) {
     points->inCaption = true;
 }
 
+/// The mismatch box of the robust requirements (docs/method.md section 12.2): read by no
+/// design or response, only by the requirements marked robust.
+void addRobustBoxFields(FieldList& f) {
+    std::vector<FieldSpec*> added;
+    added.push_back(
+        f.add(affects(E::Simulation,
+                      real("robust.massSpread", "--mass-spread", "F", "Mass spread", {"", ""},
+                           kSpread, {0.0, 0.5, ""}, S::Linear, kRobustBox,
+                           "Robust requirements hold for every real mass within ± this fraction of "
+                           "the model's (0.2: ±20 %).")),
+              ARMTUNE_ACCESS(robust.massSpread)));
+    added.push_back(f.add(
+        affects(E::Simulation,
+                real("robust.lengthSpread", "--length-spread", "F", "Length spread", {"", ""},
+                     kSpread, {0.0, 0.5, ""}, S::Linear, kRobustBox,
+                     "Robust requirements hold for every real length within ± this fraction of "
+                     "the model's.")),
+        ARMTUNE_ACCESS(robust.lengthSpread)));
+    added.push_back(f.add(
+        affects(E::Simulation, real("robust.payloadMax", "--payload-max", "KG", "Payload up to",
+                                    {"", ""}, kPayload, {0.0, 0.1, "kg"}, S::Linear, kRobustBox,
+                                    "Robust requirements hold for every payload added at the "
+                                    "tip from 0 to this mass.")),
+        ARMTUNE_ACCESS(robust.payloadMax)));
+    FieldSpec* delay =
+        f.add(affects(E::Simulation,
+                      real("robust.delayMax", "--delay-max", "S", "Delay up to", {"", ""}, kDelay,
+                           {0.0, 0.3, "s"}, S::Linear, kRobustBox,
+                           "Robust requirements hold for every computation delay from the design's "
+                           "to this one (at most 3 T).")),
+              ARMTUNE_ACCESS(robust.delayMax));
+    delay->crossLimit = delayMaxLimit;
+    added.push_back(delay);
+    for (FieldSpec* s : added) {
+        s->inCaption = false;
+        s->page = FieldSpec::Page::RealArm;
+    }
+}
+
 /// The fields behind their group's "More" in the window (issue 11.17): the paper's example
 /// leaves them at their defaults, and most designs do.
 constexpr const char* kMoreFields[] = {"arm.gravity",
@@ -500,6 +547,7 @@ std::vector<FieldSpec> makeFields() {
     addRealArmFields(f);
     addSensorFields(f);
     addControllerFields(f);
+    addRobustBoxFields(f);
     std::vector<FieldSpec> fields = f.take();
     for (FieldSpec& field : fields) {
         field.more =
@@ -664,7 +712,7 @@ bool operator==(const DesignInput& a, const DesignInput& b) {
             return false;
         }
     }
-    return a.disturbances == b.disturbances;
+    return a.disturbances == b.disturbances && a.requirements == b.requirements;
 }
 
 } // namespace armtune

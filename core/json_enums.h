@@ -21,6 +21,7 @@ ARMTUNE_JSON_ENUM(Linearization)
 ARMTUNE_JSON_ENUM(HoldingTorque)
 ARMTUNE_JSON_ENUM(DisturbanceUnit)
 ARMTUNE_JSON_ENUM(DisturbanceKind)
+ARMTUNE_JSON_ENUM(RequirementKind)
 
 #undef ARMTUNE_JSON_ENUM
 

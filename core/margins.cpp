@@ -552,8 +552,12 @@ const std::optional<LoopMargins>& ControllerMargins::of(Controller c) const {
     return none;
 }
 
-ControllerMargins controllerMargins(const DesignInput& input, const Design& design) {
-    const DelayedPlant plant = delayedPlant(design.model, design.discrete, input.sensor.delay);
+namespace {
+
+/// The margins of `design`'s loops on `plant`; the scheduled LQR's last gain on `end`, the
+/// plant linearized at the setpoint.
+ControllerMargins marginsOn(const DesignInput& input, const Design& design,
+                            const DelayedPlant& plant, const ArmParameters& endArm) {
     ControllerMargins m;
     const LoopSweep sweep = loopSweep(plant); // the plant's part, shared by both gains
     if (design.deadbeat.ok()) {
@@ -583,12 +587,26 @@ ControllerMargins controllerMargins(const DesignInput& input, const Design& desi
     }
     if (design.scheduled.ok()) {
         // At the end of the move: the last point's gain on the model linearized there.
-        const LinearModel there = linearize(input.arm, input.setpoint);
+        const LinearModel there = linearize(endArm, input.setpoint);
         const DelayedPlant end =
             delayedPlant(there, discretize(there, input.period), input.sensor.delay);
         m.scheduled = loopMargins(end, design.scheduled.value->gains.back());
     }
     return m;
+}
+
+} // namespace
+
+ControllerMargins controllerMargins(const DesignInput& input, const Design& design) {
+    return marginsOn(input, design, delayedPlant(design.model, design.discrete, input.sensor.delay),
+                     input.arm);
+}
+
+ControllerMargins controllerMarginsOnRealArm(const DesignInput& real, const Design& design) {
+    const ArmParameters arm = realArmParameters(real);
+    const LinearModel model = linearize(arm, design.operatingPoint);
+    return marginsOn(real, design,
+                     delayedPlant(model, discretize(model, real.period), real.sensor.delay), arm);
 }
 
 } // namespace armtune

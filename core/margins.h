@@ -130,4 +130,9 @@ struct ControllerMargins {
 
 ControllerMargins controllerMargins(const DesignInput& input, const Design& design);
 
+/// The same loops with the real arm of `real` (realArmParameters(), linearized at the design's
+/// operating point and sampled exactly) in place of the model, and real's delay: the model's
+/// gains on another arm (a robust requirement, docs/method.md section 12.2).
+ControllerMargins controllerMarginsOnRealArm(const DesignInput& real, const Design& design);
+
 } // namespace armtune

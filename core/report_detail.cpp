@@ -54,6 +54,15 @@ void addDisturbanceRows(const DesignInput& in, std::vector<Row>& rows) {
     }
 }
 
+/// One row a requirement: its expression, and whether it is checked.
+void addRequirementRows(const DesignInput& in, std::vector<Row>& rows) {
+    for (std::size_t i = 0; i < in.requirements.size(); ++i) {
+        const Requirement& r = in.requirements[i];
+        rows.push_back({"requirements", "requirement " + std::to_string(i + 1),
+                        requirementExpression(r) + (r.enabled ? "" : " (disabled)"), ""});
+    }
+}
+
 /// "0.1 + 0.2i, 0.3" for the poles of a law beyond the paper.
 std::string poleList(const std::vector<std::complex<double>>& poles) {
     std::string text;
@@ -230,6 +239,7 @@ std::vector<Row> inputRows(const DesignInput& in) {
         rows.push_back(row);
     }
     addDisturbanceRows(in, rows);
+    addRequirementRows(in, rows);
     return rows;
 }
 

@@ -135,6 +135,11 @@ std::string designCommandLine(const DesignInput& in) {
     for (const Disturbance& d : in.disturbances) {
         line += " --disturbance " + disturbanceFlag(d);
     }
+    for (const Requirement& r : in.requirements) { // a disabled one has no flag
+        if (r.enabled) {
+            line += " --require " + requirementExpression(r);
+        }
+    }
     return line;
 }
 

@@ -2,6 +2,7 @@
 
 #include "design_file.h"
 #include "fields.h"
+#include "json_enums.h"
 #include "number_format.h"
 #include "paper_reference.h"
 #include "version.h"
@@ -395,6 +396,15 @@ std::string unitOf(const std::string& path, const ordered_json& root) {
                 return unit == "fraction" ? "1" : unit;
             }
             return "s";
+        }
+        if (key.compare(0, 13, "requirements.") == 0) { // the bound, in its kind's unit
+            const std::size_t i = std::stoul(key.substr(13, key.find('.', 13) - 13));
+            const ordered_json& r = root["input"]["requirements"][i];
+            Requirement q;
+            q.kind = r["kind"].get<RequirementKind>();
+            q.inSamples = r.value("inSamples", false);
+            const std::string unit = requirementUnit(q);
+            return unit.empty() ? "1" : unit;
         }
         const FieldSpec* f = findField(key);
         return f && f->range.unit[0] != '\0' ? f->range.unit : "1";

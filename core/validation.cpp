@@ -58,6 +58,21 @@ void validateDisturbances(const std::vector<Disturbance>& list,
     }
 }
 
+void validateRequirements(const std::vector<Requirement>& list,
+                          std::vector<ValidationIssue>& issues) {
+    if (list.size() > limits::kMaxRequirements) {
+        issues.push_back({"requirements", "at most " + std::to_string(limits::kMaxRequirements) +
+                                              " requirements are allowed (got " +
+                                              std::to_string(list.size()) + ")"});
+        return;
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        if (std::string problem = requirementProblem(list[i]); !problem.empty()) {
+            issues.push_back({"requirements[" + std::to_string(i) + "].bound", std::move(problem)});
+        }
+    }
+}
+
 } // namespace
 
 std::vector<ValidationIssue> validate(const DesignInput& in) {
@@ -77,6 +92,7 @@ std::vector<ValidationIssue> validate(const DesignInput& in) {
         }
     }
     validateDisturbances(in.disturbances, issues);
+    validateRequirements(in.requirements, issues);
     return issues;
 }
 

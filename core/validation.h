@@ -35,6 +35,8 @@ inline constexpr FieldRange kPulseWidth{1e-6, 1e4, "s"};
 inline constexpr double kMaxSamples = 1e6;          ///< duration / period
 inline constexpr double kMaxIntegrationSteps = 2e7; ///< samples * substeps
 inline constexpr std::size_t kMaxDisturbances = 1000;
+/// Requirements a design may carry.
+inline constexpr std::size_t kMaxRequirements = 100;
 } // namespace limits
 
 /// A DesignInput that failed validate(): the message is "<function>: " + describe(issues).

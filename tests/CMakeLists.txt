@@ -11,11 +11,11 @@ endfunction()
 
 foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file accuracy
              report sweep decimation envelope real_arm margins robustness robustness_band schemas
-             controllers min_time)
+             controllers min_time requirements)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
-foreach(cli test_cli test_cli_studies test_cli_scripting test_cli_mintime)
+foreach(cli test_cli test_cli_studies test_cli_scripting test_cli_mintime test_cli_requirements)
     armtune_add_test(${cli} SOURCES cli/${cli}.cpp LIBS armtune_core Qt6::Gui)
     target_compile_definitions(${cli} PRIVATE ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
     add_dependencies(${cli} armtune-cli)
@@ -89,6 +89,9 @@ armtune_add_test(test_window_session SOURCES ui/test_window_session.cpp LIBS arm
 set_tests_properties(test_window_session PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_robustness_panel SOURCES ui/test_robustness_panel.cpp LIBS armtune_ui)
+armtune_add_test(test_requirements_window SOURCES ui/test_requirements_window.cpp LIBS armtune_ui)
+set_tests_properties(test_requirements_window PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_controllers_window SOURCES ui/test_controllers_window.cpp LIBS armtune_ui)
 set_tests_properties(test_controllers_window PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
@@ -118,6 +121,8 @@ if(NOT ARMTUNE_SANITIZE)
     target_link_libraries(bench_recompute PRIVATE armtune_ui)
     add_executable(bench_min_time bench/bench_min_time.cpp)
     target_link_libraries(bench_min_time PRIVATE armtune_core)
+    add_executable(bench_requirements bench/bench_requirements.cpp)
+    target_link_libraries(bench_requirements PRIVATE armtune_core)
     add_executable(bench_robustness bench/bench_robustness.cpp)
     target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)
 endif()

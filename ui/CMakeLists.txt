@@ -27,6 +27,7 @@ add_library(armtune_ui STATIC
     parameter_panel.cpp parameter_panel.h
     parameter_section.cpp parameter_section.h
     pole_plot.cpp pole_plot.h
+    requirements_panel.cpp requirements_panel.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h
     response_band.cpp

@@ -41,6 +41,9 @@ inline QColor torqueLimit() { return QColor(200, 60, 0); }          ///< the +-u
 inline QColor erratum() { return QColor(255, 236, 200); }           ///< the paper's wrong numbers
 inline QColor error() { return QColor(0xb0, 0x00, 0x20); }          ///< error texts
 inline QColor warning() { return QColor(0x8a, 0x4b, 0x00); }        ///< warning texts
+inline QColor requirement() { return QColor(0x20, 0x80, 0x40); }    ///< requirement bounds
+inline QColor pass() { return QColor(0x1a, 0x6e, 0x2e); }           ///< a requirement that holds
+inline QColor fail() { return QColor(0xb0, 0x00, 0x20); }           ///< one that fails
 /// "color: #rrggbb;" for a label's style sheet.
 inline QString textStyle(const QColor& c) { return QStringLiteral("color: %1;").arg(c.name()); }
 } // namespace colors

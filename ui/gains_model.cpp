@@ -496,9 +496,102 @@ void writeMetrics(CellWriter& w, const Evaluation& e, Plant plant) {
     }
 }
 
+/// "settling ≤ 0.8 s", "GM ≥ 2": the window's short form of a requirement (the row headers
+/// keep the table within its column), "robust" on a second line.
+QString requirementHeader(const Requirement& r) {
+    static const char* const kShort[] = {"settling", "rise", "overshoot", "error", "|u|",
+                                         "recovery", "GM",   "PM",        "DM",    "Ms"};
+    const QString unit = QString::fromUtf8(requirementUnit(r));
+    QString text = QString::fromUtf8(kShort[static_cast<std::size_t>(r.kind)]) +
+                   (isUpperBound(r.kind) ? QStringLiteral(" ≤ ") : QStringLiteral(" ≥ ")) +
+                   formatValue(r.bound, 4) +
+                   (unit.isEmpty()  ? QString()
+                    : unit == "deg" ? QStringLiteral("°")
+                                    : " " + unit);
+    return r.robust ? text + GainsModel::tr("\nrobust") : text;
+}
+
+/// One requirement's row over the controllers' verdicts (Evaluation::requirements).
+RequirementRow requirementRow(const Evaluation& e, const Requirement& r, std::size_t index) {
+    RequirementRow row;
+    row.header = requirementHeader(r);
+    row.headerTip = QString::fromUtf8(requirementName(r.kind)) + ": " +
+                    QString::fromStdString(requirementExpression(r)) +
+                    (r.robust ? GainsModel::tr(": on every arm of the box (Real arm tab), the "
+                                               "worst counts")
+                              : QString()) +
+                    GainsModel::tr("; measured on the nonlinear arm, margins on the model");
+    for (Controller c : kControllers) {
+        const std::vector<RequirementResult>& verdicts = e.requirementsOf(c);
+        GainsCell& cell = row.cells[static_cast<std::size_t>(c)];
+        if (index >= verdicts.size()) {
+            cell.text = dash();
+            cell.toolTip = GainsModel::tr("no response");
+            continue;
+        }
+        const RequirementResult& v = verdicts[index];
+        const bool infinite = v.measure.value && std::isinf(*v.measure.value);
+        const QString value = !v.measure.value ? dash()
+                              : infinite       ? QStringLiteral("∞")
+                                               : formatValue(*v.measure.value, 4);
+        cell.text = (v.pass ? QStringLiteral("✓ ") : QStringLiteral("✗ ")) + value;
+        QString tip = (v.pass ? GainsModel::tr("PASS") : GainsModel::tr("FAIL")) + ": " +
+                      QString::fromStdString(measureText(v)) + GainsModel::tr(", bound ") +
+                      formatValue(r.bound, 6) + " " + QString::fromUtf8(requirementUnit(r));
+        if (!v.pass && v.measure.value) {
+            tip += GainsModel::tr(", misses by %1 %").arg(formatValue(100.0 * v.violation, 3));
+        }
+        if (r.robust) {
+            tip += GainsModel::tr("; worst of %1 arms at %2")
+                       .arg(v.points)
+                       .arg(QString::fromStdString(v.where));
+        }
+        cell.toolTip = tip;
+        row.verdicts[static_cast<std::size_t>(c)] = v.pass ? 1 : -1;
+    }
+    return row;
+}
+
 } // namespace
 
 GainsModel::GainsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void GainsModel::setRequirementRows(const Evaluation& e) {
+    std::vector<RequirementRow> rows;
+    for (const Requirement& r : e.input.requirements) {
+        if (r.enabled) {
+            rows.push_back(requirementRow(e, r, rows.size()));
+        }
+    }
+    const int before = static_cast<int>(m_requirements.size());
+    const int after = static_cast<int>(rows.size());
+    if (after < before) {
+        beginRemoveRows(QModelIndex(), kRowCount + after, kRowCount + before - 1);
+        m_requirements.resize(rows.size());
+        endRemoveRows();
+    } else if (after > before) {
+        beginInsertRows(QModelIndex(), kRowCount + before, kRowCount + after - 1);
+        m_requirements.resize(rows.size());
+        endInsertRows();
+    }
+    for (int i = 0; i < after; ++i) {
+        RequirementRow& old = m_requirements[static_cast<std::size_t>(i)];
+        RequirementRow& now = rows[static_cast<std::size_t>(i)];
+        const bool header = old.header != now.header || old.headerTip != now.headerTip;
+        bool cells = old.verdicts != now.verdicts;
+        for (std::size_t c = 0; c < now.cells.size(); ++c) {
+            cells = cells || old.cells[c].text != now.cells[c].text ||
+                    old.cells[c].toolTip != now.cells[c].toolTip;
+        }
+        old = std::move(now);
+        if (header) {
+            emit headerDataChanged(Qt::Vertical, kRowCount + i, kRowCount + i);
+        }
+        if (cells) {
+            emit dataChanged(index(kRowCount + i, 0), index(kRowCount + i, kColumnCount - 1));
+        }
+    }
+}
 
 void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     Cells cells;
@@ -533,6 +626,7 @@ void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
             }
         }
     }
+    setRequirementRows(e);
 }
 
 int GainsModel::row(const QString& key) {
@@ -559,7 +653,7 @@ QString GainsModel::text(const QString& rowKey, Controller c) const {
 }
 
 int GainsModel::rowCount(const QModelIndex& parent) const {
-    return parent.isValid() ? 0 : kRowCount;
+    return parent.isValid() ? 0 : kRowCount + static_cast<int>(m_requirements.size());
 }
 
 int GainsModel::columnCount(const QModelIndex& parent) const {
@@ -569,6 +663,21 @@ int GainsModel::columnCount(const QModelIndex& parent) const {
 QVariant GainsModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.model() != this) {
         return QVariant();
+    }
+    if (index.row() >= kRowCount) {
+        const RequirementRow& r = m_requirements[static_cast<std::size_t>(index.row() - kRowCount)];
+        const auto c = static_cast<std::size_t>(kColumns[index.column()]);
+        switch (role) {
+        case Qt::DisplayRole:
+            return r.cells[c].text;
+        case Qt::ToolTipRole:
+            return r.cells[c].toolTip;
+        case Qt::ForegroundRole:
+            return r.verdicts[c] == 0 ? QVariant()
+                                      : QBrush(r.verdicts[c] > 0 ? colors::pass() : colors::fail());
+        default:
+            return QVariant();
+        }
     }
     const GainsCell& c = cell(index.row(), index.column());
     if (c.text.isNull()) {
@@ -586,6 +695,12 @@ QVariant GainsModel::data(const QModelIndex& index, int role) const {
 
 void GainsModel::multiData(const QModelIndex& index, QModelRoleDataSpan roleDataSpan) const {
     // The delegate asks for seven roles a cell at each paint and each measure: one look-up.
+    if (index.isValid() && index.row() >= kRowCount) { // a requirement's row: data()
+        for (QModelRoleData& roleData : roleDataSpan) {
+            roleData.setData(data(index, roleData.role()));
+        }
+        return;
+    }
     const GainsCell* c =
         index.isValid() && index.model() == this ? &cell(index.row(), index.column()) : nullptr;
     for (QModelRoleData& roleData : roleDataSpan) {
@@ -608,6 +723,15 @@ QVariant GainsModel::headerData(int section, Qt::Orientation orientation, int ro
         }
         if (section >= 0 && section < kRowCount && role == Qt::ToolTipRole) {
             return tr(kRows[section].tip);
+        }
+        if (section >= kRowCount && section < rowCount()) {
+            const RequirementRow& r = m_requirements[static_cast<std::size_t>(section - kRowCount)];
+            if (role == Qt::DisplayRole) {
+                return r.header;
+            }
+            if (role == Qt::ToolTipRole) {
+                return r.headerTip;
+            }
         }
         return QAbstractTableModel::headerData(section, orientation, role);
     }

@@ -5,6 +5,7 @@
 #include <QAbstractTableModel>
 
 #include <array>
+#include <vector>
 
 namespace armtune::ui {
 
@@ -14,6 +15,13 @@ struct GainsCell {
     QString toolTip; ///< the text itself unless a cell explains more
 };
 
+/// One row of a requirement in the gains table: its header and a cell a controller.
+struct RequirementRow {
+    QString header, headerTip;
+    std::array<GainsCell, kControllers.size()> cells;
+    std::array<int, kControllers.size()> verdicts{}; ///< 1 pass, -1 fail, 0 none
+};
+
 /// The "Gains and metrics" table: one row per quantity (K1, K2, feed-forward, the closed-loop
 /// poles, the gains on an augmented law's extra states, the stability margins, the metrics of
 /// the responses on the chosen plant, a diagnostic), one column per controller: the paper's
@@ -21,7 +29,10 @@ struct GainsCell {
 /// (the panel shows their columns while they are on). Holds the texts
 /// computed from the last evaluation. The shape never changes: a new evaluation emits dataChanged()
 /// for each cell whose text or tooltip changed (so a view repaints only those cells) and never
-/// resets, so a view keeps its selection and scroll position.
+/// resets, so a view keeps its selection and scroll position. Below the quantities, one row
+/// per enabled requirement of the design (docs/method.md section 12): PASS or FAIL with the
+/// measured value for each controller, green or red; rows are inserted or removed at the end
+/// as requirements come and go.
 class GainsModel : public QAbstractTableModel {
     Q_OBJECT
 public:
@@ -48,6 +59,8 @@ public:
     const GainsCell& cell(int row, int column) const { return m_cells[offset(row, column)]; }
     /// The text of a cell by row key; empty for an unknown key or before the first evaluation.
     QString text(const QString& rowKey, Controller c) const;
+    /// The requirement rows (after kRowCount), in the order of the enabled requirements.
+    const std::vector<RequirementRow>& requirementRows() const { return m_requirements; }
 
     int rowCount(const QModelIndex& parent = QModelIndex()) const override;
     int columnCount(const QModelIndex& parent = QModelIndex()) const override;
@@ -65,7 +78,11 @@ private:
         return static_cast<std::size_t>(row * kColumnCount + column);
     }
 
+    /// Sets the requirement rows from `e`, inserting or removing rows at the end.
+    void setRequirementRows(const Evaluation& e);
+
     Cells m_cells;
+    std::vector<RequirementRow> m_requirements;
 };
 
 } // namespace armtune::ui

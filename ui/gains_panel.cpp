@@ -338,6 +338,12 @@ void GainsPanel::resizeColumns() {
             rows->resizeSection(r, h); // a hidden row keeps it for when it is shown
             height += m_table->isRowHidden(r) ? 0 : h;
         }
+        // The requirements' rows: one line of cells, a robust one's label on two.
+        for (int r = GainsModel::kRowCount; r < m_model->rowCount(); ++r) {
+            const int h = std::max(lineHeight, rows->sectionSizeHint(r));
+            rows->resizeSection(r, h);
+            height += h;
+        }
         if (height <= m_table->maximumViewportSize().height()) {
             break; // no vertical scroll bar
         }

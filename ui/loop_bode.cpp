@@ -134,6 +134,21 @@ void LoopBode::buildGuides() {
         line->setPen(QPen(colors::guide(), 1.0, Qt::DashLine));
         m_nyquistLines[i] = line;
     }
+    for (std::size_t i = 0; i < 2; ++i) {
+        QCPAxisRect* rect = i == 0 ? m_magnitudeRect : m_phaseRect;
+        auto* line = itemOn<QCPItemStraightLine>(m_plot, rect);
+        line->setPen(QPen(colors::requirement(), 1.2, Qt::DashDotLine));
+        line->setVisible(false);
+        m_bounds[i] = line;
+        auto* text = itemOn<QCPItemText>(m_plot, rect);
+        text->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
+        text->setPositionAlignment(Qt::AlignLeft | (i == 0 ? Qt::AlignTop : Qt::AlignBottom));
+        text->setFont(labelFont(m_plot));
+        text->setColor(colors::requirement());
+        text->setPadding(QMargins(3, 1, 3, 1));
+        text->setVisible(false);
+        m_boundTexts[i] = text;
+    }
     // Bottom right of the magnitude: the margins' labels are on its top edge and on the phase's
     // edges, and |L| near π/T is rarely low.
     m_nyquistText = itemOn<QCPItemText>(m_plot, m_magnitudeRect);
@@ -143,6 +158,28 @@ void LoopBode::buildGuides() {
     m_nyquistText->setFont(labelFont(m_plot));
     m_nyquistText->setColor(colors::guide());
     m_nyquistText->setPadding(QMargins(2, 1, 3, 1));
+}
+
+void LoopBode::setMarginBounds(std::optional<double> gainMargin,
+                               std::optional<double> phaseMargin) {
+    const std::optional<double> y[2] = {
+        gainMargin ? std::optional<double>(-20.0 * std::log10(*gainMargin)) : std::nullopt,
+        phaseMargin ? std::optional<double>(-180.0 + *phaseMargin) : std::nullopt};
+    for (std::size_t i = 0; i < 2; ++i) {
+        if (y[i]) {
+            m_bounds[i]->point1->setCoords(1.0, *y[i]);
+            m_bounds[i]->point2->setCoords(10.0, *y[i]);
+            m_boundTexts[i]->position->setCoords(0.01, *y[i]);
+        }
+        m_bounds[i]->setVisible(y[i].has_value());
+        m_boundTexts[i]->setVisible(y[i].has_value());
+    }
+    if (gainMargin) {
+        m_boundTexts[0]->setText(QObject::tr("GM ≥ %1").arg(*gainMargin, 0, 'g', 4));
+    }
+    if (phaseMargin) {
+        m_boundTexts[1]->setText(QObject::tr("PM ≥ %1°").arg(*phaseMargin, 0, 'g', 4));
+    }
 }
 
 void LoopBode::buildLoop(int i) {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QCPAxisRect;
@@ -44,6 +45,12 @@ public:
     /// its crossovers and its gain margin.
     void setLoop(int loop, const LoopResponse& response, const LoopMargins* margins);
     void setLoopVisible(int loop, bool visible);
+    /// The requirements' bounds (docs/method.md section 12): a gain margin g as the line at
+    /// −20 log10 g dB (|L| at the phase crossover must stay below it), a phase margin φ as the
+    /// line at −180° + φ (angle L at the gain crossover must stay above it); none hides each.
+    void setMarginBounds(std::optional<double> gainMargin, std::optional<double> phaseMargin);
+    /// The two bound lines: 0 on the magnitude, 1 on the phase.
+    QCPItemStraightLine* marginBound(int i) const { return m_bounds[static_cast<std::size_t>(i)]; }
     /// The frequency axis [lowest, π/T, a little beyond] and the line at π/T.
     void setBand(double lowest, double nyquist);
     /// Value ranges that hold what the visible loops draw.
@@ -65,6 +72,9 @@ private:
         bool marked = false; ///< margins drawn
         int crossoverCount = 0;
     };
+
+    std::array<QCPItemStraightLine*, 2> m_bounds{};
+    std::array<QCPItemText*, 2> m_boundTexts{};
 
     void buildAxes();
     void buildGuides();

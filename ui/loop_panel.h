@@ -40,6 +40,7 @@ public:
     bool isControllerVisible(Controller c) const;
 
     QCustomPlot* bodePlot() const;
+    LoopBode* bode() const { return m_bode.get(); }
     QCustomPlot* nyquistPlot() const;
     /// A controller's graphs (the deadbeat or the LQR): 20 log10 |L| and angle L over ω, the
     /// dots at its gain crossovers (0 dB), and the pieces of its Nyquist curve.

@@ -14,6 +14,7 @@
 #include "paper_panel.h"
 #include "parameter_panel.h"
 #include "pole_plot.h"
+#include "requirements_panel.h"
 #include "response_plots.h"
 #include "robustness_panel.h"
 
@@ -67,6 +68,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_arm = new ArmPanel;
     m_paper = new PaperPanel;
     m_disturbances = new DisturbanceEditor;
+    m_requirements = new RequirementsPanel;
     m_schedule = new GainSchedulePanel(
         [this](bool follows) { return m_evaluator->gainSchedule(181, follows); });
     m_robustness = new RobustnessPanel;
@@ -87,6 +89,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     buildHelpMenu();
     rebuildRecentMenu();
     connectPanels();
+    m_requirements->setInput(m_document->input());
     for (QAction* action : findChildren<QAction*>()) { // once: a spin box's every key asks
         if (!action->shortcuts().isEmpty()) {
             m_shortcutActions.push_back(action);
@@ -189,6 +192,8 @@ void MainWindow::buildDocks() {
         const char* menuText;
     } docks[] = {{QT_TR_NOOP("Parameters"), "parametersDock", m_parameters, nullptr},
                  {QT_TR_NOOP("Disturbances"), "disturbancesDock", m_disturbances, nullptr},
+                 {QT_TR_NOOP("Requirements"), "requirementsDock", m_requirements,
+                  QT_TR_NOOP("Requirements and the tuner")},
                  {QT_TR_NOOP("Gains"), "gainsDock", m_gains, QT_TR_NOOP("Gains and metrics")},
                  {QT_TR_NOOP("Poles (z-plane)"), "polesDock", m_poles,
                   QT_TR_NOOP("Closed-loop poles (z-plane)")},
@@ -234,11 +239,13 @@ void MainWindow::placeDocks() {
     QDockWidget* arm = find("armDock");
     addDockWidget(Qt::LeftDockWidgetArea, params);
     addDockWidget(Qt::LeftDockWidgetArea, find("disturbancesDock"));
+    addDockWidget(Qt::LeftDockWidgetArea, find("requirementsDock"));
     for (const char* name : {"gainsDock", "polesDock", "armDock", "paperDock", "scheduleDock",
                              "minTimeDock", "loopDock", "robustnessDock"}) {
         addDockWidget(Qt::RightDockWidgetArea, find(name));
     }
     tabifyDockWidget(params, find("disturbancesDock"));
+    tabifyDockWidget(find("disturbancesDock"), find("requirementsDock"));
     params->raise();
     splitDockWidget(gains, poles, Qt::Vertical);
     if (width() >= kWideWindow) {
@@ -254,6 +261,9 @@ void MainWindow::placeDocks() {
     // Closed until View > Minimum time opens it: a sixth tab does not fit the right column's
     // 384 px unelided (test_window_fit), and a closed panel computes nothing.
     find("minTimeDock")->hide();
+    // Likewise the Requirements (Design > Requirements and tuner, or the View menu): a third
+    // tab of the left column does not fit its 240 px.
+    find("requirementsDock")->hide();
     tabifyDockWidget(find("loopDock"), find("robustnessDock"));
     gains->raise();
     // While the docks were moved one by one they stood side by side, and the layout's minimum
@@ -333,6 +343,18 @@ void MainWindow::connectPanels() {
                 DesignInput in = m_document->input();
                 in.disturbances = d;
                 m_document->replace(in, tr("disturbances"));
+            });
+    connect(m_document, &Document::inputChanged, this,
+            [this](const DesignInput& in) { m_requirements->setInput(in); });
+    connect(m_requirements, &RequirementsPanel::edited, this,
+            [this](const std::vector<Requirement>& list) {
+                DesignInput in = m_document->input();
+                in.requirements = list;
+                m_document->replace(in, tr("requirements"));
+            });
+    connect(m_requirements, &RequirementsPanel::applyRequested, this,
+            [this](const DesignInput& after, const QString& what) {
+                m_document->replace(after, what);
             });
     connect(m_document, &Document::titleChanged, this, &MainWindow::updateTitle);
     connect(m_evaluator, &Evaluator::evaluated, this, &MainWindow::showEvaluation);

@@ -22,6 +22,7 @@ namespace armtune::ui {
 
 class ArmPanel;
 class DisturbanceEditor;
+class RequirementsPanel;
 class Document;
 class GainSchedulePanel;
 class MinTimePanel;
@@ -71,6 +72,7 @@ public:
     ArmPanel* arm() const { return m_arm; }
     PaperPanel* paper() const { return m_paper; }
     DisturbanceEditor* disturbances() const { return m_disturbances; }
+    RequirementsPanel* requirements() const { return m_requirements; }
     GainSchedulePanel* schedule() const { return m_schedule; }
     MinTimePanel* minTime() const { return m_minTime; }
     RobustnessPanel* robustness() const { return m_robustness; }
@@ -202,6 +204,7 @@ private:
     ArmPanel* m_arm = nullptr;
     PaperPanel* m_paper = nullptr;
     DisturbanceEditor* m_disturbances = nullptr;
+    RequirementsPanel* m_requirements = nullptr;
     GainSchedulePanel* m_schedule = nullptr;
     RobustnessPanel* m_robustness = nullptr;
     MinTimePanel* m_minTime = nullptr;

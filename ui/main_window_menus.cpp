@@ -241,6 +241,16 @@ void MainWindow::buildDesignMenu() {
     QAction* zeroAction = design->addAction(
         tr("θ0 = 0 reading"), this, [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
     zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));
+    design->addSeparator();
+    QAction* require = design->addAction(tr("Requirements and tuner…"), this, [this] {
+        QDockWidget* d = findChild<QDockWidget*>("requirementsDock");
+        d->show();
+        d->raise();
+    });
+    require->setObjectName("showRequirements");
+    require->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+    require->setToolTip(tr("What the design must do (settling, torque, margins, robust ones), "
+                           "and a tuner that meets it"));
     m_toolBar->addSeparator();
     m_toolBar->addAction(paperAction);
     m_toolBar->addAction(zeroAction);
@@ -250,10 +260,10 @@ void MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     // In the order they are on the screen (issue 19.24): the left column, then the right
     // column's tabs from left to right, then the z-plane and the arm below them.
-    const char* const order[] = {"parametersDock", "disturbancesDock", nullptr,
-                                 "gainsDock",      "paperDock",        "scheduleDock",
-                                 "minTimeDock",    "loopDock",         "robustnessDock",
-                                 nullptr,          "polesDock",        "armDock"};
+    const char* const order[] = {
+        "parametersDock", "disturbancesDock", "requirementsDock", nullptr,    "gainsDock",
+        "paperDock",      "scheduleDock",     "minTimeDock",      "loopDock", "robustnessDock",
+        nullptr,          "polesDock",        "armDock"};
     for (const char* name : order) {
         if (!name) {
             view->addSeparator();

@@ -238,6 +238,107 @@ void ResponsePlots::updateTorqueOverlays() {
     m_disturbanceTorque->setVisible(!points.isEmpty());
 }
 
+namespace {
+
+/// A label on `rect` at plot x and axis-rect-ratio y (or the other way round), in the
+/// requirements' colour, hidden until it is placed.
+QCPItemText* requirementLabel(QCustomPlot* plot, QCPAxisRect* rect, bool xInPlot) {
+    auto* text = new QCPItemText(plot);
+    text->setClipAxisRect(rect);
+    text->position->setAxisRect(rect);
+    text->position->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    text->position->setTypeX(xInPlot ? QCPItemPosition::ptPlotCoords
+                                     : QCPItemPosition::ptAxisRectRatio);
+    text->position->setTypeY(xInPlot ? QCPItemPosition::ptAxisRectRatio
+                                     : QCPItemPosition::ptPlotCoords);
+    text->setColor(colors::requirement());
+    text->setPadding(QMargins(3, 1, 3, 1));
+    text->setVisible(false);
+    return text;
+}
+
+/// The strictest enabled bound of `kind` (the least upper bound), or none.
+std::optional<double> strictest(const DesignInput& in, RequirementKind kind) {
+    std::optional<double> bound;
+    for (const Requirement& r : in.requirements) {
+        if (r.enabled && r.kind == kind) {
+            bound = bound ? std::min(*bound, r.bound) : r.bound;
+        }
+    }
+    return bound;
+}
+
+} // namespace
+
+void ResponsePlots::buildRequirementOverlays() {
+    QCPAxisRect* angle = m_rects[static_cast<int>(Quantity::Angle)];
+    QCPAxisRect* torque = m_rects[static_cast<int>(Quantity::Torque)];
+    const QPen band(colors::requirement(), 1.0, Qt::DashLine);
+    RequirementLines& r = m_requirementLines;
+    for (auto*& line : r.settlingBand) {
+        line = addStraightLine(m_plot, angle, band);
+    }
+    r.settlingTime = addStraightLine(m_plot, angle, QPen(colors::requirement(), 1.2));
+    r.overshoot = addStraightLine(m_plot, angle, QPen(colors::requirement(), 1.2, Qt::DashDotLine));
+    for (auto*& line : r.peakTorque) {
+        line = addStraightLine(m_plot, torque, QPen(colors::requirement(), 1.2, Qt::DashDotLine));
+    }
+    for (QCPItemStraightLine* line : {r.settlingBand[0], r.settlingBand[1], r.settlingTime,
+                                      r.overshoot, r.peakTorque[0], r.peakTorque[1]}) {
+        line->setVisible(false);
+    }
+    r.settlingText = requirementLabel(m_plot, angle, true);
+    r.settlingText->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    r.torqueText = requirementLabel(m_plot, torque, false);
+    r.torqueText->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom); // over the +|u| line
+}
+
+void ResponsePlots::updateRequirementOverlays() {
+    const DesignInput& in = m_evaluation->input;
+    RequirementLines& r = m_requirementLines;
+    // The band of the metrics (section 6.3): 2 % of the step, of max(|theta_r|, 0.01) without.
+    const double step = in.setpoint - in.simulation.initialAngle;
+    const double scale =
+        std::abs(step) > 0.0 ? std::abs(step) : std::max(std::abs(in.setpoint), 0.01);
+    const double band = kSettlingBand * scale;
+    const std::optional<double> settling = strictest(in, RequirementKind::Settling);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const double y = in.setpoint + (i == 0 ? band : -band);
+        r.settlingBand[i]->point1->setCoords(0.0, y);
+        r.settlingBand[i]->point2->setCoords(1.0, y);
+        r.settlingBand[i]->setVisible(settling.has_value());
+    }
+    if (settling) {
+        r.settlingTime->point1->setCoords(*settling, 0.0);
+        r.settlingTime->point2->setCoords(*settling, 1.0);
+        r.settlingText->position->setCoords(*settling, 0.98);
+        r.settlingText->setText(tr("settling ≤ %1 s").arg(formatValue(*settling, 4)));
+    }
+    r.settlingTime->setVisible(settling.has_value());
+    r.settlingText->setVisible(settling.has_value());
+    const std::optional<double> overshoot = strictest(in, RequirementKind::Overshoot);
+    if (overshoot) {
+        const double y = in.setpoint + (step < 0.0 ? -1.0 : 1.0) * *overshoot / 100.0 * scale;
+        r.overshoot->point1->setCoords(0.0, y);
+        r.overshoot->point2->setCoords(1.0, y);
+    }
+    r.overshoot->setVisible(overshoot.has_value());
+    const std::optional<double> peak = strictest(in, RequirementKind::PeakTorque);
+    for (std::size_t i = 0; i < 2; ++i) {
+        if (peak) {
+            const double u = i == 0 ? *peak : -*peak;
+            r.peakTorque[i]->point1->setCoords(0.0, u);
+            r.peakTorque[i]->point2->setCoords(1.0, u);
+        }
+        r.peakTorque[i]->setVisible(peak.has_value());
+    }
+    if (peak) {
+        r.torqueText->position->setCoords(0.01, *peak);
+        r.torqueText->setText(tr("|u| ≤ %1 N m").arg(formatValue(*peak, 4)));
+    }
+    r.torqueText->setVisible(peak.has_value());
+}
+
 std::optional<std::pair<double, double>> ResponsePlots::markerSpan(std::size_t i) const {
     if (i >= m_markerSpans.size() || !m_markerSpans[i][0]->visible()) {
         return std::nullopt;

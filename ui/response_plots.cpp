@@ -89,6 +89,7 @@ void ResponsePlots::buildPlots() {
     buildBand();
     buildSetpoint();
     buildTorqueOverlays();
+    buildRequirementOverlays();
     connectPlot();
 }
 
@@ -235,6 +236,7 @@ void ResponsePlots::setEvaluation(std::shared_ptr<const Evaluation> shared) {
     m_setpoint->point2->setCoords(1.0, e.input.setpoint);
     updateMarkers();
     updateTorqueOverlays();
+    updateRequirementOverlays();
     updateVisibility();
     refreshHover(); // the values of the new responses where the pointer is
     if (!m_userZoomed) {
@@ -268,6 +270,12 @@ std::vector<double> ResponsePlots::sceneKey() const {
     key.push_back(m_limitLines[0]->visible() ? m_limitLines[0]->point1->coords().y() : -1e300);
     for (const QCPItemStraightLine* c : m_cursor) {
         key.push_back(c->visible() ? c->point1->coords().x() : -1e300);
+    }
+    const RequirementLines& r = m_requirementLines;
+    for (const QCPItemStraightLine* l : {r.settlingBand[0], r.settlingBand[1], r.settlingTime,
+                                         r.overshoot, r.peakTorque[0], r.peakTorque[1]}) {
+        key.push_back(l->visible() ? l->point1->coords().x() + 3.0 * l->point1->coords().y()
+                                   : -1e300);
     }
     if (m_evaluation) {
         for (const Disturbance& d : m_evaluation->input.disturbances) {

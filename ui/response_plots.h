@@ -93,6 +93,18 @@ public:
     QStringList markerLabels() const;
     /// The +u_max and -u_max lines on the u plot (visible while the torque is limited).
     std::array<QCPItemStraightLine*, 2> torqueLimitLines() const { return m_limitLines; }
+    /// The requirements drawn (docs/method.md section 12; the strictest enabled bound of each
+    /// kind): the settling band theta_r +- 2 % of the step and the settling time limit on the
+    /// theta plot, the overshoot bound there, +-peak torque on the u plot; hidden when absent.
+    struct RequirementLines {
+        std::array<QCPItemStraightLine*, 2> settlingBand{};
+        QCPItemStraightLine* settlingTime = nullptr;
+        QCPItemStraightLine* overshoot = nullptr;
+        std::array<QCPItemStraightLine*, 2> peakTorque{};
+        QCPItemText* settlingText = nullptr;
+        QCPItemText* torqueText = nullptr;
+    };
+    const RequirementLines& requirementLines() const { return m_requirementLines; }
     /// The disturbance torque applied at the joint (the sum of the torque steps and pulses,
     /// held over each sample as the simulation applies it), on the u plot; hidden when none.
     QCPGraph* disturbanceTorqueGraph() const { return m_disturbanceTorque; }
@@ -130,6 +142,8 @@ private:
     void buildTorqueOverlays();
     /// The +-u_max lines and the disturbance torque, from the evaluation.
     void updateTorqueOverlays();
+    void buildRequirementOverlays();
+    void updateRequirementOverlays();
     void buildBand();
     /// Fills the band's graphs (visible with their controller and plant).
     void refreshBand();
@@ -182,6 +196,7 @@ private:
     std::array<QCPItemStraightLine*, 2> m_limitLines{};
     QCPItemText* m_limitText = nullptr;
     QCPGraph* m_disturbanceTorque = nullptr;
+    RequirementLines m_requirementLines;
     DisturbanceGrid m_grid; ///< the disturbances on the samples, kept between evaluations
     std::shared_ptr<const Evaluation> m_evaluation;
     PlantMode m_mode = PlantMode::Nonlinear;

@@ -135,6 +135,13 @@ void ResponsePlots::fitView(bool keepIfClose) {
                 lo = std::min(lo, -uMax);
                 hi = std::max(hi, uMax);
             }
+            // The +-peak torque bound likewise: a curve near it shows how near.
+            const QCPItemStraightLine* peak = m_requirementLines.peakTorque[0];
+            const double bound = peak->point1->coords().y();
+            if (peak->visible() && std::isfinite(lo) && std::max(hi, -lo) >= 0.5 * bound) {
+                lo = std::min(lo, -bound);
+                hi = std::max(hi, bound);
+            }
         }
         if (!std::isfinite(lo) || !std::isfinite(hi)) {
             lo = -1.0;

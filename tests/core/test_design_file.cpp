@@ -154,7 +154,7 @@ void TestDesignFile::refuses_data() {
     row("not an object", "[1, 2]", "(top level)", "must be an object");
     row("wrong format", R"({"format": "other", "version": 1})", "format", "not an ArmTune design");
     row("no version", R"({"format": "armtune-design"})", "version", "missing");
-    row("newer version", R"({"format": "armtune-design", "version": 5})", "version",
+    row("newer version", R"({"format": "armtune-design", "version": 6})", "version",
         "newer than this ArmTune reads");
     row("unknown top-level key", withMember("period", "0.1, \"perod\": 0.2"), "perod",
         "unknown field");

@@ -8,6 +8,7 @@
 #include "fields.h"
 #include "report.h"
 #include "report_min_time.h"
+#include "report_requirements.h"
 #include "robustness.h"
 #include "robustness_band.h"
 #include "validation.h"
@@ -99,6 +100,7 @@ private slots:
     void marginsAndRobustnessValidate();
     void sweepsValidate();
     void minTimeValidates();
+    void requirementsValidate();
     void validatorCatchesMistakes();
 };
 
@@ -160,7 +162,7 @@ void TestSchemas::designFileSchemaIsTheFieldTable() {
         const QJsonObject o = it.value().toObject();
         inSchema += o["type"] == "object" ? o["properties"].toObject().size() : 1;
     }
-    QCOMPARE(inSchema, fields + 3);
+    QCOMPARE(inSchema, fields + 4); // format, version, disturbances, requirements
 }
 
 void TestSchemas::designFilesValidate() {
@@ -290,6 +292,43 @@ void TestSchemas::minTimeValidates() {
     QVERIFY(hard.front().reachable && !hard.front().nonlinearConverged);
     out = runValidator(
         {"min-time-sweep", write(dir, "hard.json", minTimeSweepReport(hard, ReportFormat::Json))});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
+}
+
+void TestSchemas::requirementsValidate() {
+    // check with every kind (an infinite margin, a missing value, a robust worst), a tune
+    // (feasible and not) and an explorer grid with undesigned and never-settling points.
+    QTemporaryDir dir;
+    DesignInput in = presetInput(Preset::Paper);
+    for (const char* text :
+         {"settling<=0.8", "rise<=1", "overshoot<=5", "steady-error<=1e-3", "peak-torque<=0.2",
+          "recovery<=1", "gain-margin>=2", "phase-margin>=45", "delay-margin>=0.5T",
+          "sensitivity-peak<=2", "robust:settling<=2", "robust:delay-margin>=0.02"}) {
+        in.requirements.push_back(parseRequirement(text));
+    }
+    const Design design = computeDesign(in);
+    for (Controller c : {Controller::Lqr, Controller::None, Controller::LqrFinite}) {
+        const std::string json =
+            checkReport(checkRequirements(in, design, c, Plant::Nonlinear, in.requirements), c,
+                        Plant::Nonlinear, ReportFormat::Json);
+        const QString out = runValidator({"check", write(dir, "check.json", json)});
+        QVERIFY2(out.isEmpty(), qPrintable(out));
+    }
+    DesignInput t = presetInput(Preset::Paper);
+    t.requirements = {parseRequirement("settling<=1.2")};
+    TuneSpec spec;
+    spec.vary = parseTuneVariables("q1,period", t, Controller::Lqr);
+    spec.globalEvaluations = 100;
+    spec.localEvaluations = 20;
+    QString out = runValidator(
+        {"tune", write(dir, "tune.json", tuneReport(tune(t, spec), spec, ReportFormat::Json))});
+    QVERIFY2(out.isEmpty(), qPrintable(out));
+    ExploreSpec grid;
+    grid.r = {1e-6, 1e6, 4};
+    grid.q1 = {1e-6, 1e6, 3};
+    grid.period = {0.0001, 2.0, 2};
+    out = runValidator({"explore", write(dir, "explore.json",
+                                         exploreReport(explore(in, grid, 1), ReportFormat::Json))});
     QVERIFY2(out.isEmpty(), qPrintable(out));
 }
 

@@ -91,6 +91,20 @@ def value_at(document, parts):
     return document
 
 
+# The unit of a requirement's bound ("$kind" in the design file's schema), by its kind.
+REQUIREMENT_UNITS = {"settling": "s", "rise": "s", "overshoot": "%", "steady-error": "rad",
+                     "peak-torque": "N m", "recovery": "s", "gain-margin": "1",
+                     "phase-margin": "deg", "delay-margin": "s", "sensitivity-peak": "1"}
+
+
+def kind_unit(document, parts):
+    """The unit of the bound at `parts`: its requirement's kind's, T for a delay margin in samples."""
+    requirement = value_at(document, parts[:-1])
+    if requirement.get("kind") == "delay-margin" and requirement.get("inSamples"):
+        return "T"
+    return REQUIREMENT_UNITS.get(requirement.get("kind", "settling"), "?")
+
+
 def scalars(document, prefix=""):
     if isinstance(document, (dict, list)) and not document:
         yield prefix, document
@@ -134,7 +148,8 @@ def check_csv(schema, document, csv_path, store, problems):
             problems.append("%s: CSV %r, JSON %r" % (path, text, value))
         if value is None or (isinstance(value, (int, float)) and not isinstance(value, bool)):
             units = {s["unit"] for s in schemas_at(schema, parts, store) if "unit" in s}
-            units = {value_at(document, parts[:-1] + ["unit"]) if u == "$unit" else u for u in units}
+            units = {value_at(document, parts[:-1] + ["unit"]) if u == "$unit"
+                     else kind_unit(document, parts) if u == "$kind" else u for u in units}
             units = {"1" if u == "fraction" else u for u in units}
             if units != {unit}:
                 problems.append("%s: CSV unit %r, schema %r" % (path, unit, sorted(units)))

@@ -29,6 +29,10 @@ inline DesignInput everythingSet() {
         {0.8, 0.01, DisturbanceUnit::Radians},
         {1.0, 0.02, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorqueStep},
         {1.5, 0.03, DisturbanceUnit::NewtonMetres, DisturbanceKind::TorquePulse, 0.2}};
+    in.robust = {0.15, 0.05, 0.02, 0.03};
+    in.requirements = {{RequirementKind::Settling, 0.8, false, false, true},
+                       {RequirementKind::DelayMargin, 0.5, true, true, true},
+                       {RequirementKind::PhaseMargin, 30.0, false, false, false}};
     return in;
 }
 

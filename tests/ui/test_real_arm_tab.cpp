@@ -93,7 +93,9 @@ void TestRealArmTab::tabHoldsTheRealArmFields() {
             continue;
         }
         const QString key = QString::fromLatin1(f.key);
-        const bool isReal = key.startsWith("realArm.") || key.startsWith("sensor.");
+        // The robust requirements' box of real arms is on the Real arm tab too.
+        const bool isReal =
+            key.startsWith("realArm.") || key.startsWith("sensor.") || key.startsWith("robust.");
         const bool isController = key.startsWith("controllers.");
         realFields += isReal;
         const QWidget* onReal = real->findChild<QWidget*>(key);
@@ -104,12 +106,14 @@ void TestRealArmTab::tabHoldsTheRealArmFields() {
                                 : onParameters && !onReal && !onControllers,
                  qPrintable(key));
     }
-    QCOMPARE(realFields, 16); // 5 switches, 5 values, friction; delay, counts, noise, seed, ω
+    // 5 switches, 5 values, friction; delay, counts, noise, seed, ω; the box's 4
+    QCOMPARE(realFields, 20);
     QStringList titles;
     for (const ParameterSection* section : real->findChildren<ParameterSection*>()) {
         titles << section->title();
     }
-    QCOMPARE(titles, QStringList({"Real arm", "Sensor and timing"}));
+    QCOMPARE(titles,
+             QStringList({"Real arm", "Sensor and timing", "Robust requirements: the box"}));
     for (const ParameterSection* section : parameters->findChildren<ParameterSection*>()) {
         QVERIFY2(!titles.contains(section->title()), qPrintable(section->title()));
     }

@@ -454,10 +454,10 @@ void TestWindowSession::viewMenuInScreenOrder() {
             docks << a->text();
         }
     }
-    QCOMPARE(docks,
-             (QStringList{"Parameters", "Disturbances", "Gains and metrics", "The paper's values",
-                          "Gain schedule", "Minimum time under the torque limit", "Loop",
-                          "Robustness", "Closed-loop poles (z-plane)", "Arm"}));
+    QCOMPARE(docks, (QStringList{"Parameters", "Disturbances", "Requirements and the tuner",
+                                 "Gains and metrics", "The paper's values", "Gain schedule",
+                                 "Minimum time under the torque limit", "Loop", "Robustness",
+                                 "Closed-loop poles (z-plane)", "Arm"}));
 }
 
 void TestWindowSession::longStatusKeepsTheLayout() {
