@@ -39,15 +39,17 @@ void checkGrid(const char* name, const char* key, const GridSpec& g, bool logari
     }
 }
 
-/// What one thread reuses from one point to the next.
+/// What one thread reuses from one group of points to the next.
 struct Space {
-    SimulationResult result;
+    SimulationResult results[kSimulationLanes];
     SimulationScratch scratch;
 };
 
-ExplorePoint evaluatePoint(const DesignInput& start, const ExploreSpec& spec, int i, int j, int k,
-                           Space& space) {
-    ExplorePoint p;
+/// The input of grid point (i, j, k): the start with its R, q1 and period, only the explored
+/// controller among those beyond the paper, and a one-sample horizon (the finite-horizon LQR
+/// is not explored).
+DesignInput pointInput(const DesignInput& start, const ExploreSpec& spec, ExplorePoint& p, int i,
+                       int j, int k) {
     p.r = gridValue(spec.r, i, spec.logarithmic);
     p.q1 = gridValue(spec.q1, j, spec.logarithmic);
     p.period = spec.period.at(k);
@@ -55,24 +57,19 @@ ExplorePoint evaluatePoint(const DesignInput& start, const ExploreSpec& spec, in
     in.r = p.r;
     in.q1 = p.q1;
     in.period = p.period;
-    in.horizon = 1; // the finite-horizon LQR is not explored
+    in.horizon = 1;
     in.controllers.compensateDelay = in.controllers.minTime = in.controllers.scheduled = false;
     in.controllers.lqi = spec.controller == Controller::Lqi;
     clampToLimits(in);
-    if (const std::vector<ValidationIssue> issues = validate(in); !issues.empty()) {
-        p.error = describe(issues);
-        return p;
-    }
-    const Design design = computeValidDesign(in);
-    if (std::string why = controllerUnavailable(design, spec.controller); !why.empty()) {
-        p.error = std::move(why);
-        return p;
-    }
-    simulate(in, design, spec.plant, spec.controller, space.result, space.scratch);
-    const ResponseMetrics m = computeMetrics(space.result, in, design.holdingTorque);
+    return in;
+}
+
+/// The figures of a point from its response.
+void finishPoint(const DesignInput& start, const ExploreSpec& spec, const DesignInput& in,
+                 const Design& design, const SimulationResult& result, ExplorePoint& p) {
+    const ResponseMetrics m = computeMetrics(result, in, design.holdingTorque);
     p.designed = true;
-    p.settlingTime =
-        space.result.status == SimulationStatus::Completed ? m.settlingTime : std::nullopt;
+    p.settlingTime = result.status == SimulationStatus::Completed ? m.settlingTime : std::nullopt;
     p.peakTorque = m.peakTorque;
     p.cost = m.cost;
     // Only the explored controller's loop.
@@ -88,8 +85,49 @@ ExplorePoint evaluatePoint(const DesignInput& start, const ExploreSpec& spec, in
         p.delayMarginInfinite = !loop->delayMargin.has_value();
     }
     p.meets = allPass(checkRequirements(in, design, spec.controller, spec.plant, start.requirements,
-                                        &space.result, &margins));
-    return p;
+                                        &result, &margins));
+}
+
+/// Points [begin, end) of one period, at most kSimulationLanes: designed one by one, their
+/// responses integrated together (simulateDesigns(): the same model, other weights).
+void evaluateGroup(const DesignInput& start, const ExploreSpec& spec, std::size_t begin,
+                   std::size_t end, std::vector<ExplorePoint>& points, Space& space) {
+    const auto nr = static_cast<std::size_t>(spec.r.count);
+    const auto nq = static_cast<std::size_t>(spec.q1.count);
+    DesignInput inputs[kSimulationLanes];
+    Design designs[kSimulationLanes];
+    const Design* together[kSimulationLanes];
+    SimulationResult* results[kSimulationLanes];
+    std::size_t lanes[kSimulationLanes];
+    std::size_t count = 0;
+    for (std::size_t n = begin; n < end; ++n) {
+        ExplorePoint& p = points[n];
+        const std::size_t l = n - begin;
+        inputs[l] = pointInput(start, spec, p, static_cast<int>(n % nr),
+                               static_cast<int>(n / nr % nq), static_cast<int>(n / (nr * nq)));
+        if (const std::vector<ValidationIssue> issues = validate(inputs[l]); !issues.empty()) {
+            p.error = describe(issues);
+            continue;
+        }
+        designs[l] = computeValidDesign(inputs[l]);
+        if (std::string why = controllerUnavailable(designs[l], spec.controller); !why.empty()) {
+            p.error = std::move(why);
+            continue;
+        }
+        together[count] = &designs[l];
+        results[count] = &space.results[count];
+        lanes[count] = l;
+        ++count;
+    }
+    if (count == 0) {
+        return;
+    }
+    simulateDesigns(inputs[lanes[0]], together, spec.plant, spec.controller, results, count,
+                    space.scratch);
+    for (std::size_t c = 0; c < count; ++c) {
+        const std::size_t l = lanes[c];
+        finishPoint(start, spec, inputs[l], designs[l], *results[c], points[begin + l]);
+    }
 }
 
 } // namespace
@@ -131,10 +169,12 @@ std::vector<ExplorePoint> explore(const DesignInput& in, const ExploreSpec& spec
         jobs, threads,
         [&](unsigned t, std::size_t job) {
             const std::size_t end = std::min(total, (job + 1) * kPointsPerJob);
-            for (std::size_t n = job * kPointsPerJob; n < end; ++n) {
-                points[n] =
-                    evaluatePoint(in, spec, static_cast<int>(n % nr), static_cast<int>(n / nr % nq),
-                                  static_cast<int>(n / (nr * nq)), spaces[t]);
+            for (std::size_t n = job * kPointsPerJob; n < end;) {
+                // Up to four points of one period (R runs fastest, the period slowest).
+                std::size_t stop = std::min(end, n + kSimulationLanes);
+                stop = std::min(stop, (n / (nr * nq) + 1) * nr * nq);
+                evaluateGroup(in, spec, n, stop, points, spaces[t]);
+                n = stop;
             }
         },
         stop);

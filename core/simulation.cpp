@@ -164,19 +164,20 @@ void fillSubstepBuffers(const DesignInput& in, SimulationPlan& plan, const Desig
     }
 }
 
-/// simulateTogether() with lane l's real arm `arms[l]` when `arms` is given.
+/// simulateTogether() with lane l's real arm `arms[l]` when `arms` is given, and lane l's law
+/// from `laneDesigns[l]` when that is given (designs of one model: simulateDesigns()).
 void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
                    const Controller* controllers, const ArmParameters* arms,
-                   SimulationResult* const* results, std::size_t count,
-                   SimulationScratch& scratch) {
+                   SimulationResult* const* results, std::size_t count, SimulationScratch& scratch,
+                   const Design* const* laneDesigns = nullptr) {
     if (count > kSimulationLanes) {
         throw std::invalid_argument("simulateTogether: at most " +
                                     std::to_string(kSimulationLanes) + " responses at once, not " +
                                     std::to_string(count));
     }
     ControlLaw laws[kSimulationLanes];
-    for (std::size_t l = 0; l < count; ++l) {
-        laws[l] = controlLaw(in, design, controllers[l]); // throws before anything is written
+    for (std::size_t l = 0; l < count; ++l) { // throws before anything is written
+        laws[l] = controlLaw(in, laneDesigns ? *laneDesigns[l] : design, controllers[l]);
     }
     SimulationPlan plan = simulationPlan(in, design, plant, laws);
     for (std::size_t l = 0; arms && l < count; ++l) {
@@ -293,6 +294,25 @@ void simulateOnArms(const DesignInput& in, const Design& design, const Controlle
                     const ArmParameters* arms, SimulationResult* const* results, std::size_t count,
                     SimulationScratch& scratch) {
     simulateLanes(in, design, Plant::Nonlinear, controllers, arms, results, count, scratch);
+}
+
+void simulateDesigns(const DesignInput& input, const Design* const* designs, Plant plant,
+                     Controller controller, SimulationResult* const* results, std::size_t count,
+                     SimulationScratch& scratch) {
+    if (count == 0) {
+        return;
+    }
+    const Design& first = *designs[0];
+    for (std::size_t l = 1; l < count; ++l) {
+        const Design& d = *designs[l];
+        if (d.discrete.G != first.discrete.G || d.discrete.H != first.discrete.H ||
+            d.holdingTorque != first.holdingTorque || d.operatingPoint != first.operatingPoint) {
+            throw std::invalid_argument("simulateDesigns: the designs are not of one model");
+        }
+    }
+    Controller controllers[kSimulationLanes];
+    std::fill(controllers, controllers + std::min(count, kSimulationLanes), controller);
+    simulateLanes(input, first, plant, controllers, nullptr, results, count, scratch, designs);
 }
 
 const char* toString(Plant plant) { return enumName(plant); }

@@ -132,6 +132,15 @@ void simulateOnArms(const DesignInput& input, const Design& design, const Contro
                     const ArmParameters* arms, SimulationResult* const* results, std::size_t count,
                     SimulationScratch& scratch);
 
+/// `controller` of up to kSimulationLanes designs of one model (the same arm, operating point,
+/// period and holding torque: designs that differ in their weights only), integrated together:
+/// results[i] receives designs[i]'s response, equal bit for bit to simulate() with designs[i]
+/// and an input that differs from `input` in those weights only. Throws std::invalid_argument
+/// when the designs' sampled models differ, or like simulate().
+void simulateDesigns(const DesignInput& input, const Design* const* designs, Plant plant,
+                     Controller controller, SimulationResult* const* results, std::size_t count,
+                     SimulationScratch& scratch);
+
 /// Why `controller` cannot be simulated with `design` ("LQR is not available: " and its
 /// design's error, or "... is off (turn it on with --lqi)"), or "" when it can.
 std::string controllerUnavailable(const Design& design, Controller controller);

@@ -53,6 +53,7 @@ private slots:
     void designFileKeepsRequirements();
     void tuneMeetsWhatThePaperMisses();
     void tuneInfeasibleGivesTheClosest();
+    void designsTogetherAreEachAlone();
     void paretoFrontByBruteForce();
     void paretoTies();
 };
@@ -348,6 +349,43 @@ void TestRequirements::tuneInfeasibleGivesTheClosest() {
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              parseTuneVariables("r:10:1", in, Controller::Lqr));
     QCOMPARE(parseTuneVariables("period", in, Controller::Deadbeat).at(0).low, 0.02);
+}
+
+void TestRequirements::designsTogetherAreEachAlone() {
+    // The explorer integrates four designs of one model at once: each response is the one
+    // simulate() gives that design alone, bit for bit, on both plants.
+    const DesignInput base;
+    for (Plant plant : kPlants) {
+        DesignInput ins[4];
+        Design designs[4];
+        const Design* together[4];
+        SimulationResult results[4];
+        SimulationResult* out[4];
+        for (int i = 0; i < 4; ++i) {
+            ins[i] = base;
+            ins[i].r = std::pow(10.0, i - 1.5);
+            ins[i].q1 = 1.0 + i;
+            designs[i] = computeDesign(ins[i]);
+            together[i] = &designs[i];
+            out[i] = &results[i];
+        }
+        SimulationScratch scratch;
+        simulateDesigns(ins[0], together, plant, Controller::Lqr, out, 4, scratch);
+        for (int i = 0; i < 4; ++i) {
+            const SimulationResult alone = simulate(ins[i], designs[i], plant, Controller::Lqr);
+            QVERIFY(results[i].angle == alone.angle);
+            QVERIFY(results[i].torque == alone.torque);
+            QCOMPARE(results[i].status, alone.status);
+        }
+        // Another period is another model.
+        DesignInput other = base;
+        other.period = 0.05;
+        const Design d = computeDesign(other);
+        together[1] = &d;
+        QVERIFY_THROWS_EXCEPTION(
+            std::invalid_argument,
+            simulateDesigns(ins[0], together, plant, Controller::Lqr, out, 2, scratch));
+    }
 }
 
 void TestRequirements::paretoFrontByBruteForce() {
