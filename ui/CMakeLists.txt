@@ -13,6 +13,7 @@ add_library(armtune_ui STATIC
     format.cpp format.h
     gain_schedule.cpp gain_schedule.h
     gains_model.cpp gains_model.h
+    gains_model_pins.cpp
     gains_panel.cpp gains_panel.h
     loop_bode.cpp loop_bode.h
     loop_nyquist.cpp loop_nyquist.h
@@ -26,10 +27,12 @@ add_library(armtune_ui STATIC
     parameter_control.cpp parameter_control.h
     parameter_panel.cpp parameter_panel.h
     parameter_section.cpp parameter_section.h
+    pins.cpp pins.h
     pole_plot.cpp pole_plot.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h
     response_band.cpp
+    response_pins.cpp
     response_overlays.cpp
     response_plots.cpp response_plots.h
     response_view.cpp

@@ -22,6 +22,9 @@ public:
     /// Redraws the curve layer alone when the scene is the one last drawn in full; queues a
     /// full replot otherwise.
     void replot();
+    /// Makes the next replot() a full one: for a change beneath the curve layer (a curve added
+    /// on "main") that no axis range or size shows.
+    void invalidate() { m_drawn.clear(); }
 
 private:
     std::vector<double> scene() const;

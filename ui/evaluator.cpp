@@ -127,12 +127,16 @@ std::vector<GainRow> Evaluator::gainSchedule(int count, bool setpointFollows) co
     }
 }
 
-Evaluation Evaluator::undisturbed() const {
-    return evaluate(withoutDisturbances(m_evaluation->input), m_evaluation.get());
+Evaluation Evaluator::undisturbed() const { return undisturbedOf(*m_evaluation); }
+
+Evaluation Evaluator::disturbed() const { return disturbedOf(*m_evaluation); }
+
+Evaluation Evaluator::undisturbedOf(const Evaluation& e) {
+    return evaluate(withoutDisturbances(e.input), &e);
 }
 
-Evaluation Evaluator::disturbed() const {
-    return evaluate(withPaperDisturbancesIfNone(m_evaluation->input), m_evaluation.get());
+Evaluation Evaluator::disturbedOf(const Evaluation& e) {
+    return evaluate(withPaperDisturbancesIfNone(e.input), &e);
 }
 
 } // namespace armtune::ui

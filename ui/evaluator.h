@@ -49,6 +49,9 @@ public:
     /// the paper's when it has none (Fig. 4).
     Evaluation undisturbed() const;
     Evaluation disturbed() const;
+    /// The same for another evaluation (a pinned design's), reusing its design.
+    static Evaluation undisturbedOf(const Evaluation& evaluation);
+    static Evaluation disturbedOf(const Evaluation& evaluation);
 
 public slots:
     /// Sets the input and recomputes everything (see the class comment).

@@ -67,11 +67,12 @@ QString exportImage(QCustomPlot* plot, const DesignInput& input, const QString& 
 }
 
 QString exportPaperFigure(const Evaluation& disturbed, const Evaluation& undisturbed,
-                          PlantMode plant, const QString& path, const ImageSize& size) {
+                          PlantMode plant, const QString& path, const ImageSize& size,
+                          const std::vector<PinnedFigure>& pins) {
     try {
         const ImageFormat format = imageFormatFor(path);
         auto figure =
-            buildPaperFigure(disturbed, undisturbed, plant, layoutSize(format, size).width());
+            buildPaperFigure(disturbed, undisturbed, plant, layoutSize(format, size).width(), pins);
         const QByteArray bytes =
             renderPlot(figure.get(), figureCaption(disturbed.input), format, size);
         return write(path, bytes.toStdString());

@@ -21,9 +21,10 @@ QString exportTimeSeries(const Evaluation& evaluation, const QString& path);
 /// A plot as PNG, PDF or SVG (by extension), with the design parameters in a caption line.
 QString exportImage(QCustomPlot* plot, const DesignInput& input, const QString& path,
                     const ImageSize& size);
-/// The paper's Fig. 3/4 layout.
+/// The paper's Fig. 3/4 layout, with `pins` drawn lighter under the design's curves.
 QString exportPaperFigure(const Evaluation& disturbed, const Evaluation& undisturbed,
-                          PlantMode plant, const QString& path, const ImageSize& size);
+                          PlantMode plant, const QString& path, const ImageSize& size,
+                          const std::vector<PinnedFigure>& pins = {});
 /// A gain schedule as .csv or .json.
 QString exportGainSchedule(const std::vector<GainRow>& rows, const QString& path);
 

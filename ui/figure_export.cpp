@@ -2,6 +2,7 @@
 
 #include "colors.h"
 #include "fields.h"
+#include "pins.h"
 #include "plot_items.h"
 
 #include <qcustomplot.h>
@@ -253,11 +254,47 @@ QCPGraph* addMeasured(QCPAxisRect* rect, const SimulationResult& s, Controller c
     return g;
 }
 
+bool plantShown(PlantMode plant, Plant p) {
+    return plant == PlantMode::Both || (plant == PlantMode::Linear) == (p == Plant::Linear);
+}
+
+/// The angle of `controller` in each of `pins` (the evaluation `column` picks) on the plants
+/// `plant` shows, widening [lo, hi] to them.
+void addPinnedCurves(QCPAxisRect* rect, const std::vector<PinnedFigure>& pins,
+                     const std::shared_ptr<const Evaluation> PinnedFigure::*column,
+                     Controller controller, PlantMode plant, double& lo, double& hi) {
+    QCustomPlot* plot = rect->parentPlot();
+    for (const PinnedFigure& pin : pins) {
+        const Evaluation* e = (pin.*column).get();
+        for (Plant p : kPlants) {
+            if (!e || !plantShown(plant, p) || !e->response(controller, p).result.ok()) {
+                continue;
+            }
+            const SimulationResult& s = *e->response(controller, p).result.value;
+            QCPGraph* g =
+                plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+            g->setData(QVector<double>(s.fineTime.begin(), s.fineTime.end()),
+                       QVector<double>(s.fineAngle.begin(), s.fineAngle.end()), true);
+            g->setPen(pinnedPen(controller, pin.slot,
+                                plant == PlantMode::Both && p == Plant::Linear ? 0.8 : 1.3));
+            g->setName(pinLegendName(pin.name));
+            bool found = false;
+            const QCPRange range = g->getValueRange(found);
+            if (found) {
+                lo = std::min(lo, range.lower);
+                hi = std::max(hi, range.upper);
+            }
+        }
+    }
+}
+
 /// One panel of the paper's figure: the angle of `controller` on the plants `plant` shows and
 /// the setpoint in `rect`, its title in `head`, a row above it, where it hides no curve (issue
-/// 11.7). True when it drew a measured angle.
+/// 11.7); the pins' angles under it. True when it drew a measured angle.
 bool addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, QCPLayoutGrid* head, const Evaluation& e,
-                   Controller controller, const QString& title, PlantMode plant) {
+                   Controller controller, const QString& title, PlantMode plant,
+                   const std::vector<PinnedFigure>& pins,
+                   const std::shared_ptr<const Evaluation> PinnedFigure::*column) {
     auto* label = new QCPTextElement(plot, title, QFont(plot->font().family(), 9, QFont::Bold));
     label->setTextFlags(Qt::AlignLeft | Qt::AlignVCenter);
     head->addElement(0, 0, label);
@@ -267,9 +304,9 @@ bool addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, QCPLayoutGrid* head, co
     y->setLabel(QStringLiteral("θ (rad)"));
     bool anyMeasured = false;
     double lo = e.input.setpoint, hi = e.input.setpoint;
+    addPinnedCurves(rect, pins, column, controller, plant, lo, hi);
     for (Plant p : kPlants) {
-        const bool shown =
-            plant == PlantMode::Both || (plant == PlantMode::Linear) == (p == Plant::Linear);
+        const bool shown = plantShown(plant, p);
         const Response& resp = e.response(controller, p);
         if (!shown || !resp.result.ok()) {
             continue;
@@ -318,7 +355,8 @@ bool addPaperPanel(QCustomPlot* plot, QCPAxisRect* rect, QCPLayoutGrid* head, co
 
 /// The figure's legend, in a row above the panels: the line styles, in black (a line's colour
 /// is its panel's controller).
-void addFigureLegend(QCustomPlot* plot, QCPAxisRect* rect, PlantMode plant, bool measured) {
+void addFigureLegend(QCustomPlot* plot, QCPAxisRect* rect, PlantMode plant, bool measured,
+                     const std::vector<PinnedFigure>& pins) {
     QCPLegend* legend = addLegendRow(plot); // one row, wrapped by ExportLayout
     auto entry = [&](const QString& name, Qt::PenStyle style, double width) {
         QCPGraph* g = plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
@@ -337,13 +375,19 @@ void addFigureLegend(QCustomPlot* plot, QCPAxisRect* rect, PlantMode plant, bool
     if (measured) {
         entry(QStringLiteral("measured θ (held)"), Qt::DotLine, 1.0);
     }
+    for (const PinnedFigure& pin : pins) {
+        QCPGraph* g = plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        g->setPen(pinLegendPen(pin.slot));
+        g->setName(pinLegendName(pin.name));
+        g->addToLegend(legend);
+    }
 }
 
 } // namespace
 
 std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
                                               const Evaluation& undisturbed, PlantMode plant,
-                                              int width) {
+                                              int width, const std::vector<PinnedFigure>& pins) {
     auto plot = std::make_unique<QCustomPlot>();
     plot->setLocale(QLocale::c()); // '.' in the tick labels, whatever the locale (issue 19.1)
     plot->plotLayout()->clear();
@@ -358,6 +402,8 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
                 {Controller::Deadbeat, "b- Time-Optimal Control"},
                 {Controller::Lqr, "c- Pontryagin's Minimum Principle (LQR)"}};
     const Evaluation* columns[2] = {&undisturbed, &disturbed};
+    const std::shared_ptr<const Evaluation> PinnedFigure::*pinColumns[2] = {
+        &PinnedFigure::undisturbed, &PinnedFigure::disturbed};
     const char* columnTitles[2] = {"Fig. 3: undisturbed system response",
                                    "Fig. 4: disturbed system response"};
     // A column's width, and a panel title's beside the axis's margin: the titles are broken
@@ -386,13 +432,14 @@ std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
             grid->addElement(2 + 2 * r, c, rect);
             rect->setMarginGroup(QCP::msLeft, group);
             first = first ? first : rect;
-            measured = addPaperPanel(plot.get(), rect, head, e, rows[r].controller, title, plant) ||
+            measured = addPaperPanel(plot.get(), rect, head, e, rows[r].controller, title, plant,
+                                     pins, pinColumns[c]) ||
                        measured;
         }
         grid->setRowStretchFactor(1 + 2 * r, 0.001);
     }
     grid->setRowStretchFactor(0, 0.001);
-    addFigureLegend(plot.get(), first, plant, measured);
+    addFigureLegend(plot.get(), first, plant, measured, pins);
     return plot;
 }
 

@@ -94,15 +94,27 @@ private:
 QByteArray renderPlot(QCustomPlot* plot, const QString& caption, ImageFormat format,
                       const ImageSize& size);
 
+/// A pinned design (ui/pins.h) in the paper's figure: its name, its line style's slot and its
+/// evaluations for the two columns (see withoutDisturbances()).
+struct PinnedFigure {
+    QString name;
+    int slot = 0;
+    std::shared_ptr<const Evaluation> disturbed;
+    std::shared_ptr<const Evaluation> undisturbed;
+};
+
 /// The paper's Fig. 3/4 layout: rows uncontrolled / time-optimal / Pontryagin (LQR), columns
 /// undisturbed (Fig. 3) and disturbed (Fig. 4), theta(t) against the setpoint on `plant`.
 /// `undisturbed` is `disturbed` evaluated without its disturbances. A legend above the panels
 /// names the line styles: the plant (with both, the nonlinear arm solid and the linear model
-/// dashed), the setpoint and, with a sensor that is not ideal, the measured angle. The titles
-/// are wrapped to fit a figure laid out `width` wide (layoutSize()).
+/// dashed), the setpoint, with a sensor that is not ideal the measured angle, and each pin. The
+/// titles are wrapped to fit a figure laid out `width` wide (layoutSize()). Each of `pins` is
+/// drawn in every panel under the design's curve, in pinnedPen() (the panel's colour, lighter,
+/// in the pin's dash pattern).
 std::unique_ptr<QCustomPlot> buildPaperFigure(const Evaluation& disturbed,
                                               const Evaluation& undisturbed, PlantMode plant,
-                                              int width = 1200);
+                                              int width = 1200,
+                                              const std::vector<PinnedFigure>& pins = {});
 
 /// The input without disturbances, and with the paper's when it has none, for the two columns.
 DesignInput withoutDisturbances(const DesignInput& input);

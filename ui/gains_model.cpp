@@ -496,12 +496,8 @@ void writeMetrics(CellWriter& w, const Evaluation& e, Plant plant) {
     }
 }
 
-} // namespace
-
-GainsModel::GainsModel(QObject* parent) : QAbstractTableModel(parent) {}
-
-void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
-    Cells cells;
+/// Every cell of the columns of `e`, its metrics on `metricsPlant`.
+void writeCells(GainsModel::Cells& cells, const Evaluation& e, Plant metricsPlant) {
     CellWriter w(cells);
     writeDeadbeat(w, e.design, e.diagnostics.deadbeat ? e.diagnostics.deadbeat->poleAccuracy : 0.0);
     writeLqr(w, e.design, e.diagnostics.lqr ? e.diagnostics.lqr->poleAccuracy : 0.0);
@@ -514,6 +510,16 @@ void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     writeScheduled(w, e);
     writeMargins(w, e);
     writeMetrics(w, e, metricsPlant);
+}
+
+} // namespace
+
+GainsModel::GainsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
+    Cells cells;
+    writeCells(cells, e, metricsPlant);
+    setPinnedPlant(metricsPlant);
     // One dataChanged() a changed cell, as QTableWidget did: a view repaints those cells
     // alone (for a range, Qt 6.4's views repaint the whole viewport).
     static const QList<int> kText = {Qt::DisplayRole};
@@ -563,7 +569,7 @@ int GainsModel::rowCount(const QModelIndex& parent) const {
 }
 
 int GainsModel::columnCount(const QModelIndex& parent) const {
-    return parent.isValid() ? 0 : kColumnCount;
+    return parent.isValid() ? 0 : kColumnCount * (1 + pinnedCount());
 }
 
 QVariant GainsModel::data(const QModelIndex& index, int role) const {
@@ -579,6 +585,9 @@ QVariant GainsModel::data(const QModelIndex& index, int role) const {
         return c.text;
     case Qt::ToolTipRole:
         return c.toolTip;
+    case Qt::BackgroundRole:
+        return index.column() >= kColumnCount ? QVariant(QBrush(pinnedCellBackground()))
+                                              : QVariant();
     default:
         return QVariant();
     }
@@ -595,6 +604,8 @@ void GainsModel::multiData(const QModelIndex& index, QModelRoleDataSpan roleData
             roleData.setData(c->text);
         } else if (roleData.role() == Qt::ToolTipRole) {
             roleData.setData(c->toolTip);
+        } else if (roleData.role() == Qt::BackgroundRole && index.column() >= kColumnCount) {
+            roleData.setData(QBrush(pinnedCellBackground())); // a pinned design's block
         } else {
             roleData.clearData();
         }
@@ -611,8 +622,11 @@ QVariant GainsModel::headerData(int section, Qt::Orientation orientation, int ro
         }
         return QAbstractTableModel::headerData(section, orientation, role);
     }
-    if (section < 0 || section >= kColumnCount) {
+    if (section < 0 || section >= columnCount()) {
         return QVariant();
+    }
+    if (section >= kColumnCount) {
+        return pinnedHeader(section, role);
     }
     const Controller c = kColumns[section];
     switch (role) {
@@ -625,6 +639,10 @@ QVariant GainsModel::headerData(int section, Qt::Orientation orientation, int ro
     default:
         return QVariant();
     }
+}
+
+void GainsModel::computeCells(Cells& cells, const Evaluation& e, Plant metricsPlant) {
+    writeCells(cells, e, metricsPlant);
 }
 
 } // namespace armtune::ui

@@ -176,14 +176,42 @@ bool GainsPanel::isColumnShown(Controller c) const {
 void GainsPanel::showColumns() {
     bool extra = false;
     const int extraRow = GainsModel::row(QStringLiteral("extra gains"));
-    for (Controller c : kControllers) {
+    for (int column = 0; column < m_model->columnCount(); ++column) {
+        const int pin = GainsModel::pinOf(column);
+        const Controller c = GainsModel::controllerOf(column);
         const auto i = static_cast<std::size_t>(c);
-        const bool shown = m_toggled[i] && !m_off[i];
-        m_table->setColumnHidden(GainsModel::column(c), !shown);
-        const QString& text = m_model->cell(extraRow, GainsModel::column(c)).text;
+        const bool off =
+            pin < 0 ? m_off[i] : controllerOff(m_model->pinnedEvaluation(pin).design, c);
+        const bool shown = m_toggled[i] && !off;
+        m_table->setColumnHidden(column, !shown);
+        const QString& text = m_model->cell(extraRow, column).text;
         extra = extra || (shown && !text.isEmpty() && text != QStringLiteral("–"));
     }
     m_table->setRowHidden(extraRow, !extra); // the paper's laws have none
+}
+
+void GainsPanel::setPins(const std::vector<Pin>& pins, Plant metricsPlant) {
+    m_model->setPins(pins, metricsPlant);
+    // Side by side: each controller's column, then its columns of the pins, in their order.
+    QHeaderView* header = m_table->horizontalHeader();
+    int visual = 0;
+    for (int base = 0; base < GainsModel::kColumnCount; ++base) {
+        for (int block = 0; block <= m_model->pinnedCount(); ++block) {
+            const int logical = block * GainsModel::kColumnCount + base;
+            header->moveSection(header->visualIndex(logical), visual++);
+        }
+    }
+    showColumns();
+    resizeColumns();
+}
+
+QString GainsPanel::pinnedCell(int pin, const QString& row, Controller c) const {
+    return m_model->pinnedText(pin, row, c);
+}
+
+bool GainsPanel::isPinnedColumnShown(int pin, Controller c) const {
+    return pin >= 0 && pin < m_model->pinnedCount() &&
+           !m_table->isColumnHidden(GainsModel::pinnedColumn(pin, c));
 }
 
 bool GainsPanel::eventFilter(QObject* watched, QEvent* event) {
@@ -208,12 +236,18 @@ QString GainsPanel::tableText() const {
             columns.insert(c);
         }
     }
+    // In the order shown (a pin's columns stand beside the current design's).
+    std::vector<int> shownColumns(columns.begin(), columns.end());
+    const QHeaderView* header = m_table->horizontalHeader();
+    std::stable_sort(shownColumns.begin(), shownColumns.end(), [header](int a, int b) {
+        return header->visualIndex(a) < header->visualIndex(b);
+    });
     auto clean = [](QString text) { // a cell on one line, without a tab of its own
         return text.replace(QLatin1Char('\t'), QLatin1Char(' '))
             .replace(QLatin1Char('\n'), QLatin1Char(' '));
     };
     QString text;
-    for (const int c : columns) {
+    for (const int c : shownColumns) {
         if (!m_table->isColumnHidden(c)) {
             text += QLatin1Char('\t') + clean(m_model->headerData(c, Qt::Horizontal).toString());
         }
@@ -224,7 +258,7 @@ QString GainsPanel::tableText() const {
             continue;
         }
         text += clean(m_model->headerData(r, Qt::Vertical).toString());
-        for (const int c : columns) {
+        for (const int c : shownColumns) {
             if (!m_table->isColumnHidden(c)) {
                 text += QLatin1Char('\t') + clean(m_model->index(r, c).data().toString());
             }
@@ -249,16 +283,19 @@ void GainsPanel::measure() {
     // Only the cells whose text changed are measured again: a text layout each was most of the
     // time of an update when every cell was.
     m_table->ensurePolished();
-    if (m_table->font() != m_measuredFont || m_table->style() != m_measuredStyle) {
+    const int columns = m_model->columnCount();
+    if (m_table->font() != m_measuredFont || m_table->style() != m_measuredStyle ||
+        columns != m_measuredColumns) {
         m_measuredFont = m_table->font();
         m_measuredStyle = m_table->style();
-        m_measured = {};
+        m_measuredColumns = columns;
+        m_measured.assign(static_cast<std::size_t>(GainsModel::kRowCount * columns), {});
     }
     const QFontMetrics metrics(m_table->font());
     const int padding = cellPadding(m_table);
     for (int r = 0; r < GainsModel::kRowCount; ++r) {
-        for (int c = 0; c < GainsModel::kColumnCount; ++c) {
-            MeasuredCell& measured = m_measured[r * GainsModel::kColumnCount + c];
+        for (int c = 0; c < columns; ++c) {
+            MeasuredCell& measured = m_measured[static_cast<std::size_t>(r * columns + c)];
             const QString& text = m_model->cell(r, c).text;
             if (measured.width >= 0 && measured.text == text) {
                 continue;
@@ -290,14 +327,15 @@ void GainsPanel::resizeColumns() {
     // kLeastDigits), with its numbers whole, and with no text wrapped.
     std::vector<int> shown;
     std::vector<std::array<int, 3>> levels;
-    for (int c = 0; c < GainsModel::kColumnCount; ++c) {
+    const int columns = m_measuredColumns;
+    for (int c = 0; c < columns; ++c) {
         if (m_table->isColumnHidden(c)) {
             continue;
         }
         const int head = header->sectionSizeHint(c);
         std::array<int, 3> w = {head, head, head};
         for (int r = 0; r < GainsModel::kRowCount; ++r) {
-            const MeasuredCell& m = m_measured[r * GainsModel::kColumnCount + c];
+            const MeasuredCell& m = m_measured[static_cast<std::size_t>(r * columns + c)];
             w[0] = std::max(w[0], m.least);
             w[1] = std::max(w[1], m.number ? m.width : m.least);
             w[2] = std::max(w[2], m.width);
@@ -327,7 +365,8 @@ void GainsPanel::resizeColumns() {
         for (int r = 0; r < GainsModel::kRowCount; ++r) {
             int h = std::max(lineHeight, rows->sectionSizeHint(r));
             for (std::size_t i = 0; i < shown.size(); ++i) {
-                const MeasuredCell& m = m_measured[r * GainsModel::kColumnCount + shown[i]];
+                const MeasuredCell& m =
+                    m_measured[static_cast<std::size_t>(r * columns + shown[i])];
                 if (!m.number && m.width > widths[i]) { // wrapped
                     option.rect = QRect(0, 0, widths[i] - grid, lineHeight);
                     const QModelIndex index = m_model->index(r, shown[i]);

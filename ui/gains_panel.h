@@ -7,6 +7,7 @@
 #include <QWidget>
 
 #include <array>
+#include <vector>
 
 class QLabel;
 class QStyle;
@@ -45,6 +46,14 @@ public:
     void setControllerVisible(Controller c, bool visible);
     /// True when the column of `c` is shown (its toggle checked, and on).
     bool isColumnShown(Controller c) const;
+    /// Shows the pinned designs' gains and metrics (on `metricsPlant`) as blocks of columns
+    /// after the current design's ("A: LQR"), a controller's only while its toggle is on and
+    /// it is on in that design.
+    void setPins(const std::vector<Pin>& pins, Plant metricsPlant);
+    /// The text of a pinned design's cell (`pin` by its index in setPins()'s list).
+    QString pinnedCell(int pin, const QString& row, Controller c) const;
+    /// True when the column of `c` of pin `pin` is shown.
+    bool isPinnedColumnShown(int pin, Controller c) const;
     /// The error shown for a controller (empty when it was designed).
     QString error(Controller c) const;
     /// The view of the table ("gainsTable").
@@ -93,7 +102,8 @@ private:
     std::array<QString, kControllers.size()> m_error;
     std::array<bool, kControllers.size()> m_toggled; ///< as the toolbar's toggles
     std::array<bool, kControllers.size()> m_off{};   ///< off in the design shown
-    std::array<MeasuredCell, GainsModel::kRowCount * GainsModel::kColumnCount> m_measured;
+    std::vector<MeasuredCell> m_measured;            ///< row by row, the model's columns
+    int m_measuredColumns = 0;               ///< the model's columns when m_measured was sized
     QFont m_measuredFont;                    ///< the table's font when m_measured was measured
     const QStyle* m_measuredStyle = nullptr; ///< and its style
 };

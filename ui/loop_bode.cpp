@@ -3,6 +3,7 @@
 #include "colors.h"
 #include "curve_layer.h"
 #include "format.h"
+#include "pins.h"
 
 #include <qcustomplot.h>
 
@@ -250,11 +251,48 @@ void LoopBode::markGainMargin(int i, const LoopMargins& m) {
     placeLabel(l.gmText, w, db < 0.0); // on the edge beyond 0 dB, away from the curve
 }
 
+void LoopBode::setPinnedLoops(const std::vector<PinnedLoops>& pins) {
+    for (const auto& loops : m_pinned) {
+        for (const auto& graphs : loops) {
+            for (QCPGraph* g : graphs) {
+                m_plot->removeGraph(g);
+            }
+        }
+    }
+    m_pinned.clear();
+    for (const PinnedLoops& pin : pins) {
+        std::array<std::array<QCPGraph*, 2>, kLoops> loops{};
+        for (int i = 0; i < kLoops; ++i) {
+            const LoopResponse& r = pin.responses[static_cast<std::size_t>(i)];
+            int part = 0;
+            for (QCPAxisRect* rect : {m_magnitudeRect, m_phaseRect}) {
+                QCPGraph* g =
+                    m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                g->setPen(pinnedPen(kLoopControllers[i], pin.slot, 1.3));
+                g->setLayer(QStringLiteral("main")); // under the current loops
+                g->setData(r.frequency, part == 0 ? r.magnitudeDb : r.phaseDeg, true);
+                g->setVisible(m_loops[static_cast<std::size_t>(i)].visible);
+                loops[static_cast<std::size_t>(i)][static_cast<std::size_t>(part++)] = g;
+            }
+        }
+        m_pinned.push_back(loops);
+    }
+    m_curves->invalidate(); // "main" changed: the next replot draws it
+}
+
 void LoopBode::showMarkers(int i) {
     Loop& l = m_loops[i];
     const bool on = l.visible && l.marked;
     for (QCPGraph* g : {l.magnitude, l.phase}) {
         g->setVisible(l.visible);
+    }
+    for (const auto& loops : m_pinned) {
+        for (QCPGraph* g : loops[static_cast<std::size_t>(i)]) {
+            if (g->visible() != l.visible) {
+                g->setVisible(l.visible);
+                m_curves->invalidate();
+            }
+        }
     }
     for (QCPGraph* g : {l.crossMagnitude, l.crossPhase}) {
         g->setVisible(on);
@@ -315,19 +353,34 @@ void LoopBode::placeLabel(QCPItemText* text, double x, bool top) const {
 void LoopBode::fitRanges() {
     double dbLow = -10.0, dbHigh = 10.0; // 0 dB always in view, with room
     double degLow = HUGE_VAL, degHigh = -HUGE_VAL;
+    // A pin's loop within the current band: one sampled at another period reaches beyond π/T.
+    const QCPRange band(m_lowest / 1.08, m_nyquist * 1.08);
+    auto widen = [&](const QCPGraph* magnitude, const QCPGraph* phase, bool clip) {
+        for (auto it = magnitude->data()->constBegin(); it != magnitude->data()->constEnd(); ++it) {
+            if (!clip || band.contains(it->key)) {
+                dbLow = std::min(dbLow, std::max(it->value, kShownDbLow));
+                dbHigh = std::max(dbHigh, std::min(it->value, kShownDbHigh));
+            }
+        }
+        for (auto it = phase->data()->constBegin(); it != phase->data()->constEnd(); ++it) {
+            if (!clip || band.contains(it->key)) {
+                degLow = std::min(degLow, it->value);
+                degHigh = std::max(degHigh, it->value);
+            }
+        }
+    };
+    for (const auto& loops : m_pinned) {
+        for (const auto& graphs : loops) {
+            if (graphs[0]->visible()) {
+                widen(graphs[0], graphs[1], true);
+            }
+        }
+    }
     for (const Loop& l : m_loops) {
         if (!l.visible) {
             continue;
         }
-        for (auto it = l.magnitude->data()->constBegin(); it != l.magnitude->data()->constEnd();
-             ++it) {
-            dbLow = std::min(dbLow, std::max(it->value, kShownDbLow));
-            dbHigh = std::max(dbHigh, std::min(it->value, kShownDbHigh));
-        }
-        for (auto it = l.phase->data()->constBegin(); it != l.phase->data()->constEnd(); ++it) {
-            degLow = std::min(degLow, it->value);
-            degHigh = std::max(degHigh, it->value);
-        }
+        widen(l.magnitude, l.phase, false);
         for (int k = 0; l.marked && k < l.crossoverCount; ++k) { // the margins' ends at ±180°
             degLow = std::min(degLow, l.phaseMargins[k]->start->coords().y());
             degHigh = std::max(degHigh, l.phaseMargins[k]->start->coords().y());

@@ -40,6 +40,25 @@ public:
     /// The gain margin's label ("GM 1.39"; hidden when there is none).
     QCPItemText* gainMarginLabel(int loop) const { return m_loops[loop].gmText; }
 
+    /// A pinned design's loops (ui/pins.h): its line style's slot and a response a loop (empty
+    /// for none).
+    struct PinnedLoops {
+        int slot = 0;
+        std::array<LoopResponse, kLoops> responses;
+    };
+    /// Draws the pinned designs' loops under the current ones, each in pinnedPen() (lighter, in
+    /// its pin's dash pattern), while its loop is visible; no margins are marked on them. The
+    /// graphs of the pins drawn before are removed.
+    void setPinnedLoops(const std::vector<PinnedLoops>& pins);
+    int pinnedCount() const { return static_cast<int>(m_pinned.size()); }
+    /// A pin's |L| and angle L graphs (pin by its index in setPinnedLoops()'s list).
+    QCPGraph* pinnedMagnitude(int pin, int loop) const {
+        return m_pinned[static_cast<std::size_t>(pin)][static_cast<std::size_t>(loop)][0];
+    }
+    QCPGraph* pinnedPhase(int pin, int loop) const {
+        return m_pinned[static_cast<std::size_t>(pin)][static_cast<std::size_t>(loop)][1];
+    }
+
     /// Draws `response`; `margins` (null for none: an unstable loop or no controller) marks
     /// its crossovers and its gain margin.
     void setLoop(int loop, const LoopResponse& response, const LoopMargins* margins);
@@ -84,6 +103,8 @@ private:
     QCPAxisRect* m_magnitudeRect = nullptr;
     QCPAxisRect* m_phaseRect = nullptr;
     std::array<Loop, kLoops> m_loops;
+    /// [pin][loop][magnitude, phase]
+    std::vector<std::array<std::array<QCPGraph*, 2>, kLoops>> m_pinned;
     std::array<QCPItemStraightLine*, 2> m_nyquistLines{};
     QCPItemText* m_nyquistText = nullptr;
     double m_lowest = 1e-2;

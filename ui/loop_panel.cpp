@@ -113,6 +113,14 @@ LoopPanel::LoopPanel(QWidget* parent) : QWidget(parent) {
         layout->addWidget(line);
         m_lines[static_cast<std::size_t>(i)] = line;
     }
+    m_pinsLine = new QLabel(this);
+    m_pinsLine->setObjectName("loopPins");
+    m_pinsLine->setWordWrap(true);
+    m_pinsLine->setFont(QFont(font().family(), 8));
+    m_pinsLine->setToolTip(tr("The pinned designs' loops on the Bode plot, in their pins' line "
+                              "styles; their margins are in their columns of the gain table"));
+    m_pinsLine->hide();
+    layout->addWidget(m_pinsLine);
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->setChildrenCollapsible(false);
     m_bode = std::make_unique<LoopBode>(splitter);
@@ -153,6 +161,47 @@ void LoopPanel::setEvaluation(const Evaluation& e) {
     m_bode->fitRanges();
     m_nyquist->fitRanges();
     replot();
+}
+
+void LoopPanel::setPins(const std::vector<Pin>& pins) {
+    std::vector<LoopBode::PinnedLoops> loops;
+    QStringList names;
+    for (const Pin& pin : pins) {
+        const Evaluation& e = *pin.evaluation;
+        const DelayedPlant plant = loopPlant(e);
+        const double lowest = lowestFrequency(e);
+        LoopBode::PinnedLoops pinned;
+        pinned.slot = pin.slot;
+        for (int i = 0; i < LoopBode::kLoops; ++i) {
+            const Controller c = kLoopControllers[i];
+            const std::optional<LoopMargins>& m =
+                c == Controller::Deadbeat ? e.margins.deadbeat : e.margins.lqr;
+            const Eigen::RowVector2d* K = gain(e.design, c);
+            if (K && m) {
+                pinned.responses[static_cast<std::size_t>(i)] =
+                    loopResponse(plant, *K, lowest, &*m);
+            }
+        }
+        loops.push_back(std::move(pinned));
+        names << tr("%1 %2").arg(pin.name, pinStyleName(pin.slot));
+    }
+    m_bode->setPinnedLoops(loops);
+    m_pinsLine->setText(names.isEmpty()
+                            ? QString()
+                            : tr("Pinned, lighter: %1").arg(names.join(QStringLiteral(" · "))));
+    m_pinsLine->setVisible(!names.isEmpty());
+    m_bode->fitRanges();
+    replot();
+}
+
+QString LoopPanel::pinsLine() const { return m_pinsLine->text(); }
+
+QCPGraph* LoopPanel::pinnedMagnitudeGraph(int pin, Controller c) const {
+    if (pin < 0 || pin >= m_bode->pinnedCount() ||
+        (c != Controller::Deadbeat && c != Controller::Lqr)) {
+        return nullptr;
+    }
+    return m_bode->pinnedMagnitude(pin, loop(c));
 }
 
 void LoopPanel::showLine(int i, const Evaluation& e) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "evaluation.h"
+#include "pins.h"
 
 #include <QWidget>
 
@@ -34,6 +35,14 @@ public:
 
     /// Shows the loops of `evaluation`.
     void setEvaluation(const Evaluation& evaluation);
+    /// Draws the pinned designs' loops on the Bode plot, lighter and in each pin's dash
+    /// pattern (computed here once, from each pin's evaluation), and names them in a line
+    /// under the margins ("Pinned, lighter: A dashed · B dotted"), hidden without pins.
+    void setPins(const std::vector<Pin>& pins);
+    /// The |L| graph of pin `pin`'s loop of c (the deadbeat or the LQR), nullptr for none.
+    QCPGraph* pinnedMagnitudeGraph(int pin, Controller c) const;
+    /// The line naming the pins (empty without pins).
+    QString pinsLine() const;
     /// Shows or hides a controller's curves and line (the deadbeat and the LQR; the others
     /// have no loop here and are ignored).
     void setControllerVisible(Controller c, bool visible);
@@ -66,6 +75,7 @@ private:
     std::unique_ptr<LoopBode> m_bode;
     std::unique_ptr<LoopNyquist> m_nyquist;
     std::array<QLabel*, 2> m_lines{};
+    QLabel* m_pinsLine = nullptr;
     std::array<QString, 2> m_plain;
     std::array<bool, 2> m_visible{true, true};
     std::array<bool, 2> m_marked{};

@@ -293,21 +293,7 @@ void ResponsePlots::hoverAt(Quantity q, double t) {
             if (!graph(q, c, p)->visible()) {
                 continue;
             }
-            const SimulationResult& s = *m_evaluation->response(c, p).result.value;
-            if (t > s.time.back() + in.period && s.status == SimulationStatus::Diverged) {
-                values << tr("diverged at %1 s").arg(formatValue(s.time.back(), 3));
-                continue;
-            }
-            const auto k = static_cast<std::size_t>(std::clamp(
-                std::floor(t / in.period + 1e-9), 0.0, static_cast<double>(s.time.size() - 1)));
-            const double v = q == Quantity::Angle      ? s.angle[k]
-                             : q == Quantity::Velocity ? s.velocity[k]
-                                                       : s.torque[k];
-            QString value = formatValue(v, 5);
-            if (q == Quantity::Angle && k < s.measuredAngle.size()) {
-                value += QStringLiteral(" (θm %1)").arg(formatValue(s.measuredAngle[k], 5));
-            }
-            values << value;
+            values << hoverValue(q, *m_evaluation->response(c, p).result.value, in.period, t);
         }
         if (!values.isEmpty()) {
             const QString name = controllerShortName(c);
@@ -318,12 +304,29 @@ void ResponsePlots::hoverAt(Quantity q, double t) {
                              joined.toHtmlEscaped());
         }
     }
+    pinsHover(q, t, plain, rich);
     const QString head =
         QStringLiteral("t = %1 s, %2%3: ")
             .arg(formatValue(t, 4), QString::fromUtf8(kAxisNames[static_cast<int>(q)]),
                  both ? tr(", linear | nonlinear") : QString());
     m_hoverText = head + plain.join(QStringLiteral(" · "));
     m_readout->setText(head.toHtmlEscaped() + rich.join(QStringLiteral(" · ")));
+}
+
+QString ResponsePlots::hoverValue(Quantity q, const SimulationResult& s, double period, double t) {
+    if (t > s.time.back() + period && s.status == SimulationStatus::Diverged) {
+        return tr("diverged at %1 s").arg(formatValue(s.time.back(), 3));
+    }
+    const auto k = static_cast<std::size_t>(
+        std::clamp(std::floor(t / period + 1e-9), 0.0, static_cast<double>(s.time.size() - 1)));
+    const double v = q == Quantity::Angle      ? s.angle[k]
+                     : q == Quantity::Velocity ? s.velocity[k]
+                                               : s.torque[k];
+    QString value = formatValue(v, 5);
+    if (q == Quantity::Angle && k < s.measuredAngle.size()) {
+        value += QStringLiteral(" (θm %1)").arg(formatValue(s.measuredAngle[k], 5));
+    }
+    return value;
 }
 
 QString ResponsePlots::hoverText() const { return m_hoverText; }

@@ -300,32 +300,32 @@ void ResponsePlots::resample(int columns) {
     refreshData();
 }
 
+void ResponsePlots::fillCurve(QCPGraph* g, Quantity q, const std::vector<double>& t,
+                              const std::vector<double>& y, bool steps) {
+    const QCPRange range = m_rects[0]->axis(QCPAxis::atBottom)->range();
+    // Half a pixel of the value axis: a column whose values stay within it is one point.
+    const QCPAxisRect* rect = m_rects[static_cast<std::size_t>(q)];
+    const double resolution =
+        0.5 * rect->axis(QCPAxis::atLeft)->range().size() / std::max(rect->height(), 100);
+    minMaxIndices(t.data(), y.data(), std::min(t.size(), y.size()), range.lower, range.upper,
+                  static_cast<std::size_t>(columns()), m_indices, resolution);
+    if (steps) {
+        thinSteps(y.data(), m_indices, resolution); // drawn as held steps
+    }
+    QVector<QCPGraphData> points(static_cast<int>(m_indices.size()));
+    for (std::size_t i = 0; i < m_indices.size(); ++i) {
+        points[static_cast<int>(i)] = QCPGraphData(t[m_indices[i]], y[m_indices[i]]);
+    }
+    g->data()->set(points, true);
+}
+
 void ResponsePlots::refreshData() {
     // Only what is shown, and no more points than pixel columns (min/max per column over the
     // visible time range): a drag replots a few thousand points, not every RK4 step.
     if (!m_evaluation) {
         return;
     }
-    const QCPRange range = m_rects[0]->axis(QCPAxis::atBottom)->range();
-    const auto cols = static_cast<std::size_t>(columns());
     m_sampledSize = QSize(m_rects[0]->width(), m_rects[0]->height());
-    auto fill = [&](QCPGraph* g, Quantity q, const std::vector<double>& t,
-                    const std::vector<double>& y, bool steps) {
-        // Half a pixel of the value axis: a column whose values stay within it is one point.
-        const QCPAxisRect* rect = m_rects[static_cast<std::size_t>(q)];
-        const double resolution =
-            0.5 * rect->axis(QCPAxis::atLeft)->range().size() / std::max(rect->height(), 100);
-        minMaxIndices(t.data(), y.data(), std::min(t.size(), y.size()), range.lower, range.upper,
-                      cols, m_indices, resolution);
-        if (steps) {
-            thinSteps(y.data(), m_indices, resolution); // drawn as held steps
-        }
-        QVector<QCPGraphData> points(static_cast<int>(m_indices.size()));
-        for (std::size_t i = 0; i < m_indices.size(); ++i) {
-            points[static_cast<int>(i)] = QCPGraphData(t[m_indices[i]], y[m_indices[i]]);
-        }
-        g->data()->set(points, true);
-    };
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
             const Response& r = m_evaluation->response(c, p);
@@ -342,16 +342,17 @@ void ResponsePlots::refreshData() {
             const SimulationResult& s = *r.result.value;
             for (int q = 0; q < 3; ++q) {
                 const auto [t, y] = responseCurve(static_cast<Quantity>(q), s);
-                fill(gs[q], static_cast<Quantity>(q), t, y,
-                     q == static_cast<int>(Quantity::Torque));
+                fillCurve(gs[q], static_cast<Quantity>(q), t, y,
+                          q == static_cast<int>(Quantity::Torque));
             }
             if (measured->visible()) {
-                fill(measured, Quantity::Angle, s.time, s.measuredAngle, true);
+                fillCurve(measured, Quantity::Angle, s.time, s.measuredAngle, true);
             } else {
                 measured->data()->clear();
             }
         }
     }
+    refreshPins();
     refreshBand();
 }
 
@@ -381,20 +382,24 @@ void ResponsePlots::refitUnlessZoomed() {
     }
 }
 
+char ResponsePlots::shownAs(const Evaluation* e, Controller c, Plant p) const {
+    const bool plantShown =
+        m_mode == PlantMode::Both || (m_mode == PlantMode::Linear) == (p == Plant::Linear);
+    const Response* r = e ? &e->response(c, p) : nullptr;
+    if (!plantShown || !m_visible[static_cast<std::size_t>(c)] || !r || !r->result.ok()) {
+        return '0';
+    }
+    if (r->result.value->status == SimulationStatus::Diverged) {
+        return 'd';
+    }
+    return r->result.value->measuredAngle.empty() ? '1' : '2';
+}
+
 void ResponsePlots::updateVisibility() {
     // What is shown, as a key: the legend (and the pens) are rebuilt only when it changes, not
     // on every evaluation of a drag. Per response: 0 hidden, 1 shown, 2 with a measured angle.
     auto shownAs = [this](Controller c, Plant p) {
-        const bool plantShown =
-            m_mode == PlantMode::Both || (m_mode == PlantMode::Linear) == (p == Plant::Linear);
-        const Response* r = m_evaluation ? &m_evaluation->response(c, p) : nullptr;
-        if (!plantShown || !m_visible[static_cast<std::size_t>(c)] || !r || !r->result.ok()) {
-            return '0';
-        }
-        if (r->result.value->status == SimulationStatus::Diverged) {
-            return 'd';
-        }
-        return r->result.value->measuredAngle.empty() ? '1' : '2';
+        return this->shownAs(m_evaluation.get(), c, p);
     };
     QString key = QString::number(static_cast<int>(m_mode));
     for (Controller c : kControllers) {
@@ -406,6 +411,7 @@ void ResponsePlots::updateVisibility() {
             }
         }
     }
+    key += pinsShownKey();
     key += m_bandData ? QLatin1Char('B') : QLatin1Char('b');
     key += m_disturbanceTorque->visible() ? QLatin1Char('D') : QLatin1Char('d');
     if (key == m_shownKey) {
@@ -447,6 +453,8 @@ void ResponsePlots::updateVisibility() {
             anyMeasured = anyMeasured || as == '2';
         }
     }
+    updatePinsVisibility();
+    addPinsToLegend();
     if (anyMeasured) {
         m_measuredEntry->addToLegend(m_legend);
     }

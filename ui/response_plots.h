@@ -2,6 +2,7 @@
 
 #include "disturbance_grid.h"
 #include "evaluation.h"
+#include "pins.h"
 #include "robustness_band.h"
 
 #include <QPoint>
@@ -85,6 +86,17 @@ public:
     QCPGraph* bandGraph(Controller c, bool upper) const {
         return m_band[c == Controller::Lqr ? 1 : 0][upper ? 1 : 0];
     }
+    /// The pinned designs to draw besides the current one (response_pins.cpp): each response
+    /// shown of each pin in pinnedPen() (its controller's colour, lighter, in the pin's dash
+    /// pattern), under the current curves, with one legend entry a pin ("A (pinned)"). A pin
+    /// no longer in `pins` leaves the plots with all its graphs.
+    void setPins(const std::vector<Pin>& pins);
+    /// The pins drawn, in the order given to setPins().
+    int pinCount() const { return static_cast<int>(m_pins.size()); }
+    /// A pinned response's graph (pin by its index in setPins()'s list), nullptr for none.
+    QCPGraph* pinnedGraph(int pin, Quantity q, Controller c, Plant p) const;
+    /// A pin's legend entry (no data; in the legend while any of its responses is shown).
+    QCPGraph* pinLegendEntry(int pin) const;
     /// The theta plot's legend.
     QCPLegend* legend() const { return m_legend; }
     QCPAxisRect* axisRect(Quantity q) const { return m_rects[static_cast<int>(q)]; }
@@ -102,6 +114,9 @@ public:
     /// The hover read-out as plain text ("t = 1 s, θ (rad): Deadbeat 0.5 · LQR 0.49"; with
     /// both plants, "Deadbeat 0.5 | 0.49", linear first), shown under the plots.
     QString hoverText() const;
+    /// The value a response read at time t on quantity q shows ("0.49", "0.49 (θm 0.5)",
+    /// "diverged at 2.3 s"), `period` its sampling period.
+    static QString hoverValue(Quantity q, const SimulationResult& s, double period, double t);
 
 signals:
     /// The plot has drawn new content (a full replot, or the curves alone).
@@ -122,6 +137,13 @@ private:
     void refreshHover();
     /// "LQR (Pontryagin)", with the plant when both are shown ("LQR (Pontryagin), linear").
     QString responseName(Controller c, Plant p) const;
+    /// How a response of `e` is shown: '0' hidden (its plant or controller is not shown, or
+    /// it has no result), 'd' diverged, '1' shown, '2' shown with a measured angle.
+    char shownAs(const Evaluation* e, Controller c, Plant p) const;
+    /// Fills `g` with (t, y) decimated to the pixel columns of the visible time range (as
+    /// held steps when `steps`).
+    void fillCurve(QCPGraph* g, Quantity q, const std::vector<double>& t,
+                   const std::vector<double>& y, bool steps);
     void buildAxes();
     void buildLayers();
     void buildGraphs(int quantity);
@@ -130,6 +152,24 @@ private:
     void buildTorqueOverlays();
     /// The +-u_max lines and the disturbance torque, from the evaluation.
     void updateTorqueOverlays();
+    /// A pin's graphs and legend entry (response_pins.cpp).
+    struct PinnedCurves;
+    void buildPinned(PinnedCurves& pin);
+    void removePinned(PinnedCurves& pin);
+    /// The pins' part of updateVisibility()'s key, and their pens, visibility and legend
+    /// entries once it changed.
+    QString pinsShownKey() const;
+    void updatePinsVisibility();
+    void addPinsToLegend();
+    /// Fills the pins' shown graphs, unless what they were sampled for is unchanged.
+    void refreshPins();
+    /// True when some pinned response shown ran the whole span.
+    bool pinsCompleted() const;
+    /// Widens [lo, hi] to the pins' traces of quantity q shown, those that diverged only when
+    /// `withDiverged`.
+    void widenByPins(int q, bool withDiverged, double& lo, double& hi);
+    /// The hover read-out's entries for the pins at time t on quantity q.
+    void pinsHover(Quantity q, double t, QStringList& plain, QStringList& rich) const;
     void buildBand();
     /// Fills the band's graphs (visible with their controller and plant).
     void refreshBand();
@@ -198,6 +238,21 @@ private:
     std::vector<double> m_drawnScene;   ///< sceneKey() of the last full replot
     QSize m_sampledSize;                ///< the axis rect's size refreshData() sampled for
     std::vector<std::size_t> m_indices; ///< refreshData's buffer, kept between calls
+    struct PinnedCurves {
+        int id = 0;
+        int slot = 0;
+        QString name;
+        std::shared_ptr<const Evaluation> evaluation;
+        /// [quantity][controller][plant]
+        std::array<std::array<std::array<QCPGraph*, 2>, kControllers.size()>, 3> graphs{};
+        QCPGraph* entry = nullptr; ///< no data: the legend's line
+    };
+    std::vector<PinnedCurves> m_pins;
+    std::vector<double> m_pinsSampled; ///< what refreshPins() last sampled the pins for
+    /// The pins' value ranges, [quantity][without, with the diverged responses] as (lo, hi),
+    /// for what pinsShownKey() was m_pinRangesKey (none before the first).
+    std::array<std::array<std::pair<double, double>, 2>, 3> m_pinRanges{};
+    std::optional<QString> m_pinRangesKey;
     std::shared_ptr<const RobustnessBand> m_bandData;
     std::array<std::array<QCPGraph*, 2>, 2> m_band{}; ///< [deadbeat, lqr][lower, upper]
 };

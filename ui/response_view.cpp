@@ -90,7 +90,7 @@ void ResponsePlots::fitView(bool keepIfClose) {
     // The value ranges from the full traces (the drawn points are thinned to the pixels).
     // A diverged response (drawn up to where it stopped) ranges the axes only when no shown
     // response completed: its last values would flatten every other curve.
-    bool anyCompleted = false;
+    bool anyCompleted = pinsCompleted();
     for (Controller c : kControllers) {
         for (Plant p : kPlants) {
             anyCompleted = anyCompleted || shownCompleted(c, p);
@@ -119,6 +119,7 @@ void ResponsePlots::fitView(bool keepIfClose) {
                 }
             }
         }
+        widenByPins(q, !anyCompleted, lo, hi);
         if (q == 0) {
             lo = std::min(lo, m_evaluation->input.setpoint);
             hi = std::max(hi, m_evaluation->input.setpoint);
