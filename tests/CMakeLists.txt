@@ -89,6 +89,7 @@ armtune_add_test(test_window_session SOURCES ui/test_window_session.cpp LIBS arm
 set_tests_properties(test_window_session PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_robustness_panel SOURCES ui/test_robustness_panel.cpp LIBS armtune_ui)
+armtune_add_test(test_pins SOURCES ui/test_pins.cpp LIBS armtune_ui)
 armtune_add_test(test_controllers_window SOURCES ui/test_controllers_window.cpp LIBS armtune_ui)
 set_tests_properties(test_controllers_window PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")

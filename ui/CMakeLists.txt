@@ -21,6 +21,7 @@ add_library(armtune_ui STATIC
     loop_response.cpp loop_response.h
     main_window.cpp main_window.h
     main_window_menus.cpp
+    main_window_pins.cpp
     min_time_panel.cpp min_time_panel.h
     plot_items.cpp plot_items.h
     paper_panel.cpp paper_panel.h
@@ -28,6 +29,7 @@ add_library(armtune_ui STATIC
     parameter_panel.cpp parameter_panel.h
     parameter_section.cpp parameter_section.h
     pins.cpp pins.h
+    pins_panel.cpp pins_panel.h
     pole_plot.cpp pole_plot.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h

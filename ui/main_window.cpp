@@ -13,6 +13,7 @@
 #include "min_time_panel.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
+#include "pins_panel.h"
 #include "pole_plot.h"
 #include "response_plots.h"
 #include "robustness_panel.h"
@@ -41,6 +42,7 @@
 #include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -71,8 +73,18 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
         [this](bool follows) { return m_evaluator->gainSchedule(181, follows); });
     m_robustness = new RobustnessPanel;
     m_minTime = new MinTimePanel;
+    m_pins = new Pins(this);
     m_shown = m_evaluator->sharedEvaluation();
-    setCentralWidget(m_plots);
+    // The plots with the pins' line under them (shown while there is any).
+    auto* central = new QWidget;
+    central->setObjectName("plotsArea");
+    m_pinsPanel = new PinsPanel(m_pins, central);
+    auto* centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    centralLayout->addWidget(m_plots, 1);
+    centralLayout->addWidget(m_pinsPanel);
+    setCentralWidget(central);
     setDefaultDialogs();
     buildDocks();
     buildToolBar();
@@ -362,6 +374,7 @@ void MainWindow::connectPanels() {
             tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
             [this](const QString& path) { return exportGainSchedule(m_schedule->rows(), path); });
     });
+    connectPins();
 }
 bool MainWindow::openFile(const QString& path) {
     const QString error = m_document->open(path);

@@ -29,6 +29,9 @@ class GainsPanel;
 class LoopPanel;
 class PaperPanel;
 class ParameterPanel;
+struct ImageSize;
+class Pins;
+class PinsPanel;
 class PolePlot;
 class Evaluator;
 class ResponsePlots;
@@ -74,6 +77,9 @@ public:
     GainSchedulePanel* schedule() const { return m_schedule; }
     MinTimePanel* minTime() const { return m_minTime; }
     RobustnessPanel* robustness() const { return m_robustness; }
+    /// The pinned designs and their line under the plots.
+    Pins* pins() const { return m_pins; }
+    PinsPanel* pinsPanel() const { return m_pinsPanel; }
     QComboBox* plantChoice() const { return m_plantChoice; }
     /// The toolbar's show/hide box of a controller; those beyond the paper are in the toolbar
     /// only while their switch is on (isVisible() false otherwise).
@@ -89,6 +95,13 @@ public:
 
     /// Replaces the whole design as one undoable step (presets, examples).
     void setDesign(const DesignInput& input);
+    /// Design > Pin the design: pins the design shown (its evaluation) and says so in the
+    /// status line; with Pins::kMaxPins pinned, refuses, says why (in the error colour) and
+    /// returns false. Not an undoable step: pins are not part of the design.
+    bool pinDesign();
+    /// Makes pin `index` the design being edited, as one undoable step ("Change to pin A");
+    /// nothing (and no step) when it is the design already.
+    void restorePin(int index);
 
     /// File operations; on failure the error is shown and false returned.
     bool openFile(const QString& path);
@@ -128,6 +141,11 @@ public:
     void setFileChooser(
         std::function<QString(const QString& caption, const QString& filter, bool save)> choose);
     void setErrorSink(std::function<void(const QString&)> show) { m_showError = std::move(show); }
+    /// The picture-size question of the image exports: false when cancelled; else `size` as
+    /// asked and `custom` true when it is not the default (see ImageSize).
+    void setImageSizeQuestion(std::function<bool(ImageSize& size, bool& custom)> ask) {
+        m_askSize = std::move(ask);
+    }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -156,6 +174,8 @@ private:
     void resetLayout();
     void showInformation(const QString& title, const QString& text);
     void connectPanels();
+    /// Pins -> the plots, the gain table, the Loop panel; the pins' line -> the document.
+    void connectPins();
     void showEvaluation(std::shared_ptr<const Evaluation> evaluation);
     void updateTitle();
     void addRecent(const QString& path);
@@ -205,6 +225,8 @@ private:
     GainSchedulePanel* m_schedule = nullptr;
     RobustnessPanel* m_robustness = nullptr;
     MinTimePanel* m_minTime = nullptr;
+    Pins* m_pins = nullptr;
+    PinsPanel* m_pinsPanel = nullptr;
     QComboBox* m_plantChoice = nullptr;
     QToolBar* m_toolBar = nullptr;
     std::vector<const QAction*> m_shortcutActions; ///< the actions with a key, for eventFilter()
@@ -219,6 +241,7 @@ private:
     /// What the last session's settings lost, shown until the first edit.
     QString m_notice;
     std::function<void(const QString&)> m_showError;
+    std::function<bool(ImageSize&, bool&)> m_askSize;
 };
 
 } // namespace armtune::ui

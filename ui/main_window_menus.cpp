@@ -13,6 +13,7 @@
 #include "gains_panel.h"
 #include "paper_panel.h"
 #include "parameter_panel.h"
+#include "pins.h"
 #include "pole_plot.h"
 #include "response_plots.h"
 #include "version.h"
@@ -165,37 +166,52 @@ void MainWindow::buildFileMenu() {
 }
 
 void MainWindow::buildExportMenu(QMenu* exportMenu) {
+    m_askSize = [this](ImageSize& size, bool& custom) { return askImageSize(this, size, custom); };
     exportMenu->addAction(tr("&Gain table…"), QKeySequence(tr("Ctrl+E")), this, [this] {
         exportWith(tr("Export the gain table"), gainTableFilter(),
                    [this](const QString& p) { return exportGainTable(*m_shown, p); });
     });
-    exportMenu->addAction(tr("&Plot…"), QKeySequence(tr("Ctrl+Shift+E")), this, [this] {
+    exportMenu
+        ->addAction(tr("&Plot…"), QKeySequence(tr("Ctrl+Shift+E")), this,
+                    [this] {
+                        ImageSize asked;
+                        bool custom = false;
+                        if (!m_askSize(asked, custom)) {
+                            return;
+                        }
+                        exportWith(tr("Export the plot"), imageFilter(),
+                                   [this, asked, custom](const QString& p) {
+                                       const ImageSize size = sizeFor(p, asked, custom);
+                                       m_plots->resample(size.columns());
+                                       const auto result =
+                                           exportImage(m_plots->plot(), m_shown->input, p, size);
+                                       m_plots->resample(0);
+                                       return result;
+                                   });
+                    })
+        ->setObjectName("exportPlot");
+    QAction* figure = exportMenu->addAction(tr("The paper's &figure (Fig. 3/4)…"), this, [this] {
         ImageSize asked;
         bool custom = false;
-        if (!askImageSize(this, asked, custom)) {
-            return;
-        }
-        exportWith(tr("Export the plot"), imageFilter(), [this, asked, custom](const QString& p) {
-            const ImageSize size = sizeFor(p, asked, custom);
-            m_plots->resample(size.columns());
-            const auto result = exportImage(m_plots->plot(), m_shown->input, p, size);
-            m_plots->resample(0);
-            return result;
-        });
-    });
-    exportMenu->addAction(tr("The paper's &figure (Fig. 3/4)…"), this, [this] {
-        ImageSize asked;
-        bool custom = false;
-        if (!askImageSize(this, asked, custom)) {
+        if (!m_askSize(asked, custom)) {
             return;
         }
         exportWith(tr("Export the paper's figure"), imageFilter(),
                    [this, asked, custom](const QString& p) {
+                       std::vector<PinnedFigure> pins;
+                       for (const Pin& pin : m_pins->pins()) {
+                           pins.push_back({pin.name, pin.slot,
+                                           std::make_shared<const Evaluation>(
+                                               Evaluator::disturbedOf(*pin.evaluation)),
+                                           std::make_shared<const Evaluation>(
+                                               Evaluator::undisturbedOf(*pin.evaluation))});
+                       }
                        return exportPaperFigure(m_evaluator->disturbed(),
                                                 m_evaluator->undisturbed(), m_plots->plantMode(), p,
-                                                sizeFor(p, asked, custom));
+                                                sizeFor(p, asked, custom), pins);
                    });
     });
+    figure->setObjectName("exportPaperFigure");
     exportMenu->addAction(tr("&Time series (CSV)…"), this, [this] {
         exportWith(tr("Export the time series"), tr("CSV (*.csv)"),
                    [this](const QString& p) { return exportTimeSeries(*m_shown, p); });
@@ -241,9 +257,18 @@ void MainWindow::buildDesignMenu() {
     QAction* zeroAction = design->addAction(
         tr("θ0 = 0 reading"), this, [this] { setDesign(presetInput(Preset::PaperTheta0Zero)); });
     zeroAction->setToolTip(tr("The same data linearized at θ0 = 0"));
+    design->addSeparator();
+    QAction* pin = design->addAction(tr("&Pin the design"), QKeySequence(tr("Ctrl+P")), this,
+                                     [this] { pinDesign(); });
+    pin->setObjectName("pinDesign");
+    pin->setToolTip(tr("Keep this design on the plots (lighter), in the gain table and on the Bode "
+                       "plot while you edit, to compare; up to %1")
+                        .arg(Pins::kMaxPins));
+    pin->setIconText(tr("Pin")); // short in the toolbar
     m_toolBar->addSeparator();
     m_toolBar->addAction(paperAction);
     m_toolBar->addAction(zeroAction);
+    m_toolBar->addAction(pin);
 }
 
 void MainWindow::buildViewMenu() {
