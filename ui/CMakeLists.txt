@@ -13,6 +13,7 @@ add_library(armtune_ui STATIC
     format.cpp format.h
     gain_schedule.cpp gain_schedule.h
     gains_model.cpp gains_model.h
+    gains_model_pins.cpp
     gains_panel.cpp gains_panel.h
     loop_bode.cpp loop_bode.h
     loop_nyquist.cpp loop_nyquist.h
@@ -20,17 +21,21 @@ add_library(armtune_ui STATIC
     loop_response.cpp loop_response.h
     main_window.cpp main_window.h
     main_window_menus.cpp
+    main_window_pins.cpp
     min_time_panel.cpp min_time_panel.h
     plot_items.cpp plot_items.h
     paper_panel.cpp paper_panel.h
     parameter_control.cpp parameter_control.h
     parameter_panel.cpp parameter_panel.h
     parameter_section.cpp parameter_section.h
+    pins.cpp pins.h
+    pins_panel.cpp pins_panel.h
     pole_plot.cpp pole_plot.h
     requirements_panel.cpp requirements_panel.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h
     response_band.cpp
+    response_pins.cpp
     response_overlays.cpp
     response_plots.cpp response_plots.h
     response_view.cpp

@@ -552,6 +552,22 @@ RequirementRow requirementRow(const Evaluation& e, const Requirement& r, std::si
     return row;
 }
 
+/// Every cell of the columns of `e`, its metrics on `metricsPlant`.
+void writeCells(GainsModel::Cells& cells, const Evaluation& e, Plant metricsPlant) {
+    CellWriter w(cells);
+    writeDeadbeat(w, e.design, e.diagnostics.deadbeat ? e.diagnostics.deadbeat->poleAccuracy : 0.0);
+    writeLqr(w, e.design, e.diagnostics.lqr ? e.diagnostics.lqr->poleAccuracy : 0.0);
+    writeFiniteLqr(w, e.design);
+    writeUncontrolled(w, e.design);
+    writeAugmented(w, Controller::DeadbeatDelay, e.design.deadbeatDelay);
+    writeAugmented(w, Controller::LqrDelay, e.design.lqrDelay);
+    writeAugmented(w, Controller::Lqi, e.design.lqi);
+    writeMinTime(w, e.design);
+    writeScheduled(w, e);
+    writeMargins(w, e);
+    writeMetrics(w, e, metricsPlant);
+}
+
 } // namespace
 
 GainsModel::GainsModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -595,18 +611,8 @@ void GainsModel::setRequirementRows(const Evaluation& e) {
 
 void GainsModel::setEvaluation(const Evaluation& e, Plant metricsPlant) {
     Cells cells;
-    CellWriter w(cells);
-    writeDeadbeat(w, e.design, e.diagnostics.deadbeat ? e.diagnostics.deadbeat->poleAccuracy : 0.0);
-    writeLqr(w, e.design, e.diagnostics.lqr ? e.diagnostics.lqr->poleAccuracy : 0.0);
-    writeFiniteLqr(w, e.design);
-    writeUncontrolled(w, e.design);
-    writeAugmented(w, Controller::DeadbeatDelay, e.design.deadbeatDelay);
-    writeAugmented(w, Controller::LqrDelay, e.design.lqrDelay);
-    writeAugmented(w, Controller::Lqi, e.design.lqi);
-    writeMinTime(w, e.design);
-    writeScheduled(w, e);
-    writeMargins(w, e);
-    writeMetrics(w, e, metricsPlant);
+    writeCells(cells, e, metricsPlant);
+    setPinnedPlant(metricsPlant);
     // One dataChanged() a changed cell, as QTableWidget did: a view repaints those cells
     // alone (for a range, Qt 6.4's views repaint the whole viewport).
     static const QList<int> kText = {Qt::DisplayRole};
@@ -657,14 +663,17 @@ int GainsModel::rowCount(const QModelIndex& parent) const {
 }
 
 int GainsModel::columnCount(const QModelIndex& parent) const {
-    return parent.isValid() ? 0 : kColumnCount;
+    return parent.isValid() ? 0 : kColumnCount * (1 + pinnedCount());
 }
 
 QVariant GainsModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.model() != this) {
         return QVariant();
     }
-    if (index.row() >= kRowCount) {
+    if (index.row() >= kRowCount) { // a requirement's row: the current design's columns only
+        if (index.column() >= kColumnCount) {
+            return QVariant();
+        }
         const RequirementRow& r = m_requirements[static_cast<std::size_t>(index.row() - kRowCount)];
         const auto c = static_cast<std::size_t>(kColumns[index.column()]);
         switch (role) {
@@ -688,6 +697,9 @@ QVariant GainsModel::data(const QModelIndex& index, int role) const {
         return c.text;
     case Qt::ToolTipRole:
         return c.toolTip;
+    case Qt::BackgroundRole:
+        return index.column() >= kColumnCount ? QVariant(QBrush(pinnedCellBackground()))
+                                              : QVariant();
     default:
         return QVariant();
     }
@@ -710,6 +722,8 @@ void GainsModel::multiData(const QModelIndex& index, QModelRoleDataSpan roleData
             roleData.setData(c->text);
         } else if (roleData.role() == Qt::ToolTipRole) {
             roleData.setData(c->toolTip);
+        } else if (roleData.role() == Qt::BackgroundRole && index.column() >= kColumnCount) {
+            roleData.setData(QBrush(pinnedCellBackground())); // a pinned design's block
         } else {
             roleData.clearData();
         }
@@ -735,8 +749,11 @@ QVariant GainsModel::headerData(int section, Qt::Orientation orientation, int ro
         }
         return QAbstractTableModel::headerData(section, orientation, role);
     }
-    if (section < 0 || section >= kColumnCount) {
+    if (section < 0 || section >= columnCount()) {
         return QVariant();
+    }
+    if (section >= kColumnCount) {
+        return pinnedHeader(section, role);
     }
     const Controller c = kColumns[section];
     switch (role) {
@@ -749,6 +766,10 @@ QVariant GainsModel::headerData(int section, Qt::Orientation orientation, int ro
     default:
         return QVariant();
     }
+}
+
+void GainsModel::computeCells(Cells& cells, const Evaluation& e, Plant metricsPlant) {
+    writeCells(cells, e, metricsPlant);
 }
 
 } // namespace armtune::ui
