@@ -93,6 +93,7 @@ armtune_add_test(test_requirements_window SOURCES ui/test_requirements_window.cp
 set_tests_properties(test_requirements_window PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_pins SOURCES ui/test_pins.cpp LIBS armtune_ui)
+armtune_add_test(test_explorer_panel SOURCES ui/test_explorer_panel.cpp LIBS armtune_ui)
 armtune_add_test(test_controllers_window SOURCES ui/test_controllers_window.cpp LIBS armtune_ui)
 set_tests_properties(test_controllers_window PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")

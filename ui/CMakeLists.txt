@@ -8,6 +8,7 @@ add_library(armtune_ui STATIC
     disturbance_editor.cpp disturbance_editor.h
     disturbance_model.cpp disturbance_model.h
     document.cpp document.h
+    explorer_panel.cpp explorer_panel.h
     exporter.cpp exporter.h
     figure_export.cpp figure_export.h
     format.cpp format.h

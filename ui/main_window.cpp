@@ -6,7 +6,9 @@
 #include "disturbance_editor.h"
 #include "document.h"
 #include "evaluator.h"
+#include "explorer_panel.h"
 #include "exporter.h"
+#include "fields.h"
 #include "gain_schedule.h"
 #include "gains_panel.h"
 #include "loop_panel.h"
@@ -71,6 +73,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_paper = new PaperPanel;
     m_disturbances = new DisturbanceEditor;
     m_requirements = new RequirementsPanel;
+    m_explorer = new ExplorerPanel;
     m_schedule = new GainSchedulePanel(
         [this](bool follows) { return m_evaluator->gainSchedule(181, follows); });
     m_robustness = new RobustnessPanel;
@@ -102,6 +105,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     rebuildRecentMenu();
     connectPanels();
     m_requirements->setInput(m_document->input());
+    m_explorer->setInput(m_document->input());
     for (QAction* action : findChildren<QAction*>()) { // once: a spin box's every key asks
         if (!action->shortcuts().isEmpty()) {
             m_shortcutActions.push_back(action);
@@ -202,20 +206,22 @@ void MainWindow::buildDocks() {
         const char* name;
         QWidget* widget;
         const char* menuText;
-    } docks[] = {{QT_TR_NOOP("Parameters"), "parametersDock", m_parameters, nullptr},
-                 {QT_TR_NOOP("Disturbances"), "disturbancesDock", m_disturbances, nullptr},
-                 {QT_TR_NOOP("Requirements"), "requirementsDock", m_requirements,
-                  QT_TR_NOOP("Requirements and the tuner")},
-                 {QT_TR_NOOP("Gains"), "gainsDock", m_gains, QT_TR_NOOP("Gains and metrics")},
-                 {QT_TR_NOOP("Poles (z-plane)"), "polesDock", m_poles,
-                  QT_TR_NOOP("Closed-loop poles (z-plane)")},
-                 {QT_TR_NOOP("Arm"), "armDock", m_arm, nullptr},
-                 {QT_TR_NOOP("Paper"), "paperDock", m_paper, QT_TR_NOOP("The paper's values")},
-                 {QT_TR_NOOP("Gain schedule"), "scheduleDock", m_schedule, nullptr},
-                 {QT_TR_NOOP("Min time"), "minTimeDock", m_minTime,
-                  QT_TR_NOOP("Minimum time under the torque limit")},
-                 {QT_TR_NOOP("Loop"), "loopDock", m_loop, nullptr},
-                 {QT_TR_NOOP("Robustness"), "robustnessDock", m_robustness, nullptr}};
+    } docks[] = {
+        {QT_TR_NOOP("Parameters"), "parametersDock", m_parameters, nullptr},
+        {QT_TR_NOOP("Disturbances"), "disturbancesDock", m_disturbances, nullptr},
+        {QT_TR_NOOP("Requirements"), "requirementsDock", m_requirements,
+         QT_TR_NOOP("Requirements and the tuner")},
+        {QT_TR_NOOP("Gains"), "gainsDock", m_gains, QT_TR_NOOP("Gains and metrics")},
+        {QT_TR_NOOP("Poles (z-plane)"), "polesDock", m_poles,
+         QT_TR_NOOP("Closed-loop poles (z-plane)")},
+        {QT_TR_NOOP("Arm"), "armDock", m_arm, nullptr},
+        {QT_TR_NOOP("Paper"), "paperDock", m_paper, QT_TR_NOOP("The paper's values")},
+        {QT_TR_NOOP("Gain schedule"), "scheduleDock", m_schedule, nullptr},
+        {QT_TR_NOOP("Min time"), "minTimeDock", m_minTime,
+         QT_TR_NOOP("Minimum time under the torque limit")},
+        {QT_TR_NOOP("Loop"), "loopDock", m_loop, nullptr},
+        {QT_TR_NOOP("Robustness"), "robustnessDock", m_robustness, nullptr},
+        {QT_TR_NOOP("Trade-offs"), "explorerDock", m_explorer, QT_TR_NOOP("Trade-off explorer")}};
     for (const auto& d : docks) {
         auto* dock = new QDockWidget(tr(d.title), this);
         dock->setObjectName(d.name);
@@ -230,6 +236,8 @@ void MainWindow::buildDocks() {
             m_robustness, &RobustnessPanel::setShown);
     connect(findChild<QDockWidget*>("minTimeDock"), &QDockWidget::visibilityChanged, m_minTime,
             &MinTimePanel::setShown);
+    connect(findChild<QDockWidget*>("explorerDock"), &QDockWidget::visibilityChanged, m_explorer,
+            &ExplorerPanel::setShown);
     placeDocks();
 }
 
@@ -253,7 +261,7 @@ void MainWindow::placeDocks() {
     addDockWidget(Qt::LeftDockWidgetArea, find("disturbancesDock"));
     addDockWidget(Qt::LeftDockWidgetArea, find("requirementsDock"));
     for (const char* name : {"gainsDock", "polesDock", "armDock", "paperDock", "scheduleDock",
-                             "minTimeDock", "loopDock", "robustnessDock"}) {
+                             "minTimeDock", "loopDock", "robustnessDock", "explorerDock"}) {
         addDockWidget(Qt::RightDockWidgetArea, find(name));
     }
     tabifyDockWidget(params, find("disturbancesDock"));
@@ -277,6 +285,9 @@ void MainWindow::placeDocks() {
     // tab of the left column does not fit its 240 px.
     find("requirementsDock")->hide();
     tabifyDockWidget(find("loopDock"), find("robustnessDock"));
+    // Closed until Design > Explore trade-offs or the View menu opens it, as Min time.
+    tabifyDockWidget(find("robustnessDock"), find("explorerDock"));
+    find("explorerDock")->hide();
     gains->raise();
     // While the docks were moved one by one they stood side by side, and the layout's minimum
     // (which a hidden window is held to) grew to 1280 x 1718: let it compute today's.
@@ -363,6 +374,16 @@ void MainWindow::connectPanels() {
                 DesignInput in = m_document->input();
                 in.requirements = list;
                 m_document->replace(in, tr("requirements"));
+            });
+    connect(m_document, &Document::inputChanged, m_explorer, &ExplorerPanel::setInput);
+    connect(m_explorer, &ExplorerPanel::adoptRequested, this,
+            [this](double r, double q1, double period) {
+                DesignInput in = m_document->input();
+                in.r = r;
+                in.q1 = q1;
+                in.period = period;
+                clampToLimits(in);
+                m_document->replace(in, tr("adopt the explored design"));
             });
     connect(m_requirements, &RequirementsPanel::applyRequested, this,
             [this](const DesignInput& after, const QString& what) {

@@ -23,6 +23,7 @@ namespace armtune::ui {
 class ArmPanel;
 class DisturbanceEditor;
 class RequirementsPanel;
+class ExplorerPanel;
 class Document;
 class GainSchedulePanel;
 class MinTimePanel;
@@ -76,6 +77,7 @@ public:
     PaperPanel* paper() const { return m_paper; }
     DisturbanceEditor* disturbances() const { return m_disturbances; }
     RequirementsPanel* requirements() const { return m_requirements; }
+    ExplorerPanel* explorer() const { return m_explorer; }
     GainSchedulePanel* schedule() const { return m_schedule; }
     MinTimePanel* minTime() const { return m_minTime; }
     RobustnessPanel* robustness() const { return m_robustness; }
@@ -225,6 +227,7 @@ private:
     PaperPanel* m_paper = nullptr;
     DisturbanceEditor* m_disturbances = nullptr;
     RequirementsPanel* m_requirements = nullptr;
+    ExplorerPanel* m_explorer = nullptr;
     GainSchedulePanel* m_schedule = nullptr;
     RobustnessPanel* m_robustness = nullptr;
     MinTimePanel* m_minTime = nullptr;

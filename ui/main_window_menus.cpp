@@ -264,6 +264,14 @@ void MainWindow::buildDesignMenu() {
         d->raise();
     });
     require->setObjectName("showRequirements");
+    QAction* explore = design->addAction(tr("Explore trade-offs…"), this, [this] {
+        QDockWidget* d = findChild<QDockWidget*>("explorerDock");
+        d->show();
+        d->raise();
+    });
+    explore->setObjectName("showExplorer");
+    explore->setToolTip(tr("The LQR over a grid of R and q1: settling time against peak torque, "
+                           "the Pareto front; a click adopts a design"));
     require->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
     require->setToolTip(tr("What the design must do (settling, torque, margins, robust ones), "
                            "and a tuner that meets it"));
@@ -284,10 +292,11 @@ void MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     // In the order they are on the screen (issue 19.24): the left column, then the right
     // column's tabs from left to right, then the z-plane and the arm below them.
-    const char* const order[] = {
-        "parametersDock", "disturbancesDock", "requirementsDock", nullptr,    "gainsDock",
-        "paperDock",      "scheduleDock",     "minTimeDock",      "loopDock", "robustnessDock",
-        nullptr,          "polesDock",        "armDock"};
+    const char* const order[] = {"parametersDock", "disturbancesDock", "requirementsDock",
+                                 nullptr,          "gainsDock",        "paperDock",
+                                 "scheduleDock",   "minTimeDock",      "loopDock",
+                                 "robustnessDock", "explorerDock",     nullptr,
+                                 "polesDock",      "armDock"};
     for (const char* name : order) {
         if (!name) {
             view->addSeparator();

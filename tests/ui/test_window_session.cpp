@@ -457,7 +457,7 @@ void TestWindowSession::viewMenuInScreenOrder() {
     QCOMPARE(docks, (QStringList{"Parameters", "Disturbances", "Requirements and the tuner",
                                  "Gains and metrics", "The paper's values", "Gain schedule",
                                  "Minimum time under the torque limit", "Loop", "Robustness",
-                                 "Closed-loop poles (z-plane)", "Arm"}));
+                                 "Trade-off explorer", "Closed-loop poles (z-plane)", "Arm"}));
 }
 
 void TestWindowSession::longStatusKeepsTheLayout() {
