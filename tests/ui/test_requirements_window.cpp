@@ -221,11 +221,14 @@ void TestRequirementsWindow::tuneAppliesOneStep() {
     p->varyBox("period")->setChecked(true);
     const int steps = w.document()->undoStack()->count();
     QVERIFY(p->tuneButton()->isEnabled());
+    int moves = 0; // the bar moves while it runs (every 40 ms at most, 100 ms at least)
+    QObject::connect(p->progress(), &QProgressBar::valueChanged, [&moves] { ++moves; });
     p->tuneButton()->click();
     QVERIFY(p->isTuning());
     QVERIFY(!p->tuneButton()->isEnabled() && p->cancelButton()->isEnabled());
     QTRY_VERIFY_WITH_TIMEOUT(!p->isTuning(), 60000);
     QVERIFY(p->lastResult() && p->lastResult()->feasible);
+    QVERIFY2(moves >= 3, qPrintable(QString::number(moves)));
     QCOMPARE(p->progress()->value(), p->progress()->maximum());
     // One step, which sets the four fields of the design the tuner found (core's, same seed).
     QCOMPARE(w.document()->undoStack()->count(), steps + 1);
