@@ -423,6 +423,7 @@ bool mintimeFlag(Options& o, const std::string& flag, const std::string& value) 
 bool tuneFlag(Options& o, const std::string& flag, const std::string& value) {
     if (flag == "--vary") {
         o.vary = value;
+        o.varyGiven = true;
         return true;
     }
     if (flag == "--objective") {
@@ -736,6 +737,9 @@ Options parse(const std::vector<std::string>& args) {
          o.command == "explore") &&
         !o.plantGiven) {
         o.plant = Plant::Nonlinear; // the real arm
+    }
+    if (o.command == "tune" && o.controller == Controller::Deadbeat && !o.varyGiven) {
+        o.vary = "period"; // the deadbeat has no weights
     }
     if (o.command == "explore" && !o.formatGiven) {
         o.format = ReportFormat::Csv;

@@ -43,7 +43,8 @@ struct Options {
     // mintime
     std::optional<GridSpec> umaxGrid; ///< --umax FROM:TO:COUNT: one row per torque limit
     // tune, explore
-    std::string vary = "q1,q2,r"; ///< --vary: the fields the tuner varies
+    std::string vary = "q1,q2,r"; ///< --vary: the fields the tuner varies (deadbeat: period)
+    bool varyGiven = false;
     TuneObjective objective = TuneObjective::Cost;
     std::optional<GridSpec> rGrid, q1Grid; ///< explore --r, --q1 FROM:TO:COUNT
     // plot

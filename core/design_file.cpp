@@ -330,6 +330,11 @@ void readDisturbances(const json& list, DesignInput& in) {
 Requirement readRequirement(const json& value, const std::string& path) {
     ObjectReader r(value, path);
     Requirement q;
+    for (const char* key : {"kind", "bound"}) { // no default: a guard must say what it guards
+        if (!r.find(key)) {
+            bad(r.field(key), "missing: a requirement has a kind and a bound");
+        }
+    }
     r.choice("kind", q.kind);
     r.number("bound", q.bound);
     if (q.kind == RequirementKind::DelayMargin) {

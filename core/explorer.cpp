@@ -60,7 +60,8 @@ DesignInput pointInput(const DesignInput& start, const ExploreSpec& spec, Explor
     in.horizon = 1;
     in.controllers.compensateDelay = in.controllers.minTime = in.controllers.scheduled = false;
     in.controllers.lqi = spec.controller == Controller::Lqi;
-    clampToLimits(in);
+    // Not clamped: a period whose 3 T no longer holds the delay is refused (its error), never
+    // explored with a shorter delay.
     return in;
 }
 

@@ -211,6 +211,7 @@ std::vector<RequirementResult> checkRequirements(const DesignInput& in, const De
         RequirementResult res;
         res.requirement = *r;
         res.controller = c;
+        res.where = r->robust ? "the design's own real arm" : "";
         res.measure = designed ? measureRequirement(*r, subject) : none(unavailable);
         results.push_back(std::move(res));
     }
@@ -232,8 +233,9 @@ std::vector<RequirementResult> checkRequirements(const DesignInput& in, const De
                 if (!res.requirement.robust) {
                     continue;
                 }
+                // The worst of the design's own real arm and the box's arms.
                 const RequirementMeasure here = measureRequirement(res.requirement, s);
-                if (i == 0 || worse(res.requirement, here, res.measure)) {
+                if (worse(res.requirement, here, res.measure)) {
                     res.measure = here;
                     res.where = describeBoxPoint(in, points[i]);
                 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -54,7 +55,7 @@ double valueAt(const TuneVariable& v, double x) {
 double positionOf(const TuneVariable& v, double value) {
     const double x = v.logarithmic ? std::log(value / v.low) / std::log(v.high / v.low)
                                    : (value - v.low) / (v.high - v.low);
-    return std::clamp(std::isfinite(x) ? x : 0.5, 0.0, 1.0);
+    return std::clamp(std::isfinite(x) ? x : 0.0, 0.0, 1.0);
 }
 
 /// One evaluated design.
@@ -62,6 +63,7 @@ struct Scored {
     double penalized = kUndesigned; ///< what the optimizer minimizes
     double objective = 0.0;
     double violation = std::numeric_limits<double>::infinity();
+    bool designed = false; ///< valid, designed and simulated
     bool feasible = false;
     std::vector<double> x;
 };
@@ -74,7 +76,7 @@ public:
           m_budget(spec.globalEvaluations + spec.localEvaluations) {
         // The objective's scale, the start's own (not an evaluation of the search).
         const Scored s = score(startPosition());
-        if (s.penalized < kUndesigned && s.objective > 0.0) {
+        if (s.designed && s.objective > 0.0) {
             m_scale = s.objective;
         }
         m_evaluations = 0;
@@ -95,7 +97,8 @@ public:
         for (std::size_t i = 0; i < x.size(); ++i) {
             findField(m_spec.vary[i].key)->set(in, valueAt(m_spec.vary[i], x[i]));
         }
-        clampToLimits(in);
+        // Not clamped: a period whose 3 T no longer holds the delay is an invalid design
+        // (scored kUndesigned), never a shorter delay.
         return in;
     }
 
@@ -118,6 +121,7 @@ public:
                 s.objective =
                     tuneObjective(m_spec.objective, m_result, in, m_start, design.holdingTorque);
                 s.penalized = s.objective / m_scale + kPenalty * s.violation;
+                s.designed = true;
             }
         }
         if (s.feasible && (!m_bestFeasible.feasible || s.objective < m_bestFeasible.objective)) {
@@ -141,7 +145,14 @@ public:
             self->m_stopped = true;
             throw nlopt::forced_stop();
         }
-        return self->score(x).penalized;
+        try {
+            return self->score(x).penalized;
+        } catch (const std::exception&) {
+            // NLopt's wrapper would turn it into a bare "nlopt failure": kept, and rethrown
+            // once optimize() has returned.
+            self->m_error = std::current_exception();
+            throw nlopt::forced_stop();
+        }
     }
 
     void run(nlopt::algorithm algorithm, int evaluations, std::vector<double> x) {
@@ -161,6 +172,9 @@ public:
         } catch (const nlopt::forced_stop&) {
         } catch (const nlopt::roundoff_limited&) {
             // the best point so far is kept (m_bestFeasible, m_bestClosest)
+        }
+        if (m_error) {
+            std::rethrow_exception(m_error);
         }
         if (m_stopped) {
             throw StudyStopped();
@@ -198,7 +212,8 @@ private:
     int m_evaluations = 0;
     double m_scale = 1.0;
     bool m_stopped = false;
-    bool m_searching = false; ///< past the start's scoring: evaluations are reported
+    std::exception_ptr m_error; ///< what a scoring threw
+    bool m_searching = false;   ///< past the start's scoring: evaluations are reported
     Scored m_bestFeasible, m_bestClosest;
     SimulationResult m_result;
     SimulationScratch m_scratch;
@@ -259,8 +274,14 @@ std::vector<TuneVariable> parseTuneVariables(const std::string& text, const Desi
         DesignInput on = start;
         f.setSwitch(on, true);
         const double value = f.get(on);
-        TuneVariable v{found->key, weight ? value / 1e3 : value / 5.0,
-                       weight ? value * 1e3 : value * 2.0, weight};
+        // A weight of 0 (valid for q1, q2) has no log range about it: 1e-3 to 1e3 then. The
+        // period's floor keeps the delay and the box's delay within 3 T.
+        const double shortest = std::max(start.sensor.delay, start.robust.delayMax) / 3.0;
+        TuneVariable v{found->key,
+                       weight ? (value > 0.0 ? value / 1e3 : 1e-3)
+                              : std::max(value / 5.0, shortest),
+                       weight ? (value > 0.0 ? value * 1e3 : 1e3) : value * 2.0, weight};
+        bool given = false;
         if (part.size() > name.size()) {
             const std::string range = part.substr(name.size() + 1);
             const auto colon = range.find(':');
@@ -275,10 +296,14 @@ std::vector<TuneVariable> parseTuneVariables(const std::string& text, const Desi
                 throw std::invalid_argument(name + ": the range '" + range +
                                             "' must be LOW:HIGH, two numbers");
             }
+            given = true;
         }
-        v.low = std::max(v.low, weight ? std::max(f.range.min, 1e-9) : f.range.min);
-        v.high = std::min(v.high, f.range.max);
-        if (!(v.low < v.high) || !f.range.contains(v.low) || !f.range.contains(v.high)) {
+        if (!given) { // the defaults within the field's range
+            v.low = std::max(v.low, weight ? std::max(f.range.min, 1e-9) : f.range.min);
+            v.high = std::min(v.high, f.range.max);
+        }
+        if (!(v.low < v.high) || !f.range.contains(v.low) || !f.range.contains(v.high) ||
+            (weight && !(v.low > 0.0))) {
             throw std::invalid_argument(name + ": the range must be LOW < HIGH within [" +
                                         formatNumber(f.range.min) + ", " +
                                         formatNumber(f.range.max) + "]" +

@@ -237,6 +237,7 @@ void ExplorerPanel::start() {
             here.r = {input.r, input.r, 1};
             here.q1 = {input.q1, input.q1, 1};
             here.period = {input.period, input.period, 1};
+            here.logarithmic = false; // a weight of 0 is a design too
             all.push_back(explore(input, here, 1, stop.get()).front());
             all.back().pareto = false;
             points = std::make_shared<const std::vector<ExplorePoint>>(std::move(all));

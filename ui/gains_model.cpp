@@ -520,7 +520,8 @@ RequirementRow requirementRow(const Evaluation& e, const Requirement& r, std::si
                     (r.robust ? GainsModel::tr(": on every arm of the box (Real arm tab), the "
                                                "worst counts")
                               : QString()) +
-                    GainsModel::tr("; measured on the nonlinear arm, margins on the model");
+                    GainsModel::tr("; measured on the nonlinear arm, margins on the model (a "
+                                   "robust one's on each arm's loop)");
     for (Controller c : kControllers) {
         const std::vector<RequirementResult>& verdicts = e.requirementsOf(c);
         GainsCell& cell = row.cells[static_cast<std::size_t>(c)];

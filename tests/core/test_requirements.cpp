@@ -215,6 +215,16 @@ void TestRequirements::robustFailsWhereOneCornerFails() {
     const ControllerMargins lm = controllerMarginsOnRealArm(light, computeDesign(in));
     QCOMPARE(*r.measure.value, *lm.lqr->gainMargin);
     QVERIFY(std::abs(*r.measure.value - 1.46337) < 1e-5);
+    // The design's own real arm counts too: 30 % lighter than the model, outside a +-10 %
+    // box, it fails the robust requirement as it fails the plain one.
+    DesignInput lighter = in;
+    lighter.robust.massSpread = 0.1;
+    lighter.realArm.sameMass = false;
+    lighter.realArm.mass = 0.7 * in.arm.mass;
+    QVERIFY(!checkOne(lighter, "settling<=5").pass);
+    const RequirementResult own = checkOne(lighter, "robust:settling<=5");
+    QVERIFY(!own.pass);
+    QCOMPARE(QString::fromStdString(own.where), QString("the design's own real arm"));
     // Shrink the box to +-10 % and every arm passes.
     in.robust.massSpread = 0.1;
     QVERIFY(checkOne(in, "robust:gain-margin>=1.6").pass);
@@ -272,6 +282,12 @@ void TestRequirements::designFileKeepsRequirements() {
     } catch (const DesignFileError& e) {
         QCOMPARE(QString::fromStdString(e.field()), QString("requirements[0].bound"));
         QVERIFY(QString(e.what()).contains("(0, 10000] s"));
+    }
+    // A requirement says what it guards: no kind or no bound is refused, not defaulted.
+    for (const char* missing : {R"({"kind": "phase-margin"})", R"({"bound": 1})"}) {
+        const std::string file = std::string(R"({"format": "armtune-design", "version": 5, )") +
+                                 R"("requirements": [)" + missing + "]}";
+        QVERIFY_THROWS_EXCEPTION(DesignFileError, designFromJson(file));
     }
     // The box's delay is at most 3 T, as the delay.
     DesignInput far = in;
@@ -349,6 +365,20 @@ void TestRequirements::tuneInfeasibleGivesTheClosest() {
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              parseTuneVariables("r:10:1", in, Controller::Lqr));
     QCOMPARE(parseTuneVariables("period", in, Controller::Deadbeat).at(0).low, 0.02);
+    // A given range outside the field's is refused, not clipped; a weight of 0 has a range.
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             parseTuneVariables("r:-5:10", in, Controller::Lqr));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             parseTuneVariables("period:0:1", in, Controller::Lqr));
+    DesignInput zero = in;
+    zero.q2 = 0.0;
+    const TuneVariable q2 = parseTuneVariables("q2", zero, Controller::Lqr).at(0);
+    QCOMPARE(q2.low, 1e-3);
+    QCOMPARE(q2.high, 1e3);
+    // The period's floor keeps a delay within 3 T.
+    DesignInput delayed = in;
+    delayed.sensor.delay = 0.1;
+    QCOMPARE(parseTuneVariables("period", delayed, Controller::Lqr).at(0).low, 0.1 / 3.0);
 }
 
 void TestRequirements::designsTogetherAreEachAlone() {
