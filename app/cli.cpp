@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "cli_parse.h"
+#include "codegen.h"
 #include "design.h"
 #include "design_file.h"
 #include "evaluation.h"
@@ -53,6 +54,9 @@ Usage:
                          [--format markdown|json] [--output DESIGN.json]
   armtune-cli explore    [design options] --r FROM:TO:COUNT --q1 FROM:TO:COUNT
                          [--period FROM:TO:COUNT] [--controller lqr|lqi] [--format csv|json]
+  armtune-cli codegen    [design options] --controller deadbeat|lqr|lqr-finite|lqi|
+                                       deadbeat-delay|lqr-delay
+                         [--precision float|double] [--format markdown|json] --output DIR
   armtune-cli plot       [design options] --output FILE.png|FILE.pdf|FILE.svg
                          [--figure responses|paper] [--plant linear|nonlinear|both]
                          [--width PX|PT] [--height PX|PT] [--scale S]
@@ -77,6 +81,8 @@ Commands:
               requirements at the least cost (NLopt); exit 0 when found, 1 when not
   explore     the LQR over a grid of R, q1 (and T): settling time, peak torque, delay
               margin, the requirements and the Pareto front
+  codegen     one controller's law as portable C99 for the controller board
+              (armtune_controller.h, .c) with test vectors from a closed-loop simulation
   plot        the responses, or the paper's Fig. 3/4 layout, drawn headless
 )";
 
@@ -241,6 +247,28 @@ more torque). Rows in grid order, R fastest.
   --format csv|json                 default csv
 Columns: r, q1, period (s), designed, settling_time (s), peak_torque (N m), delay_margin (s;
 inf when nothing limits it), cost, meets, pareto, error.
+)"},
+    {"codegen", "[design options] --controller C [--precision P] [--format F] --output DIR",
+     R"(One controller's law as portable C99 (docs/method.md section 13): DIR/armtune_controller.h
+and DIR/armtune_controller.c, no allocation and nothing beyond the C library, with
+  typedef float|double armtune_real;
+  void armtune_controller_init(armtune_controller_state *s);
+  armtune_real armtune_controller_step(armtune_controller_state *s, armtune_real theta,
+                                       armtune_real omega);
+step takes the measured angle (rad) and velocity (rad/s) once a period and returns the
+torque (N m): with the feed-forward, the torque limit (--umax; s->saturated says when it
+clipped), and the finite-horizon table, the integrator or the delayed torques where the law
+has them. DIR/test_vectors.csv (theta,omega,torque) holds the measured states of the closed
+loop on the real arm from init, one sample a row, and the torque the law returned for each:
+the generated code reproduces them (in double to the last bit). The folder is created when
+missing; the files are replaced only once all three are written.
+
+  --controller deadbeat|lqr|lqr-finite|lqi|deadbeat-delay|lqr-delay
+                                    required; lqi and the delay laws are turned on by choosing
+                                    them
+  --precision float|double          armtune_real (default double)
+  --output DIR                      the folder (required)
+  --format markdown|json            what was written: lines (default) or json
 )"},
     {"plot", "[design options] --output FILE.png|FILE.pdf|FILE.svg [--figure F] ...",
      R"(The responses (theta, omega and u against t, every controller), or the paper's
@@ -673,6 +701,24 @@ int runExplore(const Options& o, std::ostream& out) {
     return kExitOk;
 }
 
+int runCodegen(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
+    if (const std::string why = designError(design, o.controller); !why.empty()) {
+        err << "armtune-cli: error: codegen: " << controllerPhrase(o.controller)
+            << " could not be designed: " << why << "; nothing written\n";
+        return kExitDesignFailed;
+    }
+    const ControllerCode code = generateControllerCode(o.input, design, o.controller, o.precision);
+    try {
+        writeControllerCode(code, *o.output);
+    } catch (const std::runtime_error& e) {
+        throw UsageError(std::string("--output: ") + e.what());
+    }
+    out << controllerCodeReport(code, *o.output, o.controller, o.precision,
+                                o.format == ReportFormat::Json);
+    printWarnings(diagnose(o.input, design).warnings, err);
+    return kExitOk;
+}
+
 int runSimulate(const Options& o, const Design& design, std::ostream& out, std::ostream& err) {
     if (const std::string why = designError(design, o.controller); !why.empty()) {
         err << "armtune-cli: error: simulate: " << controllerPhrase(o.controller)
@@ -763,6 +809,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         if (o.command == "explore") {
             return runExplore(o, out);
+        }
+        if (o.command == "codegen") {
+            return runCodegen(o, design, out, err);
         }
         return runSimulate(o, design, out, err);
     } catch (const UsageError& e) {

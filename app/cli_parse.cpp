@@ -177,6 +177,11 @@ const std::vector<CommandFlag>& commandFlags(const std::string& command) {
         {"--controller", true}, {"--plant", true},  {"--r", true},
         {"--q1", true},         {"--period", true}, {"--threads", true},
         {"--format", true},     {"--output", true}, {"--save", true}};
+    static const std::vector<CommandFlag> codegen{{"--controller", true},
+                                                  {"--precision", true},
+                                                  {"--format", true},
+                                                  {"--output", true},
+                                                  {"--save", true}};
     static const std::vector<CommandFlag> none;
     return command == "design"       ? design
            : command == "simulate"   ? simulate
@@ -188,6 +193,7 @@ const std::vector<CommandFlag>& commandFlags(const std::string& command) {
            : command == "check"      ? check
            : command == "tune"       ? tune
            : command == "explore"    ? explore
+           : command == "codegen"    ? codegen
                                      : none;
 }
 
@@ -458,6 +464,23 @@ bool exploreFlag(Options& o, const std::string& flag, const std::string& value) 
     return (flag == "--controller" || flag == "--plant") && simulateFlag(o, flag, value);
 }
 
+/// A flag of codegen; false when it is not one (--controller is simulate's).
+bool codegenFlag(Options& o, const std::string& flag, const std::string& value) {
+    if (flag == "--precision") {
+        if (const std::optional<CodePrecision> p = enumFromName<CodePrecision>(value)) {
+            o.precision = *p;
+            return true;
+        }
+        throw UsageError("--precision: unknown precision '" + value +
+                         "' (valid: " + enumNameList<CodePrecision>() + ")");
+    }
+    if (flag == "--controller") {
+        o.controllerGiven = true;
+        return simulateFlag(o, flag, value);
+    }
+    return false;
+}
+
 /// A flag of simulate; false when it is not one.
 bool simulateFlag(Options& o, const std::string& flag, const std::string& value) {
     if (flag == "--plant") {
@@ -650,6 +673,25 @@ void checkOptions(const Options& o) {
             throw UsageError("--format: explore is written as csv or json");
         }
     }
+    if (o.command == "codegen") {
+        if (!o.controllerGiven) {
+            throw UsageError("--controller: codegen needs the controller to write: "
+                             "--controller " +
+                             controllerCodeList());
+        }
+        if (!hasControllerCode(o.controller)) {
+            throw UsageError(std::string("--controller: ") + toString(o.controller) +
+                             " has no C form; codegen writes " + controllerCodeList());
+        }
+        if (!o.output || *o.output == "-") {
+            throw UsageError("--output: codegen needs --output DIR, the folder for "
+                             "armtune_controller.h, armtune_controller.c and test_vectors.csv");
+        }
+        if (o.format != ReportFormat::Markdown && o.format != ReportFormat::Json) {
+            throw UsageError("--format: codegen reports what it wrote as lines (the default, "
+                             "markdown) or json");
+        }
+    }
     if (o.command == "plot" && !o.output) {
         throw UsageError("--output: plot needs --output FILE.png, FILE.pdf or FILE.svg");
     }
@@ -683,7 +725,7 @@ std::string enumList(const FieldSpec& f) {
 const std::vector<std::string>& commands() {
     static const std::vector<std::string> names{"design",  "simulate", "margins", "robustness",
                                                 "sweep",   "mintime",  "check",   "tune",
-                                                "explore", "plot"};
+                                                "explore", "codegen",  "plot"};
     return names;
 }
 
@@ -720,7 +762,8 @@ Options parse(const std::vector<std::string>& args) {
             (o.command == "check" && (flag == "--controller" || flag == "--plant") &&
              simulateFlag(o, flag, value)) ||
             (o.command == "tune" && tuneFlag(o, flag, value)) ||
-            (o.command == "explore" && exploreFlag(o, flag, value)) || outputFlag(o, flag, value) ||
+            (o.command == "explore" && exploreFlag(o, flag, value)) ||
+            (o.command == "codegen" && codegenFlag(o, flag, value)) || outputFlag(o, flag, value) ||
             designFlag(o.input, disturbancesReplaced, requirementsReplaced, flag, value);
         if (!known) {
             throw UsageError("unknown flag '" + flag + "' for " + o.command + " (see --help)");
@@ -748,7 +791,7 @@ Options parse(const std::vector<std::string>& args) {
     // switch need not be given as well (--lqi).
     if (const FieldSpec* sw = findFieldByFlag(controllerSwitchFlag(o.controller));
         sw && (o.command == "simulate" || o.command == "check" || o.command == "tune" ||
-               o.command == "explore")) {
+               o.command == "explore" || o.command == "codegen")) {
         sw->set(o.input, 1.0);
     }
     checkOptions(o);

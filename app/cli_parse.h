@@ -1,6 +1,7 @@
 #pragma once
 
 #include "cli.h"
+#include "codegen.h"
 #include "fields.h"
 #include "report.h"
 #include "simulation.h"
@@ -47,6 +48,9 @@ struct Options {
     bool varyGiven = false;
     TuneObjective objective = TuneObjective::Cost;
     std::optional<GridSpec> rGrid, q1Grid; ///< explore --r, --q1 FROM:TO:COUNT
+    // codegen
+    CodePrecision precision = CodePrecision::Double; ///< --precision
+    bool controllerGiven = false;                    ///< --controller (codegen needs it)
     // plot
     PlotOptions plot;
     ReportFormat format = ReportFormat::Markdown;

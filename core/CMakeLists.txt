@@ -68,6 +68,7 @@ endif()
 
 add_library(armtune_formats STATIC
     atomic_file.cpp atomic_file.h
+    codegen.cpp codegen.h
     design_file.cpp design_file.h
     json_enums.h
     report.cpp report.h

@@ -4,6 +4,7 @@
 #include "report.h"
 
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,11 @@ std::string latexRowsTable(const std::vector<Row>& rows, const std::string& titl
 /// line prefixed with `prefix` ("" or "# ").
 std::string inputCsv(const DesignInput& input, const std::string& prefix);
 std::string markdownRow(const std::vector<std::string>& cells);
+/// Text that can stand inside a C comment: no "*/" (nor "/*", which -Wcomment warns on).
+std::string commentSafe(std::string s);
+/// `text` as C comment lines " * " + up to 90 characters each, broken at spaces; the lines
+/// after the first start with `indent`.
+void commentLines(std::ostringstream& out, const std::string& text, const std::string& indent);
 std::string markdownRule(std::size_t columns);
 
 /// The formats themselves, dispatched by report.cpp.

@@ -59,6 +59,25 @@ void marginLines(std::ostringstream& out, const std::string& prefix, const LoopM
         << " /* Ms = max |1 / (1 + L)| */\n";
 }
 
+/// The disturbance as --disturbance takes it: 2:10%, 2:0.05rad, 3:0.05Nm, 3:0.05Nm/0.3.
+std::string disturbanceFlag(const Disturbance& d) {
+    std::string size;
+    switch (d.unit) {
+    case DisturbanceUnit::FractionOfSetpoint:
+        size = formatExact(d.size * 100.0) + "%";
+        break;
+    case DisturbanceUnit::Radians:
+        size = formatExact(d.size) + "rad";
+        break;
+    case DisturbanceUnit::NewtonMetres:
+        size = formatExact(d.size) + "Nm" + (d.hasWidth() ? "/" + formatExact(d.width) : "");
+        break;
+    }
+    return formatExact(d.time) + ":" + size;
+}
+
+} // namespace
+
 /// Text that can stand inside a C comment: no "*/" (nor "/*", which -Wcomment warns on).
 std::string commentSafe(std::string s) {
     for (std::size_t at;
@@ -83,25 +102,6 @@ void commentLines(std::ostringstream& out, const std::string& text, const std::s
         out << " * " << line << "\n";
     }
 }
-
-/// The disturbance as --disturbance takes it: 2:10%, 2:0.05rad, 3:0.05Nm, 3:0.05Nm/0.3.
-std::string disturbanceFlag(const Disturbance& d) {
-    std::string size;
-    switch (d.unit) {
-    case DisturbanceUnit::FractionOfSetpoint:
-        size = formatExact(d.size * 100.0) + "%";
-        break;
-    case DisturbanceUnit::Radians:
-        size = formatExact(d.size) + "rad";
-        break;
-    case DisturbanceUnit::NewtonMetres:
-        size = formatExact(d.size) + "Nm" + (d.hasWidth() ? "/" + formatExact(d.width) : "");
-        break;
-    }
-    return formatExact(d.time) + ":" + size;
-}
-
-} // namespace
 
 } // namespace armtune::report_detail
 

@@ -21,6 +21,13 @@ foreach(cli test_cli test_cli_studies test_cli_scripting test_cli_mintime test_c
     add_dependencies(${cli} armtune-cli)
 endforeach()
 
+# armtune-cli codegen: the generated C compiled by the C compiler, run over its vectors.
+armtune_add_test(test_codegen SOURCES cli/test_codegen.cpp LIBS armtune_core Qt6::Gui)
+target_compile_definitions(test_codegen PRIVATE ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>"
+    ARMTUNE_C_COMPILER="${CMAKE_C_COMPILER}" ARMTUNE_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+    ARMTUNE_CODEGEN_HARNESS="${CMAKE_CURRENT_SOURCE_DIR}/cli/codegen_harness.c")
+add_dependencies(test_codegen armtune-cli)
+
 # The C header of `design --format header`, generated at build time and compiled as C.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_gains.h
                    COMMAND armtune-cli design --preset paper --format header

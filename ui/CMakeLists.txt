@@ -3,6 +3,7 @@
 # robustness_evaluator, the Robustness tab's worker (mismatch maps, Monte Carlo, band).
 add_library(armtune_ui STATIC
     arm_view.cpp arm_view.h
+    code_export.cpp code_export.h
     colors.h
     curve_layer.cpp curve_layer.h
     disturbance_editor.cpp disturbance_editor.h

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "code_export.h"
 #include "evaluation.h"
 
 #include <QLabel>
@@ -150,6 +151,11 @@ public:
     void setImageSizeQuestion(std::function<bool(ImageSize& size, bool& custom)> ask) {
         m_askSize = std::move(ask);
     }
+    /// The controller-code export's question (askCodeExport): false when cancelled; else
+    /// `choice` as asked (it starts as the last one).
+    void setCodeExportQuestion(std::function<bool(CodeExportChoice& choice)> ask) {
+        m_askCode = std::move(ask);
+    }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -248,6 +254,8 @@ private:
     QString m_notice;
     std::function<void(const QString&)> m_showError;
     std::function<bool(ImageSize&, bool&)> m_askSize;
+    std::function<bool(CodeExportChoice&)> m_askCode;
+    CodeExportChoice m_codeChoice; ///< the last controller-code export's answer
 };
 
 } // namespace armtune::ui

@@ -26,6 +26,7 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
@@ -216,6 +217,32 @@ void MainWindow::buildExportMenu(QMenu* exportMenu) {
         exportWith(tr("Export the time series"), tr("CSV (*.csv)"),
                    [this](const QString& p) { return exportTimeSeries(*m_shown, p); });
     });
+    m_askCode = [this](CodeExportChoice& choice) { return askCodeExport(this, *m_shown, choice); };
+    QAction* code = exportMenu->addAction(tr("&Controller code…"), this, [this] {
+        CodeExportChoice choice = m_codeChoice;
+        if (choice.folder.isEmpty()) {
+            choice.folder = QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
+                                .filePath(QStringLiteral("armtune_controller"));
+        }
+        if (!m_askCode(choice)) {
+            return;
+        }
+        m_codeChoice = choice;
+        const QString error = exportControllerCode(*m_shown, choice);
+        if (!error.isEmpty()) {
+            showStatus(tr("Nothing was exported: %1").arg(error), true);
+            m_showError(tr("Nothing was exported.\n\n%1").arg(error));
+            return;
+        }
+        showStatus(tr("Exported %1 as C (%2) to %3: armtune_controller.h, armtune_controller.c, "
+                      "test_vectors.csv.")
+                       .arg(QString::fromUtf8(controllerWords(choice.controller)),
+                            QString::fromUtf8(enumName(choice.precision)),
+                            QDir::toNativeSeparators(choice.folder)));
+    });
+    code->setObjectName("exportControllerCode");
+    code->setToolTip(tr("One controller's law as portable C99 for the controller board, with "
+                        "test vectors (armtune-cli codegen)"));
     exportMenu->addAction(tr("Gain &schedule…"), this, [this] {
         exportWith(tr("Export the gain schedule"), tr("CSV (*.csv);;JSON (*.json)"),
                    [this](const QString& p) {

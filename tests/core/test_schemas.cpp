@@ -3,6 +3,7 @@
 // report's values at their JSON paths with the schema's units, and the design file's schema
 // says what the field table says (keys, types, ranges, units, options).
 
+#include "codegen.h"
 #include "design_file.h"
 #include "every_field.h"
 #include "fields.h"
@@ -101,6 +102,7 @@ private slots:
     void sweepsValidate();
     void minTimeValidates();
     void requirementsValidate();
+    void codegenValidates();
     void validatorCatchesMistakes();
 };
 
@@ -330,6 +332,28 @@ void TestSchemas::requirementsValidate() {
     out = runValidator({"explore", write(dir, "explore.json",
                                          exploreReport(explore(in, grid, 1), ReportFormat::Json))});
     QVERIFY2(out.isEmpty(), qPrintable(out));
+}
+
+void TestSchemas::codegenValidates() {
+    // Each controller with a C form, in both precisions, with the torque limit on.
+    QTemporaryDir dir;
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.limitTorque = true;
+    in.simulation.maxTorque = 0.15;
+    in.sensor.delay = 0.05;
+    in.controllers.compensateDelay = true;
+    in.controllers.lqi = true;
+    const Design design = computeDesign(in);
+    for (Controller c : {Controller::Deadbeat, Controller::Lqr, Controller::LqrFinite,
+                         Controller::Lqi, Controller::DeadbeatDelay, Controller::LqrDelay}) {
+        for (CodePrecision p : {CodePrecision::Float, CodePrecision::Double}) {
+            const ControllerCode code = generateControllerCode(in, design, c, p);
+            const QString out =
+                runValidator({"codegen", write(dir, "codegen.json",
+                                               controllerCodeReport(code, "out", c, p, true))});
+            QVERIFY2(out.isEmpty(), qPrintable(out));
+        }
+    }
 }
 
 void TestSchemas::validatorCatchesMistakes() {
