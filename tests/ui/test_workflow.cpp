@@ -3,6 +3,7 @@
 // settings), the disturbance editor, the gain schedule, and every export with its failure
 // paths.
 
+#include "code_export.h"
 #include "compare.h"
 
 #include "design_file.h"
@@ -19,16 +20,22 @@
 
 #include <QAbstractSpinBox>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDomDocument>
 #include <QFile>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QSettings>
 #include <QSlider>
+#include <QStandardItemModel>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <unistd.h>
@@ -83,6 +90,7 @@ private slots:
     void exportFailuresLeaveFilesIntact();
     void fileVanishesBeforeSave();
     void examplesLoad();
+    void exportControllerCode();
 };
 
 void TestWorkflow::saveOpenRoundTrip() {
@@ -470,6 +478,83 @@ void TestWorkflow::examplesLoad() {
     ARMTUNE_COMPARE_ABS(h.window.document()->input().setpoint, 2.2, 0.0);
     QVERIFY(h.window.evaluator()->evaluation().design.model.C1 < 0);
     QVERIFY(h.window.windowTitle().startsWith("above"));
+}
+
+void TestWorkflow::exportControllerCode() {
+    QTemporaryDir dir;
+    Harness h;
+    MainWindow& w = h.window;
+    w.parameters()->control("period")->setValue(0.05);
+    CodeExportChoice asked;
+    w.setCodeExportQuestion([&](CodeExportChoice& choice) {
+        asked = choice;
+        choice = {Controller::LqrFinite, CodePrecision::Float, dir.filePath("board")};
+        return true;
+    });
+    QAction* action = w.findChild<QAction*>("exportControllerCode");
+    QVERIFY(action);
+    action->trigger();
+    QVERIFY2(h.errors.isEmpty(), qPrintable(h.errors.join('\n')));
+    QVERIFY(asked.folder.endsWith("armtune_controller")); // a folder is proposed
+    // The files are what codegen writes for the design on screen.
+    const DesignInput in = w.document()->input();
+    const ControllerCode code =
+        generateControllerCode(in, computeDesign(in), Controller::LqrFinite, CodePrecision::Float);
+    QCOMPARE(readAll(dir.filePath("board/armtune_controller.h")),
+             QByteArray::fromStdString(code.header));
+    QCOMPARE(readAll(dir.filePath("board/armtune_controller.c")),
+             QByteArray::fromStdString(code.source));
+    QCOMPARE(readAll(dir.filePath("board/test_vectors.csv")),
+             QByteArray::fromStdString(code.vectors));
+    QVERIFY(code.header.find("#define ARMTUNE_CONTROLLER_PERIOD 0.05f") != std::string::npos);
+    // The next export starts from this answer.
+    w.setCodeExportQuestion([&](CodeExportChoice& choice) {
+        asked = choice;
+        return false; // cancelled: nothing happens
+    });
+    action->trigger();
+    QCOMPARE(asked.controller, Controller::LqrFinite);
+    QCOMPARE(asked.precision, CodePrecision::Float);
+    QCOMPARE(asked.folder, dir.filePath("board"));
+    // A folder that cannot be made: the reason, and nothing written.
+    writeText(dir.filePath("plain"), "x");
+    w.setCodeExportQuestion([&](CodeExportChoice& choice) {
+        choice = {Controller::Lqr, CodePrecision::Double, dir.filePath("plain/board")};
+        return true;
+    });
+    action->trigger();
+    QCOMPARE(h.errors.size(), 1);
+    QVERIFY2(h.errors[0].contains("cannot create the folder"), qPrintable(h.errors[0]));
+    // A controller that is off cannot be chosen in the dialog, and says why; an empty folder
+    // cannot be exported to.
+    const Evaluation e = evaluate(in);
+    QTimer::singleShot(0, [&] {
+        auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+        QVERIFY(dialog);
+        auto* combo = dialog->findChild<QComboBox*>("codeController");
+        auto* model = qobject_cast<QStandardItemModel*>(combo->model());
+        QCOMPARE(model->rowCount(), 6);
+        QCOMPARE(combo->currentText(), QString::fromUtf8(controllerWords(Controller::Lqr)));
+        for (int row = 0; row < model->rowCount(); ++row) {
+            const auto c = static_cast<Controller>(model->item(row)->data(Qt::UserRole).toInt());
+            const bool paper =
+                c == Controller::Deadbeat || c == Controller::Lqr || c == Controller::LqrFinite;
+            QCOMPARE(model->item(row)->isEnabled(), paper);
+            if (!paper) {
+                QCOMPARE(model->item(row)->toolTip(),
+                         QStringLiteral("turn it on in the Controllers section first"));
+            }
+        }
+        auto* folder = dialog->findChild<QLineEdit*>("codeFolder");
+        QPushButton* ok = dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+        QVERIFY(ok->isEnabled());
+        folder->clear();
+        QVERIFY(!ok->isEnabled());
+        dialog->reject();
+    });
+    CodeExportChoice choice;
+    choice.folder = dir.filePath("x");
+    QVERIFY(!askCodeExport(nullptr, e, choice));
 }
 
 QTEST_MAIN(TestWorkflow)
