@@ -302,14 +302,19 @@ DesignInput startingPoint(const Flags& flags) {
     return presetInput(Preset::Paper);
 }
 
+/// FROM:TO:COUNT of `flag`; a UsageError naming the flag when it is not one.
+GridSpec gridFlag(const std::string& flag, const std::string& value) {
+    try {
+        return parseGrid(value);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(flag + ": " + e.what());
+    }
+}
+
 /// A flag of sweep; false when it is not one.
 bool sweepFlag(Options& o, const std::string& flag, const std::string& value) {
     if (flag == "--theta0" || flag == "--period") {
-        try {
-            (flag == "--theta0" ? o.theta0Grid : o.periodGrid) = parseGrid(value);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(flag + ": " + e.what());
-        }
+        (flag == "--theta0" ? o.theta0Grid : o.periodGrid) = gridFlag(flag, value);
         return true;
     }
     if (flag == "--schedule" || flag == "--strict") {
@@ -335,11 +340,7 @@ bool robustnessFlag(Options& o, const std::string& flag, const std::string& valu
         std::optional<GridSpec>& grid = flag == "--mass-ratio"     ? o.massRatio
                                         : flag == "--length-ratio" ? o.lengthRatio
                                                                    : o.delayRange;
-        try {
-            grid = parseGrid(value);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(flag + ": " + e.what());
-        }
+        grid = gridFlag(flag, value);
         return true;
     }
     if (flag == "--monte-carlo") {
@@ -409,11 +410,7 @@ bool mintimeFlag(Options& o, const std::string& flag, const std::string& value) 
         }
         return false;
     }
-    try {
-        o.umaxGrid = parseGrid(value);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(flag + ": " + e.what());
-    }
+    o.umaxGrid = gridFlag(flag, value);
     if (!(o.umaxGrid->from > 0.0 && o.umaxGrid->to > 0.0)) {
         throw UsageError(flag + ": the limits FROM and TO must be positive N m (got " + value +
                          ")");
@@ -451,11 +448,7 @@ bool exploreFlag(Options& o, const std::string& flag, const std::string& value) 
         std::optional<GridSpec>& grid = flag == "--r"    ? o.rGrid
                                         : flag == "--q1" ? o.q1Grid
                                                          : o.periodGrid;
-        try {
-            grid = parseGrid(value);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(flag + ": " + e.what());
-        }
+        grid = gridFlag(flag, value);
         return true;
     }
     if (flag == "--threads") {

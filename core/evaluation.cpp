@@ -91,7 +91,7 @@ void evaluateValid(const DesignInput& input, const Evaluation* previous, Evaluat
         const Response& r = e.responses[Evaluation::index(c, Plant::Nonlinear)];
         if (!input.requirements.empty() && r.result.value) {
             verdicts = checkRequirements(input, e.design, c, Plant::Nonlinear, input.requirements,
-                                         &*r.result.value, &e.margins);
+                                         &*r.result.value, &e.margins, &r.metrics);
         }
     }
 }

@@ -53,13 +53,10 @@ DesignInput pointInput(const DesignInput& start, const ExploreSpec& spec, Explor
     p.r = gridValue(spec.r, i, spec.logarithmic);
     p.q1 = gridValue(spec.q1, j, spec.logarithmic);
     p.period = spec.period.at(k);
-    DesignInput in = start;
+    DesignInput in = onlyController(start, spec.controller);
     in.r = p.r;
     in.q1 = p.q1;
     in.period = p.period;
-    in.horizon = 1;
-    in.controllers.compensateDelay = in.controllers.minTime = in.controllers.scheduled = false;
-    in.controllers.lqi = spec.controller == Controller::Lqi;
     // Not clamped: a period whose 3 T no longer holds the delay is refused (its error), never
     // explored with a shorter delay.
     return in;

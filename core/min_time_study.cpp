@@ -2,6 +2,7 @@
 
 #include "design.h"
 #include "number_format.h"
+#include "simulation.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -11,10 +12,7 @@ namespace armtune {
 MinTimeProblem minTimeProblem(const DesignInput& input, double umax) {
     // Only the model, its sampling and the holding torque are needed: the design without the
     // controllers beyond the paper (no least-N search, no schedule) and a horizon of 1.
-    DesignInput plain = input;
-    plain.controllers = ControllerOptions{};
-    plain.horizon = 1;
-    const Design d = computeDesign(plain);
+    const Design d = computeDesign(onlyController(input, Controller::None));
     MinTimeProblem p;
     p.model = d.model;
     p.discrete = d.discrete;

@@ -2,6 +2,7 @@
 
 #include "number_format.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -14,6 +15,7 @@ namespace {
 /// requirement (a negative time, a gain margin below 1, which the design itself breaks).
 struct KindInfo {
     const char* name;
+    const char* shortName; ///< as the window's narrow columns and row headers name it
     const char* unit;
     double min, max;
     bool minOpen; ///< the bound must exceed min
@@ -21,11 +23,16 @@ struct KindInfo {
 
 const KindInfo& info(RequirementKind k) {
     static const KindInfo table[] = {
-        {"Settling time", "s", 0.0, 1e4, true}, {"Rise time", "s", 0.0, 1e4, true},
-        {"Overshoot", "%", 0.0, 1e4, false},    {"Steady-state error", "rad", 0.0, 10.0, false},
-        {"Peak torque", "N m", 0.0, 1e6, true}, {"Recovery time", "s", 0.0, 1e4, true},
-        {"Gain margin", "", 1.0, 1e6, false},   {"Phase margin", "deg", 0.0, 180.0, false},
-        {"Delay margin", "s", 0.0, 1e3, true},  {"Peak sensitivity", "", 1.0, 1e3, false},
+        {"Settling time", "settling", "s", 0.0, 1e4, true},
+        {"Rise time", "rise", "s", 0.0, 1e4, true},
+        {"Overshoot", "overshoot", "%", 0.0, 1e4, false},
+        {"Steady-state error", "error", "rad", 0.0, 10.0, false},
+        {"Peak torque", "|u|", "N m", 0.0, 1e6, true},
+        {"Recovery time", "recovery", "s", 0.0, 1e4, true},
+        {"Gain margin", "GM", "", 1.0, 1e6, false},
+        {"Phase margin", "PM", "deg", 0.0, 180.0, false},
+        {"Delay margin", "DM", "s", 0.0, 1e3, true},
+        {"Peak sensitivity", "Ms", "", 1.0, 1e3, false},
     };
     return table[static_cast<std::size_t>(k)];
 }
@@ -37,6 +44,21 @@ const char* requirementUnit(const Requirement& r) {
 }
 
 const char* requirementName(RequirementKind k) { return info(k).name; }
+
+const char* requirementShortName(RequirementKind k) { return info(k).shortName; }
+
+std::optional<double> strictestBound(const std::vector<Requirement>& requirements,
+                                     RequirementKind kind) {
+    std::optional<double> bound;
+    for (const Requirement& r : requirements) {
+        if (r.enabled && r.kind == kind && !r.inSamples) {
+            bound = !bound               ? r.bound
+                    : isUpperBound(kind) ? std::min(*bound, r.bound)
+                                         : std::max(*bound, r.bound);
+        }
+    }
+    return bound;
+}
 
 std::string requirementProblem(const Requirement& r) {
     const KindInfo& k = info(r.kind);

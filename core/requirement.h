@@ -2,7 +2,9 @@
 
 #include "enum_names.h"
 
+#include <optional>
 #include <string>
+#include <vector>
 
 /// @file
 /// A design requirement (docs/method.md section 12): a bound on one figure of a controller's
@@ -71,6 +73,17 @@ const char* requirementUnit(const Requirement& r);
 
 /// "Settling time", "Phase margin": the kind in words.
 const char* requirementName(RequirementKind k);
+
+/// The strictest enabled bound of `kind` among `requirements`: the least of an upper bound
+/// (settling <= 0.8 and <= 1 give 0.8), the greatest of a lower one (phase-margin >= 30 and
+/// >= 45 give 45); none when no enabled requirement has that kind. A delay margin in samples
+/// and one in seconds are not compared: only those in seconds count.
+std::optional<double> strictestBound(const std::vector<Requirement>& requirements,
+                                     RequirementKind kind);
+
+/// "settling", "|u|", "GM", "PM", "DM", "Ms": the kind as the window's narrow columns and row
+/// headers name it.
+const char* requirementShortName(RequirementKind k);
 
 /// The bound's valid range in its unit; a message naming it when `r.bound` is outside, or when
 /// inSamples is set on a kind other than the delay margin; "" when valid.

@@ -170,11 +170,10 @@ std::string describeBoxPoint(const DesignInput& in, const BoxPoint& p) {
     return text.empty() ? "the design itself (the box is a point)" : text;
 }
 
-std::vector<RequirementResult> checkRequirements(const DesignInput& in, const Design& design,
-                                                 Controller c, Plant plant,
-                                                 const std::vector<Requirement>& requirements,
-                                                 const SimulationResult* nominal,
-                                                 const ControllerMargins* nominalMargins) {
+std::vector<RequirementResult>
+checkRequirements(const DesignInput& in, const Design& design, Controller c, Plant plant,
+                  const std::vector<Requirement>& requirements, const SimulationResult* nominal,
+                  const ControllerMargins* nominalMargins, const ResponseMetrics* nominalMetrics) {
     std::vector<const Requirement*> enabled;
     bool anyRobust = false;
     for (const Requirement& r : requirements) {
@@ -201,12 +200,14 @@ std::vector<RequirementResult> checkRequirements(const DesignInput& in, const De
         nominalMargins = &ownMargins;
     }
     ResponseMetrics metrics;
-    if (designed) {
+    if (designed && !(nominalMetrics && nominal != &ownResult)) {
         metrics = computeMetrics(*nominal, in, design.holdingTorque);
+        nominalMetrics = &metrics;
     }
     const std::optional<LoopMargins>& loop = nominalMargins->of(c);
-    const RequirementSubject subject{designed ? nominal : nullptr, designed ? &metrics : nullptr,
-                                     loop ? &*loop : nullptr, in.period};
+    const RequirementSubject subject{designed ? nominal : nullptr,
+                                     designed ? nominalMetrics : nullptr, loop ? &*loop : nullptr,
+                                     in.period};
     for (const Requirement* r : enabled) {
         RequirementResult res;
         res.requirement = *r;

@@ -79,14 +79,16 @@ struct RequirementResult {
 /// Checks `requirements` (the enabled ones, in order) on controller `c` of `design` for
 /// `input`: the response on `plant` (the real arm of `input` on the nonlinear plant), and the
 /// loop's margins as `controllerMargins` has them. `nominal` and `nominalMargins` are that
-/// response and those margins when the caller has them (an Evaluation): else they are
-/// computed. A robust requirement is measured on every box point (on `plant`: the real arm
-/// itself, or its linearization at the model's operating point under the model's gains).
+/// response and those margins when the caller has them (an Evaluation), and `nominalMetrics`
+/// the metrics of `nominal`: else they are computed. A robust requirement is measured on every box
+/// point (on `plant`: the real arm itself, or its linearization at the model's operating point
+/// under the model's gains).
 std::vector<RequirementResult> checkRequirements(const DesignInput& input, const Design& design,
                                                  Controller c, Plant plant,
                                                  const std::vector<Requirement>& requirements,
                                                  const SimulationResult* nominal = nullptr,
-                                                 const ControllerMargins* nominalMargins = nullptr);
+                                                 const ControllerMargins* nominalMargins = nullptr,
+                                                 const ResponseMetrics* nominalMetrics = nullptr);
 
 /// True when every result passes.
 bool allPass(const std::vector<RequirementResult>& results);

@@ -243,6 +243,20 @@ bool controllerOff(const Design& design, Controller controller) {
     return designState(design, controller).off;
 }
 
+DesignInput onlyController(const DesignInput& input, Controller controller) {
+    DesignInput in = input;
+    ControllerOptions& o = in.controllers;
+    o.compensateDelay =
+        controller == Controller::DeadbeatDelay || controller == Controller::LqrDelay;
+    o.lqi = controller == Controller::Lqi;
+    o.minTime = controller == Controller::MinTime;
+    o.scheduled = controller == Controller::Scheduled;
+    if (controller != Controller::LqrFinite) {
+        in.horizon = 1;
+    }
+    return in;
+}
+
 const char* controllerSwitchFlag(Controller controller) {
     switch (controller) {
     case Controller::DeadbeatDelay:

@@ -151,6 +151,10 @@ const std::string& designError(const Design& design, Controller controller);
 bool controllerOff(const Design& design, Controller controller);
 /// The command-line switch that turns `controller` on ("--lqi"), "" for the paper's.
 const char* controllerSwitchFlag(Controller controller);
+/// `input` to design and study `controller` alone, as the tuner, the explorer and the
+/// minimum-time study do many times: of the controllers beyond the paper only its own switch
+/// on (none for the paper's), and a horizon of 1 unless it is the finite-horizon LQR's.
+DesignInput onlyController(const DesignInput& input, Controller controller);
 
 const char* toString(Plant plant);           ///< "linear", "nonlinear"
 const char* toString(Controller controller); ///< "none", "deadbeat", "lqr", "lqr-finite"

@@ -38,16 +38,6 @@ bool hasWeights(Controller c) { return c == Controller::Lqr || c == Controller::
 
 /// The input the tuner designs and simulates: the start with only the tuned controller among
 /// those beyond the paper, and a one-sample horizon (the finite-horizon LQR is not tuned).
-DesignInput evaluationInput(const DesignInput& start, Controller c) {
-    DesignInput in = start;
-    in.controllers.compensateDelay = false;
-    in.controllers.minTime = false;
-    in.controllers.scheduled = false;
-    in.controllers.lqi = c == Controller::Lqi;
-    in.horizon = 1;
-    return in;
-}
-
 double valueAt(const TuneVariable& v, double x) {
     return v.logarithmic ? v.low * std::pow(v.high / v.low, x) : v.low + (v.high - v.low) * x;
 }
@@ -106,20 +96,22 @@ public:
         Scored s;
         s.x = x;
         ++m_evaluations;
-        const DesignInput in = inputAt(evaluationInput(m_start, m_spec.controller), x);
+        const DesignInput in = inputAt(onlyController(m_start, m_spec.controller), x);
         if (validate(in).empty()) {
             const Design design = computeValidDesign(in);
             if (controllerUnavailable(design, m_spec.controller).empty()) {
                 simulate(in, design, m_spec.plant, m_spec.controller, m_result, m_scratch);
-                const std::vector<RequirementResult> results = checkRequirements(
-                    in, design, m_spec.controller, m_spec.plant, m_start.requirements, &m_result);
+                const ResponseMetrics metrics = computeMetrics(m_result, in, design.holdingTorque);
+                const std::vector<RequirementResult> results =
+                    checkRequirements(in, design, m_spec.controller, m_spec.plant,
+                                      m_start.requirements, &m_result, nullptr, &metrics);
                 s.violation = 0.0;
                 for (const RequirementResult& r : results) {
                     s.violation += r.violation;
                 }
                 s.feasible = allPass(results);
-                s.objective =
-                    tuneObjective(m_spec.objective, m_result, in, m_start, design.holdingTorque);
+                s.objective = tuneObjective(m_spec.objective, m_result, in, m_start,
+                                            design.holdingTorque, &metrics);
                 s.penalized = s.objective / m_scale + kPenalty * s.violation;
                 s.designed = true;
             }
@@ -191,7 +183,7 @@ public:
         if (m_spec.controller == Controller::Lqi) {
             r.input.controllers.lqi = true;
         }
-        const DesignInput in = inputAt(evaluationInput(m_start, m_spec.controller), b.x);
+        const DesignInput in = inputAt(onlyController(m_start, m_spec.controller), b.x);
         const Design design = computeDesign(in);
         r.results =
             checkRequirements(in, design, m_spec.controller, m_spec.plant, m_start.requirements);
@@ -222,14 +214,14 @@ private:
 } // namespace
 
 double tuneObjective(TuneObjective objective, const SimulationResult& result,
-                     const DesignInput& input, const DesignInput& start, double holdingTorque) {
+                     const DesignInput& input, const DesignInput& start, double holdingTorque,
+                     const ResponseMetrics* metrics) {
     switch (objective) {
-    case TuneObjective::Settling: {
-        const ResponseMetrics m = computeMetrics(result, input, holdingTorque);
-        return m.settlingTime.value_or(input.simulation.duration);
-    }
+    case TuneObjective::Settling:
+        return (metrics ? *metrics : computeMetrics(result, input, holdingTorque))
+            .settlingTime.value_or(input.simulation.duration);
     case TuneObjective::PeakTorque:
-        return computeMetrics(result, input, holdingTorque).peakTorque;
+        return (metrics ? *metrics : computeMetrics(result, input, holdingTorque)).peakTorque;
     case TuneObjective::Cost:
         break;
     }

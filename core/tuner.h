@@ -74,8 +74,10 @@ using TuneProgress = std::function<void(int evaluations, int budget)>;
 TuneResult tune(const DesignInput& start, const TuneSpec& spec, const TuneProgress& progress = {},
                 const std::atomic<bool>* stop = nullptr);
 
-/// The objective's value for one response (the unit of the objective).
+/// The objective's value for one response (the unit of the objective); `metrics`, when given, are
+/// those of `result`.
 double tuneObjective(TuneObjective objective, const SimulationResult& result,
-                     const DesignInput& input, const DesignInput& start, double holdingTorque);
+                     const DesignInput& input, const DesignInput& start, double holdingTorque,
+                     const ResponseMetrics* metrics = nullptr);
 
 } // namespace armtune

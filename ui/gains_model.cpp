@@ -499,10 +499,8 @@ void writeMetrics(CellWriter& w, const Evaluation& e, Plant plant) {
 /// "settling ≤ 0.8 s", "GM ≥ 2": the window's short form of a requirement (the row headers
 /// keep the table within its column), "robust" on a second line.
 QString requirementHeader(const Requirement& r) {
-    static const char* const kShort[] = {"settling", "rise", "overshoot", "error", "|u|",
-                                         "recovery", "GM",   "PM",        "DM",    "Ms"};
     const QString unit = QString::fromUtf8(requirementUnit(r));
-    QString text = QString::fromUtf8(kShort[static_cast<std::size_t>(r.kind)]) +
+    QString text = QString::fromUtf8(requirementShortName(r.kind)) +
                    (isUpperBound(r.kind) ? QStringLiteral(" ≤ ") : QStringLiteral(" ≥ ")) +
                    formatValue(r.bound, 4) +
                    (unit.isEmpty()  ? QString()

@@ -146,17 +146,8 @@ void LoopPanel::setEvaluation(const Evaluation& e) {
     const DelayedPlant plant = loopPlant(e);
     const double lowest = lowestFrequency(e);
     m_bode->setBand(lowest, kPi / e.input.period);
-    std::optional<double> gm, pm; // the strictest enabled bounds
-    for (const Requirement& r : e.input.requirements) {
-        std::optional<double>& bound = r.kind == RequirementKind::GainMargin    ? gm
-                                       : r.kind == RequirementKind::PhaseMargin ? pm
-                                                                                : gm;
-        if (r.enabled &&
-            (r.kind == RequirementKind::GainMargin || r.kind == RequirementKind::PhaseMargin)) {
-            bound = bound ? std::max(*bound, r.bound) : r.bound;
-        }
-    }
-    m_bode->setMarginBounds(gm, pm);
+    m_bode->setMarginBounds(strictestBound(e.input.requirements, RequirementKind::GainMargin),
+                            strictestBound(e.input.requirements, RequirementKind::PhaseMargin));
     for (int i = 0; i < 2; ++i) {
         const auto k = static_cast<std::size_t>(i);
         const Controller c = kLoopControllers[i];

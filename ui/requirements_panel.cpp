@@ -153,12 +153,7 @@ QVariant RequirementsModel::data(const QModelIndex& index, int role) const {
     case kKind:
         if (role == Qt::DisplayRole) { // short, the tab is 240 px wide; the list says it all
             // As the gains table's rows name them (GM, PM, DM: the margins).
-            static const char* const kShort[] = {QT_TR_NOOP("settling"),  QT_TR_NOOP("rise"),
-                                                 QT_TR_NOOP("overshoot"), QT_TR_NOOP("error"),
-                                                 QT_TR_NOOP("|u|"),       QT_TR_NOOP("recovery"),
-                                                 QT_TR_NOOP("GM"),        QT_TR_NOOP("PM"),
-                                                 QT_TR_NOOP("DM"),        QT_TR_NOOP("Ms")};
-            return tr(kShort[static_cast<std::size_t>(r.kind)]) +
+            return QString::fromUtf8(requirementShortName(r.kind)) +
                    (isUpperBound(r.kind) ? " ≤" : " ≥");
         }
         if (role == Qt::EditRole) {

@@ -257,17 +257,6 @@ QCPItemText* requirementLabel(QCustomPlot* plot, QCPAxisRect* rect, bool xInPlot
     return text;
 }
 
-/// The strictest enabled bound of `kind` (the least upper bound), or none.
-std::optional<double> strictest(const DesignInput& in, RequirementKind kind) {
-    std::optional<double> bound;
-    for (const Requirement& r : in.requirements) {
-        if (r.enabled && r.kind == kind) {
-            bound = bound ? std::min(*bound, r.bound) : r.bound;
-        }
-    }
-    return bound;
-}
-
 } // namespace
 
 void ResponsePlots::buildRequirementOverlays() {
@@ -301,7 +290,8 @@ void ResponsePlots::updateRequirementOverlays() {
     const double scale =
         std::abs(step) > 0.0 ? std::abs(step) : std::max(std::abs(in.setpoint), 0.01);
     const double band = kSettlingBand * scale;
-    const std::optional<double> settling = strictest(in, RequirementKind::Settling);
+    const std::optional<double> settling =
+        strictestBound(in.requirements, RequirementKind::Settling);
     for (std::size_t i = 0; i < 2; ++i) {
         const double y = in.setpoint + (i == 0 ? band : -band);
         r.settlingBand[i]->point1->setCoords(0.0, y);
@@ -316,14 +306,15 @@ void ResponsePlots::updateRequirementOverlays() {
     }
     r.settlingTime->setVisible(settling.has_value());
     r.settlingText->setVisible(settling.has_value());
-    const std::optional<double> overshoot = strictest(in, RequirementKind::Overshoot);
+    const std::optional<double> overshoot =
+        strictestBound(in.requirements, RequirementKind::Overshoot);
     if (overshoot) {
         const double y = in.setpoint + (step < 0.0 ? -1.0 : 1.0) * *overshoot / 100.0 * scale;
         r.overshoot->point1->setCoords(0.0, y);
         r.overshoot->point2->setCoords(1.0, y);
     }
     r.overshoot->setVisible(overshoot.has_value());
-    const std::optional<double> peak = strictest(in, RequirementKind::PeakTorque);
+    const std::optional<double> peak = strictestBound(in.requirements, RequirementKind::PeakTorque);
     for (std::size_t i = 0; i < 2; ++i) {
         if (peak) {
             const double u = i == 0 ? *peak : -*peak;

@@ -395,7 +395,7 @@ void TestCliScripting::parserMessages_data() {
                               << "unexpected argument 'x' after --";
     QTest::newRow("no command") << QStringList{}
                                 << "missing command: design, simulate, margins, robustness, "
-                                   "sweep, mintime, check, tune, explore or plot";
+                                   "sweep, mintime, check, tune, explore, codegen or plot";
     QTest::newRow("grid too large") << QStringList{"sweep", "--theta0", "0:1:10000001"}
                                     << "must be a whole number in [1, 10000000]";
     QTest::newRow("grid FROM") << QStringList{"sweep", "--theta0", "x:1:3"}
