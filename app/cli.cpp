@@ -32,7 +32,8 @@ namespace {
 constexpr const char* kUsage = R"(armtune-cli - optimal position control of a one-link robot arm
 
 Usage:
-  armtune-cli design     [design options] [--format markdown|json|csv|latex|header]
+  armtune-cli design     [design options]
+                         [--format markdown|json|csv|latex|header|octave|python]
                          [--prefix NAME] [--output FILE] [--save DESIGN.json]
   armtune-cli simulate   [design options] [--plant linear|nonlinear]
                          [--controller none|deadbeat|lqr|lqr-finite|deadbeat-delay|
@@ -62,7 +63,8 @@ Usage:
 Commands:
   design      the linear and sampled models, the deadbeat and LQR designs with their
               diagnostics, the metrics of every response, and for the paper's example the
-              printed numbers beside the computed ones; --format header: a C/C++ header
+              printed numbers beside the computed ones; --format header: a C/C++ header;
+              --format octave|python: a script that checks the numbers in Octave/MATLAB/Python
   simulate    one response's time series t, theta, omega, u at the samples
   margins     both controllers' gain, phase and delay margins and peak sensitivity
   robustness  both controllers, designed on the model, run on other arms: a grid of mass and
@@ -108,9 +110,15 @@ const CommandHelp kCommandHelp[] = {
 (conditioning, warnings), the margins, the metrics of every response and, for the paper's
 example, the printed numbers beside the computed ones.
 
-  --format markdown|json|csv|latex|header
+  --format markdown|json|csv|latex|header|octave|python
                          the report's format (default markdown); header: a C/C++ header
-                         with the gains, margins and finite-horizon tables as constants
+                         with the gains, margins and finite-horizon tables as constants;
+                         octave: a GNU Octave / MATLAB script, python: a Python script
+                         (numpy, scipy) that rebuilds A, B, G, H, the deadbeat, the LQR and
+                         the finite horizon's K(0) from the model's parameters, prints them
+                         beside ArmTune's and fails (error / exit 1) where one differs by
+                         more than 1e-9 relative. Run: octave-cli --no-gui check.m,
+                         python3 check.py (Debian: octave octave-control, python3-scipy)
   --prefix NAME          header only: the constants' prefix and include guard NAME_GAINS_H
                          (default ARMTUNE); 1-32 of A-Z, 0-9, _, e.g. --prefix ARM2, so that
                          two designs go into one program
@@ -466,6 +474,15 @@ int runDesign(const Options& o, std::ostream& out, std::ostream& err) {
         err << "armtune-cli: error: --format header: the header needs every controller's gains; "
                "nothing written\n";
         return kExitDesignFailed;
+    }
+    if (o.format == ReportFormat::Octave || o.format == ReportFormat::Python) {
+        const Design& d = e.design;
+        if (!d.deadbeat.ok() || !d.lqr.ok() || !d.finiteLqr.ok()) {
+            err << "armtune-cli: error: --format " << enumName(o.format)
+                << ": the script checks the deadbeat, the LQR and the finite-horizon LQR, and one "
+                   "could not be designed; nothing written\n";
+            return kExitDesignFailed;
+        }
     }
     emit(o, o.format == ReportFormat::Header ? gainsHeader(e, o.prefix) : designReport(e, o.format),
          out);

@@ -576,8 +576,11 @@ void checkOptions(const Options& o) {
     if (o.save && o.output && *o.output != "-" && sameFile(*o.save, *o.output)) {
         throw UsageError("--save: '" + *o.save + "' is also the --output file");
     }
-    if (o.format == ReportFormat::Header && o.command != "design") {
-        throw UsageError("--format: header is a format of design only");
+    if ((o.format == ReportFormat::Header || o.format == ReportFormat::Octave ||
+         o.format == ReportFormat::Python) &&
+        o.command != "design") {
+        throw UsageError(std::string("--format: ") + enumName(o.format) +
+                         " is a format of design only");
     }
     if (o.command == "sweep" && o.format != ReportFormat::Csv && o.format != ReportFormat::Json) {
         throw UsageError("--format: a sweep is written as csv or json");

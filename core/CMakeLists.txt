@@ -78,6 +78,7 @@ add_library(armtune_formats STATIC
     report_margins.cpp
     report_min_time.cpp report_min_time.h
     report_requirements.cpp report_requirements.h
+    report_scripts.cpp
     report_sweep.cpp
     report_text.cpp
 )

@@ -21,6 +21,10 @@ std::string designReport(const Evaluation& e, ReportFormat format) {
         return designJson(e);
     case ReportFormat::Header:
         return gainsHeader(e);
+    case ReportFormat::Octave:
+        return octaveCheckScript(e);
+    case ReportFormat::Python:
+        return pythonCheckScript(e);
     case ReportFormat::Csv:
     case ReportFormat::Markdown:
     case ReportFormat::Latex:
@@ -33,7 +37,10 @@ std::string simulationReport(const SimulationResult& result, const DesignInput& 
                              ReportFormat format) {
     switch (format) {
     case ReportFormat::Header:
-        throw std::invalid_argument("simulationReport: a time series has no header format");
+    case ReportFormat::Octave:
+    case ReportFormat::Python:
+        throw std::invalid_argument(std::string("simulationReport: a time series has no ") +
+                                    enumName(format) + " format");
     case ReportFormat::Json:
         return simulationJson(result, input);
     case ReportFormat::Csv:

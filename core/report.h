@@ -24,14 +24,17 @@ enum class ReportFormat {
     Markdown,
     Latex,  ///< longtable tables (\usepackage{longtable}), symbols and units in math mode
     Header, ///< a C/C++ header with the gains as constants (design reports only)
+    Octave, ///< a GNU Octave / MATLAB script that checks the design (design reports only)
+    Python, ///< a Python (numpy, scipy) script that checks the design (design reports only)
 };
 
 template <> struct EnumNames<ReportFormat> {
-    static constexpr std::array<const char*, 5> names{"json", "csv", "markdown", "latex", "header"};
+    static constexpr std::array<const char*, 7> names{"json",   "csv",    "markdown", "latex",
+                                                      "header", "octave", "python"};
 };
 
-/// Parses "json", "csv", "markdown", "latex", "header"; throws std::invalid_argument naming
-/// the value.
+/// Parses "json", "csv", "markdown", "latex", "header", "octave", "python"; throws
+/// std::invalid_argument naming the value.
 ReportFormat parseReportFormat(const std::string& name);
 
 /// The C/C++ header of `design --format header`: the period, setpoint, holding torque, both
@@ -40,6 +43,23 @@ ReportFormat parseReportFormat(const std::string& name);
 /// does the include guard, so that headers with different prefixes go into one program.
 /// Throws std::invalid_argument when the prefix is not isHeaderPrefix().
 std::string gainsHeader(const Evaluation& evaluation, const std::string& prefix = "ARMTUNE");
+/// The GNU Octave / MATLAB script of `design --format octave` (README.md, "Check a design in
+/// Octave, MATLAB or Python"): the design's model parameters (m, l, g, b, m_p, theta_0, T,
+/// theta_r, q1, q2, R, N, the holding torque) and ArmTune's numbers with 17 significant
+/// digits, then a fixed body that rebuilds from the parameters alone A, B, u0, u_ss, G and H
+/// (expm of the block matrix [[A, B], [0, 0]] T), the deadbeat K by Ackermann's formula and
+/// its u_ff, the steady-state LQR's P, K and u_ff (dlqr, else idare / dare, else a doubling
+/// iteration in the script) and the finite-horizon LQR's K(0) and u_ff(0) (the backward
+/// recursion), prints both columns with their relative difference |a - s| / max(|a|, |s|,
+/// scale) (scale: the largest |entry| of ArmTune's matrix; for a torque that is a sum, the sum
+/// of its terms' magnitudes) and calls error() when one exceeds 1e-9. Common subset of Octave
+/// and MATLAB. Throws std::invalid_argument, naming it, when the deadbeat, the LQR or the
+/// finite-horizon LQR could not be designed.
+std::string octaveCheckScript(const Evaluation& evaluation);
+/// The same check as a Python 3 script on numpy and scipy (scipy.linalg.expm,
+/// scipy.linalg.solve_discrete_are for the DARE), exiting 1 on a mismatch. Throws as
+/// octaveCheckScript().
+std::string pythonCheckScript(const Evaluation& evaluation);
 /// 1 to 32 of A-Z, 0-9 and _, not starting with a digit.
 bool isHeaderPrefix(const std::string& prefix);
 /// The armtune-cli design flags that give `input` again, every field exactly (17 digits) and

@@ -166,6 +166,8 @@ std::string marginsReport(const ControllerMargins& margins, ReportFormat format)
         return report_detail::marginsMarkdown(margins);
     case ReportFormat::Latex:
     case ReportFormat::Header:
+    case ReportFormat::Octave:
+    case ReportFormat::Python:
         break;
     }
     throw std::invalid_argument("marginsReport: margins are written as json, csv or markdown");

@@ -153,6 +153,8 @@ std::string designText(const Evaluation& e, ReportFormat format) {
     case ReportFormat::Csv:
     case ReportFormat::Json:
     case ReportFormat::Header:
+    case ReportFormat::Octave:
+    case ReportFormat::Python:
         break;
     }
     throw std::invalid_argument("designText: not a text format");
@@ -184,6 +186,8 @@ std::string simulationText(const SimulationResult& r, const DesignInput& input,
     };
     switch (format) {
     case ReportFormat::Header:
+    case ReportFormat::Octave:
+    case ReportFormat::Python:
     case ReportFormat::Json:
         throw std::invalid_argument("simulationText: not a text format");
     case ReportFormat::Csv:

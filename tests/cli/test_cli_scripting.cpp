@@ -374,7 +374,7 @@ void TestCliScripting::eachCommandHasItsHelp() {
     const QByteArray plot = runCli({"plot", "--help"}).out;
     QVERIFY(plot.contains("pixels in a PNG, points in a PDF"));
     const QByteArray all = runCli({"--help"}).out;
-    QVERIFY(all.contains("[--format markdown|json|csv|latex|header]"));
+    QVERIFY(all.contains("[--format markdown|json|csv|latex|header|octave|python]"));
     QVERIFY(all.contains("[--output FILE] [--save DESIGN.json]\n  armtune-cli simulate"));
     QVERIFY(
         all.contains("[--format csv|json|markdown|latex] [--output FILE] [--save DESIGN.json]"));
