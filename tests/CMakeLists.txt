@@ -15,7 +15,8 @@ foreach(unit reference discretization deadbeat lqr simulation metrics validation
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 
-foreach(cli test_cli test_cli_studies test_cli_scripting test_cli_mintime test_cli_requirements)
+foreach(cli test_cli test_cli_studies test_cli_scripting test_cli_mintime test_cli_requirements
+            test_cli_check_scripts)
     armtune_add_test(${cli} SOURCES cli/${cli}.cpp LIBS armtune_core Qt6::Gui)
     target_compile_definitions(${cli} PRIVATE ARMTUNE_CLI_PATH="$<TARGET_FILE:armtune-cli>")
     add_dependencies(${cli} armtune-cli)
@@ -59,6 +60,9 @@ foreach(lang c cpp)
                                                            -Werror)
     add_test(NAME test_header_two_${lang} COMMAND test_header_two_${lang})
 endforeach()
+# The check scripts run over the example designs (Debian's python3-scipy, octave).
+target_compile_definitions(test_cli_check_scripts PRIVATE
+    ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 target_compile_definitions(test_design_file PRIVATE
     ARMTUNE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 # The JSON Schemas and their checker (Debian's /usr/bin/python3 with python3-jsonschema).

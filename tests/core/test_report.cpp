@@ -157,6 +157,7 @@ private slots:
     void simulationCsv();
     void simulationJsonAndTables();
     void parsesFormat();
+    void checkScripts();
     void evaluateReusesDesign();
 };
 
@@ -584,7 +585,47 @@ void TestReport::simulationJsonAndTables() {
 
 void TestReport::parsesFormat() {
     QCOMPARE(parseReportFormat("latex"), ReportFormat::Latex);
+    QCOMPARE(parseReportFormat("octave"), ReportFormat::Octave);
+    QCOMPARE(parseReportFormat("python"), ReportFormat::Python);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parseReportFormat("xml"));
+}
+
+void TestReport::checkScripts() {
+    // The data lines hold the model's parameters and ArmTune's numbers with 17 significant
+    // digits (the paper's LQR gain, docs/method.md section 3.5); the bodies (run in
+    // test_cli_check_scripts) compute the rest.
+    const Evaluation e = evaluate(presetInput(Preset::Paper));
+    const std::string octave = designReport(e, ReportFormat::Octave);
+    QCOMPARE(octave, octaveCheckScript(e));
+    QVERIFY(octave.find("\nm = 0.1019367991845056;") != std::string::npos);
+    QVERIFY(octave.find("\ntheta0 = theta_r;") != std::string::npos);
+    QVERIFY(octave.find("\nat_lqr_K = [" + formatNumber(e.design.lqr.value->K(0), 17) + ", " +
+                        formatNumber(e.design.lqr.value->K(1), 17) + "];") != std::string::npos);
+    QVERIFY(octave.find("at_lqr_K = [-0.0719638480903") != std::string::npos);
+    const std::string python = designReport(e, ReportFormat::Python);
+    QCOMPARE(python, pythonCheckScript(e));
+    QVERIFY(python.rfind("#!/usr/bin/env python3\n", 0) == 0);
+    QVERIFY(python.find("\nat_H = np.array([[" + formatNumber(e.design.discrete.H(0), 17) + "], [" +
+                        formatNumber(e.design.discrete.H(1), 17) + "]])") != std::string::npos);
+    QVERIFY(python.find("scipy.linalg.solve_discrete_are(G, H, Q, Rm)") != std::string::npos);
+
+    // A design without its deadbeat (singular sampling, docs/method.md section 3) has no script.
+    DesignInput singular = presetInput(Preset::Paper);
+    singular.period = 0.47883553707136794;
+    const Evaluation bad = evaluate(singular);
+    QVERIFY(!bad.design.deadbeat.ok());
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, octaveCheckScript(bad));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, pythonCheckScript(bad));
+    try {
+        pythonCheckScript(bad);
+    } catch (const std::invalid_argument& x) {
+        QVERIFY2(std::string(x.what()).find("--format python: the script checks the deadbeat") !=
+                     std::string::npos,
+                 x.what());
+    }
+    const SimulationResult r = simulate(e.input, e.design, Plant::Linear, Controller::Lqr);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             simulationReport(r, e.input, ReportFormat::Octave));
 }
 
 void TestReport::evaluateReusesDesign() {
