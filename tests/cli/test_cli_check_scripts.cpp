@@ -340,9 +340,10 @@ void TestCliCheckScripts::pythonPasses_data() {
     QTest::newRow("paper, damping, payload, real-arm holding")
         << QStringList{"--preset", "paper",    "--damping", "0.05",      "--payload",
                        "0.2",      "--theta0", "0.3",       "--holding", "real-arm"};
-    // Seeded random designs over the valid ranges of core/fields.cpp: mass, length, period
-    // and the weights log-uniform, angles uniform in [-pi, pi], damping and payload zero or
-    // uniform, the linearization at the setpoint or at theta0.
+    // Seeded random designs over the window's ranges of core/fields.cpp (its sliders' spans,
+    // inside the valid ranges; the weights over their whole valid range): mass, length,
+    // period and the weights log-uniform, angles uniform in [-pi, pi], damping and payload
+    // zero or uniform, the linearization at the setpoint or at theta0.
     std::mt19937 rng(16);
     auto uniform = [&](double lo, double hi) {
         return std::uniform_real_distribution<double>(lo, hi)(rng);
