@@ -128,10 +128,30 @@ else
     end
     P_lqr = Hk;
     lqr_method = 'the doubling algorithm in this script';
+    K_try = (R + H' * P_lqr * H) \ (H' * P_lqr * G);
+    if ~(max(abs(eig(G - H * K_try))) < 1)
+        % Q leaves an unstable mode unseen (q1 = q2 = 0 above horizontal): the doubling
+        % found a P that does not stabilize. Newton's iteration from the deadbeat gain (both
+        % poles at 0, so stabilizing) converges to the stabilizing P.
+        K_try = K_db;
+        for step = 1:100
+            Ac = G - H * K_try;
+            W = Q + K_try' * R * K_try;
+            P_next = reshape((eye(4) - kron(Ac', Ac')) \ W(:), 2, 2);
+            P_next = (P_next + P_next') / 2;
+            K_try = (R + H' * P_next * H) \ (H' * P_next * G);
+            done = norm(P_next - P_lqr, 1) <= 1e-15 * norm(P_next, 1);
+            P_lqr = P_next;
+            if done
+                break;
+            end
+        end
+        lqr_method = 'the doubling algorithm in this script, then Newton from the deadbeat gain';
+    end
 end
 P_lqr = (P_lqr + P_lqr') / 2;
 dare_residual = @(P) norm(Q + G' * P * G - G' * P * H * ((R + H' * P * H) \ (H' * P * G)) - P, ...
-                          'fro') / norm(P, 'fro');
+                          'fro') / max(norm(P, 'fro'), realmin);
 residual_first = dare_residual(P_lqr);
 residual = residual_first;
 newton_steps = 0;
@@ -286,7 +306,7 @@ Rm = np.array([[r]])
 def dare_residual(P):
     S = Rm + H.T @ P @ H
     E = Q + G.T @ P @ G - G.T @ P @ H @ np.linalg.solve(S, H.T @ P @ G) - P
-    return np.linalg.norm(E) / np.linalg.norm(P)
+    return np.linalg.norm(E) / max(np.linalg.norm(P), np.finfo(float).tiny)
 
 
 P_lqr = scipy.linalg.solve_discrete_are(G, H, Q, Rm)

@@ -337,6 +337,8 @@ void TestCliCheckScripts::pythonPasses_data() {
     for (const QString& f : files) {
         QTest::newRow(qPrintable("example " + f)) << QStringList{"--design", examples.filePath(f)};
     }
+    QTest::newRow("above horizontal, Q = 0")
+        << QStringList{"--preset", "paper", "--setpoint", "2.5", "--q1", "0", "--q2", "0"};
     QTest::newRow("paper, damping, payload, real-arm holding")
         << QStringList{"--preset", "paper",    "--damping", "0.05",      "--payload",
                        "0.2",      "--theta0", "0.3",       "--holding", "real-arm"};
@@ -474,19 +476,29 @@ void TestCliCheckScripts::pythonCatchesAMismatch() {
 void TestCliCheckScripts::octavePasses_data() {
     QTest::addColumn<QStringList>("design");
     QTest::addColumn<bool>("control");
-    // Octave starts slowly: two designs, each with and without the control package.
+    QTest::addColumn<QString>("method"); ///< how the script found P
+    // Octave starts slowly: two designs, each with and without the control package, and one
+    // without it only.
     const QStringList paper{"--preset", "paper"};
     const QStringList damped{"--preset", "paper", "--damping",  "0.05", "--payload", "0.2",
                              "--theta0", "2.5",   "--setpoint", "2.2",  "--holding", "real-arm"};
-    QTest::newRow("paper, control package") << paper << true;
-    QTest::newRow("paper, no control package") << paper << false;
-    QTest::newRow("damped above horizontal, control package") << damped << true;
-    QTest::newRow("damped above horizontal, no control package") << damped << false;
+    const QString dlqr = "P by dlqr (";
+    const QString doubling = "P by the doubling algorithm in this script (";
+    QTest::newRow("paper, control package") << paper << true << dlqr;
+    QTest::newRow("paper, no control package") << paper << false << doubling;
+    QTest::newRow("damped above horizontal, control package") << damped << true << dlqr;
+    QTest::newRow("damped above horizontal, no control package") << damped << false << doubling;
+    // Q = 0 above horizontal: the doubling's P does not stabilize, Newton's iteration does.
+    QTest::newRow("above horizontal, Q = 0, no control package")
+        << QStringList{"--preset", "paper", "--setpoint", "2.5", "--q1", "0", "--q2", "0"} << false
+        << QStringLiteral("P by the doubling algorithm in this script, then Newton from the "
+                          "deadbeat gain (");
 }
 
 void TestCliCheckScripts::octavePasses() {
     QFETCH(QStringList, design);
     QFETCH(bool, control);
+    QFETCH(QString, method);
     if (m_octave.isEmpty()) {
         QSKIP("octave is not installed (Debian: apt-get install octave octave-control)");
     }
@@ -500,12 +512,11 @@ void TestCliCheckScripts::octavePasses() {
     if (QTest::currentTestFailed()) {
         return;
     }
-    if (!control) {
-        QVERIFY2(out.contains("P by the doubling algorithm in this script"), out.constData());
-    } else if (!out.contains("P by dlqr")) {
+    if (control && !out.contains("P by dlqr")) {
         QSKIP("octave-control is not installed: the LQR was solved in the script "
               "(Debian: apt-get install octave-control)");
     }
+    QVERIFY2(out.contains(method.toUtf8()), out.constData());
 }
 
 void TestCliCheckScripts::octaveCatchesAMismatch() {
