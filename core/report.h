@@ -67,7 +67,9 @@ bool isHeaderPrefix(const std::string& prefix);
 std::string designCommandLine(const DesignInput& input);
 
 /// The model, both designs, their diagnostics, the response metrics and, for the paper's
-/// example, the printed numbers beside the computed ones.
+/// example, the printed numbers beside the computed ones; for ReportFormat::Header,
+/// ::Octave and ::Python gainsHeader(), octaveCheckScript() and pythonCheckScript() (which
+/// throw as documented there).
 std::string designReport(const Evaluation& evaluation, ReportFormat format);
 
 /// The time series of one response at the samples (columns t, theta, omega, u, and
