@@ -35,12 +35,26 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test)
 find_package(QCustomPlotQt6 REQUIRED)
 
 qt_standard_project_setup()
+include(GNUInstallDirs)
+
+# The identity of the installed application (README "Install"). The project has no public
+# host yet: the ID and the addresses are placeholders under example.org (reserved for
+# examples), to be set when it is published; the AppStream screenshot is
+# docs/window-1280x720.png, to be put at ARMTUNE_SCREENSHOT_URL then.
+set(ARMTUNE_APP_ID "org.example.armtune" CACHE STRING
+    "Reverse-DNS application ID: the desktop entry's and the AppStream metadata's file name")
+set(ARMTUNE_HOMEPAGE "https://armtune.example.org/" CACHE STRING
+    "Homepage in the AppStream metadata and the Debian package (a placeholder)")
+set(ARMTUNE_SCREENSHOT_URL "https://armtune.example.org/screenshots/window-1280x720.png"
+    CACHE STRING "Where docs/window-1280x720.png is published (a placeholder)")
 
 include(CTest)
 
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(resources)
+add_subdirectory(docs/man)
 if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()
@@ -57,3 +71,6 @@ if(ARMTUNE_UNITY)
     set_target_properties(armtune_numerics armtune_formats armtune_ui armtune_cli
                           PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 endif()
+
+# The Debian package (scripts/package).
+include(cmake/packaging.cmake)

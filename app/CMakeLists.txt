@@ -15,3 +15,8 @@ add_dependencies(armtune-cli armtune-plot)
 
 add_executable(armtune main.cpp)
 target_link_libraries(armtune PRIVATE armtune_ui)
+# The desktop entry's name, for the window system (Wayland's app ID).
+target_compile_definitions(armtune PRIVATE ARMTUNE_APP_ID="${ARMTUNE_APP_ID}")
+
+# armtune-cli finds armtune-plot beside itself: both go to bin/.
+install(TARGETS armtune armtune-cli armtune-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,6 +9,7 @@
 #include <QElapsedTimer>
 
 #include <QFile>
+#include <QIcon>
 #include <QSettings>
 #include <QTimer>
 #include <QWindow>
@@ -38,9 +39,41 @@ private:
     std::function<void()> m_done;
     bool m_fired = false;
 };
+
+constexpr const char* kHelp = R"(Usage: armtune [FILE] [--first-frame] [--quit-after-first-frame]
+       armtune --help | --version
+
+The ArmTune design window: optimal position control of a one-link robot arm (the deadbeat
+law and the LQR on the linearized, sampled arm, tried on the nonlinear one).
+
+  FILE                       a design file (JSON) to open; by default the last design
+  --first-frame              print the time from start to the first painted frame and the
+                             resident memory then
+  --quit-after-first-frame   the same, then exit (the smoke test and the start-up benchmark)
+  --help                     print this help and exit
+  --version                  print the version and exit
+Qt's own options (-platform, -style, ...) are accepted too. The command line is armtune-cli.
+)";
+
+/// --help or --version anywhere: what to print, before any window or display is needed.
+const char* informational(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+            return kHelp;
+        }
+        if (std::strcmp(argv[i], "--version") == 0) {
+            return "armtune " ARMTUNE_VERSION "\n";
+        }
+    }
+    return nullptr;
+}
 } // namespace
 
 int main(int argc, char** argv) {
+    if (const char* text = informational(argc, argv)) {
+        std::fputs(text, stdout);
+        return 0;
+    }
     QElapsedTimer clock;
     clock.start();
     QApplication app(argc, argv);
@@ -48,11 +81,10 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("ArmTune"));
     QApplication::setOrganizationName(QStringLiteral("ArmTune"));
     QApplication::setApplicationVersion(QStringLiteral(ARMTUNE_VERSION));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/armtune.svg")));
+    QGuiApplication::setDesktopFileName(QStringLiteral(ARMTUNE_APP_ID));
 
-    // armtune [FILE] [--first-frame] [--quit-after-first-frame]
-    // FILE: a design to open. --first-frame: print the time from start to the first painted
-    // frame and the resident memory then (for the smoke test and the start-up benchmark);
-    // --quit-after-first-frame also exits then.
+    // armtune [FILE] [--first-frame] [--quit-after-first-frame] (kHelp)
     bool reportFirstFrame = false, quitAfter = false;
     QString file;
     for (int i = 1; i < argc; ++i) {
@@ -65,7 +97,7 @@ int main(int argc, char** argv) {
         } else {
             std::fprintf(stderr,
                          "armtune: unknown option '%s' (armtune [FILE] [--first-frame] "
-                         "[--quit-after-first-frame])\n",
+                         "[--quit-after-first-frame]; armtune --help)\n",
                          argv[i]);
             return 2;
         }

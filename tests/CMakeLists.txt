@@ -93,6 +93,7 @@ armtune_add_test(test_requirements_window SOURCES ui/test_requirements_window.cp
 set_tests_properties(test_requirements_window PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_pins SOURCES ui/test_pins.cpp LIBS armtune_ui)
+armtune_add_test(test_app_icon SOURCES ui/test_app_icon.cpp LIBS armtune_ui)
 armtune_add_test(test_explorer_panel SOURCES ui/test_explorer_panel.cpp LIBS armtune_ui)
 armtune_add_test(test_controllers_window SOURCES ui/test_controllers_window.cpp LIBS armtune_ui)
 set_tests_properties(test_controllers_window PROPERTIES ENVIRONMENT
@@ -128,3 +129,6 @@ if(NOT ARMTUNE_SANITIZE)
     add_executable(bench_robustness bench/bench_robustness.cpp)
     target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)
 endif()
+
+# The installed application and the Debian package (tests/install/CMakeLists.txt).
+add_subdirectory(install)

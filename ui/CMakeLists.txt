@@ -57,3 +57,9 @@ qt_add_resources(armtune_ui examples
         "${PROJECT_SOURCE_DIR}/resources/examples/paper-theta0-zero.json"
         "${PROJECT_SOURCE_DIR}/resources/examples/above-horizontal.json"
         "${PROJECT_SOURCE_DIR}/resources/examples/near-singular-sampling.json")
+
+# The window icon (the installed hicolor icon is the same file).
+qt_add_resources(armtune_ui icons
+    PREFIX "/icons"
+    BASE "${PROJECT_SOURCE_DIR}/resources/icons"
+    FILES "${PROJECT_SOURCE_DIR}/resources/icons/armtune.svg")

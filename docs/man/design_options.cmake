@@ -1,0 +1,81 @@
+# Writes armtune-cli.1 from armtune-cli.1.in: @DESIGN_OPTIONS@ becomes a .TP entry for each row
+# of the "Design options" block of `armtune-cli design --help` (the rows of the field table,
+# core/fields.cpp, and the disturbance flags), @VERSION@ and @EXAMPLES_DIR@ their values.
+# cmake -DARMTUNE_CLI=... -DTEMPLATE=... -DOUTPUT=... -DVERSION=... -DEXAMPLES_DIR=... -P this
+execute_process(COMMAND ${ARMTUNE_CLI} design --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${ARMTUNE_CLI} design --help failed (${rc})")
+endif()
+
+# One list element a line: the help's ';', '[' and ']' would split or join CMake list elements,
+# so they travel as placeholders.
+string(ASCII 1 semicolon)
+string(ASCII 2 open)
+string(ASCII 3 close)
+string(REPLACE ";" "${semicolon}" help "${help}")
+string(REPLACE "[" "${open}" help "${help}")
+string(REPLACE "]" "${close}" help "${help}")
+string(REPLACE "\n" ";" lines "${help}")
+
+# Text for troff: a backslash as \e, every '-' as \- (a minus: option names neither hyphenate
+# nor break, and render as typed), the placeholders back.
+function(troff_text out text)
+    string(REPLACE "\\" "\\e" text "${text}")
+    string(REPLACE "-" "\\-" text "${text}")
+    string(REPLACE "${semicolon}" ";" text "${text}")
+    string(REPLACE "${open}" "[" text "${text}")
+    string(REPLACE "${close}" "]" text "${text}")
+    set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+set(in_block FALSE)
+set(entries "")
+set(body "")
+set(count 0)
+foreach(line IN LISTS lines)
+    if(line MATCHES "^Design options")
+        set(in_block TRUE)
+        continue()
+    elseif(line MATCHES "^Output options:")
+        break()
+    elseif(NOT in_block OR line STREQUAL "")
+        continue()
+    endif()
+    if(line MATCHES "^  (--[a-z0-9-]+)( ([^ ]+))? +(.*)$")
+        if(count GREATER 0)
+            troff_text(text "${body}")
+            string(APPEND entries "\\&${text}\n")
+        endif()
+        math(EXPR count "${count} + 1")
+        troff_text(flag "${CMAKE_MATCH_1}")
+        set(value "${CMAKE_MATCH_3}")
+        set(body "${CMAKE_MATCH_4}")
+        if(value STREQUAL "")
+            string(APPEND entries ".TP\n.B ${flag}\n")
+        else()
+            troff_text(value "${value}")
+            string(REPLACE "|" "|\\:" value "${value}") # a line may break after each '|'
+            if(value MATCHES "[a-z]")
+                string(APPEND entries ".TP\n\\fB${flag}\\fR ${value}\n") # the values as typed
+            else()
+                string(APPEND entries ".TP\n\\fB${flag}\\fR \\fI${value}\\fR\n") # a placeholder
+            endif()
+        endif()
+    elseif(line MATCHES "^      +(.*)$" AND count GREATER 0)
+        string(APPEND body " ${CMAKE_MATCH_1}")
+    else()
+        message(FATAL_ERROR "design_options.cmake: cannot read this help line: '${line}'")
+    endif()
+endforeach()
+if(count LESS 10)
+    message(FATAL_ERROR "design_options.cmake: only ${count} design options in the help")
+endif()
+troff_text(text "${body}")
+string(APPEND entries "\\&${text}")
+
+file(READ ${TEMPLATE} page)
+string(REPLACE "@DESIGN_OPTIONS@" "${entries}" page "${page}")
+string(REPLACE "@VERSION@" "${VERSION}" page "${page}")
+string(REPLACE "@EXAMPLES_DIR@" "${EXAMPLES_DIR}" page "${page}")
+file(WRITE ${OUTPUT}.tmp "${page}")
+file(RENAME ${OUTPUT}.tmp ${OUTPUT})
