@@ -8,12 +8,13 @@ add_test(NAME install_layout
          COMMAND ${here}/check_install.sh ${PROJECT_BINARY_DIR} ${scratch}/install-root
                  ${PROJECT_SOURCE_DIR})
 
-find_program(ARMTUNE_DESKTOP_FILE_VALIDATE desktop-file-validate REQUIRED)
+# A missing validator fails its test (scripts/bootstrap installs both) rather than the configure.
+find_program(ARMTUNE_DESKTOP_FILE_VALIDATE desktop-file-validate)
 add_test(NAME install_desktop_entry
          COMMAND ${here}/check_quiet.sh ${ARMTUNE_DESKTOP_FILE_VALIDATE}
                  ${PROJECT_BINARY_DIR}/resources/${ARMTUNE_APP_ID}.desktop)
 
-find_program(ARMTUNE_APPSTREAMCLI appstreamcli REQUIRED)
+find_program(ARMTUNE_APPSTREAMCLI appstreamcli)
 add_test(NAME install_appstream
          COMMAND ${here}/check_appstream.sh ${ARMTUNE_APPSTREAMCLI}
                  ${PROJECT_BINARY_DIR}/resources/${ARMTUNE_APP_ID}.metainfo.xml

@@ -4,6 +4,7 @@
 # included), has a screenshot with an https image, and its release is VERSION.
 set -uo pipefail
 appstreamcli=$1 file=$2 version=$3
+[[ -x $appstreamcli ]] || { echo "FAIL: $appstreamcli is not installed (scripts/bootstrap installs it)"; exit 1; }
 fail=0
 output=$("$appstreamcli" validate --no-net --pedantic "$file" 2>&1)
 rc=$?

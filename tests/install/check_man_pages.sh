@@ -5,6 +5,7 @@
 # `armtune --help` print is in its page; a missing one is named with the help it came from.
 set -uo pipefail
 cli=$1 gui=$2 cli_page=$3 gui_page=$4
+command -v man >/dev/null || { echo "FAIL: man is not installed (scripts/bootstrap: man-db)"; exit 1; }
 fail=0
 
 # The page as a reader sees it, in ASCII (a \- renders as -), one long line per paragraph.

@@ -3,6 +3,7 @@
 # error, no warning, no hint), as desktop-file-validate does for a clean desktop entry.
 set -uo pipefail
 validator=$1 file=$2
+[[ -x $validator ]] || { echo "FAIL: $validator is not installed (scripts/bootstrap installs it)"; exit 1; }
 [[ -s $file ]] || { echo "FAIL: $file is missing or empty"; exit 1; }
 output=$("$validator" "$file" 2>&1)
 rc=$?
