@@ -2,6 +2,7 @@
 # of the "Design options" block of `armtune-cli design --help` (the rows of the field table,
 # core/fields.cpp, and the disturbance flags), @VERSION@ and @EXAMPLES_DIR@ their values.
 # cmake -DARMTUNE_CLI=... -DTEMPLATE=... -DOUTPUT=... -DVERSION=... -DEXAMPLES_DIR=... -P this
+cmake_minimum_required(VERSION 3.22) # the policies of the project (CMP0053: @VAR@ is literal)
 execute_process(COMMAND ${ARMTUNE_CLI} design --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${ARMTUNE_CLI} design --help failed (${rc})")

@@ -23,7 +23,7 @@ add_test(NAME install_appstream
 add_test(NAME install_man_pages
          COMMAND ${here}/check_man_pages.sh $<TARGET_FILE:armtune-cli> $<TARGET_FILE:armtune>
                  ${PROJECT_BINARY_DIR}/docs/man/armtune-cli.1
-                 ${PROJECT_BINARY_DIR}/docs/man/armtune.1)
+                 ${PROJECT_BINARY_DIR}/docs/man/armtune.1 ${PROJECT_VERSION})
 
 add_test(NAME install_bash_completion
          COMMAND ${here}/check_completion.sh $<TARGET_FILE:armtune-cli>

@@ -1,15 +1,22 @@
 #!/usr/bin/env bash
-# check_man_pages.sh ARMTUNE_CLI ARMTUNE CLI_PAGE GUI_PAGE: both pages render with
+# check_man_pages.sh ARMTUNE_CLI ARMTUNE CLI_PAGE GUI_PAGE VERSION: both pages name VERSION, have
+# no placeholder left, render with
 # `man --warnings -l` and nothing on standard error, and every flag (--something) that
 # `armtune-cli --help`, every `armtune-cli COMMAND --help` (the commands of --help) and
 # `armtune --help` print is in its page; a missing one is named with the help it came from.
 set -uo pipefail
-cli=$1 gui=$2 cli_page=$3 gui_page=$4
+cli=$1 gui=$2 cli_page=$3 gui_page=$4 version=$5
 command -v man >/dev/null || { echo "FAIL: man is not installed (scripts/bootstrap: man-db)"; exit 1; }
 fail=0
 
 # The page as a reader sees it, in ASCII (a \- renders as -), one long line per paragraph.
 render() { LC_ALL=C MANWIDTH=250 man -l "$1" 2>/dev/null | col -b; }
+
+for page in "$cli_page" "$gui_page"; do
+    grep -qE "^\.TH .*\"ArmTune $version\"" "$page" ||
+        { echo "FAIL: $page's .TH does not name ArmTune $version"; fail=1; }
+    grep -nE '@[A-Z_]+@' "$page" && { echo "FAIL: $page has a placeholder left"; fail=1; }
+done
 
 # On a terminal of 80 columns and on a narrow one of 60.
 for page in "$cli_page" "$gui_page"; do
