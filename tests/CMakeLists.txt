@@ -130,5 +130,9 @@ if(NOT ARMTUNE_SANITIZE)
     target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)
 endif()
 
-# The installed application and the Debian package (tests/install/CMakeLists.txt).
-add_subdirectory(install)
+# The installed application and the Debian package (tests/install/CMakeLists.txt). Not in the
+# sanitizer build: they check files and what the programs print, the same in both builds, and
+# the sanitizers already run every program in the other tests; it saves CI about a minute.
+if(NOT ARMTUNE_SANITIZE)
+    add_subdirectory(install)
+endif()

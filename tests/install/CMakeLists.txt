@@ -37,12 +37,8 @@ set_tests_properties(install_version PROPERTIES ENVIRONMENT_MODIFICATION
     "DISPLAY=unset:;WAYLAND_DISPLAY=unset:;QT_QPA_PLATFORM=unset:")
 
 # cpack on this build tree into a scratch folder (scripts/package builds the real one from a
-# Release build). Not in the sanitizer build: the package's contents do not depend on it, and
-# a second cpack there would only cost CI time.
-find_program(ARMTUNE_DPKG_SHLIBDEPS dpkg-shlibdeps)
-if(ARMTUNE_DPKG_SHLIBDEPS AND NOT ARMTUNE_SANITIZE)
-    add_test(NAME install_package
-             COMMAND ${here}/check_package.sh ${PROJECT_BINARY_DIR} ${scratch}/package
-                     ${PROJECT_VERSION})
-    set_tests_properties(install_package PROPERTIES TIMEOUT 300)
-endif()
+# Release build); dpkg-shlibdeps (dpkg-dev) computes Depends.
+add_test(NAME install_package
+         COMMAND ${here}/check_package.sh ${PROJECT_BINARY_DIR} ${scratch}/package
+                 ${PROJECT_VERSION})
+set_tests_properties(install_package PROPERTIES TIMEOUT 300)

@@ -5,6 +5,8 @@
 # and the examples under /usr.
 set -uo pipefail
 build=$1 scratch=$2 version=$3
+command -v dpkg-shlibdeps >/dev/null ||
+    { echo "FAIL: dpkg-shlibdeps is not installed (scripts/bootstrap: dpkg-dev)"; exit 1; }
 rm -rf "$scratch"
 mkdir -p "$scratch"
 if ! out=$(cpack --config "$build/CPackConfig.cmake" -G DEB -B "$scratch" 2>&1); then
