@@ -104,6 +104,7 @@ armtune_add_test(test_requirements_window SOURCES ui/test_requirements_window.cp
 set_tests_properties(test_requirements_window PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")
 armtune_add_test(test_pins SOURCES ui/test_pins.cpp LIBS armtune_ui)
+armtune_add_test(test_app_icon SOURCES ui/test_app_icon.cpp LIBS armtune_ui)
 armtune_add_test(test_explorer_panel SOURCES ui/test_explorer_panel.cpp LIBS armtune_ui)
 armtune_add_test(test_controllers_window SOURCES ui/test_controllers_window.cpp LIBS armtune_ui)
 set_tests_properties(test_controllers_window PROPERTIES ENVIRONMENT
@@ -138,4 +139,11 @@ if(NOT ARMTUNE_SANITIZE)
     target_link_libraries(bench_requirements PRIVATE armtune_core)
     add_executable(bench_robustness bench/bench_robustness.cpp)
     target_link_libraries(bench_robustness PRIVATE armtune_ui Qt6::Test)
+endif()
+
+# The installed application and the Debian package (tests/install/CMakeLists.txt). Not in the
+# sanitizer build: they check files and what the programs print, the same in both builds, and
+# the sanitizers already run every program in the other tests; it saves CI about a minute.
+if(NOT ARMTUNE_SANITIZE)
+    add_subdirectory(install)
 endif()
