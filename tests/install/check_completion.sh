@@ -58,7 +58,7 @@ expect_has "plot --" --figure --width --height --scale --output
 expect_exactly "sweep --str" --strict
 expect_has "design --lqi --" --mass --format
 # The values of enumerated flags.
-expect_exactly "design --format " markdown json csv latex header
+expect_exactly "design --format " markdown json csv latex header octave python
 expect_exactly "simulate --format " csv json markdown latex
 expect_exactly "simulate --plant " linear nonlinear
 expect_exactly "simulate --controller " none deadbeat lqr lqr-finite deadbeat-delay lqr-delay \
@@ -69,6 +69,9 @@ expect_has "check --controller " lqr deadbeat min-time scheduled none
 expect_exactly "tune --controller " lqr lqi deadbeat
 expect_exactly "tune --objective " cost settling peak-torque
 expect_exactly "plot --figure " responses paper
+expect_exactly "codegen --controller " deadbeat lqr lqr-finite lqi deadbeat-delay lqr-delay
+expect_exactly "codegen --precision " float double
+expect_exactly "codegen --format " markdown json
 expect_exactly "plot --plant " linear nonlinear both
 expect_exactly "design --preset " paper paper-theta0-zero
 # A number or a word: the word (--umax NM|off, --theta0 RAD|setpoint).
