@@ -66,9 +66,11 @@ std::string inputCsv(const DesignInput& input, const std::string& prefix);
 std::string markdownRow(const std::vector<std::string>& cells);
 /// Text that can stand inside a C comment: no "*/" (nor "/*", which -Wcomment warns on).
 std::string commentSafe(std::string s);
-/// `text` as C comment lines " * " + up to 90 characters each, broken at spaces; the lines
-/// after the first start with `indent`.
-void commentLines(std::ostringstream& out, const std::string& text, const std::string& indent);
+/// `text` as comment lines `mark` + " " + up to 90 characters each, broken at spaces (" *" in
+/// a C block comment, "%" in Octave, "#" in Python); the lines after the first start with
+/// `indent`.
+void commentLines(std::ostringstream& out, const std::string& text, const std::string& indent,
+                  const std::string& mark = " *");
 std::string markdownRule(std::size_t columns);
 
 /// The formats themselves, dispatched by report.cpp.

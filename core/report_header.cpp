@@ -87,19 +87,20 @@ std::string commentSafe(std::string s) {
     return s;
 }
 
-/// `text` as comment lines " * " + up to 90 characters each, broken at spaces.
-void commentLines(std::ostringstream& out, const std::string& text, const std::string& indent) {
+/// `text` as comment lines `mark` + " " + up to 90 characters each, broken at spaces.
+void commentLines(std::ostringstream& out, const std::string& text, const std::string& indent,
+                  const std::string& mark) {
     std::string line;
     std::istringstream words(commentSafe(text));
     for (std::string w; words >> w;) {
         if (!line.empty() && line.size() + 1 + w.size() > 90) {
-            out << " * " << line << "\n";
+            out << mark << ' ' << line << "\n";
             line = indent;
         }
         line += (line.empty() || line == indent ? "" : " ") + w;
     }
     if (!line.empty() && line != indent) {
-        out << " * " << line << "\n";
+        out << mark << ' ' << line << "\n";
     }
 }
 

@@ -1,6 +1,7 @@
 #include "report.h"
 
 #include "number_format.h"
+#include "report_detail.h"
 #include "version.h"
 
 #include <sstream>
@@ -35,23 +36,6 @@ std::string matrixLiteral(ScriptLanguage lang, const std::vector<std::vector<dou
         out += lang == ScriptLanguage::Octave ? "" : "]";
     }
     return out + (lang == ScriptLanguage::Octave ? "]" : "])");
-}
-
-/// `text` as comment lines of at most about 90 characters, broken at spaces.
-void commentLines(std::ostringstream& out, const std::string& mark, const std::string& text,
-                  const std::string& indent) {
-    std::string line;
-    std::istringstream words(text);
-    for (std::string w; words >> w;) {
-        if (!line.empty() && line.size() + 1 + w.size() > 90) {
-            out << mark << ' ' << line << '\n';
-            line = indent;
-        }
-        line += (line.empty() || line == indent ? "" : " ") + w;
-    }
-    if (!line.empty() && line != indent) {
-        out << mark << ' ' << line << '\n';
-    }
 }
 
 /// The body of the Octave / MATLAB script, after the data. Only the common subset of both
@@ -449,7 +433,7 @@ std::string checkScript(const Evaluation& e, ScriptLanguage lang) {
     out << c << " ArmTune " << ARMTUNE_VERSION << ": a check of one design in "
         << (octave ? "GNU Octave or MATLAB" : "Python (numpy, scipy)")
         << ", generated (do not edit).\n";
-    commentLines(out, c, "Design: " + designCaption(in), "   ");
+    report_detail::commentLines(out, "Design: " + designCaption(in), "   ", c);
     out << c << " It rebuilds the linear model (A, B, u0), G and H by ZOH, the deadbeat gains\n"
         << c << " (Ackermann), the steady-state LQR and the finite-horizon LQR's first gain from\n"
         << c << " the model parameters below, prints them beside ArmTune's numbers and "
@@ -460,10 +444,11 @@ std::string checkScript(const Evaluation& e, ScriptLanguage lang) {
         << (octave ? "octave-cli --no-gui FILE.m (MATLAB: run('FILE.m'); a name without '-')"
                    : "python3 FILE.py (Debian: apt-get install python3-scipy)")
         << "\n";
-    commentLines(out, c,
-                 "Every input, as the command line that designs it again: armtune-cli design " +
-                     designCommandLine(in) + " --format " + what,
-                 "    ");
+    report_detail::commentLines(
+        out,
+        "Every input, as the command line that designs it again: armtune-cli design " +
+            designCommandLine(in) + " --format " + what,
+        "    ", c);
     out << '\n';
     if (!octave) {
         out << "import math\nimport sys\n\nimport numpy as np\nimport scipy.linalg\n\n";
