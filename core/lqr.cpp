@@ -96,11 +96,41 @@ template <int N> Mat<N> solveStein(const Mat<N>& Ac, const Mat<N>& W) {
     return symmetrize<N>(P);
 }
 
+/// The closed loop A - B K with one rounding per entry (a fused multiply-add). Where A is
+/// huge (an unstable arm sampled slowly: entries near 1e8) and A - BK is of order 1, the
+/// rounding of the product B K alone would put an absolute error of eps ||A|| into it.
+template <int N> Mat<N> closedLoopOf(const Mat<N>& A, const Vec<N>& B, const Row<N>& K) {
+    Mat<N> Ac(A.rows(), A.cols());
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+        for (Eigen::Index i = 0; i < A.rows(); ++i) {
+            Ac(i, j) = std::fma(-B(i), K(j), A(i, j));
+        }
+    }
+    return Ac;
+}
+
 /// One Newton (Hewer) step: the cost P of the gain K belonging to P0.
 template <int N>
 Mat<N> newtonStep(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, const Mat<N>& P0) {
     const Row<N> K = gainOf<N>(A, B, R, P0);
-    return solveStein<N>(A - B * K, Q + R * K.transpose() * K);
+    return solveStein<N>(closedLoopOf<N>(A, B, K), Q + R * K.transpose() * K);
+}
+
+/// The DARE's residual in Joseph form, Q + Ac' P Ac + R K'K - P with K = K(P) and
+/// Ac = A - BK, relative to ||Q|| + ||Ac' P Ac|| + R ||K||^2 + ||P||. It equals the residual
+/// of residualOf() (exactly, for the exact K(P); to second order in the error of a computed
+/// K), but its terms are all of the size of P, where A'PA and the correction term can be far
+/// larger than P and cancel: their rounding then hides errors in P that this one shows.
+template <int N>
+double josephResidualOf(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R,
+                        const Mat<N>& P) {
+    const Row<N> K = gainOf<N>(A, B, R, P);
+    const Mat<N> Ac = closedLoopOf<N>(A, B, K);
+    const Mat<N> acpac = Ac.transpose() * P * Ac;
+    const Mat<N> rkk = R * K.transpose() * K;
+    const Mat<N> res = Q + acpac + rkk - P;
+    const double scale = Q.norm() + acpac.norm() + rkk.norm() + P.norm();
+    return scale > 0.0 ? res.norm() / scale : res.norm();
 }
 
 template <int N>
@@ -171,7 +201,7 @@ bool newtonFromDeadbeat(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, doubl
     Mat<N> prev = Mat<N>::Constant(n, n, INFINITY);
     constexpr int kMaxIterations = 200;
     for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
-        P = solveStein<N>(A - B * K, Q + R * K.transpose() * K);
+        P = solveStein<N>(closedLoopOf<N>(A, B, K), Q + R * K.transpose() * K);
         if (!P.allFinite()) {
             return false;
         }
@@ -207,25 +237,26 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
             "no stabilizing solution: (G, H) is not stabilizable (the sampled arm "
             "cannot be steered)");
     }
-    sol.residual = residualOf<N>(A, B, Q, R, sol.P);
     // Newton (Hewer) steps polish what doubling left, each kept only while it lowers the
-    // residual. One is usually enough, and is taken even when the residual is already tiny:
-    // where the equation is ill-conditioned a residual of 5e-16 can still hide an error of
-    // 2e-9 in P (th0 = 2.8, T = 1 s in test_lqr), which one step removes. More follow only
-    // while the residual is still above 1e-14: with a very cheap control (R far below H'PH)
-    // several are needed.
-    for (int step = 0; step < 8 && (step == 0 || sol.residual > 1e-14); ++step) {
+    // residual in Joseph form (josephResidualOf), whose rounding is that of P: the residual of
+    // residualOf() is rounded at the size of A'PA, which can hide an error of 3e-5 in P (A near
+    // 1e8, case B of test_lqr's highPrecisionReferences) or of 1e-9 (A'PA 190 times P, a pole
+    // at 0.9999924, case A). Up to 8 are taken while that residual keeps falling (several with a
+    // very cheap control, R far below H'PH).
+    double joseph = josephResidualOf<N>(A, B, Q, R, sol.P);
+    for (int step = 0; step < 8; ++step) {
         const Mat<N> refined = newtonStep<N>(A, B, Q, R, sol.P);
         if (!refined.allFinite()) {
             break;
         }
-        const double r2 = residualOf<N>(A, B, Q, R, refined);
-        if (!(r2 < sol.residual)) {
+        const double j2 = josephResidualOf<N>(A, B, Q, R, refined);
+        if (!(j2 < joseph)) {
             break;
         }
         sol.P = refined;
-        sol.residual = r2;
+        joseph = j2;
     }
+    sol.residual = residualOf<N>(A, B, Q, R, sol.P);
     if (!(sol.residual <= kDareResidualBound)) {
         // Doubling can stall on a wrong fixed point when the control is very cheap (R far
         // below H'PH: it then inverts I + G_k H_k with entries near 1e23). Newton from the
