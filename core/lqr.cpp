@@ -246,8 +246,9 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
     double joseph = josephResidualOf<N>(A, B, Q, R, sol.P);
     for (int step = 0; step < 8; ++step) {
         const Mat<N> refined = newtonStep<N>(A, B, Q, R, sol.P);
-        if (!refined.allFinite()) {
-            break;
+        if (!refined.allFinite() ||
+            !(spectralRadius(closedLoopOf<N>(A, B, gainOf<N>(A, B, R, refined))) < 1.0)) {
+            break; // where rounding swamps the equation, a step can leave the stabilizing P
         }
         const double j2 = josephResidualOf<N>(A, B, Q, R, refined);
         if (!(j2 < joseph)) {
