@@ -41,6 +41,8 @@ private slots:
     void throwsWhenNotStabilizable();
     void throwsWithoutStabilizingSolution();
     void cheapControlFindsTheRealSolution();
+    void highPrecisionReferences_data();
+    void highPrecisionReferences();
     void longHorizonEqualsFullRecursion();
     void dareNEqualsTwoByTwo_data() { armtune::test::addGridRows(); }
     void dareNEqualsTwoByTwo();
@@ -277,6 +279,94 @@ void TestLqr::cheapControlFindsTheRealSolution() {
     ARMTUNE_COMPARE_REL(l.P(0, 0), 25661077.118147251, 1e-12);
     ARMTUNE_COMPARE_REL(l.P(0, 1), 500000.00000000142, 1e-12);
     ARMTUNE_COMPARE_REL(l.P(1, 1), 1010137.4323109364, 1e-12);
+}
+
+namespace {
+
+/// A DARE with its stabilizing solution computed in high precision.
+struct DareReference {
+    const char* name;
+    double G[4]; ///< row by row
+    double H[2];
+    double q1, q2, r;
+    double P[3]; ///< P(0, 0), P(0, 1), P(1, 1)
+    double K[2];
+};
+
+// G, H are ArmTune's sampled models (armtune-cli design --format json, printed to 17 digits)
+// of the two designs below; the DARE is tested on them as exact data. The references P and K
+// are its stabilizing solution computed with mpmath at 60 digits: Newton (Hewer) iteration
+// from ArmTune's gain on exactly these doubles until the gain changed by less than 1e-50
+// relative (absolute residual 3e-56 and 8e-48, closed-loop poles inside the unit circle),
+// rounded to 20 digits.
+const DareReference kDareReferences[] = {
+    // Case A: m = 2.2155373782205254, l = 0.086726169246598692, g = 5.7516921833094381,
+    // T = 0.19557324494937456, damping 0.07832279907271042, payload 0.62176116588993546,
+    // theta0 = 3.1372912486866911. A pole at 0.9999924 (Stein condition 6.6e4) and A'PA 190
+    // times P: the old solver's P(0, 0) was 3.5e-6 relative off.
+    {"A: pole at 0.9999924",
+     {2.312852688995404, 0.16298132630886253, 13.742985476718864, 1.0651835227498037},
+     {1.5217599610290842, 15.929833726796895},
+     1.3287046111469028e-06,
+     1333.7548418393833,
+     2.4265595090647702e-06,
+     {0.4124992199308710564, 0.025255412772836454406, 1333.7563881165531636},
+     {0.8627230009045001912, 0.066867395430889831727}},
+    // Case B: m = 0.013014231194282418, l = 0.050875891202293494, g = 28.13540986490831,
+    // T = 0.8007153830554332, payload 8.316858498778757, theta0 = -2.4986190915212454. Stein
+    // condition 44, but G is near 2e8 and A'PA 8e14 times P: the old P was 3e-5 relative off.
+    {"B: G near 2e8",
+     {10369535.746683205, 492834.6643102474, 218181226.6639784, 10369535.746683205},
+     {1087510.0962800453, 22881864.289208923},
+     5.993067097300672e-06,
+     0.0010467547698748965,
+     0.0008941095405238565,
+     {0.14586820923023234042, 0.0069324177082857165175, 0.0013762329345862022771},
+     {9.5351160976115707886, 0.45317706172417238524}},
+};
+
+} // namespace
+
+void TestLqr::highPrecisionReferences_data() {
+    QTest::addColumn<int>("index");
+    for (std::size_t i = 0; i < std::size(kDareReferences); ++i) {
+        QTest::newRow(kDareReferences[i].name) << static_cast<int>(i);
+    }
+}
+
+void TestLqr::highPrecisionReferences() {
+    QFETCH(int, index);
+    const DareReference& ref = kDareReferences[static_cast<std::size_t>(index)];
+    Eigen::Matrix2d G, P;
+    G << ref.G[0], ref.G[1], ref.G[2], ref.G[3];
+    P << ref.P[0], ref.P[1], ref.P[1], ref.P[2];
+    const Eigen::Vector2d H(ref.H[0], ref.H[1]);
+    const Eigen::RowVector2d K(ref.K[0], ref.K[1]);
+    const Eigen::Matrix2d Q = Eigen::Vector2d(ref.q1, ref.q2).asDiagonal();
+    const double r = ref.r;
+    // The forward error E of P solves E - Ac' E Ac = -residual to first order, so
+    // ||E|| <= ||(I - Ac' (x) Ac')^-1|| ||residual||; the residual of the best double P, in
+    // Joseph form, is a few eps ||P|| (that of the rounded reference: 3e-17 ||P|| in both
+    // cases), hence the bound 10 eps times the Stein condition: 1.5e-10 for A, 1e-13 for B
+    // (measured 1.2e-15 and 5.9e-17; the old solver's 1.1e-9 and 3.2e-5; scipy's
+    // solve_discrete_are 4.6e-14 and 3.6e-9).
+    const double eps = std::numeric_limits<double>::epsilon();
+    const Eigen::Matrix2d Ac = G - H * K;
+    const double condition = steinOperator(Ac).inverse().norm();
+    const DareSolution s = solveDare(G, H, Q, r);
+    ARMTUNE_VERIFY_BELOW((s.P - P).norm() / P.norm(), 10.0 * eps * condition);
+    // Entrywise, P(0, 0) of case A is 3300 times smaller than P(1, 1): measured 3.9e-12
+    // relative off (old solver 3.5e-6, scipy 1.5e-10).
+    ARMTUNE_COMPARE_REL(s.P(0, 0), P(0, 0), 1e-10);
+    // The gain: to first order dK = (R + H'PH)^-1 H' dP Ac, with no factor ||G||; measured
+    // 9e-17 and 1.9e-16 relative (old 1.2e-11 and 3.8e-13).
+    const Eigen::RowVector2d gain = (H.transpose() * s.P * G) / (r + H.dot(s.P * H));
+    ARMTUNE_VERIFY_BELOW((gain - K).norm() / K.norm(), 1e-14);
+    // The n-state solver (augmented models, docs/method.md section 8.4) is the same template.
+    const DareSolutionN n =
+        solveDare(Eigen::MatrixXd(G), Eigen::VectorXd(H), Eigen::MatrixXd(Q), r);
+    ARMTUNE_VERIFY_BELOW((n.P - P).norm() / P.norm(), 10.0 * eps * condition);
+    ARMTUNE_VERIFY_BELOW((n.K - K).norm() / K.norm(), 1e-14);
 }
 
 void TestLqr::longHorizonEqualsFullRecursion() {
