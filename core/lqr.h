@@ -43,8 +43,9 @@ double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Ei
 /// Solves the DARE by the structured doubling algorithm (Chu, Fan, Lin, Wang 2004; Lin & Xu
 /// 2006), which converges quadratically to the stabilizing solution when (A, Q) is
 /// detectable. When it does not reach a stabilizing solution (Q = 0 on an unstable arm, say),
-/// Newton (Hewer) iteration from the deadbeat gain finds the maximal solution instead. One
-/// Newton refinement step follows, kept only when it lowers the residual.
+/// Newton (Hewer) iteration from the deadbeat gain finds the maximal solution instead. Up to
+/// 8 Newton refinement steps follow, each kept while it lowers the residual in Joseph form
+/// ||Q + Ac'PAc + RK'K - P|| (Ac = A - BK) and its gain stabilizes (docs/method.md 6.5).
 /// Preconditions: Q symmetric PSD, R > 0 (std::invalid_argument otherwise).
 /// Throws std::runtime_error when (A, B) is not stabilizable or no stabilizing solution exists
 /// (closed-loop spectral radius not below 1, or the doubling does not converge).
