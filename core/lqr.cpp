@@ -242,7 +242,7 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
     // residualOf() is rounded at the size of A'PA, which can hide an error of 3e-5 in P (A near
     // 1e8, case B of test_lqr's highPrecisionReferences) or of 1e-9 (A'PA 190 times P, a pole
     // at 0.9999924, case A). Up to 8 are taken while that residual keeps falling (several with a
-    // very cheap control, R far below H'PH).
+    // very cheap control, R far below H'PH) and the last one changed P by more than rounding.
     double joseph = josephResidualOf<N>(A, B, Q, R, sol.P);
     for (int step = 0; step < 8; ++step) {
         const Mat<N> refined = newtonStep<N>(A, B, Q, R, sol.P);
@@ -254,8 +254,12 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
         if (!(j2 < joseph)) {
             break;
         }
+        const double change = (refined - sol.P).norm();
         sol.P = refined;
         joseph = j2;
+        if (change <= 1e-15 * sol.P.norm()) {
+            break; // Newton's step is its own error estimate: the next would change nothing
+        }
     }
     sol.residual = residualOf<N>(A, B, Q, R, sol.P);
     if (!(sol.residual <= kDareResidualBound)) {
