@@ -109,28 +109,30 @@ template <int N> Mat<N> closedLoopOf(const Mat<N>& A, const Vec<N>& B, const Row
     return Ac;
 }
 
-/// One Newton (Hewer) step: the cost P of the gain K belonging to P0.
-template <int N>
-Mat<N> newtonStep(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, const Mat<N>& P0) {
-    const Row<N> K = gainOf<N>(A, B, R, P0);
-    return solveStein<N>(closedLoopOf<N>(A, B, K), Q + R * K.transpose() * K);
-}
+/// The gain K = K(P) of a candidate P, its closed loop Ac = A - BK and its residual in Joseph
+/// form: Q + Ac' P Ac + R K'K - P relative to ||Q|| + ||Ac' P Ac|| + R ||K||^2 + ||P||. That
+/// equals the residual of residualOf() (exactly, for the exact K(P); to second order in the
+/// error of a computed K), but its terms are all of the size of P, where A'PA and the
+/// correction term can be far larger than P and cancel: their rounding then hides errors in
+/// P that this one shows. K and Ac are those of the next Newton (Hewer) step from P.
+template <int N> struct JosephForm {
+    Row<N> K;
+    Mat<N> Ac;
+    double residual = 0.0;
+};
 
-/// The DARE's residual in Joseph form, Q + Ac' P Ac + R K'K - P with K = K(P) and
-/// Ac = A - BK, relative to ||Q|| + ||Ac' P Ac|| + R ||K||^2 + ||P||. It equals the residual
-/// of residualOf() (exactly, for the exact K(P); to second order in the error of a computed
-/// K), but its terms are all of the size of P, where A'PA and the correction term can be far
-/// larger than P and cancel: their rounding then hides errors in P that this one shows.
 template <int N>
-double josephResidualOf(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R,
-                        const Mat<N>& P) {
-    const Row<N> K = gainOf<N>(A, B, R, P);
-    const Mat<N> Ac = closedLoopOf<N>(A, B, K);
-    const Mat<N> acpac = Ac.transpose() * P * Ac;
-    const Mat<N> rkk = R * K.transpose() * K;
+JosephForm<N> josephFormOf(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R,
+                           const Mat<N>& P) {
+    JosephForm<N> j;
+    j.K = gainOf<N>(A, B, R, P);
+    j.Ac = closedLoopOf<N>(A, B, j.K);
+    const Mat<N> acpac = j.Ac.transpose() * P * j.Ac;
+    const Mat<N> rkk = R * j.K.transpose() * j.K;
     const Mat<N> res = Q + acpac + rkk - P;
     const double scale = Q.norm() + acpac.norm() + rkk.norm() + P.norm();
-    return scale > 0.0 ? res.norm() / scale : res.norm();
+    j.residual = scale > 0.0 ? res.norm() / scale : res.norm();
+    return j;
 }
 
 template <int N>
@@ -238,25 +240,24 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
             "cannot be steered)");
     }
     // Newton (Hewer) steps polish what doubling left, each kept only while it lowers the
-    // residual in Joseph form (josephResidualOf), whose rounding is that of P: the residual of
+    // residual in Joseph form (josephFormOf), whose rounding is that of P: the residual of
     // residualOf() is rounded at the size of A'PA, which can hide an error of 3e-5 in P (A near
     // 1e8, case B of test_lqr's highPrecisionReferences) or of 1e-9 (A'PA 190 times P, a pole
     // at 0.9999924, case A). Up to 8 are taken while that residual keeps falling (several with a
     // very cheap control, R far below H'PH) and the last one changed P by more than rounding.
-    double joseph = josephResidualOf<N>(A, B, Q, R, sol.P);
+    JosephForm<N> current = josephFormOf<N>(A, B, Q, R, sol.P);
     for (int step = 0; step < 8; ++step) {
-        const Mat<N> refined = newtonStep<N>(A, B, Q, R, sol.P);
-        if (!refined.allFinite() ||
-            !(spectralRadius(closedLoopOf<N>(A, B, gainOf<N>(A, B, R, refined))) < 1.0)) {
-            break; // where rounding swamps the equation, a step can leave the stabilizing P
-        }
-        const double j2 = josephResidualOf<N>(A, B, Q, R, refined);
-        if (!(j2 < joseph)) {
+        const Mat<N> refined = solveStein<N>(current.Ac, Q + R * current.K.transpose() * current.K);
+        if (!refined.allFinite()) {
             break;
+        }
+        const JosephForm<N> next = josephFormOf<N>(A, B, Q, R, refined);
+        if (!(spectralRadius(next.Ac) < 1.0) || !(next.residual < current.residual)) {
+            break; // where rounding swamps the equation, a step can leave the stabilizing P
         }
         const double change = (refined - sol.P).norm();
         sol.P = refined;
-        joseph = j2;
+        current = next;
         if (change <= 1e-15 * sol.P.norm()) {
             break; // Newton's step is its own error estimate: the next would change nothing
         }
