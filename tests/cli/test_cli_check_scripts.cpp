@@ -181,7 +181,7 @@ private slots:
     void outputMatchesStandardOutput();
     void pythonPasses_data();
     void pythonPasses();
-    void pythonFindsThePrecisionLostInP();
+    void pythonAgreesWhereTheDareIsHard();
     void pythonCatchesAMismatch();
     void octavePasses_data();
     void octavePasses();
@@ -189,10 +189,9 @@ private slots:
 
 private:
     /// Runs the design's script in `format` with `program` and checks that it passes (or,
-    /// with `knownFailure`, that it fails for that reason).
+    /// The design's script in `format`, run with `program`, passes.
     void checkPasses(const QStringList& design, const QString& format, const QString& program,
-                     const QProcessEnvironment& env, Figures& figures, QByteArray* output,
-                     const char* knownFailure = nullptr);
+                     const QProcessEnvironment& env, Figures& figures, QByteArray* output);
 
     QTemporaryDir m_dir;
     QString m_python, m_octave;
@@ -297,8 +296,7 @@ void TestCliCheckScripts::outputMatchesStandardOutput() {
 
 void TestCliCheckScripts::checkPasses(const QStringList& design, const QString& format,
                                       const QString& program, const QProcessEnvironment& env,
-                                      Figures& figures, QByteArray* output,
-                                      const char* knownFailure) {
+                                      Figures& figures, QByteArray* output) {
     const QString path = m_dir.filePath(format == "python" ? "check.py" : "check.m");
     QVERIFY(writeScript(design, format, path));
     const ScriptRun r = runProgram(
@@ -310,9 +308,6 @@ void TestCliCheckScripts::checkPasses(const QStringList& design, const QString& 
         if (line.contains("<-- differs") || line.startsWith("LQR: ")) {
             differing += line + '\n';
         }
-    }
-    if (knownFailure) {
-        QEXPECT_FAIL("", knownFailure, Abort);
     }
     QVERIFY2(r.exitCode == 0, qPrintable(design.join(' ') + '\n' + differing + r.err));
     QVERIFY2(r.out.contains(QStringLiteral("ArmTune check passed: %1 numbers agree within 1e-09")
@@ -382,19 +377,15 @@ void TestCliCheckScripts::pythonPasses() {
         QSKIP("no python3 with numpy and scipy (Debian: apt-get install python3-scipy)");
     }
     checkPasses(design, "python", m_python, QProcessEnvironment::systemEnvironment(),
-                m_pythonFigures, nullptr,
-                QByteArray(QTest::currentDataTag()) == "random 3"
-                    ? "ArmTune's DARE P(1,1) is off by 1.1e-9 of max |P| here; see "
-                      "pythonFindsThePrecisionLostInP"
-                    : nullptr);
+                m_pythonFigures, nullptr);
 }
 
-void TestCliCheckScripts::pythonFindsThePrecisionLostInP() {
-    // Random design 3: an angle weight of 1e-6 leaves a closed-loop pole at 0.9999924. The
-    // DARE's P(1,1) = 0.41249922 (a 60-digit Newton iteration; scipy agrees to 1e-10) is
-    // barely determined in double precision: ArmTune's structured doubling gives 0.41250067,
-    // 1.09e-9 of max |P| = 1334 off, with a relative residual of 6e-17. Its gain K, what the
-    // controller uses, agrees to 1.2e-11. The check must say so and name P(1,1) alone.
+void TestCliCheckScripts::pythonAgreesWhereTheDareIsHard() {
+    // Random design 3: an angle weight of 1e-6 leaves a closed-loop pole at 0.9999924, and
+    // max |P| = 1334. Before the DARE's Joseph-form polishing (docs/method.md section 6.5)
+    // ArmTune's P(1,1) was 0.41250067, 1.1e-9 of max |P| off the 60-digit solution 0.41249922
+    // (which scipy matches to 1e-10), and this check failed on it alone. Now both agree with
+    // the 60-digit value, and the check passes.
     if (m_python.isEmpty()) {
         QSKIP("no python3 with numpy and scipy (Debian: apt-get install python3-scipy)");
     }
@@ -428,12 +419,12 @@ void TestCliCheckScripts::pythonFindsThePrecisionLostInP() {
                          "--no-disturbances"},
                         "python", path));
     const ScriptRun r = runProgram(m_python, {path});
-    QCOMPARE(r.exitCode, 1);
-    QVERIFY2(r.err.contains("ArmTune check FAILED: LQR P(1,1) off by more than 1e-09 relative\n"),
-             r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.out.constData());
+    QVERIFY(r.out.contains("ArmTune check passed"));
+    // P(1,1) of the 60-digit Newton iteration (tests/core/test_lqr.cpp, case A).
     const auto [armtune, computed] = tableRow(r.out, "LQR P(1,1)");
-    ARMTUNE_COMPARE_REL(armtune, 0.41250066858091977, 1e-12);
-    ARMTUNE_COMPARE_REL(computed, 0.41249922, 1e-8);
+    ARMTUNE_COMPARE_REL(armtune, 0.4124992199308710564, 1e-10);
+    ARMTUNE_COMPARE_REL(computed, 0.4124992199308710564, 1e-9);
     const auto [k1, k1Script] = tableRow(r.out, "LQR K(1)");
     ARMTUNE_COMPARE_REL(k1Script, k1, 1e-10);
 }
