@@ -28,6 +28,18 @@ if(ARMTUNE_SANITIZE)
     endif()
 endif()
 
+# Link with lld when the compiler can: the suite has some 60 test programs, each linking the
+# libraries with their debug information, and lld links one in 0.8 s where ld.bfd takes 4 s
+# (about 3 minutes of a clean build's CPU time, in each of scripts/test's builds).
+option(ARMTUNE_LLD "Link with lld when it is installed" ON)
+if(ARMTUNE_LLD)
+    include(CheckLinkerFlag)
+    check_linker_flag(CXX "-fuse-ld=lld" ARMTUNE_HAVE_LLD)
+    if(ARMTUNE_HAVE_LLD)
+        add_link_options(-fuse-ld=lld)
+    endif()
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 # QCustomPlotQt6's config does not find its own dependencies: Qt first.
