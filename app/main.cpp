@@ -2,6 +2,7 @@
 
 #include "format.h"
 #include "main_window.h"
+#include "recovery.h"
 #include "version.h"
 
 #include "resident_memory.h"
@@ -106,6 +107,13 @@ int main(int argc, char** argv) {
     armtune::ui::MainWindow window(&settings);
     if (!file.isEmpty()) {
         window.openFile(file);
+    }
+    // Crash recovery (README): the unsaved changes are kept in the data location, and those of
+    // a window that did not close normally are offered once this one is up. Not for the
+    // start-up measurement, which must not stop at a question.
+    if (!reportFirstFrame && !quitAfter) {
+        window.enableRecovery(armtune::ui::defaultRecoveryFolder());
+        QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     }
     window.show();
     if (reportFirstFrame || quitAfter) {

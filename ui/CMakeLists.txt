@@ -33,6 +33,7 @@ add_library(armtune_ui STATIC
     pins.cpp pins.h
     pins_panel.cpp pins_panel.h
     pole_plot.cpp pole_plot.h
+    recovery.cpp recovery.h
     requirements_panel.cpp requirements_panel.h
     evaluator.cpp evaluator.h
     resident_memory.cpp resident_memory.h

@@ -151,6 +151,13 @@ QString Document::openText(const QByteArray& json, const QString& name) {
     }
 }
 
+void Document::restoreRecovered(const DesignInput& input, const QString& path,
+                                const QString& name) {
+    m_untitledName = path.isEmpty() ? name : QString();
+    load(input, path);
+    m_undo->resetClean(); // unsaved, and no undo reaches a saved state: there is none
+}
+
 QString Document::saveAs(const QString& path) {
     try {
         writeDesignFile(path.toStdString(), m_input);

@@ -49,6 +49,9 @@ public:
     QString open(const QString& path);
     /// Loads a design from JSON text as an untitled, unmodified document (the examples).
     QString openText(const QByteArray& json, const QString& name);
+    /// Takes a design kept by crash recovery back: its input, its file (empty when it was
+    /// untitled, then `name` is shown) and its modified mark, with an empty history.
+    void restoreRecovered(const DesignInput& input, const QString& path, const QString& name);
     /// Saves to `path` atomically. Returns the error message, or an empty string; a failed
     /// save keeps the old file and the modified state.
     QString saveAs(const QString& path);

@@ -17,6 +17,7 @@
 #include "parameter_panel.h"
 #include "pins_panel.h"
 #include "pole_plot.h"
+#include "recovery.h"
 #include "requirements_panel.h"
 #include "response_plots.h"
 #include "robustness_panel.h"
@@ -38,6 +39,7 @@
 #include <QLabel>
 #include <QLayout>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QSpinBox>
@@ -173,6 +175,60 @@ void MainWindow::setDefaultDialogs() {
     m_showError = [this](const QString& message) {
         QMessageBox::warning(this, tr("ArmTune"), message);
     };
+    m_askRecover = [this](const RecoveredDesign& r) {
+        QMessageBox box(QMessageBox::Question, tr("Recover unsaved changes"),
+                        tr("ArmTune did not close normally. The unsaved changes to “%1” were "
+                           "kept at %2.")
+                            .arg(r.displayName, QLocale::c().toString(r.written.toLocalTime(),
+                                                                      "yyyy-MM-dd HH:mm:ss")),
+                        QMessageBox::NoButton, this);
+        box.setInformativeText(r.filePath.isEmpty()
+                                   ? tr("The design was never saved. Restore it?")
+                                   : tr("Its file is %1. Restore the changes (the file itself "
+                                        "is as it was saved)?")
+                                         .arg(QDir::toNativeSeparators(r.filePath)));
+        QPushButton* restore = box.addButton(tr("&Restore"), QMessageBox::AcceptRole);
+        box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+        box.setDefaultButton(restore);
+        box.exec();
+        return box.clickedButton() == restore;
+    };
+}
+
+void MainWindow::enableRecovery(const QString& folder) {
+    delete m_recovery;
+    m_recovery = new RecoveryStore(m_document, folder, this);
+    // Said at every failed write (a couple of seconds after the edits pause), in the error
+    // colour: not a dialog, which would interrupt a drag.
+    connect(m_recovery, &RecoveryStore::writeFailed, this, [this](const QString& message) {
+        showStatus(tr("Crash recovery is not keeping your unsaved changes: %1.").arg(message),
+                   true);
+    });
+    connect(m_recovery, &RecoveryStore::writeRecovered, this,
+            [this] { showStatus(tr("Crash recovery keeps your unsaved changes again.")); });
+}
+
+int MainWindow::offerRecovery() {
+    if (!m_recovery) {
+        return 0;
+    }
+    QStringList problems;
+    const std::vector<RecoveredDesign> orphans = m_recovery->findOrphans(&problems);
+    if (!problems.isEmpty()) {
+        showStatus(problems.join(QLatin1Char(' ')), true);
+    }
+    for (const RecoveredDesign& r : orphans) {
+        if (m_askRecover(r)) {
+            m_document->restoreRecovered(r.input, r.filePath, r.displayName);
+            m_recovery->flush(); // this window's own file holds it before the old one goes
+            m_recovery->release(r);
+            showStatus(tr("Restored the unsaved changes to “%1”; save them to keep them.")
+                           .arg(r.displayName));
+            return 1;
+        }
+        m_recovery->release(r);
+    }
+    return 0;
 }
 
 void MainWindow::setFileChooser(
@@ -505,6 +561,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         return;
     }
     saveSession();
+    if (m_recovery) {
+        m_recovery->discard(); // a normal quit: nothing to recover
+    }
     event->accept();
 }
 

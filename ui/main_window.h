@@ -38,6 +38,8 @@ class PinsPanel;
 class PolePlot;
 class Evaluator;
 class ResponsePlots;
+class RecoveryStore;
+struct RecoveredDesign;
 class RobustnessPanel;
 
 /// The status bar's message: one line whatever its length, elided at the window's edge with
@@ -107,6 +109,21 @@ public:
     /// Makes pin `index` the design being edited, as one undoable step ("Change to pin A");
     /// nothing (and no step) when it is the design already.
     void restorePin(int index);
+
+    /// Crash recovery (RecoveryStore): from now on the unsaved changes are kept in `folder`
+    /// (defaultRecoveryFolder() for the application) and a failed write is said in the status
+    /// line. Off unless called, so that tests' windows leave nothing behind.
+    void enableRecovery(const QString& folder);
+    RecoveryStore* recovery() const { return m_recovery; }
+    /// Offers the designs of windows that did not close normally (their processes are gone),
+    /// newest first, until one is restored: restored, it is the design being edited, with its
+    /// file name and its modified mark; discarded, its file is removed. Returns how many were
+    /// restored (0 or 1).
+    int offerRecovery();
+    /// Test hook for offerRecovery()'s question: true restores.
+    void setRecoveryQuestion(std::function<bool(const RecoveredDesign&)> ask) {
+        m_askRecover = std::move(ask);
+    }
 
     /// File operations; on failure the error is shown and false returned.
     bool openFile(const QString& path);
@@ -255,6 +272,8 @@ private:
     std::function<void(const QString&)> m_showError;
     std::function<bool(ImageSize&, bool&)> m_askSize;
     std::function<bool(CodeExportChoice&)> m_askCode;
+    std::function<bool(const RecoveredDesign&)> m_askRecover;
+    RecoveryStore* m_recovery = nullptr;
     CodeExportChoice m_codeChoice; ///< the last controller-code export's answer
 };
 
