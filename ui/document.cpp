@@ -51,6 +51,7 @@ private:
 };
 
 Document::Document(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)) {
+    m_undo->setUndoLimit(kUndoLimit);
     connect(m_undo, &QUndoStack::cleanChanged, this, &Document::titleChanged);
 }
 

@@ -22,6 +22,10 @@ const FieldSpec* followerOf(const FieldSpec& field);
 class Document : public QObject {
     Q_OBJECT
 public:
+    /// The steps the history keeps (a whole drag is one): the oldest go beyond it, so that a
+    /// long session's memory stays bounded (a step holds two designs, about 3.5 kB; test_soak).
+    static constexpr int kUndoLimit = 1000;
+
     explicit Document(QObject* parent = nullptr);
 
     const DesignInput& input() const { return m_input; }

@@ -48,6 +48,20 @@ QString exportGainTable(const Evaluation& e, const QString& path) {
     return write(path, designReport(e, format));
 }
 
+QString exportCheckScript(const Evaluation& e, const QString& path) {
+    const QString ext = extension(path);
+    if (ext != "m" && ext != "py") {
+        return wrongExtension(path, ".m or .py");
+    }
+    std::string script;
+    try {
+        script = designReport(e, ext == "m" ? ReportFormat::Octave : ReportFormat::Python);
+    } catch (const std::exception& ex) {
+        return QStringLiteral("cannot export '%1': %2").arg(path, QString::fromUtf8(ex.what()));
+    }
+    return write(path, script);
+}
+
 QString exportTimeSeries(const Evaluation& e, const QString& path) {
     if (extension(path) != "csv") {
         return wrongExtension(path, ".csv");
@@ -92,6 +106,10 @@ QString exportGainSchedule(const std::vector<GainRow>& rows, const QString& path
 QString gainTableFilter() {
     return QObject::tr("CSV (*.csv);;JSON (*.json);;Markdown (*.md);;LaTeX, longtable (*.tex);;"
                        "C/C++ header (*.h)");
+}
+
+QString checkScriptFilter() {
+    return QObject::tr("GNU Octave / MATLAB script (*.m);;Python script, numpy and scipy (*.py)");
 }
 
 QString imageFilter() {

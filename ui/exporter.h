@@ -25,11 +25,16 @@ QString exportImage(QCustomPlot* plot, const DesignInput& input, const QString& 
 QString exportPaperFigure(const Evaluation& disturbed, const Evaluation& undisturbed,
                           PlantMode plant, const QString& path, const ImageSize& size,
                           const std::vector<PinnedFigure>& pins = {});
+/// The script that checks the design in another tool (armtune-cli design --format octave or
+/// python): .m for GNU Octave or MATLAB, .py for Python with numpy and scipy. A design whose
+/// controllers could not be designed has none, and the message says which.
+QString exportCheckScript(const Evaluation& evaluation, const QString& path);
 /// A gain schedule as .csv or .json.
 QString exportGainSchedule(const std::vector<GainRow>& rows, const QString& path);
 
 /// The file-dialog filters of the exports above.
 QString gainTableFilter();
+QString checkScriptFilter();
 QString imageFilter();
 /// The design files' filter; for Open, with "All files (*)" after it, so that a design saved
 /// under another name can be found.

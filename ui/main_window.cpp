@@ -39,17 +39,23 @@
 #include <QLabel>
 #include <QLayout>
 #include <QMenuBar>
+#include <QPixmapCache>
 #include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <algorithm>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+#include <type_traits>
 
 namespace armtune::ui {
 
@@ -64,6 +70,11 @@ QString joinProblems(const QString& a, const QString& b) {
 MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     : QMainWindow(parent), m_settings(settings) {
     setObjectName("mainWindow");
+    // Qt's pixmap cache (the style's drawings of header sections, buttons and frames, one per
+    // size and state) may hold 10 MB: with the sizes a long session's tables and labels go
+    // through, it filled to that over some 6000 edits, most of the window's growth in memory.
+    // 1 MB keeps what is drawn again and again (test_soak).
+    QPixmapCache::setCacheLimit(kPixmapCacheKilobytes);
     m_document = new Document(this);
     m_evaluator = new Evaluator(this);
     m_parameters = new ParameterPanel;
@@ -286,14 +297,22 @@ void MainWindow::buildDocks() {
             dock->toggleViewAction()->setText(tr(d.menuText));
         }
     }
-    connect(findChild<QDockWidget*>("scheduleDock"), &QDockWidget::visibilityChanged, m_schedule,
-            &GainSchedulePanel::setShown);
-    connect(findChild<QDockWidget*>("robustnessDock"), &QDockWidget::visibilityChanged,
-            m_robustness, &RobustnessPanel::setShown);
-    connect(findChild<QDockWidget*>("minTimeDock"), &QDockWidget::visibilityChanged, m_minTime,
-            &MinTimePanel::setShown);
-    connect(findChild<QDockWidget*>("explorerDock"), &QDockWidget::visibilityChanged, m_explorer,
-            &ExplorerPanel::setShown);
+    // The panels that compute only while they are seen. A tab floated out of its group (dragged
+    // out, or by a double click on its title) says only visibilityChanged(false), twice, on
+    // its way out, though it is then shown on its own: its visibility is read again once it has
+    // landed (test_soak floats three of them).
+    auto follow = [this](const char* name, auto* panel) {
+        QDockWidget* dock = findChild<QDockWidget*>(name);
+        using Panel = std::remove_pointer_t<decltype(panel)>;
+        connect(dock, &QDockWidget::visibilityChanged, panel, &Panel::setShown);
+        connect(dock, &QDockWidget::topLevelChanged, panel, [dock, panel] {
+            QTimer::singleShot(0, panel, [dock, panel] { panel->setShown(dock->isVisible()); });
+        });
+    };
+    follow("scheduleDock", m_schedule);
+    follow("robustnessDock", m_robustness);
+    follow("minTimeDock", m_minTime);
+    follow("explorerDock", m_explorer);
     placeDocks();
 }
 
@@ -782,6 +801,7 @@ Plant MainWindow::metricsPlant() const {
 
 void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_shown = std::move(shown);
+    returnFreedMemory();
     const Evaluation& e = *m_shown;
     if (!m_notice.isEmpty()) {
         showStatus(m_notice, true);
@@ -801,6 +821,20 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_paper->setEvaluation(e);
     m_schedule->invalidate(e.design.operatingPoint);
     m_minTime->invalidate(e.input);
+}
+
+void MainWindow::returnFreedMemory() {
+#ifdef __GLIBC__
+    // glibc keeps the pages of what the workers' results freed in its arenas, scattered among
+    // live blocks, so that a long session's resident memory creeps up though what is in use
+    // does not (test_soak: +3.8 MB of arena over 10^4 edits with a flat 29 MB in use).
+    // malloc_trim gives the free pages back; it takes about a millisecond, so at most once a
+    // second.
+    if (!m_trimClock.isValid() || m_trimClock.elapsed() >= kTrimIntervalMs) {
+        malloc_trim(0);
+        m_trimClock.start();
+    }
+#endif
 }
 
 QString MainWindow::statusText() const { return m_status->message(); }

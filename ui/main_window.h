@@ -3,6 +3,7 @@
 #include "code_export.h"
 #include "evaluation.h"
 
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMessageBox>
@@ -67,6 +68,9 @@ private:
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    /// The limit the window sets on Qt's pixmap cache (QPixmapCache; Qt's default is 10 MB).
+    static constexpr int kPixmapCacheKilobytes = 1024;
+
     explicit MainWindow(QSettings* settings = nullptr, QWidget* parent = nullptr);
 
     Evaluator* evaluator() const { return m_evaluator; }
@@ -204,6 +208,9 @@ private:
     /// Pins -> the plots, the gain table, the Loop panel; the pins' line -> the document.
     void connectPins();
     void showEvaluation(std::shared_ptr<const Evaluation> evaluation);
+    /// Gives the heap's free pages back to the system (glibc's malloc_trim), at most every
+    /// kTrimIntervalMs.
+    void returnFreedMemory();
     void updateTitle();
     void addRecent(const QString& path);
     void rebuildRecentMenu();
@@ -274,6 +281,8 @@ private:
     std::function<bool(CodeExportChoice&)> m_askCode;
     std::function<bool(const RecoveredDesign&)> m_askRecover;
     RecoveryStore* m_recovery = nullptr;
+    static constexpr qint64 kTrimIntervalMs = 1000;
+    QElapsedTimer m_trimClock;
     CodeExportChoice m_codeChoice; ///< the last controller-code export's answer
 };
 

@@ -213,6 +213,15 @@ void MainWindow::buildExportMenu(QMenu* exportMenu) {
                    });
     });
     figure->setObjectName("exportPaperFigure");
+    QAction* script =
+        exportMenu->addAction(tr("Check &script (Octave, MATLAB, Python)…"), this, [this] {
+            exportWith(tr("Export a script that checks the design"), checkScriptFilter(),
+                       [this](const QString& p) { return exportCheckScript(*m_shown, p); });
+        });
+    script->setObjectName("exportCheckScript");
+    script->setToolTip(tr("A script that designs both laws again from the parameters alone and "
+                          "compares them with ArmTune's numbers (armtune-cli design --format "
+                          "octave|python)"));
     exportMenu->addAction(tr("&Time series (CSV)…"), this, [this] {
         exportWith(tr("Export the time series"), tr("CSV (*.csv)"),
                    [this](const QString& p) { return exportTimeSeries(*m_shown, p); });

@@ -46,5 +46,27 @@ grep -qE '^\./usr/share/metainfo/[^/]+\.metainfo\.xml$' <<<"$files" ||
     { echo "FAIL: the package has no AppStream metadata"; fail=1; }
 grep -qvE '^\./usr(/|$)' <<<"$files" &&
     { echo "FAIL: files outside /usr: $(grep -vE '^\./usr(/|$)' <<<"$files" | head -3)"; fail=1; }
+# scripts/deliver, which puts the package in place: a copy byte for byte; a folder that cannot
+# be made and a full disk (a file size limit, which fails the write as ENOSPC would) exit 2
+# with a message, leave the package already there as it was, and leave no temporary file.
+deliver=$(dirname "${BASH_SOURCE[0]}")/../../scripts/deliver
+out=$scratch/out
+name=$(basename "$deb")
+"$deliver" "$deb" "$out" >/dev/null || { echo "FAIL: deliver to $out"; fail=1; }
+cmp -s "$deb" "$out/$name" || { echo "FAIL: the delivered package differs"; fail=1; }
+printf 'the package before\n' >"$out/$name"
+: >"$scratch/a-file"
+msg=$("$deliver" "$deb" "$scratch/a-file/out" 2>&1 >/dev/null)
+status=$?
+[[ $status -eq 2 && $msg == *"was not written to $scratch/a-file/out"* ]] ||
+    { echo "FAIL: deliver into a file's path: exit $status, '$msg'"; fail=1; }
+msg=$(bash -c 'trap "" XFSZ; ulimit -f 64; exec "$0" "$1" "$2"' "$deliver" "$deb" "$out" 2>&1 >/dev/null)
+status=$?
+[[ $status -eq 2 && $msg == *"unchanged"* ]] ||
+    { echo "FAIL: deliver on a full disk: exit $status, '$msg'"; fail=1; }
+[[ $(cat "$out/$name") == "the package before" ]] ||
+    { echo "FAIL: the package already there was changed by a failed delivery"; fail=1; }
+leftover=$(find "$out" -name '.*' -type f)
+[[ -z $leftover ]] || { echo "FAIL: a failed delivery left $leftover"; fail=1; }
 [[ $fail -eq 0 ]] && echo "ok: $(basename "$deb"), Depends: $depends"
 exit $fail

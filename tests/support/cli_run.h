@@ -17,10 +17,11 @@ struct Run {
     QByteArray out, err;
 };
 
-/// Runs armtune-cli with `args`, and `input` on its standard input when given.
-inline Run runCli(const QStringList& args, const QByteArray* input = nullptr) {
+/// Runs `program` with `args`, and `input` on its standard input when given.
+inline Run runProgram(const QString& program, const QStringList& args,
+                      const QByteArray* input = nullptr) {
     QProcess p;
-    p.start(QStringLiteral(ARMTUNE_CLI_PATH), args);
+    p.start(program, args);
     if (input) {
         p.write(*input);
         p.closeWriteChannel();
@@ -34,6 +35,11 @@ inline Run runCli(const QStringList& args, const QByteArray* input = nullptr) {
     r.out = p.readAllStandardOutput();
     r.err = p.readAllStandardError();
     return r;
+}
+
+/// Runs armtune-cli with `args`, and `input` on its standard input when given.
+inline Run runCli(const QStringList& args, const QByteArray* input = nullptr) {
+    return runProgram(QStringLiteral(ARMTUNE_CLI_PATH), args, input);
 }
 
 inline QJsonObject json(const QByteArray& text) { return QJsonDocument::fromJson(text).object(); }

@@ -10,16 +10,23 @@
 #include "document.h"
 #include "evaluation.h"
 #include "evaluator.h"
+#include "explorer.h"
+#include "explorer_panel.h"
 #include "gains_panel.h"
+#include "loop_panel.h"
 #include "main_window.h"
 #include "parameter_control.h"
 #include "parameter_panel.h"
 #include "resident_memory.h"
+#include "robustness_evaluator.h"
+#include "robustness_panel.h"
 
 #include "sanitizer.h"
 #include <QCheckBox>
 
 #include <QComboBox>
+#include <QDockWidget>
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
@@ -58,6 +65,7 @@ class TestSoak : public QObject {
     Q_OBJECT
 private slots:
     void tenThousandEdits();
+    void tenThousandEditsWithThePanelsShown();
 };
 
 namespace {
@@ -234,6 +242,119 @@ void TestSoak::tenThousandEdits() {
 #if !ARMTUNE_SANITIZED
     QVERIFY2(residentMegabytes() < startMegabytes + 100.0,
              qPrintable(QString::number(residentMegabytes())));
+#endif
+}
+
+// Issue 17: the soak again with the window on screen and the three panels that compute in the
+// background visible at once (the Loop panel's plots, the Robustness map, the trade-off
+// explorer; floated out of their tab group so that none hides another). Every edit reaches
+// them all while their workers run, are stopped and start again; the events are processed
+// after every tenth edit, so that they also draw. At the end each shows the last edit's
+// values, and resident memory over the last thousand edits is within 5 % of the first
+// thousand's.
+void TestSoak::tenThousandEditsWithThePanelsShown() {
+    MainWindow w;
+    w.setErrorSink([](const QString&) {});
+    w.setSaveQuestion([] { return QMessageBox::Discard; });
+    w.resize(1280, 720);
+    DesignInput base = presetInput(Preset::Paper);
+    base.simulation.duration = 0.5;
+    w.setDesign(base);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    int x = 0;
+    for (const char* name : {"loopDock", "robustnessDock", "explorerDock"}) {
+        auto* dock = w.findChild<QDockWidget*>(name);
+        QVERIFY(dock);
+        dock->setFloating(true);
+        dock->show();
+        dock->setGeometry(x, 400, 420, 320);
+        x += 430;
+        QVERIFY(QTest::qWaitForWindowExposed(dock));
+        QVERIFY(dock->widget()->isVisible());
+    }
+    QTRY_VERIFY(w.robustness()->isShown());
+    QList<ParameterControl*> controls;
+    for (ParameterControl* c : w.parameters()->findChildren<ParameterControl*>()) {
+        if (c->spec().name != "simulation.duration" && c->spec().name != "simulation.substeps") {
+            controls << c;
+        }
+    }
+    Draws draw;
+    // 10^4 edits; 1000 of the same sequence in the sanitizer builds, where memory is not
+    // measured (AddressSanitizer's quarantine holds what was freed).
+    const int total = test::kSanitized ? 1000 : 10000;
+    std::vector<double> megabytes;
+    QElapsedTimer clock;
+    clock.start();
+    for (int i = 0; i < total; ++i) {
+        ParameterControl* c =
+            controls[static_cast<int>(draw() * controls.size()) % controls.size()];
+        c->setValue(randomValue(c->spec(), draw));
+        if (i % 10 == 9) {
+            // As the application's event loop does, with the deferred deletions (which a bare
+            // processEvents() outside a loop leaves queued: QLabel's text controls pile up).
+            QCoreApplication::processEvents();
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        }
+        if (i % 50 == 49) {
+            megabytes.push_back(residentMegabytes());
+        }
+    }
+    const double editSeconds = clock.elapsed() / 1000.0;
+    // Idle: every panel on the last edit's design.
+    const DesignInput last = w.document()->input();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.robustness()->evaluator()->isBusy(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.explorer()->isBusy(), 60000);
+    QCoreApplication::processEvents();
+    QCOMPARE(w.evaluator()->evaluation().input, last);
+    QCOMPARE(shownByPanel(*w.parameters(), last), last);
+    const Evaluation fresh = evaluate(last);
+    LoopPanel loop;
+    loop.setEvaluation(fresh);
+    for (Controller c : {Controller::Deadbeat, Controller::Lqr}) {
+        QCOMPARE(w.loop()->summary(c), loop.summary(c));
+    }
+    const auto robust = w.robustness()->evaluator()->result();
+    QVERIFY(robust);
+    QVERIFY(!robust->preview());
+    QCOMPARE(robust->request.input, robustnessInput(last));
+    QVERIFY(!w.explorer()->points().empty());
+    const ExplorePoint& here = w.explorer()->points().back(); // the current design's point
+    QCOMPARE(here.r, last.r);
+    QCOMPARE(here.q1, last.q1);
+    QCOMPARE(here.period, last.period);
+    ExploreSpec one;
+    one.r = {last.r, last.r, 1};
+    one.q1 = {last.q1, last.q1, 1};
+    one.period = {last.period, last.period, 1};
+    one.logarithmic = false;
+    one.controller = Controller::Lqr;
+    one.plant = Plant::Nonlinear;
+    const ExplorePoint again = explore(last, one).front();
+    QCOMPARE(here.designed, again.designed);
+    QCOMPARE(here.settlingTime, again.settlingTime);
+    QCOMPARE(here.peakTorque, again.peakTorque);
+    const int perThousand = 1000 / 50;
+    auto peak = [&](std::size_t from) { // the highest of a thousand edits' samples
+        return *std::max_element(megabytes.begin() + static_cast<std::ptrdiff_t>(from),
+                                 megabytes.begin() +
+                                     static_cast<std::ptrdiff_t>(from + perThousand));
+    };
+    for (std::size_t k = 0; k + perThousand <= megabytes.size(); k += perThousand) {
+        qInfo("edits %zu to %zu: resident at most %.1f MB", k / perThousand * 1000,
+              k / perThousand * 1000 + 999, peak(k));
+    }
+    const double first = peak(0), lastThousand = peak(megabytes.size() - perThousand);
+    qInfo("%d edits with the panels shown in %.1f s; robustness computed %d, stopped %d; "
+          "resident at most %.1f MB over the first thousand, %.1f MB over the last (%+.2f %%)",
+          total, editSeconds, w.robustness()->evaluator()->computations(),
+          w.robustness()->evaluator()->stopped(), first, lastThousand,
+          100.0 * (lastThousand - first) / first);
+#if !ARMTUNE_SANITIZED
+    QVERIFY2(lastThousand < 1.05 * first,
+             qPrintable(QString("%1 MB -> %2 MB").arg(first).arg(lastThousand)));
 #endif
 }
 
