@@ -655,6 +655,9 @@ int runMinTime(const Options& o, std::ostream& out, std::ostream& err) {
         return kExitDesignFailed;
     }
     emit(o, minTimeReport(study, o.input, o.format), out);
+    if (!study.linear->note.empty()) {
+        err << "armtune-cli: warning: " << study.linear->note << "\n";
+    }
     if (study.nonlinear && !study.nonlinear->converged) {
         err << "armtune-cli: warning: " << study.nonlinear->message << "\n";
     }
@@ -685,6 +688,9 @@ int runTune(const Options& o, std::ostream& out, std::ostream& err) {
     Options report = o;
     report.output.reset(); // --output is the design found
     emit(report, tuneReport(result, spec, o.format), out);
+    if (!result.message.empty()) {
+        err << "armtune-cli: warning: tune: " << result.message << "\n";
+    }
     if (!result.feasible) {
         err << "armtune-cli: tune: no design meets every requirement (" << result.evaluations
             << " evaluations); the closest is printed"

@@ -122,6 +122,9 @@ bool outlivesHorizon(const Response& r, const DesignInput& in, double end) {
 
 std::vector<std::string> Evaluation::warnings() const {
     std::vector<std::string> all = diagnostics.warnings;
+    if (design.minTime.ok() && !design.minTime.value->plan.note.empty()) {
+        all.push_back(design.minTime.value->plan.note); // an LP stopped at its budget
+    }
     for (const Response& r : responses) {
         if (r.result.ok() && r.result.value->status != SimulationStatus::Completed) {
             all.push_back(r.result.value->message);

@@ -57,8 +57,9 @@ struct Evaluation {
     }
     const Response& response(Controller c, Plant p) const { return responses[index(c, p)]; }
 
-    /// Everything the user should be told: the design's warnings, then why any response
-    /// stopped early (diverged), then finiteHorizonWarning().
+    /// Everything the user should be told: the design's warnings, the minimum-time plan's note
+    /// (an LP stopped at its budget), then why any response stopped early (diverged), then
+    /// finiteHorizonWarning().
     std::vector<std::string> warnings() const;
     /// That the finite-horizon LQR's N samples end before its response settles (from then on
     /// the arm runs open loop; issue 11.21), or "" when they do not. Apart, so that a window

@@ -145,18 +145,59 @@ double residualOf(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, c
     return scale > 0.0 ? res.norm() / scale : res.norm();
 }
 
+/// How one of the iterations below ended, for the messages: the steps it took out of its
+/// budget, whether it met its stopping test, and the last relative change of its iterate.
+struct IterationEnd {
+    int iterations = 0;
+    int budget = 0;
+    bool converged = false;
+    bool overflowed = false; ///< an iterate stopped being finite
+    bool singular = false;   ///< Newton's start: [B AB ...] is singular
+    double change = 0.0;     ///< ||X_k - X_{k-1}|| / ||X_k|| at the last step
+
+    /// "converged in 12 iterations", "did not converge in 100 iterations (last relative change
+    /// 3e-06)", "overflowed at iteration 7" or "could not start: [B AB] is singular".
+    std::string words() const {
+        if (singular) {
+            return "could not start: the controllability matrix [H GH ...] is singular";
+        }
+        if (overflowed) {
+            return "overflowed at iteration " + std::to_string(iterations);
+        }
+        if (converged) {
+            return "converged in " + std::to_string(iterations) +
+                   (iterations == 1 ? " iteration" : " iterations");
+        }
+        return "did not converge in " + std::to_string(budget) +
+               " iterations (last relative change " + formatNumber(change, 2) + ")";
+    }
+};
+
+double relativeChange(double change, double norm) {
+    return norm > 0.0 && std::isfinite(norm) ? change / norm : change;
+}
+
+/// The budget of the doubling below: it converges quadratically, in under 30 steps on every
+/// design of the envelope test; 100 is where it has stalled.
+constexpr int kDoublingBudget = 100;
+/// The budget of Newton's iteration from the deadbeat gain: its convergence is quadratic too,
+/// but only linear where the closed loop nears the unit circle.
+constexpr int kNewtonBudget = 200;
+/// The polishing Newton steps after either (see solve()).
+constexpr int kPolishBudget = 8;
+
 /// Structured doubling: A_{k+1} = A_k W^-1 A_k, G_{k+1} = G_k + A_k W^-1 G_k A_k',
-/// H_{k+1} = H_k + A_k' H_k W^-1 A_k with W = I + G_k H_k; H_k -> P. Returns false when it
-/// does not converge to finite values.
+/// H_{k+1} = H_k + A_k' H_k W^-1 A_k with W = I + G_k H_k; H_k -> P. At most kDoublingBudget
+/// steps; P is set only when it converged to finite values.
 template <int N>
-bool doubling(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, Mat<N>& P,
-              int& iterations) {
+IterationEnd doubling(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, Mat<N>& P) {
     const Eigen::Index n = A.rows();
     Mat<N> Ak = A;
     Mat<N> Gk = B * B.transpose() / R;
     Mat<N> Hk = Q;
-    constexpr int kMaxIterations = 100;
-    for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
+    IterationEnd end;
+    end.budget = kDoublingBudget;
+    for (end.iterations = 1; end.iterations <= kDoublingBudget; ++end.iterations) {
         const Mat<N> W = Mat<N>::Identity(n, n) + Gk * Hk;
         const Mat<N> Wi = inverseOf(W);
         const Mat<N> WiA = Wi * Ak;
@@ -167,24 +208,31 @@ bool doubling(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, Mat<N
         const double change = (Hn - Hk).norm();
         Hk = Hn;
         if (!Hk.allFinite() || !Gk.allFinite() || !Ak.allFinite()) {
-            return false;
+            end.overflowed = true;
+            return end;
         }
+        end.change = relativeChange(change, Hk.norm());
         if (change <= 1e-15 * Hk.norm() || Ak.norm() == 0.0) {
             P = Hk;
-            return true;
+            end.converged = true;
+            return end;
         }
     }
-    return false;
+    end.iterations = kDoublingBudget;
+    return end;
 }
 
 /// Newton (Hewer) iteration from the deadbeat gain K0 = e_n' [B AB ... A^{n-1}B]^-1 A^n,
 /// which is stabilizing whenever (A, B) is controllable. It converges to the maximal
 /// solution, the stabilizing one where it exists, also when (A, Q) is not detectable and the
-/// doubling above stops at another solution.
+/// doubling above stops at another solution. At most kNewtonBudget steps; P is the last
+/// iterate unless it could not start or overflowed.
 template <int N>
-bool newtonFromDeadbeat(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R, Mat<N>& P,
-                        int& iterations) {
+IterationEnd newtonFromDeadbeat(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R,
+                                Mat<N>& P) {
     const Eigen::Index n = A.rows();
+    IterationEnd end;
+    end.budget = kNewtonBudget;
     Mat<N> ctrb = Mat<N>::Zero(n, n);
     ctrb.col(0) = B;
     for (Eigen::Index i = 1; i < n; ++i) {
@@ -192,7 +240,8 @@ bool newtonFromDeadbeat(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, doubl
     }
     const Eigen::FullPivLU<Mat<N>> lu(ctrb);
     if (!lu.isInvertible()) {
-        return false;
+        end.singular = true;
+        return end;
     }
     Row<N> last = Row<N>::Zero(n);
     last(n - 1) = 1.0;
@@ -201,19 +250,25 @@ bool newtonFromDeadbeat(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, doubl
         K = K * A;
     }
     Mat<N> prev = Mat<N>::Constant(n, n, INFINITY);
-    constexpr int kMaxIterations = 200;
-    for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
-        P = solveStein<N>(closedLoopOf<N>(A, B, K), Q + R * K.transpose() * K);
-        if (!P.allFinite()) {
-            return false;
+    Mat<N> next;
+    for (end.iterations = 1; end.iterations <= kNewtonBudget; ++end.iterations) {
+        next = solveStein<N>(closedLoopOf<N>(A, B, K), Q + R * K.transpose() * K);
+        if (!next.allFinite()) {
+            end.overflowed = true;
+            return end;
         }
+        P = next;
         K = gainOf<N>(A, B, R, P);
-        if ((P - prev).norm() <= 1e-15 * P.norm()) {
-            return true;
+        const double change = (P - prev).norm();
+        end.change = relativeChange(change, P.norm());
+        if (change <= 1e-15 * P.norm()) {
+            end.converged = true;
+            return end;
         }
         prev = P;
     }
-    return true; // linear convergence near the boundary; the stability check decides
+    end.iterations = kNewtonBudget;
+    return end; // linear convergence near the boundary; the residual and stability decide
 }
 
 template <int N> struct Solution {
@@ -222,6 +277,20 @@ template <int N> struct Solution {
     int iterations = 0;
 };
 
+/// "doubling converged in 12 iterations; Newton from the deadbeat gain did not converge in
+/// 200 iterations (...)": what each iteration reached, for a message.
+std::string iterationWords(const IterationEnd& doubled, const IterationEnd* newton, int polished) {
+    std::string text = "the doubling algorithm " + doubled.words();
+    if (newton) {
+        text += ", Newton's iteration from the deadbeat gain " + newton->words();
+    }
+    if (polished > 0) {
+        text += ", then " + std::to_string(polished) + " of at most " +
+                std::to_string(kPolishBudget) + " polishing Newton steps";
+    }
+    return text;
+}
+
 template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N>& Q, double R) {
     requireWeights<N>("the Riccati equation", Q, R);
     if (!A.allFinite() || !B.allFinite()) {
@@ -229,15 +298,23 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
     }
     Solution<N> sol;
     sol.P = Mat<N>::Zero(A.rows(), A.rows());
-    bool found = doubling<N>(A, B, Q, R, sol.P, sol.iterations) &&
-                 spectralRadius(Mat<N>(A - B * gainOf<N>(A, B, R, sol.P))) < 1.0;
+    const IterationEnd doubled = doubling<N>(A, B, Q, R, sol.P);
+    sol.iterations = doubled.iterations;
+    bool found =
+        doubled.converged && spectralRadius(Mat<N>(A - B * gainOf<N>(A, B, R, sol.P))) < 1.0;
+    IterationEnd newton;
+    bool newtonRan = false;
     if (!found) {
-        found = newtonFromDeadbeat<N>(A, B, Q, R, sol.P, sol.iterations);
+        newton = newtonFromDeadbeat<N>(A, B, Q, R, sol.P);
+        newtonRan = true;
+        sol.iterations = newton.iterations;
+        found = !newton.singular && !newton.overflowed;
     }
     if (!found) {
         throw std::runtime_error(
             "no stabilizing solution: (G, H) is not stabilizable (the sampled arm "
-            "cannot be steered)");
+            "cannot be steered): " +
+            iterationWords(doubled, &newton, 0));
     }
     // Newton (Hewer) steps polish what doubling left, each kept only while it lowers the
     // residual in Joseph form (josephFormOf), whose rounding is that of P: the residual of
@@ -246,7 +323,8 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
     // at 0.9999924, case A). Up to 8 are taken while that residual keeps falling (several with a
     // very cheap control, R far below H'PH) and the last one changed P by more than rounding.
     JosephForm<N> current = josephFormOf<N>(A, B, Q, R, sol.P);
-    for (int step = 0; step < 8; ++step) {
+    int polished = 0;
+    for (int step = 0; step < kPolishBudget; ++step) {
         const Mat<N> refined = solveStein<N>(current.Ac, Q + R * current.K.transpose() * current.K);
         if (!refined.allFinite()) {
             break;
@@ -258,6 +336,7 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
         const double change = (refined - sol.P).norm();
         sol.P = refined;
         current = next;
+        ++polished;
         if (change <= 1e-15 * sol.P.norm()) {
             break; // Newton's step is its own error estimate: the next would change nothing
         }
@@ -269,26 +348,34 @@ template <int N> Solution<N> solve(const Mat<N>& A, const Vec<N>& B, const Mat<N
         // deadbeat gain only ever solves Stein equations with a stable closed loop.
         Solution<N> alt;
         alt.P = Mat<N>::Zero(A.rows(), A.rows());
-        if (newtonFromDeadbeat<N>(A, B, Q, R, alt.P, alt.iterations)) {
+        newton = newtonFromDeadbeat<N>(A, B, Q, R, alt.P);
+        newtonRan = true;
+        alt.iterations = newton.iterations;
+        if (!newton.singular && !newton.overflowed) {
             alt.residual = residualOf<N>(A, B, Q, R, alt.P);
             if (alt.residual < sol.residual) {
                 sol = alt;
             }
         }
     }
+    const std::string reached = iterationWords(doubled, newtonRan ? &newton : nullptr, polished);
     if (!(sol.residual <= kDareResidualBound)) {
-        throw std::runtime_error(
-            "the Riccati equation is too ill-conditioned here: the best solution "
-            "found leaves a relative residual of " +
-            formatNumber(sol.residual, 3) + ", above the bound " +
-            formatNumber(kDareResidualBound) + " (try a larger R or smaller weights q1, q2)");
+        throw std::runtime_error("the Riccati equation is too ill-conditioned here: " + reached +
+                                 "; the best solution found leaves a relative residual of " +
+                                 (std::isfinite(sol.residual)
+                                      ? formatNumber(sol.residual, 3)
+                                      : std::string("too large to compute")) +
+                                 ", above the bound " + formatNumber(kDareResidualBound) +
+                                 " (try a larger R or smaller weights q1, q2)");
     }
     const double rho = spectralRadius(Mat<N>(A - B * gainOf<N>(A, B, R, sol.P)));
     if (!(rho < 1.0 - 1e-12)) {
         throw std::runtime_error(
-            "no stabilizing solution (closed-loop spectral radius " + formatNumber(rho) +
+            "no stabilizing solution (closed-loop spectral radius " +
+            (std::isfinite(rho) ? formatNumber(rho) : std::string("not finite")) +
             " >= 1): (G, H) is not stabilizable or (G, Q) has "
-            "unobservable modes on the unit circle (e.g. q1 = 0 with an undamped arm)");
+            "unobservable modes on the unit circle (e.g. q1 = 0 with an undamped arm); " +
+            reached);
     }
     return sol;
 }

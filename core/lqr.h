@@ -46,9 +46,14 @@ double dareResidual(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Ei
 /// Newton (Hewer) iteration from the deadbeat gain finds the maximal solution instead. Up to
 /// 8 Newton refinement steps follow, each kept while it lowers the residual in Joseph form
 /// ||Q + Ac'PAc + RK'K - P|| (Ac = A - BK) and its gain stabilizes (docs/method.md 6.5).
+/// Budgets: 100 doubling steps, 200 Newton steps, 8 polishing steps (README, "Solver
+/// budgets"); none loops beyond them.
 /// Preconditions: Q symmetric PSD, R > 0 (std::invalid_argument otherwise).
 /// Throws std::runtime_error when (A, B) is not stabilizable or no stabilizing solution exists
-/// (closed-loop spectral radius not below 1, or the doubling does not converge).
+/// (closed-loop spectral radius not below 1, or the doubling does not converge), and when the
+/// best solution's residual is above kDareResidualBound; each message says what every
+/// iteration reached ("the doubling algorithm did not converge in 100 iterations (last
+/// relative change 3e-06), Newton's iteration ... converged in 9 iterations") and the residual.
 DareSolution solveDare(const Eigen::Matrix2d& A, const Eigen::Vector2d& B, const Eigen::Matrix2d& Q,
                        double R);
 

@@ -227,6 +227,7 @@ struct MinTimeSolver::Impl {
     std::vector<CoinBigIndex> start;
     std::vector<int> index;
     std::vector<double> value, lower, upper, objective;
+    int budgetStops = 0; ///< LPs stopped at their iteration or time budget
 
     Impl() {
         lp.setLogLevel(0);
@@ -250,6 +251,14 @@ struct MinTimeSolver::Impl {
 
 MinTimeSolver::MinTimeSolver() : m_impl(std::make_unique<Impl>()) {}
 MinTimeSolver::~MinTimeSolver() = default;
+
+int MinTimeSolver::budgetStops() const { return m_impl->budgetStops; }
+
+std::string minTimeBudgetWords(int stops) {
+    return std::to_string(stops) + (stops == 1 ? " LP" : " LPs") +
+           " stopped at their budget (100 + 20 N simplex iterations or " +
+           formatNumber(kMinTimeLpSeconds) + " s each) and counted as infeasible";
+}
 
 bool MinTimeSolver::solveColumns(const Eigen::Matrix2Xd& columns, const Eigen::Vector2d& rhs,
                                  double umax, double center, std::vector<double>& torque) {
@@ -290,8 +299,12 @@ bool MinTimeSolver::solveColumns(const Eigen::Matrix2Xd& columns, const Eigen::V
     const double rows[2] = {b(0), b(1)};
     s.lp.loadProblem(2 * n, 2, s.start.data(), s.index.data(), s.value.data(), s.lower.data(),
                      s.upper.data(), s.objective.data(), rows, rows);
-    s.lp.setMaximumIterations(100 + 20 * n);
+    s.lp.setMaximumIterations(minTimeLpIterations(n));
+    s.lp.setMaximumSeconds(kMinTimeLpSeconds); // counted from here
     s.lp.dual(); // its bound flips make the bang-bang optimum cheap: ~1 ms for N = 200
+    if (s.lp.isIterationLimitReached()) {
+        ++s.budgetStops;
+    }
     if (!s.lp.isProvenOptimal()) {
         return false;
     }
@@ -381,6 +394,8 @@ MinTimeSequence solveMinTime(const MinTimeProblem& p, const Eigen::Vector2d& x0,
         return finish(0, {});
     }
     thread_local MinTimeSolver solver; // its work areas kept between searches
+    const int stopsBefore = solver.budgetStops();
+    const auto stops = [&] { return solver.budgetStops() - stopsBefore; };
     std::vector<double> best, trial;
     // lo infeasible (or 0), hi feasible; N = lo + 1, lo + 2, lo + 4, ... until feasible.
     const int known = std::clamp(atLeast, 1, maxSamples) - 1;
@@ -398,12 +413,12 @@ MinTimeSequence solveMinTime(const MinTimeProblem& p, const Eigen::Vector2d& x0,
         }
     }
     if (hi < 0) {
-        throw std::runtime_error("min-time: the setpoint " + formatNumber(p.setpoint) +
-                                 " rad is not reachable in " + std::to_string(maxSamples) +
-                                 " samples (" + formatNumber(maxSamples * p.discrete.period) +
-                                 " s, the bound) under --umax " + formatNumber(p.umax) +
-                                 " N m (holding torque " + formatNumber(p.holdingTorque) +
-                                 " N m); raise --umax");
+        throw std::runtime_error(
+            "min-time: the setpoint " + formatNumber(p.setpoint) + " rad is not reachable in " +
+            std::to_string(maxSamples) + " samples (" +
+            formatNumber(maxSamples * p.discrete.period) + " s, the bound) under --umax " +
+            formatNumber(p.umax) + " N m (holding torque " + formatNumber(p.holdingTorque) +
+            " N m); raise --umax" + (stops() > 0 ? " (" + minTimeBudgetWords(stops()) + ")" : ""));
     }
     while (hi - lo > 1) {
         const int mid = lo + (hi - lo) / 2;
@@ -413,6 +428,10 @@ MinTimeSequence solveMinTime(const MinTimeProblem& p, const Eigen::Vector2d& x0,
         } else {
             lo = mid;
         }
+    }
+    if (stops() > 0) {
+        result.note = "min-time: " + minTimeBudgetWords(stops()) + ": N = " + std::to_string(hi) +
+                      " may be more than the least";
     }
     return finish(hi, std::move(best));
 }
@@ -464,7 +483,6 @@ MinTimeNonlinear refineMinTimeNonlinear(const MinTimeProblem& p, const ArmParame
     const double T = p.discrete.period, h = T / substeps;
     const Eigen::Vector2d target(p.setpoint, 0.0);
     const RowFrame frame = rowFrame(p.discrete.G);
-    constexpr int kMaxIterations = 40;
 
     MinTimeNonlinear out;
     std::vector<double> u = linear.torque;
@@ -483,9 +501,16 @@ MinTimeNonlinear refineMinTimeNonlinear(const MinTimeProblem& p, const ArmParame
     MinTimeSolver solver;
     std::string why;
     int it = 0;
-    while (errorRatio(err) > 1.0) {
-        if (it >= kMaxIterations) {
-            why = "no convergence in " + std::to_string(kMaxIterations) + " iterations";
+    while (!(errorRatio(err) <= 1.0)) {
+        if (!err.allFinite()) {
+            why =
+                "the nonlinear arm's end state is not finite after iteration " + std::to_string(it);
+            break;
+        }
+        if (it >= kMinTimeNonlinearIterations) {
+            why = "no convergence in " + std::to_string(kMinTimeNonlinearIterations) +
+                  " iterations; the end error reached " + formatNumber(std::abs(err(0)), 2) +
+                  " rad and " + formatNumber(std::abs(err(1)), 2) + " rad/s";
             break;
         }
         ++it;
@@ -560,8 +585,10 @@ MinTimeNonlinear refineMinTimeNonlinear(const MinTimeProblem& p, const ArmParame
         out.finalError = err;
     } else {
         out.converged = false;
-        out.message = "min-time: the nonlinear refinement did not converge (" + why +
-                      "); the linear sequence is kept";
+        out.message = "min-time: the nonlinear refinement did not converge (" + why + ", targets " +
+                      formatNumber(kMinTimeNonlinearAngleTolerance) + " rad and " +
+                      formatNumber(kMinTimeNonlinearVelocityTolerance) +
+                      " rad/s); the linear sequence is kept";
         out.samples = linear.samples;
         out.torque = linear.torque;
         out.finalError = nonlinearEndState(arm, T, substeps, x0, linear.torque) - target;

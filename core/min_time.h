@@ -30,6 +30,16 @@ inline constexpr int kMinTimeMaxSamples = 1000;
 /// (each component of x(N) - (theta_r, 0) on the sampled linear model).
 inline constexpr double kMinTimeEndTolerance = 1e-10;
 
+/// The budget of one LP (README, "Solver budgets"): 100 + 20 N dual simplex iterations for N
+/// torques, and kMinTimeLpSeconds of CPU time (an LP of N = 1000 takes a few milliseconds; the
+/// time is a guard, never reached in the tests). An LP stopped there counts as infeasible.
+inline constexpr int minTimeLpIterations(int torques) { return 100 + 20 * torques; }
+inline constexpr double kMinTimeLpSeconds = 2.0;
+
+/// The budget of the nonlinear refinement: linearize-and-solve iterations (each at most one LP,
+/// 2 N + 1 sample sensitivities and 7 simulations of N samples).
+inline constexpr int kMinTimeNonlinearIterations = 40;
+
 /// The nonlinear refinement's targets (docs/method.md section 10): rad and rad/s.
 inline constexpr double kMinTimeNonlinearAngleTolerance = 1e-6;
 inline constexpr double kMinTimeNonlinearVelocityTolerance = 1e-5;
@@ -51,7 +61,14 @@ struct MinTimeSequence {
     double time = 0.0;          ///< N T, s
     std::vector<double> torque; ///< u(0) ... u(N-1), absolute torques in N m, |u| <= umax
     Eigen::Vector2d final = Eigen::Vector2d::Zero(); ///< x(N) = (theta, omega) on the linear model
+    /// Empty, or that some LP of the search stopped at its budget (minTimeBudgetWords()), so N
+    /// may be more than the least.
+    std::string note;
 };
+
+/// "3 LPs stopped at their budget (100 + 20 N simplex iterations or 2 s each) and counted as
+/// infeasible", for the messages.
+std::string minTimeBudgetWords(int stops);
 
 /// The end state (theta, omega) of the sampled linear model after `torque` (absolute, N m) from
 /// x0 = (theta, omega): the recurrence X(k+1) = G X(k) + H (u(k) - u0).
@@ -65,8 +82,9 @@ Eigen::Vector2d linearEndState(const MinTimeProblem& problem, const Eigen::Vecto
 /// section 10). Throws std::invalid_argument for umax not positive and finite, maxSamples
 /// outside [1, 100000] or a non-finite x0, and std::runtime_error naming --umax and the holding
 /// torque when |u_ss| > umax (the setpoint cannot be held), or naming the bound when no
-/// N <= maxSamples reaches it. Every LP has an iteration cap: it never hangs. A caller that
-/// knows every N < atLeast infeasible (a shrinking horizon that broke) passes it: the search
+/// N <= maxSamples reaches it. Every LP has an iteration and a time budget: it never hangs;
+/// the LPs stopped there are named in the exception's message or in MinTimeSequence::note. A caller
+/// that knows every N < atLeast infeasible (a shrinking horizon that broke) passes it: the search
 /// then tries atLeast, atLeast + 1, atLeast + 3, ... first.
 MinTimeSequence solveMinTime(const MinTimeProblem& problem, const Eigen::Vector2d& x0,
                              int maxSamples = kMinTimeMaxSamples, int atLeast = 1);
@@ -93,6 +111,10 @@ public:
     bool solveColumns(const Eigen::Matrix2Xd& columns, const Eigen::Vector2d& rhs, double umax,
                       double center, std::vector<double>& torque);
 
+    /// How many of this solver's LPs stopped at their budget (Clp's status 3: the iteration
+    /// cap minTimeLpIterations() or kMinTimeLpSeconds) since it was made.
+    int budgetStops() const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
@@ -118,8 +140,9 @@ struct MinTimeNonlinear {
 /// sensitivities to each torque), solves the LP of MinTimeSolver::solveColumns for the next
 /// sequence (a step halved while it does not reduce the error), and adds a sample (holding
 /// u_ss) when that LP is infeasible; until the end error meets 1e-6 rad and 1e-5 rad/s. On
-/// failure (iteration cap, samples beyond kMinTimeMaxSamples) converged is false, the message
-/// says why, and the sequence is the linear one with its error on the nonlinear arm. Throws
+/// failure (kMinTimeNonlinearIterations used, samples beyond kMinTimeMaxSamples, an end state
+/// that is not finite) converged is false, the message says why and the error reached, and the
+/// sequence is the linear one with its error on the nonlinear arm. Throws
 /// std::invalid_argument for substeps < 1 or an arm linearize() refuses.
 MinTimeNonlinear refineMinTimeNonlinear(const MinTimeProblem& problem, const ArmParameters& arm,
                                         int substeps, const Eigen::Vector2d& x0,

@@ -112,6 +112,7 @@ std::string tuneReport(const TuneResult& result, const TuneSpec& spec, ReportFor
         j["feasible"] = result.feasible;
         j["objectiveValue"] = result.objective;
         j["evaluations"] = result.evaluations;
+        j["message"] = result.message.empty() ? ordered_json() : ordered_json(result.message);
         j["seed"] = spec.seed;
         ordered_json fields = ordered_json::object();
         for (const TuneVariable& v : spec.vary) {
@@ -135,6 +136,9 @@ std::string tuneReport(const TuneResult& result, const TuneSpec& spec, ReportFor
     text += "Objective (" + std::string(objective) + "): " + formatNumber(result.objective, 6) +
             "; " + std::to_string(result.evaluations) + " evaluations, seed " +
             std::to_string(spec.seed) + "\n";
+    if (!result.message.empty()) {
+        text += "Note: " + result.message + "\n";
+    }
     return text;
 }
 

@@ -262,7 +262,7 @@ std::string measureText(const RequirementResult& r) {
     }
     const double v = *r.measure.value;
     if (std::isinf(v)) {
-        return "inf";
+        return "infinite"; // in words: a margin nothing limits (no crossover)
     }
     const std::string unit = requirementUnit(r.requirement);
     return formatNumber(v, 6) + (unit.empty() ? "" : " " + unit);

@@ -94,7 +94,7 @@ std::vector<RequirementResult> checkRequirements(const DesignInput& input, const
 bool allPass(const std::vector<RequirementResult>& results);
 
 /// "PASS settling<=0.8: 0.6 s (bound 0.8 s)"-style text of a measure: the value with its
-/// unit, "inf", or the reason there is none.
+/// unit, "infinite" (a margin nothing limits), or the reason there is none.
 std::string measureText(const RequirementResult& r);
 
 } // namespace armtune

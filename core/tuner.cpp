@@ -10,6 +10,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -148,7 +149,13 @@ public:
     }
 
     void run(nlopt::algorithm algorithm, int evaluations, std::vector<double> x) {
-        if (evaluations <= 0) {
+        const double left =
+            m_spec.maxSeconds - std::chrono::duration<double>(Clock::now() - m_began).count();
+        if (evaluations <= 0 || m_outOfTime) {
+            return;
+        }
+        if (!(left > 0.0)) {
+            m_outOfTime = true;
             return;
         }
         const auto n = static_cast<unsigned>(x.size());
@@ -157,10 +164,11 @@ public:
         opt.set_upper_bounds(std::vector<double>(n, 1.0));
         opt.set_min_objective(&Tuner::objective, this);
         opt.set_maxeval(evaluations);
+        opt.set_maxtime(left);
         opt.set_xtol_rel(1e-6);
         double f = 0.0;
         try {
-            opt.optimize(x, f);
+            m_outOfTime = opt.optimize(x, f) == nlopt::MAXTIME_REACHED;
         } catch (const nlopt::forced_stop&) {
         } catch (const nlopt::roundoff_limited&) {
             // the best point so far is kept (m_bestFeasible, m_bestClosest)
@@ -174,6 +182,7 @@ public:
     }
 
     TuneResult tune() {
+        m_began = Clock::now();
         nlopt::srand(m_spec.seed);
         run(nlopt::GN_CRS2_LM, m_spec.globalEvaluations, startPosition());
         run(nlopt::LN_SBPLX, m_spec.localEvaluations, best().x);
@@ -190,6 +199,12 @@ public:
         r.feasible = allPass(r.results);
         r.objective = b.objective;
         r.evaluations = m_evaluations;
+        if (m_outOfTime) {
+            r.message = "the tuner stopped at its time budget of " +
+                        formatNumber(m_spec.maxSeconds, 3) + " s after " +
+                        std::to_string(m_evaluations) + " of " + std::to_string(m_budget) +
+                        " evaluations; the best design found by then is kept";
+        }
         return r;
     }
 
@@ -204,6 +219,9 @@ private:
     int m_evaluations = 0;
     double m_scale = 1.0;
     bool m_stopped = false;
+    bool m_outOfTime = false; ///< a search ended at TuneSpec::maxSeconds
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point m_began;
     std::exception_ptr m_error; ///< what a scoring threw
     bool m_searching = false;   ///< past the start's scoring: evaluations are reported
     Scored m_bestFeasible, m_bestClosest;
@@ -320,6 +338,10 @@ TuneResult tune(const DesignInput& start, const TuneSpec& spec, const TuneProgre
     }
     if (spec.vary.empty()) {
         throw std::invalid_argument("tune: nothing to vary");
+    }
+    if (!(spec.maxSeconds > 0.0)) {
+        throw std::invalid_argument("tune: the time budget must be positive (got " +
+                                    formatNumber(spec.maxSeconds) + " s)");
     }
     if (std::none_of(start.requirements.begin(), start.requirements.end(),
                      [](const Requirement& r) { return r.enabled; })) {

@@ -51,6 +51,11 @@ struct TuneSpec {
     std::uint64_t seed = 1;
     int globalEvaluations = 1500; ///< of the random search
     int localEvaluations = 500;   ///< of the subplex polish
+    /// The time budget of both searches together, s (NLopt's maxtime; README, "Solver
+    /// budgets"): a guard for designs whose every simulation is long (2000 evaluations of a
+    /// response of 10^5 samples take minutes). The same start, spec and seed give the same
+    /// result unless it is reached; then TuneResult::message says so.
+    double maxSeconds = 300.0;
 };
 
 struct TuneResult {
@@ -62,6 +67,9 @@ struct TuneResult {
     bool feasible = false;
     double objective = 0.0; ///< its objective, in the objective's unit
     int evaluations = 0;    ///< designs evaluated
+    /// Empty, or why the search ended before its evaluations were used ("the tuner stopped at
+    /// its time budget of 300 s after 812 of 2000 evaluations; ...").
+    std::string message;
 };
 
 /// Called after each evaluation with the count so far and the budget.

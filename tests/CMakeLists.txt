@@ -11,7 +11,7 @@ endfunction()
 
 foreach(unit reference discretization deadbeat lqr simulation metrics validation design_file accuracy
              report sweep decimation envelope real_arm margins robustness robustness_band schemas
-             controllers min_time requirements)
+             controllers min_time requirements solver_envelope)
     armtune_add_test(test_${unit} SOURCES core/test_${unit}.cpp LIBS armtune_core)
 endforeach()
 

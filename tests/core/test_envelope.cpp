@@ -15,6 +15,7 @@
 //   is not finite is null in JSON and said in words elsewhere ("too large to estimate", "no
 //   correct digits").
 
+#include "bad_words.h"
 #include "compare.h"
 #include "sanitizer.h"
 
@@ -247,41 +248,8 @@ void checkResponses(const Evaluation& e, const std::string& row, std::vector<std
     }
 }
 
-/// Where `text` holds "nan" or "inf" as a word (case-insensitive; "infinite" and
-/// "information" are other words) or a negative count ("-35 of 16"); npos if nowhere. A plain
-/// scan: std::regex takes seconds on a header with 10^5 finite-horizon gains.
-std::size_t badWordAt(const std::string& text) {
-    auto letter = [&](std::size_t i) {
-        return i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])) != 0;
-    };
-    auto digit = [&](std::size_t i) {
-        return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) != 0;
-    };
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const auto lower = [&](std::size_t k) {
-            return static_cast<char>(std::tolower(static_cast<unsigned char>(text[k])));
-        };
-        if (letter(i) && i + 3 <= text.size() && !(i > 0 && letter(i - 1)) && !letter(i + 3)) {
-            const char a = lower(i), b = lower(i + 1), c = lower(i + 2);
-            if ((a == 'n' && b == 'a' && c == 'n') || (a == 'i' && b == 'n' && c == 'f')) {
-                return i;
-            }
-        }
-        if (text[i] == '-' && digit(i + 1) && !(i > 0 && (letter(i - 1) || digit(i - 1)))) {
-            std::size_t j = i + 1;
-            while (digit(j) || (j < text.size() && text[j] == '.')) {
-                ++j;
-            }
-            if (text.compare(j, 4, " of ") == 0 && digit(j + 4)) {
-                return i;
-            }
-        }
-    }
-    return std::string::npos;
-}
-
 /// Every text of `e` a user reads: the warnings, the design report in each format and the
-/// margins report; none may have a bad word (badWordAt()).
+/// margins report; none may have a bad word (test::badWordAt()).
 void checkTexts(const Evaluation& e, const std::string& row, std::vector<std::string>& failures) {
     std::vector<std::pair<std::string, std::string>> texts;
     for (const std::string& w : e.warnings()) {
@@ -303,7 +271,7 @@ void checkTexts(const Evaluation& e, const std::string& row, std::vector<std::st
                            marginsReport(e.margins, f));
     }
     for (const auto& [what, text] : texts) {
-        if (const std::size_t at = badWordAt(text); at != std::string::npos) {
+        if (const std::size_t at = test::badWordAt(text); at != std::string::npos) {
             failures.push_back(row + ": " + what + ": \"..." +
                                text.substr(at < 60 ? 0 : at - 60, 100) + "...\"");
         }

@@ -251,7 +251,7 @@ void TestMinTime::fixedHorizon() {
         QVERIFY(solveFixedHorizon(p, start(in), N, u));
         QCOMPARE(static_cast<int>(u.size()), N);
         checkLinear(p, start(in),
-                    MinTimeSequence{N, N * in.period, u, linearEndState(p, start(in), u)});
+                    MinTimeSequence{N, N * in.period, u, linearEndState(p, start(in), u), ""});
         double cost = 0.0;
         for (double uk : u) {
             cost += std::abs(uk - p.holdingTorque);
