@@ -235,6 +235,8 @@ hold; 1 when no design was found (the closest is printed with what it misses, by
   --objective cost|settling|peak-torque
                                     default cost: J of eq. (17) with the starting Q and R,
                                     times T / T_start
+  --max-seconds S                   the time budget, default 300 s (up to 86400): the search
+                                    stops there with the best design so far and a warning
   --plant nonlinear|linear          default nonlinear
   --format markdown|json            default: the lines
   --output DESIGN.json              write the design found as a design file (only when every
@@ -683,6 +685,7 @@ int runTune(const Options& o, std::ostream& out, std::ostream& err) {
     spec.plant = o.plant;
     spec.objective = o.objective;
     spec.seed = static_cast<std::uint64_t>(o.input.sensor.seed);
+    spec.maxSeconds = o.maxSeconds;
     spec.vary = parseTuneVariables(o.vary, o.input, o.controller);
     const TuneResult result = tune(o.input, spec);
     Options report = o;

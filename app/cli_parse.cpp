@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 #include "design_file.h"
 #include "min_time_study.h"
+#include "number_format.h"
 #include "validation.h"
 
 #include <algorithm>
@@ -171,8 +172,8 @@ const std::vector<CommandFlag>& commandFlags(const std::string& command) {
                                                 {"--output", true},
                                                 {"--save", true}};
     static const std::vector<CommandFlag> tune{
-        {"--controller", true}, {"--plant", true},  {"--vary", true}, {"--objective", true},
-        {"--format", true},     {"--output", true}, {"--save", true}};
+        {"--controller", true},  {"--plant", true},  {"--vary", true},   {"--objective", true},
+        {"--max-seconds", true}, {"--format", true}, {"--output", true}, {"--save", true}};
     static const std::vector<CommandFlag> explore{
         {"--controller", true}, {"--plant", true},  {"--r", true},
         {"--q1", true},         {"--period", true}, {"--threads", true},
@@ -436,6 +437,15 @@ bool tuneFlag(Options& o, const std::string& flag, const std::string& value) {
         }
         throw UsageError("--objective: unknown objective '" + value +
                          "' (valid: " + enumNameList<TuneObjective>() + ")");
+    }
+    if (flag == "--max-seconds") {
+        const double seconds = parseNumber(flag, value);
+        if (!(seconds > 0.0 && seconds <= kMaxTuneSeconds)) {
+            throw UsageError(flag + ": the time budget must be in (0, " +
+                             formatNumber(kMaxTuneSeconds) + "] s (got " + value + ")");
+        }
+        o.maxSeconds = seconds;
+        return true;
     }
     return (flag == "--controller" || flag == "--plant") && simulateFlag(o, flag, value);
 }

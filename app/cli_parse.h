@@ -47,7 +47,8 @@ struct Options {
     std::string vary = "q1,q2,r"; ///< --vary: the fields the tuner varies (deadbeat: period)
     bool varyGiven = false;
     TuneObjective objective = TuneObjective::Cost;
-    std::optional<GridSpec> rGrid, q1Grid; ///< explore --r, --q1 FROM:TO:COUNT
+    double maxSeconds = TuneSpec{}.maxSeconds; ///< --max-seconds: the tuner's time budget, s
+    std::optional<GridSpec> rGrid, q1Grid;     ///< explore --r, --q1 FROM:TO:COUNT
     // codegen
     CodePrecision precision = CodePrecision::Double; ///< --precision
     bool controllerGiven = false;                    ///< --controller (codegen needs it)

@@ -339,8 +339,9 @@ TuneResult tune(const DesignInput& start, const TuneSpec& spec, const TuneProgre
     if (spec.vary.empty()) {
         throw std::invalid_argument("tune: nothing to vary");
     }
-    if (!(spec.maxSeconds > 0.0)) {
-        throw std::invalid_argument("tune: the time budget must be positive (got " +
+    if (!(spec.maxSeconds > 0.0 && spec.maxSeconds <= kMaxTuneSeconds)) {
+        throw std::invalid_argument("tune: the time budget must be in (0, " +
+                                    formatNumber(kMaxTuneSeconds) + "] s (got " +
                                     formatNumber(spec.maxSeconds) + " s)");
     }
     if (std::none_of(start.requirements.begin(), start.requirements.end(),

@@ -43,6 +43,9 @@ struct TuneVariable {
 std::vector<TuneVariable> parseTuneVariables(const std::string& text, const DesignInput& start,
                                              Controller controller);
 
+/// The largest time budget a tune takes (a day), s.
+inline constexpr double kMaxTuneSeconds = 86400.0;
+
 struct TuneSpec {
     Controller controller = Controller::Lqr; ///< lqr, lqi or deadbeat
     Plant plant = Plant::Nonlinear;
@@ -54,7 +57,7 @@ struct TuneSpec {
     /// The time budget of both searches together, s (NLopt's maxtime; README, "Solver
     /// budgets"): a guard for designs whose every simulation is long (2000 evaluations of a
     /// response of 10^5 samples take minutes). The same start, spec and seed give the same
-    /// result unless it is reached; then TuneResult::message says so.
+    /// result unless it is reached; then TuneResult::message says so. In (0, kMaxTuneSeconds].
     double maxSeconds = 300.0;
 };
 
@@ -77,8 +80,9 @@ using TuneProgress = std::function<void(int evaluations, int budget)>;
 
 /// Tunes `start` to its requirements (the enabled ones). Throws std::invalid_argument when
 /// `start` is invalid, has no enabled requirement, the controller is not one the tuner
-/// designs, or nothing is varied; StudyStopped (robustness.h) when `stop` became true. The
-/// same start, spec and seed give the same result.
+/// designs, nothing is varied or the time budget is outside (0, kMaxTuneSeconds]; StudyStopped
+/// (robustness.h) when `stop` became true. The same start, spec and seed give the same result
+/// unless the time budget ends the search (TuneResult::message).
 TuneResult tune(const DesignInput& start, const TuneSpec& spec, const TuneProgress& progress = {},
                 const std::atomic<bool>* stop = nullptr);
 

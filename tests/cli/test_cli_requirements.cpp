@@ -4,6 +4,7 @@
 
 #include "cli_run.h"
 
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QTest>
@@ -21,6 +22,7 @@ private slots:
     void checkJsonAndDesignFile();
     void tuneThenCheck();
     void tuneInfeasible();
+    void tuneTimeBudget();
     void explore();
 };
 
@@ -167,6 +169,37 @@ void TestCliRequirements::tuneInfeasible() {
     QVERIFY(t.out.contains("misses by"));
     QVERIFY(t.err.contains("--output is not written"));
     QVERIFY(!QFile::exists(path));
+}
+
+void TestCliRequirements::tuneTimeBudget() {
+    // 2000 evaluations of 2000 samples of 10 RK4 steps take seconds; a budget of 0.2 s stops
+    // the search, with a warning on stderr and the note in the report (README, "Solver
+    // budgets"). The exit status is the result's: the closest design misses.
+    const QStringList design{"--period",   "0.01", "--duration", "20",
+                             "--substeps", "10",   "--require",  "settling<=0.5"};
+    QElapsedTimer timer;
+    timer.start();
+    const Run t = runCli(QStringList{"tune", "--vary", "q1,r", "--max-seconds", "0.2"} + design);
+    const qint64 ms = timer.elapsed();
+    QVERIFY2(t.err.contains("armtune-cli: warning: tune: the tuner stopped at its time budget of "
+                            "0.2 s after "),
+             t.err.constData());
+    QVERIFY(t.out.contains("Note: the tuner stopped at its time budget of 0.2 s"));
+    QVERIFY(t.exitCode == 0 || t.exitCode == 1);
+    QVERIFY2(ms < 20000, QByteArray::number(ms)); // the budget, and one start-up and report
+    const Run j = runCli(
+        QStringList{"tune", "--vary", "q1,r", "--max-seconds", "0.2", "--format", "json"} + design);
+    QVERIFY(json(j.out)["message"].toString().startsWith("the tuner stopped at its time budget"));
+    // Without a budget reached the message is null.
+    const Run quick =
+        runCli({"tune", "--vary", "r", "--require", "settling<=5", "--format", "json"});
+    QCOMPARE(quick.exitCode, 0);
+    QVERIFY(json(quick.out)["message"].isNull());
+    for (const char* bad : {"0", "-1", "1e9", "soon"}) {
+        const Run b = runCli(QStringList{"tune", "--vary", "r", "--max-seconds", bad} + design);
+        QCOMPARE(b.exitCode, 2);
+        QVERIFY2(b.err.contains("--max-seconds: "), b.err.constData());
+    }
 }
 
 void TestCliRequirements::explore() {

@@ -90,6 +90,8 @@ void TestCliScripting::failedDesignExitsThree() {
                             "the sampling period T = 0.4788355371 s is singular"),
              j.err.constData());
     QVERIFY(j.err.contains("the steady-state LQR could not be designed: no stabilizing"));
+    // ... saying what the Riccati iterations reached (README, "Solver budgets").
+    QVERIFY2(j.err.contains("; the doubling algorithm converged in "), j.err.constData());
     // The report is still written, with the errors in it.
     const QJsonObject report = json(j.out);
     QVERIFY(report["deadbeat"].toObject()["error"].toString().contains("singular"));

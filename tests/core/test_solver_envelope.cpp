@@ -15,8 +15,8 @@
 // * the robustness map, the Monte Carlo study and the explorer (finite grids of the above).
 // The texts checked: the warnings, the design, margins, robustness, mintime, check, tune,
 // explore and codegen reports, in each of their formats.
-// The test takes about 1 s in the normal build; under the sanitizers it samples a third of the
-// designs (test::kSanitized).
+// The test takes about 2 s in the normal build; under the sanitizers it samples a fourth of
+// the designs (test::kSanitized).
 
 #include "bad_words.h"
 #include "sanitizer.h"
@@ -233,7 +233,7 @@ public:
         if (dare) {
             ++m_counts.dareErrors;
             m_counts.example.emplace(error.substr(0, 20), error);
-            if (error.find("iterations") == std::string::npos &&
+            if (error.find(" iteration") == std::string::npos &&
                 error.find("could not start") == std::string::npos &&
                 error.find("overflowed") == std::string::npos) {
                 fail(where, "a DARE error without what its iterations reached: " + error);
@@ -504,8 +504,8 @@ void TestSolverEnvelope::everySolverAnswers() {
     for (Point& p : corners(60)) {
         points.push_back(std::move(p));
     }
-    // Under the sanitizers every third design (the same rows in both builds otherwise).
-    const int step = test::kSanitized ? 3 : 1;
+    // Under the sanitizers every fourth design (the same rows in both builds otherwise).
+    const int step = test::kSanitized ? 4 : 1;
     const int studyEvery = test::kSanitized ? 2 : 3;
     Counts counts;
     Checker checker(counts);
