@@ -64,6 +64,7 @@ private slots:
     void plantSwitchChangesCurves();
     void togglesHideResponses();
     void singularPeriodKeepsLqr();
+    void failedRiccatiSaysWhatItReached();
     void disturbanceMarkers();
     void invalidInputKeepsLastGood();
     void hoverShowsValues();
@@ -257,6 +258,25 @@ void TestMainWindow::singularPeriodKeepsLqr() {
     QVERIFY(w.gains()->error(Controller::Deadbeat).isEmpty());
     QVERIFY(errors->isHidden());
     QVERIFY(w.gains()->warnings().isEmpty());
+}
+
+void TestMainWindow::failedRiccatiSaysWhatItReached() {
+    // Q = 0 on the undamped arm below horizontal: its oscillation is on the unit circle and
+    // unseen by Q, so no stabilizing P exists. The window says why and what the iterations
+    // reached (README, "Solver budgets"), and the deadbeat and its responses stay.
+    MainWindow w;
+    w.parameters()->control("q1")->setValue(0.0);
+    w.parameters()->control("q2")->setValue(0.0);
+    const QString err = w.gains()->error(Controller::Lqr);
+    QVERIFY2(err.contains("no stabilizing solution"), qPrintable(err));
+    QVERIFY2(err.contains("the doubling algorithm ") && err.contains(" iteration"),
+             qPrintable(err));
+    auto* errors = w.gains()->findChild<QLabel*>("controllerErrors");
+    QVERIFY(errors && !errors->isHidden());
+    QVERIFY(errors->text().contains("the doubling algorithm "));
+    QVERIFY(w.gains()->error(Controller::Deadbeat).isEmpty());
+    QVERIFY(w.plots()->graph(Quantity::Angle, Controller::Deadbeat, Plant::Nonlinear)->visible());
+    QVERIFY(!w.plots()->graph(Quantity::Angle, Controller::Lqr, Plant::Nonlinear)->visible());
 }
 
 void TestMainWindow::disturbanceMarkers() {
