@@ -43,6 +43,9 @@ struct TuneVariable {
 std::vector<TuneVariable> parseTuneVariables(const std::string& text, const DesignInput& start,
                                              Controller controller);
 
+/// The largest time budget a tune takes (a day), s.
+inline constexpr double kMaxTuneSeconds = 86400.0;
+
 struct TuneSpec {
     Controller controller = Controller::Lqr; ///< lqr, lqi or deadbeat
     Plant plant = Plant::Nonlinear;
@@ -51,6 +54,11 @@ struct TuneSpec {
     std::uint64_t seed = 1;
     int globalEvaluations = 1500; ///< of the random search
     int localEvaluations = 500;   ///< of the subplex polish
+    /// The time budget of both searches together, s (NLopt's maxtime; README, "Solver
+    /// budgets"): a guard for designs whose every simulation is long (2000 evaluations of a
+    /// response of 10^5 samples take minutes). The same start, spec and seed give the same
+    /// result unless it is reached; then TuneResult::message says so. In (0, kMaxTuneSeconds].
+    double maxSeconds = 300.0;
 };
 
 struct TuneResult {
@@ -62,6 +70,9 @@ struct TuneResult {
     bool feasible = false;
     double objective = 0.0; ///< its objective, in the objective's unit
     int evaluations = 0;    ///< designs evaluated
+    /// Empty, or why the search ended before its evaluations were used ("the tuner stopped at
+    /// its time budget of 300 s after 812 of 2000 evaluations; ...").
+    std::string message;
 };
 
 /// Called after each evaluation with the count so far and the budget.
@@ -69,8 +80,9 @@ using TuneProgress = std::function<void(int evaluations, int budget)>;
 
 /// Tunes `start` to its requirements (the enabled ones). Throws std::invalid_argument when
 /// `start` is invalid, has no enabled requirement, the controller is not one the tuner
-/// designs, or nothing is varied; StudyStopped (robustness.h) when `stop` became true. The
-/// same start, spec and seed give the same result.
+/// designs, nothing is varied or the time budget is outside (0, kMaxTuneSeconds]; StudyStopped
+/// (robustness.h) when `stop` became true. The same start, spec and seed give the same result
+/// unless the time budget ends the search (TuneResult::message).
 TuneResult tune(const DesignInput& start, const TuneSpec& spec, const TuneProgress& progress = {},
                 const std::atomic<bool>* stop = nullptr);
 
