@@ -79,7 +79,7 @@ std::string requirementProblem(const Requirement& r) {
 
 std::string requirementExpression(const Requirement& r) {
     return std::string(r.robust ? "robust:" : "") + enumName(r.kind) +
-           (isUpperBound(r.kind) ? "<=" : ">=") + formatNumber(r.bound) + (r.inSamples ? "T" : "");
+           (isUpperBound(r.kind) ? "<=" : ">=") + formatExact(r.bound) + (r.inSamples ? "T" : "");
 }
 
 Requirement parseRequirement(const std::string& text) {

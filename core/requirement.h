@@ -90,6 +90,8 @@ const char* requirementShortName(RequirementKind k);
 std::string requirementProblem(const Requirement& r);
 
 /// The text form, as the command line reads it: "settling<=0.8", "robust:delay-margin>=0.5T".
+/// The bound is written exactly (formatExact(): the shortest text that reads back to it), so
+/// parseRequirement() gives `r` again and designCommandLine() reproduces the design.
 std::string requirementExpression(const Requirement& r);
 
 /// Parses the text form ("[robust:]KIND<=BOUND" or ">=", BOUND a number, "0.5T" in samples

@@ -73,6 +73,12 @@ void TestRequirements::textForm() {
     QCOMPARE(d.bound, 0.5);
     QCOMPARE(QString(requirementUnit(d)), QString("T"));
     QCOMPARE(req("steady-error<=1e-3").bound, 1e-3);
+    // Found by fuzz_requirements: the text form kept 10 digits, so it read back as another
+    // bound; it is exact now.
+    const Requirement fine = req("settling<=0.12345678912345");
+    QCOMPARE(QString::fromStdString(requirementExpression(fine)),
+             QString("settling<=0.12345678912345"));
+    QVERIFY(parseRequirement(requirementExpression(fine)) == fine);
     QVERIFY(!isUpperBound(RequirementKind::PhaseMargin));
     QVERIFY(isUpperBound(RequirementKind::SensitivityPeak));
 }
