@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,12 +61,35 @@ void marginLines(std::ostringstream& out, const std::string& prefix, const LoopM
         << " /* Ms = max |1 / (1 + L)| */\n";
 }
 
+/// The shortest percentage p that --disturbance reads back as `fraction` (p / 100 equal to
+/// it): "7" for 0.07, whose product 0.07 * 100 is 7.000000000000001. A fraction that no
+/// percentage gives exactly (one from a design file) gets the nearest, formatExact(100 x).
+std::string percentText(double fraction) {
+    const double percent = fraction * 100.0;
+    auto readsBack = [fraction](const std::string& text) {
+        double v = 0.0;
+        const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+        return res.ec == std::errc() && v / 100.0 == fraction;
+    };
+    for (int digits = 1; digits <= 17; ++digits) {
+        if (const std::string t = formatNumber(percent, digits); readsBack(t)) {
+            return t;
+        }
+    }
+    for (const double p : {std::nextafter(percent, -HUGE_VAL), std::nextafter(percent, HUGE_VAL)}) {
+        if (const std::string t = formatExact(p); readsBack(t)) {
+            return t;
+        }
+    }
+    return formatExact(percent);
+}
+
 /// The disturbance as --disturbance takes it: 2:10%, 2:0.05rad, 3:0.05Nm, 3:0.05Nm/0.3.
 std::string disturbanceFlag(const Disturbance& d) {
     std::string size;
     switch (d.unit) {
     case DisturbanceUnit::FractionOfSetpoint:
-        size = formatExact(d.size * 100.0) + "%";
+        size = percentText(d.size) + "%";
         break;
     case DisturbanceUnit::Radians:
         size = formatExact(d.size) + "rad";

@@ -9,6 +9,7 @@
 #include "number_format.h"
 #include "report.h"
 #include "report_detail.h"
+#include "requirement.h"
 
 #include <nlohmann/json.hpp>
 
@@ -159,6 +160,7 @@ private slots:
     void parsesFormat();
     void checkScripts();
     void evaluateReusesDesign();
+    void commandLineIsExact();
 };
 
 void TestReport::designJsonKeys() {
@@ -655,6 +657,26 @@ void TestReport::evaluateReusesDesign() {
     DesignInput bad = presetInput(Preset::Paper);
     bad.simulation.duration = -1.0;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, evaluate(bad, &first));
+}
+
+void TestReport::commandLineIsExact() {
+    // Found by fuzz_cli: --disturbance 2:7% (a fraction 7 / 100 = 0.07) was written back as
+    // 2:7.000000000000001% (0.07 * 100), which reads as another fraction; a requirement's
+    // bound was cut to 10 digits. The command line the header prints must give the design
+    // again.
+    DesignInput in = presetInput(Preset::Paper);
+    Disturbance d;
+    d.time = 2.0;
+    d.size = 7.0 / 100.0;
+    d.unit = DisturbanceUnit::FractionOfSetpoint;
+    in.disturbances = {d};
+    d.size = 12.3456789012345 / 100.0;
+    in.disturbances.push_back(d);
+    in.requirements = {parseRequirement("settling<=0.12345678912345")};
+    const QString line = QString::fromStdString(designCommandLine(in));
+    QVERIFY2(line.contains(" --disturbance 2:7% --disturbance 2:12.3456789012345% "),
+             qPrintable(line));
+    QVERIFY2(line.endsWith(" --require settling<=0.12345678912345"), qPrintable(line));
 }
 
 QTEST_APPLESS_MAIN(TestReport)
