@@ -12,7 +12,9 @@
 // * On accepted options: the design passes validate(); it round-trips through the design file
 //   (what --save writes, --design reads back); each requirement's text form parses back to it;
 //   and the command line designCommandLine() writes ("armtune-cli design" plus those flags,
-//   as the reports print it) parses to the same design, the disabled requirements left out.
+//   as the reports print it) parses to the same design, the disabled requirements left out
+//   (and the values kept behind an off switch, --theta0 1 then --theta0 setpoint, which the
+//   line does not carry and nothing uses).
 // * The validation that the commands do before they compute: checkSweep() for sweep,
 //   checkExplore() for explore (tune's --vary is parsed in parse() itself).
 // * Running: run() into string streams for design, margins and simulate when the design is
@@ -31,6 +33,7 @@
 #include "cli_parse.h"
 #include "design_file.h"
 #include "explorer.h"
+#include "fields.h"
 #include "report.h"
 #include "requirement.h"
 #include "sweep.h"
@@ -120,12 +123,18 @@ void checkAccepted(const armtune::cli::Options& o) {
                                                expected.requirements.end(),
                                                [](const auto& r) { return !r.enabled; }),
                                 expected.requirements.end());
+    armtune::DesignInput again;
     try {
-        check(armtune::cli::parse(commandLineArgs(armtune::designCommandLine(o.input))).input ==
-              expected);
+        again = armtune::cli::parse(commandLineArgs(armtune::designCommandLine(o.input))).input;
     } catch (const std::exception&) {
         __builtin_trap(); // the command line the reports print is refused
     }
+    for (const armtune::FieldSpec& f : armtune::designFields()) {
+        if (f.hasSwitch() && !f.appliesTo(expected)) {
+            f.set(again, f.get(expected)); // the value behind an off switch is not on the line
+        }
+    }
+    check(again == expected);
 }
 
 } // namespace
