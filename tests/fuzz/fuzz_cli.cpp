@@ -17,11 +17,13 @@
 //   line does not carry and nothing uses).
 // * The validation that the commands do before they compute: checkSweep() for sweep,
 //   checkExplore() for explore (tune's --vary is parsed in parse() itself).
-// * Running: run() into string streams for design, margins and simulate when the design is
-//   small (at most kMaxRunSamples samples and kMaxRunSteps integration steps, no minimum-time
-//   law, at most 4 schedule points), so that one execution stays well under 10 ms; the exit
-//   status must be 0 or 3 and nothing may be an internal error. help, --help and --version
-//   run too and must print something with status 0.
+// * Running: run() into string streams for margins and simulate when the design is small (at
+//   most kMaxRunSamples samples and kMaxRunSteps integration steps, no minimum-time law, at
+//   most 4 schedule points), and for design when it has also half the samples and only the
+//   paper's controllers, so that one execution stays under about 7 ms of CPU with the
+//   sanitizers (parsing alone takes 1 to 2 ms); the exit status must be 0 or 3 and nothing
+//   may be an internal error. help, --help and --version run too and must print something
+//   with status 0.
 //
 // Not exercised: --design and --save (they read and write files: such inputs are skipped),
 // --output (parsed and checked, but a command with it is not run), and running robustness,
@@ -49,8 +51,8 @@
 namespace {
 
 /// The largest design run() is called on: samples (duration / period) and RK4 steps.
-constexpr double kMaxRunSamples = 400;
-constexpr double kMaxRunSteps = 4000;
+constexpr double kMaxRunSamples = 200;
+constexpr double kMaxRunSteps = 2000;
 
 void check(bool property) {
     if (!property) {
@@ -73,10 +75,16 @@ std::vector<std::string> commandLineArgs(const std::string& line) {
 bool cheapToRun(const armtune::cli::Options& o) {
     const armtune::DesignInput& in = o.input;
     const double samples = std::round(in.simulation.duration / in.period);
-    return (o.command == "design" || o.command == "margins" || o.command == "simulate") &&
-           !o.output && samples <= kMaxRunSamples &&
-           samples * in.simulation.substeps <= kMaxRunSteps && !in.controllers.minTime &&
-           (!in.controllers.scheduled || in.controllers.schedulePoints <= 4);
+    const bool small = !o.output && samples <= kMaxRunSamples &&
+                       samples * in.simulation.substeps <= kMaxRunSteps &&
+                       !in.controllers.minTime &&
+                       (!in.controllers.scheduled || in.controllers.schedulePoints <= 4);
+    // design evaluates every controller on both plants, with their margins: the paper's three
+    // only, and half the samples.
+    const bool paperOnly =
+        !in.controllers.lqi && !in.controllers.compensateDelay && !in.controllers.scheduled;
+    return small && (o.command == "margins" || o.command == "simulate" ||
+                     (o.command == "design" && paperOnly && 2 * samples <= kMaxRunSamples));
 }
 
 /// The checks a command makes before it computes, outside parse(); they throw
