@@ -75,6 +75,14 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     // through, it filled to that over some 6000 edits, most of the window's growth in memory.
     // 1 MB keeps what is drawn again and again (test_soak).
     QPixmapCache::setCacheLimit(kPixmapCacheKilobytes);
+#ifdef __GLIBC__
+    // A fixed mmap threshold: blocks of 64 kB and more (a study's results, a long response) are
+    // mapped on their own and given back whole when freed. glibc's default raises the threshold
+    // after the first such block is freed, and then they come from the heap, where they leave
+    // holes among the long-lived blocks: the soak's resident memory crept up 0.35 MB a
+    // thousand edits with its default, 0.2 MB with this (test_soak).
+    mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes);
+#endif
     m_document = new Document(this);
     m_evaluator = new Evaluator(this);
     m_parameters = new ParameterPanel;

@@ -70,6 +70,8 @@ class MainWindow : public QMainWindow {
 public:
     /// The limit the window sets on Qt's pixmap cache (QPixmapCache; Qt's default is 10 MB).
     static constexpr int kPixmapCacheKilobytes = 1024;
+    /// glibc's mmap threshold the window sets (mallopt M_MMAP_THRESHOLD).
+    static constexpr int kMmapThresholdBytes = 64 * 1024;
 
     explicit MainWindow(QSettings* settings = nullptr, QWidget* parent = nullptr);
 

@@ -2,12 +2,14 @@
 // a slider change to a finished replot in the design window (offscreen). Prints one line per
 // figure, "name: median unit". "bench_recompute loop" prints the Loop panel's figures alone.
 
+#include "document.h"
 #include "evaluation.h"
 #include "lane_integrator.h"
 #include "loop_panel.h"
 #include "main_window.h"
 #include "margins.h"
 #include "parameter_panel.h"
+#include "recovery.h"
 #include "response_plots.h"
 #include "robustness.h"
 #include "robustness_map.h"
@@ -25,8 +27,12 @@
 #include "evaluator.h"
 #include <QFile>
 #include <QSlider>
+#include <QTemporaryDir>
 
 #include <algorithm>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -332,6 +338,31 @@ void benchLoopPanel() {
     std::printf("loop panel update and draw: %.2f ms\n", drawn / 1e3);
 }
 
+/// Crash recovery's write (issue 17): the recovery file of the paper's example with one change,
+/// written atomically (a temporary, fsync, rename) as the idle timer does; and the
+/// malloc_trim the window makes at most once a second, after a thousand edits.
+void benchReliability() {
+    QTemporaryDir dir;
+    ui::MainWindow w;
+    w.setErrorSink([](const QString&) {});
+    w.enableRecovery(dir.filePath("recovery"));
+    ui::Document* doc = w.document();
+    const double write = medianMicroseconds(51, [&](int i) {
+        doc->setField("arm.mass", 0.1 + 0.001 * (i % 2), false);
+        w.recovery()->flush();
+    });
+    std::printf("recovery file written (atomic, fsync): %.2f ms\n", write / 1e3);
+#ifdef __GLIBC__
+    for (int i = 0; i < 1000; ++i) {
+        doc->setField("arm.length", 0.3 + 0.0001 * i, false);
+    }
+    QCoreApplication::processEvents();
+    const double trim = medianMicroseconds(21, [&](int) { malloc_trim(0); });
+    std::printf("malloc_trim after 1000 edits: %.2f ms\n", trim / 1e3);
+#endif
+    w.recovery()->discard();
+}
+
 /// The window's figures for N samples, in this order, and its resident memory at N = 10000.
 void benchWindow(int n) {
     WindowBench bench(n);
@@ -355,6 +386,10 @@ int main(int argc, char** argv) {
         benchLoopPanel();
         return 0;
     }
+    if (argc > 1 && std::string(argv[1]) == "reliability") { // recovery and trim alone
+        benchReliability();
+        return 0;
+    }
     if (argc > 1 && std::string(argv[1]) == "studies") { // the window with the studies alone
         WindowBench(1000).withStudies();
         WindowBench(90).withStudies();
@@ -376,6 +411,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     benchLoopPanel();
+    benchReliability();
     for (int n : {1000, 10000}) {
         benchWindow(n);
     }

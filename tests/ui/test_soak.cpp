@@ -284,7 +284,7 @@ void TestSoak::tenThousandEditsWithThePanelsShown() {
     // 10^4 edits; 1000 of the same sequence in the sanitizer builds, where memory is not
     // measured (AddressSanitizer's quarantine holds what was freed).
     const int total = test::kSanitized ? 1000 : 10000;
-    std::vector<double> megabytes;
+    std::vector<double> megabytes, atRest;
     QElapsedTimer clock;
     clock.start();
     for (int i = 0; i < total; ++i) {
@@ -299,6 +299,16 @@ void TestSoak::tenThousandEditsWithThePanelsShown() {
         }
         if (i % 50 == 49) {
             megabytes.push_back(residentMegabytes());
+        }
+        if (i % 1000 == 999) {
+            // At rest after each thousand: what the window keeps, without the working sets
+            // of the studies in flight (which the peaks above include).
+            QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy() &&
+                                         !w.robustness()->evaluator()->isBusy() &&
+                                         !w.explorer()->isBusy(),
+                                     60000);
+            QTest::qWait(50);
+            atRest.push_back(residentMegabytes());
         }
     }
     const double editSeconds = clock.elapsed() / 1000.0;
@@ -347,14 +357,21 @@ void TestSoak::tenThousandEditsWithThePanelsShown() {
               k / perThousand * 1000 + 999, peak(k));
     }
     const double first = peak(0), lastThousand = peak(megabytes.size() - perThousand);
+    QString rest;
+    for (double mb : atRest) {
+        rest += QString::number(mb, 'f', 1) + " ";
+    }
     qInfo("%d edits with the panels shown in %.1f s; robustness computed %d, stopped %d; "
-          "resident at most %.1f MB over the first thousand, %.1f MB over the last (%+.2f %%)",
+          "resident at most %.1f MB over the first thousand, %.1f MB over the last (%+.2f %%); "
+          "at rest after each thousand: %s MB",
           total, editSeconds, w.robustness()->evaluator()->computations(),
           w.robustness()->evaluator()->stopped(), first, lastThousand,
-          100.0 * (lastThousand - first) / first);
+          100.0 * (lastThousand - first) / first, qPrintable(rest));
 #if !ARMTUNE_SANITIZED
-    QVERIFY2(lastThousand < 1.05 * first,
-             qPrintable(QString("%1 MB -> %2 MB").arg(first).arg(lastThousand)));
+    // The growth the issue bounds: at rest after the first thousand edits and after the last
+    // (the peaks, with whatever the studies hold in flight at a sample, vary by ±1.5 MB).
+    QVERIFY2(atRest.back() < 1.05 * atRest.front(),
+             qPrintable(QString("%1 MB -> %2 MB").arg(atRest.front()).arg(atRest.back())));
 #endif
 }
 
