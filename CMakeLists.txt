@@ -17,10 +17,28 @@ if(ARMTUNE_WERROR)
 endif()
 
 option(ARMTUNE_FUZZ "Build the libFuzzer targets (needs clang; see scripts/fuzz)" OFF)
-option(ARMTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(ARMTUNE_SANITIZE)
+# ARMTUNE_SANITIZE: OFF, ON (AddressSanitizer and UndefinedBehaviorSanitizer: scripts/test's
+# second pass and scripts/fuzz) or thread (ThreadSanitizer: scripts/test's third pass). The
+# sanitizer builds keep only line tables (-g1), which is all a sanitizer's stack trace needs and
+# makes their objects several times smaller and quicker to compile and link than full -g.
+set(ARMTUNE_SANITIZE OFF CACHE STRING
+    "Sanitizers: OFF, ON (address and undefined behaviour) or thread")
+set_property(CACHE ARMTUNE_SANITIZE PROPERTY STRINGS OFF ON thread)
+string(TOLOWER "${ARMTUNE_SANITIZE}" ARMTUNE_SANITIZE_LOWER)
+if(ARMTUNE_SANITIZE_LOWER STREQUAL "thread")
+    # TSan runs code 5-15x slower and -O0 doubles that again: -O1 keeps the suite's run time
+    # within CI's budget while still keeping every memory access (TSan instruments them all).
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1 -O1)
+    add_link_options(-fsanitize=thread)
+    if(ARMTUNE_FUZZ)
+        message(FATAL_ERROR "ARMTUNE_FUZZ needs ARMTUNE_SANITIZE=ON, not thread")
+    endif()
+elseif(ARMTUNE_SANITIZE)
+    if(NOT ARMTUNE_SANITIZE_LOWER MATCHES "^(on|1|yes|true)$")
+        message(FATAL_ERROR "ARMTUNE_SANITIZE is '${ARMTUNE_SANITIZE}'; valid: OFF, ON, thread")
+    endif()
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                        -fno-sanitize-recover=all)
+                        -fno-sanitize-recover=all -g1)
     add_link_options(-fsanitize=address,undefined)
     if(ARMTUNE_FUZZ)
         # Every library gets libFuzzer's coverage instrumentation.
