@@ -106,6 +106,7 @@ set_tests_properties(test_requirements_window PROPERTIES ENVIRONMENT
 armtune_add_test(test_pins SOURCES ui/test_pins.cpp LIBS armtune_ui)
 armtune_add_test(test_app_icon SOURCES ui/test_app_icon.cpp LIBS armtune_ui)
 armtune_add_test(test_explorer_panel SOURCES ui/test_explorer_panel.cpp LIBS armtune_ui)
+armtune_add_test(test_workers SOURCES ui/test_workers.cpp LIBS armtune_ui)
 armtune_add_test(test_controllers_window SOURCES ui/test_controllers_window.cpp LIBS armtune_ui)
 set_tests_properties(test_controllers_window PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screens/1280x720.json")

@@ -119,12 +119,16 @@ void Evaluator::accept(std::shared_ptr<Evaluation> result) {
 
 std::vector<GainRow> Evaluator::gainSchedule(int count, bool setpointFollows) const {
     try {
-        return sweepGains(m_evaluation->input, GridSpec{-kPi, kPi, count},
-                          GridSpec{m_evaluation->input.period, m_evaluation->input.period, 1}, 1,
-                          setpointFollows);
+        return gainScheduleOf(m_evaluation->input, count, setpointFollows);
     } catch (const std::exception&) {
         return {}; // the last good input is valid, so this does not happen
     }
+}
+
+std::vector<GainRow> Evaluator::gainScheduleOf(const DesignInput& input, int count,
+                                               bool setpointFollows) {
+    return sweepGains(input, GridSpec{-kPi, kPi, count}, GridSpec{input.period, input.period, 1}, 1,
+                      setpointFollows);
 }
 
 Evaluation Evaluator::undisturbed() const { return undisturbedOf(*m_evaluation); }

@@ -45,6 +45,10 @@ public:
     /// Both controllers' gains over theta_0 in [-pi, pi] (`count` points) for the last good
     /// input, linearized at each theta_0.
     std::vector<GainRow> gainSchedule(int count = 181, bool setpointFollows = false) const;
+    /// The same for `input` (valid), on one thread: safe to call from any thread. Throws as
+    /// sweepGains().
+    static std::vector<GainRow> gainScheduleOf(const DesignInput& input, int count = 181,
+                                               bool setpointFollows = false);
     /// The last good input evaluated without its disturbances (the paper's Fig. 3), and with
     /// the paper's when it has none (Fig. 4).
     Evaluation undisturbed() const;

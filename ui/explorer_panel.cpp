@@ -135,10 +135,15 @@ ExplorerPanel::ExplorerPanel(QWidget* parent) : QWidget(parent) {
 }
 
 ExplorerPanel::~ExplorerPanel() {
+    stopWork();
+    m_pool.waitForDone();
+}
+
+void ExplorerPanel::stopWork() {
+    m_closing = true;
     if (m_stop) {
         *m_stop = true;
     }
-    m_pool.waitForDone();
 }
 
 void ExplorerPanel::setInput(const DesignInput& in) {
@@ -198,6 +203,9 @@ std::optional<ExploreSpec> ExplorerPanel::spec(QString& error) const {
 }
 
 void ExplorerPanel::request() {
+    if (m_closing) {
+        return;
+    }
     if (!m_shown) {
         m_pending = true;
         return;
@@ -219,6 +227,7 @@ void ExplorerPanel::start() {
         return;
     }
     m_running = true;
+    ++m_computations;
     m_stop = std::make_shared<std::atomic<bool>>(false);
     const std::uint64_t generation = ++m_generation;
     showMessage(tr("Designing %1 controllers…")
@@ -260,6 +269,9 @@ void ExplorerPanel::start() {
 void ExplorerPanel::finished(std::shared_ptr<const std::vector<ExplorePoint>> points, QString error,
                              std::uint64_t generation) {
     m_running = false;
+    if (m_closing) {
+        return;
+    }
     if (m_pending) {
         request();
         return;

@@ -56,6 +56,12 @@ public:
     /// own; and whether one is being computed.
     const std::vector<ExplorePoint>& points() const { return m_points; }
     bool isBusy() const { return m_running; }
+    /// How many explorations started (a change while one runs stops it; only the newest
+    /// change starts next).
+    int computations() const { return m_computations; }
+    /// Stops the exploration under way for good (the window is closing): nothing starts or
+    /// is drawn after.
+    void stopWork();
     QString message() const;
     /// The text hovering over point i shows.
     QString pointText(std::size_t i) const;
@@ -99,6 +105,8 @@ private:
     bool m_running = false;
     bool m_pending = false;
     bool m_shown = false;
+    bool m_closing = false;
+    int m_computations = 0;
     double m_seconds = 0.0;
 };
 

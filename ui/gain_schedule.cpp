@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QHBoxLayout>
+#include <QMetaObject>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -14,6 +15,7 @@ namespace armtune::ui {
 
 GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
     : QWidget(parent), m_source(std::move(source)) {
+    m_pool.setMaxThreadCount(1);
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("gainSchedulePlot");
     m_plot->setMinimumSize(300, 260);
@@ -79,9 +81,12 @@ GainSchedulePanel::GainSchedulePanel(Source source, QWidget* parent)
     layout->addLayout(row);
 }
 
+GainSchedulePanel::~GainSchedulePanel() { m_pool.waitForDone(); }
+
 bool GainSchedulePanel::setpointFollows() const { return m_follows->isChecked(); }
 
-void GainSchedulePanel::invalidate(double currentTheta0) {
+void GainSchedulePanel::invalidate(const DesignInput& input, double currentTheta0) {
+    m_input = input;
     m_theta0 = currentTheta0;
     m_dirty = true;
     if (m_shown && isVisible()) {
@@ -105,7 +110,47 @@ void GainSchedulePanel::showEvent(QShowEvent* event) {
 
 void GainSchedulePanel::refresh() {
     m_dirty = false;
-    m_rows = m_source(m_follows->isChecked());
+    if (m_running) {
+        m_pending = true; // computed when the running sweep ends, with the newest input
+        return;
+    }
+    m_running = true;
+    ++m_computations;
+    const std::uint64_t generation = ++m_generation;
+    m_pool.start(
+        [this, source = m_source, input = m_input, follows = m_follows->isChecked(), generation] {
+            std::vector<GainRow> rows;
+            try {
+                rows = source(input, follows);
+            } catch (const std::exception&) {
+                // A valid input (the evaluator's last good one) does not fail; nothing to draw.
+            }
+            QMetaObject::invokeMethod(
+                this,
+                [this, rows = std::move(rows), input, generation]() mutable {
+                    finished(std::move(rows), std::move(input), generation);
+                },
+                Qt::QueuedConnection);
+        });
+}
+
+void GainSchedulePanel::finished(std::vector<GainRow> rows, DesignInput input,
+                                 std::uint64_t generation) {
+    m_running = false;
+    if (m_pending) {
+        m_pending = false;
+        refresh();
+        return;
+    }
+    if (generation != m_generation) {
+        return;
+    }
+    m_rows = std::move(rows);
+    m_shownInput = std::move(input);
+    draw();
+}
+
+void GainSchedulePanel::draw() {
     for (int g = 0; g < 2; ++g) {
         QVector<double> wx, wy;
         for (const GainRow& r : m_rows) {

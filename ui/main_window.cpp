@@ -74,8 +74,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent)
     m_disturbances = new DisturbanceEditor;
     m_requirements = new RequirementsPanel;
     m_explorer = new ExplorerPanel;
-    m_schedule = new GainSchedulePanel(
-        [this](bool follows) { return m_evaluator->gainSchedule(181, follows); });
+    m_schedule = new GainSchedulePanel([](const DesignInput& in, bool follows) {
+        return Evaluator::gainScheduleOf(in, 181, follows);
+    });
     m_robustness = new RobustnessPanel;
     m_minTime = new MinTimePanel;
     m_pins = new Pins(this);
@@ -419,6 +420,13 @@ void MainWindow::connectPanels() {
     });
     connectPins();
 }
+
+MainWindow::~MainWindow() {
+    m_requirements->cancelTune();
+    m_explorer->stopWork();
+    m_robustness->evaluator()->stopWork();
+}
+
 bool MainWindow::openFile(const QString& path) {
     const QString error = m_document->open(path);
     if (!error.isEmpty()) {
@@ -740,7 +748,7 @@ void MainWindow::showEvaluation(std::shared_ptr<const Evaluation> shown) {
     m_poles->setEvaluation(e);
     m_arm->setEvaluation(m_shown);
     m_paper->setEvaluation(e);
-    m_schedule->invalidate(e.design.operatingPoint);
+    m_schedule->invalidate(e.input, e.design.operatingPoint);
     m_minTime->invalidate(e.input);
 }
 

@@ -66,6 +66,9 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit MainWindow(QSettings* settings = nullptr, QWidget* parent = nullptr);
+    /// Stops every worker (the tuner, the explorer, the robustness study) at once before the
+    /// panels wait for theirs, so that closing takes the longest of their stops, not the sum.
+    ~MainWindow() override;
 
     Evaluator* evaluator() const { return m_evaluator; }
     Document* document() const { return m_document; }

@@ -389,9 +389,7 @@ RequirementsPanel::RequirementsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 RequirementsPanel::~RequirementsPanel() {
-    if (m_stop) {
-        *m_stop = true;
-    }
+    cancelTune();
     m_pool.waitForDone();
 }
 
@@ -474,6 +472,10 @@ void RequirementsPanel::updateButtons() {
 
 void RequirementsPanel::startTune() {
     if (m_running) {
+        // The newest request wins: the running tune stops at its next evaluation and this one
+        // starts when it has (finished()), on the design as it is then.
+        m_restart = true;
+        *m_stop = true;
         return;
     }
     TuneSpec spec;
@@ -494,6 +496,7 @@ void RequirementsPanel::startTune() {
         return;
     }
     m_running = true;
+    ++m_runs;
     m_result.reset();
     m_applyClosest->setVisible(false);
     m_stop = std::make_shared<std::atomic<bool>>(false);
@@ -531,6 +534,7 @@ void RequirementsPanel::startTune() {
 }
 
 void RequirementsPanel::cancelTune() {
+    m_restart = false;
     if (m_stop) {
         *m_stop = true;
     }
@@ -561,7 +565,12 @@ void RequirementsPanel::finished(std::shared_ptr<const TuneResult> result, QStri
                                  TuneSpec spec) {
     m_running = false;
     m_stop.reset();
-    updateButtons();
+    updateButtons(); // the varied fields' boxes are enabled again: startTune() reads them
+    if (m_restart) { // a newer request came in: this result is stale, whatever it is
+        m_restart = false;
+        startTune();
+        return;
+    }
     if (!result) {
         m_progress->setValue(0);
         showMessage(error, !error.startsWith(tr("Tuning canceled")));

@@ -84,14 +84,19 @@ public:
     /// The last message (a refused bound, the tuner's outcome).
     QString message() const;
     bool isTuning() const { return m_running; }
+    /// How many tunes started (a request made while one runs stops it and starts anew).
+    int tuneRuns() const { return m_runs; }
     /// The last tuner result, when one ended.
     const std::optional<TuneResult>& lastResult() const { return m_result; }
 
 public slots:
     void addRequirement();
     void removeSelected();
-    /// Starts the tuner on the current design (nothing while one runs).
+    /// Starts the tuner on the current design. While one runs, that one stops at its next
+    /// evaluation and the tuner starts again on the design as it is then: the newest request
+    /// wins, and only it is applied.
     void startTune();
+    /// Stops the tune under way (at its next evaluation) and any request waiting behind it.
     void cancelTune();
     /// Applies the last result even though it misses a requirement (the closest).
     void applyClosest();
@@ -124,6 +129,8 @@ private:
     QThreadPool m_pool;
     std::shared_ptr<std::atomic<bool>> m_stop;
     bool m_running = false;
+    bool m_restart = false; ///< a newer request waits for the running tune to stop
+    int m_runs = 0;
     std::optional<TuneResult> m_result;
     std::optional<TuneSpec> m_resultSpec;
 };

@@ -137,11 +137,20 @@ RobustnessEvaluator::RobustnessEvaluator(QObject* parent) : QObject(parent) {
 }
 
 RobustnessEvaluator::~RobustnessEvaluator() {
-    m_superseded = true; // a study under way stops at its next job
+    stopWork();
     m_pool.waitForDone();
 }
 
+void RobustnessEvaluator::stopWork() {
+    m_closing = true;
+    m_pending.reset();
+    m_superseded = true; // a study under way stops at its next job
+}
+
 void RobustnessEvaluator::setRequest(const RobustnessRequest& request) {
+    if (m_closing) {
+        return;
+    }
     if (m_running) {
         // Replaces any older waiting request; the one running is dropped when it ends unless
         // it is this one.
@@ -198,12 +207,15 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
 }
 
 void RobustnessEvaluator::previewed(std::shared_ptr<const RobustnessResult> result) {
-    if (!m_pending) { // still the newest request
+    if (!m_pending && !m_closing) { // still the newest request
         emit computed(std::move(result));
     }
 }
 
 void RobustnessEvaluator::finished(std::shared_ptr<const RobustnessResult> result) {
+    if (m_closing) {
+        return;
+    }
     if (!result) { // stopped for a newer request, or for one that was taken back since
         ++m_stopped;
         const RobustnessRequest next = m_pending ? *m_pending : *m_running;

@@ -110,6 +110,9 @@ public:
     /// The nice value the last computation ran at (0 where it cannot be lowered).
     int workerNice() const { return m_workerNice; }
     void setThreads(unsigned threads) { m_threads = threads; }
+    /// Stops the study under way for good (the window is closing): it ends at its next arm,
+    /// and nothing starts or is published after.
+    void stopWork();
 
 signals:
     void computed(std::shared_ptr<const armtune::ui::RobustnessResult> result);
@@ -127,6 +130,7 @@ private:
     unsigned m_threads = 1;
     int m_computations = 0;
     int m_stopped = 0;
+    bool m_closing = false;
     std::atomic<int> m_workerNice{0};
     std::atomic<bool> m_superseded{false}; ///< a request waits: the running one ends early
 };

@@ -313,6 +313,7 @@ void TestWorkflow::gainSchedule() {
     h.window.findChild<QDockWidget*>("scheduleDock")->raise();
     QApplication::processEvents();
     QVERIFY(h.window.schedule()->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(!h.window.schedule()->isBusy(), 30000); // on its worker thread
     QCOMPARE(h.window.schedule()->rows().size(), std::size_t(181));
     QCOMPARE(h.window.schedule()->plot()->graph(0)->dataCount(), 181);
 }

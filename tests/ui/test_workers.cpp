@@ -1,0 +1,230 @@
+// Every worker of the window under the offscreen platform (issue 17, thread safety): the
+// evaluation, the robustness map and Monte Carlo, the tuner, the explorer and the gain
+// schedule each take a burst of requests, compute at most the one in flight and the newest,
+// and show the newest's result; and a window whose workers all run heavy jobs is destroyed
+// in under a second (scripts/test runs this test under ThreadSanitizer too, and under
+// AddressSanitizer, whose leak check at exit finds anything a stopped worker left behind).
+
+#include "sanitizer.h"
+
+#include "document.h"
+#include "evaluator.h"
+#include "explorer_panel.h"
+#include "gain_schedule.h"
+#include "main_window.h"
+#include "requirement.h"
+#include "requirements_panel.h"
+#include "robustness_evaluator.h"
+#include "robustness_panel.h"
+#include "tuner.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+
+using namespace armtune;
+using namespace armtune::ui;
+
+namespace {
+
+constexpr int kBurst = 12;
+constexpr int kTimeout = 120000; // ms: a sanitizer build under load; never a timing assertion
+
+/// The close bound: 1 s, the issue's; the sanitizer builds run the same code 5-80x slower, so
+/// there the bound is 10 s (their point is the races and the leaks, not the time).
+constexpr qint64 kCloseBoundMs = test::kSanitized ? 10000 : 1000;
+
+DesignInput withSetpoint(double setpoint) {
+    DesignInput in = presetInput(Preset::Paper);
+    in.setpoint = setpoint;
+    return in;
+}
+
+} // namespace
+
+class TestWorkers : public QObject {
+    Q_OBJECT
+private slots:
+    void evaluationBurst();
+    void robustnessBurst();
+    void tunerBurst();
+    void explorerBurst();
+    void scheduleBurst();
+    void closingStopsEveryWorker();
+};
+
+void TestWorkers::evaluationBurst() {
+    Evaluator e;
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 400.0; // 4000 samples x 10 substeps: in the background
+    const int before = e.evaluationCount();
+    for (int i = 0; i < kBurst; ++i) {
+        in.q1 = 1.0 + 0.5 * i;
+        e.setInput(in);
+    }
+    QVERIFY(e.isBusy());
+    QTRY_VERIFY_WITH_TIMEOUT(!e.isBusy(), kTimeout);
+    QVERIFY2(e.evaluationCount() - before <= 2,
+             qPrintable(QString::number(e.evaluationCount() - before)));
+    QCOMPARE(e.evaluation().input, in);
+}
+
+void TestWorkers::robustnessBurst() {
+    RobustnessEvaluator e;
+    RobustnessRequest r;
+    r.massRatio = {0.6, 1.4, 15};
+    r.second = {0.6, 1.4, 15};
+    r.monteCarlo = true;
+    r.arms = 200;
+    for (int i = 0; i < kBurst; ++i) {
+        r.input = robustnessInput(withSetpoint(0.3 + 0.02 * i));
+        e.setRequest(r);
+    }
+    QVERIFY(e.isBusy());
+    QTRY_VERIFY_WITH_TIMEOUT(!e.isBusy(), kTimeout);
+    QVERIFY2(e.computations() <= 2, qPrintable(QString::number(e.computations())));
+    QVERIFY(e.result());
+    QVERIFY(e.result()->request == r);
+    QVERIFY(!e.result()->preview());
+    QCOMPARE(e.result()->map.size(), std::size_t{15 * 15 * 2});
+    QVERIFY(e.result()->monteCarlo.has_value());
+    // The newest map is core's, cell by cell.
+    const std::vector<RobustnessRow> core =
+        mismatchMap(r.input, r.massRatio, r.second, r.axis, r.plant, 1, false);
+    QCOMPARE(e.result()->map.size(), core.size());
+    for (std::size_t i = 0; i < core.size(); ++i) {
+        QCOMPARE(e.result()->map[i].cost, core[i].cost);
+    }
+}
+
+void TestWorkers::tunerBurst() {
+    RequirementsPanel p;
+    std::vector<DesignInput> applied;
+    connect(&p, &RequirementsPanel::applyRequested, this,
+            [&applied](const DesignInput& after) { applied.push_back(after); });
+    DesignInput in = presetInput(Preset::Paper);
+    for (int i = 0; i < kBurst; ++i) {
+        in.requirements = {parseRequirement("settling<=" + std::to_string(0.7 + 0.02 * i))};
+        p.setInput(in);
+        p.startTune();
+    }
+    QVERIFY(p.isTuning());
+    QTRY_VERIFY_WITH_TIMEOUT(!p.isTuning(), kTimeout);
+    QCOMPARE(p.tuneRuns(), 2); // the first, stopped by the second, then the newest
+    QCOMPARE(applied.size(), std::size_t{1});
+    const DesignInput& after = applied.front();
+    QCOMPARE(after.requirements, in.requirements);
+    // The newest request's design: core's tuner on it, with the same seed.
+    TuneSpec spec;
+    spec.plant = Plant::Nonlinear;
+    spec.seed = static_cast<std::uint64_t>(in.sensor.seed);
+    spec.vary = parseTuneVariables("q1,q2,r", in, Controller::Lqr);
+    const TuneResult core = tune(in, spec);
+    QVERIFY(p.lastResult());
+    QCOMPARE(p.lastResult()->input.q1, core.input.q1);
+    QCOMPARE(p.lastResult()->input.r, core.input.r);
+    QCOMPARE(after.q1, core.input.q1);
+}
+
+void TestWorkers::explorerBurst() {
+    ExplorerPanel p;
+    p.rGrid()->setText("0.01:100:15");
+    p.q1Grid()->setText("0.1:100:15");
+    p.setShown(true);
+    DesignInput in = presetInput(Preset::Paper);
+    for (int i = 0; i < kBurst; ++i) {
+        in.r = 1.0 + 0.1 * i;
+        p.setInput(in);
+    }
+    QVERIFY(p.isBusy());
+    QTRY_VERIFY_WITH_TIMEOUT(!p.isBusy(), kTimeout);
+    QVERIFY2(p.computations() <= 2, qPrintable(QString::number(p.computations())));
+    QCOMPARE(p.points().size(), std::size_t{15 * 15 + 1});
+    QCOMPARE(p.points().back().r, in.r); // the last point is the current design
+    ExploreSpec here;
+    here.r = {in.r, in.r, 1};
+    here.q1 = {in.q1, in.q1, 1};
+    here.period = {in.period, in.period, 1};
+    here.logarithmic = false;
+    QCOMPARE(p.points().back().peakTorque, explore(in, here, 1).front().peakTorque);
+}
+
+void TestWorkers::scheduleBurst() {
+    int calls = 0; // on the worker thread, one at a time
+    GainSchedulePanel p([&calls](const DesignInput& in, bool follows) {
+        ++calls;
+        return Evaluator::gainScheduleOf(in, 181, follows);
+    });
+    p.invalidate(presetInput(Preset::Paper), presetInput(Preset::Paper).operatingPoint());
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    QTRY_VERIFY_WITH_TIMEOUT(!p.isBusy(), kTimeout);
+    const int before = p.computations();
+    DesignInput in;
+    for (int i = 0; i < kBurst; ++i) {
+        in = withSetpoint(0.3 + 0.02 * i);
+        in.arm.mass = 0.1 + 0.01 * i;
+        p.invalidate(in, in.operatingPoint());
+    }
+    QVERIFY(p.isBusy());
+    QTRY_VERIFY_WITH_TIMEOUT(!p.isBusy(), kTimeout);
+    QVERIFY2(p.computations() - before <= 2,
+             qPrintable(QString::number(p.computations() - before)));
+    QCOMPARE(calls, p.computations());
+    QCOMPARE(p.shownInput(), in);
+    const std::vector<GainRow> core = Evaluator::gainScheduleOf(in, 181, false);
+    QCOMPARE(p.rows().size(), core.size());
+    QCOMPARE(p.rows()[120].lqrK, core[120].lqrK);
+}
+
+void TestWorkers::closingStopsEveryWorker() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    auto* w = new MainWindow(&settings);
+    w->setSaveQuestion([] { return QMessageBox::Discard; });
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    // A heavy design: 4000 samples a response, the evaluation on its worker.
+    DesignInput in = w->document()->input();
+    in.simulation.duration = 400.0;
+    in.requirements = {parseRequirement("settling<=0.8")};
+    w->document()->replace(in, "heavy");
+    // A fine map (41 x 41 arms) with a Monte Carlo of 2000 arms.
+    RobustnessPanel* robustness = w->robustness();
+    for (int a = 0; a < 2; ++a) {
+        robustness->count(a)->setValue(41);
+    }
+    robustness->monteCarloToggle()->setChecked(true);
+    robustness->armsBox()->setValue(2000);
+    robustness->setShown(true);
+    // The explorer on a 40 x 40 grid, the tuner, and the gain schedule.
+    w->explorer()->rGrid()->setText("0.01:100:40");
+    w->explorer()->q1Grid()->setText("0.1:100:40");
+    w->explorer()->setShown(true);
+    w->requirements()->startTune();
+    w->schedule()->setShown(true);
+    QTRY_VERIFY_WITH_TIMEOUT(!w->evaluator()->isBusy() || w->evaluator()->evaluationCount() > 1,
+                             kTimeout);
+    QTest::qWait(200); // every worker in the middle of its job
+    QVERIFY(robustness->evaluator()->isBusy());
+    QVERIFY(w->explorer()->isBusy());
+    QVERIFY(w->requirements()->isTuning());
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(w->close());
+    delete w;
+    const qint64 ms = clock.elapsed();
+    qInfo("closing the window with every worker busy took %lld ms", static_cast<long long>(ms));
+    QVERIFY2(ms < kCloseBoundMs, qPrintable(QString::number(ms)));
+}
+
+QTEST_MAIN(TestWorkers)
+#include "test_workers.moc"
