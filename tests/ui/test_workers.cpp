@@ -188,6 +188,24 @@ void TestWorkers::scheduleBurst() {
 void TestWorkers::closingStopsEveryWorker() {
     QTemporaryDir dir;
     QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+    qint64 idleMs = 0;
+    {
+        // The same window and design with no worker running: what destroying the widgets
+        // costs by itself.
+        auto* idle = new MainWindow(&settings);
+        idle->setSaveQuestion([] { return QMessageBox::Discard; });
+        idle->show();
+        QVERIFY(QTest::qWaitForWindowExposed(idle));
+        DesignInput in = idle->document()->input();
+        in.simulation.duration = 400.0;
+        idle->document()->replace(in, "heavy");
+        QTRY_VERIFY_WITH_TIMEOUT(!idle->evaluator()->isBusy(), kTimeout);
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(idle->close());
+        delete idle;
+        idleMs = clock.elapsed();
+    }
     auto* w = new MainWindow(&settings);
     w->setSaveQuestion([] { return QMessageBox::Discard; });
     w->show();
@@ -220,9 +238,13 @@ void TestWorkers::closingStopsEveryWorker() {
     QElapsedTimer clock;
     clock.start();
     QVERIFY(w->close());
+    const qint64 closed = clock.elapsed();
     delete w;
     const qint64 ms = clock.elapsed();
-    qInfo("closing the window with every worker busy took %lld ms", static_cast<long long>(ms));
+    qInfo("closing the window with every worker busy took %lld ms (close() %lld ms; idle, the "
+          "same window took %lld ms)",
+          static_cast<long long>(ms), static_cast<long long>(closed),
+          static_cast<long long>(idleMs));
     QVERIFY2(ms < kCloseBoundMs, qPrintable(QString::number(ms)));
 }
 
