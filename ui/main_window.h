@@ -74,6 +74,9 @@ public:
     static constexpr int kMmapThresholdBytes = 64 * 1024;
 
     explicit MainWindow(QSettings* settings = nullptr, QWidget* parent = nullptr);
+    /// Stops every worker (the tuner, the explorer, the robustness study) at once before the
+    /// panels wait for theirs, so that closing takes the longest of their stops, not the sum.
+    ~MainWindow() override;
 
     Evaluator* evaluator() const { return m_evaluator; }
     Document* document() const { return m_document; }
