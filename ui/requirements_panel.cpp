@@ -483,6 +483,7 @@ void RequirementsPanel::startTune() {
     spec.objective = static_cast<TuneObjective>(std::max(0, m_objective->currentIndex()));
     spec.plant = Plant::Nonlinear;
     spec.seed = static_cast<std::uint64_t>(m_input.sensor.seed);
+    spec.maxSeconds = m_timeBudget;
     QStringList names;
     for (std::size_t i = 0; i < m_vary.size(); ++i) {
         if (m_vary[i]->isChecked() && m_vary[i]->isEnabled()) {
@@ -585,9 +586,15 @@ void RequirementsPanel::finished(std::shared_ptr<const TuneResult> result, QStri
         fields << QString::fromUtf8(f.uiSymbol) + " = " +
                       QString::fromStdString(fieldText(f, result->input, 4));
     }
+    // The search's own note (its time budget reached), after what it found.
+    const QString note =
+        result->message.empty()
+            ? QString()
+            : QLatin1Char(' ') + QString::fromStdString(result->message) + QLatin1Char('.');
     if (result->feasible) {
         showMessage(
-            tr("Found in %1 evaluations: %2.").arg(result->evaluations).arg(fields.join(", ")),
+            tr("Found in %1 evaluations: %2.").arg(result->evaluations).arg(fields.join(", ")) +
+                note,
             false);
         emit applyRequested(withTunedFields(*result, spec), tr("tune"));
         return;
@@ -601,8 +608,9 @@ void RequirementsPanel::finished(std::shared_ptr<const TuneResult> result, QStri
     }
     showMessage(tr("No design meets every requirement (%1 evaluations). The closest, %2, misses "
                    "%3.")
-                    .arg(result->evaluations)
-                    .arg(fields.join(", "), misses.join(", ")),
+                        .arg(result->evaluations)
+                        .arg(fields.join(", "), misses.join(", ")) +
+                    note,
                 true);
     m_applyClosest->setVisible(true);
 }

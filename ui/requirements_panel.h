@@ -83,6 +83,8 @@ public:
     QCheckBox* varyBox(const QString& name) const;
     /// The last message (a refused bound, the tuner's outcome).
     QString message() const;
+    /// The tuner's time budget (TuneSpec::maxSeconds; 300 s unless a test shortens it).
+    void setTimeBudget(double seconds) { m_timeBudget = seconds; }
     bool isTuning() const { return m_running; }
     /// How many tunes started (a request made while one runs stops it and starts anew).
     int tuneRuns() const { return m_runs; }
@@ -126,6 +128,7 @@ private:
     QPushButton* m_applyClosest = nullptr;
     QProgressBar* m_progress = nullptr;
     QLabel* m_message = nullptr;
+    double m_timeBudget = TuneSpec{}.maxSeconds;
     QThreadPool m_pool;
     std::shared_ptr<std::atomic<bool>> m_stop;
     bool m_running = false;

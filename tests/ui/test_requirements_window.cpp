@@ -56,6 +56,7 @@ private slots:
     void everyKindFitsTheTable();
     void tuneAppliesOneStep();
     void tuneCancels();
+    void tuneSaysItsBudgetEnded();
 };
 
 void TestRequirementsWindow::editsAreUndoSteps() {
@@ -258,6 +259,26 @@ void TestRequirementsWindow::tuneCancels() {
     QVERIFY2(p->message().contains("canceled"), qPrintable(p->message()));
     QVERIFY(w.document()->input() == before);
     QVERIFY(p->tuneButton()->isEnabled());
+}
+
+// Issue 17: a search stopped by its time budget says so in the panel, with what it reached,
+// and the closest or best design it found is still offered.
+void TestRequirementsWindow::tuneSaysItsBudgetEnded() {
+    MainWindow w;
+    DesignInput in = w.document()->input();
+    in.requirements = {req("settling<=0.8"), req("peak-torque<=0.2"), req("phase-margin>=30"),
+                       req("delay-margin>=0.5T"), req("overshoot<=5")};
+    w.document()->replace(in, "requirements");
+    RequirementsPanel* p = w.requirements();
+    p->setTimeBudget(0.05); // the whole search takes seconds
+    p->tuneButton()->click();
+    QTRY_VERIFY_WITH_TIMEOUT(!p->isTuning(), 60000);
+    QVERIFY(p->lastResult());
+    QVERIFY(p->lastResult()->evaluations < 2000);
+    QVERIFY2(p->message().contains("the tuner stopped at its time budget of 0.05 s after") &&
+                 p->message().contains("the best design found by then is kept"),
+             qPrintable(p->message()));
+    QCOMPARE(QString::fromStdString(p->lastResult()->message).isEmpty(), false);
 }
 
 QTEST_MAIN(TestRequirementsWindow)
