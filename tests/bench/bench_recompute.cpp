@@ -358,7 +358,7 @@ void benchReliability() {
     }
     QCoreApplication::processEvents();
     const double trim = medianMicroseconds(21, [&](int) { malloc_trim(0); });
-    std::printf("malloc_trim after 1000 edits: %.2f ms\n", trim / 1e3);
+    std::printf("malloc_trim after 1000 edits: %.3f ms\n", trim / 1e3);
 #endif
     w.recovery()->discard();
 }
