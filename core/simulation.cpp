@@ -164,6 +164,9 @@ void fillSubstepBuffers(const DesignInput& in, SimulationPlan& plan, const Desig
     }
 }
 
+/// The stop flag of this thread's SimulationCancelScope, or nullptr.
+thread_local const std::atomic<bool>* t_cancel = nullptr;
+
 /// simulateTogether() with lane l's real arm `arms[l]` when `arms` is given, and lane l's law
 /// from `laneDesigns[l]` when that is given (designs of one model: simulateDesigns()).
 void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
@@ -175,6 +178,7 @@ void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
                                     std::to_string(kSimulationLanes) + " responses at once, not " +
                                     std::to_string(count));
     }
+    pollSimulationCancel();
     ControlLaw laws[kSimulationLanes];
     for (std::size_t l = 0; l < count; ++l) { // throws before anything is written
         laws[l] = controlLaw(in, laneDesigns ? *laneDesigns[l] : design, controllers[l]);
@@ -187,6 +191,9 @@ void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
     fillSubstepBuffers(in, plan, design, scratch);
     SimulationLanes lanes(plan, scratch, controllers, results, count);
     for (std::size_t k = 0;; ++k) {
+        if (k % kCancelPollSamples == 0) {
+            pollSimulationCancel();
+        }
         lanes.sample(k);
         if (k == plan.samples || lanes.running() == 0) {
             break;
@@ -197,6 +204,18 @@ void simulateLanes(const DesignInput& in, const Design& design, Plant plant,
 }
 
 } // namespace
+
+SimulationCancelScope::SimulationCancelScope(const std::atomic<bool>* stop) : m_outer(t_cancel) {
+    t_cancel = stop;
+}
+
+SimulationCancelScope::~SimulationCancelScope() { t_cancel = m_outer; }
+
+void pollSimulationCancel() {
+    if (t_cancel && t_cancel->load(std::memory_order_relaxed)) {
+        throw SimulationCancelled();
+    }
+}
 
 namespace {
 

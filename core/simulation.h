@@ -6,7 +6,9 @@
 #include "linear_substeps.h"
 #include "simulation_limits.h"
 
+#include <atomic>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -104,6 +106,37 @@ inline std::size_t responseSamples(const DesignInput& input) {
 inline double simulatedSpan(const DesignInput& input) {
     return static_cast<double>(responseSamples(input)) * input.period;
 }
+
+/// Raised by a simulation that was asked to stop (SimulationCancelScope).
+class SimulationCancelled : public std::runtime_error {
+public:
+    SimulationCancelled() : std::runtime_error("the computation was stopped") {}
+};
+
+/// How often a simulation looks whether it must stop, in samples (at the paper's N = 90,
+/// once; at the limit of 10^6 samples, every 2 to 4 ms).
+inline constexpr std::size_t kCancelPollSamples = 4096;
+
+/// Stopping the simulations of one thread (the window's evaluation when the window closes,
+/// issue 17): while a scope lives, every simulation on its thread looks at `stop` every
+/// kCancelPollSamples samples and throws SimulationCancelled once it is raised, leaving its
+/// results half-written (whoever stops a computation drops its whole result). Scopes nest;
+/// without one nothing is polled.
+class SimulationCancelScope {
+public:
+    explicit SimulationCancelScope(const std::atomic<bool>* stop);
+    ~SimulationCancelScope();
+    SimulationCancelScope(const SimulationCancelScope&) = delete;
+    SimulationCancelScope& operator=(const SimulationCancelScope&) = delete;
+
+private:
+    const std::atomic<bool>* m_outer;
+};
+
+/// Throws SimulationCancelled when this thread's SimulationCancelScope has its flag raised
+/// (the simulations call it every kCancelPollSamples samples and between the allocations of
+/// their arrays, which at 10^6 samples take most of a second).
+void pollSimulationCancel();
 
 /// Simulates `controller` on `plant` for `input` with the controllers of `design`
 /// (computeDesign(input)). Throws std::invalid_argument when the chosen controller could not be

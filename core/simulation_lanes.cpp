@@ -17,6 +17,7 @@ void ResultWriter::open(SimulationResult& r, std::size_t maxSamples, std::size_t
     res = &r;
     auto size = [](std::vector<double>& v, std::size_t count) {
         if (v.size() < count) {
+            pollSimulationCancel(); // zeroing 10^7 points takes tens of milliseconds
             v.resize(count);
         }
         return v.data();

@@ -1,10 +1,27 @@
 # One Qt Test executable per unit. Core tests are QTEST_APPLESS_MAIN; every test runs with
 # QT_QPA_PLATFORM=offscreen so none needs a display.
+#
+# Each test's moc runs on its source alone, into NAME_moc/BASE.moc that the source includes:
+# AUTOMOC would give moc every include path, and moc would then read all the Qt, Eigen and
+# project headers the test includes (2.2 s a test instead of 0.01 s, for the same output; 60
+# tests in each of scripts/test's three builds), and it would run a moc_predefs step and a
+# mocs_compilation.cpp for every test too.
 function(armtune_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
+    list(GET ARG_SOURCES 0 source)
+    get_filename_component(base ${source} NAME_WE)
+    set(mocdir ${CMAKE_CURRENT_BINARY_DIR}/${name}_moc)
+    add_custom_command(OUTPUT ${mocdir}/${base}.moc
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${mocdir}
+        COMMAND Qt6::moc ${CMAKE_CURRENT_SOURCE_DIR}/${source} -o ${mocdir}/${base}.moc
+        DEPENDS ${source} Qt6::moc
+        COMMENT "moc ${source}" VERBATIM)
+    set_source_files_properties(${mocdir}/${base}.moc PROPERTIES HEADER_FILE_ONLY ON)
+    target_sources(${name} PRIVATE ${mocdir}/${base}.moc)
+    set_target_properties(${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
     target_link_libraries(${name} PRIVATE Qt6::Test ${ARG_LIBS})
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${mocdir})
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endfunction()

@@ -20,7 +20,10 @@ Evaluator::Evaluator(QObject* parent) : QObject(parent) {
     m_evaluation = std::make_shared<const Evaluation>(evaluate(m_input, nullptr));
 }
 
-Evaluator::~Evaluator() { m_pool.waitForDone(); }
+Evaluator::~Evaluator() {
+    m_closing = true; // a background evaluation stops within kCancelPollSamples samples
+    m_pool.waitForDone();
+}
 
 void Evaluator::setInput(const DesignInput& input) {
     m_input = input;
@@ -61,6 +64,7 @@ void Evaluator::startBackground(const DesignInput& input) {
         [this, input, generation, previous = m_evaluation, result = takeSpare()]() mutable {
             QString error;
             try {
+                const SimulationCancelScope cancel(&m_closing);
                 evaluateValid(input, previous.get(), *result);
             } catch (const std::exception& e) {
                 error = QString::fromUtf8(e.what());

@@ -8,6 +8,8 @@
 #include <QString>
 #include <QThreadPool>
 
+#include <atomic>
+
 #include <memory>
 
 namespace armtune::ui {
@@ -81,6 +83,8 @@ private:
     std::shared_ptr<const Evaluation> m_evaluation;
     std::shared_ptr<Evaluation> m_spare;
     QThreadPool m_pool;
+    /// Raised by the destructor: the background evaluation stops on its way.
+    std::atomic<bool> m_closing{false};
     quint64 m_generation = 0; ///< of the latest input
     bool m_running = false;
     bool m_hasPending = false;

@@ -13,6 +13,7 @@
 #include <QTest>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 using namespace armtune;
@@ -21,6 +22,7 @@ class TestSimulation : public QObject {
     Q_OBJECT
 private slots:
     void sampleGridAndSizes();
+    void aCancelScopeStopsTheSimulation();
     void uncontrolledOscillatesWithoutDecay();
     void linearFineTraceIsExact();
     void disturbancesAtConfiguredInstants();
@@ -448,4 +450,38 @@ void TestSimulation::divergenceBetweenSamplesStops() {
 }
 
 QTEST_APPLESS_MAIN(TestSimulation)
+// Issue 17: a simulation under a SimulationCancelScope whose flag is raised stops at its next
+// poll with SimulationCancelled; with the flag down, and outside any scope, it runs to the
+// end, bit for bit the same.
+void TestSimulation::aCancelScopeStopsTheSimulation() {
+    DesignInput in = presetInput(Preset::Paper);
+    in.simulation.duration = 500.0; // 5000 samples: two polls after the first
+    const Design design = computeDesign(in);
+    const SimulationResult plain = simulate(in, design, Plant::Nonlinear, Controller::Lqr);
+    QCOMPARE(plain.angle.size(), std::size_t(5001));
+    std::atomic<bool> stop{false};
+    {
+        const SimulationCancelScope scope(&stop);
+        const SimulationResult down = simulate(in, design, Plant::Nonlinear, Controller::Lqr);
+        QCOMPARE(down.angle, plain.angle);
+        QCOMPARE(down.torque, plain.torque);
+        stop = true;
+        bool stopped = false;
+        try {
+            (void)simulate(in, design, Plant::Nonlinear, Controller::Lqr);
+        } catch (const SimulationCancelled& e) {
+            stopped = QString(e.what()).contains("stopped");
+        }
+        QVERIFY(stopped);
+        QVERIFY_THROWS_EXCEPTION(SimulationCancelled, (void)evaluate(in)); // every response
+        {
+            const SimulationCancelScope inner(nullptr); // nested: none polled inside
+            QCOMPARE(simulate(in, design, Plant::Nonlinear, Controller::Lqr).angle, plain.angle);
+        }
+        QVERIFY_THROWS_EXCEPTION(SimulationCancelled,
+                                 (void)simulate(in, design, Plant::Nonlinear, Controller::Lqr));
+    }
+    QCOMPARE(simulate(in, design, Plant::Nonlinear, Controller::Lqr).angle, plain.angle);
+}
+
 #include "test_simulation.moc"

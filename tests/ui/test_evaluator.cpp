@@ -4,9 +4,13 @@
 #include "compare.h"
 
 #include "evaluator.h"
+#include "sanitizer.h"
 
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
+
+#include <memory>
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -18,6 +22,7 @@ private slots:
     void dragStormHasNoBacklog();
     void evaluationsReuseTheirArrays();
     void rejectedInputDropsPendingWork();
+    void destroyedWhileEvaluatingAHugeDesign();
 };
 
 void TestEvaluator::smallDesignsAreImmediate() {
@@ -100,4 +105,23 @@ void TestEvaluator::rejectedInputDropsPendingWork() {
 }
 
 QTEST_MAIN(TestEvaluator)
+// Issue 17: the window's evaluation of the largest design (10^6 samples, seconds of work)
+// stops on its way when the evaluator is destroyed (the window closing): well within 1 s.
+void TestEvaluator::destroyedWhileEvaluatingAHugeDesign() {
+    auto p = std::make_unique<Evaluator>();
+    DesignInput in = presetInput(Preset::Paper);
+    in.period = 0.01;
+    in.simulation.duration = 10000.0; // 10^6 samples
+    p->setInput(in);
+    QVERIFY(p->isBusy());
+    QTest::qWait(200); // well into it
+    QVERIFY(p->isBusy());
+    QElapsedTimer clock;
+    clock.start();
+    p.reset();
+    const qint64 ms = clock.elapsed();
+    qInfo("destroyed %lld ms into a 10^6-sample evaluation", static_cast<long long>(ms));
+    QVERIFY2(ms < (test::kSanitized ? 10000 : 1000), qPrintable(QString::number(ms)));
+}
+
 #include "test_evaluator.moc"

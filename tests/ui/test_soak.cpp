@@ -281,9 +281,10 @@ void TestSoak::tenThousandEditsWithThePanelsShown() {
         }
     }
     Draws draw;
-    // 10^4 edits; 1000 of the same sequence in the sanitizer builds, where memory is not
-    // measured (AddressSanitizer's quarantine holds what was freed).
-    const int total = test::kSanitized ? 1000 : 10000;
+    // 10^4 edits; 300 of the same sequence in the sanitizer builds (where they take 50 s a
+    // thousand), where memory is not measured (AddressSanitizer's quarantine holds what was
+    // freed).
+    const int total = test::kSanitized ? 300 : 10000;
     std::vector<double> megabytes, atRest;
     QElapsedTimer clock;
     clock.start();
@@ -300,7 +301,7 @@ void TestSoak::tenThousandEditsWithThePanelsShown() {
         if (i % 50 == 49) {
             megabytes.push_back(residentMegabytes());
         }
-        if (i % 1000 == 999) {
+        if (i % 1000 == 999 || i + 1 == total) {
             // At rest after each thousand: what the window keeps, without the working sets
             // of the studies in flight (which the peaks above include).
             QTRY_VERIFY_WITH_TIMEOUT(!w.evaluator()->isBusy() &&
@@ -346,7 +347,9 @@ void TestSoak::tenThousandEditsWithThePanelsShown() {
     QCOMPARE(here.designed, again.designed);
     QCOMPARE(here.settlingTime, again.settlingTime);
     QCOMPARE(here.peakTorque, again.peakTorque);
-    const int perThousand = 1000 / 50;
+    // A thousand edits' samples (all of them when there are fewer, as in the sanitizer builds).
+    const std::size_t perThousand = std::min<std::size_t>(1000 / 50, megabytes.size());
+    QVERIFY(perThousand > 0);
     auto peak = [&](std::size_t from) { // the highest of a thousand edits' samples
         return *std::max_element(megabytes.begin() + static_cast<std::ptrdiff_t>(from),
                                  megabytes.begin() +
