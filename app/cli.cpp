@@ -343,10 +343,11 @@ std::string designOptionsHelp() {
         if (f.type == FieldType::Boolean) {
             right += " (a switch; off by default)";
         } else {
-            right += " (default " +
-                     (!f.appliesTo(DesignInput{}) ? std::string(f.offWord)
-                                                  : fieldText(f, DesignInput{})) +
-                     ")";
+            // A field that is off by default shows its off word ("same"); one that only a
+            // switch brings in (q_i with --lqi) shows the value it then starts from.
+            const bool off = !f.appliesTo(DesignInput{}) && f.offWord[0] != '\0';
+            right +=
+                " (default " + (off ? std::string(f.offWord) : fieldText(f, DesignInput{})) + ")";
         }
         text += left + right + "\n";
     }

@@ -183,6 +183,16 @@ void tableLine(std::ostringstream& out, const char* name, const std::vector<doub
     out << "};\n";
 }
 
+/// The C statements that set `to` to `from` clipped to +-ARMTUNE_CONTROLLER_MAX_TORQUE, where
+/// `to` already holds `from` (one level of indentation).
+std::string torqueClip(const char* from, const char* to) {
+    const std::string f = from, t = to;
+    return "    if (" + f + " < -ARMTUNE_CONTROLLER_MAX_TORQUE) {\n        " + t +
+           " = -ARMTUNE_CONTROLLER_MAX_TORQUE;\n    } else if (" + f +
+           " > ARMTUNE_CONTROLLER_MAX_TORQUE) {\n        " + t +
+           " = ARMTUNE_CONTROLLER_MAX_TORQUE;\n    }\n";
+}
+
 /// The source: the constants, init and step. Every operation is the one ControlLaw does in
 /// the same order, so that in double the torques are simulate()'s to the last bit.
 std::string sourceText(const CodeSpec& c) {
@@ -252,11 +262,7 @@ std::string sourceText(const CodeSpec& c) {
             << "static armtune_real reference_torque(const armtune_real *r) {\n"
             << "    armtune_real u = RUFF - RK1 * r[0] - RK2 * r[1];\n";
         if (clip) {
-            out << "    if (u < -ARMTUNE_CONTROLLER_MAX_TORQUE) {\n"
-                << "        u = -ARMTUNE_CONTROLLER_MAX_TORQUE;\n"
-                << "    } else if (u > ARMTUNE_CONTROLLER_MAX_TORQUE) {\n"
-                << "        u = ARMTUNE_CONTROLLER_MAX_TORQUE;\n"
-                << "    }\n";
+            out << torqueClip("u", "u");
         }
         out << "    return u;\n}\n";
     }
@@ -307,11 +313,7 @@ std::string sourceText(const CodeSpec& c) {
     }
     out << "    u = raw;\n";
     if (limited) {
-        out << "    if (raw < -ARMTUNE_CONTROLLER_MAX_TORQUE) {\n"
-            << "        u = -ARMTUNE_CONTROLLER_MAX_TORQUE;\n"
-            << "    } else if (raw > ARMTUNE_CONTROLLER_MAX_TORQUE) {\n"
-            << "        u = ARMTUNE_CONTROLLER_MAX_TORQUE;\n"
-            << "    }\n";
+        out << torqueClip("raw", "u");
     }
     out << "    s->saturated = u != raw;\n";
     if (law.kind == LawKind::Memory && law.memory > 0) {

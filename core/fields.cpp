@@ -486,40 +486,34 @@ void addControllerFields(FieldList& f) {
 /// The mismatch box of the robust requirements (docs/method.md section 12.2): read by no
 /// design or response, only by the requirements marked robust.
 void addRobustBoxFields(FieldList& f) {
-    std::vector<FieldSpec*> added;
-    added.push_back(
-        f.add(affects(E::Simulation,
-                      real("robust.massSpread", "--mass-spread", "F", "Mass spread", {"", ""},
-                           kSpread, {0.0, 0.5, ""}, S::Linear, kRobustBox,
-                           "Robust requirements hold for every real mass within ± this fraction of "
-                           "the model's (0.2: ±20 %).")),
-              ARMTUNE_ACCESS(robust.massSpread)));
-    added.push_back(f.add(
-        affects(E::Simulation,
-                real("robust.lengthSpread", "--length-spread", "F", "Length spread", {"", ""},
-                     kSpread, {0.0, 0.5, ""}, S::Linear, kRobustBox,
-                     "Robust requirements hold for every real length within ± this fraction of "
-                     "the model's.")),
-        ARMTUNE_ACCESS(robust.lengthSpread)));
-    added.push_back(f.add(
-        affects(E::Simulation, real("robust.payloadMax", "--payload-max", "KG", "Payload up to",
-                                    {"", ""}, kPayload, {0.0, 0.1, "kg"}, S::Linear, kRobustBox,
-                                    "Robust requirements hold for every payload added at the "
-                                    "tip from 0 to this mass.")),
-        ARMTUNE_ACCESS(robust.payloadMax)));
-    FieldSpec* delay =
-        f.add(affects(E::Simulation,
-                      real("robust.delayMax", "--delay-max", "S", "Delay up to", {"", ""}, kDelay,
-                           {0.0, 0.3, "s"}, S::Linear, kRobustBox,
-                           "Robust requirements hold for every computation delay from the design's "
-                           "to this one (at most 3 T).")),
-              ARMTUNE_ACCESS(robust.delayMax));
-    delay->crossLimit = delayMaxLimit;
-    added.push_back(delay);
-    for (FieldSpec* s : added) {
-        s->inCaption = false;
-        s->page = FieldSpec::Page::RealArm;
-    }
+    // Each is on the real-arm page, out of the caption, and changes only the evaluation.
+    auto box = [&f](FieldSpec spec, double (*get)(const DesignInput&),
+                    void (*set)(DesignInput&, double)) {
+        FieldSpec* added = f.add(affects(E::Simulation, std::move(spec)), get, set);
+        added->inCaption = false;
+        added->page = FieldSpec::Page::RealArm;
+        return added;
+    };
+    box(real("robust.massSpread", "--mass-spread", "F", "Mass spread", {"", ""}, kSpread,
+             {0.0, 0.5, ""}, S::Linear, kRobustBox,
+             "Robust requirements hold for every real mass within ± this fraction of the "
+             "model's (0.2: ±20 %)."),
+        ARMTUNE_ACCESS(robust.massSpread));
+    box(real("robust.lengthSpread", "--length-spread", "F", "Length spread", {"", ""}, kSpread,
+             {0.0, 0.5, ""}, S::Linear, kRobustBox,
+             "Robust requirements hold for every real length within ± this fraction of the "
+             "model's."),
+        ARMTUNE_ACCESS(robust.lengthSpread));
+    box(real("robust.payloadMax", "--payload-max", "KG", "Payload up to", {"", ""}, kPayload,
+             {0.0, 0.1, "kg"}, S::Linear, kRobustBox,
+             "Robust requirements hold for every payload added at the tip from 0 to this mass."),
+        ARMTUNE_ACCESS(robust.payloadMax));
+    box(real("robust.delayMax", "--delay-max", "S", "Delay up to", {"", ""}, kDelay,
+             {0.0, 0.3, "s"}, S::Linear, kRobustBox,
+             "Robust requirements hold for every computation delay from the design's to this "
+             "one (at most 3 T)."),
+        ARMTUNE_ACCESS(robust.delayMax))
+        ->crossLimit = delayMaxLimit;
 }
 
 /// The fields behind their group's "More" in the window (issue 11.17): the paper's example

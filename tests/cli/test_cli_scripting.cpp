@@ -364,12 +364,19 @@ void TestCliScripting::eachCommandHasItsHelp() {
         const Run r = runCli({c, "--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.startsWith("Usage: armtune-cli " + c.toUtf8() + " "), r.out.constData());
-        QVERIFY(r.out.contains("--mass KG")); // the design options, with ranges
+        QVERIFY(r.out.contains("--mass KG"));   // the design options, with ranges
+        QVERIFY(!r.out.contains("(default )")); // every option says its default
         texts.insert(r.out);
         QCOMPARE(runCli({"help", c}).out, r.out);
     }
     QCOMPARE(texts.size(), 6);
-    QVERIFY(runCli({"design", "--help"}).out.contains("--prefix NAME"));
+    const QByteArray design = runCli({"design", "--help"}).out;
+    QVERIFY(design.contains("--prefix NAME"));
+    // Options only a switch brings in say the value they start from, those off say their word.
+    QVERIFY(design.contains("1/(rad s)^2 (default 1)\n"));
+    QVERIFY(design.contains("anti-windup (default conditional)\n"));
+    QVERIFY(design.contains("in [2, 200] points (default 9)\n"));
+    QVERIFY(design.contains("kg, or same (default same)\n"));
     QVERIFY(runCli({"simulate", "--help"}).out.contains("the controller (default lqr)"));
     QVERIFY(runCli({"sweep", "--help"}).out.contains("at most 10000000 points"));
     QVERIFY(runCli({"robustness", "--help"}).out.contains("0 to 1024 (default 0: all cores)"));

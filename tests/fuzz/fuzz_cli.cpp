@@ -36,6 +36,7 @@
 #include "design_file.h"
 #include "explorer.h"
 #include "fields.h"
+#include "fuzz_check.h"
 #include "report.h"
 #include "requirement.h"
 #include "sweep.h"
@@ -48,17 +49,13 @@
 #include <string>
 #include <vector>
 
+using armtune::fuzz::check;
+
 namespace {
 
 /// The largest design run() is called on: samples (duration / period) and RK4 steps.
 constexpr double kMaxRunSamples = 200;
 constexpr double kMaxRunSteps = 2000;
-
-void check(bool property) {
-    if (!property) {
-        __builtin_trap();
-    }
-}
 
 /// The arguments of "armtune-cli design" + designCommandLine(): split at spaces (no flag or
 /// value the line writes has one).

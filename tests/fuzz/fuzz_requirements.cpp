@@ -16,6 +16,7 @@
 //   --save does).
 
 #include "design_file.h"
+#include "fuzz_check.h"
 #include "requirement.h"
 
 #include <cmath>
@@ -23,15 +24,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace {
-
-void check(bool property) {
-    if (!property) {
-        __builtin_trap();
-    }
-}
-
-} // namespace
+using armtune::fuzz::check;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

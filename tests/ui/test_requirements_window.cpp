@@ -45,6 +45,15 @@ QString verdict(const MainWindow& w, int i, Controller c) {
     return m->index(GainsModel::kRowCount + i, GainsModel::column(c)).data().toString();
 }
 
+/// Sets the five requirements the tuner cases search for, as one step; returns the design.
+DesignInput requireFive(MainWindow& w) {
+    DesignInput in = w.document()->input();
+    in.requirements = {req("settling<=0.8"), req("peak-torque<=0.2"), req("phase-margin>=30"),
+                       req("delay-margin>=0.5T"), req("overshoot<=5")};
+    w.document()->replace(in, "requirements");
+    return in;
+}
+
 } // namespace
 
 class TestRequirementsWindow : public QObject {
@@ -214,10 +223,7 @@ void TestRequirementsWindow::everyKindFitsTheTable() {
 
 void TestRequirementsWindow::tuneAppliesOneStep() {
     MainWindow w;
-    DesignInput in = w.document()->input();
-    in.requirements = {req("settling<=0.8"), req("peak-torque<=0.2"), req("phase-margin>=30"),
-                       req("delay-margin>=0.5T"), req("overshoot<=5")};
-    w.document()->replace(in, "requirements");
+    const DesignInput in = requireFive(w);
     RequirementsPanel* p = w.requirements();
     p->varyBox("period")->setChecked(true);
     const int steps = w.document()->undoStack()->count();
@@ -265,10 +271,7 @@ void TestRequirementsWindow::tuneCancels() {
 // and the closest or best design it found is still offered.
 void TestRequirementsWindow::tuneSaysItsBudgetEnded() {
     MainWindow w;
-    DesignInput in = w.document()->input();
-    in.requirements = {req("settling<=0.8"), req("peak-torque<=0.2"), req("phase-margin>=30"),
-                       req("delay-margin>=0.5T"), req("overshoot<=5")};
-    w.document()->replace(in, "requirements");
+    requireFive(w);
     RequirementsPanel* p = w.requirements();
     p->setTimeBudget(0.05); // the whole search takes seconds
     p->tuneButton()->click();

@@ -29,6 +29,8 @@
 #include <QTest>
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -46,6 +48,24 @@ DesignInput withSetpoint(double setpoint) {
     DesignInput in = presetInput(Preset::Paper);
     in.setpoint = setpoint;
     return in;
+}
+
+/// A shown window that discards its changes at close, with a heavy design (4000 samples a
+/// response, so the evaluation runs on its worker) and these requirements; null if it was
+/// never exposed.
+std::unique_ptr<MainWindow> heavyWindow(QSettings* settings,
+                                        std::vector<Requirement> requirements) {
+    auto w = std::make_unique<MainWindow>(settings);
+    w->setSaveQuestion([] { return QMessageBox::Discard; });
+    w->show();
+    if (!QTest::qWaitForWindowExposed(w.get())) {
+        return nullptr;
+    }
+    DesignInput in = w->document()->input();
+    in.simulation.duration = 400.0;
+    in.requirements = std::move(requirements);
+    w->document()->replace(in, "heavy");
+    return w;
 }
 
 } // namespace
@@ -192,29 +212,17 @@ void TestWorkers::closingStopsEveryWorker() {
     {
         // The same window and design with no worker running: what destroying the widgets
         // costs by itself.
-        auto* idle = new MainWindow(&settings);
-        idle->setSaveQuestion([] { return QMessageBox::Discard; });
-        idle->show();
-        QVERIFY(QTest::qWaitForWindowExposed(idle));
-        DesignInput in = idle->document()->input();
-        in.simulation.duration = 400.0;
-        idle->document()->replace(in, "heavy");
+        std::unique_ptr<MainWindow> idle = heavyWindow(&settings, {});
+        QVERIFY(idle);
         QTRY_VERIFY_WITH_TIMEOUT(!idle->evaluator()->isBusy(), kTimeout);
         QElapsedTimer clock;
         clock.start();
         QVERIFY(idle->close());
-        delete idle;
+        idle.reset();
         idleMs = clock.elapsed();
     }
-    auto* w = new MainWindow(&settings);
-    w->setSaveQuestion([] { return QMessageBox::Discard; });
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    // A heavy design: 4000 samples a response, the evaluation on its worker.
-    DesignInput in = w->document()->input();
-    in.simulation.duration = 400.0;
-    in.requirements = {parseRequirement("settling<=0.8")};
-    w->document()->replace(in, "heavy");
+    std::unique_ptr<MainWindow> w = heavyWindow(&settings, {parseRequirement("settling<=0.8")});
+    QVERIFY(w);
     // A fine map (41 x 41 arms) with a Monte Carlo of 2000 arms.
     RobustnessPanel* robustness = w->robustness();
     for (int a = 0; a < 2; ++a) {
@@ -239,7 +247,7 @@ void TestWorkers::closingStopsEveryWorker() {
     clock.start();
     QVERIFY(w->close());
     const qint64 closed = clock.elapsed();
-    delete w;
+    w.reset();
     const qint64 ms = clock.elapsed();
     qInfo("closing the window with every worker busy took %lld ms (close() %lld ms; idle, the "
           "same window took %lld ms)",
