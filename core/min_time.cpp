@@ -300,7 +300,9 @@ bool MinTimeSolver::solveColumns(const Eigen::Matrix2Xd& columns, const Eigen::V
     s.lp.loadProblem(2 * n, 2, s.start.data(), s.index.data(), s.value.data(), s.lower.data(),
                      s.upper.data(), s.objective.data(), rows, rows);
     s.lp.setMaximumIterations(minTimeLpIterations(n));
-    s.lp.setMaximumSeconds(kMinTimeLpSeconds); // counted from here
+    // Wall-clock time from here: Clp's setMaximumSeconds counts the CPU time of the whole
+    // process (getrusage), so the workers busy beside it would use up this LP's budget.
+    s.lp.setMaximumWallSeconds(kMinTimeLpSeconds);
     s.lp.dual(); // its bound flips make the bang-bang optimum cheap: ~1 ms for N = 200
     if (s.lp.isIterationLimitReached()) {
         ++s.budgetStops;

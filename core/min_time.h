@@ -31,8 +31,9 @@ inline constexpr int kMinTimeMaxSamples = 1000;
 inline constexpr double kMinTimeEndTolerance = 1e-10;
 
 /// The budget of one LP (README, "Solver budgets"): 100 + 20 N dual simplex iterations for N
-/// torques, and kMinTimeLpSeconds of CPU time (an LP of N = 1000 takes a few milliseconds; the
-/// time is a guard, never reached in the tests). An LP stopped there counts as infeasible.
+/// torques, and kMinTimeLpSeconds of its own wall-clock time (an LP of N = 1000 takes a few
+/// milliseconds; the time is a guard, never reached in the tests). An LP stopped there counts
+/// as infeasible.
 inline constexpr int minTimeLpIterations(int torques) { return 100 + 20 * torques; }
 inline constexpr double kMinTimeLpSeconds = 2.0;
 

@@ -138,8 +138,12 @@ void GainSchedulePanel::finished(std::vector<GainRow> rows, DesignInput input,
                                  std::uint64_t generation) {
     m_running = false;
     if (m_pending) {
+        // The newest input, now if the panel is still seen, else when it is shown again.
         m_pending = false;
-        refresh();
+        m_dirty = true;
+        if (m_shown && isVisible()) {
+            refresh();
+        }
         return;
     }
     if (generation != m_generation) {

@@ -240,10 +240,19 @@ int MainWindow::offerRecovery() {
     for (const RecoveredDesign& r : orphans) {
         if (m_askRecover(r)) {
             m_document->restoreRecovered(r.input, r.filePath, r.displayName);
-            m_recovery->flush(); // this window's own file holds it before the old one goes
-            m_recovery->release(r);
-            showStatus(tr("Restored the unsaved changes to “%1”; save them to keep them.")
-                           .arg(r.displayName));
+            // This window's own file holds it before the old one goes; if it cannot be
+            // written, the old one stays, the only copy on disk until the design is saved.
+            const bool kept = m_recovery->flush();
+            m_recovery->release(r, !kept);
+            if (kept) {
+                showStatus(tr("Restored the unsaved changes to “%1”; save them to keep them.")
+                               .arg(r.displayName));
+            } else {
+                showStatus(tr("Restored the unsaved changes to “%1”; save them to keep them. "
+                              "Crash recovery cannot write its copy, so %2 stays.")
+                               .arg(r.displayName, QDir::toNativeSeparators(r.recoveryPath)),
+                           true);
+            }
             return 1;
         }
         m_recovery->release(r);
@@ -505,6 +514,13 @@ void MainWindow::connectPanels() {
 }
 
 MainWindow::~MainWindow() {
+    // The store first, while the document it writes lives (children go in the order they
+    // were made, and the document is older); a failed last write has no status line to go to.
+    if (m_recovery) {
+        m_recovery->disconnect(this);
+        delete m_recovery;
+        m_recovery = nullptr;
+    }
     m_requirements->cancelTune();
     m_explorer->stopWork();
     m_robustness->evaluator()->stopWork();

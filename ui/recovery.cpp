@@ -106,14 +106,14 @@ void RecoveryStore::changed() {
     }
 }
 
-void RecoveryStore::flush() {
-    if (!m_pending) {
-        return;
+bool RecoveryStore::flush() {
+    if (m_pending) {
+        m_pending = false;
+        m_idle.stop();
+        m_max.stop();
+        write();
     }
-    m_pending = false;
-    m_idle.stop();
-    m_max.stop();
-    write();
+    return !m_failed;
 }
 
 void RecoveryStore::write() {
@@ -221,8 +221,10 @@ std::vector<RecoveredDesign> RecoveryStore::findOrphans(QStringList* problems) {
     return found;
 }
 
-void RecoveryStore::release(const RecoveredDesign& orphan) {
-    QFile::remove(orphan.recoveryPath);
+void RecoveryStore::release(const RecoveredDesign& orphan, bool keepFile) {
+    if (!keepFile) {
+        QFile::remove(orphan.recoveryPath);
+    }
     for (auto it = m_orphanLocks.begin(); it != m_orphanLocks.end(); ++it) {
         if (it->first == orphan.recoveryPath) {
             it->second->unlock();

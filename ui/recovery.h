@@ -59,8 +59,9 @@ public:
     QString path() const { return m_path; }
     /// The delays (tests shorten them).
     void setDelays(int idleMs, int maxMs);
-    /// Writes now if a write is pending (also what the timers call).
-    void flush();
+    /// Writes now if a write is pending (also what the timers call). False when the last write
+    /// failed: this window's file does not hold its unsaved changes.
+    bool flush();
     /// A normal quit: removes this process's file and stops writing.
     void discard();
     /// How many times the file was written, for tests and the soak.
@@ -68,11 +69,12 @@ public:
 
     /// The recovery files of processes that are gone, newest first; a file that cannot be read
     /// is reported in `problems` (one sentence each) and set aside as `<name>.unreadable`. Each one
-    /// found is locked for this process until take() or forget() is called for it, so that two
+    /// found is locked for this process until release() is called for it, so that two
     /// windows started together do not both offer it.
     std::vector<RecoveredDesign> findOrphans(QStringList* problems = nullptr);
-    /// Removes an orphan's file (after it was restored or discarded) and its lock.
-    void release(const RecoveredDesign& orphan);
+    /// Removes an orphan's file (after it was restored or discarded), or keeps it when
+    /// `keepFile` (restored, but this window's own copy could not be written), and its lock.
+    void release(const RecoveredDesign& orphan, bool keepFile = false);
 
 signals:
     /// A write of the recovery file failed: the message names the file and the system's

@@ -11,6 +11,7 @@
 // this process for the length of one export; armtune-cli's through `ulimit -f` in bash.
 
 #include "cli_run.h"
+#include "full_disk.h"
 
 #include "code_export.h"
 #include "codegen.h"
@@ -27,11 +28,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <csignal>
-#include <sys/resource.h>
-
 using namespace armtune;
 using namespace armtune::ui;
+using armtune::test::FullDisk;
 using armtune::test::Run;
 using armtune::test::runCli;
 
@@ -57,24 +56,6 @@ QMap<QString, QByteArray> contents(const QString& folder) {
     }
     return all;
 }
-
-/// While it lives, this process cannot write a file beyond `bytes` (a full disk).
-class FullDisk {
-public:
-    explicit FullDisk(rlim_t bytes) {
-        std::signal(SIGXFSZ, SIG_IGN);
-        getrlimit(RLIMIT_FSIZE, &m_saved);
-        rlimit limited = m_saved;
-        limited.rlim_cur = bytes;
-        setrlimit(RLIMIT_FSIZE, &limited);
-    }
-    ~FullDisk() { setrlimit(RLIMIT_FSIZE, &m_saved); }
-    FullDisk(const FullDisk&) = delete;
-    FullDisk& operator=(const FullDisk&) = delete;
-
-private:
-    rlimit m_saved{};
-};
 
 /// armtune-cli with at most `kilobytes` per file written.
 Run runCliOnFullDisk(const QStringList& args, int kilobytes) {

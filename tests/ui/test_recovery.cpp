@@ -2,13 +2,16 @@
 // unsaved design behind, and the next start offers it back with its file name and modified
 // mark; discarded, restored, saved, undone to the saved state or quit normally, nothing is
 // left; a running window's file is never offered; a drag is written at most every few
-// seconds; a failed write is said in the window and an unreadable file set aside.
+// seconds; a failed write is said in the window and an unreadable file set aside; a restore
+// whose copy cannot be written keeps the old file; a window deleted without a close event
+// writes what is pending.
 //
 // The killed window is this same program started again as a child (ARMTUNE_RECOVERY_CHILD):
 // it opens a real MainWindow with recovery on, edits, says when its file is written and waits
 // for the kill.
 
 #include "compare.h"
+#include "full_disk.h"
 
 #include "atomic_file.h"
 #include "design_file.h"
@@ -29,6 +32,7 @@
 #include <QUndoStack>
 
 #include <cstdio>
+#include <memory>
 
 using namespace armtune;
 using namespace armtune::ui;
@@ -164,6 +168,8 @@ private slots:
     void aDragIsWrittenAtMostEveryFewSeconds();
     void aFailedWriteIsSaid();
     void anUnreadableFileIsSetAside();
+    void aRestoreThatCannotBeKeptKeepsTheOldFile();
+    void deletedWithoutClosingWritesWhatIsPending();
 };
 
 void TestRecovery::theFolderIsInTheDataLocation() {
@@ -325,10 +331,13 @@ void TestRecovery::aDragIsWrittenAtMostEveryFewSeconds() {
     QElapsedTimer clock;
     clock.start();
     double length = 1.0;
-    while (clock.elapsed() < 2000) { // a drag that does not pause for 2 s
+    // A drag that does not pause for 2 s. It ends on a move, with no event processed after
+    // it, so the last value is still to be written (a write by the 500 ms timer in a wait
+    // after the last move left nothing pending, and the count never rose).
+    while (clock.elapsed() < 2000) {
+        QTest::qWait(10);
         length += 0.001;
         doc->setField("arm.length", length, true);
-        QTest::qWait(10);
     }
     const qint64 dragged = clock.elapsed();
     const int duringDrag = store->writeCount();
@@ -379,6 +388,59 @@ void TestRecovery::anUnreadableFileIsSetAside() {
     Window again(folder, true);
     QCOMPARE(again.window.offerRecovery(), 0);
     QVERIFY(!again.window.statusText().contains("could not be read")); // said once
+}
+
+// Restored on a full disk: this window's copy cannot be written, so the crashed session's file
+// stays, unchanged, the only copy on disk until the design is saved, and is offered again.
+void TestRecovery::aRestoreThatCannotBeKeptKeepsTheOldFile() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath("recovery");
+    Child child;
+    QVERIFY(child.start("kill", folder, QString()));
+    child.killHard();
+    const std::string old = readFileLimited(child.recoveryFile.toStdString(), 1 << 20);
+    QVERIFY(old.size() > 1024);
+    {
+        Window next(folder, true);
+        {
+            // The locks (under 200 bytes) can be written, the copy (over 1 kB) cannot.
+            test::FullDisk full(512);
+            QCOMPARE(next.window.offerRecovery(), 1);
+        }
+        QVERIFY(next.window.document()->input() == child.expected);
+        QVERIFY(next.window.document()->isModified());
+        QVERIFY(!QFile::exists(next.window.recovery()->path()));
+        QCOMPARE(readFileLimited(child.recoveryFile.toStdString(), 1 << 20), old);
+        QVERIFY2(next.window.statusText().contains("Crash recovery cannot write its copy, so") &&
+                     next.window.statusText().contains(QFileInfo(child.recoveryFile).fileName()),
+                 qPrintable(next.window.statusText()));
+    }
+    Window third(folder, false);
+    QCOMPARE(third.window.offerRecovery(), 0);
+    QCOMPARE(third.asked.size(), std::size_t(1));
+    QVERIFY(third.asked.front().input == child.expected);
+}
+
+// A window deleted without a close event (the application goes on) writes what is pending,
+// for the next start to offer: its store goes before the document it reads (the other way
+// round, AddressSanitizer reports a use after free).
+void TestRecovery::deletedWithoutClosingWritesWhatIsPending() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath("recovery");
+    QString path;
+    {
+        auto w = std::make_unique<Window>(folder, true);
+        w->window.recovery()->setDelays(600000, 600000); // nothing written before the delete
+        path = w->window.recovery()->path();
+        w->window.document()->setField("arm.mass", 2.5, false);
+        QTest::qWait(50);
+        QVERIFY(!QFile::exists(path));
+    }
+    QVERIFY(QFile::exists(path));
+    QCOMPARE(keptDesign(path).arm.mass, 2.5);
+    Window next(folder, true);
+    QCOMPARE(next.window.offerRecovery(), 1);
+    QCOMPARE(next.window.document()->input().arm.mass, 2.5);
 }
 
 int main(int argc, char** argv) {

@@ -28,7 +28,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <atomic>
+#include <chrono>
 #include <memory>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -78,6 +81,7 @@ private slots:
     void tunerBurst();
     void explorerBurst();
     void scheduleBurst();
+    void scheduleHiddenWaits();
     void closingStopsEveryWorker();
 };
 
@@ -203,6 +207,33 @@ void TestWorkers::scheduleBurst() {
     const std::vector<GainRow> core = Evaluator::gainScheduleOf(in, 181, false);
     QCOMPARE(p.rows().size(), core.size());
     QCOMPARE(p.rows()[120].lqrK, core[120].lqrK);
+}
+
+// A sweep that ends after the panel was hidden leaves the newest input for when it is shown
+// again, as every other input that comes while it is hidden.
+void TestWorkers::scheduleHiddenWaits() {
+    std::atomic<bool> hold{true};
+    GainSchedulePanel p([&hold](const DesignInput& in, bool follows) {
+        while (hold) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        return Evaluator::gainScheduleOf(in, 181, follows);
+    });
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    p.invalidate(withSetpoint(0.3), withSetpoint(0.3).operatingPoint()); // held on the worker
+    QVERIFY(p.isBusy());
+    const DesignInput newest = withSetpoint(0.7);
+    p.invalidate(newest, newest.operatingPoint()); // pending behind it
+    const int started = p.computations();
+    p.hide();
+    hold = false;
+    QTRY_VERIFY_WITH_TIMEOUT(!p.isBusy(), kTimeout);
+    QTest::qWait(50);
+    QCOMPARE(p.computations(), started); // nothing computed while hidden
+    p.show();
+    QTRY_VERIFY_WITH_TIMEOUT(p.computations() == started + 1 && !p.isBusy(), kTimeout);
+    QCOMPARE(p.shownInput(), newest);
 }
 
 void TestWorkers::closingStopsEveryWorker() {
