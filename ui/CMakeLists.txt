@@ -24,6 +24,7 @@ add_library(armtune_ui STATIC
     main_window.cpp main_window.h
     main_window_menus.cpp
     main_window_pins.cpp
+    mailbox.cpp mailbox.h
     min_time_panel.cpp min_time_panel.h
     plot_items.cpp plot_items.h
     paper_panel.cpp paper_panel.h

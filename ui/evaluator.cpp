@@ -60,21 +60,19 @@ void Evaluator::startBackground(const DesignInput& input) {
     emit busyChanged(true);
     const quint64 generation = m_generation;
     ++m_evaluations;
-    m_pool.start(
-        [this, input, generation, previous = m_evaluation, result = takeSpare()]() mutable {
-            QString error;
-            try {
-                const SimulationCancelScope cancel(&m_closing);
-                evaluateValid(input, previous.get(), *result);
-            } catch (const std::exception& e) {
-                error = QString::fromUtf8(e.what());
-                result.reset();
-            }
-            previous.reset();
-            QMetaObject::invokeMethod(
-                this, [this, result, error, generation] { finished(result, error, generation); },
-                Qt::QueuedConnection);
-        });
+    m_pool.start([this, input, generation, previous = m_evaluation,
+                  result = takeSpare()]() mutable {
+        QString error;
+        try {
+            const SimulationCancelScope cancel(&m_closing);
+            evaluateValid(input, previous.get(), *result);
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+            result.reset();
+        }
+        previous.reset();
+        m_mailbox.post([this, result, error, generation] { finished(result, error, generation); });
+    });
 }
 
 void Evaluator::finished(std::shared_ptr<Evaluation> result, QString error, quint64 generation) {

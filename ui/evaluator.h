@@ -4,6 +4,8 @@
 #include "evaluation.h"
 #include "sweep.h"
 
+#include "mailbox.h"
+
 #include <QObject>
 #include <QString>
 #include <QThreadPool>
@@ -82,6 +84,7 @@ private:
     DesignInput m_input;
     std::shared_ptr<const Evaluation> m_evaluation;
     std::shared_ptr<Evaluation> m_spare;
+    Mailbox m_mailbox; // before the pool, which waits for the workers first
     QThreadPool m_pool;
     /// Raised by the destructor: the background evaluation stops on its way.
     std::atomic<bool> m_closing{false};

@@ -256,13 +256,10 @@ void ExplorerPanel::start() {
         }
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        QMetaObject::invokeMethod(
-            this,
-            [this, points, error, generation, seconds] {
-                m_seconds = seconds;
-                finished(points, error, generation);
-            },
-            Qt::QueuedConnection);
+        m_mailbox.post([this, points, error, generation, seconds] {
+            m_seconds = seconds;
+            finished(points, error, generation);
+        });
     });
 }
 

@@ -3,6 +3,8 @@
 #include "design_input.h"
 #include "explorer.h"
 
+#include "mailbox.h"
+
 #include <QThreadPool>
 #include <QWidget>
 
@@ -99,6 +101,7 @@ private:
     QCPGraph* m_current = nullptr;
     std::vector<ExplorePoint> m_points;
     std::vector<std::size_t> m_drawn; ///< the points with a dot (they settle)
+    Mailbox m_mailbox;                // before the pool, which waits for the workers first
     QThreadPool m_pool;
     std::shared_ptr<std::atomic<bool>> m_stop;
     std::uint64_t m_generation = 0;

@@ -125,12 +125,9 @@ void GainSchedulePanel::refresh() {
             } catch (const std::exception&) {
                 // A valid input (the evaluator's last good one) does not fail; nothing to draw.
             }
-            QMetaObject::invokeMethod(
-                this,
-                [this, rows = std::move(rows), input, generation]() mutable {
-                    finished(std::move(rows), std::move(input), generation);
-                },
-                Qt::QueuedConnection);
+            m_mailbox.post([this, rows = std::move(rows), input, generation]() mutable {
+                finished(std::move(rows), std::move(input), generation);
+            });
         });
 }
 

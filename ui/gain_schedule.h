@@ -4,6 +4,8 @@
 
 #include "design_input.h"
 
+#include "mailbox.h"
+
 #include <QThreadPool>
 #include <QWidget>
 
@@ -67,6 +69,7 @@ private:
     DesignInput m_input;
     DesignInput m_shownInput;
     std::vector<GainRow> m_rows;
+    Mailbox m_mailbox; // before the pool, which waits for the workers first
     QThreadPool m_pool;
     std::uint64_t m_generation = 0; ///< of the sweep started last
     bool m_running = false;

@@ -517,9 +517,7 @@ void RequirementsPanel::startTune() {
                     // At most every 40 ms: the window's bar moves at least every 100 ms.
                     if (Clock::now() - last >= std::chrono::milliseconds(40)) {
                         last = Clock::now();
-                        QMetaObject::invokeMethod(
-                            this, [this, done, budget] { progressed(done, budget); },
-                            Qt::QueuedConnection);
+                        m_mailbox.post([this, done, budget] { progressed(done, budget); });
                     }
                 },
                 stop.get()));
@@ -528,9 +526,7 @@ void RequirementsPanel::startTune() {
         } catch (const std::exception& e) {
             error = QString::fromUtf8(e.what());
         }
-        QMetaObject::invokeMethod(
-            this, [this, result, error, spec] { finished(result, error, spec); },
-            Qt::QueuedConnection);
+        m_mailbox.post([this, result, error, spec] { finished(result, error, spec); });
     });
 }
 

@@ -3,6 +3,8 @@
 #include "design_input.h"
 #include "tuner.h"
 
+#include "mailbox.h"
+
 #include <QAbstractTableModel>
 #include <QThreadPool>
 #include <QWidget>
@@ -129,6 +131,7 @@ private:
     QProgressBar* m_progress = nullptr;
     QLabel* m_message = nullptr;
     double m_timeBudget = TuneSpec{}.maxSeconds;
+    Mailbox m_mailbox; // before the pool, which waits for the workers first
     QThreadPool m_pool;
     std::shared_ptr<std::atomic<bool>> m_stop;
     bool m_running = false;

@@ -194,15 +194,13 @@ void RobustnessEvaluator::start(const RobustnessRequest& request) {
                 computeRobustness(*coarse, previous, threads > 1 ? threads - 1 : 1, &m_superseded);
             if (preview) {
                 preview->asked = request;
-                QMetaObject::invokeMethod(
-                    this, [this, preview] { previewed(preview); }, Qt::QueuedConnection);
+                m_mailbox.post([this, preview] { previewed(preview); });
             }
         }
         if (!coarse || !m_superseded) { // a newer request waits: it gets the worker now
             result = computeRobustness(request, previous, threads, &m_superseded);
         }
-        QMetaObject::invokeMethod(
-            this, [this, result] { finished(result); }, Qt::QueuedConnection);
+        m_mailbox.post([this, result] { finished(result); });
     });
 }
 

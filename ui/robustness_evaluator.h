@@ -4,6 +4,8 @@
 #include "robustness_band.h"
 #include "sweep.h"
 
+#include "mailbox.h"
+
 #include <QObject>
 #include <QString>
 #include <QThreadPool>
@@ -123,6 +125,7 @@ private:
     void previewed(std::shared_ptr<const RobustnessResult> result);
     void finished(std::shared_ptr<const RobustnessResult> result);
 
+    Mailbox m_mailbox; // before the pool, which waits for the workers first
     QThreadPool m_pool;
     std::shared_ptr<const RobustnessResult> m_result;
     std::optional<RobustnessRequest> m_running; ///< the request being computed

@@ -11,6 +11,7 @@
 #include "evaluator.h"
 #include "explorer_panel.h"
 #include "gain_schedule.h"
+#include "mailbox.h"
 #include "main_window.h"
 #include "requirement.h"
 #include "requirements_panel.h"
@@ -28,6 +29,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -83,6 +85,8 @@ private slots:
     void scheduleBurst();
     void scheduleHiddenWaits();
     void closingStopsEveryWorker();
+    void mailboxDeliversInOrder();
+    void mailboxDeletedDropsItsCalls();
 };
 
 void TestWorkers::evaluationBurst() {
@@ -285,6 +289,61 @@ void TestWorkers::closingStopsEveryWorker() {
           static_cast<long long>(ms), static_cast<long long>(closed),
           static_cast<long long>(idleMs));
     QVERIFY2(ms < kCloseBoundMs, qPrintable(QString::number(ms)));
+}
+
+// The handoff every worker above uses: calls posted from a worker thread, each with a payload
+// the worker filled, run on the window's thread in order with the payload whole. The window's
+// thread stays busy in processEvents meanwhile, the case in which ThreadSanitizer missed Qt's
+// own synchronization of queued lambdas (mailbox.h); under TSan this case checks that the
+// handoff is synchronized where TSan sees it.
+void TestWorkers::mailboxDeliversInOrder() {
+    constexpr int kCalls = test::kSanitized ? 2000 : 20000;
+    Mailbox box;
+    std::vector<int> order;
+    order.reserve(kCalls);
+    bool whole = true;
+    std::thread worker([&box, &order, &whole] {
+        for (int i = 0; i < kCalls; ++i) {
+            auto payload = std::make_shared<std::vector<int>>(16, i); // written here
+            box.post([&order, &whole, i, payload] {
+                order.push_back(i);
+                whole =
+                    whole && payload->size() == 16 && payload->front() == i && payload->back() == i;
+            });
+        }
+    });
+    QElapsedTimer clock;
+    clock.start();
+    while (static_cast<int>(order.size()) < kCalls && clock.elapsed() < kTimeout) {
+        QCoreApplication::processEvents(); // awake: takes the events without waiting for them
+    }
+    worker.join();
+    QCoreApplication::processEvents();
+    QCOMPARE(static_cast<int>(order.size()), kCalls);
+    QVERIFY(std::is_sorted(order.begin(), order.end()));
+    QCOMPARE(order.back(), kCalls - 1);
+    QVERIFY(whole);
+    QCOMPARE(box.pending(), std::size_t(0));
+}
+
+// A mailbox deleted with calls still queued drops them, as Qt drops a deleted receiver's events.
+void TestWorkers::mailboxDeletedDropsItsCalls() {
+    int ran = 0;
+    auto box = std::make_unique<Mailbox>();
+    std::thread worker([&box, &ran] {
+        for (int i = 0; i < 10; ++i) {
+            box->post([&ran] { ++ran; });
+        }
+    });
+    worker.join();
+    QCOMPARE(box->pending(), std::size_t(10));
+    box.reset();
+    QCoreApplication::processEvents();
+    QCOMPARE(ran, 0);
+    Mailbox kept; // and one that lives runs them
+    kept.post([&ran] { ++ran; });
+    kept.post([&ran] { ran *= 10; });
+    QTRY_COMPARE(ran, 10);
 }
 
 QTEST_MAIN(TestWorkers)
