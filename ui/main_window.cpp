@@ -860,8 +860,8 @@ void MainWindow::returnFreedMemory() {
     // glibc keeps the pages of what the workers' results freed in its arenas, scattered among
     // live blocks, so that a long session's resident memory creeps up though what is in use
     // does not (test_soak: +3.8 MB of arena over 10^4 edits with a flat 29 MB in use).
-    // malloc_trim gives the free pages back; it takes about a millisecond, so at most once a
-    // second.
+    // malloc_trim gives the free pages back: under 0.01 ms after a thousand edits
+    // (bench_recompute reliability), but a walk of every arena, so at most once a second.
     if (!m_trimClock.isValid() || m_trimClock.elapsed() >= kTrimIntervalMs) {
         malloc_trim(0);
         m_trimClock.start();

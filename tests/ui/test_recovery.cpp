@@ -135,6 +135,12 @@ struct Child {
         process.kill(); // SIGKILL: no destructor, no close event, no flush
         process.waitForFinished(10000);
     }
+    /// A window that edited, wrote its file and was killed: what a crash leaves in `folder`.
+    bool startAndKill(const QString& folder, const QString& file = QString()) {
+        const bool started = start("kill", folder, file);
+        killHard();
+        return started;
+    }
 };
 
 /// A window with recovery on in `folder`, answering the recovery question with `restore` and
@@ -203,8 +209,7 @@ void TestRecovery::killedMidDragIsOffered() {
         saved = readFileLimited(file.toStdString(), 1 << 20);
     }
     Child child;
-    QVERIFY2(child.start("kill", folder, file), "the child never wrote its recovery file");
-    child.killHard();
+    QVERIFY2(child.startAndKill(folder, file), "the child never wrote its recovery file");
     QCOMPARE(child.process.exitStatus(), QProcess::CrashExit);
     QVERIFY(QFile::exists(child.recoveryFile)); // what the kill left
     QCOMPARE(child.expected.arm.mass, 1.7);
@@ -245,8 +250,7 @@ void TestRecovery::discardedIsGoneForGood() {
     QTemporaryDir dir;
     const QString folder = dir.filePath("recovery");
     Child child;
-    QVERIFY(child.start("kill", folder, QString()));
-    child.killHard();
+    QVERIFY(child.startAndKill(folder));
     {
         Window next(folder, false);
         const DesignInput before = next.window.document()->input();
@@ -396,8 +400,7 @@ void TestRecovery::aRestoreThatCannotBeKeptKeepsTheOldFile() {
     QTemporaryDir dir;
     const QString folder = dir.filePath("recovery");
     Child child;
-    QVERIFY(child.start("kill", folder, QString()));
-    child.killHard();
+    QVERIFY(child.startAndKill(folder));
     const std::string old = readFileLimited(child.recoveryFile.toStdString(), 1 << 20);
     QVERIFY(old.size() > 1024);
     {
