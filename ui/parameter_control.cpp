@@ -102,6 +102,12 @@ ParameterControl::ParameterControl(const ParameterSpec& spec, QWidget* parent)
                               : kSliderSteps);
     m_spin = new NumberSpinBox(this);
     m_spin->setRange(toDisplay(spec.min), toDisplay(spec.max));
+    // Up and Down step a tenth of the value's order of magnitude (a period of 0.1 s goes to
+    // 0.11, a mass of 0.102 kg to 0.112): a step of 1 made it 1.1 s, or ten times the mass.
+    // Whole numbers step by 1.
+    if (!spec.integer) {
+        m_spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+    }
     if (spec.display == DisplayUnit::Degrees) {
         m_spin->setRange(std::min(toDisplay(spec.min), toDisplay(spec.max)),
                          std::max(toDisplay(spec.min), toDisplay(spec.max)));

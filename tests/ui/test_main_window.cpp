@@ -60,6 +60,7 @@ private slots:
     void poleHoverTellsStackedPolesApart();
     void badEntriesSayWhy();
     void periodSliderRecomputes();
+    void arrowKeysStepByTheValuesScale();
     void gainsTableKeepsSelection();
     void plantSwitchChangesCurves();
     void togglesHideResponses();
@@ -119,6 +120,34 @@ void TestMainWindow::periodSliderRecomputes() {
     QCOMPARE(w.gains()->cell("K1", Controller::Lqr), QStringLiteral("-0.07196384809"));
     // The last value is what is shown.
     QCOMPARE(w.evaluator()->evaluation().input, w.document()->input());
+}
+
+// Up and Down in a field's spin box move it by a tenth of its order of magnitude, one undo
+// step each; a whole number moves by 1.
+void TestMainWindow::arrowKeysStepByTheValuesScale() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    NumberSpinBox* period = w.parameters()->control("period")->spinBox();
+    period->setFocus();
+    QTest::keyClick(period, Qt::Key_Up);
+    ARMTUNE_COMPARE_REL(w.document()->input().period, 0.11, 1e-15);
+    QTest::keyClick(period, Qt::Key_Down);
+    ARMTUNE_COMPARE_REL(w.document()->input().period, 0.1, 1e-15);
+    QTest::keyClick(period, Qt::Key_Down); // below 0.1 the order of magnitude is 0.01
+    ARMTUNE_COMPARE_REL(w.document()->input().period, 0.099, 1e-15);
+    NumberSpinBox* mass = w.parameters()->control("arm.mass")->spinBox();
+    mass->setFocus();
+    QTest::keyClick(mass, Qt::Key_Up);
+    ARMTUNE_COMPARE_REL(w.document()->input().arm.mass, presetInput(Preset::Paper).arm.mass + 0.01,
+                        1e-15);
+    NumberSpinBox* horizon = w.parameters()->control("horizon")->spinBox();
+    const double n = w.document()->input().horizon;
+    horizon->setFocus();
+    QTest::keyClick(horizon, Qt::Key_Up);
+    QCOMPARE(double(w.document()->input().horizon), n + 1);
+    w.document()->undoStack()->undo();
+    QCOMPARE(double(w.document()->input().horizon), n);
 }
 
 void TestMainWindow::gainsTableKeepsSelection() {
